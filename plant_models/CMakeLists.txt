@@ -2,11 +2,18 @@
 # nothing here may use Bullet or LCM.
 set(SAMPLELINE_PLANT_SOURCES
   line_events.cc
+  mass_balance.cc
+  cycle_book.cc
   feeders.cc
   primary_cutter.cc
-  vezin.cc
+  pile.cc
   pile_shape.cc
+  belts.cc
   vezin_feed.cc
+  vezin_pass.cc
+  vezin.cc
+  collector.cc
+  reject_return.cc
   geometric_pass.cc
   extraction.cc
   statistics.cc

@@ -1,9 +1,13 @@
 #include "plant_models/feeders.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
 #include <stdexcept>
+
+#include "plant_models/cycle_book.h"
+#include "plant_models/per_class.h"
 
 namespace sampleline::plant {
 namespace {
@@ -90,6 +94,85 @@ PerClass Feeders::Flow(double t_s) const {
     for (std::size_t j = 0; j < total.size(); ++j) total[j] += f[j];
   }
   return total;
+}
+
+// ---- The feed station ---------------------------------------------------------------
+
+namespace {
+
+/// A feed step as whole microseconds, at least one (so that every step moves).
+kernel::SimTime StepDuration(double seconds) {
+  return std::max(kernel::SimTime::FromMicros(1), kernel::SimTime::FromSecondsRounded(seconds));
+}
+
+}  // namespace
+
+FeedStation::FeedStation(const LineConfig& config, kernel::Simulator& simulator, CycleBook& book)
+    : config_(config),
+      sim_(simulator),
+      book_(book),
+      feeders_(config.feed, config.material, simulator.random()),
+      fed_(Zeros(config.material.classes.size())),
+      mill_(Zeros(config.material.classes.size())) {
+  if (!(config.feed.feed_update_period_s > 0.0)) {
+    throw std::logic_error("feed station: feed_update_period must be > 0");
+  }
+  ev_step_ = sim_.RegisterEventType("feed.step", -10);
+}
+
+void FeedStation::Start() {
+  bank_time_ = sim_.now();
+  step_mid_s_ = sim_.now().seconds() + 0.5 * config_.feed.feed_update_period_s;
+  flow_ = feeders_.Flow(step_mid_s_);
+  sim_.ScheduleAfter(StepDuration(config_.feed.feed_update_period_s), ev_step_, [this] { Step(); });
+}
+
+void FeedStation::Bank() {
+  const double dt = (sim_.now() - bank_time_).seconds();
+  const double dc = cut_ != nullptr ? cut_->TakeInterceptedSeconds() : 0.0;
+  PerClass taken(flow_.size(), 0.0);
+  for (std::size_t j = 0; j < flow_.size(); ++j) {
+    const double delivered = flow_[j] * dt;
+    taken[j] = flow_[j] * dc;
+    fed_[j] += delivered;
+    mill_[j] += delivered - taken[j];
+  }
+  if (cut_ != nullptr) cut_->Receive(taken);
+  bank_time_ = sim_.now();
+}
+
+void FeedStation::Step() {
+  Bank();
+  step_mid_s_ = sim_.now().seconds() + 0.5 * config_.feed.feed_update_period_s;
+  flow_ = feeders_.Flow(step_mid_s_);
+  sim_.ScheduleAfter(StepDuration(config_.feed.feed_update_period_s), ev_step_, [this] { Step(); });
+}
+
+void FeedStation::ReturnToMainStream(const PerClass& kg) {
+  for (std::size_t j = 0; j < kg.size(); ++j) mill_[j] += kg[j];
+}
+
+void FeedStation::SetTripped(int feeder, bool tripped) {
+  if (feeders_.tripped(feeder) == tripped) return;
+  Bank();
+  feeders_.SetTripped(feeder, tripped);
+  flow_ = feeders_.Flow(step_mid_s_);
+  if (tripped) {
+    book_.Alarm("feeder_trip", Severity::kAlarm, feeders_.name(feeder) + " tripped",
+                {{"feeder", feeder}});
+  } else {
+    book_.Alarm("feeder_restart", Severity::kInfo, feeders_.name(feeder) + " running again",
+                {{"feeder", feeder}});
+  }
+}
+
+void FeedStation::AddTo(MassBalance& b) const {
+  const double dt = (sim_.now() - bank_time_).seconds();
+  const double dc = cut_ != nullptr ? cut_->InterceptedSeconds() : 0.0;
+  for (std::size_t j = 0; j < flow_.size(); ++j) {
+    b.fed_kg[j] += fed_[j] + flow_[j] * dt;
+    b.mill_feed_kg[j] += mill_[j] + (flow_[j] * dt - flow_[j] * dc);
+  }
 }
 
 }  // namespace sampleline::plant

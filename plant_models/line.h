@@ -17,78 +17,27 @@
 // holdings debits and credits the same number, and every flow is piecewise constant on
 // whole microseconds, so the residual is round-off (tests check 1e-9 relative).
 //
-// docs/plant_model.md describes each station, its parameters and its simplifications.
+// Each station lives in its own file (docs/plant_model.md lists them and how data flows);
+// line.cc only wires them together. docs/plant_model.md also describes each station's
+// parameters and simplifications.
 
+#include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "plant_models/checks.h"
 #include "plant_models/config.h"
 #include "plant_models/cutter_pass.h"
+#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/line_events.h"
+#include "plant_models/mass_balance.h"
 #include "twin/kernel/simulator.h"
 
 namespace sampleline::plant {
-
-struct MassBalance {
-  kernel::SimTime time;
-  PerClass fed_kg;
-  PerClass mill_feed_kg;
-  PerClass primary_cutter_kg;
-  PerClass belt_1_kg;
-  PerClass belt_2_kg;
-  PerClass in_flight_kg;
-  PerClass sample_kg;
-  PerClass reject_kg;           // all of the reject return
-  PerClass reject_returned_kg;  // of which back on the mill feed belt already
-
-  /// Sum of all holdings (everything but fed), per class.
-  PerClass Accounted() const;
-  /// fed - accounted, per class.
-  PerClass Residual() const;
-  /// max over classes of |residual| / fed (0 where nothing was fed).
-  double MaxRelativeResidual() const;
-};
-
-struct IncrementRecord {
-  VezinIncrementEvent event;
-  /// Extraction against the cycle's lot (the primary increment): segregation shows here.
-  Extraction extraction;
-  /// Extraction against what fell during the pass: the cutter's own bias.
-  Extraction pass_extraction;
-  std::string model;
-};
-
-struct CycleRecord {
-  int cycle = 0;
-  bool cut = false;  // the primary cut happened
-  PrimaryCutEvent primary;
-  std::optional<double> full_speed_s;  // primary reached full speed
-  std::optional<double> braking_s;     // primary began braking
-  std::optional<double> vezin_start_s, vezin_stop_s, vezin_park_s, park_angle_rad;
-  std::optional<double> pile_head_s, pile_tail_s;
-  int passes = 0;  // turns through the stream, with or without material
-  /// The burden's total flow into the vezin feed: its peak and its total variation
-  /// (sum of |jumps|, from 0 back to 0), which bound how far a periodic cutter's kept
-  /// fraction can stray from A / (2 pi r) (docs/plant_model.md).
-  double feed_peak_kg_per_s = 0.0;
-  double feed_variation_kg_per_s = 0.0;
-  std::vector<IncrementRecord> increments;
-  PerClass lot_kg;
-  PerClass sample_kg;
-  PerClass reject_kg;
-  PerClass lost_kg;           // reached the vezin while it stood (part of reject)
-  PerClass parked_sample_kg;  // fell into a cutter parked in the stream (part of sample)
-  PerClass overflow_kg;       // collector overflow (part of reject)
-  Extraction extraction;
-  std::vector<CheckResult> checks;
-  bool complete = false;   // summarised (OnCycleSummary sent)
-  bool cut_short = false;  // summarised when the run ended, before it had finished
-
-  CycleTimeline Timeline() const;
-};
 
 struct LineResults {
   std::string config_name;
@@ -142,15 +91,6 @@ class SamplingLine {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Runs a whole configuration on a fresh simulator (seed = config.seed) as fast as
-/// possible (or with `options`) and returns the results.
-/// `simulator_observers` see every kernel event (e.g. a mass-balance checker).
-/// @throws std::invalid_argument on a bad configuration; kernel::SimulationError if the
-/// run fails.
-LineResults RunLine(const LineConfig& config, CutterPassModel& pass_model,
-                    const std::vector<LineObserver*>& observers = {},
-                    const kernel::RunOptions& options = {});
-
 /// As RunLine, with `probe` called after every kernel event with the line (for tests
 /// and monitors that need the line's state, such as its mass balance).
 class LineProbe {
@@ -158,6 +98,37 @@ class LineProbe {
   virtual ~LineProbe() = default;
   virtual void OnEvent(const kernel::EventRecord& event, const SamplingLine& line) = 0;
 };
+
+/// Who watches one replicate run, and how it is paced.
+struct ReplicateHooks {
+  std::vector<LineObserver*> observers;                      // line events
+  std::vector<kernel::SimulatorObserver*> kernel_observers;  // every kernel event
+  LineProbe* probe = nullptr;
+  kernel::RunOptions options;
+  /// Called once the line is built, before it starts, with the simulator's start time.
+  std::function<void(kernel::SimTime start)> on_start;
+};
+
+/// One replicate: what the line recorded, and why it stopped early if it did.
+struct ReplicateRun {
+  LineResults results;
+  std::string error;           // empty: the run completed
+  std::exception_ptr failure;  // the exception behind `error`
+};
+
+/// The one way to run a line (CLI, sweeps, tests): a fresh simulator seeded with
+/// config.seed, the line built on it, run to its horizon (or until every cycle is
+/// complete), finished and summarised. A run that fails midway keeps what the line had
+/// recorded up to the failure, with `error` set.
+/// @throws std::invalid_argument (or std::logic_error) on a bad configuration: the line
+/// is never built.
+ReplicateRun RunReplicate(const LineConfig& config, CutterPassModel& pass_model,
+                          const ReplicateHooks& hooks = {});
+
+/// RunReplicate, rethrowing a failure (kernel::SimulationError if the run failed).
+LineResults RunLine(const LineConfig& config, CutterPassModel& pass_model,
+                    const std::vector<LineObserver*>& observers = {},
+                    const kernel::RunOptions& options = {});
 LineResults RunLineWithProbe(const LineConfig& config, CutterPassModel& pass_model,
                              LineProbe& probe, const std::vector<LineObserver*>& observers = {},
                              const kernel::RunOptions& options = {});

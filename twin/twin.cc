@@ -79,37 +79,22 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
       publisher.emplace(bus, log.get(), po);
     }
 
-    kernel::Simulator sim(config.seed);
-    plant::SamplingLine line(config, sim, *pass_model);
+    plant::ReplicateHooks hooks;
     if (publisher) {
-      line.AddObserver(&*publisher);
-      sim.AddObserver(&*publisher);
-      publisher->Start(sim.now());
+      hooks.observers.push_back(&*publisher);
+      hooks.kernel_observers.push_back(&*publisher);
+      hooks.on_start = [&publisher](kernel::SimTime start) { publisher->Start(start); };
     }
-    line.set_stop_when_done(true);
-    kernel::RunOptions run;
     if (options.realtime_factor > 0.0) {
-      run.pacing = kernel::RunOptions::Pacing::kRealTime;
-      run.realtime_factor = options.realtime_factor;
+      hooks.options.pacing = kernel::RunOptions::Pacing::kRealTime;
+      hooks.options.realtime_factor = options.realtime_factor;
     }
-    std::string error;
-    kernel::RunStats stats;
     const auto wall_start = std::chrono::steady_clock::now();
-    try {
-      line.Start();
-      stats = sim.RunUntil(line.Horizon(), run);
-    } catch (const std::exception& e) {
-      // Keep what the line recorded up to the failure; say where it stopped.
-      error = e.what();
-      stats.end_time = sim.now();
-    }
-    line.Finish();
-    plant::LineResults line_results = line.Results();
-    line_results.stats = stats;
-    ReplicateRecord rep = MakeReplicate(i, std::move(line_results));
+    plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
+    ReplicateRecord rep = MakeReplicate(i, std::move(run.results));
     rep.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    rep.error = error;
+    rep.error = run.error;
     rep.log_file = log_path;
     if (publisher) rep.bus_messages = publisher->stats().messages;
     if (log) log->Flush();

@@ -1,7 +1,14 @@
 sampleline_test(plant_models_test
   SOURCES extraction_test.cc statistics_test.cc geometric_pass_test.cc pile_shape_test.cc
-          primary_cutter_test.cc vezin_test.cc checks_test.cc line_test.cc
+          checks_test.cc line_test.cc
   LIBS sampleline_plant_models)
+# One test per station: each builds that station (with the kernel and the cycle book it
+# writes to), never the whole line.
+sampleline_test(plant_feeders_test SOURCES feeders_test.cc LIBS sampleline_plant_models)
+sampleline_test(plant_primary_cutter_test SOURCES primary_cutter_test.cc LIBS sampleline_plant_models)
+sampleline_test(plant_belts_test SOURCES belts_test.cc LIBS sampleline_plant_models)
+sampleline_test(plant_vezin_test SOURCES vezin_test.cc LIBS sampleline_plant_models)
+sampleline_test(plant_collector_test SOURCES collector_test.cc LIBS sampleline_plant_models)
 # Whole-line runs: the mass balance at every event over ten cycles, and each fault
 # (about 2 s together on one core).
 sampleline_test(plant_line_runs_test

@@ -1,24 +1,73 @@
+// The primary cutter station alone (with the feed station it cuts into; no line): the
+// increment, the crossing times, the discharge, a stall and an overflow.
+
 #include "plant_models/primary_cutter.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
-#include "plant_models/checks.h"
+#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/feeders.h"
+#include "plant_models/per_class.h"
+#include "plant_models/vezin_feed.h"
+#include "twin/kernel/simulator.h"
 
 namespace sampleline::plant {
 namespace {
 
-// One steady cycle of the line: the primary increment is what we look at.
-LineResults OneCut(LineConfig config) {
-  config.cycles = 1;
-  config.state_sample_period_s = 0.0;
-  GeometricPassModel model;
-  return RunLine(config, model);
+using kernel::Seconds;
+
+struct Discharged {
+  int cycle = -1;
+  PerClass kg;
+  kernel::SimTime at;
+};
+
+// The feed station and the cutter, wired as the line wires them; the discharge is caught.
+struct Station {
+  explicit Station(const LineConfig& c)
+      : config(c),
+        sim(1),
+        vezin_feed(static_cast<int>(c.material.classes.size())),
+        book(config, sim, vezin_feed),
+        feed(config, sim, book),
+        cutter(config, sim, book, feed) {
+    feed.Connect(&cutter);
+    cutter.ConnectDischarge([this](int cycle, const PerClass& kg) {
+      discharged.push_back({cycle, kg, sim.now()});
+    });
+    feed.Start();
+  }
+  /// fed - mill - cutter - discharged, relative to fed (round-off only).
+  double Residual() const {
+    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    feed.AddTo(b);
+    cutter.AddTo(b);
+    for (const auto& d : discharged) AddTo(b.belt_1_kg, d.kg);
+    return b.MaxRelativeResidual();
+  }
+  LineConfig config;
+  kernel::Simulator sim;
+  VezinFeed vezin_feed;
+  CycleBook book;
+  FeedStation feed;
+  PrimaryCutter cutter;
+  std::vector<Discharged> discharged;
+};
+
+LineConfig OneCycle() {
+  LineConfig c;
+  c.cycles = 2;
+  return c;
+}
+
+bool HasAlarm(const CycleBook& book, const std::string& rule) {
+  return std::any_of(book.alarms().begin(), book.alarms().end(),
+                     [&](const AlarmEvent& a) { return a.rule == rule; });
 }
 
 // Independent of CVODE: the trapezoidal profile in closed form, and the increment
@@ -51,18 +100,20 @@ TEST(PrimaryCutter, CorrectCutterTakesQTimesAOverV) {
   // plant.md: for a cutter at constant speed through the whole stream the increment is
   // Q A_p / V = 20.278 kg/s * 0.05 m / 0.45 m/s = 2.2531 kg, class by class in the feed's
   // proportions (25/25/30/15/5 %).
-  LineConfig config;
-  const LineResults r = OneCut(config);
-  const auto& cut = r.cycles.at(0).primary;
-  const double q = config.feed.total_rate_kg_per_s;
+  Station s{OneCycle()};
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.sim.RunUntil(Seconds(30));
+  const PrimaryCutEvent& cut = s.book.at(0).primary;
+  const double q = s.config.feed.total_rate_kg_per_s;
   const double expected = q * 0.05 / 0.45;
   EXPECT_NEAR(Sum(cut.increment_kg), expected, 1e-7 * expected);
-  for (std::size_t j = 0; j < config.material.classes.size(); ++j) {
-    EXPECT_NEAR(cut.increment_kg[j], expected * config.material.classes[j].mass_fraction,
+  for (std::size_t j = 0; j < s.config.material.classes.size(); ++j) {
+    EXPECT_NEAR(cut.increment_kg[j], expected * s.config.material.classes[j].mass_fraction,
                 1e-7 * expected);
   }
   EXPECT_TRUE(cut.constant_speed);
   EXPECT_FALSE(cut.stalled);
+  EXPECT_EQ(cut.start_s, 10.0);
   // Crossing times, from the trapezoidal profile: full speed after 0.30 s (0.0675 m),
   // leading edge at the stream (s = 0.20 m) at 0.30 + 0.1325 / 0.45 = 0.59444 s, trailing
   // edge out (s = 0.55 m) at 0.30 + 0.4825 / 0.45 = 1.37222 s, parked at 1.96667 s.
@@ -71,47 +122,96 @@ TEST(PrimaryCutter, CorrectCutterTakesQTimesAOverV) {
   EXPECT_NEAR(cut.end_s - cut.start_s, 1.966667, 2e-6);
   EXPECT_NEAR(cut.speed_enter_m_per_s, 0.45, 1e-9);
   EXPECT_NEAR(cut.speed_leave_m_per_s, 0.45, 1e-9);
+  // The discharge reaches belt 1 discharge_delay + discharge_duration = 1 + 3.5 s after
+  // the trailing edge left the stream, all of the increment, once.
+  ASSERT_EQ(s.discharged.size(), 1u);
+  EXPECT_EQ(s.discharged[0].cycle, 0);
+  EXPECT_EQ(s.discharged[0].at, kernel::SimTime::FromSecondsRounded(cut.leave_s + 4.5));
+  EXPECT_EQ(s.discharged[0].kg, cut.increment_kg);
+  EXPECT_FALSE(s.cutter.cutting());
+  // Mass: fed = mill feed + cutter + discharged, to round-off.
+  EXPECT_LT(s.Residual(), 1e-12);
   // And the analytic quadrature agrees (a check on the check).
-  EXPECT_NEAR(AnalyticIncrementKg(config), expected, 1e-4 * expected);
+  EXPECT_NEAR(AnalyticIncrementKg(s.config), expected, 1e-4 * expected);
 }
 
-TEST(PrimaryCutter, AlternatesDirection) {
-  LineConfig config;
-  config.cycles = 2;
-  config.state_sample_period_s = 0.0;
-  GeometricPassModel model;
-  const LineResults r = RunLine(config, model);
-  EXPECT_EQ(r.cycles[0].primary.direction, +1);
-  EXPECT_EQ(r.cycles[1].primary.direction, -1);
-  // The stream is uniform across its width: both directions take the same increment.
-  EXPECT_NEAR(Sum(r.cycles[0].lot_kg), Sum(r.cycles[1].lot_kg), 1e-7);
+TEST(PrimaryCutter, AlternatesDirectionAndTakesTheSameIncrement) {
+  // The stream is uniform across its width: both directions take Q A / V.
+  Station s{OneCycle()};
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.cutter.ScheduleCut(Seconds(40), 1);
+  s.sim.RunUntil(Seconds(60));
+  EXPECT_EQ(s.book.at(0).primary.direction, +1);
+  EXPECT_EQ(s.book.at(1).primary.direction, -1);
+  EXPECT_NEAR(Sum(s.book.at(0).lot_kg), Sum(s.book.at(1).lot_kg), 1e-7);
+  EXPECT_LT(s.Residual(), 1e-12);
 }
 
-TEST(PrimaryCutter, StillAcceleratingInTheStreamIsFlaggedAndBiased) {
+TEST(PrimaryCutter, StillAcceleratingInTheStreamTakesTheRealMotionsIncrement) {
   // Park clearance 2 cm: the cutter meets the stream after 2 cm of its 6.75 cm ramp, at
-  // sqrt(2 * 1.5 * 0.02) = 0.245 m/s, and brakes before its trailing edge is out. The
-  // slow edges linger in the stream: the increment is not Q A / V but the integral of
-  // the real motion (computed independently above), and every check says so.
-  LineConfig config;
-  config.primary.park_clearance_m = 0.02;
-  const LineResults r = OneCut(config);
-  const auto& cut = r.cycles.at(0).primary;
+  // sqrt(2 * 1.5 * 0.02) = 0.245 m/s; the increment is the integral of the real motion
+  // (AnalyticIncrementKg), and the station says it was not at constant speed.
+  LineConfig c = OneCycle();
+  c.primary.park_clearance_m = 0.02;
+  Station s{c};
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.sim.RunUntil(Seconds(30));
+  const PrimaryCutEvent& cut = s.book.at(0).primary;
   EXPECT_FALSE(cut.constant_speed);
   EXPECT_NEAR(cut.speed_enter_m_per_s, std::sqrt(2.0 * 1.5 * 0.02), 1e-6);
-  const double textbook = config.feed.total_rate_kg_per_s * 0.05 / 0.45;
-  const double real = AnalyticIncrementKg(config);
+  const double real = AnalyticIncrementKg(c);
   EXPECT_NEAR(Sum(cut.increment_kg), real, 2e-4 * real);
-  EXPECT_GT(std::abs(real - textbook) / textbook, 0.01);  // a bias worth reporting
-  auto has_fail = [](const std::vector<CheckResult>& checks, const std::string& rule) {
-    return std::any_of(checks.begin(), checks.end(), [&](const CheckResult& c) {
-      return c.rule == rule && c.verdict == Verdict::kFail;
-    });
-  };
-  EXPECT_TRUE(has_fail(r.timing_checks, "primary_constant_speed"));
-  EXPECT_TRUE(has_fail(r.rule_checks, "primary_constant_speed_across_stream"));
-  EXPECT_TRUE(std::any_of(r.alarms.begin(), r.alarms.end(), [](const AlarmEvent& a) {
-    return a.rule == "primary_not_constant_speed";
-  }));
+  EXPECT_TRUE(HasAlarm(s.book, "primary_not_constant_speed"));
+}
+
+TEST(PrimaryCutter, AStallHoldsTheApertureInTheStream) {
+  // Stalled at the stream centre (s = 0.375 m) for 5 s, then a new ramp from rest. From
+  // the profile: the centre at 0.30 + (0.375 - 0.0675) / 0.45 = 0.98333 s; moving again
+  // at 5.98333 s, full speed 0.30 s (0.0675 m) later at s = 0.4425 m, braking at
+  // s = 0.75 - 0.0675 = 0.6825 m after (0.6825 - 0.4425) / 0.45 = 0.53333 s, parked 0.30 s
+  // later: 7.11667 s after the command. The aperture lies wholly in the stream (overlap
+  // A / W = 1/6) from s = 0.25 to 0.50 m: 0.27778 + 5 + 0.30 + 0.12778 = 5.70556 s instead
+  // of 0.25 / 0.45 = 0.55556 s, so the increment grows by Q (5.15 / 6) s = 17.405 kg.
+  // A 1 m3 bucket: no overflow.
+  LineConfig c = OneCycle();
+  c.primary.capacity_m3 = 1.0;
+  Station s{c};
+  s.cutter.ArmStall(5.0);
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.sim.RunUntil(Seconds(40));
+  const PrimaryCutEvent& cut = s.book.at(0).primary;
+  const double q = c.feed.total_rate_kg_per_s;
+  EXPECT_TRUE(cut.stalled);
+  EXPECT_FALSE(cut.constant_speed);
+  EXPECT_NEAR(cut.end_s - cut.start_s, 7.116667, 2e-6);
+  EXPECT_NEAR(Sum(cut.increment_kg), q * (0.05 / 0.45 + 5.15 / 6.0), 1e-6 * q);
+  EXPECT_TRUE(HasAlarm(s.book, "primary_stall"));
+  EXPECT_TRUE(HasAlarm(s.book, "primary_stall_cleared"));
+  EXPECT_LT(s.Residual(), 1e-12);
+}
+
+TEST(PrimaryCutter, AnOverfullBucketSpillsToTheMillFeed) {
+  // The same stall with the default bucket, 0.006 m3 * 1700 kg/m3 = 10.2 kg: the
+  // 19.66 kg increment spills its excess back into the main stream, the cycle's lot is
+  // the bucket's capacity, and the balance still closes.
+  Station s{OneCycle()};
+  s.cutter.ArmStall(5.0);
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.sim.RunUntil(Seconds(40));
+  EXPECT_NEAR(Sum(s.book.at(0).lot_kg), 0.006 * 1700.0, 1e-9);
+  EXPECT_TRUE(HasAlarm(s.book, "primary_cutter_overflow"));
+  EXPECT_LT(s.Residual(), 1e-12);
+}
+
+TEST(PrimaryCutter, ACutCommandedDuringACutIsSkipped) {
+  // A second command 1 s into the first cut (which lasts 1.97 s) is refused with an alarm.
+  Station s{OneCycle()};
+  s.cutter.ScheduleCut(Seconds(10), 0);
+  s.cutter.ScheduleCut(Seconds(11), 1);
+  s.sim.RunUntil(Seconds(30));
+  EXPECT_TRUE(HasAlarm(s.book, "primary_cut_skipped"));
+  EXPECT_FALSE(s.book.at(1).cut);
+  EXPECT_EQ(s.discharged.size(), 1u);
 }
 
 TEST(PrimaryKinematics, OverlapFraction) {

@@ -6,6 +6,11 @@
 #include <numbers>
 #include <vector>
 
+#include "plant_models/collector.h"
+#include "plant_models/cycle_book.h"
+#include "plant_models/extraction.h"
+#include "plant_models/reject_return.h"
+#include "plant_models/vezin_feed.h"
 #include "twin/kernel/simulator.h"
 
 namespace sampleline::plant {
@@ -18,11 +23,11 @@ struct Rotor {
     for (int w = 0; w < 4; ++w) {
       sim.OnWitness(id, w, [this, w](double t, std::span<double> x) {
         times[w].push_back(t);
-        // Like the line: every handled crossing is a state jump (restarts CVODE there).
-        x[VezinRotorSystem::kCrossings] += 1.0;
         if (w == VezinRotorSystem::kStopped) {
-          x[VezinRotorSystem::kOmega] = 0.0;
-          stop_angle = x[VezinRotorSystem::kTheta];
+          RotorState st = RotorState::Of(x);
+          st.omega_rad_per_s = 0.0;
+          st.WriteTo(x);
+          stop_angle = st.theta_rad;
           sim.Deactivate(id);
         }
       });
@@ -40,7 +45,8 @@ TEST(VezinRotor, BrakesToRestAsTheClosedFormSays) {
   // e^(-t c/J) - T_b/c, at rest after tau ln(1 + c w0 / T_b) = ln(1.05) = 0.048790 s,
   // having turned tau (w0 - (T_b / c) ln(1.05)) = 2 - 40 ln(1.05) = 0.048408 rad.
   Rotor r{VezinConfig{}};
-  const double x0[VezinRotorSystem::kSize] = {3.0, 2.0, 0.0, 1.0, 0.0, 0.0};
+  r.system.set_drive({0.0, /*brake_on=*/true, /*sensor_armed=*/false});
+  const double x0[RotorState::kSize] = {3.0, 2.0};
   r.sim.Activate(r.id, x0);
   r.sim.RunUntil(kernel::Seconds(1));
   ASSERT_EQ(r.times[VezinRotorSystem::kStopped].size(), 1u);
@@ -56,8 +62,8 @@ TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   Rotor r{c};
   const RotorDynamics d = RotorDynamics::FromConfig(c);
   EXPECT_NEAR(d.target_rad_per_s, 0.45 / c.cutting_radius_m, 1e-12);
-  const double x0[VezinRotorSystem::kSize] = {
-      c.park_angle_rad, 0.0, d.full_drive_n_m, 0.0, 0.0, 0.0};
+  r.system.set_drive({d.full_drive_n_m, false, false});
+  const double x0[RotorState::kSize] = {c.park_angle_rad, 0.0};
   r.sim.Activate(r.id, x0);
   r.sim.RunUntil(kernel::Seconds(40));
   const auto& enter = r.times[VezinRotorSystem::kEnters];
@@ -87,6 +93,136 @@ TEST(VezinGeometry, StreamCoverageOfTheSector) {
   EXPECT_NEAR(g.StreamCoverage(0.0), 0.5, 1e-12);
   EXPECT_NEAR(g.StreamCoverage(half + 2.0 * std::numbers::pi), 1.0, 1e-12);
   EXPECT_NEAR(WrapAngle(-0.5), 2.0 * std::numbers::pi - 0.5, 1e-15);
+}
+
+// ---- The vezin station alone (no line) ------------------------------------------------
+
+using kernel::Seconds;
+
+// A pass model that keeps a fixed fraction of what fell during the pass.
+class KeepFraction final : public CutterPassModel {
+ public:
+  explicit KeepFraction(double fraction) : fraction_(fraction) {}
+  std::string name() const override { return "keep_fraction"; }
+  CutterPassResult Pass(const CutterPassRequest& request) override {
+    CutterPassResult r;
+    const std::size_t n = request.material.classes.size();
+    r.fed_kg.assign(n, 0.0);
+    for (const auto& seg : request.stream.segments) {
+      for (std::size_t j = 0; j < n; ++j)
+        r.fed_kg[j] += seg.flow_kg_per_s[j] * (seg.t1_s - seg.t0_s);
+    }
+    r.sample_kg = r.fed_kg;
+    for (double& v : r.sample_kg) v *= fraction_;
+    ++passes;
+    return r;
+  }
+  int passes = 0;
+
+ private:
+  double fraction_;
+};
+
+struct VezinStation {
+  explicit VezinStation(const LineConfig& c)
+      : config(c),
+        sim(1),
+        feed(static_cast<int>(c.material.classes.size())),
+        book(config, sim, feed),
+        rejects(config, sim, book),
+        collector(config, book, rejects),
+        vezin(config, sim, book, feed, model, collector, rejects) {
+    ev_test = sim.RegisterEventType("test.action");
+  }
+  // Residual of fed = sample + reject + in flight, relative.
+  double Residual() const {
+    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    vezin.AddTo(b);
+    collector.AddTo(b);
+    rejects.AddTo(b);
+    b.fed_kg = feed.Delivered(sim.now());
+    return b.MaxRelativeResidual();
+  }
+  LineConfig config;
+  kernel::Simulator sim;
+  VezinFeed feed;
+  CycleBook book;
+  KeepFraction model{0.5};
+  RejectReturn rejects;
+  Collector collector;
+  Vezin vezin;
+  kernel::EventTypeId ev_test{};
+};
+
+std::vector<std::string> Rules(const CycleBook& book) {
+  std::vector<std::string> rules;
+  for (const auto& a : book.alarms()) rules.push_back(a.rule);
+  return rules;
+}
+
+TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
+  // A steady 0.1 kg/s stream falls from 0 to 100 s; the vezin starts at 1 s. The first
+  // second reaches it parked out of the stream (180 deg): lost, 0.1 kg. Once at speed a
+  // pass (leading edge in to trailing edge out) lasts (A + w) / V = 0.2222 s of every
+  // 1.3333 s turn, so the passes see about 1/6 of the stream and keep half of that
+  // (KeepFraction): sample about 0.1 * 99 / 12 = 0.825 kg. Everything is accounted for.
+  LineConfig c;
+  c.cycles = 1;
+  VezinStation s{c};
+  PerClass flow;
+  for (const auto& k : c.material.classes) flow.push_back(0.1 * k.mass_fraction);
+  s.sim.Schedule(Seconds(0), s.ev_test, [&] { s.feed.Open(0, s.sim.now(), 0, flow); });
+  s.sim.Schedule(Seconds(100), s.ev_test, [&] { s.feed.Close(0, s.sim.now()); });
+  s.vezin.ScheduleStart(Seconds(1), 0);
+  s.sim.RunUntil(Seconds(60));
+  EXPECT_FALSE(s.vezin.parked());
+  EXPECT_LT(s.Residual(), 1e-12);
+  s.sim.RunUntil(Seconds(200));
+  const CycleRecord& r = s.book.at(0);
+  EXPECT_NEAR(Sum(r.lost_kg), 0.1, 1e-12);
+  EXPECT_NEAR(Sum(r.sample_kg), 0.1 * 99.0 / 12.0, 0.02);
+  EXPECT_EQ(static_cast<int>(r.increments.size()), s.model.passes);
+  // 99 s at one pass per 1.3333 s turn: 74 or 75 passes meet material.
+  EXPECT_NEAR(s.model.passes, 99.0 / (4.0 / 3.0), 1.0);
+  EXPECT_LT(s.Residual(), 1e-12);
+  // Stop command at 1 + 120 s; the sensor sees the flag at 180 deg and the brake stops the
+  // rotor just past it (well within a tenth of a radian at creep speed).
+  ASSERT_TRUE(r.vezin_stop_s && r.vezin_park_s && r.park_angle_rad);
+  EXPECT_EQ(*r.vezin_stop_s, 121.0);
+  EXPECT_GT(*r.park_angle_rad, c.vezin.park_angle_rad);
+  EXPECT_LT(*r.park_angle_rad, c.vezin.park_angle_rad + 0.1);
+  EXPECT_TRUE(s.vezin.parked());
+  EXPECT_TRUE(s.book.vezin_done(0));
+  EXPECT_TRUE(Rules(s.book).empty());
+}
+
+TEST(Vezin, AMissedFlagCostsOneMoreTurnAndTooManyTheBackupStop) {
+  // One miss: the rotor turns once more to the flag, a turn closer to its creep speed, so
+  // the brake (overshoot ~ J w^2 / 2 T_b) stops it later and nearer the flag. Many: the
+  // backup stop after sensor_timeout = 10 s brakes it wherever it is.
+  LineConfig c;
+  c.cycles = 1;
+  VezinStation once{c};
+  once.vezin.AddSensorMisses(1);
+  once.vezin.ScheduleStart(Seconds(1), 0);
+  once.sim.RunUntil(Seconds(200));
+  VezinStation never{c};
+  never.vezin.AddSensorMisses(100);
+  never.vezin.ScheduleStart(Seconds(1), 0);
+  never.sim.RunUntil(Seconds(200));
+  VezinStation plain{c};
+  plain.vezin.ScheduleStart(Seconds(1), 0);
+  plain.sim.RunUntil(Seconds(200));
+
+  const CycleRecord &p = plain.book.at(0), &o = once.book.at(0), &n = never.book.at(0);
+  EXPECT_GT(*o.park_angle_rad, c.vezin.park_angle_rad);
+  EXPECT_LT(*o.park_angle_rad, *p.park_angle_rad);
+  EXPECT_GT(*o.vezin_park_s, *p.vezin_park_s + 1.0);
+  EXPECT_EQ(Rules(once.book), (std::vector<std::string>{"fault_injected", "sensor_missed_flag"}));
+  EXPECT_GE(*n.vezin_park_s, 121.0 + 10.0);
+  EXPECT_LT(*n.vezin_park_s, 121.0 + 10.0 + 0.5);
+  const auto rules = Rules(never.book);
+  EXPECT_EQ(std::count(rules.begin(), rules.end(), "vezin_backup_stop"), 1);
 }
 
 }  // namespace

@@ -1,0 +1,107 @@
+#pragma once
+
+// The line's cycle book: one record per cycle that the stations fill in as the cycle
+// passes them, the alarms, and the observers they report to. A cycle is complete when
+// its burden has left belt 2, the vezin has parked and the vezin feed is resolved past
+// the burden's tail; it is then summarised (checks, OnCycleSummary).
+
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "plant_models/checks.h"
+#include "plant_models/config.h"
+#include "plant_models/extraction.h"
+#include "plant_models/line_events.h"
+#include "plant_models/vezin_feed.h"
+#include "twin/kernel/simulator.h"
+
+namespace sampleline::plant {
+
+struct IncrementRecord {
+  VezinIncrementEvent event;
+  /// Extraction against the cycle's lot (the primary increment): segregation shows here.
+  Extraction extraction;
+  /// Extraction against what fell during the pass: the cutter's own bias.
+  Extraction pass_extraction;
+  std::string model;
+};
+
+struct CycleRecord {
+  int cycle = 0;
+  bool cut = false;  // the primary cut happened
+  PrimaryCutEvent primary;
+  std::optional<double> full_speed_s;  // primary reached full speed
+  std::optional<double> braking_s;     // primary began braking
+  std::optional<double> vezin_start_s, vezin_stop_s, vezin_park_s, park_angle_rad;
+  std::optional<double> pile_head_s, pile_tail_s;
+  int passes = 0;  // turns through the stream, with or without material
+  /// The burden's total flow into the vezin feed: its peak and its total variation
+  /// (sum of |jumps|, from 0 back to 0), which bound how far a periodic cutter's kept
+  /// fraction can stray from A / (2 pi r) (docs/plant_model.md).
+  double feed_peak_kg_per_s = 0.0;
+  double feed_variation_kg_per_s = 0.0;
+  std::vector<IncrementRecord> increments;
+  PerClass lot_kg;
+  PerClass sample_kg;
+  PerClass reject_kg;
+  PerClass lost_kg;           // reached the vezin while it stood (part of reject)
+  PerClass parked_sample_kg;  // fell into a cutter parked in the stream (part of sample)
+  PerClass overflow_kg;       // collector overflow (part of reject)
+  Extraction extraction;
+  std::vector<CheckResult> checks;
+  bool complete = false;   // summarised (OnCycleSummary sent)
+  bool cut_short = false;  // summarised when the run ended, before it had finished
+
+  CycleTimeline Timeline() const;
+};
+
+class CycleBook {
+ public:
+  /// `feed` tells how far the vezin feed is resolved. @throws std::invalid_argument on a
+  /// vezin configuration the timing checks cannot use.
+  CycleBook(const LineConfig& config, kernel::Simulator& simulator, const VezinFeed& feed);
+
+  // ---- Reporting ----
+  void AddObserver(LineObserver* observer) { observers_.push_back(observer); }
+  bool observed() const { return !observers_.empty(); }
+  template <class F>
+  void Notify(F&& f) const {
+    for (LineObserver* o : observers_) f(*o);
+  }
+  void Alarm(const std::string& rule, Severity severity, const std::string& text,
+             std::vector<std::pair<std::string, double>> figures = {});
+  const std::vector<AlarmEvent>& alarms() const { return alarms_; }
+
+  // ---- Records ----
+  int size() const { return static_cast<int>(records_.size()); }
+  CycleRecord& at(int cycle) { return records_.at(static_cast<std::size_t>(cycle)); }
+  const std::vector<CycleRecord>& records() const { return records_; }
+  const TimingGeometry& timing() const { return timing_; }
+
+  // ---- Completion ----
+  /// The cycle's burden has left the line (or there was none).
+  void MarkBurdenGone(int cycle) { burden_gone_.at(static_cast<std::size_t>(cycle)) = true; }
+  /// The vezin has finished with the cycle (parked, or restarted for the next one).
+  void MarkVezinDone(int cycle) { vezin_done_.at(static_cast<std::size_t>(cycle)) = true; }
+  bool vezin_done(int cycle) const { return vezin_done_.at(static_cast<std::size_t>(cycle)); }
+  /// Summarises the cycle if it is complete (or with `force`, as it stands).
+  void TryComplete(int cycle, bool force = false);
+  bool AllComplete() const;
+  /// When set, the simulator is asked to stop once every cycle is complete.
+  void set_stop_when_done(bool stop) { stop_when_done_ = stop; }
+
+ private:
+  const LineConfig& config_;
+  kernel::Simulator& sim_;
+  const VezinFeed& feed_;
+  TimingGeometry timing_;
+  std::vector<LineObserver*> observers_;
+  std::vector<CycleRecord> records_;
+  std::vector<bool> burden_gone_, vezin_done_;
+  std::vector<AlarmEvent> alarms_;
+  bool stop_when_done_ = false;
+};
+
+}  // namespace sampleline::plant

@@ -1,0 +1,214 @@
+#include "plant_models/vezin_pass.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+#include <string>
+
+#include "plant_models/cycle_book.h"
+#include "plant_models/extraction.h"
+#include "plant_models/per_class.h"
+#include "plant_models/vezin_state.h"
+
+namespace sampleline::plant {
+namespace {
+
+using kernel::SimTime;
+
+/// A duration as whole microseconds, at least one (so that every scheduled step moves).
+SimTime Duration(double seconds) {
+  return std::max(SimTime::FromMicros(1), SimTime::FromSecondsRounded(seconds));
+}
+
+void Invariant(bool ok, const std::string& what) {
+  if (!ok) throw std::logic_error("vezin pass: " + what);
+}
+
+}  // namespace
+
+VezinPasses::VezinPasses(const LineConfig& config, kernel::Simulator& simulator, CycleBook& book,
+                         VezinFeed& feed, CutterPassModel& pass_model, Collector& collector,
+                         RejectReturn& rejects)
+    : config_(config),
+      sim_(simulator),
+      book_(book),
+      feed_(feed),
+      pass_model_(pass_model),
+      collector_(collector),
+      rejects_(rejects),
+      classes_(config.material.classes.size()),
+      model_retained_kg_(Zeros(config.material.classes.size())) {
+  if (!(config.vezin.pass_motion_sample_period_s > 0.0 && config.vezin.stream_depth_m > 0.0)) {
+    throw std::logic_error("vezin: pass_motion_sample_period and stream_depth must be > 0");
+  }
+  ev_motion_sample_ = sim_.RegisterEventType("vezin.motion_sample", 5);
+}
+
+void VezinPasses::Begin(double theta, double omega, double enter) {
+  // Unwrapped enter angle of this turn: the leading edge is at or just past it.
+  const double nearest =
+      enter + 2.0 * std::numbers::pi * std::round((theta - enter) / (2.0 * std::numbers::pi));
+  base_rad_ = nearest <= theta + 1e-9 ? nearest : nearest - 2.0 * std::numbers::pi;
+  in_pass_ = true;
+  enter_ = sim_.now();
+  const double r = config_.vezin.cutting_radius_m;
+  motion_ = {{sim_.now().seconds(), r * (theta - base_rad_), r * omega}};
+  motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
+                                     ev_motion_sample_, [this] { SampleMotion(); });
+}
+
+void VezinPasses::SampleMotion() {
+  if (!in_pass_ || !sim_.IsActive(rotor_)) return;
+  const RotorState x = RotorState::Of(sim_.State(rotor_));
+  const double r = config_.vezin.cutting_radius_m;
+  motion_.push_back({sim_.now().seconds(), r * (x.theta_rad - base_rad_), r * x.omega_rad_per_s});
+  motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
+                                     ev_motion_sample_, [this] { SampleMotion(); });
+}
+
+CutterPassRequest VezinPasses::Request(int cycle, int increment,
+                                       const VezinFeed::Taken& taken) const {
+  CutterPassRequest request;
+  request.cycle = cycle;
+  request.increment = increment;
+  request.seed = sim_.random().StreamSeed("vezin.pass." + std::to_string(cycle) + "." +
+                                          std::to_string(increment));
+  request.window_start_s = enter_.seconds();
+  request.window_end_s = sim_.now().seconds();
+  request.geometry.kind = CutterKind::kVezinRotary;
+  request.geometry.aperture_m = config_.vezin.aperture_m;
+  request.geometry.edge_angle_rad = config_.vezin.edge_angle_rad;
+  request.geometry.inclination_rad = config_.vezin.inclination_rad;
+  request.geometry.blade_height_m = config_.vezin.blade_height_m;
+  request.geometry.cutting_radius_m = config_.vezin.cutting_radius_m;
+  request.geometry.edges_correct = config_.vezin.radial_edges;
+  request.motion = motion_;
+  request.stream.start_m = 0.0;
+  request.stream.width_m = config_.vezin.stream_width_m;
+  request.stream.depth_m = config_.vezin.stream_depth_m;
+  request.stream.drop_height_m = config_.vezin.drop_height_m;
+  request.stream.segments = taken.segments;
+  request.material = config_.material;
+  return request;
+}
+
+void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
+  const double r = config_.vezin.cutting_radius_m;
+  const double t_end = sim_.now().seconds();
+  if (motion_.empty() || motion_.back().t_s < t_end) {
+    motion_.push_back({t_end, r * (theta - base_rad_), r * omega});
+  }
+  if (motion_.size() < 2) motion_.push_back(motion_.back());
+  sim_.Cancel(motion_event_);
+  in_pass_ = false;
+  const VezinFeed::Taken taken = feed_.TakeUntil(sim_.now());
+  if (vezin_cycle >= 0) ++book_.at(vezin_cycle).passes;
+  const double fed_total = Sum(taken.total_kg);
+  if (fed_total <= 0.0) {
+    for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
+    return;
+  }
+
+  // The increment belongs to the cycle that fed most of it.
+  int cycle = taken.by_cycle_kg.begin()->first;
+  double most = -1.0;
+  for (const auto& [c, kg] : taken.by_cycle_kg) {
+    if (Sum(kg) > most) {
+      most = Sum(kg);
+      cycle = c;
+    }
+  }
+  CycleRecord& rec = book_.at(cycle);
+  const CutterPassRequest request = Request(cycle, static_cast<int>(rec.increments.size()), taken);
+
+  const CutterPassResult result = pass_model_.Pass(request);
+  const std::string model = pass_model_.name();
+  Invariant(result.sample_kg.size() == classes_ && result.fed_kg.size() == classes_,
+            "pass model '" + model + "' returned the wrong number of classes");
+  const double model_fed = Sum(result.fed_kg);
+  Invariant(std::abs(model_fed - fed_total) <= 1e-9 * fed_total + 1e-15,
+            "pass model '" + model + "' reports " + std::to_string(model_fed) +
+                " kg fed, the stream carried " + std::to_string(fed_total) + " kg");
+  PerClass retained = Zeros(classes_);
+  if (result.resting_kg.size() == classes_) plant::AddTo(retained, result.resting_kg);
+  if (result.in_flight_kg.size() == classes_) plant::AddTo(retained, result.in_flight_kg);
+  PerClass sample_kg = result.sample_kg;
+  PerClass reject_kg = Zeros(classes_);
+  for (std::size_t j = 0; j < classes_; ++j) {
+    Invariant(sample_kg[j] >= 0.0, "pass model '" + model + "' returned a negative sample");
+    // The reject closes the balance exactly: fed = sample + reject + retained change.
+    reject_kg[j] = taken.total_kg[j] - sample_kg[j] - (retained[j] - model_retained_kg_[j]);
+    Invariant(reject_kg[j] >= -1e-9 * std::max(taken.total_kg[j], 1e-12),
+              "pass model '" + model + "' sampled more than it was fed");
+  }
+  model_retained_kg_ = retained;
+  Deliver(sample_kg, reject_kg, taken);
+
+  IncrementRecord inc;
+  inc.model = model;
+  VezinIncrementEvent& e = inc.event;
+  e.time = sim_.now();
+  e.cycle = cycle;
+  e.index = request.increment;
+  e.enter_s = request.window_start_s;
+  e.leave_s = t_end;
+  const auto& m0 = motion_.front();
+  const auto& m1 = motion_.back();
+  e.speed_m_per_s =
+      m1.t_s > m0.t_s ? (m1.position_m - m0.position_m) / (m1.t_s - m0.t_s) : m0.speed_m_per_s;
+  e.fed_kg = taken.total_kg;
+  e.sample_kg = sample_kg;
+  e.reject_kg = reject_kg;
+  inc.extraction = ComputeExtraction(sample_kg, rec.lot_kg);
+  inc.pass_extraction = ComputeExtraction(sample_kg, taken.total_kg);
+  e.extraction_pct = ExtractionOrNaN(inc.extraction);
+  e.has_extraction = HasExtraction(inc.extraction);
+  rec.increments.push_back(inc);
+  book_.Notify([&](LineObserver& o) { o.OnVezinIncrement(e); });
+  for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
+}
+
+void VezinPasses::Deliver(const PerClass& sample_kg, const PerClass& reject_kg,
+                          const VezinFeed::Taken& taken) {
+  // Attribute to cycles in proportion to what each fed, per class.
+  for (const auto& [c, kg] : taken.by_cycle_kg) {
+    PerClass s = Zeros(classes_), rj = Zeros(classes_);
+    for (std::size_t j = 0; j < classes_; ++j) {
+      const double share = taken.total_kg[j] > 0.0 ? kg[j] / taken.total_kg[j] : 0.0;
+      s[j] = sample_kg[j] * share;
+      rj[j] = reject_kg[j] * share;
+    }
+    collector_.Add(c, s);
+    rejects_.Add(c, rj);
+  }
+}
+
+void VezinPasses::ResolveTo(SimTime t, std::optional<double> parked_coverage) {
+  if (in_pass_ || t <= feed_.cursor()) return;
+  const VezinFeed::Taken taken = feed_.TakeUntil(t);
+  for (const auto& [c, kg] : taken.by_cycle_kg) {
+    if (parked_coverage) {
+      // Reached the vezin while it stood: lost to the rejects, except what falls into a
+      // cutter parked in the stream.
+      const PerClass into_cutter = Scaled(kg, *parked_coverage);
+      PerClass lost = kg;
+      for (std::size_t j = 0; j < classes_; ++j) lost[j] -= into_cutter[j];
+      CycleRecord& rec = book_.at(c);
+      plant::AddTo(rec.lost_kg, lost);
+      plant::AddTo(rec.parked_sample_kg, into_cutter);
+      if (Sum(into_cutter) > 0.0) collector_.Add(c, into_cutter);
+      rejects_.Add(c, lost);
+    } else {
+      rejects_.Add(c, kg);  // fell between passes: the divider's normal reject
+    }
+  }
+  for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
+}
+
+void VezinPasses::AddTo(MassBalance& b) const {
+  plant::AddTo(b.in_flight_kg, feed_.Unresolved(sim_.now()));
+  plant::AddTo(b.in_flight_kg, model_retained_kg_);
+}
+
+}  // namespace sampleline::plant
