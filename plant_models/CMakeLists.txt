@@ -23,7 +23,7 @@ set(SAMPLELINE_PLANT_SOURCES
 # The pile segregation field is written separately; until segregation.cc exists, a
 # non-segregating implementation of the same class keeps the line buildable.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation.cc)
-  list(APPEND SAMPLELINE_PLANT_SOURCES segregation.cc)
+  list(APPEND SAMPLELINE_PLANT_SOURCES segregation.cc segregation_ode.cc segregation_parameters.cc)
 else()
   list(APPEND SAMPLELINE_PLANT_SOURCES segregation_fallback.cc)
 endif()

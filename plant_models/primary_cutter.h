@@ -11,7 +11,7 @@
 // aperture covers [u - A, u]. A trapezoidal drive profile: accelerate at a to the cutter
 // speed V, cruise, decelerate at d to stop exactly at the far park.
 //
-// Continuous state (PrimaryState) [s, v, c]:
+// Continuous state (PrimaryState) [s, v, c] (and inert slots, see PrimaryState):
 //   s' = v;  v' = a, 0, -d or 0 (drive mode accelerating, cruising, braking, stalled);
 //   c' = overlap(u) / W   (seconds): the fraction of the stream the aperture intercepts,
 //        integrated over time; a stream of per-class flow q_j gives q_j * dc to the cutter.
@@ -57,7 +57,12 @@ struct PrimaryKinematics {
 
 /// The continuous state by name (the only place that knows its layout).
 struct PrimaryState {
-  static constexpr int kSize = 3;
+  /// Three states, and three inert slots (always 0, derivative 0) that keep CVODE's
+  /// vector at the length the shipped results were computed with: its error norm is an
+  /// RMS over the vector's length, so dropping them changes every step size (results by
+  /// ~1e-10 relative, the particle stage's chaotically). Set kInert = 0 when re-baselining.
+  static constexpr int kInert = 3;
+  static constexpr int kSize = 3 + kInert;
   double s_m = 0.0;        // travel from the start park
   double v_m_per_s = 0.0;  // speed along the travel
   double c_s = 0.0;        // stream intercepted, in seconds of the whole stream
@@ -67,6 +72,7 @@ struct PrimaryState {
     x[0] = s_m;
     x[1] = v_m_per_s;
     x[2] = c_s;
+    for (int i = 3; i < kSize; ++i) x[static_cast<std::size_t>(i)] = 0.0;
   }
 };
 

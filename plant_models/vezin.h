@@ -7,7 +7,7 @@
 // falls at the stream angle with a footprint of width w along the cutter path, i.e. the
 // angles [theta_s - w / 2r, theta_s + w / 2r].
 //
-// Continuous state (RotorState) [theta, omega]:
+// Continuous state (RotorState) [theta, omega] (and inert slots, see RotorState):
 //   theta' = omega
 //   J omega' = drive_torque - c omega - brake_on * brake_torque
 // The drive torque, the brake and the position sensor's arming are discrete (RotorDrive),

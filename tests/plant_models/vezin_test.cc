@@ -46,7 +46,8 @@ TEST(VezinRotor, BrakesToRestAsTheClosedFormSays) {
   // having turned tau (w0 - (T_b / c) ln(1.05)) = 2 - 40 ln(1.05) = 0.048408 rad.
   Rotor r{VezinConfig{}};
   r.system.set_drive({0.0, /*brake_on=*/true, /*sensor_armed=*/false});
-  const double x0[RotorState::kSize] = {3.0, 2.0};
+  double x0[RotorState::kSize];
+  RotorState{3.0, 2.0}.WriteTo(x0);
   r.sim.Activate(r.id, x0);
   r.sim.RunUntil(kernel::Seconds(1));
   ASSERT_EQ(r.times[VezinRotorSystem::kStopped].size(), 1u);
@@ -63,7 +64,8 @@ TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   const RotorDynamics d = RotorDynamics::FromConfig(c);
   EXPECT_NEAR(d.target_rad_per_s, 0.45 / c.cutting_radius_m, 1e-12);
   r.system.set_drive({d.full_drive_n_m, false, false});
-  const double x0[RotorState::kSize] = {c.park_angle_rad, 0.0};
+  double x0[RotorState::kSize];
+  RotorState{c.park_angle_rad, 0.0}.WriteTo(x0);
   r.sim.Activate(r.id, x0);
   r.sim.RunUntil(kernel::Seconds(40));
   const auto& enter = r.times[VezinRotorSystem::kEnters];
