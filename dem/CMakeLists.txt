@@ -1,6 +1,9 @@
 # The Bullet particle stage for cutter passes (issue #5, docs/dem.md).
 add_library(sampleline_dem
   contact_law.cc
+  impulse_contact_law.cc
+  contact_table.cc
+  bullet_globals.cc
   task_scheduler.cc
   particle_world.cc
   cutter.cc
@@ -10,8 +13,8 @@ add_library(sampleline_dem
   calibration.cc
 )
 target_include_directories(sampleline_dem PUBLIC ${PROJECT_SOURCE_DIR})
-# plant_models only for its interface headers (cutter_pass.h, config.h).
-target_link_libraries(sampleline_dem PUBLIC sampleline_kernel sampleline_plant_models
+# Of the plant only its boundary headers (cutter_pass.h, config.h), not its stations.
+target_link_libraries(sampleline_dem PUBLIC sampleline_kernel sampleline_plant_boundary
                                             PkgConfig::BULLET Threads::Threads)
 sampleline_warnings(sampleline_dem)
 

@@ -8,8 +8,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "dem/contact_law.h"
+#include "dem/contact_table.h"
 #include "dem/cutter.h"
+#include "dem/impulse_contact_law.h"
 #include "dem/particle_world.h"
 #include "dem/stream_generator.h"
 #include "dem/vtk_writer.h"
@@ -35,7 +36,10 @@ void Validate(const plant::CutterPassRequest& r) {
 }  // namespace
 
 BulletPassModel::BulletPassModel(DemConfig config)
-    : config_(std::move(config)), scheduler_(std::make_unique<DemTaskScheduler>(config_.threads)) {
+    : config_(std::move(config)),
+      law_(std::make_unique<ImpulseContactLaw>(config_.material, config_.knobs)),
+      scheduler_(std::make_unique<DemTaskScheduler>(config_.threads)),
+      globals_(StageBulletGlobals(*law_, scheduler_.get())) {
   if (!(config_.time_step_s > 0.0) || config_.time_step_s > 1e-2) {
     throw std::invalid_argument("DemConfig: time step must be in (0, 0.01] s");
   }
@@ -99,13 +103,11 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
   for (double d : diameters) r_max = std::max(r_max, 0.5 * d);
 
   if (!gen.particles.empty()) {
-    const ContactTable table(config_.material, config_.knobs, diameters,
-                             material.particle_density_kg_per_m3);
-    const ScopedBulletScheduler scoped(scheduler_.get());
+    const ContactTable table(*law_, diameters, material.particle_density_kg_per_m3);
     const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + config_.lip_margin_m,
                              config_.lip_width_m);
     const MotionPath path(request.motion);
-    ParticleWorld world(config_, table, *scheduler_);
+    ParticleWorld world(config_, table, *scheduler_, globals_);
 
     const double g = kGravityMPerS2;
     const double v_lip = std::sqrt(2.0 * g * request.stream.drop_height_m);

@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "LinearMath/btTransform.h"
+#include "dem/bullet_globals.h"
+#include "dem/contact_law.h"
 #include "dem/dem_config.h"
 #include "dem/task_scheduler.h"
 #include "plant_models/cutter_pass.h"
@@ -58,9 +60,12 @@ struct FlyingParticle {
   double weight_kg = 0.0;
 };
 
+/// Owns Bullet's process-wide globals (bullet_globals.h) for its lifetime: one model alive
+/// at a time per process.
 class BulletPassModel : public plant::CutterPassModel {
  public:
   /// @throws std::invalid_argument on a bad configuration (threads, time step).
+  /// @throws std::logic_error while another BulletPassModel (or BulletGlobals) is alive.
   explicit BulletPassModel(DemConfig config = {});
 
   std::string name() const override { return "dem"; }
@@ -79,7 +84,9 @@ class BulletPassModel : public plant::CutterPassModel {
   };
 
   DemConfig config_;
+  std::unique_ptr<const ContactLaw> law_;
   std::unique_ptr<DemTaskScheduler> scheduler_;
+  BulletGlobals globals_;  // after the scheduler it installs: ends before it
   std::map<plant::CutterKind, CutterState> states_;
   std::int64_t next_id_ = 0;
   PassDiagnostics diagnostics_;

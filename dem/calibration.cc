@@ -9,7 +9,8 @@
 #include <random>
 #include <sstream>
 
-#include "dem/particle_world.h"
+#include "dem/impulse_contact_law.h"
+#include "dem/lab_world.h"
 #include "dem/task_scheduler.h"
 
 namespace sampleline::dem {
@@ -39,9 +40,8 @@ btTransform Identity() {
 
 DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
                            double height_m) {
-  const ContactTable table(config.material, config.knobs, {diameter_m}, density_kg_per_m3);
-  DemTaskScheduler scheduler(1);
-  ParticleWorld world(config, table, scheduler);
+  LabWorld lab(config, {diameter_m}, density_kg_per_m3, 1);
+  ParticleWorld& world = lab.world;
   world.AddWall(Slab(0.1, 0.1, 0.02), SurfaceKind::kSampler, Identity(), false);
   const double r = 0.5 * diameter_m;
   const int slot = world.AddParticle(
@@ -74,9 +74,8 @@ DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double de
 HeapTestResult RunHeapTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
                            int count, std::uint64_t seed) {
   const auto wall_start = std::chrono::steady_clock::now();
-  const ContactTable table(config.material, config.knobs, {diameter_m}, density_kg_per_m3);
-  DemTaskScheduler scheduler(config.threads);
-  ParticleWorld world(config, table, scheduler);
+  LabWorld lab(config, {diameter_m}, density_kg_per_m3, config.threads);
+  ParticleWorld& world = lab.world;
   world.AddWall(Slab(0.5, 0.5, 0.02), SurfaceKind::kBelt, Identity(), false);
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -185,7 +184,8 @@ CalibrationReport Calibrate(const DemConfig& config, int heap_count, std::uint64
   report.config = config;
   const double density = 2830.0;
   const std::vector<double> diameters = {0.0025, 0.010};
-  const ContactTable table(config.material, config.knobs, diameters, density);
+  const ImpulseContactLaw law(config.material, config.knobs);
+  const ContactTable table(law, diameters, density);
   report.pair_names = {"particle-particle 2.5 mm", "particle-particle 10 mm",
                        "particle(10 mm)-sampler", "particle(10 mm)-belt"};
   report.pairs = {table.Params(0, 0), table.Params(1, 1), table.Params(1, table.sampler_index()),

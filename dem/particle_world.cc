@@ -33,12 +33,13 @@ bool OnContactAdded(btManifoldPoint& cp, const btCollisionObjectWrapper* w0, int
   const auto* t0 = static_cast<const BodyTag*>(w0->getCollisionObject()->getUserPointer());
   const auto* t1 = static_cast<const BodyTag*>(w1->getCollisionObject()->getUserPointer());
   if (t0 == nullptr || t1 == nullptr || t0->table == nullptr) return false;
-  const BulletContactParams& p = t0->table->Params(t0->table_index, t1->table_index);
+  const BulletContactParams p = t0->table->Params(t0->table_index, t1->table_index,
+                                                  static_cast<double>(cp.getDistance()) / kS);
   cp.m_combinedFriction = static_cast<btScalar>(p.friction);
   cp.m_combinedRollingFriction = ToB(p.rolling_friction_m);  // a lever arm: a length
   cp.m_combinedSpinningFriction = 0;
   cp.m_combinedRestitution = static_cast<btScalar>(p.restitution);
-  if (t0->table->soft_contacts()) {
+  if (p.soft) {
     // N/m = kg/s^2 and N s/m = kg/s: the same numbers in mm units.
     cp.m_combinedContactStiffness1 = static_cast<btScalar>(p.stiffness_n_per_m);
     cp.m_combinedContactDamping1 = static_cast<btScalar>(p.damping_n_s_per_m);
@@ -67,21 +68,29 @@ class ShallowContactDispatcher : public btCollisionDispatcher {
 
 }  // namespace
 
-void ConfigureBulletScale(const DemMaterial& material) {
+BulletGlobalSettings StageBulletGlobals(const ContactLaw& law, DemTaskScheduler* scheduler) {
+  BulletGlobalSettings s;
   // Bounding boxes grow by this much: pairs whose gap is under the adhesive distance must
-  // reach the adhesion loop, and nothing much farther should.
-  gContactBreakingThreshold = ToB(material.adhesion_distance_m);
-  gDbvtMargin = ToB(kLeafMarginM);
-  gContactAddedCallback = &OnContactAdded;
+  // reach the pair loop, and nothing much farther should.
+  s.contact_breaking_threshold = ToB(law.adhesion_range_m());
+  s.dbvt_margin = ToB(kLeafMarginM);
+  s.contact_added = &OnContactAdded;
+  s.task_scheduler = scheduler;
+  return s;
 }
 
 ParticleWorld::ParticleWorld(const DemConfig& config, const ContactTable& table,
-                             DemTaskScheduler& scheduler)
+                             DemTaskScheduler& scheduler, const BulletGlobals& globals)
     : config_(config), table_(table), scheduler_(scheduler) {
   if (!(config.time_step_s > 0.0) || config.solver_iterations < 1) {
     throw std::invalid_argument("ParticleWorld: time step must be > 0 s and iterations >= 1");
   }
-  ConfigureBulletScale(table.material());
+  if (!(globals.settings() == StageBulletGlobals(table.law(), &scheduler)) ||
+      !(BulletGlobalSettings::Current() == globals.settings())) {
+    throw std::logic_error(
+        "ParticleWorld: Bullet's globals do not hold this stage's values (contact law range, "
+        "leaf margin, contact callback, task scheduler)");
+  }
   for (int i = 0; i < table.size() - 2; ++i) {
     spheres_.push_back(std::make_unique<btSphereShape>(ToB(table.side(i).radius_m)));
   }
@@ -272,12 +281,11 @@ double ParticleWorld::WallDistance(int wall, const btVector3& point) const {
   return best;
 }
 
-void ParticleWorld::ApplyAdhesion() {
+void ParticleWorld::ApplyPairForces() {
   btBroadphasePairArray& pairs = world_->getPairCache()->getOverlappingPairArray();
   const int n = pairs.size();
   stats_.max_broadphase_pairs = std::max<std::int64_t>(stats_.max_broadphase_pairs, n);
   pair_forces_.assign(static_cast<std::size_t>(n), PairForce{});
-  const double d_adh = table_.material().adhesion_distance_m;
   std::fill(chunk_penetration_.begin(), chunk_penetration_.end(), 0.0);
   // Each pair's force depends on that pair alone and the penetration is a maximum, so the
   // result is the same however the range is cut: small ranges (a vezin pass has a few
@@ -304,8 +312,9 @@ void ParticleWorld::ApplyAdhesion() {
         const btVector3 ab = ToSi(o1->getWorldTransform().getOrigin()) - xa;
         const auto dist = static_cast<double>(ab.length());
         const double gap = dist - pa.radius_m - pb.radius_m;
-        if (gap < d_adh && dist > 1e-12) {
-          const double f = table_.adhesion_force_n(t0->table_index, t1->table_index);
+        const double f =
+            dist > 1e-12 ? table_.AdhesionForce(t0->table_index, t1->table_index, gap) : 0.0;
+        if (f != 0.0) {
           out.a = pa.body.get();
           out.b = pb.body.get();
           out.force_on_a = ab * static_cast<btScalar>(f * kS / dist);  // kg mm / s^2
@@ -327,8 +336,8 @@ void ParticleWorld::ApplyAdhesion() {
         }
         penetration = std::max(penetration, (pa.radius_m - best) / pa.radius_m);
         const double gap = best - pa.radius_m;
-        if (gap < d_adh) {
-          const double f = table_.adhesion_force_n(t0->table_index, t1->table_index);
+        const double f = table_.AdhesionForce(t0->table_index, t1->table_index, gap);
+        if (f != 0.0) {
           const btVector4& pl = w.planes[static_cast<std::size_t>(best_plane)];
           const btVector3 normal_world = pose.getBasis() * btVector3(pl.x(), pl.y(), pl.z());
           out.a = pa.body.get();
@@ -353,7 +362,7 @@ void ParticleWorld::ApplyAdhesion() {
 }
 
 void ParticleWorld::Step() {
-  ApplyAdhesion();
+  ApplyPairForces();
   const auto dt = static_cast<btScalar>(config_.time_step_s);
   const int substeps = world_->stepSimulation(dt, 1, dt);
   if (substeps != 1) {

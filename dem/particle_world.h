@@ -14,14 +14,17 @@
 // the contact breaking threshold is the adhesive distance (absolute, not relative to the
 // shape: pairs closer than that must reach the adhesion loop, and it doubles as the
 // speculative-contact distance), the leaf margin 0.5 mm and the wall margin 0.01 mm. These
-// are process-wide Bullet globals: every world of this stage sets the same values.
+// are process-wide Bullet globals, installed by a BulletGlobals object (bullet_globals.h)
+// that must be alive, with StageBulletGlobals' values, for as long as the world is.
 
 #include <cstdint>
 #include <memory>
 #include <vector>
 
 #include "btBulletDynamicsCommon.h"
+#include "dem/bullet_globals.h"
 #include "dem/contact_law.h"
+#include "dem/contact_table.h"
 #include "dem/dem_config.h"
 #include "dem/task_scheduler.h"
 
@@ -75,8 +78,11 @@ struct WorldStats {
 
 class ParticleWorld {
  public:
+  /// `globals` must hold StageBulletGlobals(table.law(), &scheduler) and outlive the world.
   /// @throws std::invalid_argument on a non-positive time step or iteration count.
-  ParticleWorld(const DemConfig& config, const ContactTable& table, DemTaskScheduler& scheduler);
+  /// @throws std::logic_error when `globals` holds other values.
+  ParticleWorld(const DemConfig& config, const ContactTable& table, DemTaskScheduler& scheduler,
+                const BulletGlobals& globals);
   ~ParticleWorld();
   ParticleWorld(const ParticleWorld&) = delete;
   ParticleWorld& operator=(const ParticleWorld&) = delete;
@@ -95,8 +101,8 @@ class ParticleWorld {
   void SetWallTarget(int wall, const btTransform& pose, const btVector3& linear_m_per_s,
                      const btVector3& angular_rad_per_s);
 
-  /// One fixed step: adhesion forces, then exactly one Bullet substep (checked: Bullet would
-  /// otherwise silently drop time).
+  /// One fixed step: the contact law's adhesion forces, then exactly one Bullet substep
+  /// (checked: Bullet would otherwise silently drop time).
   void Step();
 
   /// Signed distance (m) from a world point (m) to a wall's surface (> 0 outside); exact
@@ -128,7 +134,8 @@ class ParticleWorld {
     btRigidBody* b = nullptr;  // null: a wall (kinematic or static, takes no force)
     btVector3 force_on_a{0, 0, 0};
   };
-  void ApplyAdhesion();
+  /// For every broadphase pair: the geometry (gap, normal) here, the force from the law.
+  void ApplyPairForces();
   static void PreTick(btDynamicsWorld* world, btScalar time_step);
 
   DemConfig config_;
@@ -150,7 +157,9 @@ class ParticleWorld {
   WorldStats stats_;
 };
 
-/// Sets Bullet's process-wide scale globals for this stage (idempotent).
-void ConfigureBulletScale(const DemMaterial& material);
+/// The Bullet globals this stage's worlds need for `law` (bounding boxes grown by its
+/// adhesion range, the mm scale's leaf margin, the per-pair contact callback) with
+/// `scheduler` as Bullet's task scheduler.
+BulletGlobalSettings StageBulletGlobals(const ContactLaw& law, DemTaskScheduler* scheduler);
 
 }  // namespace sampleline::dem

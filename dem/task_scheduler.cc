@@ -117,11 +117,4 @@ btScalar DemTaskScheduler::parallelSum(int begin, int end, int /*grain_size*/,
   return total;
 }
 
-ScopedBulletScheduler::ScopedBulletScheduler(btITaskScheduler* scheduler)
-    : previous_(btGetTaskScheduler()) {
-  btSetTaskScheduler(scheduler);
-}
-
-ScopedBulletScheduler::~ScopedBulletScheduler() { btSetTaskScheduler(previous_); }
-
 }  // namespace sampleline::dem

@@ -63,17 +63,4 @@ class DemTaskScheduler : public btITaskScheduler {
   std::vector<std::exception_ptr> errors_;
 };
 
-/// Installs a scheduler as Bullet's current one for the object's lifetime (restores the
-/// previous one after).
-class ScopedBulletScheduler {
- public:
-  explicit ScopedBulletScheduler(btITaskScheduler* scheduler);
-  ~ScopedBulletScheduler();
-  ScopedBulletScheduler(const ScopedBulletScheduler&) = delete;
-  ScopedBulletScheduler& operator=(const ScopedBulletScheduler&) = delete;
-
- private:
-  btITaskScheduler* previous_;
-};
-
 }  // namespace sampleline::dem

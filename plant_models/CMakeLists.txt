@@ -25,3 +25,12 @@ add_library(sampleline_plant_models ${SAMPLELINE_PLANT_SOURCES})
 target_include_directories(sampleline_plant_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_plant_models PUBLIC sampleline_kernel Boost::boost)
 sampleline_warnings(sampleline_plant_models)
+
+# The plant's boundary headers, header-only: what a cutter-pass model (dem/) needs from the
+# plant without linking its stations. line_events.h is not part of it: its ToString
+# functions live in line_events.cc.
+add_library(sampleline_plant_boundary INTERFACE)
+target_include_directories(sampleline_plant_boundary INTERFACE ${PROJECT_SOURCE_DIR})
+target_sources(sampleline_plant_boundary INTERFACE
+  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES config.h cutter_pass.h)
+target_link_libraries(sampleline_plant_models PUBLIC sampleline_plant_boundary)

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/particle_world.h"
+#include "dem/lab_world.h"
 
 namespace sampleline::dem {
 namespace {
@@ -35,9 +35,8 @@ TEST(ParticleWorldTest, BroadphasePairsStayLocalAtMillimetreScale) {
   // face neighbours, which adhesion needs. Bullet's metre defaults (boxes grown by 20 mm and
   // 50 mm) would pair all 512 * 511 / 2 = 130816.
   const DemConfig config;
-  const ContactTable table(config.material, config.knobs, {0.0025}, 2830.0);
-  DemTaskScheduler scheduler(1);
-  ParticleWorld world(config, table, scheduler);
+  LabWorld lab(config, {0.0025}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
   int id = 0;
   for (int i = 0; i < 8; ++i) {
     for (int j = 0; j < 8; ++j) {
@@ -59,9 +58,8 @@ TEST(ParticleWorldTest, BroadphasePairsStayLocalAtMillimetreScale) {
 
 TEST(ParticleWorldTest, SphereComesToRestOnAPlateWithOneContact) {
   const DemConfig config;
-  const ContactTable table(config.material, config.knobs, {0.0063}, 2830.0);
-  DemTaskScheduler scheduler(1);
-  ParticleWorld world(config, table, scheduler);
+  LabWorld lab(config, {0.0063}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
   world.AddWall(Slab(0.05, 0.01), SurfaceKind::kSampler, Identity(), false);
   const int slot = world.AddParticle(0, 0.0, 0, btVector3(0, 0, 0.01f), btVector3(0, 0, 0));
   for (int i = 0; i < static_cast<int>(0.5 / config.time_step_s); ++i) world.Step();
@@ -89,9 +87,8 @@ double CriticalAngle(double coefficient, double f) {
 
 double SlopeDisplacement(const DemConfig& config, double gamma_rad) {
   const double d = 0.0063;
-  const ContactTable table(config.material, config.knobs, {d}, 2830.0);
-  DemTaskScheduler scheduler(1);
-  ParticleWorld world(config, table, scheduler);
+  LabWorld lab(config, {d}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
   btTransform pose = Identity();
   pose.setRotation(btQuaternion(btVector3(0, 1, 0), static_cast<btScalar>(gamma_rad)));
   world.AddWall(Slab(0.1, 0.01), SurfaceKind::kSampler, pose, false);
