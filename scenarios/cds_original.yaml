@@ -11,10 +11,8 @@ pass_model: geometric
 material:
   particle_density_g_per_cm3: 2.83
   bulk_density_g_per_cm3: 1.70
-  moisture_pct: 2.30
   internal_friction_angle_deg: 59
   repose_angle_deg: 29
-  drawdown_angle_deg: 67
   top_size_mm: 15
   classes:
     - {size_mm: 2.5, mass_fraction_pct: 25}
@@ -42,7 +40,6 @@ belts:
 vezin:
   aperture_mm: 60
   edge_angle_deg: 70
-  inclination_deg: 70
   cutter_speed_cm_per_s: 45
   delay_s: 120                   # started 2 min after each primary cut
   run_s: 120                     # runs 2 min, then stopped at the park flag

@@ -4,14 +4,18 @@
 // plant_models/config.h. Every key is described by the schema (DescribeParameters), which
 // also drives validation and `sampleline describe`.
 
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "plant_models/config.h"
+#include "plant_models/geometric_pass.h"
+#include "scenarios/dem_settings.h"
 
 namespace sampleline::scenarios {
 
@@ -33,6 +37,13 @@ class ScenarioError : public std::runtime_error {
   std::string key_, value_, allowed_;
 };
 
+/// Where a value came from: a file position, or a `--set KEY=VALUE` flag (line 0).
+struct Location {
+  std::string file;
+  int line = 0;  // 1-based; 0 when not known
+  int column = 0;
+};
+
 /// A loaded, validated configuration.
 struct Scenario {
   std::string source;       // file it came from ("<string>" for text)
@@ -40,9 +51,24 @@ struct Scenario {
   plant::LineConfig line;
   std::string pass_model = "geometric";  // "geometric" or "dem"
   int replicates = 1;
-  /// Settings of the particle stage, by key (plant units as written); validated by dem/.
-  std::map<std::string, double> dem;
+  /// The particle stage's settings (`dem:`), mapped onto dem::DemConfig by twin/.
+  DemSettings dem;
+  /// The geometric pass model's settings (`geometric:`).
+  plant::GeometricPassOptions geometric;
+  /// Where each key that was given came from (schema key, or list key such as
+  /// "faults[0].time_s"): the cross-field checks blame a key at its own position.
+  std::map<std::string, Location> where;
 };
+
+/// One `--set KEY=VALUE` flag: applied over the loaded file before validation.
+struct Override {
+  std::string key;
+  std::string value;   // YAML text: a number, a word, or a flow list for list keys
+  std::string origin;  // "--set KEY=VALUE", as the user typed it (for messages)
+};
+
+/// Parses the text of `--set` flags ("KEY=VALUE"). @throws ScenarioError naming the flag.
+std::vector<Override> ParseOverrides(const std::vector<std::string>& flags);
 
 /// One entry of the schema, in plant units, for `describe` and error messages.
 struct ParameterInfo {
@@ -53,23 +79,48 @@ struct ParameterInfo {
   std::string allowed;  // "> 0 and <= 500"
   std::string meaning;
   bool required = false;
+  /// Numbers and whole numbers: the inclusive range in plant units, and whether 0 is
+  /// also allowed ("0: off"). NaN for other types.
+  double min = std::numeric_limits<double>::quiet_NaN();
+  double max = std::numeric_limits<double>::quiet_NaN();
+  bool zero_allowed = false;
 };
 
 /// The whole schema, in file order.
 std::vector<ParameterInfo> DescribeParameters();
 
-/// @throws ScenarioError on any problem with the file (never anything else for bad input).
-Scenario LoadScenario(const std::filesystem::path& path);
+/// @throws ScenarioError on any problem with the file or an override (never anything
+/// else for bad input).
+Scenario LoadScenario(const std::filesystem::path& path,
+                      const std::vector<Override>& overrides = {});
 /// `file_name` is used in error messages.
-Scenario LoadScenarioText(const std::string& text, const std::string& file_name);
+Scenario LoadScenarioText(const std::string& text, const std::string& file_name,
+                          const std::vector<Override>& overrides = {});
+/// The built-in defaults with `overrides` applied and validated (check-timing --log
+/// without a scenario file).
+Scenario DefaultScenario(const std::vector<Override>& overrides);
 
 /// Sets one schema parameter by key in plant units (as a sweep does), with the same
 /// validation as in a file. @throws ScenarioError naming `origin`.
 void SetParameter(Scenario& scenario, const std::string& key, double value,
                   const std::string& origin);
 
-/// Cross-field checks after every change (also run by LoadScenario).
+/// The cross-field checks (the one place for them), after every change (also run by
+/// LoadScenario). Each error is located at the key it blames (Scenario::where).
 void ValidateScenario(const Scenario& scenario);
+
+/// Whether `path` holds a sweep or study file (a mapping with `base` or `include`) rather
+/// than a scenario. Never throws: an unreadable file is "not a sweep".
+bool IsSweepFile(const std::filesystem::path& path);
+
+/// Caps on what a file may make the loader do (docs/scenarios.md, "Validation and caps").
+inline constexpr std::size_t kMaxFileBytes = 1 << 20;  // 1 MiB per scenario or sweep file
+inline constexpr int kMaxNesting = 32;                 // mappings/lists inside each other
+inline constexpr std::size_t kMaxNodes = 100000;       // YAML nodes walked per file
+inline constexpr int kMaxIncludeDepth = 4;             // study -> study -> ... -> sweep
+inline constexpr int kMaxIncludedFiles = 64;           // files read through include: per load
+inline constexpr std::size_t kMaxSweeps = 256;         // sweeps per study
+inline constexpr std::size_t kMaxSweepValues = 1000;   // values per sweep
 
 // ---- Sweeps ----------------------------------------------------------------------------
 
@@ -86,6 +137,8 @@ struct SweepSpec {
 
 /// A sweep file, or a study file that includes several sweep files (`include:`).
 /// @throws ScenarioError.
-std::vector<SweepSpec> LoadSweeps(const std::filesystem::path& path);
+/// `overrides` apply to every sweep's base scenario.
+std::vector<SweepSpec> LoadSweeps(const std::filesystem::path& path,
+                                  const std::vector<Override>& overrides = {});
 
 }  // namespace sampleline::scenarios

@@ -1,69 +1,41 @@
 #include "twin/dem_factory.h"
 
-#include <functional>
-#include <map>
-#include <stdexcept>
-#include <string>
-
 #include "dem/bullet_pass_model.h"
 
 namespace sampleline::twin {
-namespace {
 
-// The scenario's `dem:` keys, each bound to a DemConfig field (SI, as in dem_config.h).
-struct DemKey {
-  std::function<void(dem::DemConfig&, double)> set;
-  std::string allowed;
-};
-
-const std::map<std::string, DemKey>& DemKeys() {
-  static const std::map<std::string, DemKey> keys = {
-      {"threads",
-       {[](dem::DemConfig& c, double v) { c.threads = static_cast<int>(v); },
-        "a whole number from 1 to 64"}},
-      {"time_step_s",
-       {[](dem::DemConfig& c, double v) { c.time_step_s = v; }, "a number > 0 and <= 0.001 (s)"}},
-      {"solver_iterations",
-       {[](dem::DemConfig& c, double v) { c.solver_iterations = static_cast<int>(v); },
-        "a whole number from 1 to 1000"}},
-      {"vezin_slice_depth_m",
-       {[](dem::DemConfig& c, double v) { c.vezin_slice_depth_m = v; },
-        "a number >= 0 (m; 0: whole stream)"}},
-      {"primary_slice_depth_m",
-       {[](dem::DemConfig& c, double v) { c.primary_slice_depth_m = v; }, "a number >= 0 (m)"}},
-      {"settle_max_s",
-       {[](dem::DemConfig& c, double v) { c.settle_max_s = v; }, "a number >= 0 (s)"}},
-      {"edge_rebound_fraction",
-       {[](dem::DemConfig&, double) {}, "used by the geometric model only"}},
-  };
-  return keys;
+dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
+  dem::DemConfig c;  // fields with no scenario key keep dem's defaults
+  c.threads = s.threads;
+  c.time_step_s = s.time_step_s;
+  c.solver_iterations = s.solver_iterations;
+  c.vezin_slice_depth_m = s.vezin_slice_depth_m;
+  c.primary_slice_depth_m = s.primary_slice_depth_m;
+  c.lip_width_m = s.lip_width_m;
+  c.lip_margin_m = s.lip_margin_m;
+  c.injection_height_m = s.injection_height_m;
+  c.settle_max_s = s.settle_max_s;
+  c.rest_speed_m_per_s = s.rest_speed_m_per_s;
+  c.rest_steps = s.rest_steps;
+  c.material.young_particle_pa = s.material.young_particle_pa;
+  c.material.young_boundary_pa = s.material.young_boundary_pa;
+  c.material.poisson_ratio = s.material.poisson_ratio;
+  c.material.restitution = s.material.restitution;
+  c.material.rolling_friction = s.material.rolling_friction;
+  c.material.friction_particle_belt = s.material.friction_particle_belt;
+  c.material.friction_particle_sampler = s.material.friction_particle_sampler;
+  c.material.friction_particle_particle = s.material.friction_particle_particle;
+  c.material.adhesion_distance_m = s.material.adhesion_distance_m;
+  c.material.adhesion_fraction = s.material.adhesion_fraction;
+  c.knobs.restitution_scale = s.contact.restitution_scale;
+  c.knobs.rolling_scale = s.contact.rolling_scale;
+  c.knobs.soft_contacts = s.contact.soft_contacts;
+  c.knobs.reference_impact_speed_m_per_s = s.contact.reference_impact_speed_m_per_s;
+  return c;
 }
 
-}  // namespace
-
 std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario) {
-  dem::DemConfig config;
-  for (const auto& [key, value] : scenario.dem) {
-    const auto it = DemKeys().find(key);
-    if (it == DemKeys().end()) {
-      std::string known;
-      for (const auto& [k, unused] : DemKeys()) known += (known.empty() ? "" : ", ") + k;
-      throw scenarios::ScenarioError(scenario.source, 0, 0, "dem." + key, std::to_string(value),
-                                     "unknown particle-stage setting", "keys: " + known);
-    }
-    const bool whole = key == "threads" || key == "solver_iterations";
-    const bool bad =
-        value < 0 ||
-        (whole &&
-         (value < 1 || value != static_cast<double>(static_cast<long>(value)) || value > 1000)) ||
-        (key == "threads" && value > 64) || (key == "time_step_s" && (value <= 0 || value > 1e-3));
-    if (bad) {
-      throw scenarios::ScenarioError(scenario.source, 0, 0, "dem." + key, std::to_string(value),
-                                     "out of range", it->second.allowed);
-    }
-    it->second.set(config, value);
-  }
-  return std::make_unique<dem::BulletPassModel>(config);
+  return std::make_unique<dem::BulletPassModel>(MakeDemConfig(scenario.dem));
 }
 
 }  // namespace sampleline::twin

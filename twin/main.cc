@@ -4,8 +4,6 @@
 // at least one verdict is "fail"); 2 bad input (scenario, sweep or log file, or flags);
 // 3 an internal error.
 
-#include <yaml-cpp/yaml.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <cstdlib>
@@ -46,10 +44,22 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
   }
 }
 
+// The `--set` flags, then the run's own flags that the cross-field checks depend on, as
+// overrides: validated exactly like the file.
+std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
+                                           const std::string& pass_model) {
+  std::vector<scenarios::Override> o = scenarios::ParseOverrides(sets);
+  if (cycles > 0)
+    o.push_back({"cycles", std::to_string(cycles), "--cycles " + std::to_string(cycles)});
+  if (!pass_model.empty()) o.push_back({"pass_model", pass_model, "--pass-model " + pass_model});
+  return o;
+}
+
 int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
-        const std::string& lcm_url, const std::string& prefix, double lcm_rate) {
-  const scenarios::Scenario sc = scenarios::LoadScenario(file);
+        const std::string& lcm_url, const std::string& prefix, double lcm_rate,
+        const std::vector<std::string>& sets) {
+  const scenarios::Scenario sc = scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model));
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   std::filesystem::create_directories(dir);
   twin::TwinOptions options;
@@ -85,8 +95,8 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
-          const std::string& pass_model) {
-  const auto specs = scenarios::LoadSweeps(file);
+          const std::string& pass_model, const std::vector<std::string>& sets) {
+  const auto specs = scenarios::LoadSweeps(file, Overrides(sets, 0, pass_model));
   twin::SweepOptions options;
   options.out_dir = out_dir;
   options.jobs = jobs;
@@ -101,19 +111,22 @@ int Sweep(const std::string& file, const std::string& out_dir, int jobs,
   return kOk;
 }
 
-int CheckTiming(const std::string& file, const std::string& log) {
+int CheckTiming(const std::string& file, const std::string& log,
+                const std::vector<std::string>& sets) {
+  const auto overrides = scenarios::ParseOverrides(sets);
   std::vector<plant::CheckResult> checks;
   if (!log.empty()) {
     // Cut sequences from a log (the twin's, or plant instrumentation's with our types);
     // the scenario file, when given, supplies the geometry and timing figures.
     plant::LineConfig config;
-    if (!file.empty()) config = scenarios::LoadScenario(file).line;
+    config = file.empty() ? scenarios::DefaultScenario(overrides).line
+                          : scenarios::LoadScenario(file, overrides).line;
     const std::vector<plant::CycleTimeline> timelines = twin::TimelinesFromLog(log);
     std::cout << "Timing of " << timelines.size() << " recorded cycle(s) in " << log << ":\n";
     checks = plant::CheckTiming(timelines, plant::TimingGeometry::FromConfig(config));
   } else {
-    const scenarios::Scenario sc = scenarios::LoadScenario(file);
-    plant::GeometricPassModel geometric;  // no particle stage: timing needs no DEM
+    const scenarios::Scenario sc = scenarios::LoadScenario(file, overrides);
+    plant::GeometricPassModel geometric(sc.geometric);  // no particle stage: timing needs no DEM
     const plant::LineResults r = plant::RunLine(sc.line, geometric);
     std::cout << "Sampling rules of " << sc.line.name << ":\n";
     PrintChecks(r.rule_checks, std::cout);
@@ -150,6 +163,10 @@ int main(int argc, char** argv) {
   int replicates = 0, cycles = 0, jobs = 1, port = 8080;
   std::uint64_t seed_value = 0;
   double realtime = 0.0, speed = 1.0;
+  std::vector<std::string> sets;
+  const std::string set_help =
+      "Set a scenario key over the file, validated like the file (repeatable): "
+      "--set vezin.aperture_mm=45";
 
   auto* run = app.add_subcommand("run", "Run a configuration and print the per-class summary");
   run->add_option("FILE", file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
@@ -173,6 +190,7 @@ int main(int argc, char** argv) {
                   "30-message queue); 0: no limit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  run->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
 
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
@@ -184,6 +202,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
       ->check(CLI::IsMember({"geometric", "dem"}));
+  sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
 
   auto* check =
       app.add_subcommand("check-timing", "Timing and sampling-rule verdicts (no particle stage)");
@@ -193,6 +212,7 @@ int main(int argc, char** argv) {
       ->add_option("--log", log,
                    "Check a recorded LCM log of cut events instead of a simulated run")
       ->check(CLI::ExistingFile);
+  check->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
 
   auto* validate =
       app.add_subcommand("validate", "Check a scenario or sweep file against the schema");
@@ -230,25 +250,19 @@ int main(int argc, char** argv) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
       return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate);
+                 lcm_rate, sets);
     }
-    if (*sweep) return Sweep(file, out_dir, jobs, pass_model);
+    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets);
     if (*check) {
       if (file.empty() && log.empty()) {
         std::cerr << "check-timing: give a scenario FILE or --log LOG\n";
         return kBadInput;
       }
-      return CheckTiming(file, log);
+      return CheckTiming(file, log, sets);
     }
     if (*validate) {
       // A sweep file has a base or an include; anything else is a scenario.
-      bool is_sweep = false;
-      try {
-        const YAML::Node n = YAML::LoadFile(file);
-        is_sweep = n.IsMap() && (n["base"] || n["include"]);
-      } catch (const std::exception&) {
-      }
-      if (is_sweep) {
+      if (scenarios::IsSweepFile(file)) {
         const auto specs = scenarios::LoadSweeps(file);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {

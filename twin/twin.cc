@@ -19,11 +19,7 @@ namespace sampleline::twin {
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
                                                       const std::string& model) {
   if (model == "geometric") {
-    plant::GeometricPassOptions options;
-    if (const auto it = scenario.dem.find("edge_rebound_fraction"); it != scenario.dem.end()) {
-      options.edge_rebound_fraction = it->second;
-    }
-    return std::make_unique<plant::GeometricPassModel>(options);
+    return std::make_unique<plant::GeometricPassModel>(scenario.geometric);
   }
   if (model == "dem") return MakeDemPassModel(scenario);
   throw std::invalid_argument("unknown pass model '" + model + "' (allowed: geometric, dem)");

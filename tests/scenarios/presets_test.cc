@@ -71,8 +71,8 @@ TEST(Presets, StudySweepsHoldTheStudysLevels) {
   for (const auto& s : sweeps) {
     EXPECT_EQ(s.replicates, 3);  // triplicate
     runs += static_cast<int>(s.values.size()) * s.replicates;
-    // alpha fixed at 70 deg in every sweep.
-    EXPECT_DOUBLE_EQ(s.base.line.vezin.inclination_rad, 70.0 * std::numbers::pi / 180.0);
+    // Every sweep runs on the plant as built (the base is the original preset).
+    EXPECT_EQ(s.base.line.name, "cds_original");
   }
   EXPECT_EQ(runs, 60);  // 5 levels x 4 parameters x 3 replicates
 }
@@ -92,7 +92,7 @@ TEST(Presets, SweepWithABadValueFailsBeforeAnyRun) {
   } catch (const ScenarioError& e) {
     EXPECT_EQ(std::string(e.what()),
               (dir / "bad.yaml").string() +
-                  ":4:14: vezin.aperture_mm: value not allowed (value -5; allowed: a number > 0 "
+                  ":4:14: vezin.aperture_mm: out of range (value -5; allowed: a number >= 1 "
                   "and <= 1000 (mm))");
   }
 }

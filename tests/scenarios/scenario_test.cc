@@ -52,7 +52,7 @@ TEST(Scenario, UnknownTopLevelKeyWithoutCloseMatch) {
 TEST(Scenario, WrongType) {
   EXPECT_EQ(ErrorOf("name: t\nprimary: {cutter_speed_cm_per_s: fast}\n"),
             "test.yaml:2:34: primary.cutter_speed_cm_per_s: expected a number (value fast; "
-            "allowed: a number > 0 and <= 500 (cm/s))");
+            "allowed: a number >= 1 and <= 500 (cm/s))");
   // 'maybe' starts at column 32 of "belts: {segregation: {enabled: maybe}}".
   EXPECT_EQ(ErrorOf("name: t\nbelts: {segregation: {enabled: maybe}}\n"),
             "test.yaml:2:32: belts.segregation.enabled: expected true or false (value maybe; "
@@ -66,37 +66,38 @@ TEST(Scenario, WrongType) {
 
 TEST(Scenario, MissingRequiredKey) {
   EXPECT_EQ(ErrorOf("seed: 3\n"),
-            "test.yaml:1:1: name: required key is missing (value <missing>; allowed: text)");
+            "test.yaml:1:1: name: required key is missing (value <missing>; allowed: 1 to 64 of "
+            "A-Z a-z 0-9 _ . -, starting with a letter or digit)");
   EXPECT_EQ(ErrorOf("name: t\nfaults: [{kind: feeder_trip}]\n"),
             "test.yaml:2:10: faults[0].time_s: required key is missing (value <missing>; "
-            "allowed: a number >= 0 (s))");
+            "allowed: {kind, time_s, duration_s, target, count})");
 }
 
 TEST(Scenario, OutOfRangeValues) {
   EXPECT_EQ(ErrorOf("name: t\nprimary: {cutter_speed_cm_per_s: -45}\n"),
             "test.yaml:2:34: primary.cutter_speed_cm_per_s: out of range (value -45; allowed: "
-            "a number > 0 and <= 500 (cm/s))");
+            "a number >= 1 and <= 500 (cm/s))");
   EXPECT_EQ(ErrorOf("name: t\nvezin: {aperture_mm: 0}\n"),
-            "test.yaml:2:22: vezin.aperture_mm: out of range (value 0; allowed: a number > 0 "
+            "test.yaml:2:22: vezin.aperture_mm: out of range (value 0; allowed: a number >= 1 "
             "and <= 1000 (mm))");
   EXPECT_EQ(ErrorOf("name: t\ncycles: 2.5\n"),
-            "test.yaml:2:9: cycles: expected a whole number (value 2.5; allowed: a whole number "
-            ">= 1 and <= 10000)");
+            "test.yaml:2:9: cycles: expected a whole number (decimal digits only) (value 2.5; "
+            "allowed: a whole number >= 1 and <= 10000)");
 }
 
 TEST(Scenario, HugeNumbers) {
   EXPECT_EQ(ErrorOf("name: t\nfeed: {feed_rate_t_per_h: 1e400}\n"),
-            "test.yaml:2:27: feed.feed_rate_t_per_h: number too large (value 1e400; allowed: a "
-            "number > 0 and <= 10000 (t/h))");
+            "test.yaml:2:27: feed.feed_rate_t_per_h: out of range (too large to represent) (value "
+            "1e400; allowed: a number >= 0.1 and <= 10000 (t/h))");
   EXPECT_EQ(ErrorOf("name: t\nfeed: {feed_rate_t_per_h: 1e9}\n"),
             "test.yaml:2:27: feed.feed_rate_t_per_h: out of range (value 1e9; allowed: a number "
-            "> 0 and <= 10000 (t/h))");
+            ">= 0.1 and <= 10000 (t/h))");
 }
 
 TEST(Scenario, CrossFieldDelayLongerThanCutInterval) {
   EXPECT_EQ(ErrorOf("name: t\nprimary: {cut_interval_s: 100}\nvezin: {delay_s: 120}\n"),
-            "test.yaml: vezin.delay_s: the vezin delay is not shorter than the cut interval "
-            "(100 s) (value 120; allowed: a delay < primary.cut_interval_s)");
+            "test.yaml:3:18: vezin.delay_s: the vezin delay is not shorter than the cut "
+            "interval (100 s) (value 120; allowed: a delay < primary.cut_interval_s)");
 }
 
 TEST(Scenario, ClassFractionsMustSumTo100) {

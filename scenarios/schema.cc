@@ -1,0 +1,390 @@
+#include "scenarios/schema.h"
+
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace sampleline::scenarios::detail {
+
+std::string FormatNumber(double v) {
+  std::ostringstream os;
+  os.precision(10);
+  os << v;
+  return os.str();
+}
+
+std::string AllowedText(const Param& p) {
+  switch (p.type) {
+    case Type::kBoolean:
+      return "true or false";
+    case Type::kText: {
+      if (p.key == "name") return "1 to 64 of A-Z a-z 0-9 _ . -, starting with a letter or digit";
+      if (p.choices.empty()) return "text";
+      std::string s = "one of";
+      for (const auto& c : p.choices) s += " '" + c + "'";
+      return s;
+    }
+    case Type::kNumber:
+    case Type::kInteger: {
+      if (p.integer64) return "a whole number from 0 to 18446744073709551615";
+      std::string s = p.type == Type::kInteger ? "a whole number" : "a number";
+      if (p.zero_allowed) s = "0 or " + s;
+      const bool has_min = std::isfinite(p.min), has_max = std::isfinite(p.max);
+      if (has_min) s += std::string(p.min_inclusive ? " >= " : " > ") + FormatNumber(p.min);
+      if (has_min && has_max) s += " and";
+      if (has_max) s += std::string(p.max_inclusive ? " <= " : " < ") + FormatNumber(p.max);
+      if (!p.unit.empty()) s += " (" + p.unit + ")";
+      return s;
+    }
+  }
+  return "";
+}
+
+Param Number(std::string key, std::string unit, double scale, double min, double max,
+             std::string meaning, std::function<double&(Scenario&)> field, bool min_inclusive) {
+  Param p;
+  p.key = std::move(key);
+  p.unit = std::move(unit);
+  p.scale = scale;
+  p.min = min;
+  p.max = max;
+  p.min_inclusive = min_inclusive;
+  p.meaning = std::move(meaning);
+  p.number = std::move(field);
+  return p;
+}
+
+Param Integer(std::string key, int min, int max, std::string meaning,
+              std::function<int&(Scenario&)> field) {
+  Param p;
+  p.key = std::move(key);
+  p.type = Type::kInteger;
+  p.min = min;
+  p.max = max;
+  p.meaning = std::move(meaning);
+  p.integer = std::move(field);
+  return p;
+}
+
+Param Boolean(std::string key, std::string meaning, std::function<bool&(Scenario&)> field) {
+  Param p;
+  p.key = std::move(key);
+  p.type = Type::kBoolean;
+  p.meaning = std::move(meaning);
+  p.boolean = std::move(field);
+  return p;
+}
+
+Param Text(std::string key, std::vector<std::string> choices, std::string meaning,
+           std::function<std::string&(Scenario&)> field) {
+  Param p;
+  p.key = std::move(key);
+  p.type = Type::kText;
+  p.choices = std::move(choices);
+  p.meaning = std::move(meaning);
+  p.text = std::move(field);
+  return p;
+}
+
+namespace {
+
+// "0: off" keys: 0, or a value in [min, max].
+Param ZeroOr(Param p) {
+  p.zero_allowed = true;
+  return p;
+}
+
+constexpr double kTph = 1000.0 / 3600.0;  // t/h -> kg/s
+constexpr double kGcm3 = 1000.0;          // g/cm3 -> kg/m3
+constexpr double kDay = 86400.0;
+
+// The plant's keys. Ranges are what the models are built for (each bound keeps a run
+// finite and well posed: tests/scenarios/extremes_test.cc runs the line at every bound);
+// a value outside them is an input error, located at its key.
+void AddPlantParams(std::vector<Param>& s) {
+  {
+    Param name = Text("name", {}, "Name of the configuration (results folder, bus, report)",
+                      [](Scenario& c) -> std::string& { return c.line.name; });
+    name.required = true;
+    s.push_back(std::move(name));
+  }
+  s.push_back(Text("description", {}, "Free text describing the configuration",
+                   [](Scenario& c) -> std::string& { return c.description; }));
+  {
+    Param seed;
+    seed.key = "seed";
+    seed.type = Type::kInteger;
+    seed.min = 0;
+    seed.max = 18446744073709551615.0;
+    seed.meaning =
+        "Scenario seed; every component's random stream and each replicate's seed derive from it";
+    seed.integer64 = [](Scenario& c) -> std::uint64_t& { return c.line.seed; };
+    s.push_back(std::move(seed));
+  }
+  s.push_back(Integer("cycles", 1, 10000, "Primary cuts to simulate, each with its vezin cycle",
+                      [](Scenario& c) -> int& { return c.line.cycles; }));
+  s.push_back(Integer("replicates", 1, 1000, "Replicates of the run (differing only in seed)",
+                      [](Scenario& c) -> int& { return c.replicates; }));
+  s.push_back(
+      Text("pass_model", {"geometric", "dem"},
+           "What resolves each vezin cutter pass: the geometric model or the Bullet particle stage",
+           [](Scenario& c) -> std::string& { return c.pass_model; }));
+  s.push_back(ZeroOr(Number("state_sample_period_s", "s", 1.0, 0.001, 3600,
+                            "Period of station-state samples on the bus (0: none)",
+                            [](Scenario& c) -> double& { return c.line.state_sample_period_s; })));
+
+  // Material (plant.md, "The ore").
+  s.push_back(Number(
+      "material.particle_density_g_per_cm3", "g/cm3", kGcm3, 0.5, 25, "Particle (solid) density",
+      [](Scenario& c) -> double& { return c.line.material.particle_density_kg_per_m3; }));
+  s.push_back(
+      Number("material.bulk_density_g_per_cm3", "g/cm3", kGcm3, 0.1, 25,
+             "Bulk density of the ore as it lies on a belt (at most the particle density)",
+             [](Scenario& c) -> double& { return c.line.material.bulk_density_kg_per_m3; }));
+  s.push_back(Number(
+      "material.internal_friction_angle_deg", "deg", kDeg, 1, 89, "Internal angle of friction",
+      [](Scenario& c) -> double& { return c.line.material.internal_friction_angle_rad; }));
+  s.push_back(Number("material.repose_angle_deg", "deg", kDeg, 5, 85,
+                     "Angle of repose: the slope of the pile laid on belt 1",
+                     [](Scenario& c) -> double& { return c.line.material.repose_angle_rad; }));
+  s.push_back(Number("material.top_size_mm", "mm", kMm, 0.1, 1000,
+                     "Top size D (d95 / largest class) used by the sampling rules",
+                     [](Scenario& c) -> double& { return c.line.material.top_size_m; }));
+
+  // Feed.
+  s.push_back(Number("feed.feed_rate_t_per_h", "t/h", kTph, 0.1, 10000,
+                     "Combined solids rate of both feeders (studied range 60-120 t/h)",
+                     [](Scenario& c) -> double& { return c.line.feed.total_rate_kg_per_s; }));
+  s.push_back(Number("feed.rate_fluctuation_pct", "%", kPct, 0, 90,
+                     "Relative amplitude of a sinusoidal feed-rate fluctuation",
+                     [](Scenario& c) -> double& { return c.line.feed.rate_fluctuation; }));
+  s.push_back(Number("feed.rate_fluctuation_period_s", "s", 1.0, 1, 1e6,
+                     "Period of the feed-rate fluctuation",
+                     [](Scenario& c) -> double& { return c.line.feed.rate_fluctuation_period_s; }));
+  s.push_back(
+      Number("feed.composition_drift_pct", "%", kPct, 0, 99,
+             "Slow shift of the fines fraction (percentage points; less than the finest class's "
+             "fraction and than 100 minus it)",
+             [](Scenario& c) -> double& { return c.line.feed.composition_drift; }));
+  s.push_back(Number(
+      "feed.composition_drift_period_s", "s", 1.0, 1, 1e6, "Period of the size make-up drift",
+      [](Scenario& c) -> double& { return c.line.feed.composition_drift_period_s; }));
+  s.push_back(Number("feed.stream_width_mm", "mm", kMm, 10, 10000,
+                     "Width of the falling stream along the primary cutter's path (assumed 300 mm)",
+                     [](Scenario& c) -> double& { return c.line.feed.stream_width_m; }));
+
+  // Primary cross-cut sampler.
+  s.push_back(Number("primary.aperture_mm", "mm", kMm, 1, 1000,
+                     "Primary cutter aperture (assumed 50 mm)",
+                     [](Scenario& c) -> double& { return c.line.primary.aperture_m; }));
+  s.push_back(Number("primary.cutter_speed_cm_per_s", "cm/s", kCm, 1, 500,
+                     "Primary cutter travel speed across the stream (45 original, 34 improved)",
+                     [](Scenario& c) -> double& { return c.line.primary.speed_m_per_s; }));
+  s.push_back(Number("primary.acceleration_m_per_s2", "m/s2", 1.0, 0.01, 1000,
+                     "Primary cutter acceleration from park (assumed)",
+                     [](Scenario& c) -> double& { return c.line.primary.acceleration_m_per_s2; }));
+  s.push_back(Number("primary.deceleration_m_per_s2", "m/s2", 1.0, 0.01, 1000,
+                     "Primary cutter deceleration into park (assumed)",
+                     [](Scenario& c) -> double& { return c.line.primary.deceleration_m_per_s2; }));
+  s.push_back(Number("primary.park_clearance_mm", "mm", kMm, 0, 10000,
+                     "Distance from each park position to the near edge of the stream (assumed)",
+                     [](Scenario& c) -> double& { return c.line.primary.park_clearance_m; }));
+  s.push_back(Number("primary.cut_interval_s", "s", 1.0, 1, kDay,
+                     "Time between primary cuts (assumed 10 min)",
+                     [](Scenario& c) -> double& { return c.line.primary.cut_interval_s; }));
+  s.push_back(Number("primary.first_cut_s", "s", 1.0, 0, kDay, "Time of the first cut command",
+                     [](Scenario& c) -> double& { return c.line.primary.first_cut_s; }));
+  s.push_back(Number("primary.discharge_delay_s", "s", 1.0, 0, 3600,
+                     "From the cutter leaving the stream to its discharge reaching belt 1",
+                     [](Scenario& c) -> double& { return c.line.primary.discharge_delay_s; }));
+  s.push_back(Number("primary.discharge_duration_s", "s", 1.0, 0.1, 3600,
+                     "How long the cutter's continuous discharge onto belt 1 lasts",
+                     [](Scenario& c) -> double& { return c.line.primary.discharge_duration_s; }));
+
+  // Belts.
+  for (int b = 1; b <= 2; ++b) {
+    const std::string k = "belts.belt_" + std::to_string(b) + ".";
+    auto belt = [b](Scenario& c) -> plant::BeltConfig& {
+      return b == 1 ? c.line.belts.belt_1 : c.line.belts.belt_2;
+    };
+    s.push_back(Number(k + "speed_cm_per_s", "cm/s", kCm, 1, 200,
+                       b == 1 ? "Sample belt 1 speed (3 original, 1.5 improved)"
+                              : "Sample belt 2 speed (assumed 10 cm/s)",
+                       [belt](Scenario& c) -> double& { return belt(c).speed_m_per_s; }));
+    s.push_back(Number(k + "length_m", "m", 1.0, 0, 50,
+                       "From where the burden lands to the head pulley (derived)",
+                       [belt](Scenario& c) -> double& { return belt(c).length_m; }));
+    s.push_back(Number(k + "width_mm", "mm", kMm, 10, 5000, "Belt width the pile spreads on",
+                       [belt](Scenario& c) -> double& { return belt(c).width_m; }));
+  }
+  s.push_back(Number("belts.transfer_time_s", "s", 1.0, 0, 600,
+                     "Drop time at the transfer point from belt 1 to belt 2",
+                     [](Scenario& c) -> double& { return c.line.belts.transfer_time_s; }));
+  s.push_back(Boolean("belts.segregation.enabled", "Size segregation of the pile on the belts",
+                      [](Scenario& c) -> bool& { return c.line.belts.segregation.enabled; }));
+  s.push_back(ZeroOr(
+      Number("belts.segregation.percolation_scale_m", "m", 1.0, 1e-5, 0.05,
+             "Percolation velocity scale S0 (0: the model's documented default)",
+             [](Scenario& c) -> double& { return c.line.belts.segregation.percolation_scale_m; })));
+  s.push_back(ZeroOr(Number(
+      "belts.segregation.belt_shear_rate_1_per_s", "1/s", 1.0, 0.001, 2,
+      "Shear rate in the pile on a moving belt (0: documented default)",
+      [](Scenario& c) -> double& { return c.line.belts.segregation.belt_shear_rate_1_per_s; })));
+  s.push_back(ZeroOr(Number("belts.segregation.transfer_shear_rate_1_per_s", "1/s", 1.0, 0.01, 100,
+                            "Shear rate at a transfer point (0: documented default)",
+                            [](Scenario& c) -> double& {
+                              return c.line.belts.segregation.transfer_shear_rate_1_per_s;
+                            })));
+  s.push_back(ZeroOr(
+      Number("belts.segregation.diffusion_scale", "", 1.0, 1e-4, 1,
+             "Shear-diffusion coefficient scale k in D = k gamma_dot d^2 (0: default)",
+             [](Scenario& c) -> double& { return c.line.belts.segregation.diffusion_scale; })));
+  s.push_back(Integer("belts.segregation.grid_cells", 2, 100, "Grid cells along the pile",
+                      [](Scenario& c) -> int& { return c.line.belts.segregation.grid_cells; }));
+  s.push_back(Integer("belts.segregation.grid_layers", 1, 20,
+                      "Grid layers through the pile's depth",
+                      [](Scenario& c) -> int& { return c.line.belts.segregation.grid_layers; }));
+
+  // Vezin.
+  s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,
+                     "Vezin cutter aperture at the stream (60 mm; study sweep 15-60)",
+                     [](Scenario& c) -> double& { return c.line.vezin.aperture_m; }));
+  s.push_back(Number("vezin.edge_angle_deg", "deg", kDeg, 1, 89,
+                     "Cutter edge angle gamma (70 deg; study sweep 1-70)",
+                     [](Scenario& c) -> double& { return c.line.vezin.edge_angle_rad; }));
+  s.push_back(Number("vezin.cutter_speed_cm_per_s", "cm/s", kCm, 1, 1000,
+                     "Cutter speed at the cutting radius (45 cm/s; study sweep 45-105)",
+                     [](Scenario& c) -> double& { return c.line.vezin.cutter_speed_m_per_s; }));
+  s.push_back(
+      Number("vezin.cutting_radius_mm", "mm", kMm, 10, 5000,
+             "Radius of the stream centre from the rotor axis (derived from the 10 % split)",
+             [](Scenario& c) -> double& { return c.line.vezin.cutting_radius_m; }));
+  s.push_back(Number("vezin.blade_height_mm", "mm", kMm, 1, 2000, "Cutter blade height (assumed)",
+                     [](Scenario& c) -> double& { return c.line.vezin.blade_height_m; }));
+  s.push_back(Number("vezin.stream_angle_deg", "deg", kDeg, -360, 360,
+                     "Angular position of the feed stream's centre",
+                     [](Scenario& c) -> double& { return c.line.vezin.stream_angle_rad; }));
+  s.push_back(Number("vezin.stream_width_mm", "mm", kMm, 1, 2000,
+                     "Width of the feed stream along the cutter path (assumed)",
+                     [](Scenario& c) -> double& { return c.line.vezin.stream_width_m; }));
+  s.push_back(Number("vezin.rotor.inertia_kg_m2", "kg m2", 1.0, 0.01, 1000,
+                     "Rotor inertia (assumed)",
+                     [](Scenario& c) -> double& { return c.line.vezin.rotor_inertia_kg_m2; }));
+  s.push_back(Number("vezin.rotor.drag_n_m_s", "N m s", 1.0, 0.01, 100,
+                     "Viscous drag on the rotor (assumed)",
+                     [](Scenario& c) -> double& { return c.line.vezin.rotor_drag_n_m_s; }));
+  s.push_back(ZeroOr(Number("vezin.rotor.drive_torque_n_m", "N m", 1.0, 0.01, 1000,
+                            "Drive torque (0: drag times the target angular speed; its steady "
+                            "cutter speed, torque / drag x radius, at most 10 m/s)",
+                            [](Scenario& c) -> double& { return c.line.vezin.drive_torque_n_m; })));
+  s.push_back(Number("vezin.rotor.creep_speed_pct", "%", kPct, 1, 100,
+                     "Speed after the stop command, until the sensor sees the park flag",
+                     [](Scenario& c) -> double& { return c.line.vezin.creep_speed_fraction; }));
+  s.push_back(Number("vezin.rotor.brake_torque_n_m", "N m", 1.0, 0.01, 1e5,
+                     "Brake torque at the park flag",
+                     [](Scenario& c) -> double& { return c.line.vezin.brake_torque_n_m; }));
+  s.push_back(Number("vezin.park_angle_deg", "deg", kDeg, -360, 360,
+                     "Angle of the park flag (must be outside the stream)",
+                     [](Scenario& c) -> double& { return c.line.vezin.park_angle_rad; }));
+  s.push_back(Number("vezin.delay_s", "s", 1.0, 0, kDay,
+                     "Vezin start after each primary cut (120 s; less than the cut interval)",
+                     [](Scenario& c) -> double& { return c.line.vezin.start_delay_s; }));
+  s.push_back(Number("vezin.run_s", "s", 1.0, 1, kDay,
+                     "How long the vezin runs each cycle (120 s; with the sensor timeout, less "
+                     "than the cut interval)",
+                     [](Scenario& c) -> double& { return c.line.vezin.run_duration_s; }));
+  s.push_back(Number("vezin.sensor_timeout_s", "s", 1.0, 0.1, 3600,
+                     "Backup stop when the position sensor never sees the flag",
+                     [](Scenario& c) -> double& { return c.line.vezin.sensor_timeout_s; }));
+  s.push_back(Number("collector.capacity_kg", "kg", 1.0, 0.01, 1e6, "Sample collector capacity",
+                     [](Scenario& c) -> double& { return c.line.collector.capacity_kg; }));
+
+  // Sampling-rule thresholds (physics.md): they change verdicts, never the run.
+  s.push_back(Number("rules.min_aperture_top_sizes", "D", 1.0, 0, 100,
+                     "Minimum aperture in top sizes (3 D)",
+                     [](Scenario& c) -> double& { return c.line.rules.min_aperture_top_sizes; }));
+  s.push_back(Number("rules.min_aperture_mm", "mm", kMm, 0, 1000,
+                     "Minimum aperture in any case (10 mm)",
+                     [](Scenario& c) -> double& { return c.line.rules.min_aperture_m; }));
+  s.push_back(Number("rules.max_cutter_speed_cm_per_s", "cm/s", kCm, 0, 1000,
+                     "Maximum falling-stream cutter speed (60 cm/s)",
+                     [](Scenario& c) -> double& { return c.line.rules.max_cutter_speed_m_per_s; }));
+  s.push_back(Number("rules.min_edge_angle_deg", "deg", kDeg, 0, 90,
+                     "Minimum cutter edge angle (50 deg: below it fines pile on blade tops)",
+                     [](Scenario& c) -> double& { return c.line.rules.min_edge_angle_rad; }));
+  s.push_back(Integer("rules.min_increments", 1, 1000,
+                      "Minimum vezin increments per primary increment (7)",
+                      [](Scenario& c) -> int& { return c.line.rules.min_increments; }));
+}
+
+}  // namespace
+
+const std::vector<Param>& Schema() {
+  static const std::vector<Param> schema = [] {
+    std::vector<Param> s;
+    AddPlantParams(s);
+    AddStageParams(s);
+    return s;
+  }();
+  return schema;
+}
+
+const std::vector<ParameterInfo>& ListInfos() {
+  static const std::vector<ParameterInfo> infos = {
+      {"material.classes", "list", "", "5 classes of plant.md",
+       "1 to 127 items {size_mm > 0 and <= 1000, mass_fraction_pct >= 0 and <= 100}; "
+       "fractions sum to 100",
+       "Size classes of the ore, one DEM particle size each", false},
+      {"feed.feeders", "list", "", "feeder_1 50 %, feeder_2 50 %",
+       "1 to 16 items {name, share_pct >= 0 and <= 100}, names distinct; shares sum to 100",
+       "Feeders discharging at the common point", false},
+      {"faults", "list", "", "none",
+       "at most 1000 items {kind: sensor_miss|feeder_trip|belt_stop|primary_stall, time_s >= 0 "
+       "and before the last cycle ends, duration_s > 0 (trip, stop, stall), target, count >= 1}",
+       "Faults injected at given times", false},
+  };
+  return infos;
+}
+
+const std::vector<RetiredKey>& RetiredKeys() {
+  static const std::vector<RetiredKey> keys = {
+      {"vezin.inclination_deg",
+       "is not modelled: neither pass model reads the cutter inclination yet (the "
+       "particle-stage issue implements it)",
+       ""},
+      {"material.moisture_pct", "is not modelled: no station or pass model reads the moisture", ""},
+      {"material.drawdown_angle_deg",
+       "is not modelled: no station or pass model reads the draw-down angle", ""},
+      {"dem.edge_rebound_fraction", "belongs to the geometric model",
+       "geometric.edge_rebound_fraction"},
+  };
+  return keys;
+}
+
+const Param* FindParam(const std::string& key) {
+  for (const Param& p : Schema()) {
+    if (p.key == key) return &p;
+  }
+  return nullptr;
+}
+
+const RetiredKey* FindRetired(const std::string& key) {
+  for (const RetiredKey& r : RetiredKeys()) {
+    if (r.key == key) return &r;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> ChildKeys(const std::string& prefix) {
+  std::set<std::string> out;
+  auto add = [&](const std::string& key) {
+    if (key.compare(0, prefix.size(), prefix) != 0) return;
+    const std::string rest = key.substr(prefix.size());
+    out.insert(rest.substr(0, rest.find('.')));
+  };
+  for (const Param& p : Schema()) add(p.key);
+  for (const auto& i : ListInfos()) add(i.key);
+  return {out.begin(), out.end()};
+}
+
+}  // namespace sampleline::scenarios::detail

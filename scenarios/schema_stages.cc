@@ -1,0 +1,106 @@
+// The pass models' keys: `dem.*` (the Bullet particle stage, mapped onto dem::DemConfig by
+// twin/dem_factory) and `geometric.*` (plant::GeometricPassOptions). SI units, as in
+// dem/dem_config.h, which gives the source of every default.
+
+#include "scenarios/schema.h"
+
+namespace sampleline::scenarios::detail {
+
+void AddStageParams(std::vector<Param>& s) {
+  using S = Scenario;
+  s.push_back(Number("geometric.edge_rebound_fraction", "", 1.0, 0, 1,
+                     "Fraction of the particles striking a blade edge that bounce away (0: pure "
+                     "centre-of-gravity rule; docs/plant_model.md)",
+                     [](S& c) -> double& { return c.geometric.edge_rebound_fraction; }));
+
+  // Numerics of the stage. The time-step bound keeps Bullet's fixed step under the
+  // tunnelling limit of docs/dem.md; below 1 us a pass would take hours.
+  s.push_back(Integer("dem.threads", 1, 64, "Worker threads of the particle stage",
+                      [](S& c) -> int& { return c.dem.threads; }));
+  s.push_back(Number("dem.time_step_s", "s", 1.0, 1e-6, 1e-3, "Fixed Bullet time step",
+                     [](S& c) -> double& { return c.dem.time_step_s; }));
+  s.push_back(Integer("dem.solver_iterations", 1, 1000, "Constraint-solver iterations per step",
+                      [](S& c) -> int& { return c.dem.solver_iterations; }));
+  {
+    Param p = Number("dem.vezin_slice_depth_m", "m", 1.0, 0.005, 1,
+                     "Slice of the stream across the vezin cutter path that is simulated "
+                     "(0: the whole stream depth; each particle's mass is scaled up)",
+                     [](S& c) -> double& { return c.dem.vezin_slice_depth_m; });
+    p.zero_allowed = true;
+    s.push_back(std::move(p));
+  }
+  {
+    Param p = Number("dem.primary_slice_depth_m", "m", 1.0, 0.005, 1,
+                     "Slice of the stream across the primary cutter path that is simulated "
+                     "(0: the whole stream)",
+                     [](S& c) -> double& { return c.dem.primary_slice_depth_m; });
+    p.zero_allowed = true;
+    s.push_back(std::move(p));
+  }
+  s.push_back(Number("dem.lip_width_m", "m", 1.0, 0.0005, 0.1,
+                     "Width of each cutter lip's bevelled top (assumed)",
+                     [](S& c) -> double& { return c.dem.lip_width_m; }));
+  s.push_back(Number("dem.lip_margin_m", "m", 1.0, 0, 0.2,
+                     "How far the lips reach beyond the stream along the slot (assumed)",
+                     [](S& c) -> double& { return c.dem.lip_margin_m; }));
+  s.push_back(Number("dem.injection_height_m", "m", 1.0, 0.001, 1,
+                     "Height above the knife edges where particles enter the domain",
+                     [](S& c) -> double& { return c.dem.injection_height_m; }));
+  s.push_back(Number("dem.settle_max_s", "s", 1.0, 0, 10,
+                     "Longest settling after the pass window (until every particle is "
+                     "classified or at rest)",
+                     [](S& c) -> double& { return c.dem.settle_max_s; }));
+  s.push_back(Number("dem.rest_speed_m_per_s", "m/s", 1.0, 1e-4, 1,
+                     "A particle slower than this relative to the cutter is at rest",
+                     [](S& c) -> double& { return c.dem.rest_speed_m_per_s; }));
+  s.push_back(Integer("dem.rest_steps", 1, 100000,
+                      "Steps a particle must stay slow to count as at rest",
+                      [](S& c) -> int& { return c.dem.rest_steps; }));
+
+  // The study's DEM material parameters (physics.md, "DEM parameters").
+  const std::string m = "dem.material.";
+  s.push_back(Number(m + "young_particle_pa", "Pa", 1.0, 1e5, 1e12,
+                     "Young's modulus of the particles (used by soft contacts)",
+                     [](S& c) -> double& { return c.dem.material.young_particle_pa; }));
+  s.push_back(Number(m + "young_boundary_pa", "Pa", 1.0, 1e5, 1e12,
+                     "Young's modulus of belts and sampler (used by soft contacts)",
+                     [](S& c) -> double& { return c.dem.material.young_boundary_pa; }));
+  s.push_back(Number(m + "poisson_ratio", "", 1.0, 0, 0.49,
+                     "Poisson's ratio (assumed; used by soft contacts)",
+                     [](S& c) -> double& { return c.dem.material.poisson_ratio; }));
+  s.push_back(Number(m + "restitution", "", 1.0, 0, 1, "Coefficient of restitution",
+                     [](S& c) -> double& { return c.dem.material.restitution; }));
+  s.push_back(Number(m + "rolling_friction", "", 1.0, 0, 2,
+                     "Rolling friction coefficient (torque = mu_r R* F_n)",
+                     [](S& c) -> double& { return c.dem.material.rolling_friction; }));
+  s.push_back(Number(m + "friction_particle_belt", "", 1.0, 0, 2, "Static friction particle-belt",
+                     [](S& c) -> double& { return c.dem.material.friction_particle_belt; }));
+  s.push_back(Number(m + "friction_particle_sampler", "", 1.0, 0, 2,
+                     "Static friction particle-sampler",
+                     [](S& c) -> double& { return c.dem.material.friction_particle_sampler; }));
+  s.push_back(Number(m + "friction_particle_particle", "", 1.0, 0, 2,
+                     "Static friction particle-particle",
+                     [](S& c) -> double& { return c.dem.material.friction_particle_particle; }));
+  s.push_back(Number(m + "adhesion_distance_m", "m", 1.0, 0, 0.01, "Gap below which adhesion acts",
+                     [](S& c) -> double& { return c.dem.material.adhesion_distance_m; }));
+  s.push_back(Number(m + "adhesion_fraction", "", 1.0, 0, 10,
+                     "Adhesion force as a fraction of the lighter particle's weight",
+                     [](S& c) -> double& { return c.dem.material.adhesion_fraction; }));
+
+  // The Bullet-side mapping of the contact law (docs/dem.md, "Virtual calibration").
+  const std::string k = "dem.contact.";
+  s.push_back(Number(k + "restitution_scale", "", 1.0, 0, 10,
+                     "Bullet restitution = restitution x this (calibrated 1.0)",
+                     [](S& c) -> double& { return c.dem.contact.restitution_scale; }));
+  s.push_back(Number(k + "rolling_scale", "", 1.0, 0, 10,
+                     "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.35)",
+                     [](S& c) -> double& { return c.dem.contact.rolling_scale; }));
+  s.push_back(Boolean(k + "soft_contacts",
+                      "Per-contact stiffness and damping from Hertz and the restitution",
+                      [](S& c) -> bool& { return c.dem.contact.soft_contacts; }));
+  s.push_back(Number(k + "reference_impact_speed_m_per_s", "m/s", 1.0, 0.01, 100,
+                     "Impact speed at which the Hertz stiffness is linearised (soft contacts)",
+                     [](S& c) -> double& { return c.dem.contact.reference_impact_speed_m_per_s; }));
+}
+
+}  // namespace sampleline::scenarios::detail

@@ -1,0 +1,142 @@
+// Sweep and study files (docs/scenarios.md, "Sweeps"): a sweep's base scenario gets the
+// sweep's own keys (pass_model, cycles), then the --set overrides, then the cross-field
+// checks; every value is checked against the schema before any point runs, located at
+// the value. Includes are capped in depth, files and sweeps (scenario.h).
+
+#include <filesystem>
+
+#include "scenarios/loader.h"
+#include "scenarios/reader.h"
+#include "scenarios/schema.h"
+
+namespace sampleline::scenarios {
+namespace {
+
+using detail::Context;
+using detail::Scalar;
+
+struct Budget {
+  int files = 0;  // files read through include:
+};
+
+SweepSpec LoadOneSweep(const Context& ctx, const YAML::Node& root,
+                       const std::filesystem::path& path, const std::vector<Override>& overrides) {
+  detail::CheckKeys(ctx, root, "",
+                    {"name", "description", "base", "parameter", "values", "replicates", "seed",
+                     "pass_model", "cycles"});
+  for (const char* req : {"name", "base", "parameter", "values"}) {
+    if (!root[req])
+      throw ScenarioError(ctx.file, 1, 1, req, "<missing>", "required key is missing",
+                          "see docs/scenarios.md");
+  }
+  SweepSpec spec;
+  spec.source = ctx.file;
+  {
+    // The sweep's name is a folder below --out, like a scenario's.
+    Scenario named;
+    detail::ApplyParam(ctx, root["name"], *detail::FindParam("name"), named);
+    spec.name = named.line.name;
+  }
+  const YAML::Node base = root["base"];
+  if (!base.IsScalar())
+    ctx.Fail(base, "base", Scalar(base), "expected a file name",
+             "a scenario file, relative to the sweep file");
+  const auto base_path = path.parent_path() / base.Scalar();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(base_path, ec))
+    ctx.Fail(base, "base", Scalar(base), "no such file",
+             "a scenario file, relative to the sweep file");
+  spec.base = detail::ParseUnvalidated(detail::ReadFile(base_path), base_path.string());
+  // The sweep's own settings of the base, located in the sweep file.
+  for (const char* key : {"pass_model", "cycles"}) {
+    if (root[key]) detail::ApplyParam(ctx, root[key], *detail::FindParam(key), spec.base);
+  }
+  detail::Finish(spec.base, overrides);
+
+  if (root["replicates"]) {
+    spec.replicates = static_cast<int>(detail::ReadInRange(
+        ctx, root["replicates"], "replicates", 1, 1000, true, "a whole number >= 1 and <= 1000"));
+  }
+  if (root["seed"]) {
+    spec.seed = detail::ReadUnsigned(ctx, root["seed"], "seed", "a whole number from 0 to 2^64-1",
+                                     UINT64_MAX);
+  }
+
+  const YAML::Node parameter = root["parameter"];
+  spec.parameter = parameter.IsScalar() ? parameter.Scalar() : "";
+  const detail::Param* p = detail::FindParam(spec.parameter);
+  if (!p || p->type == detail::Type::kText || p->type == detail::Type::kBoolean) {
+    std::vector<std::string> numeric;
+    for (const detail::Param& q : detail::Schema()) {
+      if (q.type == detail::Type::kNumber || q.type == detail::Type::kInteger)
+        numeric.push_back(q.key);
+    }
+    const std::string hint = detail::Suggest(spec.parameter, numeric);
+    ctx.Fail(parameter, "parameter", Scalar(parameter),
+             hint.empty() ? "not a numeric scenario parameter"
+                          : "not a numeric scenario parameter (did you mean '" + hint + "'?)",
+             "a numeric key listed by 'sampleline describe'");
+  }
+  const YAML::Node values = root["values"];
+  if (!values.IsSequence() || values.size() == 0)
+    ctx.Fail(values, "values", Scalar(values), "expected a non-empty list of numbers",
+             "numbers in the parameter's unit");
+  if (values.size() > kMaxSweepValues)
+    ctx.Fail(values, "values", std::to_string(values.size()) + " values", "too many values",
+             "at most " + std::to_string(kMaxSweepValues));
+  // Every value against the schema and the cross-field checks, before any run.
+  for (const auto& v : values) {
+    Scenario probe = spec.base;
+    detail::ApplyParam(ctx, v, *p, probe);
+    ValidateScenario(probe);
+    spec.values.push_back(detail::ReadNumber(ctx, v, spec.parameter, ""));
+  }
+  return spec;
+}
+
+std::vector<SweepSpec> LoadSweepFile(const std::filesystem::path& path, int depth, Budget& budget,
+                                     const std::vector<Override>& overrides) {
+  const Context ctx{path.string()};
+  const YAML::Node root = detail::ParseYaml(detail::ReadFile(path), ctx);
+  if (!root || root.IsNull())
+    throw ScenarioError(ctx.file, 0, 0, "", "", "the file is empty", "a sweep or a study file");
+  if (!root.IsMap())
+    ctx.Fail(root, "", Scalar(root), "expected a mapping", "a sweep or a study file");
+  if (!root["include"]) return {LoadOneSweep(ctx, root, path, overrides)};
+
+  detail::CheckKeys(ctx, root, "", {"name", "description", "include"});
+  const YAML::Node inc = root["include"];
+  if (depth >= kMaxIncludeDepth)
+    ctx.Fail(inc, "include", "", "includes nest too deep",
+             "at most " + std::to_string(kMaxIncludeDepth) + " levels of study files");
+  if (!inc.IsSequence() || inc.size() == 0)
+    ctx.Fail(inc, "include", Scalar(inc), "expected a non-empty list of files", "sweep files");
+  std::vector<SweepSpec> out;
+  for (const auto& item : inc) {
+    if (!item.IsScalar())
+      ctx.Fail(item, "include", Scalar(item), "expected a file name", "sweep files");
+    if (++budget.files > kMaxIncludedFiles)
+      ctx.Fail(item, "include", Scalar(item), "too many included files",
+               "at most " + std::to_string(kMaxIncludedFiles) + " files per study");
+    const auto sub = path.parent_path() / item.Scalar();
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(sub, ec))
+      ctx.Fail(item, "include", Scalar(item), "no such file", "sweep files next to " + ctx.file);
+    auto more = LoadSweepFile(sub, depth + 1, budget, overrides);
+    out.insert(out.end(), more.begin(), more.end());
+    if (out.size() > kMaxSweeps)
+      ctx.Fail(item, "include", Scalar(item), "too many sweeps",
+               "at most " + std::to_string(kMaxSweeps) + " sweeps per study");
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<SweepSpec> LoadSweeps(const std::filesystem::path& path,
+                                  const std::vector<Override>& overrides) {
+  Budget budget;
+  return LoadSweepFile(path, 0, budget, overrides);
+}
+
+}  // namespace sampleline::scenarios

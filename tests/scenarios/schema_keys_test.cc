@@ -1,0 +1,293 @@
+// No dead keys (issue 11): every schema key, set to another value within its range,
+// changes a field that a model reads. "What a model reads" is the list below: each entry
+// is a config field with the file that consumes it. A key that maps to a field no model
+// reads (the cutter inclination, moisture and draw-down angle were such keys) changes
+// nothing here and fails the test.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <map>
+
+#include "dem/dem_config.h"
+#include "scenarios/scenario.h"
+#include "twin/dem_factory.h"
+
+namespace sampleline::scenarios {
+namespace {
+
+using Fields = std::map<std::string, double>;
+
+// The fields the models consume, by name.
+Fields Consumed(const Scenario& s) {
+  const auto& l = s.line;
+  Fields f;
+  f["line.name"] = static_cast<double>(std::hash<std::string>{}(l.name));  // results, bus
+  f["line.seed"] = static_cast<double>(l.seed);                            // RandomStreams
+  f["line.cycles"] = l.cycles;                                             // line.cc
+  f["replicates"] = s.replicates;                                          // twin.cc
+  f["pass_model"] = s.pass_model == "dem" ? 1.0 : 0.0;                     // twin.cc
+  f["line.state_sample_period_s"] = l.state_sample_period_s;               // line.cc
+  const auto& m = l.material;
+  f["material.particle_density"] = m.particle_density_kg_per_m3;    // dem stream, contact law
+  f["material.bulk_density"] = m.bulk_density_kg_per_m3;            // line.cc, segregation.cc
+  f["material.internal_friction"] = m.internal_friction_angle_rad;  // checks.cc
+  f["material.repose"] = m.repose_angle_rad;                        // pile_shape.cc
+  f["material.top_size"] = m.top_size_m;                            // checks.cc
+  const auto& fd = l.feed;
+  f["feed.rate"] = fd.total_rate_kg_per_s;                      // feeders.cc
+  f["feed.fluctuation"] = fd.rate_fluctuation;                  // feeders.cc
+  f["feed.fluctuation_period"] = fd.rate_fluctuation_period_s;  // feeders.cc
+  f["feed.drift"] = fd.composition_drift;                       // feeders.cc
+  f["feed.drift_period"] = fd.composition_drift_period_s;       // feeders.cc
+  f["feed.stream_width"] = fd.stream_width_m;                   // primary_cutter.cc
+  const auto& p = l.primary;
+  f["primary.aperture"] = p.aperture_m;                      // primary_cutter.cc
+  f["primary.speed"] = p.speed_m_per_s;                      // primary_cutter.cc
+  f["primary.acceleration"] = p.acceleration_m_per_s2;       // primary_cutter.cc
+  f["primary.deceleration"] = p.deceleration_m_per_s2;       // primary_cutter.cc
+  f["primary.park_clearance"] = p.park_clearance_m;          // primary_cutter.cc
+  f["primary.cut_interval"] = p.cut_interval_s;              // line.cc
+  f["primary.first_cut"] = p.first_cut_s;                    // line.cc
+  f["primary.discharge_delay"] = p.discharge_delay_s;        // line.cc
+  f["primary.discharge_duration"] = p.discharge_duration_s;  // pile_shape.cc
+  for (int b = 1; b <= 2; ++b) {
+    const auto& belt = b == 1 ? l.belts.belt_1 : l.belts.belt_2;
+    const std::string k = "belt_" + std::to_string(b) + ".";
+    f[k + "speed"] = belt.speed_m_per_s;  // line.cc, segregation.cc
+    f[k + "length"] = belt.length_m;      // line.cc
+    f[k + "width"] = belt.width_m;        // pile_shape.cc
+  }
+  const auto& g = l.belts.segregation;
+  f["belts.transfer_time"] = l.belts.transfer_time_s;               // line.cc
+  f["segregation.enabled"] = g.enabled;                             // line.cc
+  f["segregation.percolation"] = g.percolation_scale_m;             // segregation.cc
+  f["segregation.belt_shear"] = g.belt_shear_rate_1_per_s;          // segregation.cc
+  f["segregation.transfer_shear"] = g.transfer_shear_rate_1_per_s;  // segregation.cc
+  f["segregation.diffusion"] = g.diffusion_scale;                   // segregation.cc
+  f["segregation.cells"] = g.grid_cells;                            // segregation.cc
+  f["segregation.layers"] = g.grid_layers;                          // segregation.cc
+  const auto& v = l.vezin;
+  f["vezin.aperture"] = v.aperture_m;                 // vezin.cc, pass models
+  f["vezin.edge_angle"] = v.edge_angle_rad;           // dem/cutter.cc, checks.cc
+  f["vezin.speed"] = v.cutter_speed_m_per_s;          // vezin.cc
+  f["vezin.radius"] = v.cutting_radius_m;             // vezin.cc, dem/cutter.cc
+  f["vezin.blade_height"] = v.blade_height_m;         // dem/cutter.cc
+  f["vezin.stream_angle"] = v.stream_angle_rad;       // vezin.cc
+  f["vezin.stream_width"] = v.stream_width_m;         // vezin.cc
+  f["vezin.inertia"] = v.rotor_inertia_kg_m2;         // vezin.cc
+  f["vezin.drag"] = v.rotor_drag_n_m_s;               // vezin.cc
+  f["vezin.drive_torque"] = v.drive_torque_n_m;       // vezin.cc
+  f["vezin.creep"] = v.creep_speed_fraction;          // vezin.cc
+  f["vezin.brake"] = v.brake_torque_n_m;              // vezin.cc
+  f["vezin.park_angle"] = v.park_angle_rad;           // vezin.cc
+  f["vezin.delay"] = v.start_delay_s;                 // line.cc
+  f["vezin.run"] = v.run_duration_s;                  // line.cc
+  f["vezin.sensor_timeout"] = v.sensor_timeout_s;     // line.cc
+  f["collector.capacity"] = l.collector.capacity_kg;  // line.cc
+  const auto& r = l.rules;
+  f["rules.top_sizes"] = r.min_aperture_top_sizes;                  // checks.cc
+  f["rules.aperture"] = r.min_aperture_m;                           // checks.cc
+  f["rules.speed"] = r.max_cutter_speed_m_per_s;                    // checks.cc
+  f["rules.edge_angle"] = r.min_edge_angle_rad;                     // checks.cc
+  f["rules.increments"] = r.min_increments;                         // checks.cc
+  f["geometric.edge_rebound"] = s.geometric.edge_rebound_fraction;  // geometric_pass.cc
+  // The particle stage reads dem::DemConfig (bullet_pass_model.cc, particle_world.cc,
+  // contact_law.cc, cutter.cc), built from the scenario by twin/dem_factory.
+  const dem::DemConfig d = twin::MakeDemConfig(s.dem);
+  f["dem.threads"] = d.threads;                      // task_scheduler.cc
+  f["dem.time_step"] = d.time_step_s;                // particle_world.cc
+  f["dem.solver_iterations"] = d.solver_iterations;  // particle_world.cc
+  f["dem.vezin_slice"] = d.vezin_slice_depth_m;      // bullet_pass_model.cc
+  f["dem.primary_slice"] = d.primary_slice_depth_m;  // bullet_pass_model.cc
+  f["dem.lip_width"] = d.lip_width_m;                // cutter.cc
+  f["dem.lip_margin"] = d.lip_margin_m;              // bullet_pass_model.cc
+  f["dem.injection_height"] = d.injection_height_m;  // bullet_pass_model.cc
+  f["dem.settle_max"] = d.settle_max_s;              // bullet_pass_model.cc
+  f["dem.rest_speed"] = d.rest_speed_m_per_s;        // bullet_pass_model.cc
+  f["dem.rest_steps"] = d.rest_steps;                // bullet_pass_model.cc
+  const auto& dm = d.material;
+  f["dem.young_particle"] = dm.young_particle_pa;              // contact_law.cc (soft contacts)
+  f["dem.young_boundary"] = dm.young_boundary_pa;              // contact_law.cc (soft contacts)
+  f["dem.poisson"] = dm.poisson_ratio;                         // contact_law.cc (soft contacts)
+  f["dem.restitution"] = dm.restitution;                       // contact_law.cc
+  f["dem.rolling"] = dm.rolling_friction;                      // contact_law.cc
+  f["dem.friction_belt"] = dm.friction_particle_belt;          // contact_law.cc
+  f["dem.friction_sampler"] = dm.friction_particle_sampler;    // contact_law.cc
+  f["dem.friction_particle"] = dm.friction_particle_particle;  // contact_law.cc
+  f["dem.adhesion_distance"] = dm.adhesion_distance_m;         // contact_law.cc, particle_world.cc
+  f["dem.adhesion_fraction"] = dm.adhesion_fraction;           // contact_law.cc
+  f["dem.restitution_scale"] = d.knobs.restitution_scale;      // contact_law.cc
+  f["dem.rolling_scale"] = d.knobs.rolling_scale;              // contact_law.cc
+  f["dem.soft_contacts"] = d.knobs.soft_contacts;              // contact_law.cc
+  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;  // contact_law.cc
+  return f;
+}
+
+std::vector<std::string> Changed(const Fields& a, const Fields& b) {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : a) {
+    if (b.at(k) != v) out.push_back(k);
+  }
+  return out;
+}
+
+std::string Text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.15g", v);
+  return buf;
+}
+
+// Values to try for a key, all within its range, none equal to the default.
+std::vector<std::string> Candidates(const ParameterInfo& p) {
+  if (p.type == "boolean") return {p.default_text == "true" ? "false" : "true"};
+  if (p.key == "pass_model") return {p.default_text == "dem" ? "geometric" : "dem"};
+  if (p.type == "text") return {"another_text"};
+  const double d = std::stod(p.default_text);
+  const double step = 0.01 * (p.max - p.min);
+  std::vector<double> v = {d * 1.05,          d * 0.95,          d + step, d - step,
+                           0.5 * (d + p.max), 0.5 * (d + p.min), p.min,    p.max};
+  std::vector<std::string> out;
+  for (double x : v) {
+    if (p.type == "integer") x = std::round(x);
+    if (x != d && x >= p.min && x <= p.max) out.push_back(Text(x));
+  }
+  return out;
+}
+
+TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
+  const Scenario base = LoadScenarioText("name: t\n", "t.yaml");
+  const Fields before = Consumed(base);
+  int keys = 0;
+  for (const ParameterInfo& p : DescribeParameters()) {
+    if (p.type == "list") continue;  // list sections: ListsReachTheLine below
+    // Free text for readers of the file, like a comment; no model is meant to read it.
+    if (p.key == "description") continue;
+    ++keys;
+    bool tried = false;
+    for (const std::string& value : Candidates(p)) {
+      Scenario s;
+      try {
+        s = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}));
+      } catch (const ScenarioError&) {
+        continue;  // a cross-field check refused this value; try the next
+      }
+      tried = true;
+      const auto changed = Changed(before, Consumed(s));
+      // Exactly one consumed field moves: the one the key maps to.
+      EXPECT_EQ(changed.size(), 1u) << p.key << "=" << value << " changed "
+                                    << (changed.empty() ? "nothing a model reads" : changed[0]);
+      break;
+    }
+    EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
+  }
+  EXPECT_GT(keys, 80);
+}
+
+// The check above cannot pass by accident: a field that no model reads (here the cutter
+// inclination, which only the unused CutterGeometry::inclination_rad carries) changes
+// nothing in the consumed list, so a key mapped to it would fail.
+TEST(SchemaKeys, AFieldNoModelReadsIsInvisible) {
+  Scenario a = LoadScenarioText("name: t\n", "t.yaml");
+  Scenario b = a;
+  b.line.vezin.inclination_rad *= 0.5;
+  b.line.material.moisture_fraction *= 2.0;
+  b.line.material.drawdown_angle_rad *= 0.5;
+  EXPECT_TRUE(Changed(Consumed(a), Consumed(b)).empty());
+}
+
+TEST(SchemaKeys, KeysNoModelReadsAreRejectedWithALocation) {
+  for (const std::string key : {"vezin: {inclination_deg: 70}", "material: {moisture_pct: 2.3}",
+                                "material: {drawdown_angle_deg: 67}"}) {
+    try {
+      LoadScenarioText("name: t\n" + key + "\n", "t.yaml");
+      ADD_FAILURE() << key << " was accepted";
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.line(), 2) << e.what();
+      EXPECT_NE(std::string(e.what()).find("is not modelled"), std::string::npos) << e.what();
+    }
+  }
+  try {
+    LoadScenarioText("name: t\ndem: {edge_rebound_fraction: 0.5}\n", "t.yaml");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.yaml:2:7: dem.edge_rebound_fraction: belongs to the geometric model (allowed: "
+              "write geometric.edge_rebound_fraction instead)");
+  }
+}
+
+TEST(SchemaKeys, ListsReachTheLine) {
+  const Scenario s = LoadScenarioText(
+      "name: t\nmaterial: {top_size_mm: 20, classes: [{size_mm: 20, mass_fraction_pct: 100}]}\n"
+      "feed: {feeders: [{name: a, share_pct: 100}]}\n"
+      "faults: [{kind: belt_stop, time_s: 30, duration_s: 5, target: sample_belt_1}]\n",
+      "t.yaml");
+  ASSERT_EQ(s.line.material.classes.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.line.material.classes[0].diameter_m, 0.020);
+  ASSERT_EQ(s.line.feed.feeders.size(), 1u);
+  EXPECT_EQ(s.line.feed.feeders[0].name, "a");
+  ASSERT_EQ(s.line.faults.size(), 1u);
+  EXPECT_EQ(s.line.faults[0].target, "sample_belt_1");
+}
+
+// scenarios/dem_settings.h restates dem::DemConfig's defaults (scenarios/ may not depend
+// on dem/); they must agree, or a scenario without `dem:` would not run the study's set.
+TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
+  const dem::DemConfig from_scenario = twin::MakeDemConfig(DemSettings{});
+  const dem::DemConfig defaults;
+  EXPECT_EQ(from_scenario.threads, defaults.threads);
+  EXPECT_EQ(from_scenario.time_step_s, defaults.time_step_s);
+  EXPECT_EQ(from_scenario.solver_iterations, defaults.solver_iterations);
+  EXPECT_EQ(from_scenario.vezin_slice_depth_m, defaults.vezin_slice_depth_m);
+  EXPECT_EQ(from_scenario.primary_slice_depth_m, defaults.primary_slice_depth_m);
+  EXPECT_EQ(from_scenario.lip_width_m, defaults.lip_width_m);
+  EXPECT_EQ(from_scenario.lip_margin_m, defaults.lip_margin_m);
+  EXPECT_EQ(from_scenario.injection_height_m, defaults.injection_height_m);
+  EXPECT_EQ(from_scenario.settle_max_s, defaults.settle_max_s);
+  EXPECT_EQ(from_scenario.rest_speed_m_per_s, defaults.rest_speed_m_per_s);
+  EXPECT_EQ(from_scenario.rest_steps, defaults.rest_steps);
+  const auto& m = from_scenario.material;
+  const auto& dm = defaults.material;
+  EXPECT_EQ(m.young_particle_pa, dm.young_particle_pa);
+  EXPECT_EQ(m.young_boundary_pa, dm.young_boundary_pa);
+  EXPECT_EQ(m.poisson_ratio, dm.poisson_ratio);
+  EXPECT_EQ(m.restitution, dm.restitution);
+  EXPECT_EQ(m.rolling_friction, dm.rolling_friction);
+  EXPECT_EQ(m.friction_particle_belt, dm.friction_particle_belt);
+  EXPECT_EQ(m.friction_particle_sampler, dm.friction_particle_sampler);
+  EXPECT_EQ(m.friction_particle_particle, dm.friction_particle_particle);
+  EXPECT_EQ(m.adhesion_distance_m, dm.adhesion_distance_m);
+  EXPECT_EQ(m.adhesion_fraction, dm.adhesion_fraction);
+  EXPECT_EQ(from_scenario.knobs.restitution_scale, defaults.knobs.restitution_scale);
+  EXPECT_EQ(from_scenario.knobs.rolling_scale, defaults.knobs.rolling_scale);
+  EXPECT_EQ(from_scenario.knobs.soft_contacts, defaults.knobs.soft_contacts);
+  EXPECT_EQ(from_scenario.knobs.reference_impact_speed_m_per_s,
+            defaults.knobs.reference_impact_speed_m_per_s);
+}
+
+// Every particle-stage key at each end of its range builds the stage: the schema's
+// ranges are inside what dem/'s constructors assert.
+TEST(SchemaKeys, EveryDemBoundBuildsTheParticleStage) {
+  int built = 0;
+  for (const ParameterInfo& p : DescribeParameters()) {
+    if (p.key.rfind("dem.", 0) != 0 || std::isnan(p.min)) continue;
+    for (const double v : {p.min, p.max}) {
+      const std::string flag = p.key + "=" + Text(v);
+      Scenario s;
+      try {
+        s = LoadScenarioText("name: t\npass_model: dem\n", "t.yaml", ParseOverrides({flag}));
+      } catch (const ScenarioError& e) {
+        EXPECT_EQ(e.file(), "--set " + flag) << e.what();  // a cross-field check, located
+        continue;
+      }
+      EXPECT_NO_THROW(twin::MakeDemPassModel(s)) << flag;
+      ++built;
+    }
+  }
+  EXPECT_GT(built, 40);
+}
+
+}  // namespace
+}  // namespace sampleline::scenarios
