@@ -107,38 +107,24 @@ SamplingLine::Impl::Impl(const LineConfig& cfg, kernel::Simulator& simulator,
   ev_state_sample = sim.RegisterEventType("line.state_sample", 100);
 }
 
-// Fault times and durations are the schema's; the target is a cross-reference to the
-// line's feeders and belts, checked here once.
+// The scenario schema checks the faults (times, durations, counts, and that a target
+// names one of the line's feeders or belts: scenarios/validate.cc); here each target is
+// resolved once to the station's index, and anything else is an invariant violated.
 std::vector<SamplingLine::Impl::Fault> SamplingLine::Impl::ResolveFaults() const {
   std::vector<Fault> out;
   for (std::size_t i = 0; i < config.faults.size(); ++i) {
     const FaultConfig& f = config.faults[i];
-    const std::string where = "line configuration: faults[" + std::to_string(i) + "]";
-    auto require = [&](bool ok, const std::string& what) {
-      if (!ok) throw std::invalid_argument(where + what);
-    };
-    require(f.time_s >= 0.0, ".time must be >= 0");
+    const std::string where = "faults[" + std::to_string(i) + "]";
+    const bool timed = f.kind != FaultConfig::Kind::kSensorMiss;
+    Invariant(f.time_s >= 0.0 && (!timed || f.duration_s > 0.0) &&
+                  (f.kind != FaultConfig::Kind::kSensorMiss || f.count >= 1),
+              where + ": time >= 0, duration > 0 (trip, stop, stall), count >= 1 (sensor miss)");
     Fault r{f, -1};
     try {
-      switch (f.kind) {
-        case FaultConfig::Kind::kSensorMiss:
-          require(f.count >= 1, ".count must be >= 1");
-          break;
-        case FaultConfig::Kind::kFeederTrip:
-          require(f.duration_s > 0.0, ".duration must be > 0");
-          r.target = feed.feeders().Index(f.target);
-          break;
-        case FaultConfig::Kind::kBeltStop:
-          require(f.duration_s > 0.0, ".duration must be > 0");
-          r.target = belts.Index(f.target);
-          break;
-        case FaultConfig::Kind::kPrimaryStall:
-          require(f.duration_s > 0.0, ".duration must be > 0");
-          break;
-      }
+      if (f.kind == FaultConfig::Kind::kFeederTrip) r.target = feed.feeders().Index(f.target);
+      if (f.kind == FaultConfig::Kind::kBeltStop) r.target = belts.Index(f.target);
     } catch (const std::invalid_argument& e) {
-      if (std::string(e.what()).rfind(where, 0) == 0) throw;
-      throw std::invalid_argument(where + ".target: " + e.what());
+      Invariant(false, where + ".target: " + e.what());
     }
     out.push_back(r);
   }

@@ -55,7 +55,8 @@ class SamplingLine {
  public:
   /// Builds every station and registers its events and subsystems with `simulator`
   /// (seeded streams from simulator.random()). `pass_model` and `simulator` must outlive
-  /// the line. @throws std::invalid_argument on a bad configuration (naming the field).
+  /// the line. @throws std::logic_error on a configuration the scenario schema refuses
+  /// (a station's invariant, naming it); std::invalid_argument from a station model.
   SamplingLine(const LineConfig& config, kernel::Simulator& simulator, CutterPassModel& pass_model);
   ~SamplingLine();
   SamplingLine(const SamplingLine&) = delete;

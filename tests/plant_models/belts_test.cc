@@ -7,11 +7,9 @@
 
 #include <algorithm>
 
-#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/pile_shape.h"
-#include "plant_models/vezin_feed.h"
-#include "twin/kernel/simulator.h"
+#include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {
 namespace {
@@ -27,42 +25,27 @@ LineConfig Plain() {
   return c;
 }
 
-struct Station {
-  explicit Station(const LineConfig& c)
-      : config(c),
-        sim(1),
-        feed(static_cast<int>(c.material.classes.size())),
-        book(config, sim, feed),
-        belts(config, sim, book, feed) {
+struct Station : StationFixture {
+  explicit Station(const LineConfig& c) : StationFixture(c), belts(config, sim, book, vezin_feed) {
     belts.ConnectTail([this](int cycle) {
       tails.push_back(cycle);
-      feed.TakeUntil(sim.now());  // as the vezin would: resolve what has fallen
+      vezin_feed.TakeUntil(sim.now());  // as the vezin would: resolve what has fallen
     });
     belts.Start();
-    ev_test = sim.RegisterEventType("test.action");
   }
   MassBalance Balance() const {
-    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    MassBalance b = EmptyBalance();
     belts.AddTo(b);
     return b;
   }
-  LineConfig config;
-  kernel::Simulator sim;
-  VezinFeed feed;
-  CycleBook book;
   Belts belts;
   std::vector<int> tails;
-  kernel::EventTypeId ev_test{};
 };
 
 // The primary increment of the original settings, Q A / V = 2.2531 kg, in the feed's
 // proportions.
-PerClass Increment(const LineConfig& c) {
-  PerClass kg;
-  for (const auto& k : c.material.classes) {
-    kg.push_back(c.feed.total_rate_kg_per_s * 0.05 / 0.45 * k.mass_fraction);
-  }
-  return kg;
+PerClass Increment(const Station& s) {
+  return s.InFeedProportions(s.config.feed.total_rate_kg_per_s * 0.05 / 0.45);
 }
 
 // Where the burden's front starts: ShapeBurden (pile_shape_test.cc checks it) puts it
@@ -81,7 +64,7 @@ TEST(Belts, ABurdenReachesTheVezinFeedOnTimeAndWhole) {
   // leaves belt 2 in 0.316 / 0.03 = 10.5 s (the stretch cancels). All of it goes into the
   // feed (round-off), none of it stays on the belts.
   Station s{Plain()};
-  const PerClass kg = Increment(s.config);
+  const PerClass kg = Increment(s);
   s.sim.Schedule(Seconds(0), s.ev_test, [&] { s.belts.Lay(0, kg); });
   s.sim.RunUntil(Seconds(5));
   EXPECT_NEAR(Sum(s.Balance().belt_1_kg), Sum(kg), 1e-15);
@@ -93,7 +76,7 @@ TEST(Belts, ABurdenReachesTheVezinFeedOnTimeAndWhole) {
   EXPECT_NEAR(*r.pile_head_s, 119.5, 0.05);
   EXPECT_NEAR(*r.pile_tail_s - *r.pile_head_s, 10.5, 0.05);
   ASSERT_EQ(s.tails, std::vector<int>{0});
-  const PerClass delivered = s.feed.Delivered(s.sim.now());
+  const PerClass delivered = s.vezin_feed.Delivered(s.sim.now());
   for (std::size_t j = 0; j < kg.size(); ++j) EXPECT_NEAR(delivered[j], kg[j], 1e-12 * Sum(kg));
   const MassBalance b = s.Balance();
   EXPECT_EQ(Sum(b.belt_1_kg) + Sum(b.belt_2_kg) + Sum(b.in_flight_kg), 0.0);
@@ -107,7 +90,7 @@ TEST(Belts, AStoppedBeltDelaysTheBurdenByTheStop) {
   // Belt 1 stops at 5 s for 30 s (the burden stands), belt 2 at 122 s for 10 s (mid
   // discharge: the feed pauses): head 30 s and tail 40 s later than without stops.
   Station plain{Plain()};
-  const PerClass kg = Increment(plain.config);
+  const PerClass kg = Increment(plain);
   plain.sim.Schedule(Seconds(0), plain.ev_test, [&] { plain.belts.Lay(0, kg); });
   plain.sim.RunUntil(Seconds(300));
 
@@ -126,7 +109,7 @@ TEST(Belts, AStoppedBeltDelaysTheBurdenByTheStop) {
   const CycleRecord& p = plain.book.at(0);
   EXPECT_NEAR(*r.pile_head_s - *p.pile_head_s, 30.0, 2e-6);
   EXPECT_NEAR(*r.pile_tail_s - *p.pile_tail_s, 40.0, 2e-6);
-  const PerClass delivered = s.feed.Delivered(s.sim.now());
+  const PerClass delivered = s.vezin_feed.Delivered(s.sim.now());
   for (std::size_t j = 0; j < kg.size(); ++j) EXPECT_NEAR(delivered[j], kg[j], 1e-12 * Sum(kg));
   std::vector<std::string> rules;
   for (const auto& a : s.book.alarms()) rules.push_back(a.rule);
@@ -139,8 +122,7 @@ TEST(Belts, NothingLaidIsNoBurden) {
   // Both feeders off: an empty increment puts nothing on the belt and ends the cycle's
   // burden at once.
   Station s{Plain()};
-  s.sim.Schedule(Seconds(0), s.ev_test,
-                 [&] { s.belts.Lay(0, PerClass(s.config.material.classes.size(), 0.0)); });
+  s.sim.Schedule(Seconds(0), s.ev_test, [&] { s.belts.Lay(0, PerClass(s.classes(), 0.0)); });
   s.sim.RunUntil(Seconds(200));
   EXPECT_TRUE(s.tails.empty());
   EXPECT_FALSE(s.book.at(0).pile_head_s.has_value());

@@ -4,47 +4,27 @@
 
 #include <gtest/gtest.h>
 
-#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/reject_return.h"
-#include "plant_models/vezin_feed.h"
-#include "twin/kernel/simulator.h"
+#include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {
 namespace {
 
 using kernel::Seconds;
 
-struct Station {
+struct Station : StationFixture {
   explicit Station(const LineConfig& c)
-      : config(c),
-        sim(1),
-        feed(static_cast<int>(c.material.classes.size())),
-        book(config, sim, feed),
-        rejects(config, sim, book),
-        collector(config, book, rejects) {
-    ev = sim.RegisterEventType("test.action");
-  }
+      : StationFixture(c), rejects(config, sim, book), collector(config, book, rejects) {}
   MassBalance Balance() const {
-    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    MassBalance b = EmptyBalance();
     collector.AddTo(b);
     rejects.AddTo(b);
     return b;
   }
-  LineConfig config;
-  kernel::Simulator sim;
-  VezinFeed feed;
-  CycleBook book;
   RejectReturn rejects;
   Collector collector;
-  kernel::EventTypeId ev{};
 };
-
-PerClass Kg(const LineConfig& c, double total) {
-  PerClass kg;
-  for (const auto& k : c.material.classes) kg.push_back(total * k.mass_fraction);
-  return kg;
-}
 
 TEST(Collector, KeepsUpToItsCapacityAndOverflowsTheRestToTheRejects) {
   // Capacity 1 kg; 0.6 kg then 0.6 kg: 1.0 kg kept, 0.2 kg overflow (in the proportions
@@ -53,8 +33,8 @@ TEST(Collector, KeepsUpToItsCapacityAndOverflowsTheRestToTheRejects) {
   c.cycles = 1;
   c.collector.capacity_kg = 1.0;
   Station s{c};
-  s.sim.Schedule(Seconds(1), s.ev, [&] { s.collector.Add(0, Kg(c, 0.6)); });
-  s.sim.Schedule(Seconds(2), s.ev, [&] { s.collector.Add(0, Kg(c, 0.6)); });
+  s.sim.Schedule(Seconds(1), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(2), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
   s.sim.RunUntil(Seconds(3));
   EXPECT_NEAR(Sum(s.collector.sample_kg()), 1.0, 1e-15);
   EXPECT_NEAR(Sum(s.book.at(0).overflow_kg), 0.2, 1e-15);
@@ -71,7 +51,7 @@ TEST(RejectReturn, RejectsReachTheMillFeedAfterTheTransit) {
   LineConfig c;
   c.cycles = 1;
   Station s{c};
-  s.sim.Schedule(Seconds(10), s.ev, [&] { s.rejects.Add(0, Kg(c, 3.0)); });
+  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.rejects.Add(0, s.InFeedProportions(3.0)); });
   s.sim.RunUntil(kernel::Micros(69'999'999));
   EXPECT_NEAR(Sum(s.Balance().reject_kg), 3.0, 1e-15);
   EXPECT_EQ(Sum(s.Balance().reject_returned_kg), 0.0);

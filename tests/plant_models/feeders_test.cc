@@ -5,10 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
-#include "plant_models/vezin_feed.h"
-#include "twin/kernel/simulator.h"
+#include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {
 namespace {
@@ -37,22 +35,13 @@ class FractionCut final : public StreamCut {
   kernel::SimTime last_;
 };
 
-struct Station {
-  explicit Station(const LineConfig& c)
-      : config(c),
-        sim(1),
-        vezin_feed(static_cast<int>(c.material.classes.size())),
-        book(config, sim, vezin_feed),
-        feed(config, sim, book) {}
+struct Station : StationFixture {
+  explicit Station(const LineConfig& c) : StationFixture(c), feed(config, sim, book) {}
   MassBalance Balance() const {
-    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    MassBalance b = EmptyBalance();
     feed.AddTo(b);
     return b;
   }
-  LineConfig config;
-  kernel::Simulator sim;
-  VezinFeed vezin_feed;
-  CycleBook book;
   FeedStation feed;
 };
 
@@ -94,10 +83,8 @@ TEST(FeedStation, ATrippedFeederStopsItsShare) {
   Station s{LineConfig{}};
   s.feed.Start();
   const int f1 = s.feed.feeders().Index("feeder_1");
-  s.sim.Schedule(Seconds(10), s.sim.RegisterEventType("test.trip"),
-                 [&] { s.feed.SetTripped(f1, true); });
-  s.sim.Schedule(Seconds(30), s.sim.RegisterEventType("test.restart"),
-                 [&] { s.feed.SetTripped(f1, false); });
+  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.feed.SetTripped(f1, true); });
+  s.sim.Schedule(Seconds(30), s.ev_test, [&] { s.feed.SetTripped(f1, false); });
   s.sim.RunUntil(Seconds(100));
   const double q = s.config.feed.total_rate_kg_per_s;
   EXPECT_NEAR(Sum(s.Balance().fed_kg), 90.0 * q, 1e-9 * q * 100.0);

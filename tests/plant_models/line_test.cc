@@ -27,37 +27,11 @@ LineResults OneCut(LineConfig config) {
   return RunLine(config, model);
 }
 
-// The primary increment, independent of CVODE: the trapezoidal profile in closed form, and the
-// increment Q / W * integral of overlap(u(t)) dt by midpoint quadrature (step 1e-5 s).
-double AnalyticIncrementKg(const LineConfig& c) {
-  const double v = c.primary.speed_m_per_s, a = c.primary.acceleration_m_per_s2;
-  const double d = c.primary.deceleration_m_per_s2;
-  const double clear = c.primary.park_clearance_m, w = c.feed.stream_width_m;
-  const double ap = c.primary.aperture_m;
-  const double travel = 2.0 * clear + w + ap;
-  const double t1 = v / a, s1 = 0.5 * v * t1;    // end of the ramp up
-  const double s2 = travel - v * v / (2.0 * d);  // start of braking
-  const double t2 = t1 + (s2 - s1) / v, t3 = t2 + v / d;
-  auto position = [&](double t) {
-    if (t < t1) return 0.5 * a * t * t;
-    if (t < t2) return s1 + v * (t - t1);
-    const double u = std::min(t, t3) - t2;
-    return s2 + v * u - 0.5 * d * u * u;
-  };
-  const double dt = 1e-5;
-  double c_s = 0.0;
-  for (double t = 0.5 * dt; t < t3; t += dt) {
-    const double lead = position(t) - clear;
-    c_s += std::max(0.0, std::min(lead, w) - std::max(lead - ap, 0.0)) / w * dt;
-  }
-  return c.feed.total_rate_kg_per_s * c_s;
-}
-
 TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
   // Park clearance 2 cm: the cutter meets the stream after 2 cm of its 6.75 cm ramp, at
   // sqrt(2 * 1.5 * 0.02) = 0.245 m/s, and brakes before its trailing edge is out. The
-  // slow edges linger in the stream: the increment is not Q A / V but the integral of
-  // the real motion (computed independently above), and every check says so.
+  // slow edges linger in the stream: the increment is not Q A / V (the station's test,
+  // primary_cutter_test.cc, checks it against the real motion), and every check says so.
   LineConfig config;
   config.primary.park_clearance_m = 0.02;
   const LineResults r = OneCut(config);
@@ -65,9 +39,7 @@ TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
   EXPECT_FALSE(cut.constant_speed);
   EXPECT_NEAR(cut.speed_enter_m_per_s, std::sqrt(2.0 * 1.5 * 0.02), 1e-6);
   const double textbook = config.feed.total_rate_kg_per_s * 0.05 / 0.45;
-  const double real = AnalyticIncrementKg(config);
-  EXPECT_NEAR(Sum(cut.increment_kg), real, 2e-4 * real);
-  EXPECT_GT(std::abs(real - textbook) / textbook, 0.01);  // a bias worth reporting
+  EXPECT_GT(std::abs(Sum(cut.increment_kg) - textbook) / textbook, 0.01);  // a bias worth reporting
   auto has_fail = [](const std::vector<CheckResult>& checks, const std::string& rule) {
     return std::any_of(checks.begin(), checks.end(), [&](const CheckResult& c) {
       return c.rule == rule && c.verdict == Verdict::kFail;
@@ -317,16 +289,19 @@ TEST(SamplingLine, RejectsBadConfiguration) {
   kernel::Simulator sim(1);
   GeometricPassModel model;
   LineConfig c;
-  // A range the scenario schema refuses is an invariant here (logic_error); a fault
-  // naming a feeder or belt the line does not have is a bad input (invalid_argument).
+  // The scenario schema refuses these with a located message (scenarios/); built in code
+  // and handed to the line, each is an invariant violated (logic_error), never a run.
   c.belts.belt_2.speed_m_per_s = 0.0;
   EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
   c = LineConfig{};
   c.faults.push_back({FaultConfig::Kind::kFeederTrip, 10.0, 5.0, "feeder_9", 1});
-  EXPECT_THROW(SamplingLine(c, sim, model), std::invalid_argument);
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
   c = LineConfig{};
   c.faults.push_back({FaultConfig::Kind::kBeltStop, 10.0, 5.0, "conveyor_x", 1});
-  EXPECT_THROW(SamplingLine(c, sim, model), std::invalid_argument);
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
+  c = LineConfig{};
+  c.faults.push_back({FaultConfig::Kind::kPrimaryStall, 10.0, 0.0, "", 1});
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
 }
 
 }  // namespace

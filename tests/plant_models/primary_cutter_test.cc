@@ -9,12 +9,10 @@
 #include <cmath>
 #include <optional>
 
-#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/feeders.h"
 #include "plant_models/per_class.h"
-#include "plant_models/vezin_feed.h"
-#include "twin/kernel/simulator.h"
+#include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {
 namespace {
@@ -28,14 +26,9 @@ struct Discharged {
 };
 
 // The feed station and the cutter, wired as the line wires them; the discharge is caught.
-struct Station {
+struct Station : StationFixture {
   explicit Station(const LineConfig& c)
-      : config(c),
-        sim(1),
-        vezin_feed(static_cast<int>(c.material.classes.size())),
-        book(config, sim, vezin_feed),
-        feed(config, sim, book),
-        cutter(config, sim, book, feed) {
+      : StationFixture(c), feed(config, sim, book), cutter(config, sim, book, feed) {
     feed.Connect(&cutter);
     cutter.ConnectDischarge([this](int cycle, const PerClass& kg) {
       discharged.push_back({cycle, kg, sim.now()});
@@ -44,16 +37,12 @@ struct Station {
   }
   /// fed - mill - cutter - discharged, relative to fed (round-off only).
   double Residual() const {
-    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    MassBalance b = EmptyBalance();
     feed.AddTo(b);
     cutter.AddTo(b);
     for (const auto& d : discharged) AddTo(b.belt_1_kg, d.kg);
     return b.MaxRelativeResidual();
   }
-  LineConfig config;
-  kernel::Simulator sim;
-  VezinFeed vezin_feed;
-  CycleBook book;
   FeedStation feed;
   PrimaryCutter cutter;
   std::vector<Discharged> discharged;

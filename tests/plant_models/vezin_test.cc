@@ -7,10 +7,9 @@
 #include <vector>
 
 #include "plant_models/collector.h"
-#include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/reject_return.h"
-#include "plant_models/vezin_feed.h"
+#include "tests/plant_models/station_fixture.h"
 #include "twin/kernel/simulator.h"
 
 namespace sampleline::plant {
@@ -125,35 +124,25 @@ class KeepFraction final : public CutterPassModel {
   double fraction_;
 };
 
-struct VezinStation {
+struct VezinStation : StationFixture {
   explicit VezinStation(const LineConfig& c)
-      : config(c),
-        sim(1),
-        feed(static_cast<int>(c.material.classes.size())),
-        book(config, sim, feed),
+      : StationFixture(c),
         rejects(config, sim, book),
         collector(config, book, rejects),
-        vezin(config, sim, book, feed, model, collector, rejects) {
-    ev_test = sim.RegisterEventType("test.action");
-  }
+        vezin(config, sim, book, vezin_feed, model, collector, rejects) {}
   // Residual of fed = sample + reject + in flight, relative.
   double Residual() const {
-    MassBalance b = MassBalance::Empty(sim.now(), config.material.classes.size());
+    MassBalance b = EmptyBalance();
     vezin.AddTo(b);
     collector.AddTo(b);
     rejects.AddTo(b);
-    b.fed_kg = feed.Delivered(sim.now());
+    b.fed_kg = vezin_feed.Delivered(sim.now());
     return b.MaxRelativeResidual();
   }
-  LineConfig config;
-  kernel::Simulator sim;
-  VezinFeed feed;
-  CycleBook book;
   KeepFraction model{0.5};
   RejectReturn rejects;
   Collector collector;
   Vezin vezin;
-  kernel::EventTypeId ev_test{};
 };
 
 std::vector<std::string> Rules(const CycleBook& book) {
@@ -171,10 +160,9 @@ TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
   LineConfig c;
   c.cycles = 1;
   VezinStation s{c};
-  PerClass flow;
-  for (const auto& k : c.material.classes) flow.push_back(0.1 * k.mass_fraction);
-  s.sim.Schedule(Seconds(0), s.ev_test, [&] { s.feed.Open(0, s.sim.now(), 0, flow); });
-  s.sim.Schedule(Seconds(100), s.ev_test, [&] { s.feed.Close(0, s.sim.now()); });
+  const PerClass flow = s.InFeedProportions(0.1);
+  s.sim.Schedule(Seconds(0), s.ev_test, [&] { s.vezin_feed.Open(0, s.sim.now(), 0, flow); });
+  s.sim.Schedule(Seconds(100), s.ev_test, [&] { s.vezin_feed.Close(0, s.sim.now()); });
   s.vezin.ScheduleStart(Seconds(1), 0);
   s.sim.RunUntil(Seconds(60));
   EXPECT_FALSE(s.vezin.parked());
