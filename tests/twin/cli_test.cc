@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -201,6 +202,112 @@ TEST(Cli, SweepKilledMidwayAndResumedMatchesAnUninterruptedRun) {
   sa << a.rdbuf();
   sb << b.rdbuf();
   EXPECT_EQ(sa.str(), sb.str());
+}
+
+// Issue 17 item 8: files that `validate` accepted and `run` then rejected (without a
+// location), or that crashed with exit 3. validate, run and check-timing must give the
+// same one located line and exit 2.
+TEST(Cli, ValidateRunAndCheckTimingRejectTheSameFilesWithTheSameLine) {
+  const fs::path dir = TempDir("same_errors");
+  std::string classes = "name: t\nmaterial:\n  top_size_mm: 200\n  classes:\n";
+  for (int i = 0; i < 128; ++i) {
+    // 128 classes summing to 100 %: 0.8 + 127 x 0.78125.
+    classes.append("    - {size_mm: ").append(std::to_string(i + 1));
+    classes.append(", mass_fraction_pct: ").append(i == 0 ? "0.8" : "0.78125").append("}\n");
+  }
+  const std::vector<std::pair<std::string, std::string>> files = {
+      {"dem_thread.yaml", "name: t\ndem: {thread: 2}\n"},
+      {"complex_key.yaml", "name: t\n? [a, b]\n: 1\n"},
+      {"bad_utf8.yaml", "name: bad\xffname\n"},
+      {"absolute_name.yaml", "name: /tmp/escape\n"},
+      {"dotdot_name.yaml", "name: ../../escape\n"},
+      {"empty_name.yaml", "name: ''\n"},
+      {"duplicate.yaml", "name: t\nseed: 1\nseed: 2\n"},
+      {"null.yaml", "name: t\nvezin: {aperture_mm: ~}\n"},
+      {"seed_float.yaml", "name: t\nseed: 1e3\n"},
+      {"tiny.yaml", "name: t\nstate_sample_period_s: 1e-300\n"},
+      {"underflow.yaml", "name: t\nvezin: {aperture_mm: 1e-400}\n"},
+      {"fault_late.yaml", "name: t\nfaults: [{kind: sensor_miss, time_s: 5000}]\n"},
+      {"fault_zero.yaml",
+       "name: t\nfaults: [{kind: belt_stop, time_s: 30, duration_s: 0, target: sample_belt_1}]\n"},
+      {"drift.yaml", "name: t\nfeed: {composition_drift_pct: 55}\n"},
+      {"aperture.yaml", "name: t\nvezin: {aperture_mm: 1000}\n"},
+      {"repose.yaml", "name: t\nmaterial: {repose_angle_deg: 90}\n"},
+      {"delay.yaml", "name: t\nprimary: {cut_interval_s: 100}\n"},
+      {"not_modelled.yaml", "name: t\nvezin: {inclination_deg: 70}\n"},
+      {"classes.yaml", classes},
+  };
+  for (const auto& [name, text] : files) {
+    std::ofstream(dir / name, std::ios::binary) << text;
+    const Outcome v = RunProgram("validate " + name, dir);
+    EXPECT_EQ(v.status, 2) << name << ": " << v.out << v.err;
+    EXPECT_EQ(std::count(v.err.begin(), v.err.end(), '\n'), 1) << name << ": " << v.err;
+    // FILE:LINE:COL (every one of these has a position in the file).
+    EXPECT_EQ(v.err.rfind("error: " + name + ":", 0), 0u) << v.err;
+    EXPECT_TRUE(std::isdigit(static_cast<unsigned char>(v.err[7 + name.size() + 1]))) << v.err;
+    const Outcome r = RunProgram("run " + name + " --out out", dir);
+    EXPECT_EQ(r.status, 2) << name;
+    EXPECT_EQ(r.err, v.err) << name;
+    const Outcome c = RunProgram("check-timing " + name, dir);
+    EXPECT_EQ(c.status, 2) << name;
+    EXPECT_EQ(c.err, v.err) << name;
+  }
+  // Nothing was written outside (or into) --out by a rejected name.
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  EXPECT_FALSE(fs::exists("/tmp/escape"));
+}
+
+TEST(Cli, SetOverlaysTheFileAndErrorsNameTheFlag) {
+  const fs::path dir = TempDir("set");
+  std::string preset = "'";
+  preset.append((Repo() / "scenarios/cds_original.yaml").string()).append("'");
+  const Outcome bad = RunProgram("run " + preset + " --set vezin.aperture_mm=abc", dir);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err,
+            "error: --set vezin.aperture_mm=abc: expected a number (value abc; allowed: a number "
+            ">= 1 and <= 1000 (mm))\n");
+  // A cross-field error caused by the flag blames the flag.
+  const Outcome cross = RunProgram("check-timing " + preset + " --set vezin.delay_s=700", dir);
+  EXPECT_EQ(cross.status, 2);
+  EXPECT_EQ(cross.err.rfind("error: --set vezin.delay_s=700: the vezin delay is not shorter", 0),
+            0u)
+      << cross.err;
+  const Outcome sweep = RunProgram(
+      "sweep '" + (Repo() / "scenarios/study/ci_small.yaml").string() + "' --set nope=1", dir);
+  EXPECT_EQ(sweep.status, 2);
+  EXPECT_EQ(sweep.err.rfind("error: --set nope=1: unknown key", 0), 0u) << sweep.err;
+  // Applied: a what-if run under its own name, with the overridden aperture.
+  const Outcome ok = RunProgram("run " + preset +
+                                    " --set name=what_if --set vezin.aperture_mm=45 "
+                                    "--replicates 1 --out out",
+                                dir);
+  ASSERT_EQ(ok.status, 0) << ok.err;
+  std::ifstream f(dir / "out/what_if/results.json");
+  ASSERT_TRUE(f.good());
+  EXPECT_EQ(nlohmann::json::parse(f)["scenario"], "what_if");
+  // --cycles is checked like the file's cycles: a fault after the last cycle is an error.
+  std::ofstream(dir / "fault.yaml") << "name: f\ncycles: 3\nfaults: [{kind: sensor_miss, time_s: "
+                                       "1500}]\n";
+  EXPECT_EQ(RunProgram("validate fault.yaml", dir).status, 0);
+  const Outcome fewer = RunProgram("run fault.yaml --cycles 1 --out out", dir);
+  EXPECT_EQ(fewer.status, 2);
+  EXPECT_NE(fewer.err.find("fault.yaml:3:38: faults[0].time_s: is after the run's last cycle"),
+            std::string::npos)
+      << fewer.err;
+}
+
+TEST(Cli, SweepFilesAreStrictAtValidate) {
+  const fs::path dir = TempDir("sweep_strict");
+  std::ofstream(dir / "base.yaml") << "name: base\n";
+  for (const std::string seed : {"-1", "12abc", "0x10"}) {
+    std::ofstream(dir / "s.yaml") << "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\n"
+                                     "values: [30]\nseed: "
+                                  << seed << "\n";
+    const Outcome o = RunProgram("validate s.yaml", dir);
+    EXPECT_EQ(o.status, 2) << seed;
+    EXPECT_EQ(o.err.rfind("error: s.yaml:5:7: seed: expected a whole number", 0), 0u) << o.err;
+    EXPECT_EQ(RunProgram("sweep s.yaml --out out", dir).err, o.err);
+  }
 }
 
 }  // namespace
