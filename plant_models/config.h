@@ -28,6 +28,8 @@ struct MaterialConfig {
       {0.0025, 0.25}, {0.0063, 0.25}, {0.0100, 0.30}, {0.0133, 0.15}, {0.0150, 0.05}};
   double particle_density_kg_per_m3 = 2830.0;
   double bulk_density_kg_per_m3 = 1700.0;
+  // Not scenario keys: no station or pass model reads them yet (a key that changes nothing
+  // would mislead; scenarios/ rejects material.moisture_pct and drawdown_angle_deg).
   double moisture_fraction = 0.023;  // wet basis
   double internal_friction_angle_rad = DegToRad(59.0);
   double repose_angle_rad = DegToRad(29.0);
@@ -132,6 +134,7 @@ struct SampleBeltsConfig {
 struct VezinConfig {
   double aperture_m = 0.060;
   double edge_angle_rad = DegToRad(70.0);
+  // Not a scenario key: neither pass model reads CutterGeometry::inclination_rad yet.
   double inclination_rad = DegToRad(70.0);
   double cutter_speed_m_per_s = 0.45;  // at the cutting radius
   /// Cutting radius (derived: a 10 % radial sector whose arc at this radius is the

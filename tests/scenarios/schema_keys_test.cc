@@ -94,7 +94,7 @@ Fields Consumed(const Scenario& s) {
   f["rules.increments"] = r.min_increments;                         // checks.cc
   f["geometric.edge_rebound"] = s.geometric.edge_rebound_fraction;  // geometric_pass.cc
   // The particle stage reads dem::DemConfig (bullet_pass_model.cc, particle_world.cc,
-  // contact_law.cc, cutter.cc), built from the scenario by twin/dem_factory.
+  // dem contact law, cutter.cc), built from the scenario by twin/dem_factory.
   const dem::DemConfig d = twin::MakeDemConfig(s.dem);
   f["dem.threads"] = d.threads;                      // task_scheduler.cc
   f["dem.time_step"] = d.time_step_s;                // particle_world.cc
@@ -108,20 +108,20 @@ Fields Consumed(const Scenario& s) {
   f["dem.rest_speed"] = d.rest_speed_m_per_s;        // bullet_pass_model.cc
   f["dem.rest_steps"] = d.rest_steps;                // bullet_pass_model.cc
   const auto& dm = d.material;
-  f["dem.young_particle"] = dm.young_particle_pa;              // contact_law.cc (soft contacts)
-  f["dem.young_boundary"] = dm.young_boundary_pa;              // contact_law.cc (soft contacts)
-  f["dem.poisson"] = dm.poisson_ratio;                         // contact_law.cc (soft contacts)
-  f["dem.restitution"] = dm.restitution;                       // contact_law.cc
-  f["dem.rolling"] = dm.rolling_friction;                      // contact_law.cc
-  f["dem.friction_belt"] = dm.friction_particle_belt;          // contact_law.cc
-  f["dem.friction_sampler"] = dm.friction_particle_sampler;    // contact_law.cc
-  f["dem.friction_particle"] = dm.friction_particle_particle;  // contact_law.cc
-  f["dem.adhesion_distance"] = dm.adhesion_distance_m;         // contact_law.cc, particle_world.cc
-  f["dem.adhesion_fraction"] = dm.adhesion_fraction;           // contact_law.cc
-  f["dem.restitution_scale"] = d.knobs.restitution_scale;      // contact_law.cc
-  f["dem.rolling_scale"] = d.knobs.rolling_scale;              // contact_law.cc
-  f["dem.soft_contacts"] = d.knobs.soft_contacts;              // contact_law.cc
-  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;  // contact_law.cc
+  f["dem.young_particle"] = dm.young_particle_pa;              // dem contact law (soft contacts)
+  f["dem.young_boundary"] = dm.young_boundary_pa;              // dem contact law (soft contacts)
+  f["dem.poisson"] = dm.poisson_ratio;                         // dem contact law (soft contacts)
+  f["dem.restitution"] = dm.restitution;                       // dem contact law
+  f["dem.rolling"] = dm.rolling_friction;                      // dem contact law
+  f["dem.friction_belt"] = dm.friction_particle_belt;          // dem contact law
+  f["dem.friction_sampler"] = dm.friction_particle_sampler;    // dem contact law
+  f["dem.friction_particle"] = dm.friction_particle_particle;  // dem contact law
+  f["dem.adhesion_distance"] = dm.adhesion_distance_m;         // dem contact law, particle_world.cc
+  f["dem.adhesion_fraction"] = dm.adhesion_fraction;           // dem contact law
+  f["dem.restitution_scale"] = d.knobs.restitution_scale;      // dem contact law
+  f["dem.rolling_scale"] = d.knobs.rolling_scale;              // dem contact law
+  f["dem.soft_contacts"] = d.knobs.soft_contacts;              // dem contact law
+  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;  // dem contact law
   return f;
 }
 
