@@ -28,6 +28,15 @@ void RequireItem(const Context& ctx, const YAML::Node& item, const std::string& 
   }
 }
 
+// Percentages of a whole: they must add up to 100 (to rounding of the written figures).
+void RequireHundred(const Context& ctx, const YAML::Node& node, const std::string& key, double sum,
+                    const std::string& what, const std::string& short_what) {
+  if (std::fabs(sum - 100.0) > 1e-6) {
+    ctx.Fail(node, key, FormatNumber(sum) + " %", what + " do not add up to 100 %",
+             short_what + " summing to 100");
+  }
+}
+
 }  // namespace
 
 void ParseClasses(const Context& ctx, const YAML::Node& node, Scenario& sc) {
@@ -49,10 +58,7 @@ void ParseClasses(const Context& ctx, const YAML::Node& node, Scenario& sc) {
     classes.push_back({size * kMm, frac * kPct});
     sum += frac;
   }
-  if (std::fabs(sum - 100.0) > 1e-6) {
-    ctx.Fail(node, key, FormatNumber(sum) + " %", "mass fractions do not add up to 100 %",
-             "fractions summing to 100");
-  }
+  RequireHundred(ctx, node, key, sum, "mass fractions", "fractions");
   sc.line.material.classes = std::move(classes);
   sc.where[key] = ctx.At(node);
 }
@@ -79,10 +85,7 @@ void ParseFeeders(const Context& ctx, const YAML::Node& node, Scenario& sc) {
     feeders.push_back({name.Scalar(), share * kPct});
     sum += share;
   }
-  if (std::fabs(sum - 100.0) > 1e-6) {
-    ctx.Fail(node, key, FormatNumber(sum) + " %", "feeder shares do not add up to 100 %",
-             "shares summing to 100");
-  }
+  RequireHundred(ctx, node, key, sum, "feeder shares", "shares");
   sc.line.feed.feeders = std::move(feeders);
   sc.where[key] = ctx.At(node);
 }

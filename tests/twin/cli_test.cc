@@ -310,4 +310,17 @@ TEST(Cli, SweepFilesAreStrictAtValidate) {
   }
 }
 
+// docs/scenarios.md lists every parameter as `describe` prints it: the docs cannot drift
+// from the schema.
+TEST(Cli, ScenarioDocsHoldTheDescribeOutput) {
+  const fs::path dir = TempDir("describe");
+  const Outcome o = RunProgram("describe", dir);
+  ASSERT_EQ(o.status, 0);
+  std::ifstream f(Repo() / "docs/scenarios.md");
+  std::stringstream doc;
+  doc << f.rdbuf();
+  EXPECT_NE(doc.str().find(o.out), std::string::npos)
+      << "docs/scenarios.md is out of date: paste `sampleline describe` into it";
+}
+
 }  // namespace
