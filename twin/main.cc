@@ -47,24 +47,27 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
 // The `--set` flags, then the run's own flags that the cross-field checks depend on, as
 // overrides: validated exactly like the file.
 std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
-                                           const std::string& pass_model) {
+                                           const std::string& pass_model,
+                                           const std::optional<std::string>& seed = {}) {
   std::vector<scenarios::Override> o = scenarios::ParseOverrides(sets);
+  if (seed) o.push_back({"seed", *seed, "--seed " + *seed});
   if (cycles > 0)
     o.push_back({"cycles", std::to_string(cycles), "--cycles " + std::to_string(cycles)});
   if (!pass_model.empty()) o.push_back({"pass_model", pass_model, "--pass-model " + pass_model});
   return o;
 }
 
-int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
+int Run(const std::string& file, int replicates, const std::optional<std::string>& seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
         const std::string& lcm_url, const std::string& prefix, double lcm_rate,
         const std::vector<std::string>& sets) {
-  const scenarios::Scenario sc = scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model));
+  const scenarios::Scenario sc =
+      scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model, seed));
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   std::filesystem::create_directories(dir);
   twin::TwinOptions options;
   options.replicates = replicates;
-  options.seed = seed;
+  // --seed is the scenario's seed (an override, checked strictly like the file's).
   options.pass_model = pass_model;
   options.realtime_factor = realtime;
   options.cycles = cycles;
@@ -161,7 +164,7 @@ int main(int argc, char** argv) {
   std::string file, out_dir = "results", pass_model, lcm_url = DefaultLcmUrl(),
                     prefix = "SAMPLELINE_", log;
   int replicates = 0, cycles = 0, jobs = 1, port = 8080;
-  std::uint64_t seed_value = 0;
+  std::string seed_text;
   double realtime = 0.0, speed = 1.0;
   std::vector<std::string> sets;
   const std::string set_help =
@@ -172,7 +175,7 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
   run->add_option("--replicates", replicates, "Replicates (default: the scenario's)")
       ->check(CLI::Range(1, 1000));
-  auto* seed_opt = run->add_option("--seed", seed_value, "Base seed (default: the scenario's)");
+  auto* seed_opt = run->add_option("--seed", seed_text, "Base seed (default: the scenario's)");
   run->add_option("--out", out_dir, "Output folder (results/<name>/ below it)")
       ->capture_default_str();
   run->add_option("--pass-model", pass_model, "geometric or dem (default: the scenario's)")
@@ -219,6 +222,7 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", file, "Scenario or sweep file")
       ->required()
       ->check(CLI::ExistingFile);
+  validate->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
 
   app.add_subcommand("describe",
                      "List every scenario parameter with unit, default, range and meaning");
@@ -247,10 +251,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      std::optional<std::uint64_t> seed;
-      if (*seed_opt) seed = seed_value;
-      return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate, sets);
+      return Run(file, replicates, *seed_opt ? std::optional(seed_text) : std::nullopt, out_dir,
+                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets);
     }
     if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets);
     if (*check) {
@@ -263,10 +265,10 @@ int main(int argc, char** argv) {
     if (*validate) {
       // A sweep file has a base or an include; anything else is a scenario.
       if (scenarios::IsSweepFile(file)) {
-        const auto specs = scenarios::LoadSweeps(file);
+        const auto specs = scenarios::LoadSweeps(file, scenarios::ParseOverrides(sets));
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
-        const auto sc = scenarios::LoadScenario(file);
+        const auto sc = scenarios::LoadScenario(file, scenarios::ParseOverrides(sets));
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
       return kOk;

@@ -285,6 +285,14 @@ TEST(Cli, SetOverlaysTheFileAndErrorsNameTheFlag) {
   std::ifstream f(dir / "out/what_if/results.json");
   ASSERT_TRUE(f.good());
   EXPECT_EQ(nlohmann::json::parse(f)["scenario"], "what_if");
+  // --seed is read as strictly as the file's seed (it wrapped -1 to 2^64-1).
+  const Outcome seed = RunProgram("run " + preset + " --seed -1 --out out", dir);
+  EXPECT_EQ(seed.status, 2);
+  EXPECT_EQ(
+      seed.err.rfind("error: --seed -1: seed: expected a whole number (decimal digits only)", 0),
+      0u)
+      << seed.err;
+  EXPECT_EQ(RunProgram("validate " + preset + " --set vezin.aperture_mm=abc", dir).err, bad.err);
   // --cycles is checked like the file's cycles: a fault after the last cycle is an error.
   std::ofstream(dir / "fault.yaml") << "name: f\ncycles: 3\nfaults: [{kind: sensor_miss, time_s: "
                                        "1500}]\n";
