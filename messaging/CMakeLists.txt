@@ -49,17 +49,17 @@ add_library(sampleline_messaging
   rate_limited_bus.cc
   replay.cc
   timeline.cc
+  udpm_receiver.cc
+  wire_check.cc
   ${lcm_headers})
 add_dependencies(sampleline_messaging sampleline_lcm_cpp)
 target_include_directories(sampleline_messaging PUBLIC ${PROJECT_SOURCE_DIR})
 # SYSTEM: the generated code has old-style casts; our warnings must not apply to it.
 target_include_directories(sampleline_messaging SYSTEM PUBLIC ${lcm_gen_dir})
-# Of the plant, messaging uses only the event structs of plant_models/line_events.h (plain
-# data, no functions): their headers, not the library, so the bus builds and tests on its
-# own and the plant library is linked once, by whoever composes the two (the Twin).
-target_include_directories(sampleline_messaging
-  PUBLIC $<TARGET_PROPERTY:sampleline_plant_models,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(sampleline_messaging PUBLIC sampleline_kernel lcm::lcm Threads::Threads)
+# Of the plant, messaging uses the event structs of plant_models/line_events.h and their
+# names (plant::ToString: one spelling of a mode, severity or verdict, issue #11).
+target_link_libraries(sampleline_messaging PUBLIC sampleline_plant_models sampleline_kernel lcm::lcm
+                                                   Threads::Threads)
 sampleline_warnings(sampleline_messaging)
 
 # The Java classes in a jar, for lcm-spy (messaging/README.md has the launch command).

@@ -40,9 +40,9 @@ const char* ToString(MessageKind kind) {
     case MessageKind::kVezinCut:
       return "vezin_cut";
     case MessageKind::kIncrementResult:
-      return "increment_result";
+      return "increment";
     case MessageKind::kCycleSummary:
-      return "cycle_summary";
+      return "cycle";
     case MessageKind::kStationState:
       return "station_state";
     case MessageKind::kPileProfile:
@@ -50,7 +50,7 @@ const char* ToString(MessageKind kind) {
     case MessageKind::kAlarm:
       return "alarm";
     case MessageKind::kTwinStatus:
-      return "twin_status";
+      return "status";
   }
   return "unknown";
 }

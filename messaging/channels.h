@@ -25,7 +25,9 @@ enum class MessageKind {
 };
 inline constexpr int kMessageKindCount = 9;
 
-/// "primary_cut", "station_state", ... (for reports and counters).
+/// One name per kind, the same everywhere (reports, counters, the dashboard's event types,
+/// the Python reader): "primary_cut", "vezin_phase", "vezin_cut", "increment", "cycle",
+/// "station_state", "pile_profile", "alarm", "status".
 const char* ToString(MessageKind kind);
 
 /// Channel names under one prefix.

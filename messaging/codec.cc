@@ -101,50 +101,6 @@ const char* ToString(VezinPhase phase) {
   return "unknown";
 }
 
-const char* StationModeName(plant::StationMode mode) {
-  switch (mode) {
-    case plant::StationMode::kIdle:
-      return "idle";
-    case plant::StationMode::kAccelerating:
-      return "accelerating";
-    case plant::StationMode::kRunning:
-      return "running";
-    case plant::StationMode::kStopping:
-      return "stopping";
-    case plant::StationMode::kParked:
-      return "parked";
-    case plant::StationMode::kFault:
-      return "fault";
-  }
-  return "unknown";
-}
-
-const char* SeverityName(plant::Severity severity) {
-  switch (severity) {
-    case plant::Severity::kInfo:
-      return "info";
-    case plant::Severity::kWarning:
-      return "warning";
-    case plant::Severity::kAlarm:
-      return "alarm";
-    case plant::Severity::kCritical:
-      return "critical";
-  }
-  return "unknown";
-}
-
-const char* VerdictName(plant::Verdict verdict) {
-  switch (verdict) {
-    case plant::Verdict::kPass:
-      return "pass";
-    case plant::Verdict::kWarn:
-      return "warn";
-    case plant::Verdict::kFail:
-      return "fail";
-  }
-  return "unknown";
-}
-
 const char* ToString(DecodeError error) {
   switch (error) {
     case DecodeError::kNone:
@@ -256,7 +212,7 @@ lcmt::cycle_summary_t ToMessage(const plant::CycleSummaryEvent& e) {
     lcmt::check_result_t r{};
     r.rule = c.rule;
     r.verdict = static_cast<std::int8_t>(c.verdict);
-    r.verdict_name = VerdictName(c.verdict);
+    r.verdict_name = plant::ToString(c.verdict);
     r.text = c.text;
     r.cycle = c.cycle;
     r.n_figures = Count16(c.figures.size(), "check figures");
@@ -273,7 +229,7 @@ lcmt::station_state_t ToMessage(const plant::StationStateEvent& e) {
   m.position = e.position;
   m.speed = e.speed;
   m.mode = static_cast<std::int8_t>(e.mode);
-  m.mode_name = StationModeName(e.mode);
+  m.mode_name = plant::ToString(e.mode);
   return m;
 }
 
@@ -319,7 +275,7 @@ lcmt::alarm_t ToMessage(const plant::AlarmEvent& e) {
   m.utime = e.time.micros();
   m.rule = e.rule;
   m.severity = static_cast<std::int8_t>(e.severity);
-  m.severity_name = SeverityName(e.severity);
+  m.severity_name = plant::ToString(e.severity);
   m.text = e.text;
   m.n_figures = Count16(e.figures.size(), "alarm figures");
   m.figures = ToFigures(e.figures);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "messaging/wire_check.h"
 #include "plant_models/line_events.h"
 #include "sampleline_lcm/alarm_t.hpp"
 #include "sampleline_lcm/cycle_summary_t.hpp"
@@ -35,12 +36,6 @@ enum class VezinPhase : std::int8_t {
   kPark = lcmt::vezin_phase_t::PHASE_PARK,
 };
 const char* ToString(VezinPhase phase);
-
-// Names as the messages carry them ("running", "warning", "pass", ...). Own copies so that
-// messaging does not depend on the plant library's definitions.
-const char* StationModeName(plant::StationMode mode);
-const char* SeverityName(plant::Severity severity);
-const char* VerdictName(plant::Verdict verdict);
 
 // ---- Event -> message. @throws std::logic_error on an event that breaks its own
 // invariants (per-class arrays of different lengths, more than 127 classes or 32767
@@ -108,25 +103,36 @@ const char* ToString(DecodeError error);
 /// The fingerprint (type hash) a message starts with, big-endian; 0 if data is too short.
 std::int64_t Fingerprint(std::span<const std::uint8_t> data);
 
-/// Decodes `data` as `Message`. Never throws, whatever the bytes: lengths in a corrupt
-/// message are bounded by the int16/int8 count fields, and the generated decoder's
-/// exceptions on negative lengths are caught.
+/// Decodes `data` as `Message`. Never throws and never lets the generated decoder see a
+/// bad length, whatever the bytes: CheckWire (wire_check.h) walks the message first; a
+/// failure is kMalformed and `problem` (if given) says which field and value.
 template <class Message>
-DecodeError Decode(std::span<const std::uint8_t> data, Message* out) noexcept {
+DecodeError Decode(std::span<const std::uint8_t> data, Message* out,
+                   std::string* problem = nullptr) noexcept {
   if (data.size() < sizeof(std::int64_t)) return DecodeError::kTooShort;
   if (Fingerprint(data) != Message::getHash()) return DecodeError::kFingerprint;
   if (data.size() > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
     return DecodeError::kMalformed;
   }
-  const int size = static_cast<int>(data.size());
-  int used = -1;
   try {
-    used = out->decode(data.data(), 0, size);
-  } catch (...) {  // std::length_error / bad_alloc from a negative or absurd length
+    const WireCheck wire = CheckWire<Message>(data);
+    if (!wire.ok) {
+      if (problem != nullptr) *problem = wire.problem;
+      return DecodeError::kMalformed;
+    }
+    if (wire.bytes != data.size()) {
+      if (problem != nullptr) {
+        *problem = std::to_string(data.size() - wire.bytes) + " byte(s) after the message";
+      }
+      return DecodeError::kTrailingBytes;
+    }
+    const int size = static_cast<int>(data.size());
+    // The walk accepted every length; a failure here would be a walk out of step with the
+    // .lcm file (the round-trip tests catch that), still reported, never undefined.
+    if (out->decode(data.data(), 0, size) != size) return DecodeError::kMalformed;
+  } catch (...) {  // std::bad_alloc while building strings of an accepted message
     return DecodeError::kMalformed;
   }
-  if (used < 0) return DecodeError::kMalformed;
-  if (used != size) return DecodeError::kTrailingBytes;
   return DecodeError::kNone;
 }
 

@@ -7,33 +7,34 @@ namespace sampleline::messaging {
 namespace {
 
 template <class T>
-DecodeError DecodeAs(std::span<const std::uint8_t> data, Message* out) {
+DecodeError DecodeAs(std::span<const std::uint8_t> data, Message* out, std::string* problem) {
   T message{};
-  const DecodeError error = Decode(data, &message);
+  const DecodeError error = Decode(data, &message, problem);
   if (error == DecodeError::kNone) *out = std::move(message);
   return error;
 }
 
-DecodeError DecodeKind(MessageKind kind, std::span<const std::uint8_t> data, Message* out) {
+DecodeError DecodeKind(MessageKind kind, std::span<const std::uint8_t> data, Message* out,
+                       std::string* problem) {
   switch (kind) {
     case MessageKind::kPrimaryCut:
-      return DecodeAs<lcmt::primary_cut_t>(data, out);
+      return DecodeAs<lcmt::primary_cut_t>(data, out, problem);
     case MessageKind::kVezinPhase:
-      return DecodeAs<lcmt::vezin_phase_t>(data, out);
+      return DecodeAs<lcmt::vezin_phase_t>(data, out, problem);
     case MessageKind::kVezinCut:
-      return DecodeAs<lcmt::vezin_cut_t>(data, out);
+      return DecodeAs<lcmt::vezin_cut_t>(data, out, problem);
     case MessageKind::kIncrementResult:
-      return DecodeAs<lcmt::increment_result_t>(data, out);
+      return DecodeAs<lcmt::increment_result_t>(data, out, problem);
     case MessageKind::kCycleSummary:
-      return DecodeAs<lcmt::cycle_summary_t>(data, out);
+      return DecodeAs<lcmt::cycle_summary_t>(data, out, problem);
     case MessageKind::kStationState:
-      return DecodeAs<lcmt::station_state_t>(data, out);
+      return DecodeAs<lcmt::station_state_t>(data, out, problem);
     case MessageKind::kPileProfile:
-      return DecodeAs<lcmt::pile_profile_t>(data, out);
+      return DecodeAs<lcmt::pile_profile_t>(data, out, problem);
     case MessageKind::kAlarm:
-      return DecodeAs<lcmt::alarm_t>(data, out);
+      return DecodeAs<lcmt::alarm_t>(data, out, problem);
     case MessageKind::kTwinStatus:
-      return DecodeAs<lcmt::twin_status_t>(data, out);
+      return DecodeAs<lcmt::twin_status_t>(data, out, problem);
   }
   return DecodeError::kMalformed;
 }
@@ -61,7 +62,8 @@ std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
     return std::nullopt;
   }
   DecodedMessage out;
-  const DecodeError error = DecodeKind(*kind, data, &out.message);
+  std::string problem;
+  const DecodeError error = DecodeKind(*kind, data, &out.message, &problem);
   switch (error) {
     case DecodeError::kNone:
       break;
@@ -80,7 +82,8 @@ std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
   }
   if (error != DecodeError::kNone) {
     counters_.last_problem = std::string(ToString(error)) + " message (" +
-                             std::to_string(data.size()) + " bytes) on " + channel;
+                             std::to_string(data.size()) + " bytes) on " + channel +
+                             (problem.empty() ? "" : ": " + problem);
     return std::nullopt;
   }
   out.channel = channel;

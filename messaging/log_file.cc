@@ -1,6 +1,11 @@
 #include "messaging/log_file.h"
 
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <array>
 #include <cstdio>
+#include <sstream>
 #include <stdexcept>
 #include <type_traits>
 
@@ -8,9 +13,8 @@ namespace sampleline::messaging {
 
 namespace {
 
-constexpr std::uint32_t kEventlogMagic = 0xEDA1DA01;  // LCM's eventlog sync word
 constexpr std::size_t kBufferBytes = 1 << 20;
-constexpr std::size_t kHeaderBytes = 4 + 8 + 8 + 4 + 4;
+constexpr std::size_t kHeaderBytes = kEventlogHeaderBytes;
 
 template <class T>
 std::uint8_t* PutBigEndian(std::uint8_t* out, T value) {
@@ -19,6 +23,18 @@ std::uint8_t* PutBigEndian(std::uint8_t* out, T value) {
     *out++ = static_cast<std::uint8_t>(u >> shift);
   }
   return out;
+}
+
+template <class T>
+T GetBigEndian(const std::uint8_t* in) {
+  std::make_unsigned_t<T> u = 0;
+  for (std::size_t i = 0; i < sizeof(T); ++i) u = static_cast<decltype(u)>((u << 8) | in[i]);
+  return static_cast<T>(u);
+}
+
+std::string Where(std::uint64_t index, std::uint64_t offset) {
+  // Records are numbered from 1 for people (decisions.md).
+  return "record " + std::to_string(index + 1) + " at byte " + std::to_string(offset);
 }
 
 }  // namespace
@@ -73,22 +89,162 @@ void LogWriter::Flush() {
   }
 }
 
-LogReader::LogReader(const std::string& path)
-    : path_(path), log_(lcm_eventlog_create(path.c_str(), "r")) {
-  if (!log_) throw std::invalid_argument("cannot open LCM log file \"" + path + "\"");
+std::string LogDamage::Report() const {
+  if (!damaged()) return "";
+  std::ostringstream out;
+  const char* sep = "";
+  if (truncated) {
+    out << "cut short (" << truncation << ")";
+    sep = "; ";
+  }
+  if (skipped_bytes != 0) {
+    out << sep << skipped_bytes << " byte(s) between records skipped";
+    sep = "; ";
+  }
+  if (bad_headers != 0) {
+    out << sep << bad_headers << " record header(s) with impossible lengths";
+    sep = "; ";
+  }
+  if (oversize_records != 0) out << sep << oversize_records << " record(s) over a size cap skipped";
+  if (!first_problem.empty() && first_problem != truncation) out << "; first: " << first_problem;
+  return out.str();
+}
+
+LogReader::LogReader(const std::string& path, LogReadLimits limits)
+    : path_(path), limits_(limits), file_(std::fopen(path.c_str(), "rb")) {
+  if (!file_) throw std::invalid_argument("cannot open LCM log file \"" + path + "\"");
+  struct stat st {};
+  if (::fstat(::fileno(file_.get()), &st) != 0 || !S_ISREG(st.st_mode)) {
+    throw std::invalid_argument("LCM log \"" + path + "\" is not a regular file");
+  }
+  file_bytes_ = static_cast<std::uint64_t>(st.st_size);
+  std::array<std::uint8_t, 4> head{};
+  starts_with_record_ = file_bytes_ >= 4 && ReadAt(0, head.data(), 4) &&
+                        GetBigEndian<std::uint32_t>(head.data()) == kEventlogMagic;
+}
+
+bool LogReader::ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n) {
+  if (offset > file_bytes_ || n > file_bytes_ - offset) return false;
+  if (::fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0 ||
+      std::fread(out, 1, n, file_.get()) != n) {
+    throw std::runtime_error("reading LCM log \"" + path_ + "\" at byte " + std::to_string(offset) +
+                             " failed");
+  }
+  return true;
+}
+
+std::uint64_t LogReader::FindMagic(std::uint64_t from) {
+  constexpr std::size_t kChunk = 1 << 16;
+  std::vector<std::uint8_t> chunk(kChunk);
+  const std::array<std::uint8_t, 4> magic = {0xED, 0xA1, 0xDA, 0x01};
+  while (from + 4 <= file_bytes_) {
+    const std::size_t n =
+        static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, file_bytes_ - from));
+    ReadAt(from, chunk.data(), n);
+    const auto it = std::search(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n),
+                                magic.begin(), magic.end());
+    if (it != chunk.begin() + static_cast<std::ptrdiff_t>(n)) {
+      return from + static_cast<std::uint64_t>(it - chunk.begin());
+    }
+    if (n < 4) break;
+    from += n - 3;  // a sync word may straddle two chunks
+  }
+  return file_bytes_;
+}
+
+void LogReader::Problem(std::string text) {
+  if (damage_.first_problem.empty()) damage_.first_problem = std::move(text);
 }
 
 std::optional<LogRecord> LogReader::Next() {
-  lcm_eventlog_event_t* event = lcm_eventlog_read_next_event(log_.get());
-  if (event == nullptr) return std::nullopt;
-  LogRecord record;
-  record.event_number = event->eventnum;
-  record.timestamp_us = event->timestamp;
-  record.channel.assign(event->channel, static_cast<std::size_t>(event->channellen));
-  const auto* bytes = static_cast<const std::uint8_t*>(event->data);
-  record.data.assign(bytes, bytes + event->datalen);
-  lcm_eventlog_free_event(event);
-  return record;
+  while (position_ < file_bytes_) {
+    const std::uint64_t at = position_;
+    const std::uint64_t left = file_bytes_ - at;
+    std::array<std::uint8_t, kHeaderBytes> header{};
+    if (left < 4) {
+      ReadAt(at, header.data(), static_cast<std::size_t>(left));
+      constexpr std::array<std::uint8_t, 3> kMagicHead = {0xED, 0xA1, 0xDA};
+      if (std::equal(header.begin(), header.begin() + static_cast<std::ptrdiff_t>(left),
+                     kMagicHead.begin())) {
+        damage_.truncated = true;
+        damage_.truncation = Where(records_, at) + ": the file ends inside its sync word";
+        Problem(damage_.truncation);
+        position_ = file_bytes_;
+        return std::nullopt;
+      }
+    }
+    if (left < 4 || !ReadAt(at, header.data(), 4) ||
+        GetBigEndian<std::uint32_t>(header.data()) != kEventlogMagic) {
+      // Not a record here: skip to the next sync word (or the end), as LCM's reader does.
+      const std::uint64_t next = FindMagic(at + 1);
+      damage_.skipped_bytes += next - at;
+      Problem(std::to_string(next - at) + " byte(s) that are no record at byte " +
+              std::to_string(at));
+      position_ = next;
+      continue;
+    }
+    if (left < kHeaderBytes) {
+      damage_.truncated = true;
+      damage_.truncation = Where(records_, at) + ": the file ends inside its header (" +
+                           std::to_string(left) + " of " + std::to_string(kHeaderBytes) + " bytes)";
+      Problem(damage_.truncation);
+      position_ = file_bytes_;
+      return std::nullopt;
+    }
+    ReadAt(at, header.data(), kHeaderBytes);
+    const auto event_number = GetBigEndian<std::int64_t>(header.data() + 4);
+    const auto timestamp = GetBigEndian<std::int64_t>(header.data() + 12);
+    const auto channel_bytes = GetBigEndian<std::int32_t>(header.data() + 20);
+    const auto data_bytes = GetBigEndian<std::int32_t>(header.data() + 24);
+    if (channel_bytes <= 0 || data_bytes < 0) {
+      ++damage_.bad_headers;
+      Problem(Where(records_, at) + ": impossible lengths (channel " +
+              std::to_string(channel_bytes) + ", data " + std::to_string(data_bytes) + " bytes)");
+      const std::uint64_t next = FindMagic(at + 1);
+      damage_.skipped_bytes += next - at;
+      position_ = next;
+      continue;
+    }
+    const std::uint64_t body =
+        static_cast<std::uint64_t>(channel_bytes) + static_cast<std::uint64_t>(data_bytes);
+    const bool over_cap = static_cast<std::uint64_t>(channel_bytes) > limits_.max_channel_bytes ||
+                          static_cast<std::uint64_t>(data_bytes) > limits_.max_data_bytes;
+    if (body > left - kHeaderBytes) {
+      damage_.truncated = true;
+      damage_.truncation = Where(records_, at) + ": its header promises " + std::to_string(body) +
+                           " bytes of channel and data, the file has " +
+                           std::to_string(left - kHeaderBytes) +
+                           (over_cap ? " (and it is over the size caps)" : "");
+      Problem(damage_.truncation);
+      position_ = file_bytes_;
+      return std::nullopt;
+    }
+    if (over_cap) {
+      // The record is complete in the file: skip it whole, the next one follows.
+      ++damage_.oversize_records;
+      Problem(Where(records_, at) + ": " + std::to_string(channel_bytes) + " channel and " +
+              std::to_string(data_bytes) + " data bytes, over the caps (" +
+              std::to_string(limits_.max_channel_bytes) + ", " +
+              std::to_string(limits_.max_data_bytes) + ")");
+      position_ = at + kHeaderBytes + body;
+      ++records_;
+      continue;
+    }
+    LogRecord record;
+    record.event_number = event_number;
+    record.timestamp_us = timestamp;
+    record.offset = at;
+    record.index = records_++;
+    record.channel.resize(static_cast<std::size_t>(channel_bytes));
+    ReadAt(at + kHeaderBytes, reinterpret_cast<std::uint8_t*>(record.channel.data()),
+           record.channel.size());
+    record.data.resize(static_cast<std::size_t>(data_bytes));
+    ReadAt(at + kHeaderBytes + static_cast<std::uint64_t>(channel_bytes), record.data.data(),
+           record.data.size());
+    position_ = at + kHeaderBytes + body;
+    return record;
+  }
+  return std::nullopt;
 }
 
 std::vector<LogRecord> ReadAllRecords(const std::string& path) {

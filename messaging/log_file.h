@@ -1,8 +1,10 @@
 #pragma once
 
-// LCM log files (the eventlog format lcm-logger writes and lcm-logplayer replays).
-
-#include <lcm/eventlog.h>
+// LCM log files (the eventlog format lcm-logger writes and lcm-logplayer replays), written
+// and read by our own code. A log is untrusted input: LogReader bounds every length it reads
+// against a cap and against what is left of the file before it allocates, and says where a
+// log is damaged or cut short. liblcm's reader is never used (its calloc(datalen + 1)
+// overflows on a crafted length, issue #17).
 
 #include <cstdint>
 #include <cstdio>
@@ -14,6 +16,11 @@
 
 namespace sampleline::messaging {
 
+/// LCM's eventlog sync word, at the start of every record.
+inline constexpr std::uint32_t kEventlogMagic = 0xEDA1DA01;
+/// Bytes of a record header: magic, event number, timestamp, channel and data lengths.
+inline constexpr std::size_t kEventlogHeaderBytes = 4 + 8 + 8 + 4 + 4;
+
 /// One event of a log: a message and when it was logged.
 struct LogRecord {
   std::int64_t event_number = 0;
@@ -22,12 +29,12 @@ struct LogRecord {
   std::int64_t timestamp_us = 0;
   std::string channel;
   std::vector<std::uint8_t> data;
+  /// Where the record starts in the file (bytes) and its number in file order (from 0).
+  std::uint64_t offset = 0;
+  std::uint64_t index = 0;
 };
 
 namespace internal {
-struct EventlogCloser {
-  void operator()(lcm_eventlog_t* log) const { lcm_eventlog_destroy(log); }
-};
 struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
@@ -39,8 +46,8 @@ struct FileCloser {
 /// timestamp, channel length, data length, channel, data; big-endian) into its own buffer,
 /// written out a megabyte at a time: lcm_eventlog_write_event makes several stdio calls
 /// per event, which made the log most of the twin's publishing cost. Write() makes the
-/// event visible to readers after Flush() or destruction. LogReader (LCM's own reader),
-/// lcm-logplayer and lcm-spy read these files (tested).
+/// event visible to readers after Flush() or destruction. LogReader, lcm-logplayer and
+/// lcm-spy read these files (tested).
 class LogWriter {
  public:
   /// Creates (truncates) `path`. @throws std::invalid_argument if it cannot be opened.
@@ -68,24 +75,67 @@ class LogWriter {
   std::int64_t events_written_ = 0;
 };
 
-/// Reads a log from the start.
+/// Caps on what one record may claim (messaging/README.md lists them with the reasons).
+struct LogReadLimits {
+  /// LCM's own limit for a channel name is 63 bytes; logs of other tools may be longer.
+  std::size_t max_channel_bytes = 255;
+  /// Our largest message is a few kB; other systems' logs (images) can reach MBs.
+  std::size_t max_data_bytes = std::size_t{16} << 20;
+};
+
+/// What was wrong with a log, as the reader met it. Nothing set: a clean log.
+struct LogDamage {
+  std::uint64_t skipped_bytes = 0;     // bytes between records that are no record
+  std::uint64_t bad_headers = 0;       // a sync word followed by impossible lengths
+  std::uint64_t oversize_records = 0;  // a record over a cap: skipped
+  bool truncated = false;              // the file ends inside a record
+  /// The first problem and the truncation, located: "record 3 at byte 120: ...".
+  std::string first_problem;
+  std::string truncation;
+
+  bool damaged() const {
+    return skipped_bytes != 0 || bad_headers != 0 || oversize_records != 0 || truncated;
+  }
+  /// One line for a report ("" if clean).
+  std::string Report() const;
+};
+
+/// Reads a log from the start, record by record, bounded: memory per record is at most
+/// the caps, never more than what is left of the file. Garbage between records is skipped
+/// up to the next sync word (as LCM's reader does) and counted.
 class LogReader {
  public:
-  /// @throws std::invalid_argument if `path` cannot be opened.
-  explicit LogReader(const std::string& path);
+  /// @throws std::invalid_argument if `path` cannot be opened or is not a regular file.
+  explicit LogReader(const std::string& path, LogReadLimits limits = {});
 
-  /// The next event, or nullopt at the end of the file (a truncated last event, as left by
-  /// a killed logger, also ends the log).
+  /// The next record, or nullopt at the end of the file or where it is cut short
+  /// (damage() says which). @throws std::runtime_error on a read error of the disk.
   std::optional<LogRecord> Next();
 
   const std::string& path() const { return path_; }
+  std::uint64_t file_bytes() const { return file_bytes_; }
+  /// False if the first bytes of the file are not a record's sync word.
+  bool starts_with_record() const { return starts_with_record_; }
+  const LogDamage& damage() const { return damage_; }
 
  private:
+  bool ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n);
+  /// The offset of the next sync word at or after `from`, or file_bytes_ if none.
+  std::uint64_t FindMagic(std::uint64_t from);
+  void Problem(std::string text);
+
   std::string path_;
-  std::unique_ptr<lcm_eventlog_t, internal::EventlogCloser> log_;
+  LogReadLimits limits_;
+  std::unique_ptr<std::FILE, internal::FileCloser> file_;
+  std::uint64_t file_bytes_ = 0;
+  std::uint64_t position_ = 0;
+  std::uint64_t records_ = 0;
+  bool starts_with_record_ = false;
+  LogDamage damage_;
 };
 
-/// Every event of a log, in file order.
+/// Every record of a log, in file order (damage ignored: for tests and tools that wrote
+/// the log themselves).
 std::vector<LogRecord> ReadAllRecords(const std::string& path);
 
 }  // namespace sampleline::messaging

@@ -183,7 +183,7 @@ TEST(CodecTest, StationStateRoundTripAllModes) {
     e.speed = -0.5 * mode;
     e.mode = static_cast<plant::StationMode>(mode);
     const lcmt::station_state_t m = RoundTrip(ToMessage(e));
-    EXPECT_EQ(m.mode_name, StationModeName(e.mode));
+    EXPECT_EQ(m.mode_name, plant::ToString(e.mode));
     const plant::StationStateEvent r = ToEvent(m);
     EXPECT_EQ(r.time, e.time);
     EXPECT_EQ(r.station, e.station);
