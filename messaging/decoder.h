@@ -31,6 +31,10 @@ struct DecodedMessage {
   std::int64_t utime = 0;       // the message's simulated time, us
   std::int64_t seq = 0;         // the message's sequence number
   std::int64_t recv_utime = 0;  // wall clock at reception, or the log timestamp, us
+  /// Read from a log: the record's number in the file (from 0) and its byte offset, for
+  /// located errors; -1 for a message received live.
+  std::int64_t record = -1;
+  std::int64_t offset = -1;
 };
 
 struct DecoderCounters {

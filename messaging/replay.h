@@ -11,6 +11,7 @@
 #include "messaging/bus.h"
 #include "messaging/channels.h"
 #include "messaging/decoder.h"
+#include "messaging/log_file.h"
 #include "plant_models/line_events.h"
 
 namespace sampleline::messaging {
@@ -33,16 +34,48 @@ ReplayStats ReplayLog(const std::string& path, double speed, const std::string& 
 
 /// A log decoded: every message of our catalogue in file order, and what did not decode.
 struct RecordedLog {
-  std::uint64_t records = 0;         // events in the file
-  std::uint64_t other_channels = 0;  // events outside our prefix (skipped, not counted bad)
-  std::vector<DecodedMessage> messages;
-  DecoderCounters counters;
+  std::uint64_t file_bytes = 0;
+  bool starts_with_record = false;   // the file begins with the event-log sync word
+  std::string first_bytes;           // the first bytes, printable, for "what was found"
+  std::uint64_t records = 0;         // complete records in the file
+  std::uint64_t other_channels = 0;  // records outside our prefix (skipped, not counted bad)
+  std::vector<std::string> other_channel_names;  // the first few distinct ones
+  std::vector<DecodedMessage> messages;          // empty if read without keeping them
+  DecoderCounters counters;  // every record under our prefix went through the decoder
+  LogDamage damage;          // what the reader met: skipped bytes, a cut-short end
+  bool has_status = false;   // a twin_status_t was recorded: the twin publishes one at
+  bool ended = false;        // the end of every run, with state "ended"
 };
 
-/// Reads and decodes a log (lcm-logger's, lcm-logplayer-fed, or the twin's own).
+/// Reads and decodes a log (lcm-logger's, lcm-logplayer-fed, or the twin's own), with
+/// LogReader's caps. `keep_messages` false: counts only (replay's check of a log).
 /// @throws std::invalid_argument if it cannot be opened.
 RecordedLog ReadRecordedLog(const std::string& path,
-                            std::string_view prefix = kDefaultChannelPrefix);
+                            std::string_view prefix = kDefaultChannelPrefix,
+                            bool keep_messages = true);
+
+/// What a log is, for check-timing --log and replay (issue #15).
+enum class RecordingState {
+  kNotARecording,  // empty, not an LCM log, or an LCM log with no channel under our prefix
+  kIncomplete,     // cut short, damaged, messages that do not decode, or no end of run
+  kComplete,
+};
+struct RecordingAssessment {
+  RecordingState state = RecordingState::kComplete;
+  std::string text;  // what was found (not a recording) or what is missing (incomplete)
+};
+RecordingAssessment AssessRecording(const RecordedLog& log, const std::string& path,
+                                    std::string_view prefix = kDefaultChannelPrefix);
+/// "R record(s); D message(s) read, U could not be read (...)" for a report line.
+std::string DescribeReading(const RecordedLog& log);
+
+/// Cycle indices a log may carry (0-based); a larger one is a corrupt field, refused
+/// before anything is sized by it (issue #17).
+inline constexpr int kMaxLogCycle = 100000;
+
+/// @throws std::invalid_argument naming the record, byte offset, channel and value of the
+/// first message whose cycle is negative or >= kMaxLogCycle.
+void CheckCycleFields(const std::vector<DecodedMessage>& messages);
 
 struct FeedStats {
   std::uint64_t primary_cuts = 0;
@@ -60,6 +93,8 @@ struct FeedStats {
 /// inverse of BusPublisher), in the given order. A vezin_cut_t is delivered with the
 /// increment_result_t of the same cycle and index that follows it, or alone (empty masses)
 /// if none does: plant instrumentation may publish cut times only.
+/// @throws std::invalid_argument on a cycle field out of range (CheckCycleFields), before
+/// any message is delivered.
 FeedStats FeedToObserver(const std::vector<DecodedMessage>& messages,
                          plant::LineObserver* observer);
 

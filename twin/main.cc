@@ -103,14 +103,22 @@ int Sweep(const std::string& file, const std::string& out_dir, int jobs,
 
 int CheckTiming(const std::string& file, const std::string& log) {
   std::vector<plant::CheckResult> checks;
+  std::string incomplete;  // why a recording is not whole; then the verdict is not "pass"
   if (!log.empty()) {
     // Cut sequences from a log (the twin's, or plant instrumentation's with our types);
     // the scenario file, when given, supplies the geometry and timing figures.
     plant::LineConfig config;
     if (!file.empty()) config = scenarios::LoadScenario(file).line;
-    const std::vector<plant::CycleTimeline> timelines = twin::TimelinesFromLog(log);
-    std::cout << "Timing of " << timelines.size() << " recorded cycle(s) in " << log << ":\n";
-    checks = plant::CheckTiming(timelines, plant::TimingGeometry::FromConfig(config));
+    const twin::LogTimelines read = twin::TimelinesFromLog(log);
+    std::cout << "Timing of " << read.timelines.size() << " recorded cycle(s) in " << log << " ("
+              << read.reading << "):\n";
+    for (int c : read.unchecked_cycles) {
+      std::cout << "  cycle " << c + 1 << " not checked: the recording ends before its summary\n";
+    }
+    if (read.recording.state == messaging::RecordingState::kIncomplete) {
+      incomplete = read.recording.text;
+    }
+    checks = plant::CheckTiming(read.timelines, plant::TimingGeometry::FromConfig(config));
   } else {
     const scenarios::Scenario sc = scenarios::LoadScenario(file);
     plant::GeometricPassModel geometric;  // no particle stage: timing needs no DEM
@@ -123,6 +131,10 @@ int CheckTiming(const std::string& file, const std::string& log) {
     PrintChecks(r.timing_checks, std::cout);
   }
   if (!log.empty()) PrintChecks(checks, std::cout);
+  if (!incomplete.empty()) {
+    std::cout << "Overall: recording incomplete: " << incomplete << "\n";
+    return kFailed;
+  }
   const plant::Verdict worst = plant::WorstVerdict(checks);
   std::cout << "Overall: " << plant::ToString(worst) << "\n";
   return worst == plant::Verdict::kFail ? kFailed : kOk;
@@ -209,6 +221,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--lcm-url", lcm_url, "Where to publish (default: $LCM_DEFAULT_URL)");
+  replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
+      ->capture_default_str();
 
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
@@ -259,8 +273,19 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("describe")) return Describe();
     if (*replay) {
+      // Read the log once before sending anything: refuse what is not a recording.
+      const auto scan = messaging::ReadRecordedLog(log, prefix, /*keep_messages=*/false);
+      const auto recording = messaging::AssessRecording(scan, log, prefix);
+      if (recording.state == messaging::RecordingState::kNotARecording) {
+        throw std::invalid_argument(recording.text);
+      }
       const auto stats = messaging::ReplayLog(log, speed, lcm_url);
-      std::cout << "replayed " << stats.messages << " message(s) from " << log << "\n";
+      std::cout << "replayed " << stats.messages << " message(s) from " << log << " ("
+                << messaging::DescribeReading(scan) << ")\n";
+      if (recording.state == messaging::RecordingState::kIncomplete) {
+        std::cout << "recording incomplete: " << recording.text << "\n";
+        return kFailed;
+      }
       return kOk;
     }
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);

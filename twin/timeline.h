@@ -5,14 +5,27 @@
 #include <string>
 #include <vector>
 
+#include "messaging/replay.h"
 #include "plant_models/checks.h"
 
 namespace sampleline::twin {
 
+struct LogTimelines {
+  /// The cycles to check, in cycle order.
+  std::vector<plant::CycleTimeline> timelines;
+  /// 0-based cycles after the last one the recording summarises, left out of the checks
+  /// because the recording is incomplete (their verdicts would judge missing data).
+  std::vector<int> unchecked_cycles;
+  messaging::RecordingAssessment recording;  // kComplete or kIncomplete (never kNot...)
+  std::string reading;                       // messaging::DescribeReading
+};
+
 /// Reads an LCM log with our types (the twin's own, or plant instrumentation publishing
 /// the same types) and rebuilds its cycles' timelines with plant::TimelineRecorder.
-/// @throws std::invalid_argument if the log cannot be read.
-std::vector<plant::CycleTimeline> TimelinesFromLog(
-    const std::string& path, const std::string& channel_prefix = "SAMPLELINE_");
+/// @throws std::invalid_argument if the log cannot be read, is not a sampleline recording
+/// (empty, not an LCM log, no channel under the prefix: says what was found), or carries a
+/// cycle field out of range (says which record, byte, channel and value).
+LogTimelines TimelinesFromLog(const std::string& path,
+                              const std::string& channel_prefix = "SAMPLELINE_");
 
 }  // namespace sampleline::twin
