@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
-#include <optional>
 #include <thread>
 #include <variant>
 
@@ -43,8 +43,7 @@ ReplayStats ReplayLog(const std::string& path, double speed, const std::string& 
   return ReplayLog(path, speed, &bus);
 }
 
-RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix,
-                            bool keep_messages) {
+RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix, bool keep_messages) {
   LogReader reader(path);
   Decoder decoder(prefix);
   RecordedLog log;
@@ -97,13 +96,13 @@ std::string DescribeReading(const RecordedLog& log) {
   const DecoderCounters& c = log.counters;
   std::ostringstream s;
   s << log.records << " record(s); " << c.decoded << " message(s) read";
-  const std::uint64_t unreadable = c.too_short + c.wrong_fingerprint + c.malformed +
-                                   c.trailing_bytes;
+  const std::uint64_t unreadable =
+      c.too_short + c.wrong_fingerprint + c.malformed + c.trailing_bytes;
   s << ", " << unreadable << " could not be read";
   if (unreadable != 0) {
-    s << " (malformed " << c.malformed << ", wrong type " << c.wrong_fingerprint
-      << ", too short " << c.too_short << ", trailing bytes " << c.trailing_bytes
-      << "; last: " << c.last_problem << ")";
+    s << " (malformed " << c.malformed << ", wrong type " << c.wrong_fingerprint << ", too short "
+      << c.too_short << ", trailing bytes " << c.trailing_bytes << "; last: " << c.last_problem
+      << ")";
   }
   if (c.foreign != 0) s << ", " << c.foreign << " on unknown channels under our prefix";
   if (log.other_channels != 0) s << ", " << log.other_channels << " on other channels";
@@ -128,20 +127,20 @@ RecordingAssessment AssessRecording(const RecordedLog& log, const std::string& p
     return {RecordingState::kNotARecording,
             name + " is an LCM log of " + std::to_string(log.records) +
                 " record(s) with no channel under the prefix " + std::string(prefix) +
-                (names.empty() ? "" : " (channels: " + names +
-                                          (log.other_channel_names.size() >= 5 ? ", ..." : "") +
-                                          ")") +
+                (names.empty() ? ""
+                               : " (channels: " + names +
+                                     (log.other_channel_names.size() >= 5 ? ", ..." : "") + ")") +
                 ": not a sampleline recording"};
   }
   std::vector<std::string> missing;
   if (log.damage.damaged()) missing.push_back("the log is " + log.damage.Report());
   const DecoderCounters& c = log.counters;
-  const std::uint64_t unreadable = c.too_short + c.wrong_fingerprint + c.malformed +
-                                   c.trailing_bytes;
+  const std::uint64_t unreadable =
+      c.too_short + c.wrong_fingerprint + c.malformed + c.trailing_bytes;
   if (unreadable != 0) {
     missing.push_back(std::to_string(unreadable) + " of " + std::to_string(c.received) +
-                      " message(s) under " + std::string(prefix) + " could not be read (last: " +
-                      c.last_problem + ")");
+                      " message(s) under " + std::string(prefix) +
+                      " could not be read (last: " + c.last_problem + ")");
   }
   if (log.has_status && !log.ended) {
     missing.push_back("the twin's end-of-run status (state \"ended\") is not in it");

@@ -187,6 +187,11 @@ std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
          "fragment " + std::to_string(fragment_no) + " of " + std::to_string(fragments));
     return std::nullopt;
   }
+  if (msg_size > limits_.max_message_bytes) {
+    Drop(&counters_.oversize, std::to_string(msg_size) + "-byte fragmented message (cap " +
+                                  std::to_string(limits_.max_message_bytes) + ")");
+    return std::nullopt;
+  }
   // Fragment 0 carries the channel before its bytes.
   std::optional<std::string> channel;
   if (fragment_no == 0) {
@@ -197,11 +202,6 @@ std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
       Drop(&counters_.bad_fragments, "fragment 0 repeated with another channel");
       return std::nullopt;
     }
-  }
-  if (msg_size > limits_.max_message_bytes) {
-    Drop(&counters_.oversize, std::to_string(msg_size) + "-byte fragmented message (cap " +
-                                  std::to_string(limits_.max_message_bytes) + ")");
-    return std::nullopt;
   }
   if (set == sets_.end()) {
     if (fragment_no != 0) {
