@@ -13,10 +13,16 @@ sampleline_warnings(messaging_bus_driver)
 # udpm inside a private network namespace (label netns; skipped only without unshare).
 sampleline_test(messaging_netns_test SOURCES netns_test.cc LIBS sampleline_messaging
                 LABELS netns)
-add_dependencies(messaging_netns_test messaging_bus_driver)
+# Both sides of the udpm receive test (hostile datagrams, then liblcm's sender).
+add_executable(messaging_udpm_probe udpm_probe.cc)
+target_link_libraries(messaging_udpm_probe PRIVATE sampleline_messaging)
+sampleline_warnings(messaging_udpm_probe)
+add_dependencies(messaging_netns_test messaging_bus_driver messaging_udpm_probe)
 target_compile_definitions(messaging_netns_test PRIVATE
   SAMPLELINE_BUS_DRIVER="$<TARGET_FILE:messaging_bus_driver>"
-  SAMPLELINE_NETNS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_bus_test.sh")
+  SAMPLELINE_NETNS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_bus_test.sh"
+  SAMPLELINE_UDPM_PROBE="$<TARGET_FILE:messaging_udpm_probe>"
+  SAMPLELINE_NETNS_UDPM_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_udpm_test.sh")
 
 sampleline_benchmark(messaging_bench SOURCES messaging_bench.cc
                      LIBS sampleline_messaging sampleline_plant_models)

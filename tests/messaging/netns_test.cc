@@ -45,12 +45,13 @@ fs::path WorkDir(const std::string& name) {
   return dir;
 }
 
-/// Runs the script in a new network namespace with multicast routed on loopback.
-int RunInNamespace(const std::string& script_args) {
+/// Runs a script in a new network namespace with multicast routed on loopback.
+int RunInNamespace(const std::string& script_args,
+                   const std::string& script = SAMPLELINE_NETNS_SCRIPT) {
   const std::string command =
       "unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && "
-      "ip route add 224.0.0.0/4 dev lo && exec sh " SAMPLELINE_NETNS_SCRIPT " " +
-      script_args + "'";
+      "ip route add 224.0.0.0/4 dev lo && exec sh " +
+      script + " " + script_args + "'";
   return std::system(command.c_str());
 }
 
@@ -179,6 +180,33 @@ TEST(NetnsTest, StationStatesAt1kHzPacedForFiveSecondsAreAllReceived) {
             << Number(publisher, "run_wall_s") << " s, max lag " << Number(publisher, "max_lag_s")
             << " s, lag reports " << Number(publisher, "lag_reports") << ", publish cost "
             << Number(publisher, "publish_us_per_message") << " us/message on udpm\n";
+}
+
+TEST(NetnsTest, HostileDatagramsThenLiblcmTrafficReachOurReceiverIntact) {
+  // issue #17 item 1: two datagrams crashed liblcm's receive thread (the dashboard's).
+  // Our receiver drops them (and 2000 random ones), stays up, and still receives what
+  // liblcm's sender publishes: a short message and a 200 000-byte one in fragments.
+  std::string why;
+  if (!CanUnshare(&why)) GTEST_SKIP() << why;
+  ASSERT_EQ(std::system("command -v python3 >/dev/null"), 0) << "python3 sends the datagrams";
+  const fs::path work = WorkDir("udpm_hostile");
+  const int status = RunInNamespace(SAMPLELINE_UDPM_PROBE " " + work.string(),
+                                    SAMPLELINE_NETNS_UDPM_SCRIPT);
+  const std::string listened = Slurp(work / "listen.txt");
+  ASSERT_EQ(status, 0) << listened;
+  const auto summary = ReadSummary(work / "listen.txt");
+  EXPECT_EQ(Number(summary, "listener_exit"), 0.0) << listened;
+  EXPECT_EQ(Number(summary, "ended"), 1.0) << listened;
+  // Only our socket is bound to the port: liblcm (which publishes on the same bus) never
+  // set up its receive side.
+  EXPECT_EQ(Number(summary, "sockets_on_port"), 1.0) << listened;
+  // The reproducer's second fragment is refused by the 64-bit bounds check.
+  EXPECT_GE(Number(summary, "bad_fragments"), 1.0) << listened;
+  EXPECT_GE(Number(summary, "datagrams"), 2002.0) << listened;
+  EXPECT_NE(listened.find("message PROBE_SMALL 100 intact"), std::string::npos) << listened;
+  EXPECT_NE(listened.find("message PROBE_BIG 200000 intact"), std::string::npos) << listened;
+  std::cout << "[ figures  ] udpm: " << Number(summary, "datagrams") << " datagrams, "
+            << Number(summary, "dropped") << " dropped\n";
 }
 
 }  // namespace
