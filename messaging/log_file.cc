@@ -125,11 +125,16 @@ LogReader::LogReader(const std::string& path, LogReadLimits limits)
 
 bool LogReader::ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n) {
   if (offset > file_bytes_ || n > file_bytes_ - offset) return false;
-  if (::fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0 ||
+  // Seek only when not already there: a seek drops stdio's buffer, and records are read
+  // in order.
+  if ((offset != stdio_position_ &&
+       ::fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0) ||
       std::fread(out, 1, n, file_.get()) != n) {
+    stdio_position_ = ~std::uint64_t{0};
     throw std::runtime_error("reading LCM log \"" + path_ + "\" at byte " + std::to_string(offset) +
                              " failed");
   }
+  stdio_position_ = offset + n;
   return true;
 }
 

@@ -128,7 +128,8 @@ class LogReader {
   LogReadLimits limits_;
   std::unique_ptr<std::FILE, internal::FileCloser> file_;
   std::uint64_t file_bytes_ = 0;
-  std::uint64_t position_ = 0;
+  std::uint64_t position_ = 0;        // where the next record starts
+  std::uint64_t stdio_position_ = 0;  // where the FILE stands
   std::uint64_t records_ = 0;
   bool starts_with_record_ = false;
   LogDamage damage_;

@@ -40,3 +40,12 @@ endif()
 # With the real plant model: needs the plant library (messaging itself uses its headers).
 sampleline_test(messaging_line_test SOURCES line_bus_test.cc
                 LIBS sampleline_messaging sampleline_plant_models)
+
+# The program's log commands on damaged and foreign logs (runs build/sampleline).
+if(TARGET sampleline)
+  sampleline_test(messaging_log_cli_test SOURCES log_cli_test.cc LIBS sampleline_messaging)
+  add_dependencies(messaging_log_cli_test sampleline)
+  target_compile_definitions(messaging_log_cli_test PRIVATE
+    SAMPLELINE_PROGRAM="$<TARGET_FILE:sampleline>"
+    SAMPLELINE_CLI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

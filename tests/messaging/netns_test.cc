@@ -190,8 +190,8 @@ TEST(NetnsTest, HostileDatagramsThenLiblcmTrafficReachOurReceiverIntact) {
   if (!CanUnshare(&why)) GTEST_SKIP() << why;
   ASSERT_EQ(std::system("command -v python3 >/dev/null"), 0) << "python3 sends the datagrams";
   const fs::path work = WorkDir("udpm_hostile");
-  const int status = RunInNamespace(SAMPLELINE_UDPM_PROBE " " + work.string(),
-                                    SAMPLELINE_NETNS_UDPM_SCRIPT);
+  const int status =
+      RunInNamespace(SAMPLELINE_UDPM_PROBE " " + work.string(), SAMPLELINE_NETNS_UDPM_SCRIPT);
   const std::string listened = Slurp(work / "listen.txt");
   ASSERT_EQ(status, 0) << listened;
   const auto summary = ReadSummary(work / "listen.txt");

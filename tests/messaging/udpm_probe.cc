@@ -48,14 +48,14 @@ int Listen(const std::string& url, double seconds, const std::string& out_path) 
   LcmBus bus(url);
   std::ofstream out(out_path);
   bool ended = false;
-  bus.Subscribe(".*", [&](const std::string& channel, std::span<const std::uint8_t> data,
-                          std::int64_t) {
-    const std::vector<std::uint8_t> expected = Pattern(data.size());
-    const bool intact = std::equal(data.begin(), data.end(), expected.begin());
-    out << "message " << channel << " " << data.size() << " " << (intact ? "intact" : "changed")
-        << "\n";
-    ended = ended || channel == "PROBE_END";
-  });
+  bus.Subscribe(".*",
+                [&](const std::string& channel, std::span<const std::uint8_t> data, std::int64_t) {
+                  const std::vector<std::uint8_t> expected = Pattern(data.size());
+                  const bool intact = std::equal(data.begin(), data.end(), expected.begin());
+                  out << "message " << channel << " " << data.size() << " "
+                      << (intact ? "intact" : "changed") << "\n";
+                  ended = ended || channel == "PROBE_END";
+                });
   // liblcm publishes on this bus but must never have bound a receive socket: only ours.
   out << "sockets_on_port " << SocketsOnPort(7667) << "\n";
   out << "ready 1\n" << std::flush;
@@ -85,7 +85,8 @@ int Publish(const std::string& url) {
 int main(int argc, char** argv) {
   const std::vector<std::string> args(argv + 1, argv + argc);
   try {
-    if (args.size() == 4 && args[0] == "listen") return Listen(args[1], std::stod(args[2]), args[3]);
+    if (args.size() == 4 && args[0] == "listen")
+      return Listen(args[1], std::stod(args[2]), args[3]);
     if (args.size() == 2 && args[0] == "publish") return Publish(args[1]);
   } catch (const std::exception& e) {
     std::cerr << "udpm_probe: " << e.what() << "\n";
