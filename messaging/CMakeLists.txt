@@ -85,3 +85,22 @@ if(LCM_JAR AND JAVAC_EXECUTABLE AND JAR_EXECUTABLE)
 else()
   message(STATUS "messaging: no javac/jar or lcm.jar; the lcm-spy jar is not built")
 endif()
+
+# Python types for the log reader (python/sampleline_log.py): lcm-gen -p, build tree only.
+set(lcm_python_dir ${PROJECT_BINARY_DIR}/python)
+set(lcm_python_modules ${lcm_python_dir}/sampleline_lcm/__init__.py)
+foreach(type ${SAMPLELINE_LCM_TYPES})
+  list(APPEND lcm_python_modules ${lcm_python_dir}/sampleline_lcm/${type}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${lcm_python_modules}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${lcm_python_dir}/sampleline_lcm
+  COMMAND ${LCM_GEN} -p --ppath ${lcm_python_dir} ${lcm_files}
+  DEPENDS ${lcm_files}
+  COMMENT "lcm-gen: Python types of sampleline_lcm"
+  VERBATIM)
+add_custom_target(sampleline_lcm_python ALL DEPENDS ${lcm_python_modules})
+set(SAMPLELINE_PYTHON_DIR ${lcm_python_dir} CACHE INTERNAL "generated Python types")
+install(DIRECTORY ${lcm_python_dir}/sampleline_lcm DESTINATION share/sampleline/python)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/python/sampleline_log.py
+        DESTINATION share/sampleline/python)

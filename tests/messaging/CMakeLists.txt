@@ -48,4 +48,13 @@ if(TARGET sampleline)
   target_compile_definitions(messaging_log_cli_test PRIVATE
     SAMPLELINE_PROGRAM="$<TARGET_FILE:sampleline>"
     SAMPLELINE_CLI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # The Python log reader on a twin's log (standard library + the generated types only).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME messaging_python_reader_test
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/test_sampleline_log.py)
+    set_tests_properties(messaging_python_reader_test PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_PROGRAM=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
 endif()
