@@ -121,8 +121,8 @@ def main():
 
     # lcm_log_reader: a whole small recording, and its damaged variants.
     log = log_of(msgs)
-    write(CORPUS, "lcm_log_reader", "one_cycle.lcmlog", log)
-    write(CORPUS, "lcm_log_reader", "foreign.lcmlog", record(0, 0, "POSE", b"\x01\x02"))
+    write(CORPUS, "lcm_log_reader", "one_cycle", log)
+    write(CORPUS, "lcm_log_reader", "foreign", record(0, 0, "POSE", b"\x01\x02"))
     write(REGRESSIONS, "lcm_log_reader", "issue17_2_45_byte_log",
           struct.pack(">Iqqii", MAGIC, 0, 0, 16, 0x7FFFFFFF) + b"SAMPLELINE_CYCLEx")
     write(REGRESSIONS, "lcm_log_reader", "issue15_empty", b"")
