@@ -42,6 +42,7 @@ add_custom_target(sampleline_lcm_cpp DEPENDS ${lcm_headers})
 add_library(sampleline_messaging
   channels.cc
   lcm_bus.cc
+  lcm_url.cc
   log_file.cc
   codec.cc
   decoder.cc

@@ -10,6 +10,8 @@
 #include <thread>
 #include <utility>
 
+#include "messaging/lcm_url.h"
+
 namespace sampleline::messaging {
 namespace {
 
@@ -35,21 +37,10 @@ FileUrl ParseFileUrl(const std::string& url) {
                                  "0 as fast as possible; file://PATH?mode=w to write one)");
   };
   FileUrl out;
-  std::string rest = url.substr(std::string_view("file://").size());
-  std::string query;
-  if (const auto q = rest.find('?'); q != std::string::npos) {
-    query = rest.substr(q + 1);
-    rest.resize(q);
-  }
-  if (rest.empty()) throw bad("no file name");
-  out.path = rest;
-  std::istringstream options(query);
-  std::string option;
-  while (std::getline(options, option, '&')) {
-    if (option.empty()) continue;
-    const auto eq = option.find('=');
-    const std::string key = option.substr(0, eq);
-    const std::string value = eq == std::string::npos ? "" : option.substr(eq + 1);
+  const LcmUrlParts parts = SplitLcmUrl(url, "file://");
+  if (parts.address.empty()) throw bad("no file name");
+  out.path = parts.address;
+  for (const auto& [key, value] : parts.options) {
     if (key == "mode") {
       if (value != "r" && value != "w" && value != "a") throw bad("mode=" + value);
       out.mode = value;

@@ -13,6 +13,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "messaging/lcm_url.h"
+
 namespace sampleline::messaging {
 namespace {
 
@@ -58,12 +60,8 @@ UdpmUrl ParseUdpmUrl(const std::string& url) {
   constexpr std::string_view kScheme = "udpm://";
   if (url.compare(0, kScheme.size(), kScheme) != 0) BadUrl(url, "not a udpm:// URL");
   UdpmUrl out;
-  std::string rest = url.substr(kScheme.size());
-  std::string query;
-  if (const auto q = rest.find('?'); q != std::string::npos) {
-    query = rest.substr(q + 1);
-    rest.resize(q);
-  }
+  const LcmUrlParts parts = SplitLcmUrl(url, std::string(kScheme));
+  const std::string& rest = parts.address;
   if (!rest.empty()) {
     const auto colon = rest.find(':');
     out.group = rest.substr(0, colon);
@@ -76,13 +74,7 @@ UdpmUrl ParseUdpmUrl(const std::string& url) {
     BadUrl(url, "\"" + out.group + "\" is not an IPv4 address");
   }
   if ((ntohl(addr.s_addr) >> 28) != 0xE) BadUrl(url, out.group + " is not a multicast address");
-  std::istringstream options(query);
-  std::string option;
-  while (std::getline(options, option, '&')) {
-    if (option.empty()) continue;
-    const auto eq = option.find('=');
-    const std::string key = option.substr(0, eq);
-    const std::string value = eq == std::string::npos ? "" : option.substr(eq + 1);
+  for (const auto& [key, value] : parts.options) {
     if (key == "ttl") {
       out.ttl = ParseInt(url, key, value, 0, 255);
     } else if (key == "recv_buf_size") {

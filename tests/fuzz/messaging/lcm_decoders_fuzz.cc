@@ -4,6 +4,7 @@
 // decoder agree); none may crash or read out of bounds.
 
 #include <cstdint>
+#include <iterator>
 #include <span>
 #include <string>
 #include <vector>
@@ -33,35 +34,14 @@ void Check(std::span<const std::uint8_t> body) {
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
   const std::span<const std::uint8_t> body(data + 1, size - 1);
-  switch (data[0] % 9) {
-    case 0:
-      Check<lcmt::primary_cut_t>(body);
-      break;
-    case 1:
-      Check<lcmt::vezin_phase_t>(body);
-      break;
-    case 2:
-      Check<lcmt::vezin_cut_t>(body);
-      break;
-    case 3:
-      Check<lcmt::increment_result_t>(body);
-      break;
-    case 4:
-      Check<lcmt::cycle_summary_t>(body);
-      break;
-    case 5:
-      Check<lcmt::station_state_t>(body);
-      break;
-    case 6:
-      Check<lcmt::pile_profile_t>(body);
-      break;
-    case 7:
-      Check<lcmt::alarm_t>(body);
-      break;
-    default:
-      Check<lcmt::twin_status_t>(body);
-      break;
-  }
+  using CheckFn = void (*)(std::span<const std::uint8_t>);
+  static constexpr CheckFn kChecks[] = {
+      &Check<lcmt::primary_cut_t>,   &Check<lcmt::vezin_phase_t>,
+      &Check<lcmt::vezin_cut_t>,     &Check<lcmt::increment_result_t>,
+      &Check<lcmt::cycle_summary_t>, &Check<lcmt::station_state_t>,
+      &Check<lcmt::pile_profile_t>,  &Check<lcmt::alarm_t>,
+      &Check<lcmt::twin_status_t>};
+  kChecks[data[0] % std::size(kChecks)](body);
   // The same bytes as they are, on every channel kind, through the subscriber's decoder.
   Decoder decoder;
   for (const char* channel : {"SAMPLELINE_PRIMARY_CUT", "SAMPLELINE_CYCLE", "SAMPLELINE_ALARM",
