@@ -94,11 +94,21 @@ std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
 
   ++counters_.decoded;
   ++counters_.per_kind[static_cast<std::size_t>(*kind)];
-  ++counters_.per_channel[channel];
+  // Distinct channels are bounded: a flood of made-up STATE_* names must not grow the map.
+  if (auto it = counters_.per_channel.find(channel); it != counters_.per_channel.end()) {
+    ++it->second;
+  } else if (counters_.per_channel.size() < kMaxCountedChannels) {
+    counters_.per_channel.emplace(channel, 1);
+  } else {
+    ++counters_.uncounted_channel_messages;
+  }
   if (last_seq_) {
-    if (out.seq > *last_seq_ + 1) {
-      counters_.seq_missing += static_cast<std::uint64_t>(out.seq - *last_seq_ - 1);
-    } else if (out.seq <= *last_seq_) {
+    // In unsigned arithmetic: a corrupt seq near INT64_MIN/MAX must not overflow (found by
+    // the lcm_log_reader fuzz target).
+    const auto step = static_cast<std::uint64_t>(out.seq) - static_cast<std::uint64_t>(*last_seq_);
+    if (out.seq > *last_seq_) {
+      counters_.seq_missing += step - 1;
+    } else {
       ++counters_.seq_backwards;
     }
   } else {

@@ -37,6 +37,9 @@ struct DecodedMessage {
   std::int64_t offset = -1;
 };
 
+/// Distinct channels a Decoder counts messages of (each station and belt has its own).
+inline constexpr std::size_t kMaxCountedChannels = 1024;
+
 struct DecoderCounters {
   std::uint64_t received = 0;  // every message handed to the decoder
   std::uint64_t decoded = 0;
@@ -52,8 +55,11 @@ struct DecoderCounters {
   /// Sequence number of the first decoded message (every run starts at 0), -1 before.
   std::int64_t first_seq = -1;
   std::array<std::uint64_t, kMessageKindCount> per_kind{};
-  std::map<std::string, std::uint64_t> per_channel;  // decoded messages
-  std::string last_problem;                          // the latest failure, for a report
+  /// Decoded messages per channel, for at most kMaxCountedChannels distinct channels;
+  /// messages on further channels are counted in uncounted_channel_messages.
+  std::map<std::string, std::uint64_t> per_channel;
+  std::uint64_t uncounted_channel_messages = 0;
+  std::string last_problem;  // the latest failure, for a report
 
   std::uint64_t rejected() const {
     return foreign + too_short + wrong_fingerprint + malformed + trailing_bytes;

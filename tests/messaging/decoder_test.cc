@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
 #include <random>
 
 #include "messaging/lcm_bus.h"
@@ -142,6 +143,35 @@ TEST(DecoderTest, SequenceGapsAreCounted) {
   EXPECT_EQ(decoder.counters().seq_missing, 4u);
   EXPECT_EQ(decoder.counters().seq_backwards, 1u);
   EXPECT_EQ(decoder.counters().decoded, 7u);
+}
+
+TEST(DecoderTest, ExtremeSequenceNumbersDoNotOverflow) {
+  // Found by the lcm_log_reader fuzz target: 2 then -(2^63 - 1) overflowed seq - last - 1.
+  Decoder decoder;
+  auto state = [](std::int64_t seq) {
+    lcmt::station_state_t m = ToMessage(plant::StationStateEvent{});
+    m.seq = seq;
+    return Encode(m);
+  };
+  constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
+  for (std::int64_t seq : {std::int64_t{2}, -kMax, kMax, std::int64_t{0}}) {
+    decoder.Decode("SAMPLELINE_STATE_X", state(seq), 0);
+  }
+  // -(2^63 - 1) is behind 2; then up to 2^63 - 1: 2^64 - 2 apart, 2^64 - 3 missing; then back.
+  EXPECT_EQ(decoder.counters().seq_backwards, 2u);
+  EXPECT_EQ(decoder.counters().seq_missing, ~std::uint64_t{0} - 2);
+}
+
+TEST(DecoderTest, DistinctChannelsCountedAreCapped) {
+  // issue #17 item 6: 200k made-up STATE_* channels grew the per-channel counters.
+  Decoder decoder;
+  const std::vector<std::uint8_t> bytes = Encode(ToMessage(plant::StationStateEvent{}));
+  for (std::size_t i = 0; i < kMaxCountedChannels + 500; ++i) {
+    decoder.Decode("SAMPLELINE_STATE_" + std::to_string(i), bytes, 0);
+  }
+  EXPECT_EQ(decoder.counters().per_channel.size(), kMaxCountedChannels);
+  EXPECT_EQ(decoder.counters().uncounted_channel_messages, 500u);
+  EXPECT_EQ(decoder.counters().decoded, kMaxCountedChannels + 500);
 }
 
 TEST(ChannelsTest, CatalogueAndPrefix) {
