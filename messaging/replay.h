@@ -12,6 +12,7 @@
 #include "messaging/channels.h"
 #include "messaging/decoder.h"
 #include "messaging/log_file.h"
+#include "plant_models/checks.h"
 #include "plant_models/line_events.h"
 
 namespace sampleline::messaging {
@@ -70,8 +71,8 @@ RecordingAssessment AssessRecording(const RecordedLog& log, const std::string& p
 std::string DescribeReading(const RecordedLog& log);
 
 /// Cycle indices a log may carry (0-based); a larger one is a corrupt field, refused
-/// before anything is sized by it (issue #17).
-inline constexpr int kMaxLogCycle = 100000;
+/// before anything is sized by it (issue #17). The timeline recorder's own bound.
+inline constexpr int kMaxLogCycle = plant::TimelineRecorder::kMaxCycles;
 
 /// @throws std::invalid_argument naming the record, byte offset, channel and value of the
 /// first message whose cycle is negative or >= kMaxLogCycle.

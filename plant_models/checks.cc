@@ -172,7 +172,11 @@ std::vector<CheckResult> CheckTiming(const std::vector<CycleTimeline>& timelines
 }
 
 CycleTimeline& TimelineRecorder::At(int cycle) {
-  if (cycle < 0) throw std::invalid_argument("TimelineRecorder: negative cycle index");
+  // The index sizes the table: a corrupt one (from a log) must not allocate without bound.
+  if (cycle < 0 || cycle >= kMaxCycles) {
+    throw std::invalid_argument("TimelineRecorder: cycle index " + std::to_string(cycle) +
+                                " out of range (0 to " + std::to_string(kMaxCycles - 1) + ")");
+  }
   const auto index = static_cast<std::size_t>(cycle);
   if (cycles_.size() <= index) {
     cycles_.resize(index + 1);

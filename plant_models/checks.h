@@ -83,6 +83,11 @@ std::vector<CheckResult> CheckTiming(const std::vector<CycleTimeline>& timelines
 /// both 0 means no material reached the vezin (a head at t = 0 cannot follow a cut).
 class TimelineRecorder : public LineObserver {
  public:
+  /// 0-based cycle indices it accepts (a year of cycles every 10 min is 52 560); an event
+  /// with another throws std::invalid_argument. Log readers check first, with a location
+  /// (messaging::CheckCycleFields).
+  static constexpr int kMaxCycles = 100000;
+
   void OnPrimaryCut(const PrimaryCutEvent& event) override;
   void OnVezinStart(kernel::SimTime time, int cycle) override;
   void OnVezinIncrement(const VezinIncrementEvent& event) override;

@@ -109,5 +109,32 @@ TEST(ReplayTest, CutTimesOnlyFromPlantInstrumentation) {
   std::filesystem::remove(path);
 }
 
+TEST(ReplayTest, CycleFieldsOutOfRangeAreRefusedWithALocation) {
+  // issue #17 item 4: cycle 50 000 000 made TimelineRecorder::At allocate without bound.
+  DecodedMessage m;
+  m.channel = "SAMPLELINE_VEZIN_CUT";
+  m.record = 16;
+  m.offset = 4711;
+  lcmt::vezin_cut_t cut{};
+  cut.cycle = 50000000;
+  m.message = cut;
+  try {
+    CheckCycleFields({m});
+    ADD_FAILURE() << "not refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(),
+                 "record 17 at byte 4711, channel SAMPLELINE_VEZIN_CUT: cycle 50000000 out of "
+                 "range (a 0-based index, 0 to 99999)");
+  }
+  plant::TimelineRecorder recorder;
+  EXPECT_THROW(FeedToObserver({m}, &recorder), std::invalid_argument);
+  // The recorder bounds itself too, for any other caller.
+  EXPECT_THROW(recorder.OnVezinStart(kernel::SimTime::FromSeconds(1), 50000000),
+               std::invalid_argument);
+  EXPECT_THROW(recorder.OnVezinStart(kernel::SimTime::FromSeconds(1), -1), std::invalid_argument);
+  recorder.OnVezinStart(kernel::SimTime::FromSeconds(1), plant::TimelineRecorder::kMaxCycles - 1);
+  EXPECT_EQ(recorder.timelines().size(), 1u);
+}
+
 }  // namespace
 }  // namespace sampleline::messaging
