@@ -35,7 +35,8 @@ add_custom_command(
   COMMENT "dashboard: embedding the page and Chart.js"
   VERBATIM)
 
-add_library(sampleline_dashboard event_json.cc hub.cc dashboard.cc ${assets_cc})
+add_library(sampleline_dashboard event_json.cc hub.cc dashboard.cc guarded_server.cc
+            connection_stream.cc listen_socket.cc work_pool.cc ${assets_cc})
 target_include_directories(sampleline_dashboard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_dashboard PUBLIC sampleline_messaging nlohmann_json::nlohmann_json
                                            PRIVATE PkgConfig::HTTPLIB Threads::Threads)

@@ -7,12 +7,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string_view>
 #include <utility>
 
 #include "messaging/dashboard/assets.h"
+#include "messaging/dashboard/guarded_server.h"
 #include "messaging/decoder.h"
 #include "messaging/lcm_bus.h"
 
@@ -38,6 +40,39 @@ std::optional<std::string> ReadFile(const std::filesystem::path& path) {
   return s.str();
 }
 
+// The dashboard only reads a log: LCM's file provider would truncate it with mode=w.
+void CheckReadOnlyLogUrl(const std::string& url) {
+  const std::size_t query = url.find('?');
+  if (query == std::string::npos) return;
+  std::string_view rest = std::string_view(url).substr(query + 1);
+  while (!rest.empty()) {
+    const std::string_view pair = rest.substr(0, rest.find('&'));
+    if (pair.starts_with("mode=") && pair != "mode=r") {
+      throw std::invalid_argument("a log is only read here: \"" + std::string(pair) +
+                                  "\" in --lcm-url " + url +
+                                  " is not allowed (use mode=r or "
+                                  "leave it out)");
+    }
+    rest = pair.size() < rest.size() ? rest.substr(pair.size() + 1) : std::string_view();
+  }
+}
+
+std::string ServerStatsJson(const ServerStats& s) {
+  return nlohmann::json{{"accepted", s.accepted},
+                        {"requests", s.requests},
+                        {"open", s.open},
+                        {"waiting", s.waiting},
+                        {"refused_per_client", s.refused_per_client},
+                        {"refused_streams_per_client", s.refused_streams_per_client},
+                        {"evicted", s.evicted},
+                        {"refused_full", s.refused_full},
+                        {"request_timeouts", s.request_timeouts},
+                        {"headers_too_large", s.headers_too_large},
+                        {"files_busy", s.files_busy},
+                        {"streams_busy", s.streams_busy}}
+      .dump();
+}
+
 }  // namespace
 
 std::string_view ContentTypeFor(std::string_view name) {
@@ -60,6 +95,7 @@ Dashboard::Dashboard(DashboardOptions options) : options_(std::move(options)), h
     throw std::invalid_argument("dashboard asset directory \"" + options_.asset_dir +
                                 "\" is not a directory");
   }
+  if (options_.lcm_url.starts_with("file://")) CheckReadOnlyLogUrl(options_.lcm_url);
   // Validates the prefix (std::invalid_argument) before anything is opened.
   const Channels channels(options_.channel_prefix);
   bus_ = std::make_unique<LcmBus>(options_.lcm_url);
@@ -72,16 +108,10 @@ Dashboard::Dashboard(DashboardOptions options) : options_(std::move(options)), h
   source.prefix = options_.channel_prefix;
   hub_.SetSource(source);
 
-  server_ = std::make_unique<httplib::Server>();
-  // One server thread per connection: every browser's event stream holds one, and a few
-  // more serve the page's files and idle keep-alive connections. httplib takes ownership
-  // of the raw pointer (its API).
-  const std::size_t threads = options_.hub.max_clients + 8;
-  server_->new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
-  server_->set_keep_alive_timeout(2);
-  // A browser whose socket stays full this long is cut off; its EventSource reconnects
-  // and starts again from a snapshot.
-  server_->set_write_timeout(5, 0);
+  // Our own connection handling around httplib's request parsing (guarded_server.h): a
+  // stream worker per browser (the hub admits max_clients), a few for the files.
+  options_.server.stream_threads = options_.hub.max_clients;
+  server_ = std::make_unique<GuardedServer>(options_.server);
   SetUpRoutes();
 }
 
@@ -125,7 +155,11 @@ void Dashboard::SetUpRoutes() {
   });
   server_->Get("/stats.json", [this](const httplib::Request&, httplib::Response& res) {
     res.set_header("Cache-Control", "no-store");
-    res.set_content(hub_.StatsJson(), "application/json");
+    // The hub's counters and the server's refusals (guarded_server.h) in one object.
+    std::string text = hub_.StatsJson();
+    text.pop_back();  // '}'
+    text += ",\"server\":" + ServerStatsJson(server_->Stats()) + "}";
+    res.set_content(text, "application/json");
   });
   server_->Get(R"(/([^/]*))", [this](const httplib::Request& req, httplib::Response& res) {
     std::string name = req.matches[1];
@@ -155,19 +189,16 @@ void Dashboard::SetUpRoutes() {
 
 void Dashboard::Start() {
   if (started_) return;
-  const int port =
-      options_.port == 0
-          ? server_->bind_to_any_port(options_.bind_address)
-          : (server_->bind_to_port(options_.bind_address, options_.port) ? options_.port : -1);
-  if (port <= 0) {
-    throw std::runtime_error("dashboard cannot listen on " + options_.bind_address + ":" +
-                             std::to_string(options_.port) + " (address in use?)");
-  }
-  port_ = port;
+  server_->Listen(options_.bind_address, options_.port);  // ListenError: exit 2
+  port_ = server_->port();
   started_ = true;
-  http_thread_ = std::thread([this] { server_->listen_after_bind(); });
+  server_->Start();
   lcm_thread_ = std::thread([this] { LcmLoop(); });
 }
+
+bool Dashboard::loopback_only() const { return server_->loopback(); }
+
+ServerStats Dashboard::server_stats() const { return server_->Stats(); }
 
 void Dashboard::LcmLoop() {
   const bool is_log = options_.lcm_url.starts_with("file://");
@@ -214,9 +245,8 @@ void Dashboard::Stop() {
   if (!started_) return;
   started_ = false;
   stop_.store(true);
-  hub_.Shutdown();  // ends every event stream, or server_->stop() would wait for them
-  server_->stop();
-  if (http_thread_.joinable()) http_thread_.join();
+  hub_.Shutdown();  // ends every event stream, or the server would wait for them
+  server_->Shutdown();
   if (lcm_thread_.joinable()) lcm_thread_.join();
 }
 
@@ -237,9 +267,15 @@ int Run(const DashboardOptions& options) {
   }
   try {
     dashboard->Start();
-  } catch (const std::runtime_error& e) {
+  } catch (const ListenError& e) {
     std::cerr << "dashboard: " << e.what() << "\n";
-    return 1;
+    return 2;
+  }
+  if (!dashboard->loopback_only()) {
+    std::cerr << "dashboard: warning: listening on " << options.bind_address
+              << ", beyond this machine: anyone who can reach port " << dashboard->port()
+              << " can watch the run (no authentication, no TLS). Keep --bind 127.0.0.1 and "
+                 "use an SSH tunnel unless the network is trusted.\n";
   }
   std::cout << "dashboard: serving " << dashboard->url() << " (LCM "
             << (options.lcm_url.empty() ? "default URL" : options.lcm_url) << ", channels "

@@ -16,10 +16,8 @@
 
 #include "messaging/channels.h"
 #include "messaging/dashboard/hub.h"
-
-namespace httplib {
-class Server;
-}
+#include "messaging/dashboard/listen_socket.h"
+#include "messaging/dashboard/server_limits.h"
 
 namespace sampleline::messaging {
 class LcmBus;
@@ -27,6 +25,8 @@ class Subscriber;
 }  // namespace sampleline::messaging
 
 namespace sampleline::messaging::dashboard {
+
+class GuardedServer;
 
 struct DashboardOptions {
   /// LCM provider URL; "" takes LCM's default (LCM_DEFAULT_URL, else udpm). A file:// log
@@ -44,6 +44,9 @@ struct DashboardOptions {
   /// (LCM's default of 30 loses bursts).
   int lcm_queue_capacity = 10000;
   HubOptions hub;
+  /// Connection budgets and deadlines (guarded_server.h); stream_threads follows
+  /// hub.max_clients.
+  ServerLimits server;
 };
 
 /// Server and subscriber, on threads of their own.
@@ -57,7 +60,7 @@ class Dashboard {
   Dashboard& operator=(const Dashboard&) = delete;
 
   /// Binds the port and starts serving and subscribing.
-  /// @throws std::runtime_error if the address cannot be bound (port taken).
+  /// @throws ListenError if the address cannot be bound (port taken, not local).
   void Start();
   /// Stops both threads and closes every browser's stream. Idempotent.
   void Stop();
@@ -67,6 +70,9 @@ class Dashboard {
   /// "http://ADDRESS:PORT/".
   std::string url() const;
   Hub& hub() { return hub_; }
+  /// The listening address is a loopback one.
+  bool loopback_only() const;
+  ServerStats server_stats() const;
 
  private:
   void SetUpRoutes();
@@ -74,10 +80,10 @@ class Dashboard {
 
   DashboardOptions options_;
   Hub hub_;
-  std::unique_ptr<httplib::Server> server_;
+  std::unique_ptr<GuardedServer> server_;
   std::unique_ptr<LcmBus> bus_;
   std::unique_ptr<Subscriber> subscriber_;
-  std::thread http_thread_, lcm_thread_;
+  std::thread lcm_thread_;
   std::atomic<bool> stop_{false};
   bool started_ = false;
   int port_ = 0;
@@ -85,8 +91,9 @@ class Dashboard {
 
 /// `sampleline dashboard`: serves until SIGINT or SIGTERM. Prints the page's URL on
 /// stdout ("dashboard: serving http://127.0.0.1:8080/ ...") and errors on stderr.
-/// Returns the process exit code (0 after a signal, 2 on bad options, 1 if the port
-/// cannot be bound).
+/// Warns on stderr when the address is not a loopback one. Returns the process exit code
+/// (0 after a signal, 2 on bad options or an address or port that cannot be bound, e.g.
+/// "port 8080 is in use on 127.0.0.1 ...").
 int Run(const DashboardOptions& options);
 
 }  // namespace sampleline::messaging::dashboard

@@ -1,0 +1,46 @@
+#pragma once
+
+// The dashboard server's budgets and deadlines, and its counters of what it refused
+// (guarded_server.h explains each; docs/dashboard.md lists the defaults).
+
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+
+namespace sampleline::messaging::dashboard {
+
+struct ServerLimits {
+  int listen_backlog = 1024;
+  std::size_t max_connections = 1024;
+  std::size_t max_connections_per_client = 64;
+  std::size_t max_streams_per_client = 8;
+  /// Worker threads for /events (each open stream holds one) and for everything else.
+  std::size_t stream_threads = 16;
+  std::size_t file_threads = 4;
+  /// Requests for files or status that may wait for a file worker.
+  std::size_t file_queue = 64;
+  std::size_t max_header_bytes = 8192;
+  std::chrono::milliseconds request_timeout{5000};
+  /// One write on an event stream; a whole response of any other request.
+  std::chrono::milliseconds stream_write_timeout{5000};
+  std::chrono::milliseconds response_timeout{10000};
+  /// Requests served on one connection before it is closed.
+  int keep_alive_requests = 100;
+};
+
+struct ServerStats {
+  std::uint64_t accepted = 0;
+  std::uint64_t requests = 0;            // handed to a worker
+  std::uint64_t open = 0;                // connections open now
+  std::uint64_t waiting = 0;             // of which waiting for a request header
+  std::uint64_t refused_per_client = 0;  // over max_connections_per_client
+  std::uint64_t refused_streams_per_client = 0;
+  std::uint64_t evicted = 0;           // closed to make room under max_connections
+  std::uint64_t refused_full = 0;      // no room and nothing to evict
+  std::uint64_t request_timeouts = 0;  // no complete header within request_timeout
+  std::uint64_t headers_too_large = 0;
+  std::uint64_t files_busy = 0;    // 503: the file budget was full
+  std::uint64_t streams_busy = 0;  // 503: every stream worker was busy
+};
+
+}  // namespace sampleline::messaging::dashboard
