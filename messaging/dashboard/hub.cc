@@ -14,12 +14,6 @@ using nlohmann::json;
 // Text fields come from the network: invalid UTF-8 must not make the dump throw.
 std::string Dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
 
-template <class T>
-void PushBounded(std::deque<T>* queue, T item, std::size_t capacity) {
-  queue->push_back(std::move(item));
-  while (queue->size() > capacity) queue->pop_front();
-}
-
 void AppendEvent(std::string* out, const std::string& json_text) {
   out->append("data: ");
   out->append(json_text);
@@ -39,6 +33,11 @@ Hub::Clock::time_point Hub::Now() const { return options_.clock ? options_.clock
 void Hub::Publish(const DecodedMessage& message) {
   // Serialise once, outside the lock, for every browser and for the snapshot.
   Item item{message.seq, std::make_shared<const std::string>(Dump(ToJson(message)))};
+  if (item.json->size() > options_.max_message_bytes) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ++refused_too_large_;
+    return;
+  }
   const bool coalescable = message.kind == MessageKind::kStationState ||
                            message.kind == MessageKind::kPileProfile ||
                            message.kind == MessageKind::kTwinStatus;
@@ -46,6 +45,13 @@ void Hub::Publish(const DecodedMessage& message) {
       message.kind == MessageKind::kTwinStatus ? std::string() : message.channel;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    if (coalescable && !key.empty() && !stations_.contains(key) && !piles_.contains(key) &&
+        stations_.size() + piles_.size() >= options_.max_channels) {
+      // Anyone on the network can invent channels under our prefix: a new one beyond the
+      // cap is neither kept nor forwarded (nor may it start a new run).
+      ++refused_channels_;
+      return;
+    }
     // Every run numbers its messages from 0: a number that goes back is a new run. The
     // first message of all starts run 1 the same way, so that every page learns the run
     // from a snapshot.
@@ -62,23 +68,28 @@ void Hub::Publish(const DecodedMessage& message) {
         auto it = std::find_if(client->latest_.begin(), client->latest_.end(),
                                [&key](const auto& entry) { return entry.first == key; });
         if (it != client->latest_.end()) {
+          client->queued_bytes_ -= it->second.json->size();
           it->second = item;
           ++client->stats_.coalesced;
         } else {
           client->latest_.emplace_back(key, item);
         }
+        client->queued_bytes_ += item.json->size();
         continue;
       }
-      if (client->events_.size() >= options_.client_queue_capacity) {
+      if (client->events_.size() >= options_.client_queue_capacity ||
+          client->queued_bytes_ + item.json->size() > options_.client_queue_bytes) {
         // Too slow for the event rate: stop queueing, send it the whole picture instead.
         client->stats_.dropped += client->events_.size() + client->latest_.size() + 1;
         client->events_.clear();
         client->latest_.clear();
+        client->queued_bytes_ = 0;
         client->needs_snapshot_ = true;
         client->snapshot_is_resync_ = true;
         continue;
       }
       client->events_.push_back(item);
+      client->queued_bytes_ += item.json->size();
     }
   }
   wake_.notify_all();
@@ -102,49 +113,85 @@ void Hub::StartNewRunLocked() {
   increments_.clear();
   cycles_.clear();
   alarms_.clear();
+  retained_bytes_ = 0;
   for (const std::shared_ptr<Client>& client : clients_) {
     // What is queued belongs to the old run: the page starts over from a snapshot.
     client->events_.clear();
     client->latest_.clear();
+    client->queued_bytes_ = 0;
     client->needs_snapshot_ = true;
     client->snapshot_is_resync_ = false;
+  }
+}
+
+void Hub::KeepLocked(Item* slot, const Item& item) {
+  if (slot->json) retained_bytes_ -= slot->json->size();
+  *slot = item;
+  retained_bytes_ += item.json->size();
+}
+
+void Hub::PushLocked(std::deque<Item>* queue, const Item& item, std::size_t capacity) {
+  queue->push_back(item);
+  retained_bytes_ += item.json->size();
+  while (queue->size() > capacity) {
+    retained_bytes_ -= queue->front().json->size();
+    queue->pop_front();
+  }
+}
+
+void Hub::TrimToBudgetLocked() {
+  // Over the snapshot budget: the oldest kept event goes first, whatever its kind, so that
+  // the snapshot stays the most recent stretch of the run.
+  while (retained_bytes_ > options_.max_snapshot_bytes) {
+    std::deque<Item>* oldest = nullptr;
+    auto consider = [&oldest](std::deque<Item>* queue) {
+      if (!queue->empty() && (!oldest || queue->front().seq < oldest->front().seq)) oldest = queue;
+    };
+    for (std::deque<Item>* queue : {&timeline_, &increments_, &cycles_, &alarms_}) consider(queue);
+    for (auto& [channel, history] : station_history_) consider(&history);
+    if (!oldest) return;  // only the latest samples are left: they are capped by channels
+    retained_bytes_ -= oldest->front().json->size();
+    oldest->pop_front();
+    ++snapshot_evicted_;
   }
 }
 
 void Hub::RetainLocked(const DecodedMessage& message, const Item& item) {
   switch (message.kind) {
     case MessageKind::kTwinStatus:
-      status_ = item;
+      if (!status_) status_ = Item{};
+      KeepLocked(&*status_, item);
       break;
     case MessageKind::kStationState: {
-      stations_[message.channel] = item;
+      KeepLocked(&stations_[message.channel], item);
       const double t_s = static_cast<double>(message.utime) * 1e-6;
       auto last = station_history_last_s_.find(message.channel);
       if (last == station_history_last_s_.end() || t_s < last->second ||
           t_s - last->second >= options_.station_history_spacing_s) {
-        PushBounded(&station_history_[message.channel], item, options_.station_history);
+        PushLocked(&station_history_[message.channel], item, options_.station_history);
         station_history_last_s_[message.channel] = t_s;
       }
       break;
     }
     case MessageKind::kPileProfile:
-      piles_[message.channel] = item;
+      KeepLocked(&piles_[message.channel], item);
       break;
     case MessageKind::kPrimaryCut:
     case MessageKind::kVezinPhase:
     case MessageKind::kVezinCut:
-      PushBounded(&timeline_, item, options_.max_timeline);
+      PushLocked(&timeline_, item, options_.max_timeline);
       break;
     case MessageKind::kIncrementResult:
-      PushBounded(&increments_, item, options_.max_increments);
+      PushLocked(&increments_, item, options_.max_increments);
       break;
     case MessageKind::kCycleSummary:
-      PushBounded(&cycles_, item, options_.max_cycles);
+      PushLocked(&cycles_, item, options_.max_cycles);
       break;
     case MessageKind::kAlarm:
-      PushBounded(&alarms_, item, options_.max_alarms);
+      PushLocked(&alarms_, item, options_.max_alarms);
       break;
   }
+  TrimToBudgetLocked();
 }
 
 std::shared_ptr<Hub::Client> Hub::Connect() {
@@ -226,6 +273,7 @@ std::optional<std::string> Hub::NextChunk(Client& client, std::chrono::milliseco
   if (!snapshot_head.empty() || heartbeat_added) client.last_heartbeat_ = now;
   client.events_.clear();
   client.latest_.clear();
+  client.queued_bytes_ = 0;
   ++client.stats_.chunks;
   client.last_sent_ = now;
   const bool is_snapshot = !snapshot_head.empty();
@@ -354,6 +402,11 @@ HubStats Hub::Stats() {
     stats.resyncs += client->stats_.resyncs;
   }
   stats.source = source_;
+  stats.refused_channels = refused_channels_;
+  stats.refused_too_large = refused_too_large_;
+  stats.snapshot_evicted = snapshot_evicted_;
+  stats.snapshot_bytes = retained_bytes_;
+  stats.channels = stations_.size() + piles_.size();
   return stats;
 }
 
@@ -380,6 +433,11 @@ std::string Hub::StatsJson() {
                    {"coalesced", stats.coalesced},
                    {"resyncs", stats.resyncs},
                    {"per_client", clients},
+                   {"channels", stats.channels},
+                   {"refused_channels", stats.refused_channels},
+                   {"refused_too_large", stats.refused_too_large},
+                   {"snapshot_bytes", stats.snapshot_bytes},
+                   {"snapshot_evicted", stats.snapshot_evicted},
                    {"source",
                     {{"url", s.url},
                      {"prefix", s.prefix},

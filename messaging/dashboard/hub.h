@@ -47,6 +47,16 @@ struct HubOptions {
   std::size_t max_cycles = 2000;
   std::size_t max_timeline = 600;  // primary cuts, vezin phases and vezin cuts
   std::size_t max_alarms = 200;
+  /// Distinct station-state and pile-profile channels kept (the shipped plant has 6);
+  /// messages on further channels are refused and counted (refused_channels).
+  std::size_t max_channels = 64;
+  /// A message whose JSON is larger is refused and counted (refused_too_large); a pile
+  /// profile of 40 cells x 127 classes is ~120 kB.
+  std::size_t max_message_bytes = 256 * 1024;
+  /// The JSON kept for snapshots; beyond it the oldest kept events go (snapshot_evicted).
+  std::size_t max_snapshot_bytes = 8 * 1024 * 1024;
+  /// Bytes queued for one browser before it is resynchronised, like client_queue_capacity.
+  std::size_t client_queue_bytes = 4 * 1024 * 1024;
   /// Station-state history per station for the page's speed chart, thinned to one sample
   /// per this many simulated seconds.
   std::size_t station_history = 300;
@@ -93,6 +103,11 @@ struct HubStats {
   std::uint64_t resyncs = 0;
   std::vector<ClientStats> per_client;  // connected browsers
   SourceInfo source;
+  std::size_t channels = 0;             // station and pile channels kept
+  std::uint64_t refused_channels = 0;   // messages on channels beyond max_channels
+  std::uint64_t refused_too_large = 0;  // messages over max_message_bytes
+  std::uint64_t snapshot_evicted = 0;   // kept events dropped for max_snapshot_bytes
+  std::size_t snapshot_bytes = 0;       // kept JSON now
 };
 
 class Hub {
@@ -142,6 +157,9 @@ class Hub {
   Clock::time_point Now() const;
   void StartNewRunLocked();
   void RetainLocked(const DecodedMessage& message, const Item& item);
+  void KeepLocked(Item* slot, const Item& item);
+  void PushLocked(std::deque<Item>* queue, const Item& item, std::size_t capacity);
+  void TrimToBudgetLocked();
   std::vector<std::shared_ptr<const std::string>> SnapshotItemsLocked() const;
   std::string SnapshotHeadLocked() const;
   static std::string JoinSnapshot(const std::string& head,
@@ -167,6 +185,8 @@ class Hub {
   std::map<std::string, double> station_history_last_s_;
   std::map<std::string, Item> piles_;  // by channel
   std::deque<Item> timeline_, increments_, cycles_, alarms_;
+  std::size_t retained_bytes_ = 0;
+  std::uint64_t refused_channels_ = 0, refused_too_large_ = 0, snapshot_evicted_ = 0;
 
   SourceInfo source_;
   std::vector<std::shared_ptr<Client>> clients_;
@@ -187,6 +207,7 @@ class Hub::Client {
   bool needs_snapshot_ = true;
   bool snapshot_is_resync_ = false;
   std::deque<Item> events_;
+  std::size_t queued_bytes_ = 0;  // JSON in events_ and latest_
   // Coalesced samples by key, in order of first arrival.
   std::vector<std::pair<std::string, Item>> latest_;
   Clock::time_point last_sent_;

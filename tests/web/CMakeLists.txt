@@ -9,9 +9,27 @@ endif()
 
 pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 
-sampleline_test(dashboard_hub_test SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
-sampleline_test(dashboard_http_test SOURCES dashboard_http_test.cc
-                LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST)
+# Like sampleline_test (tests/CMakeLists.txt), with the test names prefixed "web." so that
+# `ctest -R 'dashboard|web'` selects every test of the dashboard.
+function(web_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
+  sampleline_warnings(${name})
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    TEST_PREFIX "web."
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+web_test(dashboard_hub_test SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
+web_test(dashboard_http_test SOURCES dashboard_http_test.cc
+         LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST)
+web_test(dashboard_server_test SOURCES dashboard_server_test.cc LIBS sampleline_dashboard)
+# Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
+web_test(dashboard_flood_test SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
+         LABELS "load")
 
 # A scripted run published with the twin's own publisher (the browser tests' default
 # publisher until they run the twin itself; see tests/web/harness.mjs).
