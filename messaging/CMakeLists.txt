@@ -46,6 +46,7 @@ add_library(sampleline_messaging
   codec.cc
   decoder.cc
   publisher.cc
+  pile_tracker.cc
   rate_limited_bus.cc
   replay.cc
   timeline.cc

@@ -459,6 +459,10 @@ void CheckCounts(const lcmt::pile_profile_t& m) {
 
 void CheckCounts(const lcmt::alarm_t& m) { CheckFigures(m.figures, m.n_figures, "alarm_t"); }
 
-void CheckCounts(const lcmt::twin_status_t&) {}
+void CheckCounts(const lcmt::twin_status_t& m) {
+  Expect(Sized(m.n_classes, m.class_size_mm.size()), "twin_status_t", "n_classes");
+  Expect(Sized(m.n_belts, m.belt_name.size()), "twin_status_t", "n_belts");
+  Expect(Sized(m.n_belts, m.belt_length_m.size()), "twin_status_t", "n_belts");
+}
 
 }  // namespace sampleline::messaging

@@ -23,7 +23,11 @@ const char* StatusStateName(std::int8_t state) {
 }  // namespace
 
 BusPublisher::BusPublisher(Bus* bus, LogWriter* log, BusPublisherOptions options)
-    : bus_(bus), log_(log), options_(std::move(options)), channels_(options_.channel_prefix) {
+    : bus_(bus),
+      log_(log),
+      options_(std::move(options)),
+      channels_(options_.channel_prefix),
+      piles_(options_.belts) {
   if (!(options_.status_period_s >= 0.0) || !std::isfinite(options_.status_period_s)) {
     throw std::invalid_argument("status period must be a finite number >= 0 s, got " +
                                 std::to_string(options_.status_period_s));
@@ -35,6 +39,12 @@ BusPublisher::BusPublisher(Bus* bus, LogWriter* log, BusPublisherOptions options
   if (!(options_.target_realtime_factor >= 0.0)) {
     throw std::invalid_argument("target real-time factor must be >= 0, got " +
                                 std::to_string(options_.target_realtime_factor));
+  }
+  if (options_.class_sizes_mm.size() > 127 || options_.belts.size() > 127) {
+    throw std::invalid_argument("at most 127 classes and 127 belts in a twin status");
+  }
+  if (options_.replicate < 0 || options_.replicates < 0) {
+    throw std::invalid_argument("replicate index and count must be >= 0");
   }
   primary_cut_ = MakeSlot(channels_.PrimaryCut());
   vezin_phase_ = MakeSlot(channels_.VezinPhase());
@@ -142,12 +152,20 @@ void BusPublisher::OnStationState(const plant::StationStateEvent& event) {
   const CostTimer cost(this);
   auto message = ToMessage(event);
   Send(CachedSlot(&station_slots_, event.station, true), MessageKind::kStationState, &message);
+  // A belt's sample moves the burden on it (pile_tracker.h).
+  if (std::optional<plant::PileProfileEvent> moved = piles_.OnStationState(event)) {
+    SendPile(*moved);
+  }
 }
 
 void BusPublisher::OnPileProfile(const plant::PileProfileEvent& event) {
   const CostTimer cost(this);
-  auto message = ToMessage(event, options_.max_pile_cells);
-  Send(CachedSlot(&pile_slots_, event.belt, false), MessageKind::kPileProfile, &message);
+  for (const plant::PileProfileEvent& profile : piles_.OnProfile(event)) SendPile(profile);
+}
+
+void BusPublisher::SendPile(const plant::PileProfileEvent& profile) {
+  auto message = ToMessage(profile, options_.max_pile_cells);
+  Send(CachedSlot(&pile_slots_, profile.belt, false), MessageKind::kPileProfile, &message);
 }
 
 void BusPublisher::OnAlarm(const plant::AlarmEvent& event) {
@@ -231,6 +249,15 @@ void BusPublisher::PublishStatus(kernel::SimTime now, std::int8_t state, double 
   m.messages_published = static_cast<std::int64_t>(stats_.messages);
   m.state = state;
   m.state_name = StatusStateName(state);
+  m.replicate = options_.replicate;
+  m.replicates = options_.replicates;
+  m.n_classes = static_cast<std::int8_t>(options_.class_sizes_mm.size());
+  m.class_size_mm = options_.class_sizes_mm;
+  m.n_belts = static_cast<std::int8_t>(options_.belts.size());
+  for (const BeltGeometry& belt : options_.belts) {
+    m.belt_name.push_back(belt.name);
+    m.belt_length_m.push_back(belt.length_m);
+  }
   Send(status_, MessageKind::kTwinStatus, &m);
 }
 

@@ -16,6 +16,7 @@
 #include "messaging/channels.h"
 #include "messaging/codec.h"
 #include "messaging/log_file.h"
+#include "messaging/pile_tracker.h"
 #include "plant_models/line_events.h"
 #include "twin/kernel/simulator.h"
 
@@ -40,6 +41,14 @@ struct BusPublisherOptions {
   /// Wall clock in microseconds since the Unix epoch; empty: std::chrono::system_clock.
   /// Tests inject a fake clock.
   std::function<std::int64_t()> wall_clock_us;
+  /// What the twin status tells a reader of the run (twin_status_t): the replicate
+  /// (0-based index) and the replicates of the job (0: not told), each class's nominal
+  /// size in mm, the belts in the order the material flows. With belts, pile profiles are
+  /// also published as the belts carry the burdens on and empty (pile_tracker.h).
+  int replicate = 0;
+  int replicates = 0;
+  std::vector<double> class_sizes_mm;
+  std::vector<BeltGeometry> belts;
 };
 
 /// What the publisher sent, for the run's results and the cost figure of issue #6.
@@ -115,6 +124,7 @@ class BusPublisher : public plant::LineObserver, public kernel::SimulatorObserve
   Slot MakeSlot(std::string channel);
   template <class Message>
   void Send(const Slot& slot, MessageKind kind, Message* message);
+  void SendPile(const plant::PileProfileEvent& profile);
   const Slot& CachedSlot(std::unordered_map<std::string, Slot>* cache, const std::string& name,
                          bool station);
   std::int64_t WallNowUs() const;
@@ -124,6 +134,7 @@ class BusPublisher : public plant::LineObserver, public kernel::SimulatorObserve
   BusPublisherOptions options_;
   Channels channels_;
   PublisherStats stats_;
+  PileTracker piles_;
   // Channel names built once (publishing a station state must not build them again).
   Slot primary_cut_, vezin_phase_, vezin_cut_, increment_, cycle_, alarm_, status_;
   std::unordered_map<std::string, Slot> station_slots_, pile_slots_;

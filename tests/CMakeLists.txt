@@ -10,13 +10,15 @@ target_link_libraries(sampleline_test_main PUBLIC GTest::gtest GTest::gmock)
 target_compile_definitions(sampleline_test_main PRIVATE
   SAMPLELINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMPLELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# PREFIX P: test names "P<Suite>.<Test>" (tests/web uses "web.").
 function(sampleline_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
   sampleline_warnings(${name})
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
+    TEST_PREFIX "${ARG_PREFIX}"
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()

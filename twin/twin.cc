@@ -76,6 +76,11 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
       messaging::BusPublisherOptions po;
       po.channel_prefix = options.channel_prefix;
       po.target_realtime_factor = options.realtime_factor;
+      po.replicate = i;
+      po.replicates = replicates;
+      po.class_sizes_mm = results.class_sizes_mm;
+      po.belts = {{config.belts.belt_1.name, config.belts.belt_1.length_m},
+                  {config.belts.belt_2.name, config.belts.belt_2.length_m}};
       publisher.emplace(bus, log.get(), po);
     }
 

@@ -140,6 +140,14 @@ void Fill(const lcmt::twin_status_t& m, json* j) {
   o["messages_published"] = m.messages_published;
   o["state"] = m.state;
   o["state_name"] = m.state_name;
+  o["replicate"] = m.replicate;  // 0-based index, as on the wire
+  o["replicates"] = m.replicates;
+  o["class_size_mm"] = m.class_size_mm;
+  json belts = json::array();
+  for (std::size_t i = 0; i < m.belt_name.size() && i < m.belt_length_m.size(); ++i) {
+    belts.push_back({{"name", m.belt_name[i]}, {"length_m", m.belt_length_m[i]}});
+  }
+  o["belts"] = std::move(belts);
 }
 
 }  // namespace

@@ -9,27 +9,16 @@ endif()
 
 pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 
-# Like sampleline_test (tests/CMakeLists.txt), with the test names prefixed "web." so that
-# `ctest -R 'dashboard|web'` selects every test of the dashboard.
-function(web_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
-  add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
-  sampleline_warnings(${name})
-  gtest_discover_tests(${name}
-    DISCOVERY_MODE PRE_TEST
-    TEST_PREFIX "web."
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}")
-endfunction()
-
-web_test(dashboard_hub_test SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
-web_test(dashboard_http_test SOURCES dashboard_http_test.cc
-         LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST)
-web_test(dashboard_server_test SOURCES dashboard_server_test.cc LIBS sampleline_dashboard)
+# Test names are prefixed "web." so that `ctest -R 'dashboard|web'` selects every test
+# of the dashboard.
+sampleline_test(dashboard_hub_test PREFIX "web." SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
+sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
+                LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST)
+sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging)
+sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
-web_test(dashboard_flood_test SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
-         LABELS "load")
+sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
+                LABELS "load")
 
 # A scripted run published with the twin's own publisher (the browser tests' default
 # publisher until they run the twin itself; see tests/web/harness.mjs).
@@ -63,13 +52,14 @@ set(browser_env
 # the namespace) and compare the page with the run's results.json.
 if(TARGET sampleline)
   list(APPEND browser_env
+    "SAMPLELINE_TWIN=$<TARGET_FILE:sampleline>"
     "SAMPLELINE_DASHBOARD_PUBLISHER=[\"$<TARGET_FILE:sampleline>\",\"run\",\"scenarios/cds_original.yaml\",\"--replicates\",\"1\",\"--cycles\",\"3\",\"--seed\",\"{seed}\",\"--realtime\",\"50\",\"--lcm-url\",\"{url}\",\"--out\",\"{out_dir}\"]"
     "SAMPLELINE_DASHBOARD_EXPECTED_FILE={out_dir}/cds_original/results.json"
     "SAMPLELINE_DASHBOARD_LOG_FILE={out_dir}/cds_original/replicate_0.lcmlog"
     "SAMPLELINE_DASHBOARD_EXPECTED_ADAPTER=${CMAKE_CURRENT_SOURCE_DIR}/results_adapter.mjs"
     "SAMPLELINE_DASHBOARD_REPLAY_SPEED=100")
 endif()
-foreach(name live replay reconnect)
+foreach(name live replay reconnect piles)
   add_test(NAME dashboard_browser_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh ${NODE_EXECUTABLE} --test
                    --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs

@@ -110,40 +110,34 @@ TEST(DashboardFlood, HundredSlowLorisConnections) {
   EXPECT_LE(stats["server"]["open"].get<int>(), 2) << stats.dump();  // the probe's own
 }
 
-TEST(DashboardFlood, FiveHundredIdleSockets) {
+// 500 connections from 500 addresses that send nothing, then probes; the server's counters.
+json FloodWithIdleSockets(const DashboardOptions& options) {
   testing::RaiseFileLimit();
-  Dashboard dashboard(LocalOptions());
-  dashboard.Start();
-  const int port = dashboard.port();
-  // 500 connections that send nothing (issue 17: no answer in 15 s).
-  Sockets idle;
-  for (int i = 0; i < 500; ++i) {
-    const int fd = ConnectFrom(FloodSource(i), port);
-    ASSERT_GE(fd, 0) << i;
-    idle.Add(fd);
-  }
-  ExpectProbesAnswered(port, 8, 100ms);
-  const json stats = Stats(port);
-  // Every idle socket was accepted (1024 connections allowed) and waits, holding no thread.
-  EXPECT_GE(stats["server"]["waiting"].get<int>(), 500) << stats.dump();
-}
-
-TEST(DashboardFlood, IdleSocketsBeyondTheConnectionCapMakeRoom) {
-  testing::RaiseFileLimit();
-  DashboardOptions options = LocalOptions();
-  options.server.max_connections = 100;
   Dashboard dashboard(options);
   dashboard.Start();
   const int port = dashboard.port();
   Sockets idle;
   for (int i = 0; i < 500; ++i) {
     const int fd = ConnectFrom(FloodSource(i), port);
-    ASSERT_GE(fd, 0) << i;
-    idle.Add(fd);
+    EXPECT_GE(fd, 0) << i;
+    if (fd >= 0) idle.Add(fd);
   }
-  // The oldest idle connections are closed to make room: the probe still gets in.
   ExpectProbesAnswered(port, 8, 100ms);
-  const json stats = Stats(port);
+  return Stats(port);
+}
+
+TEST(DashboardFlood, FiveHundredIdleSockets) {
+  // Issue 17: no answer in 15 s.
+  const json stats = FloodWithIdleSockets(LocalOptions());
+  // Every idle socket was accepted (1024 connections allowed) and waits, holding no thread.
+  EXPECT_GE(stats["server"]["waiting"].get<int>(), 500) << stats.dump();
+}
+
+TEST(DashboardFlood, IdleSocketsBeyondTheConnectionCapMakeRoom) {
+  DashboardOptions options = LocalOptions();
+  options.server.max_connections = 100;
+  // The oldest idle connections are closed to make room: the probes still get in.
+  const json stats = FloodWithIdleSockets(options);
   EXPECT_LE(stats["server"]["open"].get<int>(), 100) << stats.dump();
   // 500 idle sockets into 100 places: at least 400 closed to make room (the probes close
   // their own connections).

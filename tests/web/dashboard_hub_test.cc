@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -265,6 +266,70 @@ TEST(DashboardHub, RefusesBrowsersBeyondTheLimitAndEndsDisconnectedStreams) {
   EXPECT_TRUE(hub.Connect());  // a's place is free again
   hub.Shutdown();
   EXPECT_FALSE(hub.NextChunk(*b, milliseconds(0)).has_value());
+}
+
+TEST(DashboardHub, ChannelsBeyondTheCapAreRefusedAndCounted) {
+  HubOptions options;
+  options.max_channels = 3;
+  Hub hub(options);
+  for (int i = 0; i < 10; ++i) hub.Publish(State(i, "station_" + std::to_string(i), 0.1 * i, 1.0));
+  // A known channel still updates.
+  hub.Publish(State(10, "station_1", 2.0, 5.0));
+  const HubStats stats = hub.Stats();
+  EXPECT_EQ(stats.channels, 3u);
+  EXPECT_EQ(stats.refused_channels, 7u);
+  const json snapshot = json::parse(hub.SnapshotJson());
+  std::set<std::string> stations;
+  for (const json& e : snapshot["events"]) stations.insert(e["station"].get<std::string>());
+  EXPECT_EQ(stations, (std::set<std::string>{"station_0", "station_1", "station_2"}));
+}
+
+TEST(DashboardHub, OversizedMessageIsRefused) {
+  HubOptions options;
+  options.max_message_bytes = 2000;
+  Hub hub(options);
+  DecodedMessage big = State(0, "vezin", 0.0, 1.0);
+  std::get<lcmt::station_state_t>(big.message).mode_name = std::string(5000, 'x');
+  hub.Publish(big);
+  hub.Publish(State(1, "vezin", 0.1, 1.0));
+  EXPECT_EQ(hub.Stats().refused_too_large, 1u);
+  EXPECT_EQ(hub.Stats().messages, 1u);
+}
+
+TEST(DashboardHub, SnapshotStaysWithinItsBudgetOldestFirst) {
+  HubOptions options;
+  options.max_snapshot_bytes = 20'000;
+  Hub hub(options);
+  for (int i = 0; i < 400; ++i) hub.Publish(Increment(i, i / 10, i % 10, 0.001 * i));
+  const HubStats stats = hub.Stats();
+  EXPECT_LE(stats.snapshot_bytes, options.max_snapshot_bytes);
+  EXPECT_GT(stats.snapshot_evicted, 0u);
+  const json snapshot = json::parse(hub.SnapshotJson());
+  // What is kept is the newest stretch: the last increment, and none older than the
+  // oldest kept.
+  const json& events = snapshot["events"];
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.back()["seq"].get<int>(), 399);
+  EXPECT_EQ(static_cast<std::uint64_t>(events.size()) + stats.snapshot_evicted, 400u);
+  for (std::size_t k = 1; k < events.size(); ++k) {
+    EXPECT_EQ(events[k]["seq"].get<int>(), events[k - 1]["seq"].get<int>() + 1);
+  }
+}
+
+TEST(DashboardHub, BrowserQueueBytesBeyondTheCapResync) {
+  HubOptions options;
+  options.client_queue_bytes = 5'000;
+  Hub hub(options);
+  StartRun(hub);
+  std::shared_ptr<Hub::Client> client = hub.Connect();
+  Next(hub, *client);  // the snapshot
+  for (int i = 1; i < 100; ++i) hub.Publish(Increment(i, 0, i, 0.01));
+  const HubStats stats = hub.Stats();
+  ASSERT_EQ(stats.per_client.size(), 1u);
+  EXPECT_GT(stats.per_client[0].dropped, 0u);
+  const std::vector<json> events = Next(hub, *client);
+  ASSERT_FALSE(events.empty());
+  EXPECT_EQ(events.front()["type"], "snapshot");
 }
 
 }  // namespace

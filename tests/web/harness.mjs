@@ -128,6 +128,11 @@ export function startPublisher({ url = LCM_URL, seed = 1, expected, log = '', ra
   return child;
 }
 
+/// Any program, its output logged like the others'; `done` resolves to its exit code.
+export function startProcess(argv, name) {
+  return start(argv, name);
+}
+
 export function replayLog(log, { url = LCM_URL, speed = 20 } = {}) {
   return start([required('LCM_LOGPLAYER'), `--speed=${speed}`, `--lcm-url=${url}`, log], 'logplayer');
 }
@@ -198,6 +203,18 @@ export async function readPage(page) {
       })),
       alarms: rows('#alarms li[data-rule]').map((li) => ({ rule: li.dataset.rule, severity: li.dataset.severity })),
       stations: rows('#stations tbody tr').map((tr) => tr.dataset.station),
+      replicate: document.getElementById('replicate').textContent,
+      alarmTotal: Number(document.getElementById('alarm-total').dataset.count || 0),
+      cycleShown: document.getElementById('current-cycle').textContent,
+      speed: document.getElementById('rtf').dataset.speed,
+      speedShown: document.getElementById('rtf').textContent,
+      replay: document.getElementById('rtf').dataset.replay,
+      cycleHead: [...document.querySelectorAll('#cycles thead th')].map((th) => th.textContent),
+      cycleNumbers: rows('#cycles tbody tr[data-cycle]').map((tr) => tr.cells[0].textContent),
+      piles: rows('#piles .pile').map((d) => ({ belt: d.dataset.belt, empty: d.dataset.empty === 'yes',
+        total_kg: Number(d.dataset.totalKg), length_m: Number(d.dataset.lengthM),
+        label: d.querySelector('.pile-label').textContent,
+        first_cell_m: window.sampleline.state.piles.get(d.dataset.belt)?.first_cell_m ?? null })),
     };
   });
 }
@@ -215,7 +232,8 @@ export async function waitForPage(page, predicate, { timeout = 30000, what = 'co
 }
 
 // The page's own rounding (dashboard.js fmt): what a person reads.
-const shown = (x, digits) => (x === null || x === undefined ? '—' : Number(x).toFixed(digits));
+const shown = (x, digits) => (x === null || x === undefined ? '—'
+  : Number.isInteger(Number(x)) ? String(Number(x)) : Number(x).toFixed(digits));
 
 function assertClose(actual, wanted, tolerance, what) {
   if (!tolerance) {

@@ -30,10 +30,18 @@ test('lcm-logplayer replays the log onto udpm and the page shows the run', async
     await waitForPage(page, (v) => v.conn === 'waiting', { what: 'the waiting state' });
     // The log's stamps are simulated time: --speed 20 plays 20 simulated s per wall s
     // (SAMPLELINE_DASHBOARD_REPLAY_SPEED for longer runs, e.g. the twin's).
-    const player = replayLog(log, { speed: Number(process.env.SAMPLELINE_DASHBOARD_REPLAY_SPEED || 20) });
+    const speed = Number(process.env.SAMPLELINE_DASHBOARD_REPLAY_SPEED || 20);
+    const player = replayLog(log, { speed });
     assert.equal(await player.done, 0, 'lcm-logplayer exit code');
     const view = await waitForPage(page, (v) => complete(expected)(v) && v.twinState === 'ended',
       { what: 'the replayed run' });
+    // Issue 15: the header shows the replay's own speed (measured by the page over its last
+    // 5 s), not the real-time factor recorded in the log (the recording ran unpaced, at
+    // thousands of simulated s per s). Within a factor 2 of --speed: lcm-logplayer on a
+    // loaded 2-core machine may fall behind, never ahead by much.
+    assert.equal(view.replay, 'yes', `header: ${view.speedShown}`);
+    assert.ok(Number(view.speed) > speed / 2 && Number(view.speed) < speed * 1.5,
+      `replay speed on the page ${view.speed}, lcm-logplayer --speed ${speed}`);
     assertPageMatches(view, expected);
     if (expected.end_s) assert.equal(Number(view.simTimeS), expected.end_s);
     await screenshot(page, 'dashboard-replay.png');

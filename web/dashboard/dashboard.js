@@ -19,6 +19,7 @@
   const MAX_INCREMENT_ROWS = 1000;
   const MAX_ALARMS = 200;
   const RENDER_PERIOD_MS = 250;
+  const RATE_WINDOW_MS = 5000;
 
   const $ = (id) => document.getElementById(id);
 
@@ -40,6 +41,9 @@
       alarmsTotal: 0,
       currentCycle: -1,
       nClasses: 0,
+      classSizesMm: [],      // from the twin status: class labels ("2.5 mm")
+      belts: [],             // from the twin status: [{name, length_m}] in flow order
+      rate: [],              // {wallMs, simS} of live status events: the stream's own speed
     };
   }
   let S = emptyRun();
@@ -80,12 +84,22 @@
     if (S.timeline.length > 2000) S.timeline.splice(0, S.timeline.length - 2000);
   }
 
-  function applyEvent(ev) {
+  function applyEvent(ev, live = true) {
     S.messages += 1;
     advanceTime(ev.t_s);
     switch (ev.type) {
       case 'status':
         S.status = ev;
+        if ((ev.class_size_mm || []).length) S.classSizesMm = ev.class_size_mm;
+        if ((ev.belts || []).length) S.belts = ev.belts;
+        if (live) {
+          // The speed the page receives the run at: in a replay it is the replay's, not the
+          // real-time factor the twin recorded.
+          const now = Date.now();
+          S.rate.push({ wallMs: now, simS: ev.t_s, twinWallUs: ev.wall_utime });
+          while (S.rate.length > 2 && now - S.rate[0].wallMs > RATE_WINDOW_MS) S.rate.shift();
+        }
+        dirty.header = dirty.piles = dirty.increments = dirty.cycles = true;
         break;
       case 'primary_cut':
         noteCycle(ev.cycle);
@@ -137,7 +151,7 @@
         S.alarms.push(ev);
         S.alarmsTotal += 1;
         if (S.alarms.length > MAX_ALARMS) S.alarms.splice(0, S.alarms.length - MAX_ALARMS);
-        dirty.alarms = true;
+        dirty.alarms = dirty.header = true;
         break;
       default:
         return;  // unknown types from a newer server: ignore
@@ -150,7 +164,7 @@
     const newRun = snap.run !== S.run;
     S = emptyRun();
     S.run = snap.run;
-    for (const ev of snap.events || []) applyEvent(ev);
+    for (const ev of snap.events || []) applyEvent(ev, false);
     applyServerInfo(snap);
     conn.snapshots += 1;
     if (newRun && snap.run > 1) flash('New run #' + snap.run + ' (the twin restarted)');
@@ -221,9 +235,37 @@
   }, 1000);
 
   // ---------- formatting ----------
+  // Rounded to `digits`; a whole number is shown as one ("3", not "3.0000").
   function fmt(x, digits) {
     if (x === null || x === undefined || Number.isNaN(x)) return '—';
-    return Number(x).toFixed(digits);
+    const v = Number(x);
+    return Number.isInteger(v) ? String(v) : v.toFixed(digits);
+  }
+  // Cycles, increments and replicates are 0-based on the wire, counted from 1 for people.
+  const human = (i) => (typeof i === 'number' && i >= 0 ? String(i + 1) : '—');
+  // A class's nominal size as the shortest decimal and " mm" ("2.5 mm", "13.3 mm"):
+  // 12 significant digits hide the binary noise of diameter_m * 1e3.
+  function classLabel(c) {
+    const mm = S.classSizesMm[c];
+    return typeof mm === 'number' ? String(Number(mm.toPrecision(12))) + ' mm' : 'class ' + (c + 1);
+  }
+  // A replay: read from a file, or the status' own wall clock (the recording's) runs at
+  // another pace than ours (a replay at the recorded pace is the live run again).
+  function isReplay(st) {
+    if (conn.source && String(conn.source.url || '').startsWith('file://')) return true;
+    const r = S.rate;
+    if (r.length >= 2 && st) {
+      const ours = r[r.length - 1].wallMs - r[0].wallMs;
+      const theirs = (r[r.length - 1].twinWallUs - r[0].twinWallUs) / 1000;
+      if (ours >= 1000 && (theirs < 0.8 * ours || theirs > 1.25 * ours)) return true;
+    }
+    return false;
+  }
+  function streamSpeed() {
+    const r = S.rate;
+    if (r.length < 2) return null;
+    const dtS = (r[r.length - 1].wallMs - r[0].wallMs) / 1000;
+    return dtS >= 1 ? (r[r.length - 1].simS - r[0].simS) / dtS : null;
   }
   function fmtSimTime(s) {
     if (s === null || s === undefined) return '—';
@@ -251,11 +293,22 @@
     $('run-id').dataset.run = S.run;
     $('sim-time').textContent = fmtSimTime(S.simTimeS);
     $('sim-time').dataset.simTimeS = S.simTimeS === null ? '' : S.simTimeS;
-    $('rtf').textContent = st ? (st.realtime_factor ? fmt(st.realtime_factor, 2) + '×' : '—') +
-      (st.target_realtime_factor ? ' (target ' + fmt(st.target_realtime_factor, 2) + '×)' : ' (fast)') : '—';
+    // The speed the run arrives at here; the twin's own figure only when it is live (a
+    // replay's status messages carry the recorded one).
+    const speed = streamSpeed();
+    const replay = isReplay(st);
+    $('rtf').dataset.speed = speed === null ? '' : String(speed);
+    $('rtf').dataset.replay = replay ? 'yes' : 'no';
+    $('rtf').textContent = !st ? '—' : (speed === null ? '—' : fmt(speed, 1) + '×') +
+      (replay ? ' (replay)' : (st.target_realtime_factor ? ' (target ' + fmt(st.target_realtime_factor, 2) + '×)' : ' (fast)'));
+    $('replicate').textContent = st && st.replicates ? human(st.replicate) + ' of ' + st.replicates :
+      (st ? human(st.replicate) : '—');
+    $('alarm-total').textContent = String(S.alarmsTotal);
+    $('alarm-total').dataset.count = S.alarmsTotal;
+    $('alarm-total').classList.toggle('some', S.alarmsTotal > 0);
     $('lag').textContent = st ? fmt(st.lag_s, 2) + ' s (max ' + fmt(st.max_lag_s, 2) + ')' : '—';
     $('twin-state').textContent = st ? st.state_name : '—';
-    $('current-cycle').textContent = S.currentCycle >= 0 ? S.currentCycle : '—';
+    $('current-cycle').textContent = human(S.currentCycle);
 
     const now = Date.now();
     const dataAgeS = conn.lastDataWallMs === null ? null : (now - conn.lastDataWallMs) / 1000;
@@ -360,7 +413,7 @@
       g.fillRect(xa, y - laneH * 0.3, xb - xa, laneH * 0.6);
       if (e.lane === 'primary cut' || e.lane === 'vezin start') {
         g.fillStyle = '#1d2330';
-        g.fillText('c' + e.cycle, xb + 3, y);
+        g.fillText('cycle ' + human(e.cycle), xb + 3, y);
       }
     }
     // "Now" marker.
@@ -419,27 +472,62 @@
       body.append(tr);
     }
   }
+  // One chart per belt, each on its own length (0 to the head pulley): the belts of the
+  // shipped plant are 0.6 m and 10.6 m long.
+  function beltOrder() {
+    const names = S.belts.map((b) => b.name);
+    for (const belt of [...S.piles.keys()].sort()) if (!names.includes(belt)) names.push(belt);
+    return names;
+  }
   function renderPiles() {
-    if (!charts.pile) return;
-    const belts = [...S.piles.keys()].sort();
-    charts.pile.data.datasets = belts.map((belt, i) => {
+    const box = $('piles');
+    for (const belt of beltOrder()) {
+      let panel = box.querySelector(`[data-belt="${CSS.escape(belt)}"]`);
+      if (!panel) {
+        panel = el('div', { class: 'pile', 'data-belt': belt });
+        panel.append(el('div', { class: 'pile-label' }), el('div', { class: 'chart-box short' }));
+        panel.lastChild.append(el('canvas'));
+        box.append(panel);
+      }
       const p = S.piles.get(belt);
-      const len = p.cell_length_m || 1;
-      return {
-        label: belt + ' (' + fmt(p.total_kg, 2) + ' kg)',
-        data: (p.cell_total_kg || []).map((kg, c) => ({ x: p.first_cell_m + (c + 0.5) * len, y: kg / len })),
-        borderColor: CLASS_COLORS[i % CLASS_COLORS.length],
-        backgroundColor: CLASS_COLORS[i % CLASS_COLORS.length] + '33',
-        fill: true, pointRadius: 0, stepped: 'middle',
-      };
-    });
-    charts.pile.update('none');
+      const geometry = S.belts.find((b) => b.name === belt);
+      const total = p ? p.total_kg : 0;
+      const empty = !p || !(total > 0);
+      panel.dataset.totalKg = String(total);
+      panel.dataset.empty = empty ? 'yes' : 'no';
+      panel.dataset.lengthM = geometry ? String(geometry.length_m) : '';
+      panel.firstChild.textContent = belt + (geometry ? ' (' + fmt(geometry.length_m, 2) + ' m)' : '') +
+        ': ' + (empty ? 'empty' : fmt(total, 2) + ' kg');
+      if (!charts.ready) continue;
+      let chart = charts.piles.get(belt);
+      if (!chart) {
+        chart = new window.Chart(panel.querySelector('canvas'), {
+          type: 'line',
+          data: { datasets: [{ data: [], borderColor: CLASS_COLORS[charts.piles.size % CLASS_COLORS.length],
+            backgroundColor: CLASS_COLORS[charts.piles.size % CLASS_COLORS.length] + '33',
+            fill: true, pointRadius: 0, stepped: 'middle' }] },
+          options: { maintainAspectRatio: false, parsing: false, plugins: { legend: { display: false } },
+            scales: { x: { type: 'linear', min: 0, title: { display: true, text: 'position along ' + belt + ', m' } },
+              y: { beginAtZero: true, title: { display: true, text: 'kg/m' } } } },
+        });
+        charts.piles.set(belt, chart);
+      }
+      if (geometry) chart.options.scales.x.max = geometry.length_m;
+      const len = p && p.cell_length_m ? p.cell_length_m : 1;
+      chart.data.datasets[0].data = empty ? [] : (p.cell_total_kg || []).map((kg, c) => {
+        const start = p.first_cell_m + c * len;
+        // The front cell may be partly over the head pulley: its mass is what is left on it.
+        const on = geometry ? Math.max(Math.min(len, geometry.length_m - start), 1e-9) : len;
+        return { x: start + on / 2, y: kg / on };
+      });
+      chart.update('none');
+    }
   }
 
   // ---------- increments ----------
   function classHeaders(prefix) {
     const out = [];
-    for (let c = 0; c < S.nClasses; c += 1) out.push(prefix + ' c' + (c + 1));
+    for (let c = 0; c < S.nClasses; c += 1) out.push(prefix ? prefix + ' ' + classLabel(c) : classLabel(c));
     return out;
   }
   function setHead(table, names) {
@@ -459,7 +547,7 @@
       'data-extraction-pct': JSON.stringify(inc.extraction_pct),
       'data-has-extraction': String(inc.has_extraction),
     });
-    tr.append(el('td', null, String(inc.cycle)), el('td', null, String(inc.index)),
+    tr.append(el('td', null, human(inc.cycle)), el('td', null, human(inc.index)),
       el('td', null, cut ? fmt(cut.enter_s, 3) : '—'), el('td', null, cut ? fmt(cut.leave_s, 3) : '—'),
       el('td', null, cut ? fmt(cut.speed_m_per_s, 3) : '—'),
       el('td', { class: 'sample-total-kg' }, fmt(inc.sample_total_kg, 6)));
@@ -484,11 +572,11 @@
       (all.length > shown.length ? ' (newest ' + shown.length + ' shown)' : '');
 
     // The chart: the current cycle's increments, one bar group per increment.
-    $('chart-cycle').textContent = S.currentCycle >= 0 ? S.currentCycle : '—';
+    $('chart-cycle').textContent = human(S.currentCycle);
     if (!charts.extraction) return;
     const current = all.filter((inc) => inc.cycle === S.currentCycle);
-    charts.extraction.data.labels = current.map((inc) => '#' + inc.index);
-    charts.extraction.data.datasets = classHeaders('class').map((label, c) => ({
+    charts.extraction.data.labels = current.map((inc) => '#' + human(inc.index));
+    charts.extraction.data.datasets = classHeaders('').map((label, c) => ({
       label,
       data: current.map((inc) => { const v = (inc.extraction_pct || [])[c]; return v === null ? null : v; }),
       backgroundColor: CLASS_COLORS[c % CLASS_COLORS.length],
@@ -514,7 +602,7 @@
         'data-extraction-pct': JSON.stringify(cy.extraction_pct),
         'data-verdicts': JSON.stringify(verdicts),
       });
-      tr.append(el('td', null, String(cy.cycle)), el('td', null, fmt(cy.primary_cut_s, 3)),
+      tr.append(el('td', null, human(cy.cycle)), el('td', null, fmt(cy.primary_cut_s, 3)),
         el('td', null, fmt(cy.vezin_start_s, 3)), el('td', null, fmt(cy.vezin_stop_s, 3)),
         el('td', null, fmt(cy.vezin_park_s, 3)), el('td', null, fmt(cy.park_angle_rad * 180 / Math.PI, 1)),
         el('td', { class: 'increments' }, String(cy.increments)), el('td', null, fmt(lot, 3)),
@@ -569,13 +657,8 @@
         scales: { x: { type: 'linear', title: { display: true, text: 'simulated s' } },
           y: { title: { display: true, text: 'rad/s' } } } },
     });
-    charts.pile = new Chart($('pile-chart'), {
-      type: 'line',
-      data: { datasets: [] },
-      options: { maintainAspectRatio: false, parsing: false,
-        scales: { x: { type: 'linear', title: { display: true, text: 'position along the belt, m' } },
-          y: { beginAtZero: true, title: { display: true, text: 'kg/m' } } } },
-    });
+    charts.ready = true;
+    charts.piles = new Map();  // belt -> chart, made as belts appear (renderPiles)
     charts.extraction = new Chart($('extraction-chart'), {
       type: 'bar',
       data: { labels: [], datasets: [] },
