@@ -1,7 +1,9 @@
 #include "messaging/dashboard/dashboard.h"
 
 #include <httplib.h>
+#include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -258,6 +260,16 @@ extern "C" void OnStopSignal(int signal) { g_signal.store(signal); }
 }  // namespace
 
 int Run(const DashboardOptions& options) {
+  // Room for ServerLimits::max_connections sockets (a soft limit of 1024 is common);
+  // beyond the descriptors the server evicts idle connections, it does not fail.
+  rlimit files{};
+  if (::getrlimit(RLIMIT_NOFILE, &files) == 0) {
+    const rlim_t wanted = static_cast<rlim_t>(options.server.max_connections + 256);
+    if (files.rlim_cur < wanted) {
+      files.rlim_cur = std::min(wanted, files.rlim_max);
+      ::setrlimit(RLIMIT_NOFILE, &files);
+    }
+  }
   std::unique_ptr<Dashboard> dashboard;
   try {
     dashboard = std::make_unique<Dashboard>(options);

@@ -12,8 +12,10 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -51,12 +53,15 @@ DashboardOptions LocalOptions() {
 // Probes the page and the status while `flooding` is true; every answer must be 200
 // within the limit.
 void ExpectProbesAnswered(int port, int probes, std::chrono::milliseconds spacing) {
+  double slowest_s = 0.0;
   for (int i = 0; i < probes; ++i) {
     const ProbeResult page = Probe(port, i % 2 == 0 ? "/" : "/stats.json");
     EXPECT_EQ(page.status, 200) << "probe " << i;
     EXPECT_LT(page.seconds, kProbeLimitS) << "probe " << i;
+    slowest_s = std::max(slowest_s, page.seconds);
     std::this_thread::sleep_for(spacing);
   }
+  std::cout << probes << " probes during the flood, slowest " << slowest_s * 1e3 << " ms\n";
 }
 
 json Stats(int port) { return json::parse(Probe(port, "/stats.json").body); }

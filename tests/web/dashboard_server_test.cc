@@ -6,7 +6,9 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <cstdio>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -43,6 +45,27 @@ TEST(DashboardServer, SecondDashboardOnABusyPortExitsTwoWithAClearError) {
       << error;
   // The first one still answers alone (with SO_REUSEPORT both would have bound).
   EXPECT_EQ(Probe(first.port(), "/stats.json").status, 200);
+}
+
+TEST(DashboardServer, ListensWithARealBacklog) {
+  Dashboard dashboard(LocalOptions());
+  dashboard.Start();
+  // `ss -ltn` shows a listening socket's backlog as its Send-Q: 1024 (ServerLimits), where
+  // cpp-httplib listens with 5. The kernel caps it at net.core.somaxconn (4096 here).
+  const std::string command = "ss -ltnH 'sport = :" + std::to_string(dashboard.port()) + "'";
+  std::FILE* pipe = ::popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  char line[512] = {};
+  const bool read = std::fgets(line, sizeof(line), pipe) != nullptr;
+  ::pclose(pipe);
+  ASSERT_TRUE(read) << command;
+  // "LISTEN 0 1024 127.0.0.1:PORT 0.0.0.0:*"
+  std::istringstream fields(line);
+  std::string state;
+  int recv_q = -1, send_q = -1;
+  fields >> state >> recv_q >> send_q;
+  EXPECT_EQ(state, "LISTEN");
+  EXPECT_EQ(send_q, 1024) << line;
 }
 
 TEST(DashboardServer, WarnsWhenListeningBeyondLoopback) {

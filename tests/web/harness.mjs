@@ -203,6 +203,7 @@ export async function readPage(page) {
       })),
       alarms: rows('#alarms li[data-rule]').map((li) => ({ rule: li.dataset.rule, severity: li.dataset.severity })),
       stations: rows('#stations tbody tr').map((tr) => tr.dataset.station),
+      stationModes: Object.fromEntries(rows('#stations tbody tr').map((tr) => [tr.dataset.station, tr.cells[3].textContent])),
       replicate: document.getElementById('replicate').textContent,
       alarmTotal: Number(document.getElementById('alarm-total').dataset.count || 0),
       cycleShown: document.getElementById('current-cycle').textContent,

@@ -18,13 +18,13 @@ const twin = process.env.SAMPLELINE_TWIN;
 test('a fault run: piles move, belts empty, header counts alarms', { skip: !twin && 'SAMPLELINE_TWIN not set' }, async () => {
   // The shipped plant (cds_original) with two faults appended. Times: the first burden is
   // on belt 2 from about t = 29 s to 140 s (10.6 m at 10 cm/s), so a stop of belt 2 at
-  // 60 s for 20 s holds it there; the park flag is missed at 250 s (docs/scenarios.md).
+  // 60 s for 60 s (2.4 s of wall time at 25x, for the screenshot) holds it there; the park flag is missed at 250 s (docs/scenarios.md).
   const base = fs.readFileSync('scenarios/cds_original.yaml', 'utf8');
   assert.ok(!/^faults:/m.test(base), 'cds_original.yaml has no faults of its own');
   const scenario = path.join(OUT_DIR, 'dashboard_fault_run.yaml');
   fs.writeFileSync(scenario, base.replace(/^name: .*$/m, 'name: dashboard_fault_run') +
     '\nfaults:\n' +
-    '  - {kind: belt_stop, time_s: 60, duration_s: 20, target: sample_belt_2}\n' +
+    '  - {kind: belt_stop, time_s: 60, duration_s: 60, target: sample_belt_2}\n' +
     '  - {kind: sensor_miss, time_s: 250, count: 1}\n');
   const outDir = path.join(OUT_DIR, 'run-fault');
   fs.rmSync(outDir, { recursive: true, force: true });
@@ -55,9 +55,11 @@ test('a fault run: piles move, belts empty, header counts alarms', { skip: !twin
     assert.ok(moved.piles[0].empty, `belt 1: ${moved.piles[0].label}`);
     assert.match(moved.piles[0].label, /empty/);
 
-    // The belt stop raised an alarm: counted in the header. The screenshot for the docs.
-    const faulted = await waitForPage(page, (v) => v.alarmTotal >= 1 && v.alarms.length >= 1,
-      { what: 'the belt-stop alarm', timeout: 60000 });
+    // Belt 2 stopped with the burden on it: the alarm is counted in the header. The
+    // screenshot for the docs, during the fault.
+    const faulted = await waitForPage(page, (v) => v.alarmTotal >= 1 && v.alarms.length >= 1 &&
+      v.stationModes.sample_belt_2 === 'fault' && !v.piles[1].empty, { what: 'belt 2 stopped', timeout: 60000 });
+    assert.ok(faulted.alarms.some((a) => a.rule === 'belt_stop'), JSON.stringify(faulted.alarms));
     assert.equal(faulted.alarmTotal, faulted.alarms.length);
     fs.mkdirSync('docs/img', { recursive: true });
     await screenshot(page, 'dashboard-fault.png');
