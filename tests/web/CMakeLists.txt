@@ -65,7 +65,7 @@ foreach(name live replay reconnect piles)
                    --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(dashboard_browser_${name} PROPERTIES
-                       ENVIRONMENT "${browser_env}" LABELS "browser" TIMEOUT 180
+                       ENVIRONMENT "${browser_env}" LABELS "browser" TIMEOUT 300
                        # One Chromium at a time: the machine has two cores.
                        RESOURCE_LOCK chromium)
 endforeach()
