@@ -16,6 +16,7 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
@@ -78,22 +79,48 @@ class Sockets {
   std::vector<int> fds_;
 };
 
-TEST(DashboardFlood, HundredSlowLorisConnections) {
-  testing::RaiseFileLimit();
-  Dashboard dashboard(LocalOptions());
-  dashboard.Start();
-  const int port = dashboard.port();
+// `count` connections from as many flood addresses, each sending `text` ("" nothing).
+void OpenFlood(int port, int count, const std::string& text, Sockets* sockets) {
+  for (int i = 0; i < count; ++i) {
+    const int fd = ConnectFrom(FloodSource(i), port);
+    ASSERT_GE(fd, 0) << i;
+    sockets->Add(fd);
+    if (!text.empty()) {
+      ASSERT_EQ(::send(fd, text.data(), text.size(), MSG_NOSIGNAL),
+                static_cast<ssize_t>(text.size()));
+    }
+  }
+}
+
+// Each test starts a dashboard; floods open a thousand sockets.
+class DashboardFlood : public ::testing::Test {
+ protected:
+  void SetUp() override { testing::RaiseFileLimit(); }
+  int Start(const DashboardOptions& options = LocalOptions()) {
+    dashboard_ = std::make_unique<Dashboard>(options);
+    dashboard_->Start();
+    return dashboard_->port();
+  }
+  json FloodWithIdleSockets(const DashboardOptions& options);
+  std::unique_ptr<Dashboard> dashboard_;
+};
+
+// 500 connections from 500 addresses that send nothing, then probes; the server's counters.
+json DashboardFlood::FloodWithIdleSockets(const DashboardOptions& options) {
+  const int port = Start(options);
+  Sockets idle;
+  OpenFlood(port, 500, "", &idle);
+  ExpectProbesAnswered(port, 8, 100ms);
+  return Stats(port);
+}
+
+TEST_F(DashboardFlood, HundredSlowLorisConnections) {
+  const int port = Start();
   // 100 connections from 100 addresses each start a request and add a header byte every
   // 0.5 s: they never finish it (the attack of issue 17: 100 such held every thread).
   Sockets loris;
-  for (int i = 0; i < 100; ++i) {
-    const int fd = ConnectFrom(FloodSource(i), port);
-    ASSERT_GE(fd, 0);
-    const std::string start = "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ";
-    ASSERT_EQ(::send(fd, start.data(), start.size(), MSG_NOSIGNAL),
-              static_cast<ssize_t>(start.size()));
-    loris.Add(fd);
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      OpenFlood(port, 100, "GET / HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ", &loris));
   std::atomic<bool> dripping{true};
   std::thread drip([&] {
     for (int round = 0; round < 16 && dripping.load(); ++round) {  // at most 8 s
@@ -115,30 +142,14 @@ TEST(DashboardFlood, HundredSlowLorisConnections) {
   EXPECT_LE(stats["server"]["open"].get<int>(), 2) << stats.dump();  // the probe's own
 }
 
-// 500 connections from 500 addresses that send nothing, then probes; the server's counters.
-json FloodWithIdleSockets(const DashboardOptions& options) {
-  testing::RaiseFileLimit();
-  Dashboard dashboard(options);
-  dashboard.Start();
-  const int port = dashboard.port();
-  Sockets idle;
-  for (int i = 0; i < 500; ++i) {
-    const int fd = ConnectFrom(FloodSource(i), port);
-    EXPECT_GE(fd, 0) << i;
-    if (fd >= 0) idle.Add(fd);
-  }
-  ExpectProbesAnswered(port, 8, 100ms);
-  return Stats(port);
-}
-
-TEST(DashboardFlood, FiveHundredIdleSockets) {
+TEST_F(DashboardFlood, FiveHundredIdleSockets) {
   // Issue 17: no answer in 15 s.
   const json stats = FloodWithIdleSockets(LocalOptions());
   // Every idle socket was accepted (1024 connections allowed) and waits, holding no thread.
   EXPECT_GE(stats["server"]["waiting"].get<int>(), 500) << stats.dump();
 }
 
-TEST(DashboardFlood, IdleSocketsBeyondTheConnectionCapMakeRoom) {
+TEST_F(DashboardFlood, IdleSocketsBeyondTheConnectionCapMakeRoom) {
   DashboardOptions options = LocalOptions();
   options.server.max_connections = 100;
   // The oldest idle connections are closed to make room: the probes still get in.
@@ -149,21 +160,12 @@ TEST(DashboardFlood, IdleSocketsBeyondTheConnectionCapMakeRoom) {
   EXPECT_GE(stats["server"]["evicted"].get<int>(), 400) << stats.dump();
 }
 
-TEST(DashboardFlood, FiveHundredEventStreamClients) {
-  testing::RaiseFileLimit();
-  Dashboard dashboard(LocalOptions());
-  dashboard.Start();
-  const int port = dashboard.port();
+TEST_F(DashboardFlood, FiveHundredEventStreamClients) {
+  const int port = Start();
   // 500 /events clients from 500 addresses (issue 17: 16 served, 448 got nothing).
   Sockets streams;
-  for (int i = 0; i < 500; ++i) {
-    const int fd = ConnectFrom(FloodSource(i), port);
-    ASSERT_GE(fd, 0) << i;
-    const std::string request = "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
-    ASSERT_EQ(::send(fd, request.data(), request.size(), MSG_NOSIGNAL),
-              static_cast<ssize_t>(request.size()));
-    streams.Add(fd);
-  }
+  ASSERT_NO_FATAL_FAILURE(
+      OpenFlood(port, 500, "GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n", &streams));
   ExpectProbesAnswered(port, 8, 100ms);
   // Every client has an answer: a stream (the 16 stream workers, HubOptions::max_clients)
   // or an immediate 503.
@@ -187,7 +189,7 @@ TEST(DashboardFlood, FiveHundredEventStreamClients) {
       << stats.dump();
 }
 
-TEST(DashboardFlood, TwoHundredThousandForeignStationChannels) {
+TEST_F(DashboardFlood, TwoHundredThousandForeignStationChannels) {
   // 200k station states on 200k invented channels (SAMPLELINE_STATE_FOREIGN_<i>), read
   // through LCM from a log (the same receive path as the network, without one).
   const std::filesystem::path log_path =
@@ -210,9 +212,8 @@ TEST(DashboardFlood, TwoHundredThousandForeignStationChannels) {
   const std::size_t rss_before = testing::ResidentBytes();
   DashboardOptions options = LocalOptions();
   options.lcm_url = "file://" + log_path.string() + "?speed=0";
-  Dashboard dashboard(options);
-  dashboard.Start();
-  const int port = dashboard.port();
+  const int port = Start(options);
+  Dashboard& dashboard = *dashboard_;
   double slowest_probe_s = 0.0;
   int probes = 0;
   while (!dashboard.hub().Stats().source.ended && probes < 600) {  // at most ~60 s
