@@ -1,5 +1,6 @@
 #include "plant_models/statistics.h"
 
+#include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <stdexcept>
@@ -9,8 +10,10 @@ namespace sampleline::plant {
 
 std::optional<double> ReplicateStats::low() const {
   if (!half_width) return std::nullopt;
-  return mean - *half_width;
+  return std::max(floor, mean - *half_width);
 }
+
+bool ReplicateStats::low_truncated() const { return half_width && mean - *half_width < floor; }
 
 std::optional<double> ReplicateStats::high() const {
   if (!half_width) return std::nullopt;
@@ -26,7 +29,8 @@ double StudentTQuantile(double p, double dof) {
   return boost::math::quantile(distribution, p);
 }
 
-ReplicateStats ComputeReplicateStats(std::span<const double> values, double confidence) {
+ReplicateStats ComputeReplicateStats(std::span<const double> values, double confidence,
+                                     double floor) {
   if (values.empty()) throw std::invalid_argument("ComputeReplicateStats: no values");
   if (!(confidence > 0.0 && confidence < 1.0)) {
     throw std::invalid_argument("ComputeReplicateStats: confidence must be in (0, 1), got " +
@@ -35,9 +39,14 @@ ReplicateStats ComputeReplicateStats(std::span<const double> values, double conf
   ReplicateStats s;
   s.n = static_cast<int>(values.size());
   s.confidence = confidence;
+  s.floor = floor;
   double sum = 0.0;
   for (double v : values) {
     if (!std::isfinite(v)) throw std::invalid_argument("ComputeReplicateStats: non-finite value");
+    if (v < floor) {
+      throw std::invalid_argument("ComputeReplicateStats: value " + std::to_string(v) +
+                                  " below the floor " + std::to_string(floor));
+    }
     sum += v;
   }
   s.mean = sum / s.n;
@@ -67,7 +76,7 @@ std::vector<std::optional<ReplicateStats>> ExtractionStats(
     for (const auto& r : replicates) {
       if (r[j]) values.push_back(*r[j]);
     }
-    if (!values.empty()) out[j] = ComputeReplicateStats(values, confidence);
+    if (!values.empty()) out[j] = ComputeReplicateStats(values, confidence, /*floor=*/0.0);
   }
   return out;
 }

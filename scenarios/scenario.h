@@ -58,6 +58,19 @@ struct ParameterInfo {
 /// The whole schema, in file order.
 std::vector<ParameterInfo> DescribeParameters();
 
+/// A parameter's value in a loaded scenario, in plant units, for results and reports.
+struct ResolvedParameter {
+  std::string key;
+  std::string unit;
+  std::string value;          // as `describe` prints a default ("60", "true", "2.5 mm 25 %")
+  std::string default_value;  // the schema's default, same format
+  bool is_default = false;    // value == default_value
+};
+
+/// Every schema parameter (lists and the dem map included) with its value in `scenario`,
+/// in schema order.
+std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario);
+
 /// @throws ScenarioError on any problem with the file (never anything else for bad input).
 Scenario LoadScenario(const std::filesystem::path& path);
 /// `file_name` is used in error messages.

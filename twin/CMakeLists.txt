@@ -10,9 +10,19 @@ add_custom_command(
   DEPENDS ${SAMPLELINE_CHARTJS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding Chart.js")
 
+# The version, from git at build time (twin/version.h): a target that always runs and
+# rewrites version.cc only when the text changes.
+add_custom_target(sampleline_version_source
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DFALLBACK=${PROJECT_VERSION}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/version.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/version.cc
+  COMMENT "Program version from git")
+
 add_library(sampleline_twin
   twin.cc results.cc report.cc sweep.cc timeline.cc dem_factory.cc dashboard_command.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc)
+  labels.cc verdict.cc run_summary.cc progress.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
+add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models
                       sampleline_dem sampleline_messaging sampleline_dashboard

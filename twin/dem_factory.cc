@@ -41,8 +41,10 @@ const std::map<std::string, DemKey>& DemKeys() {
 
 }  // namespace
 
-std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario) {
+std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
+                                                         const std::filesystem::path& vtk_dir) {
   dem::DemConfig config;
+  config.vtk_dir = vtk_dir.string();
   for (const auto& [key, value] : scenario.dem) {
     const auto it = DemKeys().find(key);
     if (it == DemKeys().end()) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <memory>
 
 #include "plant_models/cutter_pass.h"
@@ -8,7 +9,9 @@
 namespace sampleline::twin {
 
 /// The Bullet particle stage, configured from the scenario's `dem:` section.
+/// With `vtk_dir`, every pass writes VTK frames there (`run --vtk`).
 /// @throws std::invalid_argument on bad settings (naming the key).
-std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario);
+std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
+                                                         const std::filesystem::path& vtk_dir = {});
 
 }  // namespace sampleline::twin

@@ -7,6 +7,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -20,11 +21,15 @@
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
 #include "twin/dashboard_command.h"
+#include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results.h"
+#include "twin/run_summary.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
 #include "twin/twin.h"
+#include "twin/verdict.h"
+#include "twin/version.h"
 
 namespace {
 
@@ -46,12 +51,40 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
   }
 }
 
+// The output folder must be writable before a run starts (a user mistake, exit 2, not a
+// failure after minutes of simulation). @throws std::invalid_argument saying what to do.
+void RequireWritableFolder(const std::filesystem::path& dir, const std::string& flag_value) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) {
+    const std::filesystem::path probe = dir / ".sampleline_write_test";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (f) {
+      std::fclose(f);
+      std::filesystem::remove(probe, ec);
+      return;
+    }
+    ec = std::error_code(errno, std::generic_category());
+  }
+  throw std::invalid_argument("--out " + flag_value + ": cannot write to " + dir.string() + " (" +
+                              ec.message() + "); choose a folder you can write with --out DIR");
+}
+
 int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
-        const std::string& lcm_url, const std::string& prefix, double lcm_rate) {
+        const std::string& lcm_url, const std::string& prefix, double lcm_rate,
+        const std::string& vtk_dir) {
   const scenarios::Scenario sc = scenarios::LoadScenario(file);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
-  std::filesystem::create_directories(dir);
+  RequireWritableFolder(dir, out_dir);
+  if (!vtk_dir.empty()) {
+    if ((pass_model.empty() ? sc.pass_model : pass_model) != "dem") {
+      throw std::invalid_argument("--vtk " + vtk_dir +
+                                  ": the geometric pass model has no particles to write; add "
+                                  "--pass-model dem");
+    }
+    RequireWritableFolder(vtk_dir, vtk_dir);
+  }
   twin::TwinOptions options;
   options.replicates = replicates;
   options.seed = seed;
@@ -62,26 +95,36 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
   options.channel_prefix = prefix;
   options.network_rate_limit_hz = lcm_rate;
   options.log_dir = dir;
+  options.vtk_dir = vtk_dir;
+  // Progress per cycle on a terminal (quiet otherwise).
+  const int n_replicates = replicates > 0 ? replicates : sc.replicates;
+  const int n_cycles = cycles > 0 ? cycles : sc.line.cycles;
+  twin::Progress progress(n_replicates * n_cycles);
+  options.on_cycle = [&](int replicate, int cycle, int of) {
+    progress.Step("replicate " + std::to_string(replicate + 1) + "/" +
+                  std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
+                  std::to_string(of));
+  };
   const twin::RunResults r =
-      twin::RunScenario(sc, options, [](int i, int n, const twin::ReplicateRecord& rep) {
-        std::fprintf(stderr, "replicate %d/%d: %zu cycle(s), %.2f s wall%s%s\n", i + 1, n,
-                     rep.line.cycles.size(), rep.wall_seconds,
-                     rep.error.empty() ? "" : ", FAILED: ", rep.error.c_str());
+      twin::RunScenario(sc, options, [&](int i, int n, const twin::ReplicateRecord& rep) {
+        if (rep.error.empty()) return;
+        progress.Finish();
+        std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
+                     rep.line.cycles.size(), rep.error.c_str());
       });
+  progress.Finish();
   twin::WriteResultsJson(r, dir / "results.json");
   twin::WriteIncrementsCsv(r, dir / "increments.csv");
   twin::WriteReport(r, dir / "report.html");
-  std::cout << "Scenario " << r.scenario << " (" << r.source << "), pass model " << r.pass_model
-            << "\n\n";
-  twin::PrintSummaryTable(r, std::cout);
-  std::cout << "\nSampling rules:\n";
-  PrintChecks(r.rules, std::cout);
-  bool failed = false;
-  for (const auto& rep : r.replicates) failed = failed || !rep.error.empty();
+  const twin::RunVerdict verdict = twin::JudgeRun(r);
+  twin::PrintRunSummary(r, verdict, std::cout);
   std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
             << (dir / "increments.csv").string() << "\n         " << (dir / "report.html").string()
             << "\nLCM logs: " << dir.string() << "/replicate_*.lcmlog\n";
-  return failed ? kFailed : kOk;
+  if (!vtk_dir.empty()) std::cout << "VTK frames: " << vtk_dir << "/replicate_*/\n";
+  std::cout << "\n";
+  twin::PrintOverall(verdict, std::cout);
+  return verdict.failed() ? kFailed : kOk;
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
@@ -143,6 +186,7 @@ int Describe() {
 int main(int argc, char** argv) {
   CLI::App app{"sampleline: digital twin of a mining plant's feed sampling line"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("sampleline ") + twin::ProgramVersion());
   app.footer("Exit status: 0 success, 1 run or checks failed, 2 bad input, 3 internal error.");
 
   std::string file, out_dir = "results", pass_model, lcm_url = DefaultLcmUrl(),
@@ -173,6 +217,10 @@ int main(int argc, char** argv) {
                   "30-message queue); 0: no limit")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  std::string vtk_dir;
+  run->add_option("--vtk", vtk_dir,
+                  "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
+                  "(ParaView; needs --pass-model dem)");
 
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
@@ -230,7 +278,7 @@ int main(int argc, char** argv) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
       return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate);
+                 lcm_rate, vtk_dir);
     }
     if (*sweep) return Sweep(file, out_dir, jobs, pass_model);
     if (*check) {

@@ -10,6 +10,8 @@
 #include <stdexcept>
 
 #include "plant_models/extraction.h"
+#include "twin/labels.h"
+#include "twin/verdict.h"
 
 namespace sampleline::twin {
 namespace {
@@ -43,6 +45,7 @@ json Json(const std::optional<plant::ReplicateStats>& s) {
           {"variance", opt(s->variance)},
           {"ci95_half_pct", opt(s->half_width)},
           {"low_pct", opt(s->low())},
+          {"low_truncated_at_0", s->low_truncated()},
           {"high_pct", opt(s->high())}};
 }
 
@@ -81,7 +84,9 @@ void ComputeStatistics(RunResults* r) {
       if (j < rep.composite_pct.size() && rep.composite_pct[j])
         values.push_back(*rep.composite_pct[j]);
     }
-    if (!values.empty()) r->class_stats[j].stats = plant::ComputeReplicateStats(values);
+    // An extraction cannot be negative: its interval is truncated at 0 (statistics.h).
+    if (!values.empty())
+      r->class_stats[j].stats = plant::ComputeReplicateStats(values, 0.95, /*floor=*/0.0);
   }
 }
 
@@ -91,7 +96,7 @@ void PrintSummaryTable(const RunResults& r, std::ostream& out) {
   auto cell = [&](const std::string& s) { out << std::setw(kCol) << s; };
   out << "Extraction per size class (%), composite of each replicate, target 100 %\n";
   out << std::left << std::setw(kLabel) << "" << std::right;
-  for (std::size_t j = 0; j < classes; ++j) cell(Fixed(r.class_sizes_mm[j], 1) + " mm");
+  for (std::size_t j = 0; j < classes; ++j) cell(ClassLabel(r.class_sizes_mm[j]));
   out << "\n";
   auto row = [&](const std::string& label, auto value) {
     out << std::left << std::setw(kLabel) << label << std::right;
@@ -116,10 +121,21 @@ void PrintSummaryTable(const RunResults& r, std::ostream& out) {
   row("target", [](std::size_t) { return std::string("100.00"); });
   row("mean", stat([](const plant::ReplicateStats& s) { return std::optional<double>(s.mean); }));
   row("95% half-width", stat([](const plant::ReplicateStats& s) { return s.half_width; }));
-  row("lower limit", stat([](const plant::ReplicateStats& s) { return s.low(); }));
+  bool truncated = false;
+  for (const auto& cs : r.class_stats)
+    truncated = truncated || (cs.stats && cs.stats->low_truncated());
+  row("lower limit", [&](std::size_t j) {
+    const auto& s = r.class_stats[j].stats;
+    if (!s || !s->low()) return none;
+    return Fixed(*s->low(), 2) + (s->low_truncated() ? "*" : "");
+  });
   row("upper limit", stat([](const plant::ReplicateStats& s) { return s.high(); }));
   row("std deviation", stat([](const plant::ReplicateStats& s) { return s.stddev; }));
   row("variance", stat([](const plant::ReplicateStats& s) { return s.variance; }));
+  if (truncated) {
+    out << "* cut at 0 %: the t-interval reached below 0, and an extraction cannot be "
+           "negative\n";
+  }
 }
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& text) {
@@ -139,7 +155,41 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   j["scenario"] = r.scenario;
   j["source"] = r.source;
   j["pass_model"] = r.pass_model;
+  j["version"] = r.version;
+  j["base_seed"] = std::to_string(r.base_seed);  // a string, as the replicate seeds
+  j["cycles"] = r.cycles;
   j["class_sizes_mm"] = r.class_sizes_mm;
+  json labels = json::array();
+  for (const double d : r.class_sizes_mm) labels.push_back(ClassLabel(d));
+  j["class_labels"] = labels;
+  json params = json::array();
+  for (const auto& p : r.parameters) {
+    params.push_back({{"key", p.key},
+                      {"unit", p.unit},
+                      {"value", p.value},
+                      {"default", p.default_value},
+                      {"is_default", p.is_default}});
+  }
+  j["parameters"] = params;
+  {
+    const RunVerdict v = JudgeRun(r);
+    auto findings = [](const std::vector<Finding>& list) {
+      json a = json::array();
+      for (const auto& f : list) {
+        a.push_back({{"kind", f.kind},
+                     {"rule", f.rule},
+                     {"replicate", f.replicate},
+                     {"cycle", f.cycle},
+                     {"time_s", f.time_s >= 0 ? json(f.time_s) : json(nullptr)},
+                     {"text", f.text}});
+      }
+      return a;
+    };
+    j["verdict"] = {{"overall", v.overall()},
+                    {"headline", v.Headline()},
+                    {"failures", findings(v.failures)},
+                    {"warnings", findings(v.warnings)}};
+  }
   if (!r.sweep_parameter.empty()) {
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"value", r.sweep_value}};
   }
@@ -264,16 +314,18 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
 void WriteIncrementsCsv(const RunResults& r, const std::filesystem::path& path) {
   std::ostringstream os;
   os << "replicate,cycle,increment,start_s,end_s,speed_m_per_s,sample_kg";
-  for (const double d : r.class_sizes_mm) os << ",sample_kg_" << Fixed(d, 1) << "mm";
-  for (const double d : r.class_sizes_mm) os << ",extraction_pct_" << Fixed(d, 1) << "mm";
+  // Columns per class carry the class label people read everywhere (docs/outputs.md).
+  for (const double d : r.class_sizes_mm) os << ",sample_kg " << ClassLabel(d);
+  for (const double d : r.class_sizes_mm) os << ",extraction_pct " << ClassLabel(d);
   os << "\n";
   os << std::setprecision(10);
   for (const auto& rep : r.replicates) {
     for (const auto& c : rep.line.cycles) {
       for (const auto& rec : c.increments) {
         const auto& inc = rec.event;
-        os << rep.index << "," << c.cycle << "," << inc.index << "," << inc.enter_s << ","
-           << inc.leave_s << "," << inc.speed_m_per_s << "," << plant::Sum(inc.sample_kg);
+        os << HumanNumber(rep.index) << "," << HumanNumber(c.cycle) << "," << HumanNumber(inc.index)
+           << "," << inc.enter_s << "," << inc.leave_s << "," << inc.speed_m_per_s << ","
+           << plant::Sum(inc.sample_kg);
         for (const double m : inc.sample_kg) os << "," << m;
         for (const auto& e : rec.extraction) {
           os << ",";
@@ -294,6 +346,8 @@ RunResults ReadResultsJson(const std::filesystem::path& path) {
   r.scenario = j.at("scenario").get<std::string>();
   r.source = j.value("source", "");
   r.pass_model = j.value("pass_model", "");
+  r.version = j.value("version", "");
+  r.cycles = j.value("cycles", 0);
   r.class_sizes_mm = j.at("class_sizes_mm").get<std::vector<double>>();
   if (j.contains("sweep")) {
     r.sweep_parameter = j["sweep"].at("parameter").get<std::string>();

@@ -14,6 +14,7 @@
 
 #include "plant_models/line.h"
 #include "plant_models/statistics.h"
+#include "scenarios/scenario.h"
 
 namespace sampleline::twin {
 
@@ -36,6 +37,12 @@ struct RunResults {
   std::string scenario;  // name
   std::string source;    // file
   std::string pass_model;
+  std::string version;          // of the program that ran it (twin/version.h)
+  std::uint64_t base_seed = 0;  // replicate seeds derive from it
+  int cycles = 0;               // per replicate
+  /// The scenario as it ran (command-line overrides applied): every parameter, its
+  /// value and whether it is the default.
+  std::vector<scenarios::ResolvedParameter> parameters;
   std::vector<double> class_sizes_mm;
   std::vector<ReplicateRecord> replicates;
   std::vector<ClassStats> class_stats;    // composite extraction over replicates

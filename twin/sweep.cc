@@ -1,7 +1,5 @@
 #include "twin/sweep.h"
 
-#include <unistd.h>
-
 #include <atomic>
 #include <chrono>
 #include <cstdio>
@@ -11,6 +9,8 @@
 #include <sstream>
 #include <thread>
 
+#include "twin/labels.h"
+#include "twin/progress.h"
 #include "twin/report.h"
 
 namespace sampleline::twin {
@@ -41,35 +41,6 @@ bool LoadFinishedPoint(const std::filesystem::path& file, const scenarios::Sweep
   }
 }
 
-class Progress {
- public:
-  Progress(bool enabled, int total) : enabled_(enabled), total_(total), tty_(isatty(2) != 0) {}
-  void Done(const std::string& what) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    ++done_;
-    if (!enabled_) return;
-    if (tty_) {
-      constexpr int kWidth = 30;
-      const int filled = total_ > 0 ? done_ * kWidth / total_ : kWidth;
-      std::fprintf(stderr, "\r[%s%s] %d/%d %-40.40s",
-                   std::string(static_cast<std::size_t>(filled), '#').c_str(),
-                   std::string(static_cast<std::size_t>(kWidth - filled), '.').c_str(), done_,
-                   total_, what.c_str());
-      if (done_ == total_) std::fprintf(stderr, "\n");
-    } else {
-      std::fprintf(stderr, "sweep: %d/%d %s\n", done_, total_, what.c_str());
-    }
-    std::fflush(stderr);
-  }
-
- private:
-  bool enabled_;
-  int total_;
-  bool tty_;
-  int done_ = 0;
-  std::mutex mutex_;
-};
-
 }  // namespace
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
@@ -86,10 +57,11 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
     done[k] = LoadFinishedPoint(file, spec, spec.values[k], &outcome.points[k]);
     if (done[k]) ++outcome.resumed;
   }
-  Progress progress(options.progress, static_cast<int>(n));
-  for (std::size_t k = 0; k < n; ++k) {
-    if (done[k]) progress.Done(PointDirName(spec.parameter, spec.values[k]) + " (already done)");
-  }
+  // Per point run, with an ETA from the points run so far (resumed points took no time,
+  // so they are not counted in the rate); on a terminal only.
+  Progress progress(static_cast<int>(n) - outcome.resumed, options.progress);
+  const std::string resumed_note =
+      outcome.resumed > 0 ? " (" + std::to_string(outcome.resumed) + " resumed)" : "";
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::string first_error;
@@ -116,7 +88,8 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
         WriteReport(r, dir / "report.html");
         WriteResultsJson(r, dir / "results.json");  // last: its presence marks the point done
         outcome.points[k] = std::move(r);
-        progress.Done(PointDirName(spec.parameter, spec.values[k]));
+        progress.Step("sweep " + spec.name + resumed_note + ": " +
+                      PointDirName(spec.parameter, spec.values[k]));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (first_error.empty())
@@ -140,6 +113,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
+  progress.Finish();
   if (!first_error.empty())
     throw std::runtime_error("sweep " + spec.name + " failed at " + first_error);
   outcome.ran = static_cast<int>(n) - outcome.resumed;
@@ -158,7 +132,7 @@ void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& 
   csv << "parameter,value";
   for (const double d : first.class_sizes_mm) {
     for (const char* k : {"mean_pct", "std_pct", "variance", "ci95_half_pct"})
-      csv << "," << k << "_" << d << "mm";
+      csv << "," << k << " " << ClassLabel(d);
   }
   csv << ",rules_failed,rules_warned\n";
   json timing = json::array();

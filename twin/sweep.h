@@ -20,7 +20,7 @@ struct SweepOptions {
   std::filesystem::path out_dir = "results";
   int jobs = 1;  // points in parallel (geometric model; the particle stage runs one at a time)
   std::string pass_model;  // "" : the sweep's
-  bool progress = true;    // progress on stderr (a bar on a terminal, lines otherwise)
+  bool progress = true;    // per point with an ETA on stderr, on a terminal only
 };
 
 struct SweepOutcome {

@@ -13,19 +13,43 @@
 #include "plant_models/line.h"
 #include "twin/dem_factory.h"
 #include "twin/kernel/simulator.h"
+#include "twin/labels.h"
+#include "twin/version.h"
 
 namespace sampleline::twin {
+namespace {
+
+// Tells the caller as each cycle of a replicate is summarised (progress output).
+class CycleProgress final : public plant::LineObserver {
+ public:
+  CycleProgress(const std::function<void(int, int, int)>& callback, int replicate, int cycles)
+      : callback_(callback), replicate_(replicate), cycles_(cycles) {}
+  void OnCycleSummary(const plant::CycleSummaryEvent& event) override {
+    if (callback_) callback_(replicate_, event.cycle, cycles_);
+  }
+
+ private:
+  const std::function<void(int, int, int)>& callback_;
+  int replicate_, cycles_;
+};
+
+}  // namespace
 
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
-                                                      const std::string& model) {
+                                                      const std::string& model,
+                                                      const std::filesystem::path& vtk_dir) {
   if (model == "geometric") {
+    if (!vtk_dir.empty()) {
+      throw std::invalid_argument(
+          "--vtk: the geometric pass model has no particles to write; use --pass-model dem");
+    }
     plant::GeometricPassOptions options;
     if (const auto it = scenario.dem.find("edge_rebound_fraction"); it != scenario.dem.end()) {
       options.edge_rebound_fraction = it->second;
     }
     return std::make_unique<plant::GeometricPassModel>(options);
   }
-  if (model == "dem") return MakeDemPassModel(scenario);
+  if (model == "dem") return MakeDemPassModel(scenario, vtk_dir);
   throw std::invalid_argument("unknown pass model '" + model + "' (allowed: geometric, dem)");
 }
 
@@ -41,6 +65,18 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
 
   const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;
   const std::uint64_t base_seed = options.seed.value_or(scenario.line.seed);
+  {
+    // What ran, for results.json and the report: the scenario with the overrides applied.
+    scenarios::Scenario ran = scenario;
+    ran.replicates = replicates;
+    ran.line.seed = base_seed;
+    ran.pass_model = results.pass_model;
+    if (options.cycles > 0) ran.line.cycles = options.cycles;
+    results.version = ProgramVersion();
+    results.base_seed = base_seed;
+    results.cycles = ran.line.cycles;
+    results.parameters = scenarios::ResolveParameters(ran);
+  }
   std::unique_ptr<messaging::LcmBus> lcm;
   std::unique_ptr<messaging::RateLimitedBus> limited;
   messaging::Bus* bus = nullptr;
@@ -64,11 +100,14 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     // A fresh pass model per replicate: the particle stage keeps material on the blades
     // from pass to pass, which must not leak between replicates.
     std::unique_ptr<plant::CutterPassModel> pass_model =
-        MakePassModel(scenario, results.pass_model);
+        MakePassModel(scenario, results.pass_model,
+                      options.vtk_dir.empty()
+                          ? options.vtk_dir
+                          : options.vtk_dir / ("replicate_" + std::to_string(HumanNumber(i))));
     std::unique_ptr<messaging::LogWriter> log;
     std::string log_path;
     if (!options.log_dir.empty()) {
-      log_path = (options.log_dir / ("replicate_" + std::to_string(i) + ".lcmlog")).string();
+      log_path = (options.log_dir / ReplicateLogName(i)).string();
       log = std::make_unique<messaging::LogWriter>(log_path);
     }
     std::optional<messaging::BusPublisher> publisher;
@@ -81,6 +120,8 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
 
     kernel::Simulator sim(config.seed);
     plant::SamplingLine line(config, sim, *pass_model);
+    CycleProgress progress(options.on_cycle, i, config.cycles);
+    if (options.on_cycle) line.AddObserver(&progress);
     if (publisher) {
       line.AddObserver(&*publisher);
       sim.AddObserver(&*publisher);

@@ -29,15 +29,22 @@ struct TwinOptions {
   /// rest of a burst (messaging/rate_limited_bus.h). 0: no limit.
   double network_rate_limit_hz = 1000.0;
   std::filesystem::path log_dir;  // "" : no LCM log
+  /// Called as each cycle of a replicate is summarised: (replicate, cycle, cycles), all
+  /// 0-based but `cycles`; from the simulation thread (progress output).
+  std::function<void(int, int, int)> on_cycle;
+  /// Particle stage only: VTK frames of every pass under vtk_dir/replicate_N/.
+  std::filesystem::path vtk_dir;
 };
 
 /// Called after each replicate (index, replicates, its record).
 using ReplicateCallback = std::function<void(int, int, const ReplicateRecord&)>;
 
-/// The cutter pass model a scenario asks for. @throws std::invalid_argument for an
-/// unknown model or bad model settings (scenario.dem).
+/// The cutter pass model a scenario asks for (`vtk_dir`: VTK frames of the particle
+/// stage's passes). @throws std::invalid_argument for an unknown model, bad model
+/// settings (scenario.dem) or a VTK folder with the geometric model.
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
-                                                      const std::string& model);
+                                                      const std::string& model,
+                                                      const std::filesystem::path& vtk_dir = {});
 
 /// Runs every replicate of `scenario`. A replicate that fails midway keeps what it had
 /// recorded, with `error` set; the others still run. Replicate i runs with seed

@@ -64,5 +64,30 @@ TEST(Statistics, ExtractionStatsSkipMissingValues) {
   EXPECT_FALSE(stats[2].has_value());
 }
 
+TEST(Statistics, IntervalOfAnExtractionIsTruncatedAtZero) {
+  // Issue 15: with n = 2 the lower limit went to -62.65 %. Replicates 10 % and 30 %:
+  // mean 20, s = sqrt(((-10)^2 + 10^2) / 1) = 14.142, t(0.975, 1) = 12.706, half-width
+  // 12.706 * 14.142 / sqrt(2) = 127.06: the symmetric lower limit -107.06 is impossible
+  // for a mass ratio, so it is cut at the floor 0; the upper limit stays 147.06.
+  const std::vector<double> v = {10.0, 30.0};
+  const ReplicateStats s = ComputeReplicateStats(v, 0.95, /*floor=*/0.0);
+  ASSERT_TRUE(s.half_width && s.low() && s.high());
+  EXPECT_NEAR(*s.half_width, 127.06, 0.01);
+  EXPECT_EQ(*s.low(), 0.0);
+  EXPECT_TRUE(s.low_truncated());
+  EXPECT_NEAR(*s.high(), 20.0 + *s.half_width, 1e-12);
+  // Unbounded by default, as before: the symmetric limit.
+  const ReplicateStats u = ComputeReplicateStats(v);
+  EXPECT_NEAR(*u.low(), 20.0 - *u.half_width, 1e-12);
+  EXPECT_FALSE(u.low_truncated());
+  // A value below the floor is an error, not a statistic.
+  EXPECT_THROW(ComputeReplicateStats(std::vector<double>{-1.0, 2.0}, 0.95, 0.0),
+               std::invalid_argument);
+  // ExtractionStats bounds every class at 0.
+  const auto e = ExtractionStats({{10.0}, {30.0}});
+  ASSERT_TRUE(e[0]);
+  EXPECT_EQ(*e[0]->low(), 0.0);
+}
+
 }  // namespace
 }  // namespace sampleline::plant

@@ -1,0 +1,190 @@
+#include "twin/run_summary.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <map>
+#include <sstream>
+
+#include "plant_models/extraction.h"
+#include "twin/labels.h"
+
+namespace sampleline::twin {
+namespace {
+
+std::string Fixed(double v, int decimals) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(decimals) << v;
+  return os.str();
+}
+
+// "replicate 2, cycle 3: " (parts left out where they do not apply).
+std::string Where(int replicate, int cycle) {
+  std::string s;
+  if (replicate >= 0) s += "replicate " + std::to_string(HumanNumber(replicate));
+  if (cycle >= 0)
+    s += std::string(s.empty() ? "" : ", ") + "cycle " + std::to_string(HumanNumber(cycle));
+  return s.empty() ? s : s + ": ";
+}
+
+// The worst timing verdict of one cycle of one replicate.
+plant::Verdict CycleTiming(const ReplicateRecord& rep, int cycle) {
+  plant::Verdict worst = plant::Verdict::kPass;
+  for (const auto& c : rep.line.timing_checks) {
+    if (c.cycle == cycle && static_cast<int>(c.verdict) > static_cast<int>(worst))
+      worst = c.verdict;
+  }
+  return worst;
+}
+
+int CycleAlarms(const ReplicateRecord& rep, const plant::CycleRecord& c) {
+  // Alarms between this cycle's cut and the next one's (the last cycle: to the end).
+  const double from = c.cut ? c.primary.start_s : 0.0;
+  double to = 1e300;
+  for (const auto& other : rep.line.cycles) {
+    if (other.cycle == c.cycle + 1 && other.cut) to = other.primary.start_s;
+  }
+  int n = 0;
+  for (const auto& a : rep.line.alarms) {
+    const double t = a.time.seconds();
+    const bool first = c.cycle == 0 && t < from;  // before the first cut counts to cycle 1
+    if (a.severity != plant::Severity::kInfo && (first || (t >= from && t < to))) ++n;
+  }
+  return n;
+}
+
+void PrintCycles(const RunResults& r, std::ostream& out) {
+  int rows = 0;
+  for (const auto& rep : r.replicates) rows += static_cast<int>(rep.line.cycles.size());
+  out << "Vezin increments and sample mass per cycle:\n";
+  if (rows <= kMaxCycleRows) {
+    out << "  replicate  cycle  increments  sample kg  primary increment kg  timing  alarms\n";
+    for (const auto& rep : r.replicates) {
+      for (const auto& c : rep.line.cycles) {
+        out << std::setw(11) << HumanNumber(rep.index) << std::setw(7) << HumanNumber(c.cycle)
+            << std::setw(12) << c.increments.size() << std::setw(11)
+            << Fixed(plant::Sum(c.sample_kg), 3) << std::setw(22) << Fixed(plant::Sum(c.lot_kg), 2)
+            << std::setw(8) << plant::ToString(CycleTiming(rep, c.cycle)) << std::setw(8)
+            << CycleAlarms(rep, c) << (c.complete && !c.cut_short ? "" : "  (cut short)") << "\n";
+      }
+    }
+    return;
+  }
+  // Many cycles: the spread, then the cycles that did not pass.
+  double inc_min = 1e300, inc_max = 0, inc_sum = 0, kg_min = 1e300, kg_max = 0, kg_sum = 0;
+  int failed = 0;
+  for (const auto& rep : r.replicates) {
+    for (const auto& c : rep.line.cycles) {
+      const double n = static_cast<double>(c.increments.size()), kg = plant::Sum(c.sample_kg);
+      inc_min = std::min(inc_min, n);
+      inc_max = std::max(inc_max, n);
+      inc_sum += n;
+      kg_min = std::min(kg_min, kg);
+      kg_max = std::max(kg_max, kg);
+      kg_sum += kg;
+      if (CycleTiming(rep, c.cycle) == plant::Verdict::kFail) ++failed;
+    }
+  }
+  out << "  " << rows << " cycles (" << r.replicates.size() << " replicate(s))\n"
+      << "  increments per cycle: min " << Fixed(inc_min, 0) << ", mean "
+      << Fixed(inc_sum / rows, 2) << ", max " << Fixed(inc_max, 0) << "\n"
+      << "  sample kg per cycle:  min " << Fixed(kg_min, 3) << ", mean " << Fixed(kg_sum / rows, 3)
+      << ", max " << Fixed(kg_max, 3) << "\n"
+      << "  cycles with a failed timing check: " << failed << " of " << rows << "\n";
+}
+
+void PrintTiming(const RunResults& r, std::ostream& out) {
+  // By rule, in the order the checks come: how many cycles pass, and the failures.
+  std::vector<std::string> order;
+  std::map<std::string, std::pair<int, int>> tally;  // rule -> (passed or warned, total)
+  std::map<std::string, plant::Verdict> worst;
+  std::map<std::string, std::vector<std::string>> bad;
+  for (const auto& rep : r.replicates) {
+    for (const auto& c : rep.line.timing_checks) {
+      if (!tally.count(c.rule)) order.push_back(c.rule);
+      auto& t = tally[c.rule];
+      ++t.second;
+      if (c.verdict != plant::Verdict::kFail) ++t.first;
+      auto& w = worst.try_emplace(c.rule, plant::Verdict::kPass).first->second;
+      if (static_cast<int>(c.verdict) > static_cast<int>(w)) w = c.verdict;
+      if (c.verdict != plant::Verdict::kPass)
+        bad[c.rule].push_back(Where(rep.index, c.cycle) + plant::ToString(c.verdict) + ", " +
+                              c.text);
+    }
+  }
+  out << "Timing checks (cycles passed of cycles checked, all replicates):\n";
+  for (const auto& rule : order) {
+    const auto& t = tally[rule];
+    out << "  " << std::left << std::setw(5) << plant::ToString(worst[rule]) << " " << std::setw(34)
+        << rule << std::right << " " << t.first << "/" << t.second << "\n";
+    const auto& lines = bad[rule];
+    for (std::size_t k = 0; k < lines.size() && k < 3; ++k) out << "          " << lines[k] << "\n";
+    if (lines.size() > 3)
+      out << "          ... and " << lines.size() - 3 << " more (results.json)\n";
+  }
+}
+
+void PrintRules(const RunResults& r, std::ostream& out) {
+  int passed = 0;
+  for (const auto& c : r.rules) passed += c.verdict == plant::Verdict::kPass ? 1 : 0;
+  out << "Sampling rules of the configuration (" << passed << " of " << r.rules.size()
+      << " pass):\n";
+  for (const auto& c : r.rules) {
+    out << "  " << std::left << std::setw(5) << plant::ToString(c.verdict) << " " << std::setw(34)
+        << c.rule << std::right << " " << c.text << "\n";
+  }
+}
+
+void PrintAlarms(const RunResults& r, std::ostream& out) {
+  std::size_t n = 0;
+  for (const auto& rep : r.replicates) n += rep.line.alarms.size();
+  out << "Alarms and events (" << n << "):" << (n == 0 ? " none" : "") << "\n";
+  constexpr std::size_t kMax = 20;
+  std::size_t shown = 0;
+  for (const auto& rep : r.replicates) {
+    for (const auto& a : rep.line.alarms) {
+      if (shown++ >= kMax) continue;
+      out << "  replicate " << HumanNumber(rep.index) << "  t = " << std::setw(9)
+          << Fixed(a.time.seconds(), 3) << " s  " << std::left << std::setw(8)
+          << plant::ToString(a.severity) << std::right << " " << a.rule << ": " << a.text << "\n";
+    }
+  }
+  if (shown > kMax) out << "  ... and " << shown - kMax << " more (results.json, report.html)\n";
+}
+
+}  // namespace
+
+void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostream& out) {
+  out << "Scenario " << r.scenario << " (" << r.source << "): pass model " << r.pass_model << ", "
+      << r.replicates.size() << " replicate(s) x " << r.cycles << " cycle(s), seed " << r.base_seed
+      << ", sampleline " << r.version << "\n\n";
+  PrintCycles(r, out);
+  out << "\n";
+  PrintSummaryTable(r, out);
+  out << "\n";
+  PrintTiming(r, out);
+  out << "\n";
+  PrintRules(r, out);
+  out << "\n";
+  PrintAlarms(r, out);
+  if (!verdict.warnings.empty()) {
+    out << "\nWarnings:\n";
+    for (const auto& w : verdict.warnings) {
+      out << "  " << Where(w.replicate, w.cycle) << w.rule << ": " << w.text << "\n";
+    }
+  }
+}
+
+void PrintOverall(const RunVerdict& verdict, std::ostream& out) {
+  constexpr std::size_t kMax = 12;
+  for (std::size_t k = 0; k < verdict.failures.size() && k < kMax; ++k) {
+    const Finding& f = verdict.failures[k];
+    out << "  FAIL " << Where(f.replicate, f.cycle);
+    if (f.time_s >= 0) out << "t = " << Fixed(f.time_s, 3) << " s, ";
+    out << f.rule << ": " << f.text << "\n";
+  }
+  if (verdict.failures.size() > kMax)
+    out << "  ... and " << verdict.failures.size() - kMax << " more failure(s) (results.json)\n";
+  out << "Overall: " << verdict.Headline() << "\n";
+}
+
+}  // namespace sampleline::twin

@@ -1,0 +1,127 @@
+#include "twin/verdict.h"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "twin/labels.h"
+
+namespace sampleline::twin {
+namespace {
+
+std::string Plural(std::size_t n, const std::string& one, const std::string& many) {
+  return std::to_string(n) + " " + (n == 1 ? one : many);
+}
+
+std::string Param(const RunResults& r, const std::string& key) {
+  for (const auto& p : r.parameters)
+    if (p.key == key) return p.value;
+  return "";
+}
+
+}  // namespace
+
+std::string IdenticalReplicatesReason(const RunResults& r) {
+  if (r.replicates.size() < 2) return "";
+  const plant::Extraction& first = r.replicates.front().composite_pct;
+  bool any = false;
+  for (const auto& e : first) any = any || e.has_value();
+  if (!any) return "";
+  for (const auto& rep : r.replicates) {
+    if (rep.composite_pct != first) return "";
+  }
+  const bool steady = (Param(r, "feed.rate_fluctuation_pct") == "0" ||
+                       Param(r, "feed.rate_fluctuation_pct").empty()) &&
+                      (Param(r, "feed.composition_drift_pct") == "0" ||
+                       Param(r, "feed.composition_drift_pct").empty());
+  std::string why = "the " + std::to_string(r.replicates.size()) +
+                    " replicates gave identical extractions, so the 95 % half-width of 0 "
+                    "says nothing about the spread";
+  if (r.pass_model == "geometric" && steady) {
+    why +=
+        ": the geometric pass model is deterministic and the feed is steady "
+        "(feed.rate_fluctuation_pct and feed.composition_drift_pct are 0); run the particle "
+        "stage (--pass-model dem) or give the feed a fluctuation";
+  }
+  return why;
+}
+
+RunVerdict JudgeRun(const RunResults& r) {
+  RunVerdict v;
+  auto add = [&v](bool fail, Finding f) { (fail ? v.failures : v.warnings).push_back(f); };
+  for (const auto& c : r.rules) {
+    if (c.verdict == plant::Verdict::kPass) continue;
+    add(c.verdict == plant::Verdict::kFail, {"rule", c.rule, -1, -1, -1, c.text});
+  }
+  for (const auto& rep : r.replicates) {
+    if (!rep.error.empty()) {
+      add(true, {"error", "run_error", rep.index, -1, rep.line.stats.end_time.seconds(),
+                 "stopped at " + std::to_string(rep.line.stats.end_time.seconds()) +
+                     " s simulated: " + rep.error});
+    }
+    // The timing checks cover every cycle; the per-cycle list adds the overflow checks.
+    std::set<std::pair<std::string, int>> seen;
+    for (const auto& c : rep.line.timing_checks) {
+      seen.insert({c.rule, c.cycle});
+      if (c.verdict == plant::Verdict::kPass) continue;
+      add(c.verdict == plant::Verdict::kFail, {"timing", c.rule, rep.index, c.cycle, -1, c.text});
+    }
+    for (const auto& cycle : rep.line.cycles) {
+      for (const auto& c : cycle.checks) {
+        if (seen.count({c.rule, c.cycle}) || c.verdict == plant::Verdict::kPass) continue;
+        add(c.verdict == plant::Verdict::kFail, {"rule", c.rule, rep.index, c.cycle, -1, c.text});
+      }
+      if (cycle.cut && cycle.increments.empty()) {
+        // Say why, from the timing checks of that cycle when one of them explains it.
+        std::string why;
+        for (const auto& c : rep.line.timing_checks) {
+          if (c.cycle == cycle.cycle && c.verdict == plant::Verdict::kFail &&
+              c.rule != "min_increments_per_primary") {
+            why += (why.empty() ? ": " : "; ") + c.text;
+          }
+        }
+        add(true, {"increments", "no_increment", rep.index, cycle.cycle, -1,
+                   "the vezin took no increment, nothing of this primary increment was "
+                   "sampled" +
+                       why});
+      }
+    }
+    for (const auto& a : rep.line.alarms) {
+      const bool error =
+          a.severity == plant::Severity::kAlarm || a.severity == plant::Severity::kCritical;
+      if (a.severity == plant::Severity::kInfo) continue;
+      int cycle = -1;
+      for (const auto& [k, x] : a.figures)
+        if (k == "cycle") cycle = static_cast<int>(x);
+      add(error, {"alarm", a.rule, rep.index, cycle, a.time.seconds(),
+                  std::string(plant::ToString(a.severity)) + ": " + a.text});
+    }
+  }
+  const std::string same = IdenticalReplicatesReason(r);
+  if (!same.empty()) add(false, {"replicates", "identical_replicates", -1, -1, -1, same});
+  return v;
+}
+
+std::string RunVerdict::Headline() const {
+  std::map<std::string, std::size_t> count;
+  for (const auto& f : failures) ++count[f.kind];
+  auto part = [&count](const std::string& kind, const std::string& one, const std::string& many) {
+    const auto it = count.find(kind);
+    return it == count.end() ? std::string() : Plural(it->second, one, many);
+  };
+  std::string s;
+  for (const std::string& p :
+       {part("rule", "sampling rule failed", "sampling rules failed"),
+        part("timing", "timing check failed", "timing checks failed"),
+        part("increments", "cycle took no increment", "cycles took no increment"),
+        part("alarm", "alarm", "alarms"),
+        part("error", "replicate stopped on an error", "replicates stopped on an error")}) {
+    if (!p.empty()) s += (s.empty() ? "" : ", ") + p;
+  }
+  const std::string warn =
+      warnings.empty() ? "" : " (" + Plural(warnings.size(), "warning", "warnings") + ")";
+  if (failed()) return "FAIL: " + s + warn;
+  return "pass: every sampling rule and timing check passed, no alarm" + warn;
+}
+
+}  // namespace sampleline::twin

@@ -1,0 +1,46 @@
+#pragma once
+
+// The overall verdict of a run, which decides `run`'s exit status and heads the report.
+// A run fails when
+//   - a sampling rule of the configuration fails,
+//   - a timing check or a per-cycle rule check (cutter overflow) fails in any cycle,
+//   - an alarm of error severity (alarm or critical) fired,
+//   - a cycle with a primary cut took no vezin increment (nothing was sampled), or
+//   - a replicate stopped on an error.
+// Warn verdicts, info and warning alarms, and replicates that cannot differ are warnings:
+// they are reported, never a failure.
+
+#include <string>
+#include <vector>
+
+#include "twin/results.h"
+
+namespace sampleline::twin {
+
+struct Finding {
+  std::string kind;    // "rule", "timing", "alarm", "increments", "error", "replicates"
+  std::string rule;    // the check's or alarm's rule name
+  int replicate = -1;  // 0-based; -1: the configuration
+  int cycle = -1;      // 0-based; -1: not one cycle
+  double time_s = -1;  // alarms: simulated time
+  std::string text;    // for a person, with the figures behind it
+};
+
+struct RunVerdict {
+  std::vector<Finding> failures;
+  std::vector<Finding> warnings;
+  bool failed() const { return !failures.empty(); }
+  /// "fail" or "pass" (warnings do not change it).
+  const char* overall() const { return failed() ? "fail" : "pass"; }
+  /// One line: "FAIL: 2 timing checks failed, 1 cycle took no increment, 2 alarms" or
+  /// "pass: every rule and timing check passed, no alarm (1 warning)".
+  std::string Headline() const;
+};
+
+RunVerdict JudgeRun(const RunResults& results);
+
+/// Why every replicate gave the same extraction, when they did (n >= 2), else "".
+/// The geometric model is deterministic; with a steady feed nothing else varies.
+std::string IdenticalReplicatesReason(const RunResults& results);
+
+}  // namespace sampleline::twin
