@@ -137,8 +137,10 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     std::string vtk_prefix;
     if (!config_.vtk_dir.empty()) {
       std::filesystem::create_directories(config_.vtk_dir);
-      vtk_prefix = config_.vtk_dir + "/dem_" + (rotary ? "vezin" : "primary") + "_c" +
-                   std::to_string(request.cycle) + "_i" + std::to_string(request.increment) + "_";
+      // Cycle and pass numbered from 1 in file names people read (docs/outputs.md).
+      vtk_prefix = config_.vtk_dir + "/dem_" + (rotary ? "vezin" : "primary") + "_cycle" +
+                   std::to_string(request.cycle + 1) + "_pass" +
+                   std::to_string(request.increment + 1) + "_";
     }
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const double depth = gen.slice_depth_m;

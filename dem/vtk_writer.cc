@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -10,13 +11,20 @@ namespace sampleline::dem {
 namespace {
 
 // Faces of a convex hull: for each face plane, its corner points ordered around the face.
+// The wall's planes sit a contact margin inside the corners (particle_world.cc), so a
+// corner lies on a face when its distance along the normal is the largest of all corners,
+// not when it is 0: matching 0 found no corner on any plane, and every frame had
+// "POLYGONS 0 0" (issue 15).
 std::vector<std::vector<btVector3>> HullFaces(const Wall& wall) {
   std::vector<std::vector<btVector3>> faces;
   for (const auto& pl : wall.planes) {
     const btVector3 n(pl.x(), pl.y(), pl.z());
+    btScalar outermost = -std::numeric_limits<btScalar>::infinity();
+    for (const auto& p : wall.local_points) outermost = std::max(outermost, n.dot(p));
     std::vector<btVector3> pts;
     for (const auto& p : wall.local_points) {
-      if (std::fabs(n.dot(p) + pl.w()) < 1e-6f) {
+      // 1e-6 m: far below any cutter dimension, far above float round-off at 1 m.
+      if (outermost - n.dot(p) < 1e-6f) {
         bool dup = false;
         for (const auto& q : pts) dup = dup || (q - p).length2() < 1e-14f;
         if (!dup) pts.push_back(p);

@@ -5,7 +5,7 @@ description: Plant after the study (primary 34 cm/s, belt 1 at 1.5 cm/s, feed <=
 seed: 1
 cycles: 1
 replicates: 3
-pass_model: geometric
+pass_model: dem                  # the particle stage; --pass-model geometric for long horizons
 
 feed:
   feed_rate_t_per_h: 60          # limited to at most 60 t/h

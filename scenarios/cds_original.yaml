@@ -6,7 +6,7 @@ description: Plant as built (original settings of the DEM study)
 seed: 1
 cycles: 1
 replicates: 3
-pass_model: geometric
+pass_model: dem                  # the particle stage; --pass-model geometric for long horizons
 
 material:
   particle_density_g_per_cm3: 2.83

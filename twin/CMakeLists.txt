@@ -9,6 +9,14 @@ add_custom_command(
           -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   DEPENDS ${SAMPLELINE_CHARTJS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
   COMMENT "Embedding Chart.js")
+# The report page (HTML, CSS and script in one file), embedded the same way.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
+  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/report_page.html
+          -DINPUT_NAME=report_page.html -DNAME=kReportPage
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/report_page.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report_page.html ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
+  COMMENT "Embedding the report page")
 
 # The version, from git at build time (twin/version.h): a target that always runs and
 # rewrites version.cc only when the text changes.
@@ -21,7 +29,8 @@ add_custom_target(sampleline_version_source
 add_library(sampleline_twin
   twin.cc results.cc report.cc sweep.cc timeline.cc dem_factory.cc dashboard_command.cc
   labels.cc verdict.cc run_summary.cc progress.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
+  ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models

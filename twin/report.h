@@ -1,8 +1,15 @@
 #pragma once
 
-// report.html: a standalone page (Chart.js inlined, opens offline) with the summary table,
-// the per-increment extraction, the composite against the 100 % target with confidence
-// intervals, the cut timeline, and for sweeps the extraction against the swept parameter.
+// report.html: a standalone page (Chart.js inlined, opens offline) an engineer can hand on.
+// A run's page: the verdict banner first (rules, timing, alarms, and why it failed), the
+// increments and sample mass of every cycle, the alarms with their times, the extraction
+// table and the composite against the 100 % target with 95 % intervals, the size make-up
+// of feed, primary increments and sample, one chosen replicate and cycle in detail
+// (increments, cut timeline, timing checks), the sampling rules, and the scenario as it
+// ran (every parameter, its value, whether it is the default; seed, version, pass model).
+// A sweep's page: the extraction of each class against the swept parameter on a numeric
+// axis titled with the parameter's meaning and unit. The page itself is
+// twin/report_page.html.
 
 #include <filesystem>
 #include <vector>

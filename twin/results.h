@@ -44,6 +44,7 @@ struct RunResults {
   /// value and whether it is the default.
   std::vector<scenarios::ResolvedParameter> parameters;
   std::vector<double> class_sizes_mm;
+  std::vector<double> class_feed_pct;  // the feed's size make-up (material.classes)
   std::vector<ReplicateRecord> replicates;
   std::vector<ClassStats> class_stats;    // composite extraction over replicates
   std::vector<plant::CheckResult> rules;  // sampling rules of the configuration

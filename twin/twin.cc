@@ -59,8 +59,10 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
   results.scenario = scenario.line.name;
   results.source = scenario.source;
   results.pass_model = options.pass_model.empty() ? scenario.pass_model : options.pass_model;
-  for (const auto& c : scenario.line.material.classes)
+  for (const auto& c : scenario.line.material.classes) {
     results.class_sizes_mm.push_back(c.diameter_m * 1e3);
+    results.class_feed_pct.push_back(c.mass_fraction * 100.0);
+  }
   results.rules = plant::CheckSamplingRules(scenario.line);
 
   const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;

@@ -61,9 +61,13 @@ RunVerdict JudgeRun(const RunResults& r) {
     }
     // The timing checks cover every cycle; the per-cycle list adds the overflow checks.
     std::set<std::pair<std::string, int>> seen;
+    std::set<int> empty_cycles;  // their "no increment" finding says what the count check would
+    for (const auto& cycle : rep.line.cycles)
+      if (cycle.cut && cycle.increments.empty()) empty_cycles.insert(cycle.cycle);
     for (const auto& c : rep.line.timing_checks) {
       seen.insert({c.rule, c.cycle});
       if (c.verdict == plant::Verdict::kPass) continue;
+      if (c.rule == "min_increments_per_primary" && empty_cycles.count(c.cycle)) continue;
       add(c.verdict == plant::Verdict::kFail, {"timing", c.rule, rep.index, c.cycle, -1, c.text});
     }
     for (const auto& cycle : rep.line.cycles) {

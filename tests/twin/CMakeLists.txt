@@ -1,6 +1,12 @@
 sampleline_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json)
+target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 sampleline_test(study_rules_test SOURCES study_rules_test.cc LIBS sampleline_scenarios)
 add_dependencies(cli_test sampleline)
+# What run and sweep tell a user (issue 15); --vtk frames are read back by Debian's
+# python3-vtk9 (scripts/setup.sh).
+sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json)
+target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(cli_output_test sampleline sampleline_dem_calibrate)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)

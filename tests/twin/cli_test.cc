@@ -1,5 +1,6 @@
 // The sampleline program as a user runs it: exit statuses, one-line located errors,
-// results files, and a sweep that is killed midway and resumed.
+// results files, and a sweep that is killed midway and resumed. The output cases (issue
+// 15: verdicts, numbering, progress, --version, --vtk) are in cli_output_test.cc.
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -14,47 +15,16 @@
 #include <sstream>
 #include <thread>
 
+#include "tests/twin/cli_util.h"
+
 namespace {
 
 namespace fs = std::filesystem;
-
-const std::string& Bin() {
-  static const std::string bin = std::string(std::getenv("SAMPLELINE_BINARY_DIR")) + "/sampleline";
-  return bin;
-}
-fs::path Repo() { return std::getenv("SAMPLELINE_SOURCE_DIR"); }
-
-struct Outcome {
-  int status = -1;
-  std::string out, err;
-};
-
-// Runs the program with `args` (a shell-quoted string), capturing stdout and stderr.
-Outcome RunProgram(const std::string& args, const fs::path& dir) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "cd '" + dir.string() + "' && '" + Bin() + "' " + args + " >'" +
-                          out.string() + "' 2>'" + err.string() + "'";
-  const int raw = std::system(cmd.c_str());
-  Outcome o;
-  o.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : 128 + WTERMSIG(raw);
-  auto slurp = [](const fs::path& p) {
-    std::ifstream f(p);
-    std::stringstream s;
-    s << f.rdbuf();
-    return s.str();
-  };
-  o.out = slurp(out);
-  o.err = slurp(err);
-  return o;
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("sampleline_cli_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+using sampleline::testing::Bin;
+using sampleline::testing::Outcome;
+using sampleline::testing::Repo;
+using sampleline::testing::RunProgram;
+using sampleline::testing::TempDir;
 
 TEST(Cli, MalformedFilesExitWith2AndOneLocatedLine) {
   const fs::path dir = TempDir("malformed");
@@ -146,7 +116,7 @@ TEST(Cli, RunWritesResultsWhoseBalanceCloses) {
   ASSERT_EQ(j["statistics"].size(), 5u);
   EXPECT_TRUE(fs::exists(dir / "out/cds_original/increments.csv"));
   EXPECT_TRUE(fs::exists(dir / "out/cds_original/report.html"));
-  EXPECT_TRUE(fs::exists(dir / "out/cds_original/replicate_0.lcmlog"));
+  EXPECT_TRUE(fs::exists(dir / "out/cds_original/replicate_1.lcmlog"));
 }
 
 // Reads a sweep's sweep.json without anything that legitimately differs between runs.

@@ -1,23 +1,29 @@
-// Opens a generated report.html in headless Chromium (playwright-core driving Debian's
-// /usr/bin/chromium) and checks that the table and every chart rendered, with no console
-// errors; saves a screenshot. Env: SAMPLELINE_BIN, SAMPLELINE_SOURCE_DIR, SAMPLELINE_WEB_DIR.
+// Opens generated report.html pages in headless Chromium (playwright-core driving Debian's
+// /usr/bin/chromium) and checks what an engineer reads there against results.json: the
+// verdict banner first, the sample mass and increments, the alarms with their times, the
+// scenario as run, the size distribution, one chosen replicate and cycle, and no console
+// errors. The screenshots of a clean and a failing run go to docs/img/ (the README and
+// docs/outputs.md show them). Env: SAMPLELINE_BIN, SAMPLELINE_SOURCE_DIR, SAMPLELINE_WEB_DIR.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { execFileSync } from 'node:child_process';
-import { mkdtempSync, readFileSync, mkdirSync } from 'node:fs';
+import { execFileSync, spawnSync } from 'node:child_process';
+import { mkdtempSync, readFileSync, writeFileSync, mkdirSync, copyFileSync } from 'node:fs';
 import { createRequire } from 'node:module';
 import { tmpdir } from 'node:os';
 import { join } from 'node:path';
 
 const require = createRequire(join(process.env.SAMPLELINE_WEB_DIR, 'package.json'));
 const { chromium } = require('playwright-core');
+const bin = process.env.SAMPLELINE_BIN, src = process.env.SAMPLELINE_SOURCE_DIR;
+const imgDir = join(src, 'docs/img');
 
 const launch = () => chromium.launch({
   executablePath: '/usr/bin/chromium', headless: true,
   args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
          '--disable-component-update', '--disable-sync'] });
 
-async function openReport(file, shot) {
+// Opens `file`, runs `inspect(page)` after the page says it rendered, saves a screenshot.
+async function withReport(file, shot, inspect) {
   const browser = await launch();
   try {
     const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
@@ -28,47 +34,158 @@ async function openReport(file, shot) {
     await page.route('**/*', r => r.request().url().startsWith('file://') ? r.continue() : r.abort());
     await page.goto('file://' + file);
     await page.waitForSelector('body[data-rendered="true"]', { timeout: 20000 });
-    const info = await page.evaluate(() => ({
-      rows: [...document.querySelectorAll('#summary-table tr')].map(r => [...r.cells].map(c => c.textContent)),
-      charts: [...document.querySelectorAll('canvas')].map(c => ({ id: c.id, drawn: !!Chart.getChart(c),
-        points: Chart.getChart(c) ? Chart.getChart(c).data.datasets.reduce((n, d) => n + d.data.filter(x => x !== null).length, 0) : 0 })),
-    }));
-    await page.screenshot({ path: shot, fullPage: true });
-    return { info, errors };
+    const result = await inspect(page);
+    if (shot) await page.screenshot({ path: shot, fullPage: true });
+    return { result, errors };
   } finally {
     await browser.close();
   }
 }
 
-test('report.html renders its table and charts with no console errors', async () => {
+const tableRows = (page, id) => page.evaluate(id => [...document.querySelectorAll('#' + id + ' tr')].map(r => [...r.cells].map(c => c.textContent)), id);
+const charts = page => page.evaluate(() => [...document.querySelectorAll('canvas')].map(c => {
+  const ch = Chart.getChart(c);
+  return { id: c.id, drawn: !!ch, datasets: ch ? ch.data.datasets.length : 0,
+           points: ch ? ch.data.datasets.reduce((n, d) => n + d.data.filter(x => x !== null && !(x && x.y === null)).length, 0) : 0,
+           xType: ch && ch.options.scales.x ? ch.options.scales.x.type : null,
+           xTitle: ch && ch.options.scales.x && ch.options.scales.x.title ? ch.options.scales.x.title.text : null };
+}));
+const sum = a => a.reduce((s, x) => s + x, 0);
+
+// Checks shared by both runs: each figure on the page is what results.json holds.
+async function checkRunPage(page, results) {
+  // The verdict banner is the first thing in the page's content and says what results.json says.
+  const banner = await page.evaluate(() => {
+    const first = document.getElementById('content').firstElementChild;
+    return { id: first.id, cls: first.className, text: first.textContent };
+  });
+  assert.equal(banner.id, 'verdict');
+  assert.equal(banner.cls, results.verdict.overall);
+  // Version, seed and pass model are in the header.
+  const meta = await page.textContent('#meta');
+  assert.ok(meta.includes(results.version) && meta.includes('seed ' + results.base_seed) && meta.includes(results.pass_model), meta);
+  // One mass row per replicate and cycle, numbered from 1, with the increments and sample mass of results.json.
+  const mass = await tableRows(page, 'mass-table');
+  const cycles = results.replicates.flatMap(r => r.cycles.map(c => ({ r: r.replicate + 1, c })));
+  assert.equal(mass.length, 1 + cycles.length);
+  cycles.forEach(({ r, c }, k) => {
+    assert.equal(mass[1 + k][0], String(r));
+    assert.equal(mass[1 + k][1], String(c.cycle + 1));
+    assert.equal(mass[1 + k][2], String(c.vezin_increments.length));
+    assert.equal(mass[1 + k][3], c.mass_balance.sample_kg.toFixed(3));
+  });
+  // Every parameter of the scenario as run, with the default flag of results.json.
+  const params = await tableRows(page, 'parameters-table');
+  assert.equal(params.length, 1 + results.parameters.length);
+  results.parameters.forEach((p, k) => {
+    assert.equal(params[1 + k][0], p.key);
+    assert.equal(params[1 + k][1], p.value);
+    assert.equal(params[1 + k][4], p.is_default ? 'default' : 'changed');
+  });
+  // No lower limit below 0 (statistics.h: the interval is cut at 0).
+  const summary = await tableRows(page, 'summary-table');
+  const low = summary.find(r => r[0] === 'lower limit');
+  low.slice(1).forEach(x => assert.ok(x === '\u2013' || parseFloat(x) >= 0, 'lower limit ' + x));
+  // The size distribution: feed, primary increments and sample, each summing to 100 %.
+  const dist = await tableRows(page, 'distribution-table');
+  for (const row of dist.slice(1, 4)) {
+    const v = row.slice(1).filter(x => x !== '\u2013').map(parseFloat);
+    if (v.length) assert.ok(Math.abs(sum(v) - 100) < 0.05, row.join(' '));
+  }
+  const cs = await charts(page);
+  assert.deepEqual(cs.map(c => c.id).sort(), ['chart-composite', 'chart-distribution', 'chart-increments', 'chart-timeline']);
+  for (const c of cs) assert.ok(c.drawn, c.id);
+  assert.equal(cs.find(c => c.id === 'chart-distribution').datasets, 3);
+}
+
+test('report of a clean run: banner pass, every cycle, the scenario as run', async () => {
   const dir = mkdtempSync(join(tmpdir(), 'sampleline-report-'));
-  execFileSync(process.env.SAMPLELINE_BIN, ['run', join(process.env.SAMPLELINE_SOURCE_DIR, 'scenarios/cds_original.yaml'),
-    '--replicates', '3', '--out', dir], { stdio: 'ignore' });
+  // The plant as built with its default pass model (the particle stage), in triplicate.
+  // A relative path, as a user types it (the page shows the source; no machine path in docs/img).
+  execFileSync(bin, ['run', 'scenarios/cds_original.yaml', '--replicates', '3', '--out', dir], { stdio: 'ignore', cwd: src });
   const results = JSON.parse(readFileSync(join(dir, 'cds_original/results.json')));
-  const { info, errors } = await openReport(join(dir, 'cds_original/report.html'), join(dir, 'report.png'));
+  assert.equal(results.verdict.overall, 'pass');
+  const shot = join(dir, 'report_clean.png');
+  const { result, errors } = await withReport(join(dir, 'cds_original/report.html'), shot, async page => {
+    await checkRunPage(page, results);
+    const summary = await tableRows(page, 'summary-table');
+    // Header + 3 replicates + target, mean, half-width, low, high, std, variance.
+    assert.equal(summary.length, 1 + 3 + 7);
+    // Column headers are the class labels (docs/outputs.md) and the cells what results.json holds.
+    assert.deepEqual(summary[0].slice(1), results.class_labels);
+    results.replicates.forEach((rep, i) => rep.composite_extraction_pct.forEach((e, j) =>
+      assert.equal(summary[1 + i][1 + j], e === null ? '\u2013' : e.toFixed(2))));
+    assert.equal(await page.textContent('#alarms'), 'No alarm or event in any replicate.');
+    // The per-increment chart holds one point per class and increment of the chosen cycle.
+    const incs = results.replicates[0].cycles[0].vezin_increments.length;
+    assert.equal((await charts(page)).find(c => c.id === 'chart-increments').points, 5 * incs);
+    return true;
+  });
   assert.deepEqual(errors, []);
-  // Header + 3 replicates + target, mean, half-width, low, high, std, variance.
-  assert.equal(info.rows.length, 1 + 3 + 7);
-  // The table shows what results.json holds (2 decimals).
-  results.replicates.forEach((rep, i) => rep.composite_extraction_pct.forEach((e, j) =>
-    assert.equal(info.rows[1 + i][1 + j], e === null ? '\u2013' : e.toFixed(2))));
-  const ids = info.charts.map(c => c.id).sort();
-  assert.deepEqual(ids, ['chart-composite', 'chart-increments', 'chart-timeline']);
-  for (const c of info.charts) { assert.ok(c.drawn, c.id); assert.ok(c.points > 0, c.id + ' has data'); }
-  // The per-increment chart holds one point per class and increment of replicate 1, cycle 1.
-  const incs = results.replicates[0].cycles[0].vezin_increments.length;
-  assert.equal(info.charts.find(c => c.id === 'chart-increments').points, 5 * incs);
-  mkdirSync(join(process.env.SAMPLELINE_BINARY_DIR, 'screenshots'), { recursive: true });
-  execFileSync('cp', [join(dir, 'report.png'), join(process.env.SAMPLELINE_BINARY_DIR, 'screenshots/report.png')]);
+  assert.ok(result);
+  mkdirSync(imgDir, { recursive: true });
+  copyFileSync(shot, join(imgDir, 'report_clean.png'));
 });
 
-test('a sweep report renders one chart per class', async () => {
-  const dir = mkdtempSync(join(tmpdir(), 'sampleline-sweep-report-'));
-  execFileSync(process.env.SAMPLELINE_BIN, ['sweep', join(process.env.SAMPLELINE_SOURCE_DIR, 'scenarios/study/ci_small.yaml'),
-    '--out', dir], { stdio: 'ignore' });
-  const { info, errors } = await openReport(join(dir, 'ci_small/report.html'), join(dir, 'sweep.png'));
+test('report of a failing run: why it failed first, alarms with times, any replicate and cycle', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'sampleline-report-fail-'));
+  // The vezin started 140 s after the cut (20 s late: the burden has passed when it starts),
+  // a belt stop and a missed park flag: the run must fail, say why and list the alarms.
+  const scenario = join(dir, 'late_vezin.yaml');
+  writeFileSync(scenario, 'name: late_vezin\nvezin: {delay_s: 140}\ncycles: 2\nreplicates: 2\n' +
+    'faults:\n  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n' +
+    '  - {kind: sensor_miss, time_s: 850, count: 1}\n');
+  const run = spawnSync(bin, ['run', 'late_vezin.yaml', '--out', dir], { encoding: 'utf8', cwd: dir });
+  assert.equal(run.status, 1, run.stdout + run.stderr);
+  const results = JSON.parse(readFileSync(join(dir, 'late_vezin/results.json')));
+  assert.equal(results.verdict.overall, 'fail');
+  const shot = join(dir, 'report_failing.png');
+  const { errors } = await withReport(join(dir, 'late_vezin/report.html'), shot, async page => {
+    await checkRunPage(page, results);
+    const failures = await page.evaluate(() => [...document.querySelectorAll('#verdict-failures li')].map(x => x.textContent));
+    assert.equal(failures.length, results.verdict.failures.length);
+    assert.ok(failures.some(x => x.includes('took no increment')), failures.join('\n'));
+    // Every alarm and event of every replicate, with its time.
+    const alarms = await tableRows(page, 'alarms-table');
+    const expected = results.replicates.flatMap(r => r.alarms.map(a => [String(r.replicate + 1), a.time_s.toFixed(3), a.severity, a.rule]));
+    assert.equal(alarms.length, 1 + expected.length);
+    assert.ok(expected.length >= 4, 'two alarms per replicate at least');
+    expected.forEach((e, k) => assert.deepEqual(alarms[1 + k].slice(0, 4), e));
+    // The changed parameters are marked.
+    const params = await tableRows(page, 'parameters-table');
+    assert.deepEqual(params.find(r => r[0] === 'vezin.delay_s').slice(1, 2).concat(params.find(r => r[0] === 'vezin.delay_s')[4]), ['140', 'changed']);
+    // Choose replicate 2, cycle 2: the timing table and the charts follow.
+    await page.selectOption('#replicate-select', '1');
+    await page.selectOption('#cycle-select', '1');
+    const timing = await tableRows(page, 'timing-table');
+    const want = results.replicates[1].timing_checks.filter(c => c.cycle === 1);
+    assert.equal(timing.length, 1 + want.length);
+    timing.slice(1).forEach((row, k) => assert.deepEqual(row.slice(0, 4), [want[k].rule, want[k].verdict, '2', '2']));
+    const tl = (await charts(page)).find(c => c.id === 'chart-timeline');
+    assert.ok(tl.points > 0);
+    // Back to cycle 1 for the screenshot.
+    await page.selectOption('#replicate-select', '0');
+    return true;
+  });
   assert.deepEqual(errors, []);
-  assert.equal(info.charts.length, 5);
-  for (const c of info.charts) assert.ok(c.drawn && c.points > 0, c.id);
-  assert.equal(info.rows.length, 1 + 2);  // header + two points
+  mkdirSync(imgDir, { recursive: true });
+  copyFileSync(shot, join(imgDir, 'report_failing.png'));
+});
+
+test('a sweep report puts the swept parameter on a numeric axis with its name and unit', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'sampleline-sweep-report-'));
+  execFileSync(bin, ['sweep', join(src, 'scenarios/study/ci_small.yaml'), '--out', dir, '--pass-model', 'geometric'], { stdio: 'ignore' });
+  const { result, errors } = await withReport(join(dir, 'ci_small/report.html'), join(dir, 'sweep.png'), async page => {
+    const cs = await charts(page);
+    assert.equal(cs.length, 5);
+    for (const c of cs) {
+      assert.ok(c.drawn && c.points > 0, c.id);
+      assert.equal(c.xType, 'linear', c.id);
+      // The schema's meaning and unit of vezin.aperture_mm, not the raw key.
+      assert.equal(c.xTitle, 'Vezin cutter aperture at the stream (mm)');
+    }
+    return (await tableRows(page, 'summary-table')).length;
+  });
+  assert.deepEqual(errors, []);
+  assert.equal(result, 1 + 2);  // header + two points
 });

@@ -1,0 +1,292 @@
+// What `run` and `sweep` tell a user (issue 15): the exit status follows the verdicts, a
+// failure says why, user mistakes exit 2 with what to do, people's numbering and class
+// labels, progress only on a terminal, --version, --vtk frames with the cutter walls, and
+// sampleline_dem_calibrate --help.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "tests/twin/cli_util.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using sampleline::testing::BuildDir;
+using sampleline::testing::Outcome;
+using sampleline::testing::Repo;
+using sampleline::testing::RunProgram;
+using sampleline::testing::Slurp;
+using sampleline::testing::TempDir;
+
+void Write(const fs::path& file, const std::string& text) {
+  std::ofstream f(file);
+  f << text;
+}
+
+nlohmann::json Json(const fs::path& file) {
+  std::ifstream f(file);
+  return nlohmann::json::parse(f);
+}
+
+std::string LastLine(const std::string& text) {
+  std::string t = text;
+  while (!t.empty() && t.back() == '\n') t.pop_back();
+  return t.substr(t.rfind('\n') + 1);
+}
+
+TEST(CliOutput, LateVezinExits1AndSaysWhy) {
+  // The vezin starts 140 s after the primary cut; the burden reaches it 135.4 s after the
+  // cut (plant.md timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s) and is gone 10.5 s
+  // later, before the vezin turns: no increment, and the run must fail (it exited 0).
+  const fs::path dir = TempDir("late");
+  Write(dir / "late.yaml", "name: late\nvezin: {delay_s: 140}\n");
+  const Outcome o = RunProgram("run late.yaml --out out", dir);
+  EXPECT_EQ(o.status, 1) << o.out << o.err;
+  EXPECT_NE(o.out.find("took no increment"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("vezin start at 150.000 s"), std::string::npos) << o.out;
+  EXPECT_EQ(LastLine(o.out).rfind("Overall: FAIL", 0), 0u) << o.out;
+  EXPECT_NE(LastLine(o.out).find("1 cycle took no increment"), std::string::npos) << o.out;
+  const auto j = Json(dir / "out/late/results.json");
+  EXPECT_EQ(j["verdict"]["overall"], "fail");
+}
+
+TEST(CliOutput, BeltStopAndMissedParkExit1WithTheirTimes) {
+  // The belt stop (30 s) and the missed park flag are alarms of error severity: the run
+  // fails and prints both with their simulated times (it printed neither and exited 0).
+  const fs::path dir = TempDir("fault");
+  Write(dir / "fault.yaml",
+        "name: fault\nfaults:\n  - {kind: sensor_miss, time_s: 250, count: 1}\n"
+        "  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n");
+  const Outcome o = RunProgram("run fault.yaml --out out", dir);
+  EXPECT_EQ(o.status, 1) << o.out << o.err;
+  EXPECT_NE(o.out.find("t =    30.000 s  alarm    belt_stop"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("sensor_missed_flag"), std::string::npos) << o.out;
+  EXPECT_NE(LastLine(o.out).find("2 alarms"), std::string::npos) << o.out;
+  const auto j = Json(dir / "out/fault/results.json");
+  EXPECT_EQ(j["verdict"]["failures"].size(), 2u) << j["verdict"].dump(1);
+}
+
+TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
+  const fs::path dir = TempDir("clean");
+  const Outcome o = RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+                                   "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                               dir);
+  ASSERT_EQ(o.status, 0) << o.out << o.err;
+  EXPECT_EQ(LastLine(o.out).rfind("Overall: pass", 0), 0u) << o.out;
+  // One row per replicate and cycle, numbered from 1, with results.json's figures.
+  const auto j = Json(dir / "out/cds_original/results.json");
+  for (const auto& rep : j["replicates"]) {
+    for (const auto& c : rep["cycles"]) {
+      char row[160];
+      std::snprintf(row, sizeof row, "%11d%7d%12zu%11.3f", rep["replicate"].get<int>() + 1,
+                    c["cycle"].get<int>() + 1, c["vezin_increments"].size(),
+                    c["composite"]["sample_kg"].get<double>());
+      EXPECT_NE(o.out.find(row), std::string::npos) << row << "\n" << o.out;
+    }
+  }
+  // The geometric model with a steady feed gives identical replicates: say so.
+  EXPECT_NE(o.out.find("replicates gave identical extractions"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("--pass-model dem"), std::string::npos) << o.out;
+  EXPECT_NE(LastLine(o.out).find("(1 warning)"), std::string::npos) << o.out;
+  // Quiet on stderr when it is not a terminal (here a file).
+  EXPECT_EQ(o.err, "");
+}
+
+TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
+  const fs::path dir = TempDir("mistakes");
+  Write(dir / "s.yaml", "name: s\n");
+  Write(dir / "a_file", "");
+  struct Case {
+    std::string args, expect;
+  };
+  for (const Case& c : std::vector<Case>{
+           // --out under a regular file cannot be created (was exit 3, an internal error).
+           {"run s.yaml --out a_file/x", "choose a folder you can write with --out DIR"},
+           {"run s.yaml --replicates 0", "--replicates"},
+           {"run s.yaml --pass-model fast", "--pass-model"},
+           {"run s.yaml --realtime -2", "--realtime"},
+           {"run s.yaml --vtk frames", "--pass-model dem"},
+           {"sweep s.yaml --jobs 0", "--jobs"},
+       }) {
+    const Outcome o = RunProgram(c.args, dir);
+    EXPECT_EQ(o.status, 2) << c.args << ": " << o.out << o.err;
+    EXPECT_NE(o.err.find(c.expect), std::string::npos) << c.args << ": " << o.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "frames")) << "nothing written before the flags were checked";
+}
+
+TEST(CliOutput, VersionInProgramAndResults) {
+  const fs::path dir = TempDir("version");
+  const Outcome v = RunProgram("--version", dir);
+  ASSERT_EQ(v.status, 0) << v.err;
+  // "sampleline 0.1.0" or, in a git checkout, "sampleline 0.1.0+<describe>".
+  std::smatch m;
+  const std::string line = LastLine(v.out);
+  ASSERT_TRUE(std::regex_match(line, m, std::regex("sampleline (\\d+\\.\\d+\\.\\d+\\S*)"))) << line;
+  Write(dir / "s.yaml", "name: s\nvezin: {aperture_mm: 45}\n");
+  ASSERT_EQ(RunProgram("run s.yaml --out out --seed 7", dir).status, 0);
+  const auto j = Json(dir / "out/s/results.json");
+  EXPECT_EQ(j["version"], m[1].str());
+  EXPECT_EQ(j["base_seed"], "7");
+  // Every scenario parameter `describe` lists is in results.json, with whether it is the
+  // default: the aperture and the seed were changed, the belt speed was not.
+  const Outcome d = RunProgram("describe", dir);
+  std::set<std::string> described;
+  std::istringstream lines(d.out);
+  for (std::string l; std::getline(lines, l);) {
+    if (!l.empty() && l[0] != ' ' && l.find(':') == std::string::npos)
+      described.insert(l.substr(0, l.find(' ')));
+  }
+  std::map<std::string, nlohmann::json> params;
+  for (const auto& p : j["parameters"]) params[p["key"]] = p;
+  for (const auto& key : described) EXPECT_TRUE(params.count(key)) << key;
+  EXPECT_EQ(params["vezin.aperture_mm"]["value"], "45");
+  EXPECT_FALSE(params["vezin.aperture_mm"]["is_default"].get<bool>());
+  EXPECT_EQ(params["seed"]["value"], "7");
+  EXPECT_TRUE(params["belts.belt_1.speed_cm_per_s"]["is_default"].get<bool>());
+}
+
+TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
+  // docs/outputs.md: cycles, replicates and increments count from 1 in the terminal, CSV
+  // and file names; a class reads "2.5 mm", "10 mm" everywhere.
+  const fs::path dir = TempDir("numbering");
+  ASSERT_EQ(RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+                           "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                       dir)
+                .status,
+            0);
+  const fs::path out = dir / "out/cds_original";
+  EXPECT_TRUE(fs::exists(out / "replicate_1.lcmlog"));
+  EXPECT_TRUE(fs::exists(out / "replicate_2.lcmlog"));
+  EXPECT_FALSE(fs::exists(out / "replicate_0.lcmlog"));
+  std::istringstream csv(Slurp(out / "increments.csv"));
+  std::string header, first;
+  std::getline(csv, header);
+  std::getline(csv, first);
+  EXPECT_EQ(header.rfind("replicate,cycle,increment,", 0), 0u) << header;
+  EXPECT_NE(header.find(",sample_kg 2.5 mm,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",extraction_pct 10 mm,"), std::string::npos) << header;
+  EXPECT_NE(header.find(",extraction_pct 13.3 mm,"), std::string::npos) << header;
+  EXPECT_EQ(first.rfind("1,1,1,", 0), 0u) << first;
+  std::set<std::string> cycles;
+  for (std::string l; std::getline(csv, l);) cycles.insert(l.substr(0, l.find(',', 2)));
+  EXPECT_TRUE(cycles.count("2,2")) << "replicate 2, cycle 2 present";
+  EXPECT_FALSE(cycles.count("0,0"));
+  const std::string terminal = Slurp(dir / "stdout.txt");
+  EXPECT_NE(terminal.find("    2.5 mm     6.3 mm      10 mm    13.3 mm      15 mm"),
+            std::string::npos)
+      << terminal;
+}
+
+// Runs `args` under script(1), which gives the program a terminal, and returns what it
+// wrote there.
+std::string RunOnTerminal(const std::string& args, const fs::path& dir) {
+  const std::string inner = "'" + sampleline::testing::Bin() + "' " + args;
+  const Outcome o =
+      RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
+  EXPECT_EQ(o.status, 0) << o.out << o.err;
+  return o.out;
+}
+
+TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
+  const fs::path dir = TempDir("progress");
+  const std::string run = RunOnTerminal(
+      "run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+          "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+      dir);
+  // One step per cycle of every replicate, with the time left.
+  for (const char* step : {"1/4 replicate 1/2, cycle 1/2", "2/4 replicate 1/2, cycle 2/2",
+                           "3/4 replicate 2/2, cycle 1/2", "4/4 replicate 2/2, cycle 2/2"})
+    EXPECT_NE(run.find(step), std::string::npos) << step << "\n" << run;
+  EXPECT_NE(run.find("ETA"), std::string::npos) << run;
+  fs::copy_file(Repo() / "scenarios/cds_original.yaml", dir / "base.yaml");
+  Write(dir / "sweep.yaml",
+        "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\nvalues: [40, 50, 60]\n"
+        "replicates: 1\nseed: 7\ncycles: 1\npass_model: geometric\n");
+  const std::string sweep = RunOnTerminal("sweep sweep.yaml --out sw", dir);
+  for (const char* step : {"1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
+    EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
+  EXPECT_NE(sweep.find("ETA"), std::string::npos) << sweep;
+  // Not a terminal: nothing on stderr.
+  const Outcome quiet = RunProgram("sweep sweep.yaml --out sw2", dir);
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.err, "");
+}
+
+TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
+  // Every frame had "POLYGONS 0 0": the walls were missing. The vezin cutter is two lips,
+  // each a convex hull with at least 4 faces: a frame has at least 8 polygons.
+  const fs::path dir = TempDir("vtk");
+  const Outcome o = RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+                                   "' --pass-model dem --replicates 1 --out out --vtk frames",
+                               dir);
+  ASSERT_EQ(o.status, 0) << o.out << o.err;
+  std::vector<fs::path> frames;
+  for (const auto& e : fs::directory_iterator(dir / "frames/replicate_1")) frames.push_back(e.path());
+  ASSERT_FALSE(frames.empty());
+  std::sort(frames.begin(), frames.end());
+  // Cycles and passes numbered from 1 in the names.
+  EXPECT_EQ(frames.front().filename().string().rfind("dem_vezin_cycle1_pass1_", 0), 0u)
+      << frames.front();
+  const fs::path frame = frames[frames.size() / 2];
+  std::istringstream text(Slurp(frame));
+  long points = -1, polygons = -1, size = -1;
+  std::vector<std::vector<long>> polys;
+  for (std::string line; std::getline(text, line);) {
+    std::istringstream l(line);
+    std::string word;
+    l >> word;
+    if (word == "POINTS") l >> points;
+    if (word == "POLYGONS") {
+      l >> polygons >> size;
+      for (long k = 0; k < polygons && std::getline(text, line); ++k) {
+        std::istringstream p(line);
+        long n = 0;
+        p >> n;
+        std::vector<long> ids(static_cast<std::size_t>(n));
+        for (auto& id : ids) p >> id;
+        polys.push_back(ids);
+      }
+    }
+  }
+  ASSERT_GE(polygons, 8) << frame;
+  ASSERT_EQ(static_cast<long>(polys.size()), polygons);
+  long total = 0;
+  for (const auto& p : polys) {
+    EXPECT_GE(p.size(), 3u);
+    total += static_cast<long>(p.size()) + 1;
+    for (long id : p) EXPECT_TRUE(id >= 0 && id < points) << id;
+  }
+  EXPECT_EQ(total, size);
+  // VTK's own legacy reader (Debian python3-vtk9) reads the same numbers.
+  const Outcome py = RunProgram(
+      "-c \"from vtkmodules.vtkIOLegacy import vtkPolyDataReader\n"
+      "r = vtkPolyDataReader(); r.SetFileName('" +
+          frame.string() +
+          "'); r.Update(); d = r.GetOutput()\n"
+          "print(r.IsFilePolyData(), d.GetNumberOfPoints(), d.GetNumberOfPolys(), "
+          "d.GetPointData().GetArray('radius') is not None)\"",
+      dir, "/usr/bin/python3");
+  ASSERT_EQ(py.status, 0) << py.err;
+  EXPECT_EQ(py.out, "1 " + std::to_string(points) + " " + std::to_string(polygons) + " True\n");
+}
+
+TEST(CliOutput, DemCalibrateHelpAndBadArguments) {
+  const fs::path dir = TempDir("calibrate");
+  const std::string bin = (BuildDir() / "dem/sampleline_dem_calibrate").string();
+  const Outcome help = RunProgram("--help", dir, bin);  // printed "stoi" and exited 1
+  EXPECT_EQ(help.status, 0) << help.err;
+  EXPECT_EQ(help.out.rfind("Usage: sampleline_dem_calibrate", 0), 0u) << help.out;
+  const Outcome bad = RunProgram("12abc", dir, bin);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("HEAP_COUNT: '12abc' is not a whole number"), std::string::npos)
+      << bad.err;
+}
+
+}  // namespace
