@@ -11,6 +11,8 @@ packages=(
   libyaml-cpp-dev libcli11-dev libboost-dev nlohmann-json3-dev libcpp-httplib-dev
   iproute2 chromium chromium-driver
 )
+# VTK's own reader checks the particle stage's frames (tests/twin/cli_output_test.cc).
+packages+=(python3-vtk9)
 
 missing=()
 for p in "${packages[@]}"; do

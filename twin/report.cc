@@ -5,6 +5,7 @@
 #include <string>
 
 #include "plant_models/extraction.h"
+#include "twin/json_parts.h"
 #include "twin/labels.h"
 #include "twin/verdict.h"
 
@@ -59,19 +60,6 @@ json ChecksJson(const std::vector<plant::CheckResult>& checks) {
   return a;
 }
 
-json FindingsJson(const std::vector<Finding>& findings) {
-  json a = json::array();
-  for (const auto& f : findings) {
-    a.push_back({{"kind", f.kind},
-                 {"rule", f.rule},
-                 {"replicate", f.replicate >= 0 ? json(HumanNumber(f.replicate)) : json(nullptr)},
-                 {"cycle", f.cycle >= 0 ? json(HumanNumber(f.cycle)) : json(nullptr)},
-                 {"time_s", f.time_s >= 0 ? json(f.time_s) : json(nullptr)},
-                 {"text", f.text}});
-  }
-  return a;
-}
-
 json CycleJson(const plant::CycleRecord& c) {
   json jc;
   jc["number"] = HumanNumber(c.cycle);
@@ -116,20 +104,8 @@ json RunJson(const RunResults& r) {
   j["feed_pct"] = r.class_feed_pct;
   j["stats"] = StatsJson(r);
   j["rules"] = ChecksJson(r.rules);
-  const RunVerdict verdict = JudgeRun(r);
-  j["verdict"] = {{"overall", verdict.overall()},
-                  {"headline", verdict.Headline()},
-                  {"failures", FindingsJson(verdict.failures)},
-                  {"warnings", FindingsJson(verdict.warnings)}};
-  json params = json::array();
-  for (const auto& p : r.parameters) {
-    params.push_back({{"key", p.key},
-                      {"unit", p.unit},
-                      {"value", p.value},
-                      {"default", p.default_value},
-                      {"is_default", p.is_default}});
-  }
-  j["parameters"] = params;
+  j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/true);
+  j["parameters"] = ParametersJson(r.parameters);
   json reps = json::array();
   for (const auto& rep : r.replicates) {
     json jr;

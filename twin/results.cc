@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "plant_models/extraction.h"
+#include "twin/json_parts.h"
 #include "twin/labels.h"
 #include "twin/verdict.h"
 
@@ -162,34 +163,8 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   json labels = json::array();
   for (const double d : r.class_sizes_mm) labels.push_back(ClassLabel(d));
   j["class_labels"] = labels;
-  json params = json::array();
-  for (const auto& p : r.parameters) {
-    params.push_back({{"key", p.key},
-                      {"unit", p.unit},
-                      {"value", p.value},
-                      {"default", p.default_value},
-                      {"is_default", p.is_default}});
-  }
-  j["parameters"] = params;
-  {
-    const RunVerdict v = JudgeRun(r);
-    auto findings = [](const std::vector<Finding>& list) {
-      json a = json::array();
-      for (const auto& f : list) {
-        a.push_back({{"kind", f.kind},
-                     {"rule", f.rule},
-                     {"replicate", f.replicate},
-                     {"cycle", f.cycle},
-                     {"time_s", f.time_s >= 0 ? json(f.time_s) : json(nullptr)},
-                     {"text", f.text}});
-      }
-      return a;
-    };
-    j["verdict"] = {{"overall", v.overall()},
-                    {"headline", v.Headline()},
-                    {"failures", findings(v.failures)},
-                    {"warnings", findings(v.warnings)}};
-  }
+  j["parameters"] = ParametersJson(r.parameters);
+  j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/false);
   if (!r.sweep_parameter.empty()) {
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"value", r.sweep_value}};
   }

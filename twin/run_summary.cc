@@ -114,7 +114,7 @@ void PrintTiming(const RunResults& r, std::ostream& out) {
   out << "Timing checks (cycles passed of cycles checked, all replicates):\n";
   for (const auto& rule : order) {
     const auto& t = tally[rule];
-    out << "  " << std::left << std::setw(5) << plant::ToString(worst[rule]) << " " << std::setw(34)
+    out << "  " << std::left << std::setw(5) << plant::ToString(worst[rule]) << " " << std::setw(37)
         << rule << std::right << " " << t.first << "/" << t.second << "\n";
     const auto& lines = bad[rule];
     for (std::size_t k = 0; k < lines.size() && k < 3; ++k) out << "          " << lines[k] << "\n";
@@ -129,7 +129,7 @@ void PrintRules(const RunResults& r, std::ostream& out) {
   out << "Sampling rules of the configuration (" << passed << " of " << r.rules.size()
       << " pass):\n";
   for (const auto& c : r.rules) {
-    out << "  " << std::left << std::setw(5) << plant::ToString(c.verdict) << " " << std::setw(34)
+    out << "  " << std::left << std::setw(5) << plant::ToString(c.verdict) << " " << std::setw(37)
         << c.rule << std::right << " " << c.text << "\n";
   }
 }

@@ -58,7 +58,7 @@ TEST(TwinNetns, LcmLoggerRecordsEveryEventTheResultsReport) {
       "'" SAMPLELINE_TWIN_BIN "' run '" + (work / "scenario.yaml").string() +
       "' --replicates 1 --cycles 2 --realtime 40 --lcm-url \"$SAMPLELINE_LCM_URL\" --out '" +
       (work / "twin").string() + "' && cp '" +
-      (work / "twin/cds_original/replicate_0.lcmlog").string() + "' \"$SAMPLELINE_PUBLISHED_LOG\"";
+      (work / "twin/cds_original/replicate_1.lcmlog").string() + "' \"$SAMPLELINE_PUBLISHED_LOG\"";
   setenv("SAMPLELINE_NETNS_PUBLISH_CMD", publish.c_str(), 1);
   const std::string command =
       "unshare -n sh -c 'ip link set lo up && ip link set lo multicast on && "

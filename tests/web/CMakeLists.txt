@@ -47,7 +47,7 @@ if(TARGET sampleline)
   list(APPEND browser_env
     "SAMPLELINE_DASHBOARD_PUBLISHER=[\"$<TARGET_FILE:sampleline>\",\"run\",\"scenarios/cds_original.yaml\",\"--replicates\",\"1\",\"--cycles\",\"3\",\"--seed\",\"{seed}\",\"--realtime\",\"50\",\"--lcm-url\",\"{url}\",\"--out\",\"{out_dir}\"]"
     "SAMPLELINE_DASHBOARD_EXPECTED_FILE={out_dir}/cds_original/results.json"
-    "SAMPLELINE_DASHBOARD_LOG_FILE={out_dir}/cds_original/replicate_0.lcmlog"
+    "SAMPLELINE_DASHBOARD_LOG_FILE={out_dir}/cds_original/replicate_1.lcmlog"
     "SAMPLELINE_DASHBOARD_EXPECTED_ADAPTER=${CMAKE_CURRENT_SOURCE_DIR}/results_adapter.mjs"
     "SAMPLELINE_DASHBOARD_REPLAY_SPEED=100")
 endif()
