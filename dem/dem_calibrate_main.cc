@@ -45,8 +45,8 @@ bool ParsePositive(const char* text, double* out) {
 }
 
 int BadArgument(const char* name, const char* value, const char* allowed) {
-  std::fprintf(stderr, "sampleline_dem_calibrate: %s: '%s' is not %s (see --help)\n", name,
-               value, allowed);
+  std::fprintf(stderr, "sampleline_dem_calibrate: %s: '%s' is not %s (see --help)\n", name, value,
+               allowed);
   return 2;
 }
 

@@ -65,9 +65,10 @@ json CycleJson(const plant::CycleRecord& c) {
   jc["number"] = HumanNumber(c.cycle);
   jc["complete"] = c.complete && !c.cut_short;
   jc["t0"] = c.cut ? json(c.primary.start_s) : json(nullptr);
-  jc["primary"] = c.cut ? json::array({c.primary.start_s, c.primary.enter_s, c.primary.leave_s,
-                                       c.primary.end_s})
-                        : json(nullptr);
+  jc["primary"] =
+      c.cut
+          ? json::array({c.primary.start_s, c.primary.enter_s, c.primary.leave_s, c.primary.end_s})
+          : json(nullptr);
   jc["vezin_start"] = Opt(c.vezin_start_s);
   jc["vezin_stop"] = Opt(c.vezin_stop_s);
   jc["vezin_park"] = Opt(c.vezin_park_s);

@@ -52,6 +52,21 @@ int CycleAlarms(const ReplicateRecord& rep, const plant::CycleRecord& c) {
   return n;
 }
 
+// The whole run: increments, sample and primary increments over every cycle.
+void PrintTotals(const RunResults& r, std::ostream& out) {
+  std::size_t increments = 0;
+  double sample = 0.0, lot = 0.0;
+  for (const auto& rep : r.replicates) {
+    for (const auto& c : rep.line.cycles) {
+      increments += c.increments.size();
+      sample += plant::Sum(c.sample_kg);
+      lot += plant::Sum(c.lot_kg);
+    }
+  }
+  out << "  in all: " << increments << " vezin increments, " << Fixed(sample, 3)
+      << " kg of sample from " << Fixed(lot, 2) << " kg of primary increments\n";
+}
+
 void PrintCycles(const RunResults& r, std::ostream& out) {
   int rows = 0;
   for (const auto& rep : r.replicates) rows += static_cast<int>(rep.line.cycles.size());
@@ -67,6 +82,7 @@ void PrintCycles(const RunResults& r, std::ostream& out) {
             << CycleAlarms(rep, c) << (c.complete && !c.cut_short ? "" : "  (cut short)") << "\n";
       }
     }
+    PrintTotals(r, out);
     return;
   }
   // Many cycles: the spread, then the cycles that did not pass.
@@ -90,6 +106,7 @@ void PrintCycles(const RunResults& r, std::ostream& out) {
       << "  sample kg per cycle:  min " << Fixed(kg_min, 3) << ", mean " << Fixed(kg_sum / rows, 3)
       << ", max " << Fixed(kg_max, 3) << "\n"
       << "  cycles with a failed timing check: " << failed << " of " << rows << "\n";
+  PrintTotals(r, out);
 }
 
 void PrintTiming(const RunResults& r, std::ostream& out) {

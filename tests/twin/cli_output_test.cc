@@ -188,18 +188,17 @@ TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
 // wrote there.
 std::string RunOnTerminal(const std::string& args, const fs::path& dir) {
   const std::string inner = "'" + sampleline::testing::Bin() + "' " + args;
-  const Outcome o =
-      RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
+  const Outcome o = RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
   EXPECT_EQ(o.status, 0) << o.out << o.err;
   return o.out;
 }
 
 TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   const fs::path dir = TempDir("progress");
-  const std::string run = RunOnTerminal(
-      "run '" + (Repo() / "scenarios/cds_original.yaml").string() +
-          "' --pass-model geometric --replicates 2 --cycles 2 --out out",
-      dir);
+  const std::string run =
+      RunOnTerminal("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+                        "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                    dir);
   // One step per cycle of every replicate, with the time left.
   for (const char* step : {"1/4 replicate 1/2, cycle 1/2", "2/4 replicate 1/2, cycle 2/2",
                            "3/4 replicate 2/2, cycle 1/2", "4/4 replicate 2/2, cycle 2/2"})
@@ -228,7 +227,8 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
                                dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   std::vector<fs::path> frames;
-  for (const auto& e : fs::directory_iterator(dir / "frames/replicate_1")) frames.push_back(e.path());
+  for (const auto& e : fs::directory_iterator(dir / "frames/replicate_1"))
+    frames.push_back(e.path());
   ASSERT_FALSE(frames.empty());
   std::sort(frames.begin(), frames.end());
   // Cycles and passes numbered from 1 in the names.
