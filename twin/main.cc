@@ -130,6 +130,7 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
           const std::string& pass_model) {
   const auto specs = scenarios::LoadSweeps(file);
+  RequireWritableFolder(out_dir, out_dir);
   twin::SweepOptions options;
   options.out_dir = out_dir;
   options.jobs = jobs;

@@ -102,6 +102,8 @@ TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
   const fs::path dir = TempDir("mistakes");
   Write(dir / "s.yaml", "name: s\n");
   Write(dir / "a_file", "");
+  Write(dir / "sweep.yaml",
+        "name: w\nbase: s.yaml\nparameter: vezin.aperture_mm\nvalues: [40]\nreplicates: 1\n");
   struct Case {
     std::string args, expect;
   };
@@ -113,6 +115,7 @@ TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
            {"run s.yaml --realtime -2", "--realtime"},
            {"run s.yaml --vtk frames", "--pass-model dem"},
            {"sweep s.yaml --jobs 0", "--jobs"},
+           {"sweep sweep.yaml --out a_file/x", "choose a folder you can write with --out DIR"},
        }) {
     const Outcome o = RunProgram(c.args, dir);
     EXPECT_EQ(o.status, 2) << c.args << ": " << o.out << o.err;
