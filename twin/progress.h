@@ -16,7 +16,7 @@ std::string FormatDuration(double seconds);
 class Progress {
  public:
   /// `total` steps; enabled only when `enabled` and stderr is a terminal.
-  Progress(int total, bool enabled = true);
+  explicit Progress(int total, bool enabled = true);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;

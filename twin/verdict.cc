@@ -48,7 +48,7 @@ std::string IdenticalReplicatesReason(const RunResults& r) {
 
 RunVerdict JudgeRun(const RunResults& r) {
   RunVerdict v;
-  auto add = [&v](bool fail, Finding f) { (fail ? v.failures : v.warnings).push_back(f); };
+  auto add = [&v](bool fail, const Finding& f) { (fail ? v.failures : v.warnings).push_back(f); };
   for (const auto& c : r.rules) {
     if (c.verdict == plant::Verdict::kPass) continue;
     add(c.verdict == plant::Verdict::kFail, {"rule", c.rule, -1, -1, -1, c.text});

@@ -17,12 +17,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using sampleline::testing::BuildDir;
-using sampleline::testing::Outcome;
-using sampleline::testing::Repo;
-using sampleline::testing::RunProgram;
-using sampleline::testing::Slurp;
-using sampleline::testing::TempDir;
+namespace cli = sampleline::testing;
 
 void Write(const fs::path& file, const std::string& text) {
   std::ofstream f(file);
@@ -44,9 +39,9 @@ TEST(CliOutput, LateVezinExits1AndSaysWhy) {
   // The vezin starts 140 s after the primary cut; the burden reaches it 135.4 s after the
   // cut (plant.md timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s) and is gone 10.5 s
   // later, before the vezin turns: no increment, and the run must fail (it exited 0).
-  const fs::path dir = TempDir("late");
+  const fs::path dir = cli::TempDir("late");
   Write(dir / "late.yaml", "name: late\nvezin: {delay_s: 140}\n");
-  const Outcome o = RunProgram("run late.yaml --out out", dir);
+  const cli::Outcome o = cli::RunProgram("run late.yaml --out out", dir);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("took no increment"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("vezin start at 150.000 s"), std::string::npos) << o.out;
@@ -59,11 +54,11 @@ TEST(CliOutput, LateVezinExits1AndSaysWhy) {
 TEST(CliOutput, BeltStopAndMissedParkExit1WithTheirTimes) {
   // The belt stop (30 s) and the missed park flag are alarms of error severity: the run
   // fails and prints both with their simulated times (it printed neither and exited 0).
-  const fs::path dir = TempDir("fault");
+  const fs::path dir = cli::TempDir("fault");
   Write(dir / "fault.yaml",
         "name: fault\nfaults:\n  - {kind: sensor_miss, time_s: 250, count: 1}\n"
         "  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n");
-  const Outcome o = RunProgram("run fault.yaml --out out", dir);
+  const cli::Outcome o = cli::RunProgram("run fault.yaml --out out", dir);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("t =    30.000 s  alarm    belt_stop"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("sensor_missed_flag"), std::string::npos) << o.out;
@@ -73,10 +68,11 @@ TEST(CliOutput, BeltStopAndMissedParkExit1WithTheirTimes) {
 }
 
 TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
-  const fs::path dir = TempDir("clean");
-  const Outcome o = RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
-                                   "' --pass-model geometric --replicates 2 --cycles 2 --out out",
-                               dir);
+  const fs::path dir = cli::TempDir("clean");
+  const cli::Outcome o =
+      cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+                          "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                      dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   EXPECT_EQ(LastLine(o.out).rfind("Overall: pass", 0), 0u) << o.out;
   // One row per replicate and cycle, numbered from 1, with results.json's figures.
@@ -99,7 +95,7 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
 }
 
 TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
-  const fs::path dir = TempDir("mistakes");
+  const fs::path dir = cli::TempDir("mistakes");
   Write(dir / "s.yaml", "name: s\n");
   Write(dir / "a_file", "");
   Write(dir / "sweep.yaml",
@@ -117,7 +113,7 @@ TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
            {"sweep s.yaml --jobs 0", "--jobs"},
            {"sweep sweep.yaml --out a_file/x", "choose a folder you can write with --out DIR"},
        }) {
-    const Outcome o = RunProgram(c.args, dir);
+    const cli::Outcome o = cli::RunProgram(c.args, dir);
     EXPECT_EQ(o.status, 2) << c.args << ": " << o.out << o.err;
     EXPECT_NE(o.err.find(c.expect), std::string::npos) << c.args << ": " << o.err;
   }
@@ -125,21 +121,21 @@ TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
 }
 
 TEST(CliOutput, VersionInProgramAndResults) {
-  const fs::path dir = TempDir("version");
-  const Outcome v = RunProgram("--version", dir);
+  const fs::path dir = cli::TempDir("version");
+  const cli::Outcome v = cli::RunProgram("--version", dir);
   ASSERT_EQ(v.status, 0) << v.err;
   // "sampleline 0.1.0" or, in a git checkout, "sampleline 0.1.0+<describe>".
   std::smatch m;
   const std::string line = LastLine(v.out);
   ASSERT_TRUE(std::regex_match(line, m, std::regex("sampleline (\\d+\\.\\d+\\.\\d+\\S*)"))) << line;
   Write(dir / "s.yaml", "name: s\nvezin: {aperture_mm: 45}\n");
-  ASSERT_EQ(RunProgram("run s.yaml --out out --seed 7", dir).status, 0);
+  ASSERT_EQ(cli::RunProgram("run s.yaml --out out --seed 7", dir).status, 0);
   const auto j = Json(dir / "out/s/results.json");
   EXPECT_EQ(j["version"], m[1].str());
   EXPECT_EQ(j["base_seed"], "7");
   // Every scenario parameter `describe` lists is in results.json, with whether it is the
   // default: the aperture and the seed were changed, the belt speed was not.
-  const Outcome d = RunProgram("describe", dir);
+  const cli::Outcome d = cli::RunProgram("describe", dir);
   std::set<std::string> described;
   std::istringstream lines(d.out);
   for (std::string l; std::getline(lines, l);) {
@@ -158,17 +154,17 @@ TEST(CliOutput, VersionInProgramAndResults) {
 TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
   // docs/outputs.md: cycles, replicates and increments count from 1 in the terminal, CSV
   // and file names; a class reads "2.5 mm", "10 mm" everywhere.
-  const fs::path dir = TempDir("numbering");
-  ASSERT_EQ(RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
-                           "' --pass-model geometric --replicates 2 --cycles 2 --out out",
-                       dir)
+  const fs::path dir = cli::TempDir("numbering");
+  ASSERT_EQ(cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+                                "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                            dir)
                 .status,
             0);
   const fs::path out = dir / "out/cds_original";
   EXPECT_TRUE(fs::exists(out / "replicate_1.lcmlog"));
   EXPECT_TRUE(fs::exists(out / "replicate_2.lcmlog"));
   EXPECT_FALSE(fs::exists(out / "replicate_0.lcmlog"));
-  std::istringstream csv(Slurp(out / "increments.csv"));
+  std::istringstream csv(cli::Slurp(out / "increments.csv"));
   std::string header, first;
   std::getline(csv, header);
   std::getline(csv, first);
@@ -181,7 +177,7 @@ TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
   for (std::string l; std::getline(csv, l);) cycles.insert(l.substr(0, l.find(',', 2)));
   EXPECT_TRUE(cycles.count("2,2")) << "replicate 2, cycle 2 present";
   EXPECT_FALSE(cycles.count("0,0"));
-  const std::string terminal = Slurp(dir / "stdout.txt");
+  const std::string terminal = cli::Slurp(dir / "stdout.txt");
   EXPECT_NE(terminal.find("    2.5 mm     6.3 mm      10 mm    13.3 mm      15 mm"),
             std::string::npos)
       << terminal;
@@ -190,16 +186,17 @@ TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
 // Runs `args` under script(1), which gives the program a terminal, and returns what it
 // wrote there.
 std::string RunOnTerminal(const std::string& args, const fs::path& dir) {
-  const std::string inner = "'" + sampleline::testing::Bin() + "' " + args;
-  const Outcome o = RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
+  const std::string inner = "'" + cli::Bin() + "' " + args;
+  const cli::Outcome o =
+      cli::RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
   EXPECT_EQ(o.status, 0) << o.out << o.err;
   return o.out;
 }
 
 TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
-  const fs::path dir = TempDir("progress");
+  const fs::path dir = cli::TempDir("progress");
   const std::string run =
-      RunOnTerminal("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
+      RunOnTerminal("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
                         "' --pass-model geometric --replicates 2 --cycles 2 --out out",
                     dir);
   // One step per cycle of every replicate, with the time left.
@@ -207,7 +204,7 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
                            "3/4 replicate 2/2, cycle 1/2", "4/4 replicate 2/2, cycle 2/2"})
     EXPECT_NE(run.find(step), std::string::npos) << step << "\n" << run;
   EXPECT_NE(run.find("ETA"), std::string::npos) << run;
-  fs::copy_file(Repo() / "scenarios/cds_original.yaml", dir / "base.yaml");
+  fs::copy_file(cli::Repo() / "scenarios/cds_original.yaml", dir / "base.yaml");
   Write(dir / "sweep.yaml",
         "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\nvalues: [40, 50, 60]\n"
         "replicates: 1\nseed: 7\ncycles: 1\npass_model: geometric\n");
@@ -216,7 +213,7 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
     EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
   EXPECT_NE(sweep.find("ETA"), std::string::npos) << sweep;
   // Not a terminal: nothing on stderr.
-  const Outcome quiet = RunProgram("sweep sweep.yaml --out sw2", dir);
+  const cli::Outcome quiet = cli::RunProgram("sweep sweep.yaml --out sw2", dir);
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.err, "");
 }
@@ -224,10 +221,11 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
 TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   // Every frame had "POLYGONS 0 0": the walls were missing. The vezin cutter is two lips,
   // each a convex hull with at least 4 faces: a frame has at least 8 polygons.
-  const fs::path dir = TempDir("vtk");
-  const Outcome o = RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
-                                   "' --pass-model dem --replicates 1 --out out --vtk frames",
-                               dir);
+  const fs::path dir = cli::TempDir("vtk");
+  const cli::Outcome o =
+      cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+                          "' --pass-model dem --replicates 1 --out out --vtk frames",
+                      dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   std::vector<fs::path> frames;
   for (const auto& e : fs::directory_iterator(dir / "frames/replicate_1"))
@@ -238,7 +236,7 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   EXPECT_EQ(frames.front().filename().string().rfind("dem_vezin_cycle1_pass1_", 0), 0u)
       << frames.front();
   const fs::path frame = frames[frames.size() / 2];
-  std::istringstream text(Slurp(frame));
+  std::istringstream text(cli::Slurp(frame));
   long points = -1, polygons = -1, size = -1;
   std::vector<std::vector<long>> polys;
   for (std::string line; std::getline(text, line);) {
@@ -268,7 +266,7 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   }
   EXPECT_EQ(total, size);
   // VTK's own legacy reader (Debian python3-vtk9) reads the same numbers.
-  const Outcome py = RunProgram(
+  const cli::Outcome py = cli::RunProgram(
       "-c \"from vtkmodules.vtkIOLegacy import vtkPolyDataReader\n"
       "r = vtkPolyDataReader(); r.SetFileName('" +
           frame.string() +
@@ -281,12 +279,12 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
 }
 
 TEST(CliOutput, DemCalibrateHelpAndBadArguments) {
-  const fs::path dir = TempDir("calibrate");
-  const std::string bin = (BuildDir() / "dem/sampleline_dem_calibrate").string();
-  const Outcome help = RunProgram("--help", dir, bin);  // printed "stoi" and exited 1
+  const fs::path dir = cli::TempDir("calibrate");
+  const std::string bin = (cli::BuildDir() / "dem/sampleline_dem_calibrate").string();
+  const cli::Outcome help = cli::RunProgram("--help", dir, bin);  // printed "stoi" and exited 1
   EXPECT_EQ(help.status, 0) << help.err;
   EXPECT_EQ(help.out.rfind("Usage: sampleline_dem_calibrate", 0), 0u) << help.out;
-  const Outcome bad = RunProgram("12abc", dir, bin);
+  const cli::Outcome bad = cli::RunProgram("12abc", dir, bin);
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("HEAP_COUNT: '12abc' is not a whole number"), std::string::npos)
       << bad.err;
