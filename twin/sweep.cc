@@ -79,6 +79,13 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
         to.replicates = spec.replicates;
         to.seed = spec.seed;
         to.pass_model = options.pass_model;
+        // Inside a point, the cycle being run (a particle-stage point takes minutes).
+        const std::string point = PointDirName(spec.parameter, spec.values[k]);
+        to.on_cycle = [&progress, &spec, &resumed_note, point](int rep, int cycle, int cycles) {
+          progress.Note("sweep " + spec.name + resumed_note + ": " + point + ", replicate " +
+                        std::to_string(rep + 1) + "/" + std::to_string(spec.replicates) +
+                        ", cycle " + std::to_string(cycle + 1) + "/" + std::to_string(cycles));
+        };
         const auto dir = outcome.dir / PointDirName(spec.parameter, spec.values[k]);
         std::filesystem::create_directories(dir);
         RunResults r = RunScenario(sc, to);

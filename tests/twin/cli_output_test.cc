@@ -209,7 +209,8 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
         "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\nvalues: [40, 50, 60]\n"
         "replicates: 1\nseed: 7\ncycles: 1\npass_model: geometric\n");
   const std::string sweep = RunOnTerminal("sweep sweep.yaml --out sw", dir);
-  for (const char* step : {"1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
+  for (const char* step : {"0/3 sweep s: vezin.aperture_mm=40, replicate 1/1, cycle 1/1",
+                           "1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
     EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
   EXPECT_NE(sweep.find("ETA"), std::string::npos) << sweep;
   // Not a terminal: nothing on stderr.
