@@ -34,8 +34,11 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
   return c;
 }
 
-std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario) {
-  return std::make_unique<dem::BulletPassModel>(MakeDemConfig(scenario.dem));
+std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
+                                                         const std::filesystem::path& vtk_dir) {
+  dem::DemConfig config = MakeDemConfig(scenario.dem);
+  config.vtk_dir = vtk_dir.string();
+  return std::make_unique<dem::BulletPassModel>(config);
 }
 
 }  // namespace sampleline::twin
