@@ -12,6 +12,27 @@ endif()
 
 option(SAMPLELINE_WERROR "Treat warnings in our own code as errors" ON)
 option(SAMPLELINE_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+# Reliability builds (docs/reliability.md), each in a build tree of its own:
+#   -DSAMPLELINE_SANITIZE=ON  everything with AddressSanitizer + UndefinedBehaviorSanitizer
+#                             (gcc or clang), any report fatal;
+#   -DSAMPLELINE_FUZZ=ON      clang only: everything instrumented for libFuzzer with ASan +
+#                             UBSan, and the <target>_fuzz binaries of tests/fuzz/.
+option(SAMPLELINE_SANITIZE "Build with ASan + UBSan" OFF)
+option(SAMPLELINE_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(SAMPLELINE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "SAMPLELINE_FUZZ needs clang (libFuzzer): configure with "
+                      "-DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+endif()
+if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
+  # Every target of the tree, so that a report points at the line in any library of ours. UBSan does not recover: a finding ends the run.
+  set(sanitizers address,undefined)
+  if(SAMPLELINE_FUZZ)
+    set(sanitizers fuzzer-no-link,address,undefined)
+  endif()
+  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+endif()
 
 # Warnings apply to our targets only, never to generated or third-party code.
 function(sampleline_warnings target)
@@ -60,4 +81,10 @@ endif()
 if(SAMPLELINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+# The fuzz targets and their regression runners (ctest tests in every build).
+if((SAMPLELINE_BUILD_TESTS OR SAMPLELINE_FUZZ) AND "scenarios" IN_LIST SAMPLELINE_COMPONENTS
+   AND "messaging" IN_LIST SAMPLELINE_COMPONENTS)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
 endif()

@@ -51,6 +51,18 @@ void LogWriter::Write(const std::string& channel, std::span<const std::uint8_t> 
     throw std::invalid_argument("LCM log event too large on channel " + channel);
   }
   const std::size_t need = kHeaderBytes + channel.size() + data.size();
+  if (full_) {
+    ++events_dropped_;  // after the cap stopped the run (end-of-run summaries)
+    return;
+  }
+  if (max_bytes_ > 0 && bytes_written_ + need > max_bytes_) {
+    full_ = true;
+    ++events_dropped_;
+    throw LogFullError("LCM log \"" + path_ + "\" reached its cap of " +
+                       std::to_string(max_bytes_) + " bytes before event " +
+                       std::to_string(events_written_) +
+                       " (--max-log-mb); the events before it are kept");
+  }
   if (buffer_.size() + need > buffer_.capacity() && !WriteOut()) {
     throw std::runtime_error("writing LCM log \"" + path_ + "\" failed (before event " +
                              std::to_string(events_written_) + ")");
@@ -65,6 +77,7 @@ void LogWriter::Write(const std::string& channel, std::span<const std::uint8_t> 
   buffer_.insert(buffer_.end(), channel.begin(), channel.end());
   buffer_.insert(buffer_.end(), data.begin(), data.end());
   ++events_written_;
+  bytes_written_ += need;
 }
 
 void LogWriter::Flush() {

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,13 @@ struct FileCloser {
   void operator()(std::FILE* f) const { std::fclose(f); }
 };
 }  // namespace internal
+
+/// Thrown by LogWriter::Write at the size cap: the event is not written, every event
+/// before it stays in the file.
+class LogFullError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Writes a log. Events are numbered from 0 in the order written.
 ///
@@ -58,6 +66,13 @@ class LogWriter {
 
   const std::string& path() const { return path_; }
   std::int64_t events_written() const { return events_written_; }
+  /// Bytes of every event written so far (buffered or in the file).
+  std::uint64_t bytes_written() const { return bytes_written_; }
+  /// Caps the file at `max_bytes` (0: no cap): Write throws LogFullError, once, for the
+  /// first event that would pass it (which stops a run: --max-log-mb, docs/reliability.md)
+  /// and drops every later event (what the line publishes as it finishes), counted.
+  void set_max_bytes(std::uint64_t max_bytes) { max_bytes_ = max_bytes; }
+  std::int64_t events_dropped() const { return events_dropped_; }
 
  private:
   std::string path_;
@@ -66,6 +81,10 @@ class LogWriter {
   std::unique_ptr<std::FILE, internal::FileCloser> file_;
   std::vector<std::uint8_t> buffer_;  // whole events, written out about 1 MB at a time
   std::int64_t events_written_ = 0;
+  std::uint64_t bytes_written_ = 0;
+  std::uint64_t max_bytes_ = 0;
+  bool full_ = false;
+  std::int64_t events_dropped_ = 0;
 };
 
 /// Reads a log from the start.

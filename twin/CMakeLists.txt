@@ -12,6 +12,7 @@ add_custom_command(
 
 add_library(sampleline_twin
   twin.cc results.cc report.cc sweep.cc timeline.cc dem_factory.cc dashboard_command.cc
+  run_budget.cc
   ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models

@@ -22,6 +22,7 @@
 #include "twin/dashboard_command.h"
 #include "twin/report.h"
 #include "twin/results.h"
+#include "twin/run_budget.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
 #include "twin/twin.h"
@@ -46,13 +47,45 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
   }
 }
 
+// The caps of docs/reliability.md, on every command that runs or validates a scenario.
+void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
+  command
+      ->add_option("--max-events", caps->max_events, "Refuse or stop a run past this many events")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option_function<double>(
+          "--max-log-mb", [caps](double mb) { caps->max_log_bytes = mb * 1e6; },
+          "Refuse or stop a run whose LCM logs pass this many MB (default 1024)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-ode-work", caps->max_ode_work,
+                   "Refuse a run past this much ODE work (default-pile steps, ~1.5 ms each)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
-        const std::string& lcm_url, const std::string& prefix, double lcm_rate) {
+        const std::string& lcm_url, const std::string& prefix, double lcm_rate,
+        const twin::RunCaps& caps) {
   const scenarios::Scenario sc = scenarios::LoadScenario(file);
+  // The budget of the run as it will run (command-line overrides applied), before any work.
+  scenarios::Scenario planned = sc;
+  if (replicates > 0) planned.replicates = replicates;
+  if (cycles > 0) planned.line.cycles = cycles;
+  twin::CheckRunBudget(planned, caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   std::filesystem::create_directories(dir);
+  try {
+    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFailed;
+  }
   twin::TwinOptions options;
+  options.max_events = caps.max_events;
+  options.max_log_bytes = caps.max_log_bytes;
   options.replicates = replicates;
   options.seed = seed;
   options.pass_model = pass_model;
@@ -85,8 +118,9 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
-          const std::string& pass_model) {
+          const std::string& pass_model, const twin::RunCaps& caps) {
   const auto specs = scenarios::LoadSweeps(file);
+  for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
   twin::SweepOptions options;
   options.out_dir = out_dir;
   options.jobs = jobs;
@@ -174,6 +208,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
 
+  twin::RunCaps caps;
+  AddCapOptions(run, &caps);
+
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
       ->required()
@@ -184,6 +221,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
       ->check(CLI::IsMember({"geometric", "dem"}));
+  AddCapOptions(sweep, &caps);
 
   auto* check =
       app.add_subcommand("check-timing", "Timing and sampling-rule verdicts (no particle stage)");
@@ -199,6 +237,7 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", file, "Scenario or sweep file")
       ->required()
       ->check(CLI::ExistingFile);
+  AddCapOptions(validate, &caps);
 
   app.add_subcommand("describe",
                      "List every scenario parameter with unit, default, range and meaning");
@@ -230,9 +269,9 @@ int main(int argc, char** argv) {
       std::optional<std::uint64_t> seed;
       if (*seed_opt) seed = seed_value;
       return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate);
+                 lcm_rate, caps);
     }
-    if (*sweep) return Sweep(file, out_dir, jobs, pass_model);
+    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, caps);
     if (*check) {
       if (file.empty() && log.empty()) {
         std::cerr << "check-timing: give a scenario FILE or --log LOG\n";
@@ -250,9 +289,11 @@ int main(int argc, char** argv) {
       }
       if (is_sweep) {
         const auto specs = scenarios::LoadSweeps(file);
+        for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
         const auto sc = scenarios::LoadScenario(file);
+        twin::CheckRunBudget(sc, caps);
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
       return kOk;

@@ -1,5 +1,6 @@
 #include "twin/twin.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -13,6 +14,7 @@
 #include "plant_models/line.h"
 #include "twin/dem_factory.h"
 #include "twin/kernel/simulator.h"
+#include "twin/run_budget.h"
 
 namespace sampleline::twin {
 
@@ -56,6 +58,7 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
   }
 
+  double events_used = 0.0, log_bytes_used = 0.0;
   for (int i = 0; i < replicates; ++i) {
     plant::LineConfig config = scenario.line;
     config.seed = kernel::RandomStreams::ReplicateSeed(base_seed, i);
@@ -70,6 +73,12 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     if (!options.log_dir.empty()) {
       log_path = (options.log_dir / ("replicate_" + std::to_string(i) + ".lcmlog")).string();
       log = std::make_unique<messaging::LogWriter>(log_path);
+      // What the earlier replicates left of the cap; at least one byte, so that a spent
+      // cap stops this replicate at its first event instead of lifting the cap.
+      if (options.max_log_bytes > 0.0) {
+        log->set_max_bytes(static_cast<std::uint64_t>(
+            std::max(1.0, std::min(options.max_log_bytes - log_bytes_used, 1e18))));
+      }
     }
     std::optional<messaging::BusPublisher> publisher;
     if (bus || log) {
@@ -80,6 +89,11 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
 
     kernel::Simulator sim(config.seed);
+    std::optional<EventCap> event_cap;
+    if (options.max_events > 0.0) {
+      event_cap.emplace(std::max(0.0, options.max_events - events_used));
+      sim.AddObserver(&*event_cap);
+    }
     plant::SamplingLine line(config, sim, *pass_model);
     if (publisher) {
       line.AddObserver(&*publisher);
@@ -110,9 +124,17 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     rep.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.error = error;
+    if (log && log->events_dropped() > 0) {
+      rep.error += " (" + std::to_string(log->events_dropped()) +
+                   " message(s) not logged past the log's cap)";
+    }
     rep.log_file = log_path;
     if (publisher) rep.bus_messages = publisher->stats().messages;
-    if (log) log->Flush();
+    if (log) {
+      log->Flush();
+      log_bytes_used += static_cast<double>(log->bytes_written());
+    }
+    if (event_cap) events_used += static_cast<double>(event_cap->events());
     if (on_replicate) on_replicate(i, replicates, rep);
     results.replicates.push_back(std::move(rep));
   }

@@ -29,6 +29,10 @@ struct TwinOptions {
   /// rest of a burst (messaging/rate_limited_bus.h). 0: no limit.
   double network_rate_limit_hz = 1000.0;
   std::filesystem::path log_dir;  // "" : no LCM log
+  /// Run-time caps over all replicates (0: none): past them a replicate stops where it is,
+  /// keeps what it recorded and says why (twin/run_budget.h; checked before the run too).
+  double max_events = 0.0;
+  double max_log_bytes = 0.0;
 };
 
 /// Called after each replicate (index, replicates, its record).

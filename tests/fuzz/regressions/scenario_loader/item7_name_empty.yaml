@@ -1,0 +1,46 @@
+# Issue 17 item 7: an empty name wrote into --out itself
+name: ""
+description: Plant as built (original settings of the DEM study)
+seed: 1
+cycles: 1
+replicates: 3
+pass_model: geometric
+
+material:
+  particle_density_g_per_cm3: 2.83
+  bulk_density_g_per_cm3: 1.70
+  moisture_pct: 2.30
+  internal_friction_angle_deg: 59
+  repose_angle_deg: 29
+  drawdown_angle_deg: 67
+  top_size_mm: 15
+  classes:
+    - {size_mm: 2.5, mass_fraction_pct: 25}
+    - {size_mm: 6.3, mass_fraction_pct: 25}
+    - {size_mm: 10.0, mass_fraction_pct: 30}
+    - {size_mm: 13.3, mass_fraction_pct: 15}
+    - {size_mm: 15.0, mass_fraction_pct: 5}
+
+feed:
+  feed_rate_t_per_h: 73          # nominal; studied range 60-120
+  feeders:                       # face each other: one cut crosses both streams
+    - {name: feeder_1, share_pct: 50}
+    - {name: feeder_2, share_pct: 50}
+  stream_width_mm: 300           # assumed
+
+primary:
+  aperture_mm: 50                # assumed
+  cutter_speed_cm_per_s: 45
+  cut_interval_s: 600            # assumed (10 min)
+
+belts:
+  belt_1: {speed_cm_per_s: 3}    # the "primary conveyor belt"
+  belt_2: {speed_cm_per_s: 10}   # assumed; lengths derived (see docs/plant_model.md)
+
+vezin:
+  aperture_mm: 60
+  edge_angle_deg: 70
+  inclination_deg: 70
+  cutter_speed_cm_per_s: 45
+  delay_s: 120                   # started 2 min after each primary cut
+  run_s: 120                     # runs 2 min, then stopped at the park flag

@@ -1,0 +1,6 @@
+# Issue 17 item 8: in sweep files seed -1 was taken (as 2^64-1, 12 or 0)
+name: s
+base: ../cds_original.yaml
+parameter: vezin.aperture_mm
+values: [30, 60]
+seed: -1
