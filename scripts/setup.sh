@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libboost-dev nlohmann-json3-dev libcpp-httplib-dev
   iproute2 chromium chromium-driver
+  clang libclang-rt-14-dev
 )
 
 missing=()

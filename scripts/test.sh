@@ -1,10 +1,79 @@
 #!/usr/bin/env bash
 # The whole test suite from a fresh clone: installs what is missing, builds (Release) and
 # runs every test with ctest. This is the README's second command and what CI runs.
+#
+# Then the reliability stages (docs/reliability.md), each in its own build tree:
+#   2. the unit tests built with ASan + UBSan (build-asan/; the browser, netns, study and
+#      slow labels left out), any sanitizer report fatal;
+#   3. the libFuzzer targets built with clang (build-fuzz/), each run for
+#      SAMPLELINE_FUZZ_RUNS executions (default 20000) from its seeds and reproducers.
+# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"). Each stage
+# prints its wall time.
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
+stages=${SAMPLELINE_TEST_STAGES:-release sanitize fuzz}
+jobs=$(nproc)
+
+stage_start=0
+begin() {
+  stage_start=$(date +%s)
+  echo "=== test.sh: $1"
+}
+end() { echo "=== test.sh: $1 took $(($(date +%s) - stage_start)) s"; }
+
 ./scripts/setup.sh
-cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
-cmake --build build -j"$(nproc)"
-ctest --test-dir build -j"$(nproc)" --output-on-failure --timeout 900
+
+if [[ " $stages " == *" release "* ]]; then
+  begin "release build and the whole suite"
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
+  cmake --build build -j"$jobs"
+  ctest --test-dir build -j"$jobs" --output-on-failure --timeout 900
+  end release
+fi
+
+if [[ " $stages " == *" sanitize "* ]]; then
+  begin "unit tests under ASan + UBSan"
+  # RelWithDebInfo: optimised like CI's release build, with lines in the reports.
+  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSAMPLELINE_SANITIZE=ON
+  cmake --build build-asan -j"$jobs"
+  # halt_on_error: the first report ends the test (and fails it); UBSan is built without
+  # recovery too. Leaks are reported (a test that leaks fails).
+  ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1 \
+    UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+    LSAN_OPTIONS=suppressions="$top/scripts/lsan.supp":print_suppressions=0 \
+    ctest --test-dir build-asan -j"$jobs" --output-on-failure --timeout 1800 \
+    -LE 'browser|netns|study|slow'
+  end sanitize
+fi
+
+if [[ " $stages " == *" fuzz "* ]]; then
+  begin "fuzz smoke run"
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
+    -DCMAKE_CXX_COMPILER=clang++ -DSAMPLELINE_FUZZ=ON -DSAMPLELINE_BUILD_TESTS=OFF
+  mapfile -t targets < <(cmake --build build-fuzz --target help | sed -n 's/^\([a-z_]*_fuzz\): .*/\1/p')
+  if ((${#targets[@]} == 0)); then
+    echo "test.sh: no fuzz targets found" >&2
+    exit 1
+  fi
+  cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
+  runs=${SAMPLELINE_FUZZ_RUNS:-20000}
+  for t in "${targets[@]}"; do
+    name=${t%_fuzz}
+    bin=$(find build-fuzz/tests/fuzz -type f -name "$t" | head -n 1)
+    scratch=build-fuzz/fuzz-smoke/$name
+    rm -rf "$scratch"
+    mkdir -p "$scratch"
+    dirs=()
+    for d in tests/fuzz/corpus/$name tests/fuzz/regressions/$name; do
+      [[ -d $d ]] && dirs+=("$d")
+    done
+    echo "--- $t: $runs executions"
+    # New inputs go to the scratch corpus (the first directory); a finding is written
+    # as build-fuzz/fuzz-smoke/<target>/crash-* and fails the stage.
+    ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
+      "$bin" -runs="$runs" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+      -artifact_prefix="$scratch/" "$scratch" "${dirs[@]}"
+  done
+  end fuzz
+fi

@@ -1,6 +1,8 @@
 sampleline_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json)
 sampleline_test(study_rules_test SOURCES study_rules_test.cc LIBS sampleline_scenarios)
 add_dependencies(cli_test sampleline)
+sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
+add_dependencies(run_budget_test sampleline)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)

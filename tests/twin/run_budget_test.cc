@@ -1,0 +1,233 @@
+// The run budget (twin/run_budget.h, docs/reliability.md): issue 17 item 5's scenarios are
+// refused before any work with the keys that cause them, the shipped scenarios pass, the
+// estimate bounds what a real run does, and the run-time caps stop a run cleanly.
+
+#include "twin/run_budget.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cctype>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "messaging/log_file.h"
+#include "twin/twin.h"
+
+namespace sampleline::twin {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path Repo() { return std::getenv("SAMPLELINE_SOURCE_DIR"); }
+fs::path Regression(const std::string& name) {
+  return Repo() / "tests/fuzz/regressions/scenario_loader" / name;
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("sampleline_budget_" + name + "_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+// The refusal of `file`: its keys and message. Fails the test if it is not refused.
+scenarios::ScenarioError Refusal(const fs::path& file, const RunCaps& caps = {}) {
+  const scenarios::Scenario sc = scenarios::LoadScenario(file);
+  try {
+    CheckRunBudget(sc, caps);
+  } catch (const scenarios::ScenarioError& e) {
+    return e;
+  }
+  ADD_FAILURE() << file << " was not refused";
+  return scenarios::ScenarioError("", 0, 0, "", "", "", "");
+}
+
+struct Reproducer {
+  const char* file;
+  const char* key;   // a key the refusal must name
+  const char* flag;  // the cap it passes
+};
+
+class Item5 : public ::testing::TestWithParam<Reproducer> {};
+
+// Issue 17 item 5: each ran without end (or wrote GB of log); each is refused with exit 2
+// (ScenarioError) at validate and run, naming the key and the cap's flag.
+TEST_P(Item5, RefusedBeforeRunningNamingTheKeyAndTheCap) {
+  const Reproducer& r = GetParam();
+  const scenarios::ScenarioError e = Refusal(Regression(r.file));
+  EXPECT_NE(e.key().find(r.key), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find(r.flag), std::string::npos) << e.what();
+  EXPECT_NE(e.value().find("estimate"), std::string::npos) << e.what();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Reproducers, Item5,
+    ::testing::Values(
+        Reproducer{"item5_first_cut_1e9.yaml", "primary.first_cut_s", "--max-events"},
+        Reproducer{"item5_state_sample_period_1e-300.yaml", "state_sample_period_s",
+                   "--max-events"},
+        Reproducer{"item5_grid_cells_2000.yaml", "belts.segregation.grid_cells", "--max-ode-work"},
+        Reproducer{"item5_belt_shear_rate_10000.yaml", "belts.segregation.belt_shear_rate_1_per_s",
+                   "--max-ode-work"},
+        Reproducer{"item5_vezin_run_1e9.yaml", "vezin.run_s", "--max-events"},
+        Reproducer{"item5_drag_1e6.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work"},
+        Reproducer{"item5_belt_1_speed_1e-9.yaml", "belts.belt_1.speed_cm_per_s", "--max-events"},
+        Reproducer{"item5_belt_2_speed_1e-9.yaml", "belts.belt_2.speed_cm_per_s", "--max-events"}));
+
+TEST(RunBudget, ShippedScenariosAndStudiesPass) {
+  for (const char* f : {"scenarios/cds_original.yaml", "scenarios/cds_improved.yaml"}) {
+    EXPECT_NO_THROW(CheckRunBudget(scenarios::LoadScenario(Repo() / f), {})) << f;
+  }
+  for (const auto& entry : fs::directory_iterator(Repo() / "scenarios/study")) {
+    for (const auto& spec : scenarios::LoadSweeps(entry.path())) {
+      EXPECT_NO_THROW(CheckSweepBudget(spec, {})) << entry.path();
+    }
+  }
+}
+
+TEST(RunBudget, SweepPointsAreChecked) {
+  // The reproducer of tests/fuzz/regressions/sweep_loader/ with its base found here.
+  const fs::path dir = TempDir("sweep");
+  {
+    std::ofstream out(dir / "sweep.yaml");
+    out << "name: s\nbase: " << (Repo() / "scenarios/cds_original.yaml").string()
+        << "\nparameter: primary.first_cut_s\nvalues: [10, 1000000000]\n";
+  }
+  const auto specs = scenarios::LoadSweeps(dir / "sweep.yaml");
+  fs::remove_all(dir);
+  ASSERT_EQ(specs.size(), 1u);
+  try {
+    CheckSweepBudget(specs[0], {});
+    FAIL() << "the point first_cut_s = 1e9 was not refused";
+  } catch (const scenarios::ScenarioError& e) {
+    EXPECT_NE(e.key().find("primary.first_cut_s"), std::string::npos) << e.what();
+  }
+}
+
+TEST(RunBudget, CapsAreConfigurable) {
+  // cds_original is far inside the defaults and refused by caps below its estimate.
+  const scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
+  const RunEstimate est = EstimateRun(sc, {});
+  RunCaps caps;
+  caps.max_events = est.events.value / 2;
+  EXPECT_THROW(CheckRunBudget(sc, caps), scenarios::ScenarioError);
+  caps = {};
+  caps.max_log_bytes = est.log_bytes.value / 2;
+  EXPECT_THROW(CheckRunBudget(sc, caps), scenarios::ScenarioError);
+  caps = {};
+  caps.max_ode_work = est.ode_work.value / 2;
+  EXPECT_THROW(CheckRunBudget(sc, caps), scenarios::ScenarioError);
+  // Without a log (a sweep), the log cap does not apply.
+  caps = {};
+  caps.max_log_bytes = 1;
+  caps.logging = false;
+  EXPECT_NO_THROW(CheckRunBudget(sc, caps));
+}
+
+// The estimate is an upper bound of the events and log bytes of a real run, and not a
+// loose one: within a factor 3 of the measured figures. Its terms are the scheduled events
+// and the publisher's messages over the line's horizon (620 s for cds_original: the last
+// cut, the vezin window, the sensor timeout, the reject return and a 300 s margin); the run
+// itself ends at 252 s, when its one cycle is complete.
+TEST(RunBudget, EstimateBoundsARealRun) {
+  scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
+  sc.replicates = 1;
+  const RunEstimate est = EstimateRun(sc, {});
+  const fs::path dir = TempDir("bounds");
+  TwinOptions options;
+  options.log_dir = dir;
+  const RunResults r = RunScenario(sc, options);
+  ASSERT_EQ(r.replicates.size(), 1u);
+  const auto& rep = r.replicates[0];
+  ASSERT_TRUE(rep.error.empty()) << rep.error;
+  const double events = static_cast<double>(rep.line.stats.events_dispatched);
+  const double bytes = static_cast<double>(fs::file_size(rep.log_file));
+  EXPECT_LE(events, est.events.value);
+  EXPECT_GE(events, est.events.value / 3);
+  EXPECT_LE(bytes, est.log_bytes.value);
+  EXPECT_GE(bytes, est.log_bytes.value / 3);
+  EXPECT_LE(rep.line.stats.end_time.seconds(), est.simulated_s);
+  fs::remove_all(dir);
+}
+
+// --max-log-mb at run time: the replicate stops at the cap, says so, and the log holds
+// every event before it (readable, under the cap).
+TEST(RunBudget, LogCapStopsTheRunAndKeepsTheLog) {
+  scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
+  sc.replicates = 2;
+  const fs::path dir = TempDir("logcap");
+  TwinOptions options;
+  options.log_dir = dir;
+  options.max_log_bytes = 200000;  // cds_original writes 1.3 MB per replicate
+  const RunResults r = RunScenario(sc, options);
+  ASSERT_EQ(r.replicates.size(), 2u);
+  double total = 0.0;
+  for (const auto& rep : r.replicates) {
+    EXPECT_NE(rep.error.find("--max-log-mb"), std::string::npos) << rep.error;
+    EXPECT_NE(rep.error.find("simulation stopped at"), std::string::npos) << rep.error;
+    total += static_cast<double>(fs::file_size(rep.log_file));
+    const auto records = messaging::ReadAllRecords(rep.log_file);
+    if (rep.index == 0) {
+      EXPECT_GT(records.size(), 100u);
+    }
+  }
+  EXPECT_LE(total, options.max_log_bytes);  // the cap holds over both replicates
+  EXPECT_LT(r.replicates[0].line.stats.end_time.seconds(), 100.0);
+  fs::remove_all(dir);
+}
+
+// --max-events at run time: the backstop for what the estimate cannot see.
+TEST(RunBudget, EventCapStopsTheRun) {
+  scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
+  sc.replicates = 1;
+  TwinOptions options;
+  options.max_events = 1000;  // cds_original dispatches about 7000
+  const RunResults r = RunScenario(sc, options);
+  ASSERT_EQ(r.replicates.size(), 1u);
+  EXPECT_NE(r.replicates[0].error.find("--max-events"), std::string::npos) << r.replicates[0].error;
+  EXPECT_LT(r.replicates[0].line.stats.end_time.seconds(), 200.0);
+}
+
+TEST(RunBudget, FreeDiskIsChecked) {
+  RunEstimate est;
+  est.log_bytes.value = 1e18;  // more than any disk
+  RunCaps caps;
+  caps.max_log_bytes = 1e18;
+  try {
+    CheckFreeDisk(fs::temp_directory_path(), est, caps);
+    FAIL() << "not refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("free disk space"), std::string::npos) << e.what();
+  }
+  est.log_bytes.value = 1e3;
+  EXPECT_NO_THROW(CheckFreeDisk(fs::temp_directory_path(), est, caps));
+}
+
+// The command line: validate and run refuse with exit 2 and write nothing.
+TEST(RunBudget, CommandLineRefusesWithExit2) {
+  const fs::path bin = fs::path(std::getenv("SAMPLELINE_BINARY_DIR")) / "sampleline";
+  const fs::path dir = TempDir("cli");
+  const std::string file = Regression("item5_first_cut_1e9.yaml").string();
+  for (const std::string& command :
+       {bin.string() + " validate " + file,
+        bin.string() + " run " + file + " --out " + (dir / "out").string()}) {
+    const int status = std::system((command + " >/dev/null 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << command;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << command;
+  }
+  EXPECT_FALSE(fs::exists(dir / "out"));
+  // Raised caps let it through validate (3.3e10 events, 1.6e7 MB of log estimated for its 3
+  // replicates).
+  const int status = std::system(
+      (bin.string() + " validate " + file + " --max-events 1e12 --max-log-mb 1e8 >/dev/null 2>&1")
+          .c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace sampleline::twin
