@@ -7,8 +7,9 @@
 #      slow labels left out), any sanitizer report fatal;
 #   3. the libFuzzer targets built with clang (build-fuzz/), each run for
 #      SAMPLELINE_FUZZ_RUNS executions (default 20000) from its seeds and reproducers.
-# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"). Each stage
-# prints its wall time.
+# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage
+# prints its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
+# everything, offline).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -22,7 +23,7 @@ begin() {
 }
 end() { echo "=== test.sh: $1 took $(($(date +%s) - stage_start)) s"; }
 
-./scripts/setup.sh
+[[ ${SAMPLELINE_SKIP_SETUP:-0} == 1 ]] || ./scripts/setup.sh
 
 if [[ " $stages " == *" release "* ]]; then
   begin "release build and the whole suite"
@@ -68,11 +69,13 @@ if [[ " $stages " == *" fuzz "* ]]; then
     for d in tests/fuzz/corpus/$name tests/fuzz/regressions/$name; do
       [[ -d $d ]] && dirs+=("$d")
     done
+    dict=()
+    [[ -f tests/fuzz/$name.dict ]] && dict=(-dict="tests/fuzz/$name.dict")
     echo "--- $t: $runs executions"
     # New inputs go to the scratch corpus (the first directory); a finding is written
     # as build-fuzz/fuzz-smoke/<target>/crash-* and fails the stage.
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "$bin" -runs="$runs" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+      "$bin" "${dict[@]}" -runs="$runs" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$scratch/" "$scratch" "${dirs[@]}"
   done
   end fuzz
