@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 
 #include "messaging/log_file.h"
 #include "twin/twin.h"
@@ -26,13 +27,27 @@ fs::path Regression(const std::string& name) {
   return Repo() / "tests/fuzz/regressions/scenario_loader" / name;
 }
 
-fs::path TempDir(const std::string& name) {
-  const fs::path d =
-      fs::temp_directory_path() / ("sampleline_budget_" + name + "_" + std::to_string(getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A scratch folder of this process, removed with everything in it at the end of scope.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& name)
+      : path_(fs::temp_directory_path() /
+              ("sampleline_budget_" + name + "_" + std::to_string(getpid()))) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  const fs::path& path() const { return path_; }
+  fs::path operator/(const std::string& part) const { return path_ / part; }
+
+ private:
+  fs::path path_;
+};
 
 // The refusal of `file`: its keys and message. Fails the test if it is not refused.
 scenarios::ScenarioError Refusal(const fs::path& file, const RunCaps& caps = {}) {
@@ -91,14 +106,13 @@ TEST(RunBudget, ShippedScenariosAndStudiesPass) {
 
 TEST(RunBudget, SweepPointsAreChecked) {
   // The reproducer of tests/fuzz/regressions/sweep_loader/ with its base found here.
-  const fs::path dir = TempDir("sweep");
+  const ScratchDir dir("sweep");
   {
     std::ofstream out(dir / "sweep.yaml");
     out << "name: s\nbase: " << (Repo() / "scenarios/cds_original.yaml").string()
         << "\nparameter: primary.first_cut_s\nvalues: [10, 1000000000]\n";
   }
   const auto specs = scenarios::LoadSweeps(dir / "sweep.yaml");
-  fs::remove_all(dir);
   ASSERT_EQ(specs.size(), 1u);
   try {
     CheckSweepBudget(specs[0], {});
@@ -137,9 +151,9 @@ TEST(RunBudget, EstimateBoundsARealRun) {
   scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
   sc.replicates = 1;
   const RunEstimate est = EstimateRun(sc, {});
-  const fs::path dir = TempDir("bounds");
+  const ScratchDir dir("bounds");
   TwinOptions options;
-  options.log_dir = dir;
+  options.log_dir = dir.path();
   const RunResults r = RunScenario(sc, options);
   ASSERT_EQ(r.replicates.size(), 1u);
   const auto& rep = r.replicates[0];
@@ -151,7 +165,6 @@ TEST(RunBudget, EstimateBoundsARealRun) {
   EXPECT_LE(bytes, est.log_bytes.value);
   EXPECT_GE(bytes, est.log_bytes.value / 3);
   EXPECT_LE(rep.line.stats.end_time.seconds(), est.simulated_s);
-  fs::remove_all(dir);
 }
 
 // --max-log-mb at run time: the replicate stops at the cap, says so, and the log holds
@@ -159,9 +172,9 @@ TEST(RunBudget, EstimateBoundsARealRun) {
 TEST(RunBudget, LogCapStopsTheRunAndKeepsTheLog) {
   scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
   sc.replicates = 2;
-  const fs::path dir = TempDir("logcap");
+  const ScratchDir dir("logcap");
   TwinOptions options;
-  options.log_dir = dir;
+  options.log_dir = dir.path();
   options.max_log_bytes = 200000;  // cds_original writes 1.3 MB per replicate
   const RunResults r = RunScenario(sc, options);
   ASSERT_EQ(r.replicates.size(), 2u);
@@ -177,7 +190,6 @@ TEST(RunBudget, LogCapStopsTheRunAndKeepsTheLog) {
   }
   EXPECT_LE(total, options.max_log_bytes);  // the cap holds over both replicates
   EXPECT_LT(r.replicates[0].line.stats.end_time.seconds(), 100.0);
-  fs::remove_all(dir);
 }
 
 // --max-events at run time: the backstop for what the estimate cannot see.
@@ -210,7 +222,7 @@ TEST(RunBudget, FreeDiskIsChecked) {
 // The command line: validate and run refuse with exit 2 and write nothing.
 TEST(RunBudget, CommandLineRefusesWithExit2) {
   const fs::path bin = fs::path(std::getenv("SAMPLELINE_BINARY_DIR")) / "sampleline";
-  const fs::path dir = TempDir("cli");
+  const ScratchDir dir("cli");
   const std::string file = Regression("item5_first_cut_1e9.yaml").string();
   for (const std::string& command :
        {bin.string() + " validate " + file,
@@ -226,7 +238,6 @@ TEST(RunBudget, CommandLineRefusesWithExit2) {
       (bin.string() + " validate " + file + " --max-events 1e12 --max-log-mb 1e8 >/dev/null 2>&1")
           .c_str());
   EXPECT_EQ(WEXITSTATUS(status), 0);
-  fs::remove_all(dir);
 }
 
 }  // namespace
