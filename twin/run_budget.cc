@@ -132,6 +132,7 @@ double PileStepsPerCycle(const plant::LineConfig& c, const plant::CyclePredictio
   };
   double steps = 0.0;
   for (const Phase& ph : phases) {
+    if (!(ph.length_m > 0.0)) continue;  // no burden (no increment): nothing to integrate
     const double depth = options.flowing_layer_fraction * ph.height_m;
     const double speed = ph.ratio * ph.shear * depth;
     const double rate = speed * nx / ph.length_m;  // 1/s
