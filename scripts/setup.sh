@@ -10,6 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libboost-dev nlohmann-json3-dev libcpp-httplib-dev
   iproute2 chromium chromium-driver
+  clang libclang-rt-14-dev
 )
 # VTK's own reader checks the particle stage's frames (tests/twin/cli_output_test.cc).
 packages+=(python3-vtk9)

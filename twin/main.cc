@@ -22,6 +22,7 @@
 #include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results.h"
+#include "twin/run_budget.h"
 #include "twin/run_summary.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
@@ -83,12 +84,35 @@ std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets,
   return o;
 }
 
+// The caps of docs/reliability.md, on every command that runs or validates a scenario.
+void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
+  command
+      ->add_option("--max-events", caps->max_events, "Refuse or stop a run past this many events")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option_function<double>(
+          "--max-log-mb", [caps](double mb) { caps->max_log_bytes = mb * 1e6; },
+          "Refuse or stop a run whose LCM logs pass this many MB (default 1024)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-ode-work", caps->max_ode_work,
+                   "Refuse a run past this much ODE work (default-pile steps, ~1.5 ms each)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 int Run(const std::string& file, int replicates, const std::optional<std::string>& seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
         const std::string& lcm_url, const std::string& prefix, double lcm_rate,
-        const std::vector<std::string>& sets, const std::string& vtk_dir) {
+        const std::vector<std::string>& sets, const std::string& vtk_dir,
+        const twin::RunCaps& caps) {
   const scenarios::Scenario sc =
       scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model, seed));
+  // The budget of the run as it will run (command-line overrides applied), before any work.
+  scenarios::Scenario planned = sc;
+  if (replicates > 0) planned.replicates = replicates;
+  twin::CheckRunBudget(planned, caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   RequireWritableFolder(dir, "--out", out_dir);
   if (!vtk_dir.empty()) {
@@ -99,7 +123,15 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
     }
     RequireWritableFolder(vtk_dir, "--vtk", vtk_dir);
   }
+  try {
+    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFailed;
+  }
   twin::TwinOptions options;
+  options.max_events = caps.max_events;
+  options.max_log_bytes = caps.max_log_bytes;
   options.replicates = replicates;
   // --seed is the scenario's seed (an override, checked strictly like the file's).
   options.pass_model = pass_model;
@@ -142,8 +174,10 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
-          const std::string& pass_model, const std::vector<std::string>& sets) {
+          const std::string& pass_model, const std::vector<std::string>& sets,
+          const twin::RunCaps& caps) {
   const auto specs = scenarios::LoadSweeps(file, Overrides(sets, 0, pass_model));
+  for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
   RequireWritableFolder(out_dir, "--out", out_dir);
   twin::SweepOptions options;
   options.out_dir = out_dir;
@@ -257,6 +291,9 @@ int main(int argc, char** argv) {
                   "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
                   "(ParaView; needs --pass-model dem)");
 
+  twin::RunCaps caps;
+  AddCapOptions(run, &caps);
+
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
       ->required()
@@ -268,6 +305,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
       ->check(CLI::IsMember({"geometric", "dem"}));
   sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
+  AddCapOptions(sweep, &caps);
 
   auto* check =
       app.add_subcommand("check-timing", "Timing and sampling-rule verdicts (no particle stage)");
@@ -285,6 +323,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   validate->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
+  AddCapOptions(validate, &caps);
 
   app.add_subcommand("describe",
                      "List every scenario parameter with unit, default, range and meaning");
@@ -316,9 +355,9 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       return Run(file, replicates, *seed_opt ? std::optional(seed_text) : std::nullopt, out_dir,
-                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets, vtk_dir);
+                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets, vtk_dir, caps);
     }
-    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets);
+    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets, caps);
     if (*check) {
       if (file.empty() && log.empty()) {
         std::cerr << "check-timing: give a scenario FILE or --log LOG\n";
@@ -330,9 +369,11 @@ int main(int argc, char** argv) {
       // A sweep file has a base or an include; anything else is a scenario.
       if (scenarios::IsSweepFile(file)) {
         const auto specs = scenarios::LoadSweeps(file, scenarios::ParseOverrides(sets));
+        for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
         const auto sc = scenarios::LoadScenario(file, scenarios::ParseOverrides(sets));
+        twin::CheckRunBudget(sc, caps);
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
       return kOk;

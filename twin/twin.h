@@ -34,6 +34,10 @@ struct TwinOptions {
   std::function<void(int, int, int)> on_cycle;
   /// Particle stage only: VTK frames of every pass under vtk_dir/replicate_N/.
   std::filesystem::path vtk_dir;
+  /// Run-time caps over all replicates (0: none): past them a replicate stops where it is,
+  /// keeps what it recorded and says why (twin/run_budget.h; checked before the run too).
+  double max_events = 0.0;
+  double max_log_bytes = 0.0;
 };
 
 /// Called after each replicate (index, replicates, its record).
