@@ -14,6 +14,13 @@ namespace sampleline::plant {
 
 enum class CutterKind { kVezinRotary, kPrimaryLinear };
 
+/// Opening angle (rad) of a rotary cutter's radial sector: its aperture at the cutting
+/// radius over that radius. The one definition, for the vezin station (vezin.h) and the
+/// particle stage's cutter (dem/).
+inline double SectorAngleRad(double aperture_m, double cutting_radius_m) {
+  return aperture_m / cutting_radius_m;
+}
+
 /// Geometry of the cutter at the stream.
 struct CutterGeometry {
   CutterKind kind = CutterKind::kVezinRotary;
@@ -25,6 +32,9 @@ struct CutterGeometry {
   /// True when the cutter edges are radial (rotary) or parallel (linear): every part of
   /// the stream gets the same chance.
   bool edges_correct = true;
+
+  /// Rotary cutter: the sector's opening angle (SectorAngleRad).
+  double sector_angle_rad() const { return SectorAngleRad(aperture_m, cutting_radius_m); }
 };
 
 /// The cutter's motion through the pass window, as samples of its path coordinate

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "plant_models/config.h"
+#include "plant_models/cutter_pass.h"
 #include "plant_models/mass_balance.h"
 #include "plant_models/vezin_pass.h"
 #include "plant_models/vezin_state.h"
@@ -42,7 +43,7 @@ struct VezinGeometry {
   double park_angle_rad = 3.14159;
 
   static VezinGeometry FromConfig(const VezinConfig& config);
-  double sector_rad() const { return aperture_m / cutting_radius_m; }
+  double sector_rad() const { return SectorAngleRad(aperture_m, cutting_radius_m); }
   double stream_half_rad() const { return 0.5 * stream_width_m / cutting_radius_m; }
   /// Leading-edge angle at which the leading edge meets the stream.
   double enter_angle_rad() const { return stream_angle_rad - stream_half_rad(); }
