@@ -101,6 +101,11 @@ void ApplyOverride(const Override& o, Scenario& sc) {
   const Context ctx{o.origin, /*has_lines=*/false};
   const YAML::Node value = ParseYaml(o.value, ctx);
   if (!value || value.IsNull()) ctx.Fail(value, o.key, "<empty>", "has no value", "a value");
+  // A section takes a mapping of its keys: --set 'vezin={aperture_mm: 45, delay_s: 100}'.
+  if (!FindParam(o.key) && !ChildKeys(o.key + ".").empty() && value.IsMap()) {
+    Walk(ctx, value, o.key + ".", sc);
+    return;
+  }
   ApplyKey(ctx, YAML::Node(), o.key, value, sc);
 }
 

@@ -27,8 +27,10 @@ class Checker {
                          const std::string& problem, const std::string& allowed) const {
     for (const std::string& k : keys) {
       if (const auto it = sc_.where.find(k); it != sc_.where.end()) {
-        throw ScenarioError(it->second.file, it->second.line, it->second.column, k, value, problem,
-                            allowed);
+        // Blamed on another key than the one the problem is about: say which it is about.
+        const std::string about = k == *keys.begin() ? "" : *keys.begin() + ": ";
+        throw ScenarioError(it->second.file, it->second.line, it->second.column, k, value,
+                            about + problem, allowed);
       }
     }
     throw ScenarioError(sc_.source, 0, 0, *keys.begin(), value, problem, allowed);

@@ -187,7 +187,7 @@ TEST(Strict, SetFlagsAreValidatedLikeTheFileAndNamed) {
               "--set vezin.inclination_deg=70: is not modelled");
   // The overlay comes before the cross-field checks, which blame the flag.
   ExpectError(ErrorOf("name: t\n", {"primary.cut_interval_s=100"}),
-              "--set primary.cut_interval_s=100: the vezin delay is not shorter");
+              "--set primary.cut_interval_s=100: vezin.delay_s: the vezin delay is not shorter");
   // ... or the file's key when the file gave it.
   ExpectError(ErrorOf("name: t\nvezin: {delay_s: 120}\n", {"primary.cut_interval_s=100"}),
               "test.yaml:2:18: vezin.delay_s: the vezin delay is not shorter");
@@ -198,6 +198,13 @@ TEST(Strict, SetFlagsAreValidatedLikeTheFileAndNamed) {
   EXPECT_DOUBLE_EQ(s.line.vezin.aperture_m, 0.045);
   ASSERT_EQ(s.line.faults.size(), 1u);
   EXPECT_EQ(s.line.name, "what_if");
+  // A section takes a mapping; its keys are checked like the file's.
+  const Scenario v = LoadScenarioText("name: t\n", "t.yaml",
+                                      ParseOverrides({"vezin={aperture_mm: 30, delay_s: 100}"}));
+  EXPECT_DOUBLE_EQ(v.line.vezin.aperture_m, 0.030);
+  EXPECT_DOUBLE_EQ(v.line.vezin.start_delay_s, 100.0);
+  ExpectError(ErrorOf("name: t\n", {"vezin={aperture_mm: 0}"}),
+              "--set vezin={aperture_mm: 0}: vezin.aperture_mm: out of range");
 }
 
 class SweepFiles : public ::testing::Test {
@@ -241,7 +248,9 @@ TEST_F(SweepFiles, SeedsAndValuesAreStrictAndLocated) {
   Write("s.yaml",
         "name: s\nbase: base.yaml\nparameter: primary.cut_interval_s\nvalues: [600, 60]\n");
   ExpectError(ErrorOfSweep("s.yaml"),
-              F("s.yaml") + ":4:15: primary.cut_interval_s: the vezin delay is not shorter");
+              F("s.yaml") +
+                  ":4:15: primary.cut_interval_s: vezin.delay_s: the vezin delay is not "
+                  "shorter");
   // The sweep's own cycles apply before the base's cross-field checks.
   Write("base_fault.yaml", "name: b\nfaults: [{kind: sensor_miss, time_s: 2000}]\n");
   Write("s.yaml",
