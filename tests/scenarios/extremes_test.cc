@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
@@ -42,7 +43,6 @@ TEST(Extremes, EveryBoundIsRejectedWithALocationOrRuns) {
         ++rejected;
         continue;
       }
-      std::fprintf(stderr, "%s ...\n", flag.c_str());
       plant::GeometricPassModel model(sc.geometric);
       const auto start = std::chrono::steady_clock::now();
       try {
@@ -54,13 +54,57 @@ TEST(Extremes, EveryBoundIsRejectedWithALocationOrRuns) {
       const double wall =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       if (wall > 30.0) ADD_FAILURE() << "run took " << wall << " s";
-      std::fprintf(stderr, "%s: %.2f s\n", flag.c_str(), wall);
       ++runs;
     }
   }
   // Every plant key has a range: about 60 keys at two ends.
   EXPECT_GT(runs + rejected, 100);
   std::printf("%d bound(s) ran, %d rejected at load\n", runs, rejected);
+}
+
+// Bounds of several keys at once: deterministic random draws of 6 plant keys each at an
+// end of its range (or 0 where 0 is "off"). Each draw must be refused with a location or
+// run (the cross-field checks are what catch combinations). 60 draws each from seeds 2026
+// and 7 all passed when this was written (about 70 s each on the shared machine); the
+// suite keeps 20.
+TEST(Extremes, CombinationsOfBoundsAreRejectedWithALocationOrRun) {
+  std::vector<ParameterInfo> keys;
+  for (const ParameterInfo& p : DescribeParameters()) {
+    if (std::isnan(p.min) || p.key.rfind("dem.", 0) == 0 || p.key == "seed" ||
+        p.key == "replicates" || p.key == "cycles")
+      continue;
+    keys.push_back(p);
+  }
+  std::mt19937_64 rng(2026);
+  int runs = 0, rejected = 0;
+  for (int draw = 0; draw < 20; ++draw) {
+    std::vector<std::string> flags;
+    for (int k = 0; k < 6; ++k) {
+      const ParameterInfo& p = keys[rng() % keys.size()];
+      const int end = static_cast<int>(rng() % (p.zero_allowed ? 3 : 2));
+      const double v = end == 0 ? p.min : end == 1 ? p.max : 0.0;
+      flags.push_back(p.key + "=" + Text(v));
+    }
+    std::string all;
+    for (const auto& f : flags) all += " --set " + f;
+    SCOPED_TRACE(all);
+    Scenario sc;
+    try {
+      sc = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides(flags));
+    } catch (const ScenarioError& e) {
+      EXPECT_EQ(e.file().rfind("--set ", 0), 0u) << e.what();
+      ++rejected;
+      continue;
+    }
+    plant::GeometricPassModel model(sc.geometric);
+    try {
+      plant::RunLine(sc.line, model);
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "accepted, then the run failed: " << e.what();
+    }
+    ++runs;
+  }
+  std::printf("%d combination(s) ran, %d rejected at load\n", runs, rejected);
 }
 
 }  // namespace
