@@ -42,24 +42,26 @@ add_custom_target(sampleline_lcm_cpp DEPENDS ${lcm_headers})
 add_library(sampleline_messaging
   channels.cc
   lcm_bus.cc
+  lcm_url.cc
   log_file.cc
   codec.cc
   decoder.cc
   publisher.cc
+  pile_tracker.cc
   rate_limited_bus.cc
   replay.cc
   timeline.cc
+  udpm_receiver.cc
+  wire_check.cc
   ${lcm_headers})
 add_dependencies(sampleline_messaging sampleline_lcm_cpp)
 target_include_directories(sampleline_messaging PUBLIC ${PROJECT_SOURCE_DIR})
 # SYSTEM: the generated code has old-style casts; our warnings must not apply to it.
 target_include_directories(sampleline_messaging SYSTEM PUBLIC ${lcm_gen_dir})
-# Of the plant, messaging uses only the event structs of plant_models/line_events.h (plain
-# data, no functions): their headers, not the library, so the bus builds and tests on its
-# own and the plant library is linked once, by whoever composes the two (the Twin).
-target_include_directories(sampleline_messaging
-  PUBLIC $<TARGET_PROPERTY:sampleline_plant_models,INTERFACE_INCLUDE_DIRECTORIES>)
-target_link_libraries(sampleline_messaging PUBLIC sampleline_kernel lcm::lcm Threads::Threads)
+# Of the plant, messaging uses the event structs of plant_models/line_events.h and their
+# names (plant::ToString: one spelling of a mode, severity or verdict, issue #11).
+target_link_libraries(sampleline_messaging PUBLIC sampleline_plant_models sampleline_kernel lcm::lcm
+                                                   Threads::Threads)
 sampleline_warnings(sampleline_messaging)
 
 # The Java classes in a jar, for lcm-spy (messaging/README.md has the launch command).
@@ -85,3 +87,22 @@ if(LCM_JAR AND JAVAC_EXECUTABLE AND JAR_EXECUTABLE)
 else()
   message(STATUS "messaging: no javac/jar or lcm.jar; the lcm-spy jar is not built")
 endif()
+
+# Python types for the log reader (python/sampleline_log.py): lcm-gen -p, build tree only.
+set(lcm_python_dir ${PROJECT_BINARY_DIR}/python)
+set(lcm_python_modules ${lcm_python_dir}/sampleline_lcm/__init__.py)
+foreach(type ${SAMPLELINE_LCM_TYPES})
+  list(APPEND lcm_python_modules ${lcm_python_dir}/sampleline_lcm/${type}.py)
+endforeach()
+add_custom_command(
+  OUTPUT ${lcm_python_modules}
+  COMMAND ${CMAKE_COMMAND} -E rm -rf ${lcm_python_dir}/sampleline_lcm
+  COMMAND ${LCM_GEN} -p --ppath ${lcm_python_dir} ${lcm_files}
+  DEPENDS ${lcm_files}
+  COMMENT "lcm-gen: Python types of sampleline_lcm"
+  VERBATIM)
+add_custom_target(sampleline_lcm_python ALL DEPENDS ${lcm_python_modules})
+set(SAMPLELINE_PYTHON_DIR ${lcm_python_dir} CACHE INTERNAL "generated Python types")
+install(DIRECTORY ${lcm_python_dir}/sampleline_lcm DESTINATION share/sampleline/python)
+install(PROGRAMS ${PROJECT_SOURCE_DIR}/python/sampleline_log.py
+        DESTINATION share/sampleline/python)

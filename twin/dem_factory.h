@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <memory>
 
 #include "dem/dem_config.h"
@@ -13,6 +14,8 @@ namespace sampleline::twin {
 dem::DemConfig MakeDemConfig(const scenarios::DemSettings& settings);
 
 /// The Bullet particle stage, configured from the scenario's `dem:` section.
-std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario);
+/// With `vtk_dir`, every pass writes VTK frames there (`run --vtk`).
+std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
+                                                         const std::filesystem::path& vtk_dir = {});
 
 }  // namespace sampleline::twin

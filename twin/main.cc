@@ -5,6 +5,7 @@
 // 3 an internal error.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,11 +19,16 @@
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
 #include "twin/dashboard_command.h"
+#include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results.h"
+#include "twin/run_budget.h"
+#include "twin/run_summary.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
 #include "twin/twin.h"
+#include "twin/verdict.h"
+#include "twin/version.h"
 
 namespace {
 
@@ -44,6 +50,27 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
   }
 }
 
+// The output folder must be writable before a run starts (a user mistake, exit 2, not a
+// failure after minutes of simulation). @throws std::invalid_argument saying what to do.
+void RequireWritableFolder(const std::filesystem::path& dir, const std::string& flag,
+                           const std::string& value) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) {
+    const std::filesystem::path probe = dir / ".sampleline_write_test";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (f) {
+      std::fclose(f);
+      std::filesystem::remove(probe, ec);
+      return;
+    }
+    ec = std::error_code(errno, std::generic_category());
+  }
+  throw std::invalid_argument(flag + " " + value + ": cannot write to " + dir.string() + " (" +
+                              ec.message() + "); choose a folder you can write with " + flag +
+                              " DIR");
+}
+
 // The `--set` flags, then the run's own flags that the cross-field checks depend on, as
 // overrides: validated exactly like the file.
 std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
@@ -57,15 +84,54 @@ std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets,
   return o;
 }
 
+// The caps of docs/reliability.md, on every command that runs or validates a scenario.
+void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
+  command
+      ->add_option("--max-events", caps->max_events, "Refuse or stop a run past this many events")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option_function<double>(
+          "--max-log-mb", [caps](double mb) { caps->max_log_bytes = mb * 1e6; },
+          "Refuse or stop a run whose LCM logs pass this many MB (default 1024)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-ode-work", caps->max_ode_work,
+                   "Refuse a run past this much ODE work (default-pile steps, ~1.5 ms each)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
 int Run(const std::string& file, int replicates, const std::optional<std::string>& seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
         const std::string& lcm_url, const std::string& prefix, double lcm_rate,
-        const std::vector<std::string>& sets) {
+        const std::vector<std::string>& sets, const std::string& vtk_dir,
+        const twin::RunCaps& caps) {
   const scenarios::Scenario sc =
       scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model, seed));
+  // The budget of the run as it will run (command-line overrides applied), before any work.
+  scenarios::Scenario planned = sc;
+  if (replicates > 0) planned.replicates = replicates;
+  twin::CheckRunBudget(planned, caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
-  std::filesystem::create_directories(dir);
+  RequireWritableFolder(dir, "--out", out_dir);
+  if (!vtk_dir.empty()) {
+    if ((pass_model.empty() ? sc.pass_model : pass_model) != "dem") {
+      throw std::invalid_argument("--vtk " + vtk_dir +
+                                  ": the geometric pass model has no particles to write; add "
+                                  "--pass-model dem");
+    }
+    RequireWritableFolder(vtk_dir, "--vtk", vtk_dir);
+  }
+  try {
+    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFailed;
+  }
   twin::TwinOptions options;
+  options.max_events = caps.max_events;
+  options.max_log_bytes = caps.max_log_bytes;
   options.replicates = replicates;
   // --seed is the scenario's seed (an override, checked strictly like the file's).
   options.pass_model = pass_model;
@@ -75,31 +141,44 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
   options.channel_prefix = prefix;
   options.network_rate_limit_hz = lcm_rate;
   options.log_dir = dir;
+  options.vtk_dir = vtk_dir;
+  // Progress per cycle on a terminal (quiet otherwise).
+  const int n_replicates = replicates > 0 ? replicates : sc.replicates;
+  const int n_cycles = cycles > 0 ? cycles : sc.line.cycles;
+  twin::Progress progress(n_replicates * n_cycles);
+  options.on_cycle = [&](int replicate, int cycle, int of) {
+    progress.Step("replicate " + std::to_string(replicate + 1) + "/" +
+                  std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
+                  std::to_string(of));
+  };
   const twin::RunResults r =
-      twin::RunScenario(sc, options, [](int i, int n, const twin::ReplicateRecord& rep) {
-        std::fprintf(stderr, "replicate %d/%d: %zu cycle(s), %.2f s wall%s%s\n", i + 1, n,
-                     rep.line.cycles.size(), rep.wall_seconds,
-                     rep.error.empty() ? "" : ", FAILED: ", rep.error.c_str());
+      twin::RunScenario(sc, options, [&](int i, int n, const twin::ReplicateRecord& rep) {
+        if (rep.error.empty()) return;
+        progress.Finish();
+        std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
+                     rep.line.cycles.size(), rep.error.c_str());
       });
+  progress.Finish();
   twin::WriteResultsJson(r, dir / "results.json");
   twin::WriteIncrementsCsv(r, dir / "increments.csv");
   twin::WriteReport(r, dir / "report.html");
-  std::cout << "Scenario " << r.scenario << " (" << r.source << "), pass model " << r.pass_model
-            << "\n\n";
-  twin::PrintSummaryTable(r, std::cout);
-  std::cout << "\nSampling rules:\n";
-  PrintChecks(r.rules, std::cout);
-  bool failed = false;
-  for (const auto& rep : r.replicates) failed = failed || !rep.error.empty();
+  const twin::RunVerdict verdict = twin::JudgeRun(r);
+  twin::PrintRunSummary(r, verdict, std::cout);
   std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
             << (dir / "increments.csv").string() << "\n         " << (dir / "report.html").string()
             << "\nLCM logs: " << dir.string() << "/replicate_*.lcmlog\n";
-  return failed ? kFailed : kOk;
+  if (!vtk_dir.empty()) std::cout << "VTK frames: " << vtk_dir << "/replicate_*/\n";
+  std::cout << "\n";
+  twin::PrintOverall(verdict, std::cout);
+  return verdict.failed() ? kFailed : kOk;
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
-          const std::string& pass_model, const std::vector<std::string>& sets) {
+          const std::string& pass_model, const std::vector<std::string>& sets,
+          const twin::RunCaps& caps) {
   const auto specs = scenarios::LoadSweeps(file, Overrides(sets, 0, pass_model));
+  for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
+  RequireWritableFolder(out_dir, "--out", out_dir);
   twin::SweepOptions options;
   options.out_dir = out_dir;
   options.jobs = jobs;
@@ -118,15 +197,23 @@ int CheckTiming(const std::string& file, const std::string& log,
                 const std::vector<std::string>& sets) {
   const auto overrides = scenarios::ParseOverrides(sets);
   std::vector<plant::CheckResult> checks;
+  std::string incomplete;  // why a recording is not whole; then the verdict is not "pass"
   if (!log.empty()) {
     // Cut sequences from a log (the twin's, or plant instrumentation's with our types);
     // the scenario file, when given, supplies the geometry and timing figures.
     plant::LineConfig config;
     config = file.empty() ? scenarios::DefaultScenario(overrides).line
                           : scenarios::LoadScenario(file, overrides).line;
-    const std::vector<plant::CycleTimeline> timelines = twin::TimelinesFromLog(log);
-    std::cout << "Timing of " << timelines.size() << " recorded cycle(s) in " << log << ":\n";
-    checks = plant::CheckTiming(timelines, plant::TimingGeometry::FromConfig(config));
+    const twin::LogTimelines read = twin::TimelinesFromLog(log);
+    std::cout << "Timing of " << read.timelines.size() << " recorded cycle(s) in " << log << " ("
+              << read.reading << "):\n";
+    for (int c : read.unchecked_cycles) {
+      std::cout << "  cycle " << c + 1 << " not checked: the recording ends before its summary\n";
+    }
+    if (read.recording.state == messaging::RecordingState::kIncomplete) {
+      incomplete = read.recording.text;
+    }
+    checks = plant::CheckTiming(read.timelines, plant::TimingGeometry::FromConfig(config));
   } else {
     const scenarios::Scenario sc = scenarios::LoadScenario(file, overrides);
     plant::GeometricPassModel geometric(sc.geometric);  // no particle stage: timing needs no DEM
@@ -139,6 +226,10 @@ int CheckTiming(const std::string& file, const std::string& log,
     PrintChecks(r.timing_checks, std::cout);
   }
   if (!log.empty()) PrintChecks(checks, std::cout);
+  if (!incomplete.empty()) {
+    std::cout << "Overall: recording incomplete: " << incomplete << "\n";
+    return kFailed;
+  }
   const plant::Verdict worst = plant::WorstVerdict(checks);
   std::cout << "Overall: " << plant::ToString(worst) << "\n";
   return worst == plant::Verdict::kFail ? kFailed : kOk;
@@ -159,6 +250,7 @@ int Describe() {
 int main(int argc, char** argv) {
   CLI::App app{"sampleline: digital twin of a mining plant's feed sampling line"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("sampleline ") + twin::ProgramVersion());
   app.footer("Exit status: 0 success, 1 run or checks failed, 2 bad input, 3 internal error.");
 
   std::string file, out_dir = "results", pass_model, lcm_url = DefaultLcmUrl(),
@@ -194,6 +286,13 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   run->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
+  std::string vtk_dir;
+  run->add_option("--vtk", vtk_dir,
+                  "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
+                  "(ParaView; needs --pass-model dem)");
+
+  twin::RunCaps caps;
+  AddCapOptions(run, &caps);
 
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
@@ -206,6 +305,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
       ->check(CLI::IsMember({"geometric", "dem"}));
   sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
+  AddCapOptions(sweep, &caps);
 
   auto* check =
       app.add_subcommand("check-timing", "Timing and sampling-rule verdicts (no particle stage)");
@@ -223,6 +323,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   validate->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
+  AddCapOptions(validate, &caps);
 
   app.add_subcommand("describe",
                      "List every scenario parameter with unit, default, range and meaning");
@@ -233,6 +334,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--lcm-url", lcm_url, "Where to publish (default: $LCM_DEFAULT_URL)");
+  replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
+      ->capture_default_str();
 
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
@@ -252,9 +355,9 @@ int main(int argc, char** argv) {
   try {
     if (*run) {
       return Run(file, replicates, *seed_opt ? std::optional(seed_text) : std::nullopt, out_dir,
-                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets);
+                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets, vtk_dir, caps);
     }
-    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets);
+    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets, caps);
     if (*check) {
       if (file.empty() && log.empty()) {
         std::cerr << "check-timing: give a scenario FILE or --log LOG\n";
@@ -266,17 +369,30 @@ int main(int argc, char** argv) {
       // A sweep file has a base or an include; anything else is a scenario.
       if (scenarios::IsSweepFile(file)) {
         const auto specs = scenarios::LoadSweeps(file, scenarios::ParseOverrides(sets));
+        for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
         const auto sc = scenarios::LoadScenario(file, scenarios::ParseOverrides(sets));
+        twin::CheckRunBudget(sc, caps);
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
       return kOk;
     }
     if (app.got_subcommand("describe")) return Describe();
     if (*replay) {
+      // Read the log once before sending anything: refuse what is not a recording.
+      const auto scan = messaging::ReadRecordedLog(log, prefix, /*keep_messages=*/false);
+      const auto recording = messaging::AssessRecording(scan, log, prefix);
+      if (recording.state == messaging::RecordingState::kNotARecording) {
+        throw std::invalid_argument(recording.text);
+      }
       const auto stats = messaging::ReplayLog(log, speed, lcm_url);
-      std::cout << "replayed " << stats.messages << " message(s) from " << log << "\n";
+      std::cout << "replayed " << stats.messages << " message(s) from " << log << " ("
+                << messaging::DescribeReading(scan) << ")\n";
+      if (recording.state == messaging::RecordingState::kIncomplete) {
+        std::cout << "recording incomplete: " << recording.text << "\n";
+        return kFailed;
+      }
       return kOk;
     }
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);

@@ -1,5 +1,6 @@
 #include "twin/twin.h"
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <optional>
@@ -13,15 +14,40 @@
 #include "plant_models/line.h"
 #include "twin/dem_factory.h"
 #include "twin/kernel/simulator.h"
+#include "twin/labels.h"
+#include "twin/run_budget.h"
+#include "twin/version.h"
 
 namespace sampleline::twin {
+namespace {
+
+// Tells the caller as each cycle of a replicate is summarised (progress output).
+class CycleProgress final : public plant::LineObserver {
+ public:
+  CycleProgress(const std::function<void(int, int, int)>& callback, int replicate, int cycles)
+      : callback_(callback), replicate_(replicate), cycles_(cycles) {}
+  void OnCycleSummary(const plant::CycleSummaryEvent& event) override {
+    if (callback_) callback_(replicate_, event.cycle, cycles_);
+  }
+
+ private:
+  const std::function<void(int, int, int)>& callback_;
+  int replicate_, cycles_;
+};
+
+}  // namespace
 
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
-                                                      const std::string& model) {
+                                                      const std::string& model,
+                                                      const std::filesystem::path& vtk_dir) {
   if (model == "geometric") {
+    if (!vtk_dir.empty()) {
+      throw std::invalid_argument(
+          "--vtk: the geometric pass model has no particles to write; use --pass-model dem");
+    }
     return std::make_unique<plant::GeometricPassModel>(scenario.geometric);
   }
-  if (model == "dem") return MakeDemPassModel(scenario);
+  if (model == "dem") return MakeDemPassModel(scenario, vtk_dir);
   throw std::invalid_argument("unknown pass model '" + model + "' (allowed: geometric, dem)");
 }
 
@@ -31,12 +57,26 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
   results.scenario = scenario.line.name;
   results.source = scenario.source;
   results.pass_model = options.pass_model.empty() ? scenario.pass_model : options.pass_model;
-  for (const auto& c : scenario.line.material.classes)
+  for (const auto& c : scenario.line.material.classes) {
     results.class_sizes_mm.push_back(c.diameter_m * 1e3);
+    results.class_feed_pct.push_back(c.mass_fraction * 100.0);
+  }
   results.rules = plant::CheckSamplingRules(scenario.line);
 
   const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;
   const std::uint64_t base_seed = options.seed.value_or(scenario.line.seed);
+  {
+    // What ran, for results.json and the report: the scenario with the overrides applied.
+    scenarios::Scenario ran = scenario;
+    ran.replicates = replicates;
+    ran.line.seed = base_seed;
+    ran.pass_model = results.pass_model;
+    if (options.cycles > 0) ran.line.cycles = options.cycles;
+    results.version = ProgramVersion();
+    results.base_seed = base_seed;
+    results.cycles = ran.line.cycles;
+    results.parameters = scenarios::ResolveParameters(ran);
+  }
   std::unique_ptr<messaging::LcmBus> lcm;
   std::unique_ptr<messaging::RateLimitedBus> limited;
   messaging::Bus* bus = nullptr;
@@ -52,6 +92,7 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
   }
 
+  double events_used = 0.0, log_bytes_used = 0.0;
   for (int i = 0; i < replicates; ++i) {
     plant::LineConfig config = scenario.line;
     config.seed = kernel::RandomStreams::ReplicateSeed(base_seed, i);
@@ -60,55 +101,69 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     // A fresh pass model per replicate: the particle stage keeps material on the blades
     // from pass to pass, which must not leak between replicates.
     std::unique_ptr<plant::CutterPassModel> pass_model =
-        MakePassModel(scenario, results.pass_model);
+        MakePassModel(scenario, results.pass_model,
+                      options.vtk_dir.empty()
+                          ? options.vtk_dir
+                          : options.vtk_dir / ("replicate_" + std::to_string(HumanNumber(i))));
     std::unique_ptr<messaging::LogWriter> log;
     std::string log_path;
     if (!options.log_dir.empty()) {
-      log_path = (options.log_dir / ("replicate_" + std::to_string(i) + ".lcmlog")).string();
+      log_path = (options.log_dir / ReplicateLogName(i)).string();
       log = std::make_unique<messaging::LogWriter>(log_path);
+      // What the earlier replicates left of the cap; at least one byte, so that a spent
+      // cap stops this replicate at its first event instead of lifting the cap.
+      if (options.max_log_bytes > 0.0) {
+        log->set_max_bytes(static_cast<std::uint64_t>(
+            std::max(1.0, std::min(options.max_log_bytes - log_bytes_used, 1e18))));
+      }
     }
     std::optional<messaging::BusPublisher> publisher;
     if (bus || log) {
       messaging::BusPublisherOptions po;
       po.channel_prefix = options.channel_prefix;
       po.target_realtime_factor = options.realtime_factor;
+      po.replicate = i;
+      po.replicates = replicates;
+      po.class_sizes_mm = results.class_sizes_mm;
+      po.belts = {{config.belts.belt_1.name, config.belts.belt_1.length_m},
+                  {config.belts.belt_2.name, config.belts.belt_2.length_m}};
       publisher.emplace(bus, log.get(), po);
     }
 
-    kernel::Simulator sim(config.seed);
-    plant::SamplingLine line(config, sim, *pass_model);
+    plant::ReplicateHooks hooks;
+    CycleProgress progress(options.on_cycle, i, config.cycles);
+    if (options.on_cycle) hooks.observers.push_back(&progress);
+    std::optional<EventCap> event_cap;
+    if (options.max_events > 0.0) {
+      event_cap.emplace(std::max(0.0, options.max_events - events_used));
+      hooks.kernel_observers.push_back(&*event_cap);
+    }
     if (publisher) {
-      line.AddObserver(&*publisher);
-      sim.AddObserver(&*publisher);
-      publisher->Start(sim.now());
+      hooks.observers.push_back(&*publisher);
+      hooks.kernel_observers.push_back(&*publisher);
+      hooks.on_start = [&publisher](kernel::SimTime start) { publisher->Start(start); };
     }
-    line.set_stop_when_done(true);
-    kernel::RunOptions run;
     if (options.realtime_factor > 0.0) {
-      run.pacing = kernel::RunOptions::Pacing::kRealTime;
-      run.realtime_factor = options.realtime_factor;
+      hooks.options.pacing = kernel::RunOptions::Pacing::kRealTime;
+      hooks.options.realtime_factor = options.realtime_factor;
     }
-    std::string error;
-    kernel::RunStats stats;
     const auto wall_start = std::chrono::steady_clock::now();
-    try {
-      line.Start();
-      stats = sim.RunUntil(line.Horizon(), run);
-    } catch (const std::exception& e) {
-      // Keep what the line recorded up to the failure; say where it stopped.
-      error = e.what();
-      stats.end_time = sim.now();
-    }
-    line.Finish();
-    plant::LineResults line_results = line.Results();
-    line_results.stats = stats;
-    ReplicateRecord rep = MakeReplicate(i, std::move(line_results));
+    plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
+    ReplicateRecord rep = MakeReplicate(i, std::move(run.results));
     rep.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    rep.error = error;
+    rep.error = run.error;
+    if (log && log->events_dropped() > 0) {
+      rep.error += " (" + std::to_string(log->events_dropped()) +
+                   " message(s) not logged past the log's cap)";
+    }
     rep.log_file = log_path;
     if (publisher) rep.bus_messages = publisher->stats().messages;
-    if (log) log->Flush();
+    if (log) {
+      log->Flush();
+      log_bytes_used += static_cast<double>(log->bytes_written());
+    }
+    if (event_cap) events_used += static_cast<double>(event_cap->events());
     if (on_replicate) on_replicate(i, replicates, rep);
     results.replicates.push_back(std::move(rep));
   }

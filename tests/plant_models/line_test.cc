@@ -20,6 +20,38 @@ LineResults RunCycles(LineConfig config, int cycles,
   return RunLine(config, model, observers);
 }
 
+LineResults OneCut(LineConfig config) {
+  config.cycles = 1;
+  config.state_sample_period_s = 0.0;
+  GeometricPassModel model;
+  return RunLine(config, model);
+}
+
+TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
+  // Park clearance 2 cm: the cutter meets the stream after 2 cm of its 6.75 cm ramp, at
+  // sqrt(2 * 1.5 * 0.02) = 0.245 m/s, and brakes before its trailing edge is out. The
+  // slow edges linger in the stream: the increment is not Q A / V (the station's test,
+  // primary_cutter_test.cc, checks it against the real motion), and every check says so.
+  LineConfig config;
+  config.primary.park_clearance_m = 0.02;
+  const LineResults r = OneCut(config);
+  const auto& cut = r.cycles.at(0).primary;
+  EXPECT_FALSE(cut.constant_speed);
+  EXPECT_NEAR(cut.speed_enter_m_per_s, std::sqrt(2.0 * 1.5 * 0.02), 1e-6);
+  const double textbook = config.feed.total_rate_kg_per_s * 0.05 / 0.45;
+  EXPECT_GT(std::abs(Sum(cut.increment_kg) - textbook) / textbook, 0.01);  // a bias worth reporting
+  auto has_fail = [](const std::vector<CheckResult>& checks, const std::string& rule) {
+    return std::any_of(checks.begin(), checks.end(), [&](const CheckResult& c) {
+      return c.rule == rule && c.verdict == Verdict::kFail;
+    });
+  };
+  EXPECT_TRUE(has_fail(r.timing_checks, "primary_constant_speed"));
+  EXPECT_TRUE(has_fail(r.rule_checks, "primary_constant_speed_across_stream"));
+  EXPECT_TRUE(std::any_of(r.alarms.begin(), r.alarms.end(), [](const AlarmEvent& a) {
+    return a.rule == "primary_not_constant_speed";
+  }));
+}
+
 LineConfig Improved() {
   // plant.md "improved": primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60 t/h.
   LineConfig c;
@@ -257,14 +289,19 @@ TEST(SamplingLine, RejectsBadConfiguration) {
   kernel::Simulator sim(1);
   GeometricPassModel model;
   LineConfig c;
+  // The scenario schema refuses these with a located message (scenarios/); built in code
+  // and handed to the line, each is an invariant violated (logic_error), never a run.
   c.belts.belt_2.speed_m_per_s = 0.0;
-  EXPECT_THROW(SamplingLine(c, sim, model), std::invalid_argument);
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
   c = LineConfig{};
   c.faults.push_back({FaultConfig::Kind::kFeederTrip, 10.0, 5.0, "feeder_9", 1});
-  EXPECT_THROW(SamplingLine(c, sim, model), std::invalid_argument);
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
   c = LineConfig{};
   c.faults.push_back({FaultConfig::Kind::kBeltStop, 10.0, 5.0, "conveyor_x", 1});
-  EXPECT_THROW(SamplingLine(c, sim, model), std::invalid_argument);
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
+  c = LineConfig{};
+  c.faults.push_back({FaultConfig::Kind::kPrimaryStall, 10.0, 0.0, "", 1});
+  EXPECT_THROW(SamplingLine(c, sim, model), std::logic_error);
 }
 
 }  // namespace
