@@ -24,6 +24,12 @@ std::vector<std::uint8_t> StationStateBytes() {
   return Encode(ToMessage(e));
 }
 
+std::vector<std::uint8_t> StateWithSeq(std::int64_t seq) {
+  lcmt::station_state_t m = ToMessage(plant::StationStateEvent{});
+  m.seq = seq;
+  return Encode(m);
+}
+
 void PutInt32(std::vector<std::uint8_t>* bytes, std::size_t at, std::int32_t value) {
   const auto u = static_cast<std::uint32_t>(value);
   for (int i = 0; i < 4; ++i) {
@@ -130,13 +136,8 @@ TEST(DecoderTest, RandomBytesNeverCrashTheDecoder) {
 
 TEST(DecoderTest, SequenceGapsAreCounted) {
   Decoder decoder;
-  auto state = [](std::int64_t seq) {
-    lcmt::station_state_t m = ToMessage(plant::StationStateEvent{});
-    m.seq = seq;
-    return Encode(m);
-  };
   for (std::int64_t seq : {0, 1, 2, 5, 6, 4, 7})
-    decoder.Decode("SAMPLELINE_STATE_X", state(seq), 0);
+    decoder.Decode("SAMPLELINE_STATE_X", StateWithSeq(seq), 0);
   // 2 -> 5 skips 3 and 4 (2 missing); 6 -> 4 goes backwards once; 4 -> 7 skips 5, 6 again
   // (counted: the decoder only knows the last sequence number).
   EXPECT_EQ(decoder.counters().first_seq, 0);
@@ -148,14 +149,9 @@ TEST(DecoderTest, SequenceGapsAreCounted) {
 TEST(DecoderTest, ExtremeSequenceNumbersDoNotOverflow) {
   // Found by the lcm_log_reader fuzz target: 2 then -(2^63 - 1) overflowed seq - last - 1.
   Decoder decoder;
-  auto state = [](std::int64_t seq) {
-    lcmt::station_state_t m = ToMessage(plant::StationStateEvent{});
-    m.seq = seq;
-    return Encode(m);
-  };
   constexpr std::int64_t kMax = std::numeric_limits<std::int64_t>::max();
   for (std::int64_t seq : {std::int64_t{2}, -kMax, kMax, std::int64_t{0}}) {
-    decoder.Decode("SAMPLELINE_STATE_X", state(seq), 0);
+    decoder.Decode("SAMPLELINE_STATE_X", StateWithSeq(seq), 0);
   }
   // -(2^63 - 1) is behind 2; then up to 2^63 - 1: 2^64 - 2 apart, 2^64 - 3 missing; then back.
   EXPECT_EQ(decoder.counters().seq_backwards, 2u);
