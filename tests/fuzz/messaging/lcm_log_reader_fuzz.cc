@@ -20,6 +20,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (f == nullptr) return 0;
   std::fwrite(data, 1, size, f);
   std::fclose(f);
+  struct Remove {
+    ~Remove() { std::remove(path.c_str()); }  // nothing left in /dev/shm after a run
+  } remove_after;
   using namespace sampleline;  // NOLINT(google-build-using-namespace): a fuzz target
   const messaging::RecordedLog log = messaging::ReadRecordedLog(path);
   const messaging::RecordingAssessment recording = messaging::AssessRecording(log, path);
