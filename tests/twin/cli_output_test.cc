@@ -213,6 +213,10 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
                            "1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
     EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
   EXPECT_NE(sweep.find("ETA"), std::string::npos) << sweep;
+  // The sweep table's class columns carry the same labels (docs/outputs.md).
+  const std::string table = cli::Slurp(dir / "sw/s/sweep.csv");
+  EXPECT_NE(table.find(",mean_pct 2.5 mm,"), std::string::npos) << table;
+  EXPECT_NE(table.find(",ci95_half_pct 15 mm,"), std::string::npos) << table;
   // Not a terminal: nothing on stderr.
   const cli::Outcome quiet = cli::RunProgram("sweep sweep.yaml --out sw2", dir);
   EXPECT_EQ(quiet.status, 0);
