@@ -22,6 +22,7 @@
 #include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results.h"
+#include "twin/run_budget.h"
 #include "twin/run_summary.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
@@ -73,19 +74,45 @@ void RequireWritableFolder(const std::filesystem::path& dir, const std::string& 
 // The `--set` flags, then the run's own flags that the cross-field checks depend on, as
 // overrides: validated exactly like the file.
 std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
-                                           const std::string& pass_model) {
+                                           const std::string& pass_model,
+                                           const std::optional<std::string>& seed = {}) {
   std::vector<scenarios::Override> o = scenarios::ParseOverrides(sets);
+  if (seed) o.push_back({"seed", *seed, "--seed " + *seed});
   if (cycles > 0)
     o.push_back({"cycles", std::to_string(cycles), "--cycles " + std::to_string(cycles)});
   if (!pass_model.empty()) o.push_back({"pass_model", pass_model, "--pass-model " + pass_model});
   return o;
 }
 
-int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
+// The caps of docs/reliability.md, on every command that runs or validates a scenario.
+void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
+  command
+      ->add_option("--max-events", caps->max_events, "Refuse or stop a run past this many events")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option_function<double>(
+          "--max-log-mb", [caps](double mb) { caps->max_log_bytes = mb * 1e6; },
+          "Refuse or stop a run whose LCM logs pass this many MB (default 1024)")
+      ->check(CLI::PositiveNumber);
+  command
+      ->add_option("--max-ode-work", caps->max_ode_work,
+                   "Refuse a run past this much ODE work (default-pile steps, ~1.5 ms each)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+int Run(const std::string& file, int replicates, const std::optional<std::string>& seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
         const std::string& lcm_url, const std::string& prefix, double lcm_rate,
-        const std::vector<std::string>& sets, const std::string& vtk_dir) {
-  const scenarios::Scenario sc = scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model));
+        const std::vector<std::string>& sets, const std::string& vtk_dir,
+        const twin::RunCaps& caps) {
+  const scenarios::Scenario sc =
+      scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model, seed));
+  // The budget of the run as it will run (command-line overrides applied), before any work.
+  scenarios::Scenario planned = sc;
+  if (replicates > 0) planned.replicates = replicates;
+  twin::CheckRunBudget(planned, caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   RequireWritableFolder(dir, "--out", out_dir);
   if (!vtk_dir.empty()) {
@@ -96,9 +123,17 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
     }
     RequireWritableFolder(vtk_dir, "--vtk", vtk_dir);
   }
+  try {
+    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kFailed;
+  }
   twin::TwinOptions options;
+  options.max_events = caps.max_events;
+  options.max_log_bytes = caps.max_log_bytes;
   options.replicates = replicates;
-  options.seed = seed;
+  // --seed is the scenario's seed (an override, checked strictly like the file's).
   options.pass_model = pass_model;
   options.realtime_factor = realtime;
   options.cycles = cycles;
@@ -139,8 +174,10 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
-          const std::string& pass_model, const std::vector<std::string>& sets) {
+          const std::string& pass_model, const std::vector<std::string>& sets,
+          const twin::RunCaps& caps) {
   const auto specs = scenarios::LoadSweeps(file, Overrides(sets, 0, pass_model));
+  for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
   RequireWritableFolder(out_dir, "--out", out_dir);
   twin::SweepOptions options;
   options.out_dir = out_dir;
@@ -160,15 +197,23 @@ int CheckTiming(const std::string& file, const std::string& log,
                 const std::vector<std::string>& sets) {
   const auto overrides = scenarios::ParseOverrides(sets);
   std::vector<plant::CheckResult> checks;
+  std::string incomplete;  // why a recording is not whole; then the verdict is not "pass"
   if (!log.empty()) {
     // Cut sequences from a log (the twin's, or plant instrumentation's with our types);
     // the scenario file, when given, supplies the geometry and timing figures.
     plant::LineConfig config;
     config = file.empty() ? scenarios::DefaultScenario(overrides).line
                           : scenarios::LoadScenario(file, overrides).line;
-    const std::vector<plant::CycleTimeline> timelines = twin::TimelinesFromLog(log);
-    std::cout << "Timing of " << timelines.size() << " recorded cycle(s) in " << log << ":\n";
-    checks = plant::CheckTiming(timelines, plant::TimingGeometry::FromConfig(config));
+    const twin::LogTimelines read = twin::TimelinesFromLog(log);
+    std::cout << "Timing of " << read.timelines.size() << " recorded cycle(s) in " << log << " ("
+              << read.reading << "):\n";
+    for (int c : read.unchecked_cycles) {
+      std::cout << "  cycle " << c + 1 << " not checked: the recording ends before its summary\n";
+    }
+    if (read.recording.state == messaging::RecordingState::kIncomplete) {
+      incomplete = read.recording.text;
+    }
+    checks = plant::CheckTiming(read.timelines, plant::TimingGeometry::FromConfig(config));
   } else {
     const scenarios::Scenario sc = scenarios::LoadScenario(file, overrides);
     plant::GeometricPassModel geometric(sc.geometric);  // no particle stage: timing needs no DEM
@@ -181,6 +226,10 @@ int CheckTiming(const std::string& file, const std::string& log,
     PrintChecks(r.timing_checks, std::cout);
   }
   if (!log.empty()) PrintChecks(checks, std::cout);
+  if (!incomplete.empty()) {
+    std::cout << "Overall: recording incomplete: " << incomplete << "\n";
+    return kFailed;
+  }
   const plant::Verdict worst = plant::WorstVerdict(checks);
   std::cout << "Overall: " << plant::ToString(worst) << "\n";
   return worst == plant::Verdict::kFail ? kFailed : kOk;
@@ -207,7 +256,7 @@ int main(int argc, char** argv) {
   std::string file, out_dir = "results", pass_model, lcm_url = DefaultLcmUrl(),
                     prefix = "SAMPLELINE_", log;
   int replicates = 0, cycles = 0, jobs = 1, port = 8080;
-  std::uint64_t seed_value = 0;
+  std::string seed_text;
   double realtime = 0.0, speed = 1.0;
   std::vector<std::string> sets;
   const std::string set_help =
@@ -218,7 +267,7 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
   run->add_option("--replicates", replicates, "Replicates (default: the scenario's)")
       ->check(CLI::Range(1, 1000));
-  auto* seed_opt = run->add_option("--seed", seed_value, "Base seed (default: the scenario's)");
+  auto* seed_opt = run->add_option("--seed", seed_text, "Base seed (default: the scenario's)");
   run->add_option("--out", out_dir, "Output folder (results/<name>/ below it)")
       ->capture_default_str();
   run->add_option("--pass-model", pass_model, "geometric or dem (default: the scenario's)")
@@ -242,6 +291,9 @@ int main(int argc, char** argv) {
                   "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
                   "(ParaView; needs --pass-model dem)");
 
+  twin::RunCaps caps;
+  AddCapOptions(run, &caps);
+
   auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
   sweep->add_option("FILE", file, "Sweep or study file (YAML)")
       ->required()
@@ -253,6 +305,7 @@ int main(int argc, char** argv) {
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
       ->check(CLI::IsMember({"geometric", "dem"}));
   sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
+  AddCapOptions(sweep, &caps);
 
   auto* check =
       app.add_subcommand("check-timing", "Timing and sampling-rule verdicts (no particle stage)");
@@ -269,6 +322,8 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", file, "Scenario or sweep file")
       ->required()
       ->check(CLI::ExistingFile);
+  validate->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
+  AddCapOptions(validate, &caps);
 
   app.add_subcommand("describe",
                      "List every scenario parameter with unit, default, range and meaning");
@@ -279,6 +334,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--lcm-url", lcm_url, "Where to publish (default: $LCM_DEFAULT_URL)");
+  replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
+      ->capture_default_str();
 
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
@@ -297,12 +354,10 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      std::optional<std::uint64_t> seed;
-      if (*seed_opt) seed = seed_value;
-      return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate, sets, vtk_dir);
+      return Run(file, replicates, *seed_opt ? std::optional(seed_text) : std::nullopt, out_dir,
+                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets, vtk_dir, caps);
     }
-    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets);
+    if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets, caps);
     if (*check) {
       if (file.empty() && log.empty()) {
         std::cerr << "check-timing: give a scenario FILE or --log LOG\n";
@@ -313,18 +368,31 @@ int main(int argc, char** argv) {
     if (*validate) {
       // A sweep file has a base or an include; anything else is a scenario.
       if (scenarios::IsSweepFile(file)) {
-        const auto specs = scenarios::LoadSweeps(file);
+        const auto specs = scenarios::LoadSweeps(file, scenarios::ParseOverrides(sets));
+        for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
-        const auto sc = scenarios::LoadScenario(file);
+        const auto sc = scenarios::LoadScenario(file, scenarios::ParseOverrides(sets));
+        twin::CheckRunBudget(sc, caps);
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
       return kOk;
     }
     if (app.got_subcommand("describe")) return Describe();
     if (*replay) {
+      // Read the log once before sending anything: refuse what is not a recording.
+      const auto scan = messaging::ReadRecordedLog(log, prefix, /*keep_messages=*/false);
+      const auto recording = messaging::AssessRecording(scan, log, prefix);
+      if (recording.state == messaging::RecordingState::kNotARecording) {
+        throw std::invalid_argument(recording.text);
+      }
       const auto stats = messaging::ReplayLog(log, speed, lcm_url);
-      std::cout << "replayed " << stats.messages << " message(s) from " << log << "\n";
+      std::cout << "replayed " << stats.messages << " message(s) from " << log << " ("
+                << messaging::DescribeReading(scan) << ")\n";
+      if (recording.state == messaging::RecordingState::kIncomplete) {
+        std::cout << "recording incomplete: " << recording.text << "\n";
+        return kFailed;
+      }
       return kOk;
     }
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);

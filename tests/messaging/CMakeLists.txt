@@ -1,6 +1,7 @@
 # Unit tests on memq:// (no network).
 sampleline_test(messaging_test
   SOURCES codec_test.cc decoder_test.cc lcm_bus_test.cc publisher_test.cc replay_test.cc
+          log_reader_test.cc wire_check_test.cc udpm_parser_test.cc
   LIBS sampleline_messaging)
 
 # The publishing side and subscriber of the namespace tests, a command of its own so that a
@@ -12,10 +13,16 @@ sampleline_warnings(messaging_bus_driver)
 # udpm inside a private network namespace (label netns; skipped only without unshare).
 sampleline_test(messaging_netns_test SOURCES netns_test.cc LIBS sampleline_messaging
                 LABELS netns)
-add_dependencies(messaging_netns_test messaging_bus_driver)
+# Both sides of the udpm receive test (hostile datagrams, then liblcm's sender).
+add_executable(messaging_udpm_probe udpm_probe.cc)
+target_link_libraries(messaging_udpm_probe PRIVATE sampleline_messaging)
+sampleline_warnings(messaging_udpm_probe)
+add_dependencies(messaging_netns_test messaging_bus_driver messaging_udpm_probe)
 target_compile_definitions(messaging_netns_test PRIVATE
   SAMPLELINE_BUS_DRIVER="$<TARGET_FILE:messaging_bus_driver>"
-  SAMPLELINE_NETNS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_bus_test.sh")
+  SAMPLELINE_NETNS_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_bus_test.sh"
+  SAMPLELINE_UDPM_PROBE="$<TARGET_FILE:messaging_udpm_probe>"
+  SAMPLELINE_NETNS_UDPM_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_udpm_test.sh")
 
 sampleline_benchmark(messaging_bench SOURCES messaging_bench.cc
                      LIBS sampleline_messaging sampleline_plant_models)
@@ -33,3 +40,21 @@ endif()
 # With the real plant model: needs the plant library (messaging itself uses its headers).
 sampleline_test(messaging_line_test SOURCES line_bus_test.cc
                 LIBS sampleline_messaging sampleline_plant_models)
+
+# The program's log commands on damaged and foreign logs (runs build/sampleline).
+if(TARGET sampleline)
+  sampleline_test(messaging_log_cli_test SOURCES log_cli_test.cc LIBS sampleline_messaging)
+  add_dependencies(messaging_log_cli_test sampleline)
+  target_compile_definitions(messaging_log_cli_test PRIVATE
+    SAMPLELINE_PROGRAM="$<TARGET_FILE:sampleline>"
+    SAMPLELINE_CLI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+  # The Python log reader on a twin's log (standard library + the generated types only).
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME messaging_python_reader_test
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/test_sampleline_log.py)
+    set_tests_properties(messaging_python_reader_test PROPERTIES ENVIRONMENT
+      "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_PROGRAM=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  endif()
+endif()

@@ -7,6 +7,8 @@ add_dependencies(cli_test sampleline)
 sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json)
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline sampleline_dem_calibrate)
+sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
+add_dependencies(run_budget_test sampleline)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)
