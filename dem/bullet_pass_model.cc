@@ -67,6 +67,25 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     throw std::invalid_argument("dem pass: the number of size classes changed between passes");
   }
   state.class_count = n_classes;
+  const bool rotary = request.geometry.kind == plant::CutterKind::kVezinRotary;
+  const double slice_cfg = rotary ? config_.vezin_slice_depth_m : config_.primary_slice_depth_m;
+  {
+    // One simulated sphere stands for `multiplicity` plant spheres of its class (1 when the
+    // whole stream depth is simulated); fixed for a cutter, since what it holds is counted
+    // in spheres.
+    const double depth =
+        request.stream.depth_m > 0.0 ? request.stream.depth_m : request.stream.width_m;
+    const double multiplicity = depth / SliceDepth(request.stream, slice_cfg);
+    plant::PerClass unit_kg = ParticleMasses(material);
+    for (double& u : unit_kg) u *= multiplicity;
+    if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
+      throw std::invalid_argument(
+          "dem pass: the particle masses or the simulated slice changed between passes");
+    }
+    state.unit_kg = unit_kg;
+  }
+  if (state.in_flight_count.empty()) state.in_flight_count.assign(n_classes, 0);
+  if (state.remainder_kg.empty()) state.remainder_kg.assign(n_classes, 0.0);
 
   plant::CutterPassResult result;
   result.model = "dem";
@@ -76,23 +95,23 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
   result.in_flight_kg.assign(n_classes, 0.0);
   result.sample_count.assign(n_classes, 0);
   result.reject_count.assign(n_classes, 0);
-  std::vector<double> before(n_classes, 0.0);
-  for (const auto& f : state.in_flight) {
-    const auto c = static_cast<std::size_t>(f.class_index);
-    before[c] += f.weight_kg;
-    result.reject_kg[c] += f.weight_kg;  // fell while the cutter was away from the stream
-    ++result.reject_count[c];
+  // Held before, in spheres per class (and the stream's remainder, in kg).
+  std::vector<std::int64_t> held_before = state.in_flight_count;
+  for (const auto& r : state.resting) ++held_before[static_cast<std::size_t>(r.class_index)];
+  const plant::PerClass remainder_before = state.remainder_kg;
+  for (std::size_t c = 0; c < n_classes; ++c) {
+    // Fell while the cutter was away from the stream.
+    result.reject_count[c] += state.in_flight_count[c];
+    state.in_flight_count[c] = 0;
   }
-  state.in_flight.clear();
-  for (const auto& r : state.resting)
-    before[static_cast<std::size_t>(r.class_index)] += r.weight_kg;
+  std::vector<std::int64_t> resting_count(n_classes, 0);
+  std::vector<std::int64_t> flying_count(n_classes, 0);
 
   const kernel::RandomStreams streams(request.seed);
   kernel::RandomEngine rng = streams.Stream("dem.stream");
   kernel::RandomEngine redraw_rng = streams.Stream("dem.stream.redraw");
-  const bool rotary = request.geometry.kind == plant::CutterKind::kVezinRotary;
-  const double slice_cfg = rotary ? config_.vezin_slice_depth_m : config_.primary_slice_depth_m;
-  GeneratedStream gen = GenerateStream(request, slice_cfg, next_id_, rng);
+  GeneratedStream gen = GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng);
+  state.remainder_kg = gen.remainder_kg;
   next_id_ += static_cast<std::int64_t>(gen.particles.size());
   result.fed_kg = gen.fed_kg;
   diagnostics_.particles_generated = static_cast<std::int64_t>(gen.particles.size());
@@ -131,7 +150,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     }
     for (const auto& r : state.resting) {
       const btVector3 x = (pose0 * r.local).getOrigin();
-      world.AddParticle(r.class_index, r.weight_kg, r.id, x,
+      world.AddParticle(r.class_index, r.id, x,
                         cutter.VelocityAt(x, path.Position(t0), path.Speed(t0)));
     }
     state.resting.clear();
@@ -182,7 +201,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
           x = cutter.StreamPoint(request.stream.start_m + unit(redraw_rng) * request.stream.width_m,
                                  (unit(redraw_rng) - 0.5) * depth, z);
         }
-        world.AddParticle(sp.class_index, sp.weight_kg, sp.id, x, vel);
+        world.AddParticle(sp.class_index, sp.id, x, vel);
       }
       world.Step();
       diagnostics_.max_active = std::max<std::int64_t>(
@@ -201,10 +220,8 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
             std::hypot(static_cast<double>(x.x()), static_cast<double>(x.y())) > 2.0 + 2.0 * depth;
         if (z < -h || far) {
           if (!far && cutter.InThroat(pose_next.invXform(x))) {
-            result.sample_kg[c] += p.weight_kg;
             ++result.sample_count[c];
           } else {
-            result.reject_kg[c] += p.weight_kg;
             ++result.reject_count[c];
           }
           world.RemoveParticle(slot);
@@ -235,12 +252,10 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
       const Particle& p = world.particle(slot);
       const auto c = static_cast<std::size_t>(p.class_index);
       if (p.slow_steps >= config_.rest_steps) {
-        state.resting.push_back(
-            {p.id, p.class_index, p.weight_kg, pose_end.inverse() * world.Transform(slot)});
-        result.resting_kg[c] += p.weight_kg;
+        state.resting.push_back({p.id, p.class_index, pose_end.inverse() * world.Transform(slot)});
+        ++resting_count[c];
       } else {
-        state.in_flight.push_back({p.class_index, p.weight_kg});
-        result.in_flight_kg[c] += p.weight_kg;
+        ++flying_count[c];
       }
     }
     const WorldStats& ws = world.stats();
@@ -251,14 +266,24 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     diagnostics_.simulated_s = t_end - t0;
   } else {
     // Nothing falls: nothing disturbs the material on the lips.
-    for (const auto& r : state.resting) {
-      result.resting_kg[static_cast<std::size_t>(r.class_index)] += r.weight_kg;
-    }
+    for (const auto& r : state.resting) ++resting_count[static_cast<std::size_t>(r.class_index)];
   }
+  state.in_flight_count = flying_count;
 
-  // Mass accounting (always on): what came in equals what went out or stayed.
+  // Masses from counts: every sphere weighs one sphere of its class (times the slice
+  // multiplicity). Accounting (always on): spheres are conserved exactly, and the mass too.
   for (std::size_t c = 0; c < n_classes; ++c) {
-    const double in = result.fed_kg[c] + before[c];
+    if (held_before[c] + gen.count[c] !=
+        result.sample_count[c] + result.reject_count[c] + resting_count[c] + flying_count[c]) {
+      throw std::logic_error("dem pass: particles not conserved for class " + std::to_string(c));
+    }
+    const double unit = state.unit_kg[c];
+    result.sample_kg[c] = static_cast<double>(result.sample_count[c]) * unit;
+    result.reject_kg[c] = static_cast<double>(result.reject_count[c]) * unit;
+    result.resting_kg[c] = static_cast<double>(resting_count[c]) * unit;
+    result.in_flight_kg[c] = static_cast<double>(flying_count[c]) * unit + state.remainder_kg[c];
+    const double in =
+        result.fed_kg[c] + static_cast<double>(held_before[c]) * unit + remainder_before[c];
     const double out =
         result.sample_kg[c] + result.reject_kg[c] + result.resting_kg[c] + result.in_flight_kg[c];
     if (std::fabs(in - out) > 1e-9 * std::max(1e-3, in)) {

@@ -5,8 +5,10 @@
 // One pass, in order:
 //   1. material still in flight after the previous pass of this cutter is put to reject
 //      (between passes the cutter is out of the stream for most of a turn);
-//   2. the stream over the window becomes particles (stream_generator.h) that enter the
-//      domain injection_height above the knife edges, in free fall from the drop height;
+//   2. the stream over the window becomes real particles (stream_generator.h: whole spheres
+//      of their class's mass, the part of a particle left over carried to the next pass)
+//      that enter the domain injection_height above the knife edges, in free fall from the
+//      drop height;
 //   3. particles resting on the lips after earlier passes are put back on the lips (cutter
 //      frame), moving with the cutter;
 //   4. fixed steps: the lips (kinematic) follow the plant's motion samples, new particles
@@ -17,7 +19,9 @@
 //      those at rest are resting on the lips and kept for the next pass, the others are in
 //      flight.
 // Invariant, per class (checked every pass, always on): fed + resting_before +
-// in_flight_before = sample + reject + resting_after + in_flight_after.
+// in_flight_before = sample + reject + resting_after + in_flight_after, where in_flight
+// includes the stream's remainder (less than one particle per class). Masses are counts
+// times one sphere's mass (times the slice multiplicity, 1 for a whole stream).
 
 #include <chrono>
 #include <cstdint>
@@ -51,13 +55,7 @@ struct PassDiagnostics {
 struct RestingParticle {
   std::int64_t id = 0;
   int class_index = 0;
-  double weight_kg = 0.0;
   btTransform local;  // in the cutter frame
-};
-
-struct FlyingParticle {
-  int class_index = 0;
-  double weight_kg = 0.0;
 };
 
 /// Owns Bullet's process-wide globals (bullet_globals.h) for its lifetime: one model alive
@@ -79,7 +77,9 @@ class BulletPassModel : public plant::CutterPassModel {
  private:
   struct CutterState {
     std::vector<RestingParticle> resting;
-    std::vector<FlyingParticle> in_flight;
+    std::vector<std::int64_t> in_flight_count;  // per class
+    plant::PerClass remainder_kg;  // of the stream, not yet a whole particle (per class)
+    plant::PerClass unit_kg;       // plant mass of one simulated sphere (per class)
     std::size_t class_count = 0;
   };
 

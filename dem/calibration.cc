@@ -44,8 +44,8 @@ DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double de
   ParticleWorld& world = lab.world;
   world.AddWall(Slab(0.1, 0.1, 0.02), SurfaceKind::kSampler, Identity(), false);
   const double r = 0.5 * diameter_m;
-  const int slot = world.AddParticle(
-      0, 0.0, 0, btVector3(0, 0, static_cast<btScalar>(r + height_m)), btVector3(0, 0, 0));
+  const int slot = world.AddParticle(0, 0, btVector3(0, 0, static_cast<btScalar>(r + height_m)),
+                                     btVector3(0, 0, 0));
   DropTestResult out;
   double last_vz = 0.0;
   const auto max_steps = static_cast<int>(std::ceil(2.0 / config.time_step_s));
@@ -93,7 +93,7 @@ HeapTestResult RunHeapTest(const DemConfig& config, double diameter_m, double de
     if (poured < count && step % interval == 0) {
       const double rho = 0.75 * d * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      world.AddParticle(0, 0.0, poured,
+      world.AddParticle(0, poured,
                         btVector3(static_cast<btScalar>(rho * std::cos(phi)),
                                   static_cast<btScalar>(rho * std::sin(phi)),
                                   static_cast<btScalar>(top + 3.0 * d)),

@@ -46,8 +46,8 @@ struct DemConfig {
   double time_step_s = 1.6e-4;
   int solver_iterations = 10;
   /// Representative slice of the stream across the cutter path (along the slot). 0: the
-  /// whole stream depth. Each simulated particle carries mass weight M_class / N_class, so
-  /// a slice of depth d of a stream of depth D is scaled by D / d (docs/dem.md).
+  /// whole stream depth (every particle simulated). A slice of depth d of a stream of depth
+  /// D simulates one sphere for every D / d of the stream (stream_generator.h).
   double vezin_slice_depth_m = 0.0;
   double primary_slice_depth_m = 0.02;
   /// Geometry the plant does not describe (assumed): width of each lip's bevelled top,

@@ -122,8 +122,8 @@ ParticleWorld::~ParticleWorld() {
   for (auto& w : walls_) world_->removeRigidBody(w->body.get());
 }
 
-int ParticleWorld::AddParticle(int class_index, double weight_kg, std::int64_t id,
-                               const btVector3& position, const btVector3& velocity) {
+int ParticleWorld::AddParticle(int class_index, std::int64_t id, const btVector3& position,
+                               const btVector3& velocity) {
   if (class_index < 0 || class_index >= static_cast<int>(spheres_.size())) {
     throw std::invalid_argument("AddParticle: class index " + std::to_string(class_index) +
                                 " out of range");
@@ -132,7 +132,6 @@ int ParticleWorld::AddParticle(int class_index, double weight_kg, std::int64_t i
   const ContactSide& side = table_.side(class_index);
   p->id = id;
   p->class_index = class_index;
-  p->weight_kg = weight_kg;
   p->radius_m = side.radius_m;
   p->mass_kg = side.mass_kg;
   btSphereShape* shape = spheres_[static_cast<std::size_t>(class_index)].get();

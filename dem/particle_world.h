@@ -44,7 +44,6 @@ struct BodyTag {
 struct Particle {
   std::int64_t id = 0;  // stable id, independent of the slot
   int class_index = 0;
-  double weight_kg = 0.0;  // accounting mass this particle stands for (docs/dem.md)
   double radius_m = 0.0;
   double mass_kg = 0.0;
   int slow_steps = 0;  // consecutive steps slower than the rest speed relative to the cutter
@@ -88,7 +87,7 @@ class ParticleWorld {
   ParticleWorld& operator=(const ParticleWorld&) = delete;
 
   /// Adds a sphere of class `class_index`; returns its slot.
-  int AddParticle(int class_index, double weight_kg, std::int64_t id, const btVector3& position,
+  int AddParticle(int class_index, std::int64_t id, const btVector3& position,
                   const btVector3& velocity);
   void RemoveParticle(int slot);
   /// Adds a convex wall from its corner points (wall frame) at `pose`.

@@ -18,19 +18,32 @@ std::vector<double> ParticleMasses(const plant::MaterialConfig& material) {
   return out;
 }
 
+double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m) {
+  const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
+  return std::min(slice_depth_m > 0.0 ? slice_depth_m : depth, depth);
+}
+
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
-                               std::int64_t first_id, kernel::RandomEngine& rng) {
+                               const plant::PerClass& carried_kg, std::int64_t first_id,
+                               kernel::RandomEngine& rng) {
   const auto& stream = request.stream;
   const std::size_t n_classes = request.material.classes.size();
   const double ws = request.window_start_s;
   const double we = request.window_end_s;
   const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
-  const double slice = std::min(slice_depth_m > 0.0 ? slice_depth_m : depth, depth);
+  const double slice = SliceDepth(stream, slice_depth_m);
   const std::vector<double> masses = ParticleMasses(request.material);
   GeneratedStream out;
   out.fed_kg.assign(n_classes, 0.0);
   out.count.assign(n_classes, 0);
+  out.remainder_kg.assign(n_classes, 0.0);
   out.slice_depth_m = slice;
+  out.multiplicity = depth / slice;
+  if (!carried_kg.empty() && carried_kg.size() != n_classes) {
+    throw std::invalid_argument("stream: " + std::to_string(carried_kg.size()) +
+                                " carried remainders for " + std::to_string(n_classes) +
+                                " classes");
+  }
   // Clip the segments to the window; per class cumulative mass for the time draw.
   struct Piece {
     double t0, t1;
@@ -67,18 +80,24 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
       cumulative.push_back(total);
     }
     out.fed_kg[j] = total;
-    if (!(total > 0.0)) continue;
-    const double lambda = total * (slice / depth) / masses[j];
-    std::poisson_distribution<std::int64_t> poisson(lambda);
-    const std::int64_t n = std::max<std::int64_t>(1, poisson(rng));
+    const double unit_kg = out.multiplicity * masses[j];
+    const double carried = carried_kg.empty() ? 0.0 : carried_kg[j];
+    if (!(carried >= 0.0) || carried >= unit_kg) {
+      throw std::invalid_argument("stream: class " + std::to_string(j) + " carries " +
+                                  std::to_string(carried) + " kg, not in [0, " +
+                                  std::to_string(unit_kg) + ") kg");
+    }
+    const double available = total + carried;
+    auto n = static_cast<std::int64_t>(std::floor(available / unit_kg));
+    // Rounding may leave the remainder a hair below 0 or at a whole particle.
+    while (n > 0 && available - static_cast<double>(n) * unit_kg < 0.0) --n;
+    while (available - static_cast<double>(n + 1) * unit_kg >= 0.0) ++n;
     out.count[j] = n;
-    const double weight = total / static_cast<double>(n);
+    out.remainder_kg[j] = available - static_cast<double>(n) * unit_kg;
     for (std::int64_t k = 0; k < n; ++k) {
       StreamParticle sp;
       sp.id = id++;
       sp.class_index = static_cast<int>(j);
-      // The last weight takes the rounding remainder so the weights add up to M_j.
-      sp.weight_kg = k + 1 < n ? weight : total - weight * static_cast<double>(n - 1);
       const double u = unit(rng) * total;
       const auto it = std::lower_bound(cumulative.begin(), cumulative.end(), u);
       const std::size_t pi = std::min<std::size_t>(

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "dem/bullet_pass_model.h"
+#include "dem/stream_generator.h"
 #include "tests/dem/pass_fixtures.h"
 
 namespace sampleline::dem {
@@ -46,11 +47,20 @@ TEST(BulletPassModelTest, MassAccountingIsExactAndBladeTopsHoldFines) {
       const double out = r.sample_kg[c] + r.reject_kg[c] + r.resting_kg[c] + r.in_flight_kg[c];
       EXPECT_NEAR(in, out, 1e-12 * in) << "pass " << i << " class " << c;
     }
+    // Real particles (issue 12 item 2): the sample is a sum of sphere masses, no weights.
+    for (std::size_t c = 0; c < r.fed_kg.size(); ++c) {
+      EXPECT_EQ(r.sample_kg[c],
+                static_cast<double>(r.sample_count[c]) * ParticleMasses(spec.material)[c]);
+    }
     resting = r.resting_kg;
     flying = r.in_flight_kg;
     max_resting = std::max(max_resting, Sum(r.resting_kg));
+    // Real particles: what rests is a sum of sphere masses.
+    const std::vector<double> m = ParticleMasses(spec.material);
     double held = 0.0;
-    for (const auto& p : model.resting(plant::CutterKind::kVezinRotary)) held += p.weight_kg;
+    for (const auto& p : model.resting(plant::CutterKind::kVezinRotary)) {
+      held += m[static_cast<std::size_t>(p.class_index)];
+    }
     EXPECT_NEAR(held, Sum(r.resting_kg), 1e-15);
   }
   EXPECT_GT(max_resting, 0.0);
@@ -66,8 +76,9 @@ TEST(BulletPassModelTest, SteepEdgesHoldNothing) {
     const plant::CutterPassResult r = model.Pass(MakePass(spec));
     EXPECT_EQ(Sum(r.resting_kg), 0.0);
     // The settle phase lets (nearly) everything land: at most a particle or two may still
-    // be bouncing in a corner after settle_max_s.
-    EXPECT_LT(Sum(r.in_flight_kg), 1e-3 * Sum(r.fed_kg));
+    // be bouncing in a corner after settle_max_s. In flight also counts the stream's
+    // remainder, less than one sphere of each class.
+    EXPECT_LT(Sum(r.in_flight_kg), 1e-3 * Sum(r.fed_kg) + Sum(ParticleMasses(spec.material)));
   }
 }
 

@@ -10,15 +10,17 @@
 namespace sampleline::dem {
 namespace {
 
-TEST(StreamGeneratorTest, WeightsAddUpToTheWindowsMassPerClass) {
+TEST(StreamGeneratorTest, WholeParticlesAndTheRemainderCarryTheWindowsMassPerClass) {
   testing::PassSpec spec;
   const plant::CutterPassRequest r = testing::MakePass(spec);
+  const std::vector<double> m = ParticleMasses(r.material);
   kernel::RandomEngine rng(7);
-  const GeneratedStream g = GenerateStream(r, 0.0, 100, rng);
+  const GeneratedStream g = GenerateStream(r, 0.0, {}, 100, rng);
+  EXPECT_EQ(g.multiplicity, 1.0);  // the whole stream depth: every particle simulated
   const double window = r.window_end_s - r.window_start_s;
-  std::vector<double> sum(g.fed_kg.size(), 0.0);
+  std::vector<std::int64_t> n(g.fed_kg.size(), 0);
   for (const auto& p : g.particles) {
-    sum[static_cast<std::size_t>(p.class_index)] += p.weight_kg;
+    ++n[static_cast<std::size_t>(p.class_index)];
     // Inside the window and the stream footprint.
     EXPECT_GE(p.cross_time_s, r.window_start_s);
     EXPECT_LE(p.cross_time_s, r.window_end_s);
@@ -30,7 +32,13 @@ TEST(StreamGeneratorTest, WeightsAddUpToTheWindowsMassPerClass) {
     // The integral of a constant flow over the window.
     EXPECT_NEAR(g.fed_kg[j], spec.flow_kg_per_s * spec.material.classes[j].mass_fraction * window,
                 1e-15);
-    EXPECT_NEAR(sum[j], g.fed_kg[j], 1e-15);  // exact up to rounding
+    // N_j = floor(M_j / m_j) whole spheres of their own mass; the rest, less than one
+    // sphere, is carried.
+    EXPECT_EQ(n[j], g.count[j]);
+    EXPECT_EQ(g.count[j], static_cast<std::int64_t>(std::floor(g.fed_kg[j] / m[j])));
+    EXPECT_GE(g.remainder_kg[j], 0.0);
+    EXPECT_LT(g.remainder_kg[j], m[j]);
+    EXPECT_NEAR(static_cast<double>(g.count[j]) * m[j] + g.remainder_kg[j], g.fed_kg[j], 1e-15);
   }
   // Ids are unique and continue from first_id.
   std::vector<bool> seen(g.particles.size(), false);
@@ -45,39 +53,47 @@ TEST(StreamGeneratorTest, WeightsAddUpToTheWindowsMassPerClass) {
   }
 }
 
-TEST(StreamGeneratorTest, CountsArePoissonAroundMassOverParticleMass) {
-  // Fines: lambda = M / m. Over 200 independent windows the mean count has standard error
-  // sqrt(lambda / 200); 4.5 standard errors leave a 1e-5 chance of a false failure.
+TEST(StreamGeneratorTest, ACoarseClassMayHaveNoParticleAndTheRemainderKeepsMassExact) {
+  // A thin stream: per window the 15 mm class (5.0 g a sphere) carries far less than one
+  // sphere, so most windows have none; carried from window to window, the remainders add up
+  // to whole spheres, and over 40 windows spheres + the last remainder = all that fell.
   testing::PassSpec spec;
+  spec.flow_kg_per_s = 0.02;
   const plant::CutterPassRequest r = testing::MakePass(spec);
-  const double m_fine = ParticleMasses(r.material)[0];
-  kernel::RandomEngine rng(11);
-  double total = 0.0;
-  double lambda = 0.0;
-  for (int i = 0; i < 200; ++i) {
-    const GeneratedStream g = GenerateStream(r, 0.0, 0, rng);
-    total += static_cast<double>(g.count[0]);
-    lambda = g.fed_kg[0] / m_fine;
+  const std::size_t coarse = r.material.classes.size() - 1;
+  const double m = ParticleMasses(r.material)[coarse];
+  kernel::RandomEngine rng(5);
+  plant::PerClass carried;
+  double fed = 0.0;
+  std::int64_t spheres = 0;
+  int empty_windows = 0;
+  for (int i = 0; i < 40; ++i) {
+    const GeneratedStream g = GenerateStream(r, 0.0, carried, 0, rng);
+    ASSERT_LT(g.fed_kg[coarse], m);  // less than one sphere per window
+    fed += g.fed_kg[coarse];
+    spheres += g.count[coarse];
+    empty_windows += g.count[coarse] == 0 ? 1 : 0;
+    carried = g.remainder_kg;
   }
-  EXPECT_NEAR(total / 200.0, lambda, 4.5 * std::sqrt(lambda / 200.0));
+  EXPECT_GT(empty_windows, 0);
+  EXPECT_GT(spheres, 0);
+  EXPECT_NEAR(static_cast<double>(spheres) * m + carried[coarse], fed, 1e-15);
 }
 
-TEST(StreamGeneratorTest, SliceScalesTheCountNotTheMass) {
+TEST(StreamGeneratorTest, ASliceSimulatesOneSphereForEveryDepthOverSlice) {
   testing::PassSpec spec;
   spec.kind = plant::CutterKind::kPrimaryLinear;
   spec.stream_depth_m = 0.3;
   spec.flow_kg_per_s = 20.0;
   const plant::CutterPassRequest r = testing::MakePass(spec);
   kernel::RandomEngine rng(3);
-  const GeneratedStream g = GenerateStream(r, 0.03, 0, rng);
+  const GeneratedStream g = GenerateStream(r, 0.03, {}, 0, rng);
   EXPECT_DOUBLE_EQ(g.slice_depth_m, 0.03);
-  // A 1/10 slice: the fines count is Poisson with mean M / (10 m); the weights still carry
-  // all of M. 5 standard deviations of the count.
-  const double lambda = g.fed_kg[0] / ParticleMasses(r.material)[0] / 10.0;
-  EXPECT_NEAR(static_cast<double>(g.count[0]), lambda, 5.0 * std::sqrt(lambda));
-  double w = 0.0;
-  for (const auto& p : g.particles) w += p.class_index == 0 ? p.weight_kg : 0.0;
-  EXPECT_NEAR(w, g.fed_kg[0], 1e-12);
+  EXPECT_DOUBLE_EQ(g.multiplicity, 10.0);  // 0.3 m / 0.03 m
+  // A 1/10 slice: floor(M / (10 m)) fines, each standing for 10 of the stream's.
+  const double unit = 10.0 * ParticleMasses(r.material)[0];
+  EXPECT_EQ(g.count[0], static_cast<std::int64_t>(std::floor(g.fed_kg[0] / unit)));
+  EXPECT_NEAR(static_cast<double>(g.count[0]) * unit + g.remainder_kg[0], g.fed_kg[0], 1e-12);
 }
 
 TEST(StreamGeneratorTest, RejectsInconsistentStreams) {
@@ -85,10 +101,18 @@ TEST(StreamGeneratorTest, RejectsInconsistentStreams) {
   plant::CutterPassRequest r = testing::MakePass(spec);
   r.stream.segments[0].flow_kg_per_s.pop_back();
   kernel::RandomEngine rng(1);
-  EXPECT_THROW(GenerateStream(r, 0.0, 0, rng), std::invalid_argument);
+  EXPECT_THROW(GenerateStream(r, 0.0, {}, 0, rng), std::invalid_argument);
   r = testing::MakePass(spec);
   r.stream.segments[0].flow_kg_per_s[0] = -1.0;
-  EXPECT_THROW(GenerateStream(r, 0.0, 0, rng), std::invalid_argument);
+  EXPECT_THROW(GenerateStream(r, 0.0, {}, 0, rng), std::invalid_argument);
+  r = testing::MakePass(spec);
+  const std::size_t n = r.material.classes.size();
+  EXPECT_THROW(GenerateStream(r, 0.0, plant::PerClass(n - 1, 0.0), 0, rng), std::invalid_argument);
+  plant::PerClass carried(n, 0.0);
+  carried[0] = -1e-6;  // a negative remainder
+  EXPECT_THROW(GenerateStream(r, 0.0, carried, 0, rng), std::invalid_argument);
+  carried[0] = ParticleMasses(r.material)[0];  // a whole particle is not a remainder
+  EXPECT_THROW(GenerateStream(r, 0.0, carried, 0, rng), std::invalid_argument);
 }
 
 }  // namespace

@@ -42,7 +42,7 @@ TEST(ParticleWorldTest, BroadphasePairsStayLocalAtMillimetreScale) {
     for (int j = 0; j < 8; ++j) {
       for (int k = 0; k < 8; ++k) {
         world.AddParticle(
-            0, 0.0, id++,
+            0, id++,
             btVector3(0.0035f * static_cast<btScalar>(i), 0.0035f * static_cast<btScalar>(j),
                       0.0035f * static_cast<btScalar>(k)),
             btVector3(0, 0, 0));
@@ -61,7 +61,7 @@ TEST(ParticleWorldTest, SphereComesToRestOnAPlateWithOneContact) {
   LabWorld lab(config, {0.0063}, 2830.0, 1);
   ParticleWorld& world = lab.world;
   world.AddWall(Slab(0.05, 0.01), SurfaceKind::kSampler, Identity(), false);
-  const int slot = world.AddParticle(0, 0.0, 0, btVector3(0, 0, 0.01f), btVector3(0, 0, 0));
+  const int slot = world.AddParticle(0, 0, btVector3(0, 0, 0.01f), btVector3(0, 0, 0));
   for (int i = 0; i < static_cast<int>(0.5 / config.time_step_s); ++i) world.Step();
   // At rest on the plate: centre one radius above it (to 0.05 mm), still, one contact.
   EXPECT_NEAR(world.Position(slot).z(), 0.00315f, 5e-5f);
@@ -93,7 +93,7 @@ double SlopeDisplacement(const DemConfig& config, double gamma_rad) {
   pose.setRotation(btQuaternion(btVector3(0, 1, 0), static_cast<btScalar>(gamma_rad)));
   world.AddWall(Slab(0.1, 0.01), SurfaceKind::kSampler, pose, false);
   const btVector3 start = pose(btVector3(0, 0, static_cast<btScalar>(0.5 * d)));
-  const int slot = world.AddParticle(0, 0.0, 0, start, btVector3(0, 0, 0));
+  const int slot = world.AddParticle(0, 0, start, btVector3(0, 0, 0));
   for (int i = 0; i < static_cast<int>(0.3 / config.time_step_s); ++i) world.Step();
   return static_cast<double>((world.Position(slot) - start).length());
 }
