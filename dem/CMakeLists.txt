@@ -2,6 +2,8 @@
 add_library(sampleline_dem
   contact_law.cc
   impulse_contact_law.cc
+  hertz_mindlin_contact_law.cc
+  contact_laws.cc
   contact_table.cc
   bullet_globals.cc
   task_scheduler.cc

@@ -8,9 +8,9 @@
 #include <stdexcept>
 #include <string>
 
+#include "dem/contact_laws.h"
 #include "dem/contact_table.h"
 #include "dem/cutter.h"
-#include "dem/impulse_contact_law.h"
 #include "dem/particle_world.h"
 #include "dem/stream_generator.h"
 #include "dem/vtk_writer.h"
@@ -37,7 +37,7 @@ void Validate(const plant::CutterPassRequest& r) {
 
 BulletPassModel::BulletPassModel(DemConfig config)
     : config_(std::move(config)),
-      law_(std::make_unique<ImpulseContactLaw>(config_.material, config_.knobs)),
+      law_(MakeContactLaw(config_)),
       scheduler_(std::make_unique<DemTaskScheduler>(config_.threads)),
       globals_(StageBulletGlobals(*law_, scheduler_.get())) {
   if (!(config_.time_step_s > 0.0) || config_.time_step_s > 1e-2) {

@@ -9,7 +9,7 @@
 #include <random>
 #include <sstream>
 
-#include "dem/impulse_contact_law.h"
+#include "dem/contact_laws.h"
 #include "dem/lab_world.h"
 #include "dem/task_scheduler.h"
 
@@ -184,8 +184,8 @@ CalibrationReport Calibrate(const DemConfig& config, int heap_count, std::uint64
   report.config = config;
   const double density = 2830.0;
   const std::vector<double> diameters = {0.0025, 0.010};
-  const ImpulseContactLaw law(config.material, config.knobs);
-  const ContactTable table(law, diameters, density);
+  const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
+  const ContactTable table(*law, diameters, density);
   report.pair_names = {"particle-particle 2.5 mm", "particle-particle 10 mm",
                        "particle(10 mm)-sampler", "particle(10 mm)-belt"};
   report.pairs = {table.Params(0, 0), table.Params(1, 1), table.Params(1, table.sampler_index()),

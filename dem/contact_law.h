@@ -58,6 +58,12 @@ class ContactLaw {
   /// Largest gap at which AdhesionForce can be non-zero (m): bodies closer than this must
   /// reach the world's pair loop.
   virtual double adhesion_range_m() const = 0;
+  /// True when contacts are springs (stiffness and damping): the solver must then feed the
+  /// overlap back through the velocity (no split impulse) and add no restitution impulse.
+  virtual bool soft() const = 0;
+  /// Largest time step that resolves a contact between these sides (s); infinite for an
+  /// impulse law, whose contacts take no time.
+  virtual double MaxTimeStep(const ContactSide& a, const ContactSide& b) const = 0;
 };
 
 /// Sliding friction of the study for the pair (particle-particle, -belt, -sampler).

@@ -1,5 +1,7 @@
 #include "dem/contact_table.h"
 
+#include <algorithm>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
@@ -18,11 +20,13 @@ ContactTable::ContactTable(const ContactLaw& law, const std::vector<double>& cla
   sides_.push_back({SurfaceKind::kBelt, 0.0, 0.0});
   const auto n = sides_.size();
   params_.resize(n * n);
-  if (law_.depends_on_overlap()) return;
+  max_time_step_s_ = std::numeric_limits<double>::infinity();
   for (int i = 0; i < size(); ++i) {
     for (int j = 0; j < size(); ++j) {
       if (IsWall(side(i).kind) && IsWall(side(j).kind)) continue;  // walls never touch
-      params_[Index(i, j)] = law_.SolverParams({side(i), side(j), 0.0});
+      max_time_step_s_ = std::min(max_time_step_s_, law_.MaxTimeStep(side(i), side(j)));
+      if (!law_.depends_on_overlap())
+        params_[Index(i, j)] = law_.SolverParams({side(i), side(j), 0.0});
     }
   }
 }

@@ -27,6 +27,8 @@ class ContactTable {
     if (!law_.depends_on_overlap()) return params_[Index(a, b)];
     return law_.SolverParams({side(a), side(b), gap_m});
   }
+  /// The largest time step that resolves every contact of this world (s).
+  double max_time_step_s() const { return max_time_step_s_; }
   /// Adhesion force (N) between sides a and b at this gap (m).
   double AdhesionForce(int a, int b, double gap_m) const {
     return law_.AdhesionForce(
@@ -40,6 +42,7 @@ class ContactTable {
   const ContactLaw& law_;
   std::vector<ContactSide> sides_;
   std::vector<BulletContactParams> params_;
+  double max_time_step_s_ = 0.0;
 };
 
 }  // namespace sampleline::dem

@@ -35,6 +35,9 @@ struct ContactKnobs {
   double reference_impact_speed_m_per_s = 2.4;
 };
 
+/// Which contact law resolves the contacts (contact_laws.h).
+enum class ContactLawKind { kImpulse, kHertzMindlin };
+
 struct DemConfig {
   /// Worker threads of the stage's task scheduler (1: everything on the calling thread).
   int threads = 1;
@@ -66,6 +69,9 @@ struct DemConfig {
   int vtk_every_steps = 25;
   DemMaterial material;
   ContactKnobs knobs;
+  /// kHertzMindlin needs a time step that resolves its contacts (about 1e-5 s for the fines,
+  /// HertzMindlinContactLaw::MaxTimeStep); the stage refuses a longer one.
+  ContactLawKind contact_law = ContactLawKind::kImpulse;
 };
 
 }  // namespace sampleline::dem

@@ -7,6 +7,7 @@
 // adhesion: a constant fraction of the lighter particle's weight inside the adhesive
 // distance (physics.md).
 
+#include <limits>
 #include <string>
 
 #include "dem/contact_law.h"
@@ -31,6 +32,12 @@ class ImpulseContactLaw final : public ContactLaw {
   /// gap is below the adhesive distance, else 0.
   double AdhesionForce(const ContactRecord& contact) const override;
   double adhesion_range_m() const override { return material_.adhesion_distance_m; }
+  /// Impulse contacts are rigid, even with the soft_contacts experiment (a linear spring
+  /// Bullet's split impulse overrides in part; docs/dem.md).
+  bool soft() const override { return false; }
+  double MaxTimeStep(const ContactSide&, const ContactSide&) const override {
+    return std::numeric_limits<double>::infinity();
+  }
 
  private:
   DemMaterial material_;

@@ -85,6 +85,12 @@ ParticleWorld::ParticleWorld(const DemConfig& config, const ContactTable& table,
   if (!(config.time_step_s > 0.0) || config.solver_iterations < 1) {
     throw std::invalid_argument("ParticleWorld: time step must be > 0 s and iterations >= 1");
   }
+  if (config.time_step_s > table.max_time_step_s()) {
+    throw std::invalid_argument("ParticleWorld: time step " + std::to_string(config.time_step_s) +
+                                " s does not resolve the " + table.law().name() +
+                                " contacts (at most " + std::to_string(table.max_time_step_s()) +
+                                " s)");
+  }
   if (!(globals.settings() == StageBulletGlobals(table.law(), &scheduler)) ||
       !(BulletGlobalSettings::Current() == globals.settings())) {
     throw std::logic_error(
@@ -108,7 +114,8 @@ ParticleWorld::ParticleWorld(const DemConfig& config, const ContactTable& table,
   // which adds a rebound of erp * overlap / dt: at dt = 0.16 ms a 0.1 mm overlap gives
   // 0.1 m/s, a third of a 1 m/s impact's true rebound. Every overlap goes through the split
   // impulse instead (position only), so the rebound is the restitution's alone.
-  info.m_splitImpulse = 1;
+  // A soft law's springs act through the velocity: no split impulse for them.
+  info.m_splitImpulse = table.law().soft() ? 0 : 1;
   info.m_splitImpulsePenetrationThreshold = static_cast<btScalar>(1e30);
   info.m_linearSlop = 0;
   // Bullet's 0.2 (m/s at metre scale) would be 0.2 mm/s here: keep 0.05 m/s, below which an
