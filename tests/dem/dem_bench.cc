@@ -7,6 +7,8 @@
 
 #include "dem/bullet_pass_model.h"
 #include "dem/calibration.h"
+#include "dem/contact_laws.h"
+#include "dem/contact_table.h"
 #include "plant_models/config.h"
 #include "tests/dem/pass_fixtures.h"
 
@@ -48,6 +50,36 @@ void ReferencePass(benchmark::State& state) {
   Report(state, passes, steps, sim, wall);
 }
 BENCHMARK(ReferencePass)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
+
+// The reference pass with the soft Hertz-Mindlin law, at the largest step that resolves its
+// contacts (the table's MaxTimeStep); the rest criterion kept at the same time (100 steps of
+// 0.16 ms = 16 ms).
+void SoftReferencePass(benchmark::State& state) {
+  DemConfig config;
+  config.contact_law = ContactLawKind::kHertzMindlin;
+  testing::PassSpec spec;
+  std::vector<double> diameters;
+  for (const auto& c : spec.material.classes) diameters.push_back(c.diameter_m);
+  const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
+  config.time_step_s =
+      ContactTable(*law, diameters, spec.material.particle_density_kg_per_m3).max_time_step_s();
+  config.rest_steps = static_cast<int>(std::ceil(100 * 1.6e-4 / config.time_step_s));
+  BulletPassModel model(config);
+  spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
+  double passes = 0, steps = 0, sim = 0, wall = 0;
+  for (auto _ : state) {
+    spec.seed++;
+    model.Pass(testing::MakePass(spec));
+    const auto& d = model.last_diagnostics();
+    passes += 1;
+    steps += static_cast<double>(d.particle_steps);
+    sim += d.simulated_s;
+    wall += d.wall_s;
+  }
+  Report(state, passes, steps, sim, wall);
+  state.counters["time_step_us"] = config.time_step_s * 1e6;
+}
+BENCHMARK(SoftReferencePass)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // One cycle (primary cut to vezin park, 242 s of plant time): its 8 particle-resolved vezin
 // passes. The ratio real_time_ratio = 242 s / wall time of the 8 passes must be >= 10.
