@@ -1,5 +1,8 @@
 #include "dem/contact_law.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace sampleline::dem {
@@ -18,6 +21,28 @@ double PairFriction(const DemMaterial& material, SurfaceKind a, SurfaceKind b) {
       return material.friction_particle_belt;
   }
   throw std::logic_error("PairFriction: unknown surface kind");
+}
+
+double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind b) {
+  const double nu2 = material.poisson_ratio * material.poisson_ratio;
+  const auto young = [&](SurfaceKind kind) {
+    return IsWall(kind) ? material.young_boundary_pa : material.young_particle_pa;
+  };
+  return 1.0 / ((1.0 - nu2) / young(a) + (1.0 - nu2) / young(b));
+}
+
+BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
+                                         const ContactSide& a, const ContactSide& b) {
+  BulletContactParams p;
+  p.friction = PairFriction(material, a.kind, b.kind);
+  p.rolling_friction_m =
+      material.rolling_friction * Reduced(a.radius_m, b.radius_m) * knobs.rolling_scale;
+  return p;
+}
+
+double DampingRatio(double restitution) {
+  const double ln_e = std::log(std::max(restitution, 1e-6));
+  return -ln_e / std::sqrt(std::numbers::pi * std::numbers::pi + ln_e * ln_e);
 }
 
 double Reduced(double x_a, double x_b) {

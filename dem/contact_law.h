@@ -73,6 +73,19 @@ double PairFriction(const DemMaterial& material, SurfaceKind a, SurfaceKind b);
 /// Effective (reduced) quantity 1 / (1/x_a + 1/x_b), where 0 stands for infinity (walls).
 double Reduced(double x_a, double x_b);
 
+/// Effective modulus E* = 1 / ((1 - nu^2) / E_a + (1 - nu^2) / E_b) of the pair (Pa): the
+/// particles' modulus for a particle, the boundaries' for a wall.
+double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind b);
+
+/// What every law of the stage shares: the pair's Coulomb cap (tangential) and the rolling
+/// lever arm mu_r R* rolling_scale; the normal part left for the law.
+BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
+                                         const ContactSide& a, const ContactSide& b);
+
+/// Damping ratio of a spring-dashpot whose rebound is e: -ln e / sqrt(pi^2 + ln^2 e) (e is
+/// floored at 1e-6). Hertz-Mindlin's beta is its negative.
+double DampingRatio(double restitution);
+
 /// True for the sampler and the belt.
 inline bool IsWall(SurfaceKind kind) { return kind != SurfaceKind::kParticle; }
 

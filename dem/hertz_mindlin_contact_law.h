@@ -35,8 +35,6 @@ class HertzMindlinContactLaw final : public ContactLaw {
   double adhesion_range_m() const override { return material_.adhesion_distance_m; }
   double MaxTimeStep(const ContactSide& a, const ContactSide& b) const override;
 
-  /// Effective modulus E* = 1 / ((1 - nu^2) / E_a + (1 - nu^2) / E_b) of the pair (Pa).
-  double EffectiveModulus(const ContactSide& a, const ContactSide& b) const;
   /// Duration of an elastic Hertz impact at approach speed v (s):
   /// 2.868 (m*^2 / (R* E*^2 v))^(1/5) (Johnson, Contact Mechanics, eq. 11.24).
   double HertzContactTime(const ContactSide& a, const ContactSide& b, double v) const;

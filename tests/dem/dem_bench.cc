@@ -30,13 +30,8 @@ void Report(benchmark::State& state, double passes, double particle_steps, doubl
   state.counters["sim_s_per_wall_s"] = sim_s / wall_s;
 }
 
-// The reference pass: original settings (A 60 mm, gamma 70 deg, 45 cm/s), nominal feed.
-void ReferencePass(benchmark::State& state) {
-  DemConfig config;
-  config.threads = static_cast<int>(state.range(0));
-  BulletPassModel model(config);
-  testing::PassSpec spec;
-  spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
+// One pass per iteration, a new seed each.
+void RunPasses(benchmark::State& state, BulletPassModel& model, testing::PassSpec spec) {
   double passes = 0, steps = 0, sim = 0, wall = 0;
   for (auto _ : state) {
     spec.seed++;
@@ -48,6 +43,16 @@ void ReferencePass(benchmark::State& state) {
     wall += d.wall_s;
   }
   Report(state, passes, steps, sim, wall);
+}
+
+// The reference pass: original settings (A 60 mm, gamma 70 deg, 45 cm/s), nominal feed.
+void ReferencePass(benchmark::State& state) {
+  DemConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  BulletPassModel model(config);
+  testing::PassSpec spec;
+  spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
+  RunPasses(state, model, spec);
 }
 BENCHMARK(ReferencePass)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
 
@@ -66,17 +71,7 @@ void SoftReferencePass(benchmark::State& state) {
   config.rest_steps = static_cast<int>(std::ceil(100 * 1.6e-4 / config.time_step_s));
   BulletPassModel model(config);
   spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
-  double passes = 0, steps = 0, sim = 0, wall = 0;
-  for (auto _ : state) {
-    spec.seed++;
-    model.Pass(testing::MakePass(spec));
-    const auto& d = model.last_diagnostics();
-    passes += 1;
-    steps += static_cast<double>(d.particle_steps);
-    sim += d.simulated_s;
-    wall += d.wall_s;
-  }
-  Report(state, passes, steps, sim, wall);
+  RunPasses(state, model, spec);
   state.counters["time_step_us"] = config.time_step_s * 1e6;
 }
 BENCHMARK(SoftReferencePass)->Unit(benchmark::kMillisecond)->Iterations(2);
