@@ -60,10 +60,11 @@ struct DemConfig {
   double lip_margin_m = 0.02;
   double injection_height_m = 0.035;
   /// After the window: keep stepping until every particle is classified or at rest on the
-  /// cutter (slower than rest_speed relative to it for rest_steps steps), at most this long.
+  /// cutter (slower than rest_speed relative to it for rest_time_s, in whole steps), at most
+  /// this long. A time, not a step count, so a soft law's shorter step rests as long.
   double settle_max_s = 0.25;
   double rest_speed_m_per_s = 0.02;
-  int rest_steps = 100;
+  double rest_time_s = 0.016;  // 100 steps of 0.16 ms
   /// Legacy VTK output (one file per frame); empty: off.
   std::string vtk_dir;
   int vtk_every_steps = 25;
