@@ -44,13 +44,10 @@ BulletPassModel::BulletPassModel(DemConfig config)
     throw std::invalid_argument("DemConfig: time step must be in (0, 0.01] s");
   }
   if (!(config_.lip_width_m > 0.0) || !(config_.injection_height_m > 0.0) ||
-      !(config_.rest_time_s >= config_.time_step_s) || !(config_.settle_max_s >= 0.0) ||
-      config_.vtk_every_steps < 1) {
+      config_.rest_steps < 1 || !(config_.settle_max_s >= 0.0) || config_.vtk_every_steps < 1) {
     throw std::invalid_argument(
-        "DemConfig: lip width, injection height > 0; rest time >= one step; vtk period >= 1; "
-        "settle >= 0");
+        "DemConfig: lip width, injection height > 0; rest steps, vtk period >= 1; settle >= 0");
   }
-  rest_steps_ = static_cast<int>(std::llround(config_.rest_time_s / config_.time_step_s));
 }
 
 const std::vector<RestingParticle>& BulletPassModel::resting(plant::CutterKind kind) const {
@@ -234,7 +231,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
         } else {
           p.slow_steps = 0;
         }
-        all_slow = all_slow && p.slow_steps >= rest_steps_;
+        all_slow = all_slow && p.slow_steps >= config_.rest_steps;
       }
       if (!vtk_prefix.empty() && k % config_.vtk_every_steps == 0) {
         char frame[32];
@@ -252,7 +249,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     for (int slot : world.active()) {
       const Particle& p = world.particle(slot);
       const auto c = static_cast<std::size_t>(p.class_index);
-      if (p.slow_steps >= rest_steps_) {
+      if (p.slow_steps >= config_.rest_steps) {
         state.resting.push_back({p.id, p.class_index, pose_end.inverse() * world.Transform(slot)});
         ++resting_count[c];
       } else {

@@ -84,7 +84,6 @@ class BulletPassModel : public plant::CutterPassModel {
   };
 
   DemConfig config_;
-  int rest_steps_ = 0;  // rest_time_s in steps
   std::unique_ptr<const ContactLaw> law_;
   std::unique_ptr<DemTaskScheduler> scheduler_;
   BulletGlobals globals_;  // after the scheduler it installs: ends before it

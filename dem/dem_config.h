@@ -60,11 +60,10 @@ struct DemConfig {
   double lip_margin_m = 0.02;
   double injection_height_m = 0.035;
   /// After the window: keep stepping until every particle is classified or at rest on the
-  /// cutter (slower than rest_speed relative to it for rest_time_s, in whole steps), at most
-  /// this long. A time, not a step count, so a soft law's shorter step rests as long.
+  /// cutter (slower than rest_speed relative to it for rest_steps steps), at most this long.
   double settle_max_s = 0.25;
   double rest_speed_m_per_s = 0.02;
-  double rest_time_s = 0.016;  // 100 steps of 0.16 ms
+  int rest_steps = 100;
   /// Legacy VTK output (one file per frame); empty: off.
   std::string vtk_dir;
   int vtk_every_steps = 25;

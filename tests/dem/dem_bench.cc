@@ -57,7 +57,8 @@ void ReferencePass(benchmark::State& state) {
 BENCHMARK(ReferencePass)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(5);
 
 // The reference pass with the soft Hertz-Mindlin law, at the largest step that resolves its
-// contacts (the table's MaxTimeStep).
+// contacts (the table's MaxTimeStep); the rest criterion kept at the same time (100 steps of
+// 0.16 ms = 16 ms).
 void SoftReferencePass(benchmark::State& state) {
   DemConfig config;
   config.contact_law = ContactLawKind::kHertzMindlin;
@@ -67,6 +68,7 @@ void SoftReferencePass(benchmark::State& state) {
   const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
   config.time_step_s =
       ContactTable(*law, diameters, spec.material.particle_density_kg_per_m3).max_time_step_s();
+  config.rest_steps = static_cast<int>(std::ceil(100 * 1.6e-4 / config.time_step_s));
   BulletPassModel model(config);
   spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
   RunPasses(state, model, spec);
