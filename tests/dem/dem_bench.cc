@@ -5,6 +5,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <string>
+#include <vector>
+
 #include "dem/bullet_pass_model.h"
 #include "dem/calibration.h"
 #include "dem/contact_laws.h"
@@ -59,16 +63,23 @@ BENCHMARK(ReferencePass)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterati
 // The reference pass with the soft Hertz-Mindlin law, at the largest step that resolves its
 // contacts (the table's MaxTimeStep); the rest criterion kept at the same time (100 steps of
 // 0.16 ms = 16 ms).
-void SoftReferencePass(benchmark::State& state) {
+// The stage's configuration for the soft law: the largest step that resolves its contacts
+// for these classes, and the rest criterion kept at 100 impulse steps (16 ms).
+DemConfig SoftConfig(const plant::MaterialConfig& material) {
   DemConfig config;
   config.contact_law = ContactLawKind::kHertzMindlin;
-  testing::PassSpec spec;
   std::vector<double> diameters;
-  for (const auto& c : spec.material.classes) diameters.push_back(c.diameter_m);
+  for (const auto& c : material.classes) diameters.push_back(c.diameter_m);
   const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
   config.time_step_s =
-      ContactTable(*law, diameters, spec.material.particle_density_kg_per_m3).max_time_step_s();
+      ContactTable(*law, diameters, material.particle_density_kg_per_m3).max_time_step_s();
   config.rest_steps = static_cast<int>(std::ceil(100 * 1.6e-4 / config.time_step_s));
+  return config;
+}
+
+void SoftReferencePass(benchmark::State& state) {
+  testing::PassSpec spec;
+  const DemConfig config = SoftConfig(spec.material);
   BulletPassModel model(config);
   spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
   RunPasses(state, model, spec);
@@ -121,6 +132,57 @@ void FeedRate(benchmark::State& state) {
   state.counters["particles_per_pass"] = particles / passes;
 }
 BENCHMARK(FeedRate)->DenseRange(60, 120, 15)->Unit(benchmark::kMillisecond)->Iterations(4);
+
+// Edge-angle sweep (issue 12): what the blade tops hold after each of 3 reference passes and
+// the extraction per class over them, against the edge angle, for both contact laws.
+// Printed as the table in docs/dem.md.
+void EdgeAngleSweep(benchmark::State& state) {
+  for (auto _ : state) {
+    std::printf(
+        "| law | edge angle | held after pass 1 / 2 / 3 (g) | extraction 2.5 / 6.3 / 10 / 13.3 / "
+        "15 mm (%%) |\n");
+    for (const bool soft : {false, true}) {
+      for (const double gamma : {1.0, 10.0, 20.0, 45.0, 70.0}) {
+        testing::PassSpec spec;
+        spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
+        spec.edge_angle_deg = gamma;
+        BulletPassModel model(soft ? SoftConfig(spec.material) : DemConfig{});
+        const std::size_t n = spec.material.classes.size();
+        std::vector<double> sample(n, 0.0), fed(n, 0.0);
+        std::string held;
+        for (int i = 0; i < 3; ++i) {
+          spec.seed = 500 + static_cast<std::uint64_t>(i);
+          spec.increment = i;
+          const plant::CutterPassResult r = model.Pass(testing::MakePass(spec));
+          double resting = 0.0;
+          for (std::size_t c = 0; c < n; ++c) {
+            sample[c] += r.sample_kg[c];
+            fed[c] += r.fed_kg[c];
+            resting += r.resting_kg[c];
+          }
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%s%.2f", i == 0 ? "" : " / ", resting * 1e3);
+          held += buf;
+        }
+        double s_total = 0.0, f_total = 0.0;
+        for (std::size_t c = 0; c < n; ++c) {
+          s_total += sample[c];
+          f_total += fed[c];
+        }
+        std::string extraction;
+        for (std::size_t c = 0; c < n; ++c) {
+          char buf[32];
+          std::snprintf(buf, sizeof buf, "%s%.0f", c == 0 ? "" : " / ",
+                        100.0 * (sample[c] / s_total) / (fed[c] / f_total));
+          extraction += buf;
+        }
+        std::printf("| %s | %.0f deg | %s | %s |\n", soft ? "Hertz-Mindlin" : "impulse", gamma,
+                    held.c_str(), extraction.c_str());
+      }
+    }
+  }
+}
+BENCHMARK(EdgeAngleSweep)->Unit(benchmark::kSecond)->Iterations(1);
 
 // The virtual calibration report (printed once, timed as a whole).
 void PrintCalibrationReport(benchmark::State& state) {
