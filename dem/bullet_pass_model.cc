@@ -73,7 +73,9 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     // One simulated sphere stands for `multiplicity` plant spheres of its class (1 when the
     // whole stream depth is simulated); fixed for a cutter, since what it holds is counted
     // in spheres.
-    const double multiplicity = StreamDepth(request.stream) / SliceDepth(request.stream, slice_cfg);
+    const double depth =
+        request.stream.depth_m > 0.0 ? request.stream.depth_m : request.stream.width_m;
+    const double multiplicity = depth / SliceDepth(request.stream, slice_cfg);
     plant::PerClass unit_kg = ParticleMasses(material);
     for (double& u : unit_kg) u *= multiplicity;
     if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
@@ -121,8 +123,8 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
 
   if (!gen.particles.empty()) {
     const ContactTable table(*law_, diameters, material.particle_density_kg_per_m3);
-    const CutterModel cutter(request.geometry, 0.5 * StreamDepth(request.stream),
-                             0.5 * gen.slice_depth_m + config_.lip_margin_m, config_.lip_width_m);
+    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + config_.lip_margin_m,
+                             config_.lip_width_m);
     const MotionPath path(request.motion);
     ParticleWorld world(config_, table, *scheduler_, globals_);
 

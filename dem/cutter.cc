@@ -45,8 +45,8 @@ double MotionPath::Speed(double t) const {
   return a.speed_m_per_s + f * (b.speed_m_per_s - a.speed_m_per_s);
 }
 
-CutterModel::CutterModel(const plant::CutterGeometry& geometry, double stream_half_depth_m,
-                         double slot_half_length_m, double lip_width_m)
+CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m,
+                         double lip_width_m)
     : geometry_(geometry), half_length_m_(slot_half_length_m) {
   const double a = geometry.aperture_m;
   const double h = geometry.blade_height_m;
@@ -68,14 +68,10 @@ CutterModel::CutterModel(const plant::CutterGeometry& geometry, double stream_ha
           std::to_string(geometry.cutting_radius_m) + " m vs " +
           std::to_string(slot_half_length_m) + " m)");
     }
-    const double r_in = geometry.cutting_radius_m - stream_half_depth_m;
-    if (!(stream_half_depth_m >= 0.0) || !(a < 2.0 * r_in)) {
-      throw std::invalid_argument(
-          "cutter geometry: the aperture must be narrower than the diameter of the stream's "
-          "inner edge (aperture " +
-          std::to_string(a) + " m, inner radius " + std::to_string(r_in) + " m)");
+    beta_rad_ = a / geometry.cutting_radius_m;
+    if (!(beta_rad_ < std::numbers::pi)) {
+      throw std::invalid_argument("cutter geometry: aperture wider than half the rotor");
     }
-    beta_rad_ = 2.0 * std::asin(a / (2.0 * r_in));
   }
   const double w = lip_width_m;
   const double drop = w * std::tan(gamma);
@@ -156,13 +152,6 @@ bool CutterModel::InThroat(const btVector3& local) const {
   const auto x = static_cast<double>(local.x());
   const auto y = static_cast<double>(local.y());
   return x < 0.0 && x > -geometry_.aperture_m && std::fabs(y) <= half_length_m_;
-}
-
-double CutterModel::OpeningAt(double offset_m) const {
-  if (geometry_.kind == plant::CutterKind::kVezinRotary) {
-    return 2.0 * (geometry_.cutting_radius_m + offset_m) * std::sin(0.5 * beta_rad_);
-  }
-  return geometry_.aperture_m;
 }
 
 btVector3 CutterModel::StreamPoint(double s, double q, double z) const {

@@ -5,19 +5,10 @@
 // Frame: z up, the knife edges of both lips lie in the plane z = 0, the lips reach down to
 // z = -H (blade height). Rotary (vezin): the rotor axis is the z axis; in the cutter frame
 // the leading knife edge lies on the ray at angle 0 and the trailing one on the ray at
-// -beta (radial edges: every part of the stream gets the same chance); the cutter turns by
-// theta = s / r_c for a path coordinate s (arc length at the cutting radius r_c).
-//
-// The aperture A is the narrowest opening the stream meets (issue 12 item 1: the width
-// that decides what can enter, as the theory-of-sampling rules use it). Between radial
-// edges the opening grows with the radius: a sphere centred at radius r on the sector's
-// bisector touches both edges when its radius is r sin(beta / 2), so the opening at r is
-// 2 r sin(beta / 2), narrowest at the stream's inner edge r_in = r_c - (stream depth) / 2.
-// Hence beta = 2 asin(A / (2 r_in)), and the edges open outward from there to
-// A r / r_in. (Before: beta = A / r_c, the arc at the stream centre, which left the
-// stream's inner part an opening narrower than A.) Linear: parallel edges, A everywhere. Linear
-// (primary): the knife edges are parallel to y, the leading one at x = 0 and the trailing one at x
-// = -A; the cutter translates by x = s.
+// -beta = -A / r_c (radial edges: the aperture grows with radius, every part of the stream
+// gets the same chance); the cutter turns by theta = s / r_c for a path coordinate s (arc
+// length at the cutting radius r_c). Linear (primary): the knife edges are parallel to y,
+// the leading one at x = 0 and the trailing one at x = -A; the cutter translates by x = s.
 //
 // Each lip is a straight prism along its knife edge whose cross-section has the knife edge
 // as its top corner, a vertical inner wall (facing the aperture) down to -H, and a top
@@ -48,12 +39,10 @@ class MotionPath {
 
 class CutterModel {
  public:
-  /// `stream_half_depth_m`: half the stream's depth across the path (rotary: the narrowest
-  /// opening is at r_c minus it); `slot_half_length_m`: half the lips' length along the slot
-  /// (simulated half depth + margin); `lip_width_m`: width of the bevelled top.
+  /// `slot_half_length_m`: half the lips' length along the slot (stream half depth + margin);
+  /// `lip_width_m`: width of the bevelled top.
   /// @throws std::invalid_argument on a geometry that cannot be built.
-  CutterModel(const plant::CutterGeometry& geometry, double stream_half_depth_m,
-              double slot_half_length_m, double lip_width_m);
+  CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m, double lip_width_m);
 
   plant::CutterKind kind() const { return geometry_.kind; }
   double blade_height_m() const { return geometry_.blade_height_m; }
@@ -68,12 +57,6 @@ class CutterModel {
   /// True if a cutter-frame point lies in the throat's footprint (between the inner walls,
   /// within the lips' length).
   bool InThroat(const btVector3& local) const;
-  /// Opening between the knife edges for a sphere centred at `offset_m` across the path
-  /// from the stream centre (rotary: radial offset from r_c): A for parallel edges,
-  /// 2 (r_c + offset) sin(beta / 2) for radial ones.
-  double OpeningAt(double offset_m) const;
-  /// Rotary: the sector angle beta (rad); linear: 0.
-  double sector_rad() const { return beta_rad_; }
   /// World point of the stream at path coordinate s, offset q across the path (radial for
   /// the rotor), height z.
   btVector3 StreamPoint(double s_m, double q_m, double z_m) const;

@@ -18,12 +18,8 @@ std::vector<double> ParticleMasses(const plant::MaterialConfig& material) {
   return out;
 }
 
-double StreamDepth(const plant::StreamDescription& stream) {
-  return stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
-}
-
 double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m) {
-  const double depth = StreamDepth(stream);
+  const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
   return std::min(slice_depth_m > 0.0 ? slice_depth_m : depth, depth);
 }
 
@@ -34,7 +30,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
   const std::size_t n_classes = request.material.classes.size();
   const double ws = request.window_start_s;
   const double we = request.window_end_s;
-  const double depth = StreamDepth(stream);
+  const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
   const double slice = SliceDepth(stream, slice_depth_m);
   const std::vector<double> masses = ParticleMasses(request.material);
   GeneratedStream out;

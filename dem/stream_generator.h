@@ -43,9 +43,6 @@ struct GeneratedStream {
 /// Mass of one sphere of each class (kg).
 std::vector<double> ParticleMasses(const plant::MaterialConfig& material);
 
-/// Depth of the stream across the path (m); a missing depth falls back to the width.
-double StreamDepth(const plant::StreamDescription& stream);
-
 /// Slice actually simulated (m): slice_depth_m clamped to the stream depth, 0 = all of it.
 double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m);
 
