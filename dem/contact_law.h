@@ -58,6 +58,12 @@ class ContactLaw {
   /// Largest gap at which AdhesionForce can be non-zero (m): bodies closer than this must
   /// reach the world's pair loop.
   virtual double adhesion_range_m() const = 0;
+  /// True when contacts are springs (stiffness and damping): the solver must then feed the
+  /// overlap back through the velocity (no split impulse) and add no restitution impulse.
+  virtual bool soft() const = 0;
+  /// Largest time step that resolves a contact between these sides (s); infinite for an
+  /// impulse law, whose contacts take no time.
+  virtual double MaxTimeStep(const ContactSide& a, const ContactSide& b) const = 0;
 };
 
 /// Sliding friction of the study for the pair (particle-particle, -belt, -sampler).
@@ -66,6 +72,19 @@ double PairFriction(const DemMaterial& material, SurfaceKind a, SurfaceKind b);
 
 /// Effective (reduced) quantity 1 / (1/x_a + 1/x_b), where 0 stands for infinity (walls).
 double Reduced(double x_a, double x_b);
+
+/// Effective modulus E* = 1 / ((1 - nu^2) / E_a + (1 - nu^2) / E_b) of the pair (Pa): the
+/// particles' modulus for a particle, the boundaries' for a wall.
+double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind b);
+
+/// What every law of the stage shares: the pair's Coulomb cap (tangential) and the rolling
+/// lever arm mu_r R* rolling_scale; the normal part left for the law.
+BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
+                                         const ContactSide& a, const ContactSide& b);
+
+/// Damping ratio of a spring-dashpot whose rebound is e: -ln e / sqrt(pi^2 + ln^2 e) (e is
+/// floored at 1e-6). Hertz-Mindlin's beta is its negative.
+double DampingRatio(double restitution);
 
 /// True for the sampler and the belt.
 inline bool IsWall(SurfaceKind kind) { return kind != SurfaceKind::kParticle; }

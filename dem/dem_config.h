@@ -35,6 +35,9 @@ struct ContactKnobs {
   double reference_impact_speed_m_per_s = 2.4;
 };
 
+/// Which contact law resolves the contacts (contact_laws.h).
+enum class ContactLawKind { kImpulse, kHertzMindlin };
+
 struct DemConfig {
   /// Worker threads of the stage's task scheduler (1: everything on the calling thread).
   int threads = 1;
@@ -46,8 +49,8 @@ struct DemConfig {
   double time_step_s = 1.6e-4;
   int solver_iterations = 10;
   /// Representative slice of the stream across the cutter path (along the slot). 0: the
-  /// whole stream depth. Each simulated particle carries mass weight M_class / N_class, so
-  /// a slice of depth d of a stream of depth D is scaled by D / d (docs/dem.md).
+  /// whole stream depth (every particle simulated). A slice of depth d of a stream of depth
+  /// D simulates one sphere for every D / d of the stream (stream_generator.h).
   double vezin_slice_depth_m = 0.0;
   double primary_slice_depth_m = 0.02;
   /// Geometry the plant does not describe (assumed): width of each lip's bevelled top,
@@ -66,6 +69,9 @@ struct DemConfig {
   int vtk_every_steps = 25;
   DemMaterial material;
   ContactKnobs knobs;
+  /// kHertzMindlin needs a time step that resolves its contacts (about 1e-5 s for the fines,
+  /// HertzMindlinContactLaw::MaxTimeStep); the stage refuses a longer one.
+  ContactLawKind contact_law = ContactLawKind::kImpulse;
 };
 
 }  // namespace sampleline::dem

@@ -85,6 +85,12 @@ ParticleWorld::ParticleWorld(const DemConfig& config, const ContactTable& table,
   if (!(config.time_step_s > 0.0) || config.solver_iterations < 1) {
     throw std::invalid_argument("ParticleWorld: time step must be > 0 s and iterations >= 1");
   }
+  if (config.time_step_s > table.max_time_step_s()) {
+    throw std::invalid_argument("ParticleWorld: time step " + std::to_string(config.time_step_s) +
+                                " s does not resolve the " + table.law().name() +
+                                " contacts (at most " + std::to_string(table.max_time_step_s()) +
+                                " s)");
+  }
   if (!(globals.settings() == StageBulletGlobals(table.law(), &scheduler)) ||
       !(BulletGlobalSettings::Current() == globals.settings())) {
     throw std::logic_error(
@@ -108,7 +114,8 @@ ParticleWorld::ParticleWorld(const DemConfig& config, const ContactTable& table,
   // which adds a rebound of erp * overlap / dt: at dt = 0.16 ms a 0.1 mm overlap gives
   // 0.1 m/s, a third of a 1 m/s impact's true rebound. Every overlap goes through the split
   // impulse instead (position only), so the rebound is the restitution's alone.
-  info.m_splitImpulse = 1;
+  // A soft law's springs act through the velocity: no split impulse for them.
+  info.m_splitImpulse = table.law().soft() ? 0 : 1;
   info.m_splitImpulsePenetrationThreshold = static_cast<btScalar>(1e30);
   info.m_linearSlop = 0;
   // Bullet's 0.2 (m/s at metre scale) would be 0.2 mm/s here: keep 0.05 m/s, below which an
@@ -122,8 +129,8 @@ ParticleWorld::~ParticleWorld() {
   for (auto& w : walls_) world_->removeRigidBody(w->body.get());
 }
 
-int ParticleWorld::AddParticle(int class_index, double weight_kg, std::int64_t id,
-                               const btVector3& position, const btVector3& velocity) {
+int ParticleWorld::AddParticle(int class_index, std::int64_t id, const btVector3& position,
+                               const btVector3& velocity) {
   if (class_index < 0 || class_index >= static_cast<int>(spheres_.size())) {
     throw std::invalid_argument("AddParticle: class index " + std::to_string(class_index) +
                                 " out of range");
@@ -132,7 +139,6 @@ int ParticleWorld::AddParticle(int class_index, double weight_kg, std::int64_t i
   const ContactSide& side = table_.side(class_index);
   p->id = id;
   p->class_index = class_index;
-  p->weight_kg = weight_kg;
   p->radius_m = side.radius_m;
   p->mass_kg = side.mass_kg;
   btSphereShape* shape = spheres_[static_cast<std::size_t>(class_index)].get();
