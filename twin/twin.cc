@@ -21,11 +21,7 @@ namespace sampleline::twin {
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
                                                       const std::string& model) {
   if (model == "geometric") {
-    plant::GeometricPassOptions options;
-    if (const auto it = scenario.dem.find("edge_rebound_fraction"); it != scenario.dem.end()) {
-      options.edge_rebound_fraction = it->second;
-    }
-    return std::make_unique<plant::GeometricPassModel>(options);
+    return std::make_unique<plant::GeometricPassModel>(scenario.geometric);
   }
   if (model == "dem") return MakeDemPassModel(scenario);
   throw std::invalid_argument("unknown pass model '" + model + "' (allowed: geometric, dem)");
@@ -88,42 +84,27 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
       publisher.emplace(bus, log.get(), po);
     }
 
-    kernel::Simulator sim(config.seed);
+    plant::ReplicateHooks hooks;
     std::optional<EventCap> event_cap;
     if (options.max_events > 0.0) {
       event_cap.emplace(std::max(0.0, options.max_events - events_used));
-      sim.AddObserver(&*event_cap);
+      hooks.kernel_observers.push_back(&*event_cap);
     }
-    plant::SamplingLine line(config, sim, *pass_model);
     if (publisher) {
-      line.AddObserver(&*publisher);
-      sim.AddObserver(&*publisher);
-      publisher->Start(sim.now());
+      hooks.observers.push_back(&*publisher);
+      hooks.kernel_observers.push_back(&*publisher);
+      hooks.on_start = [&publisher](kernel::SimTime start) { publisher->Start(start); };
     }
-    line.set_stop_when_done(true);
-    kernel::RunOptions run;
     if (options.realtime_factor > 0.0) {
-      run.pacing = kernel::RunOptions::Pacing::kRealTime;
-      run.realtime_factor = options.realtime_factor;
+      hooks.options.pacing = kernel::RunOptions::Pacing::kRealTime;
+      hooks.options.realtime_factor = options.realtime_factor;
     }
-    std::string error;
-    kernel::RunStats stats;
     const auto wall_start = std::chrono::steady_clock::now();
-    try {
-      line.Start();
-      stats = sim.RunUntil(line.Horizon(), run);
-    } catch (const std::exception& e) {
-      // Keep what the line recorded up to the failure; say where it stopped.
-      error = e.what();
-      stats.end_time = sim.now();
-    }
-    line.Finish();
-    plant::LineResults line_results = line.Results();
-    line_results.stats = stats;
-    ReplicateRecord rep = MakeReplicate(i, std::move(line_results));
+    plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
+    ReplicateRecord rep = MakeReplicate(i, std::move(run.results));
     rep.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    rep.error = error;
+    rep.error = run.error;
     if (log && log->events_dropped() > 0) {
       rep.error += " (" + std::to_string(log->events_dropped()) +
                    " message(s) not logged past the log's cap)";

@@ -11,8 +11,11 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <string>
 #include <system_error>
+#include <utility>
+#include <vector>
 
 #include "messaging/log_file.h"
 #include "twin/twin.h"
@@ -49,34 +52,53 @@ class ScratchDir {
   fs::path path_;
 };
 
-// The refusal of `file`: its keys and message. Fails the test if it is not refused.
-scenarios::ScenarioError Refusal(const fs::path& file, const RunCaps& caps = {}) {
-  const scenarios::Scenario sc = scenarios::LoadScenario(file);
+// How `file` is refused: by the loader (its ranges) or by the budget.
+struct Refused {
+  bool by_loader = false;
+  std::string key, what, value;
+};
+Refused Refusal(const fs::path& file, const RunCaps& caps = {}) {
+  scenarios::Scenario sc;
+  try {
+    sc = scenarios::LoadScenario(file);
+  } catch (const scenarios::ScenarioError& e) {
+    return {true, e.key(), e.what(), e.value()};
+  }
   try {
     CheckRunBudget(sc, caps);
   } catch (const scenarios::ScenarioError& e) {
-    return e;
+    return {false, e.key(), e.what(), e.value()};
   }
   ADD_FAILURE() << file << " was not refused";
-  return scenarios::ScenarioError("", 0, 0, "", "", "", "");
+  return {};
 }
 
 struct Reproducer {
   const char* file;
   const char* key;   // a key the refusal must name
-  const char* flag;  // the cap it passes
+  const char* flag;  // the cap it passes, when the budget refuses it
 };
+
+std::string ParamName(const ::testing::TestParamInfo<Reproducer>& info) {
+  std::string name = fs::path(info.param.file).stem().string();
+  for (char& ch : name) {
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  }
+  return name;
+}
 
 class Item5 : public ::testing::TestWithParam<Reproducer> {};
 
 // Issue 17 item 5: each ran without end (or wrote GB of log); each is refused with exit 2
-// (ScenarioError) at validate and run, naming the key and the cap's flag.
-TEST_P(Item5, RefusedBeforeRunningNamingTheKeyAndTheCap) {
+// (ScenarioError) at validate and run, naming the key: by the schema's ranges now, and by
+// the budget where a range lets it through.
+TEST_P(Item5, RefusedBeforeRunningNamingTheKey) {
   const Reproducer& r = GetParam();
-  const scenarios::ScenarioError e = Refusal(Regression(r.file));
-  EXPECT_NE(e.key().find(r.key), std::string::npos) << e.what();
-  EXPECT_NE(std::string(e.what()).find(r.flag), std::string::npos) << e.what();
-  EXPECT_NE(e.value().find("estimate"), std::string::npos) << e.what();
+  const Refused e = Refusal(Regression(r.file));
+  EXPECT_NE(e.key.find(r.key), std::string::npos) << e.what;
+  if (!e.by_loader) {
+    EXPECT_NE(e.what.find(r.flag), std::string::npos) << e.what;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -91,7 +113,61 @@ INSTANTIATE_TEST_SUITE_P(
         Reproducer{"item5_vezin_run_1e9.yaml", "vezin.run_s", "--max-events"},
         Reproducer{"item5_drag_1e6.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work"},
         Reproducer{"item5_belt_1_speed_1e-9.yaml", "belts.belt_1.speed_cm_per_s", "--max-events"},
-        Reproducer{"item5_belt_2_speed_1e-9.yaml", "belts.belt_2.speed_cm_per_s", "--max-events"}));
+        Reproducer{"item5_belt_2_speed_1e-9.yaml", "belts.belt_2.speed_cm_per_s", "--max-events"}),
+    ParamName);
+
+class InRange : public ::testing::TestWithParam<Reproducer> {};
+
+// Values inside the schema's ranges whose combination is still too much: the budget
+// refuses them, naming the key and the cap.
+TEST_P(InRange, RefusedByTheBudget) {
+  const Reproducer& r = GetParam();
+  const Refused e = Refusal(Regression(r.file));
+  EXPECT_FALSE(e.by_loader) << e.what;
+  EXPECT_NE(e.key.find(r.key), std::string::npos) << e.what;
+  EXPECT_NE(e.what.find(r.flag), std::string::npos) << e.what;
+  EXPECT_NE(e.value.find("estimate"), std::string::npos) << e.what;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Budget, InRange,
+    ::testing::Values(
+        Reproducer{"budget_cycles_10000_day_interval.yaml", "primary.cut_interval_s",
+                   "--max-events"},
+        Reproducer{"budget_first_cut_day_sample_1ms.yaml", "state_sample_period_s", "--max-events"},
+        Reproducer{"budget_rotor_stiff_10_cycles.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work"},
+        Reproducer{"budget_pile_fine_grid_10_cycles.yaml", "belts.segregation.grid_cells",
+                   "--max-ode-work"},
+        Reproducer{"budget_replicates_1000.yaml", "replicates", "--max-log-mb"},
+        Reproducer{"budget_vezin_run_day.yaml", "vezin.run_s", "--max-events"}),
+    ParamName);
+
+// The budget holds whatever the ranges are: item 5's values set straight into the
+// configuration (past the schema) are refused by it.
+TEST(RunBudget, HoldsPastTheSchemaRanges) {
+  const scenarios::Scenario base = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
+  const std::vector<std::pair<const char*, std::function<void(plant::LineConfig&)>>> cases = {
+      {"primary.first_cut_s", [](auto& c) { c.primary.first_cut_s = 1e9; }},
+      {"state_sample_period_s", [](auto& c) { c.state_sample_period_s = 1e-300; }},
+      {"belts.segregation.grid_cells", [](auto& c) { c.belts.segregation.grid_cells = 2000; }},
+      {"belts.segregation.belt_shear_rate_1_per_s",
+       [](auto& c) { c.belts.segregation.belt_shear_rate_1_per_s = 1e4; }},
+      {"vezin.run_s", [](auto& c) { c.vezin.run_duration_s = 1e9; }},
+      {"vezin.rotor.drag_n_m_s", [](auto& c) { c.vezin.rotor_drag_n_m_s = 1e6; }},
+      {"belts.belt_1.speed_cm_per_s", [](auto& c) { c.belts.belt_1.speed_m_per_s = 1e-11; }},
+      {"belts.belt_2.speed_cm_per_s", [](auto& c) { c.belts.belt_2.speed_m_per_s = 1e-11; }},
+  };
+  for (const auto& [key, set] : cases) {
+    scenarios::Scenario sc = base;
+    set(sc.line);
+    try {
+      CheckRunBudget(sc, {});
+      ADD_FAILURE() << key << " was not refused";
+    } catch (const scenarios::ScenarioError& e) {
+      EXPECT_NE(e.key().find(key), std::string::npos) << e.what();
+    }
+  }
+}
 
 TEST(RunBudget, ShippedScenariosAndStudiesPass) {
   for (const char* f : {"scenarios/cds_original.yaml", "scenarios/cds_improved.yaml"}) {
@@ -105,20 +181,22 @@ TEST(RunBudget, ShippedScenariosAndStudiesPass) {
 }
 
 TEST(RunBudget, SweepPointsAreChecked) {
-  // The reproducer of tests/fuzz/regressions/sweep_loader/ with its base found here.
+  // tests/fuzz/regressions/sweep_loader/budget_sweep_cycles_10000.yaml, with its base found
+  // here: 10 000 cycles of 600 s, 6e6 s simulated, 1.8e8 events over its 3 replicates.
   const ScratchDir dir("sweep");
   {
     std::ofstream out(dir / "sweep.yaml");
     out << "name: s\nbase: " << (Repo() / "scenarios/cds_original.yaml").string()
-        << "\nparameter: primary.first_cut_s\nvalues: [10, 1000000000]\n";
+        << "\nparameter: cycles\nvalues: [1, 10000]\n";
   }
   const auto specs = scenarios::LoadSweeps(dir / "sweep.yaml");
   ASSERT_EQ(specs.size(), 1u);
   try {
     CheckSweepBudget(specs[0], {});
-    FAIL() << "the point first_cut_s = 1e9 was not refused";
+    FAIL() << "the point cycles = 10000 was not refused";
   } catch (const scenarios::ScenarioError& e) {
-    EXPECT_NE(e.key().find("primary.first_cut_s"), std::string::npos) << e.what();
+    EXPECT_NE(e.key().find("cycles"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--max-events"), std::string::npos) << e.what();
   }
 }
 
@@ -223,7 +301,7 @@ TEST(RunBudget, FreeDiskIsChecked) {
 TEST(RunBudget, CommandLineRefusesWithExit2) {
   const fs::path bin = fs::path(std::getenv("SAMPLELINE_BINARY_DIR")) / "sampleline";
   const ScratchDir dir("cli");
-  const std::string file = Regression("item5_first_cut_1e9.yaml").string();
+  const std::string file = Regression("budget_first_cut_day_sample_1ms.yaml").string();
   for (const std::string& command :
        {bin.string() + " validate " + file,
         bin.string() + " run " + file + " --out " + (dir / "out").string()}) {
@@ -232,10 +310,10 @@ TEST(RunBudget, CommandLineRefusesWithExit2) {
     EXPECT_EQ(WEXITSTATUS(status), 2) << command;
   }
   EXPECT_FALSE(fs::exists(dir / "out"));
-  // Raised caps let it through validate (3.3e10 events, 1.6e7 MB of log estimated for its 3
+  // Raised caps let it through validate (2.6e8 events, 1.3e5 MB of log estimated for its 3
   // replicates).
   const int status = std::system(
-      (bin.string() + " validate " + file + " --max-events 1e12 --max-log-mb 1e8 >/dev/null 2>&1")
+      (bin.string() + " validate " + file + " --max-events 1e9 --max-log-mb 1e6 >/dev/null 2>&1")
           .c_str());
   EXPECT_EQ(WEXITSTATUS(status), 0);
 }
