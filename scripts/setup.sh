@@ -12,6 +12,8 @@ packages=(
   iproute2 chromium chromium-driver
   clang libclang-rt-14-dev
 )
+# VTK's own reader checks the particle stage's frames (tests/twin/cli_output_test.cc).
+packages+=(python3-vtk9)
 
 missing=()
 for p in "${packages[@]}"; do

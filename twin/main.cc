@@ -5,6 +5,7 @@
 // 3 an internal error.
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -18,12 +19,16 @@
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
 #include "twin/dashboard_command.h"
+#include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results.h"
 #include "twin/run_budget.h"
+#include "twin/run_summary.h"
 #include "twin/sweep.h"
 #include "twin/timeline.h"
 #include "twin/twin.h"
+#include "twin/verdict.h"
+#include "twin/version.h"
 
 namespace {
 
@@ -45,6 +50,40 @@ void PrintChecks(const std::vector<plant::CheckResult>& checks, std::ostream& ou
   }
 }
 
+// The output folder must be writable before a run starts (a user mistake, exit 2, not a
+// failure after minutes of simulation). @throws std::invalid_argument saying what to do.
+void RequireWritableFolder(const std::filesystem::path& dir, const std::string& flag,
+                           const std::string& value) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec) {
+    const std::filesystem::path probe = dir / ".sampleline_write_test";
+    std::FILE* f = std::fopen(probe.c_str(), "w");
+    if (f) {
+      std::fclose(f);
+      std::filesystem::remove(probe, ec);
+      return;
+    }
+    ec = std::error_code(errno, std::generic_category());
+  }
+  throw std::invalid_argument(flag + " " + value + ": cannot write to " + dir.string() + " (" +
+                              ec.message() + "); choose a folder you can write with " + flag +
+                              " DIR");
+}
+
+// The `--set` flags, then the run's own flags that the cross-field checks depend on, as
+// overrides: validated exactly like the file.
+std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
+                                           const std::string& pass_model,
+                                           const std::optional<std::string>& seed = {}) {
+  std::vector<scenarios::Override> o = scenarios::ParseOverrides(sets);
+  if (seed) o.push_back({"seed", *seed, "--seed " + *seed});
+  if (cycles > 0)
+    o.push_back({"cycles", std::to_string(cycles), "--cycles " + std::to_string(cycles)});
+  if (!pass_model.empty()) o.push_back({"pass_model", pass_model, "--pass-model " + pass_model});
+  return o;
+}
+
 // The caps of docs/reliability.md, on every command that runs or validates a scenario.
 void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
   command
@@ -63,28 +102,27 @@ void AddCapOptions(CLI::App* command, twin::RunCaps* caps) {
       ->check(CLI::PositiveNumber);
 }
 
-// The `--set` flags, then the run's own flags that the cross-field checks depend on, as
-// overrides: validated exactly like the file.
-std::vector<scenarios::Override> Overrides(const std::vector<std::string>& sets, int cycles,
-                                           const std::string& pass_model) {
-  std::vector<scenarios::Override> o = scenarios::ParseOverrides(sets);
-  if (cycles > 0)
-    o.push_back({"cycles", std::to_string(cycles), "--cycles " + std::to_string(cycles)});
-  if (!pass_model.empty()) o.push_back({"pass_model", pass_model, "--pass-model " + pass_model});
-  return o;
-}
-
-int Run(const std::string& file, int replicates, std::optional<std::uint64_t> seed,
+int Run(const std::string& file, int replicates, const std::optional<std::string>& seed,
         const std::string& out_dir, const std::string& pass_model, double realtime, int cycles,
         const std::string& lcm_url, const std::string& prefix, double lcm_rate,
-        const std::vector<std::string>& sets, const twin::RunCaps& caps) {
-  const scenarios::Scenario sc = scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model));
-  // The budget of the run as it will run (--cycles is in the overrides), before any work.
+        const std::vector<std::string>& sets, const std::string& vtk_dir,
+        const twin::RunCaps& caps) {
+  const scenarios::Scenario sc =
+      scenarios::LoadScenario(file, Overrides(sets, cycles, pass_model, seed));
+  // The budget of the run as it will run (command-line overrides applied), before any work.
   scenarios::Scenario planned = sc;
   if (replicates > 0) planned.replicates = replicates;
   twin::CheckRunBudget(planned, caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
-  std::filesystem::create_directories(dir);
+  RequireWritableFolder(dir, "--out", out_dir);
+  if (!vtk_dir.empty()) {
+    if ((pass_model.empty() ? sc.pass_model : pass_model) != "dem") {
+      throw std::invalid_argument("--vtk " + vtk_dir +
+                                  ": the geometric pass model has no particles to write; add "
+                                  "--pass-model dem");
+    }
+    RequireWritableFolder(vtk_dir, "--vtk", vtk_dir);
+  }
   try {
     twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
   } catch (const std::runtime_error& e) {
@@ -95,7 +133,7 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
   options.max_events = caps.max_events;
   options.max_log_bytes = caps.max_log_bytes;
   options.replicates = replicates;
-  options.seed = seed;
+  // --seed is the scenario's seed (an override, checked strictly like the file's).
   options.pass_model = pass_model;
   options.realtime_factor = realtime;
   options.cycles = cycles;
@@ -103,26 +141,36 @@ int Run(const std::string& file, int replicates, std::optional<std::uint64_t> se
   options.channel_prefix = prefix;
   options.network_rate_limit_hz = lcm_rate;
   options.log_dir = dir;
+  options.vtk_dir = vtk_dir;
+  // Progress per cycle on a terminal (quiet otherwise).
+  const int n_replicates = replicates > 0 ? replicates : sc.replicates;
+  const int n_cycles = cycles > 0 ? cycles : sc.line.cycles;
+  twin::Progress progress(n_replicates * n_cycles);
+  options.on_cycle = [&](int replicate, int cycle, int of) {
+    progress.Step("replicate " + std::to_string(replicate + 1) + "/" +
+                  std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
+                  std::to_string(of));
+  };
   const twin::RunResults r =
-      twin::RunScenario(sc, options, [](int i, int n, const twin::ReplicateRecord& rep) {
-        std::fprintf(stderr, "replicate %d/%d: %zu cycle(s), %.2f s wall%s%s\n", i + 1, n,
-                     rep.line.cycles.size(), rep.wall_seconds,
-                     rep.error.empty() ? "" : ", FAILED: ", rep.error.c_str());
+      twin::RunScenario(sc, options, [&](int i, int n, const twin::ReplicateRecord& rep) {
+        if (rep.error.empty()) return;
+        progress.Finish();
+        std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
+                     rep.line.cycles.size(), rep.error.c_str());
       });
+  progress.Finish();
   twin::WriteResultsJson(r, dir / "results.json");
   twin::WriteIncrementsCsv(r, dir / "increments.csv");
   twin::WriteReport(r, dir / "report.html");
-  std::cout << "Scenario " << r.scenario << " (" << r.source << "), pass model " << r.pass_model
-            << "\n\n";
-  twin::PrintSummaryTable(r, std::cout);
-  std::cout << "\nSampling rules:\n";
-  PrintChecks(r.rules, std::cout);
-  bool failed = false;
-  for (const auto& rep : r.replicates) failed = failed || !rep.error.empty();
+  const twin::RunVerdict verdict = twin::JudgeRun(r);
+  twin::PrintRunSummary(r, verdict, std::cout);
   std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
             << (dir / "increments.csv").string() << "\n         " << (dir / "report.html").string()
             << "\nLCM logs: " << dir.string() << "/replicate_*.lcmlog\n";
-  return failed ? kFailed : kOk;
+  if (!vtk_dir.empty()) std::cout << "VTK frames: " << vtk_dir << "/replicate_*/\n";
+  std::cout << "\n";
+  twin::PrintOverall(verdict, std::cout);
+  return verdict.failed() ? kFailed : kOk;
 }
 
 int Sweep(const std::string& file, const std::string& out_dir, int jobs,
@@ -130,6 +178,7 @@ int Sweep(const std::string& file, const std::string& out_dir, int jobs,
           const twin::RunCaps& caps) {
   const auto specs = scenarios::LoadSweeps(file, Overrides(sets, 0, pass_model));
   for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
+  RequireWritableFolder(out_dir, "--out", out_dir);
   twin::SweepOptions options;
   options.out_dir = out_dir;
   options.jobs = jobs;
@@ -148,15 +197,23 @@ int CheckTiming(const std::string& file, const std::string& log,
                 const std::vector<std::string>& sets) {
   const auto overrides = scenarios::ParseOverrides(sets);
   std::vector<plant::CheckResult> checks;
+  std::string incomplete;  // why a recording is not whole; then the verdict is not "pass"
   if (!log.empty()) {
     // Cut sequences from a log (the twin's, or plant instrumentation's with our types);
     // the scenario file, when given, supplies the geometry and timing figures.
     plant::LineConfig config;
     config = file.empty() ? scenarios::DefaultScenario(overrides).line
                           : scenarios::LoadScenario(file, overrides).line;
-    const std::vector<plant::CycleTimeline> timelines = twin::TimelinesFromLog(log);
-    std::cout << "Timing of " << timelines.size() << " recorded cycle(s) in " << log << ":\n";
-    checks = plant::CheckTiming(timelines, plant::TimingGeometry::FromConfig(config));
+    const twin::LogTimelines read = twin::TimelinesFromLog(log);
+    std::cout << "Timing of " << read.timelines.size() << " recorded cycle(s) in " << log << " ("
+              << read.reading << "):\n";
+    for (int c : read.unchecked_cycles) {
+      std::cout << "  cycle " << c + 1 << " not checked: the recording ends before its summary\n";
+    }
+    if (read.recording.state == messaging::RecordingState::kIncomplete) {
+      incomplete = read.recording.text;
+    }
+    checks = plant::CheckTiming(read.timelines, plant::TimingGeometry::FromConfig(config));
   } else {
     const scenarios::Scenario sc = scenarios::LoadScenario(file, overrides);
     plant::GeometricPassModel geometric(sc.geometric);  // no particle stage: timing needs no DEM
@@ -169,6 +226,10 @@ int CheckTiming(const std::string& file, const std::string& log,
     PrintChecks(r.timing_checks, std::cout);
   }
   if (!log.empty()) PrintChecks(checks, std::cout);
+  if (!incomplete.empty()) {
+    std::cout << "Overall: recording incomplete: " << incomplete << "\n";
+    return kFailed;
+  }
   const plant::Verdict worst = plant::WorstVerdict(checks);
   std::cout << "Overall: " << plant::ToString(worst) << "\n";
   return worst == plant::Verdict::kFail ? kFailed : kOk;
@@ -189,12 +250,13 @@ int Describe() {
 int main(int argc, char** argv) {
   CLI::App app{"sampleline: digital twin of a mining plant's feed sampling line"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("sampleline ") + twin::ProgramVersion());
   app.footer("Exit status: 0 success, 1 run or checks failed, 2 bad input, 3 internal error.");
 
   std::string file, out_dir = "results", pass_model, lcm_url = DefaultLcmUrl(),
                     prefix = "SAMPLELINE_", log;
   int replicates = 0, cycles = 0, jobs = 1, port = 8080;
-  std::uint64_t seed_value = 0;
+  std::string seed_text;
   double realtime = 0.0, speed = 1.0;
   std::vector<std::string> sets;
   const std::string set_help =
@@ -205,7 +267,7 @@ int main(int argc, char** argv) {
   run->add_option("FILE", file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
   run->add_option("--replicates", replicates, "Replicates (default: the scenario's)")
       ->check(CLI::Range(1, 1000));
-  auto* seed_opt = run->add_option("--seed", seed_value, "Base seed (default: the scenario's)");
+  auto* seed_opt = run->add_option("--seed", seed_text, "Base seed (default: the scenario's)");
   run->add_option("--out", out_dir, "Output folder (results/<name>/ below it)")
       ->capture_default_str();
   run->add_option("--pass-model", pass_model, "geometric or dem (default: the scenario's)")
@@ -224,6 +286,10 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   run->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
+  std::string vtk_dir;
+  run->add_option("--vtk", vtk_dir,
+                  "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
+                  "(ParaView; needs --pass-model dem)");
 
   twin::RunCaps caps;
   AddCapOptions(run, &caps);
@@ -256,6 +322,7 @@ int main(int argc, char** argv) {
   validate->add_option("FILE", file, "Scenario or sweep file")
       ->required()
       ->check(CLI::ExistingFile);
+  validate->add_option("--set", sets, set_help)->type_name("KEY=VALUE");
   AddCapOptions(validate, &caps);
 
   app.add_subcommand("describe",
@@ -267,6 +334,8 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   replay->add_option("--lcm-url", lcm_url, "Where to publish (default: $LCM_DEFAULT_URL)");
+  replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
+      ->capture_default_str();
 
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
@@ -285,10 +354,8 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) {
-      std::optional<std::uint64_t> seed;
-      if (*seed_opt) seed = seed_value;
-      return Run(file, replicates, seed, out_dir, pass_model, realtime, cycles, lcm_url, prefix,
-                 lcm_rate, sets, caps);
+      return Run(file, replicates, *seed_opt ? std::optional(seed_text) : std::nullopt, out_dir,
+                 pass_model, realtime, cycles, lcm_url, prefix, lcm_rate, sets, vtk_dir, caps);
     }
     if (*sweep) return Sweep(file, out_dir, jobs, pass_model, sets, caps);
     if (*check) {
@@ -301,11 +368,11 @@ int main(int argc, char** argv) {
     if (*validate) {
       // A sweep file has a base or an include; anything else is a scenario.
       if (scenarios::IsSweepFile(file)) {
-        const auto specs = scenarios::LoadSweeps(file);
+        const auto specs = scenarios::LoadSweeps(file, scenarios::ParseOverrides(sets));
         for (const auto& spec : specs) twin::CheckSweepBudget(spec, caps);
         std::cout << file << ": valid sweep file (" << specs.size() << " sweep(s))\n";
       } else {
-        const auto sc = scenarios::LoadScenario(file);
+        const auto sc = scenarios::LoadScenario(file, scenarios::ParseOverrides(sets));
         twin::CheckRunBudget(sc, caps);
         std::cout << file << ": valid scenario '" << sc.line.name << "'\n";
       }
@@ -313,8 +380,19 @@ int main(int argc, char** argv) {
     }
     if (app.got_subcommand("describe")) return Describe();
     if (*replay) {
+      // Read the log once before sending anything: refuse what is not a recording.
+      const auto scan = messaging::ReadRecordedLog(log, prefix, /*keep_messages=*/false);
+      const auto recording = messaging::AssessRecording(scan, log, prefix);
+      if (recording.state == messaging::RecordingState::kNotARecording) {
+        throw std::invalid_argument(recording.text);
+      }
       const auto stats = messaging::ReplayLog(log, speed, lcm_url);
-      std::cout << "replayed " << stats.messages << " message(s) from " << log << "\n";
+      std::cout << "replayed " << stats.messages << " message(s) from " << log << " ("
+                << messaging::DescribeReading(scan) << ")\n";
+      if (recording.state == messaging::RecordingState::kIncomplete) {
+        std::cout << "recording incomplete: " << recording.text << "\n";
+        return kFailed;
+      }
       return kOk;
     }
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);
