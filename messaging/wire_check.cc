@@ -207,6 +207,11 @@ WireCheck CheckWire<lcmt::twin_status_t>(std::span<const std::uint8_t> data) {
   return Walk<lcmt::twin_status_t>(data, [](Cursor& c) {
     c.Skip(kI64 + 6 * kF64 + 2 * kI64 + kI8, "wall_utime .. state");
     c.String("state_name");
+    c.Skip(2 * kI32, "replicate, replicates");
+    c.Doubles(c.Count(kI8, "n_classes"), "class_size_mm");
+    const std::int64_t belts = c.Count(kI8, "n_belts");
+    for (std::int64_t b = 0; b < belts; ++b) c.String("belt_name");
+    c.Doubles(belts, "belt_length_m");
   });
 }
 
