@@ -17,6 +17,8 @@ mkdirSync(imgDir, { recursive: true });
 const json = p => JSON.parse(readFileSync(p, 'utf8'));
 const f2 = v => v === null || v === undefined ? '–' : v.toFixed(2);
 const f1 = v => v === null || v === undefined ? '–' : v.toFixed(1);
+// A class label as everywhere a person reads (docs/outputs.md): shortest decimal + ' mm'.
+const classLabel = s => String(Number(s)) + ' mm';
 
 // The sweeps the study file names (a study file includes sweep files; a sweep file is one).
 function sweepNames(file) {
@@ -63,7 +65,7 @@ for (const name of sweepNames(sweepFile)) {
   const points = sw.points;
   const sizes = points[0].statistics.map(s => s ? s.size_mm : null);
   md.push('## Sweep: ' + name + ' (' + points[0].parameter + ')', '');
-  const head = ['value', ...sizes.map(s => f1(s) + ' mm'), 'rules not passed'];
+  const head = ['value', ...sizes.map(classLabel), 'rules not passed'];
   md.push('| ' + head.join(' | ') + ' |', '|' + head.map(() => '---').join('|') + '|');
   const biased = [];
   for (const p of points) {
@@ -95,7 +97,7 @@ md.push('## The plant before and after (`cds_original` against `cds_improved`)',
 const configs = {};
 for (const name of ['cds_original', 'cds_improved']) configs[name] = json(join(out, 'configs', name, 'results.json'));
 const sizes = configs.cds_original.class_sizes_mm;
-md.push('| configuration | ' + sizes.map(s => f1(s) + ' mm').join(' | ') + ' | increments per cycle | sample kg per cycle |',
+md.push('| configuration | ' + sizes.map(classLabel).join(' | ') + ' | increments per cycle | sample kg per cycle |',
   '|---|' + sizes.map(() => '---').join('|') + '|---|---|');
 const spread = {};
 for (const [name, r] of Object.entries(configs)) {
@@ -118,7 +120,7 @@ for (const [name, r] of Object.entries(configs)) {
 }
 md.push('', 'Composite extraction, mean ± 95 % half-width (%).', '');
 md.push('Spread between the increments of a cycle (standard deviation of the per-increment extraction, %, mean over cycles and replicates):', '');
-md.push('| configuration | ' + sizes.map(s => f1(s) + ' mm').join(' | ') + ' |', '|---|' + sizes.map(() => '---').join('|') + '|');
+md.push('| configuration | ' + sizes.map(classLabel).join(' | ') + ' |', '|---|' + sizes.map(() => '---').join('|') + '|');
 for (const name of Object.keys(spread)) md.push('| ' + name + ' | ' + spread[name].map(f1).join(' | ') + ' |');
 const reduced = sizes.map((_, j) => spread.cds_improved[j] !== null && spread.cds_original[j] !== null && spread.cds_improved[j] < spread.cds_original[j]);
 md.push('', 'The improved settings ' + (reduced.every(Boolean) ? 'reduced the spread between increments for every class.' :
