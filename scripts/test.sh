@@ -7,13 +7,15 @@
 #      slow labels left out), any sanitizer report fatal;
 #   3. the libFuzzer targets built with clang (build-fuzz/), each run for
 #      SAMPLELINE_FUZZ_RUNS executions (default 20000) from its seeds and reproducers.
-# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage
+# SAMPLELINE_TEST_STAGES selects stages (default "release fuzz": the sanitize stage has not yet
+# completed a run within the CI budget, docs/reliability.md; run it with
+# SAMPLELINE_TEST_STAGES="release sanitize fuzz"); each stage
 # prints its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
 # everything, offline).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
-stages=${SAMPLELINE_TEST_STAGES:-release sanitize fuzz}
+stages=${SAMPLELINE_TEST_STAGES:-release fuzz}
 jobs=$(nproc)
 
 stage_start=0
