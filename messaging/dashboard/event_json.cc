@@ -152,29 +152,8 @@ void Fill(const lcmt::twin_status_t& m, json* j) {
 
 }  // namespace
 
-const char* EventType(MessageKind kind) {
-  switch (kind) {
-    case MessageKind::kPrimaryCut:
-      return "primary_cut";
-    case MessageKind::kVezinPhase:
-      return "vezin_phase";
-    case MessageKind::kVezinCut:
-      return "vezin_cut";
-    case MessageKind::kIncrementResult:
-      return "increment";
-    case MessageKind::kCycleSummary:
-      return "cycle";
-    case MessageKind::kStationState:
-      return "station_state";
-    case MessageKind::kPileProfile:
-      return "pile_profile";
-    case MessageKind::kAlarm:
-      return "alarm";
-    case MessageKind::kTwinStatus:
-      return "status";
-  }
-  return "unknown";
-}
+// The page's event types are the messages' one spelling (messaging/channels.h).
+const char* EventType(MessageKind kind) { return ToString(kind); }
 
 nlohmann::json ToJson(const DecodedMessage& message) {
   json out = {{"type", EventType(message.kind)},

@@ -25,7 +25,10 @@ test('twin killed, the page says no data; twin restarts, the page follows the ne
     const stale = await waitForPage(page, (v) => v.conn === 'stale',
       { what: '"no data" after the twin died', timeout: 10000 });
     assert.match(stale.banner, /No data for \d+ s/);
-    assert.equal(stale.twinState, 'running', 'the twin never said it ended');
+    // Killed, the twin never said it ended: its last status is running, or lagging when the
+    // loaded machine kept it behind its pace.
+    assert.ok(['running', 'lagging'].includes(stale.twinState),
+      `the twin never said it ended (last state ${stale.twinState})`);
     await screenshot(page, 'dashboard-no-data.png');
 
     // Run 2: sequence numbers start again; the page drops run 1 and shows run 2 only.
