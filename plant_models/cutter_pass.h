@@ -24,9 +24,9 @@ inline double SectorAngleRad(double aperture_m, double cutting_radius_m) {
 /// Geometry of the cutter at the stream.
 struct CutterGeometry {
   CutterKind kind = CutterKind::kVezinRotary;
-  double aperture_m = 0.0;      // opening width along the path, where it meets the stream
-  double edge_angle_rad = 0.0;  // gamma: blade edge angle
-  double inclination_rad = 0.0; // alpha: cutter inclination to the horizontal
+  double aperture_m = 0.0;       // opening width along the path, where it meets the stream
+  double edge_angle_rad = 0.0;   // gamma: blade edge angle
+  double inclination_rad = 0.0;  // alpha: cutter inclination to the horizontal
   double blade_height_m = 0.0;
   double cutting_radius_m = 0.0;  // rotary cutter only: radius of the stream centre
   /// True when the cutter edges are radial (rotary) or parallel (linear): every part of
@@ -68,8 +68,8 @@ struct StreamDescription {
 
 struct CutterPassRequest {
   int cycle = 0;
-  int increment = 0;  // index of this pass within its cycle (0-based)
-  std::uint64_t seed = 0;  // for stochastic pass models; derived from the run seed
+  int increment = 0;            // index of this pass within its cycle (0-based)
+  std::uint64_t seed = 0;       // for stochastic pass models; derived from the run seed
   double window_start_s = 0.0;  // leading edge enters the stream
   double window_end_s = 0.0;    // trailing edge leaves the stream
   CutterGeometry geometry;
