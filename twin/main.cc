@@ -116,7 +116,7 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   RequireWritableFolder(dir, "--out", out_dir);
   if (!vtk_dir.empty()) {
-    if ((pass_model.empty() ? sc.pass_model : pass_model) != "dem") {
+    if (sc.pass_model != "dem") {  // --pass-model is already applied as an override
       throw std::invalid_argument("--vtk " + vtk_dir +
                                   ": the geometric pass model has no particles to write; add "
                                   "--pass-model dem");
@@ -144,7 +144,7 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
   options.vtk_dir = vtk_dir;
   // Progress per cycle on a terminal (quiet otherwise).
   const int n_replicates = replicates > 0 ? replicates : sc.replicates;
-  const int n_cycles = cycles > 0 ? cycles : sc.line.cycles;
+  const int n_cycles = sc.line.cycles;  // --cycles is already applied as an override
   twin::Progress progress(n_replicates * n_cycles);
   options.on_cycle = [&](int replicate, int cycle, int of) {
     progress.Step("replicate " + std::to_string(replicate + 1) + "/" +
