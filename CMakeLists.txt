@@ -16,7 +16,9 @@ option(SAMPLELINE_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
 #   -DSAMPLELINE_SANITIZE=ON  everything with AddressSanitizer + UndefinedBehaviorSanitizer
 #                             (gcc or clang), any report fatal;
 #   -DSAMPLELINE_FUZZ=ON      clang only: everything instrumented for libFuzzer with ASan +
-#                             UBSan, and the <target>_fuzz binaries of tests/fuzz/.
+#                             UBSan, and the <target>_fuzz binaries of tests/fuzz/. With the
+#                             tests on (the default), the same tree is the sanitizer build of
+#                             the unit tests: CI builds it once for both (scripts/test.sh).
 option(SAMPLELINE_SANITIZE "Build with ASan + UBSan" OFF)
 option(SAMPLELINE_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(SAMPLELINE_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -29,8 +31,15 @@ if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
   if(SAMPLELINE_FUZZ)
     set(sanitizers fuzzer-no-link,address,undefined)
   endif()
+  # Line tables only: the reports name file and line, at a fraction of full debug info's
+  # compile and link cost (the sanitizer build is the longest step of CI, docs/reliability.md).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    set(sanitizer_debug_info -gline-tables-only)
+  else()
+    set(sanitizer_debug_info -g1)
+  endif()
   add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer ${sanitizer_debug_info})
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 

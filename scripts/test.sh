@@ -2,20 +2,18 @@
 # The whole test suite from a fresh clone: installs what is missing, builds (Release) and
 # runs every test with ctest. This is the README's second command and what CI runs.
 #
-# Then the reliability stages (docs/reliability.md), each in its own build tree:
-#   2. the unit tests built with ASan + UBSan (build-asan/; the browser, netns, study and
-#      slow labels left out), any sanitizer report fatal;
-#   3. the libFuzzer targets built with clang (build-fuzz/), each run for
-#      SAMPLELINE_FUZZ_RUNS executions (default 20000) from its seeds and reproducers.
-# SAMPLELINE_TEST_STAGES selects stages (default "release fuzz": the sanitize stage has not yet
-# completed a run within the CI budget, docs/reliability.md; run it with
-# SAMPLELINE_TEST_STAGES="release sanitize fuzz"); each stage
-# prints its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
+# Then the reliability stages (docs/reliability.md), in one clang tree (build-clang/):
+#   2. sanitize: the unit tests built with ASan + UBSan (the browser, netns, study and slow
+#      labels left out), any sanitizer report fatal;
+#   3. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
+#      20000) from its seeds and reproducers.
+# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage prints
+# its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
 # everything, offline).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
-stages=${SAMPLELINE_TEST_STAGES:-release fuzz}
+stages=${SAMPLELINE_TEST_STAGES:-release sanitize fuzz}
 jobs=$(nproc)
 
 stage_start=0
@@ -35,36 +33,45 @@ if [[ " $stages " == *" release "* ]]; then
   end release
 fi
 
+# The sanitize and fuzz stages share one clang tree, build-clang/: every target compiled
+# with ASan + UBSan and libFuzzer's coverage (-O1, line tables). With the sanitize stage it
+# holds the unit tests and the *_fuzz binaries, built once for both stages; the fuzz stage
+# alone configures it without tests and builds only the fuzz targets.
+configure_clang_tree() {
+  cmake -S . -B build-clang -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
+    -DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 \
+    -DSAMPLELINE_FUZZ=ON -DSAMPLELINE_BUILD_TESTS="$1"
+}
+
 if [[ " $stages " == *" sanitize "* ]]; then
   begin "unit tests under ASan + UBSan"
-  # RelWithDebInfo: optimised like CI's release build, with lines in the reports.
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSAMPLELINE_SANITIZE=ON
-  cmake --build build-asan -j"$jobs"
+  configure_clang_tree ON
+  cmake --build build-clang -j"$jobs"
   # halt_on_error: the first report ends the test (and fails it); UBSan is built without
   # recovery too. Leaks are reported (a test that leaks fails).
   ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=1:strict_string_checks=1 \
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$top/scripts/lsan.supp":print_suppressions=0 \
-    ctest --test-dir build-asan -j"$jobs" --output-on-failure --timeout 1800 \
+    ctest --test-dir build-clang -j"$jobs" --output-on-failure --timeout 1800 \
     -LE 'browser|netns|study|slow'
   end sanitize
 fi
 
 if [[ " $stages " == *" fuzz "* ]]; then
   begin "fuzz smoke run"
-  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang \
-    -DCMAKE_CXX_COMPILER=clang++ -DSAMPLELINE_FUZZ=ON -DSAMPLELINE_BUILD_TESTS=OFF
-  mapfile -t targets < <(cmake --build build-fuzz --target help | sed -n 's/^\([a-z_]*_fuzz\): .*/\1/p')
+  [[ " $stages " == *" sanitize "* ]] || configure_clang_tree OFF
+  mapfile -t targets < <(cmake --build build-clang --target help | sed -n 's/^\([a-z_]*_fuzz\): .*/\1/p')
   if ((${#targets[@]} == 0)); then
     echo "test.sh: no fuzz targets found" >&2
     exit 1
   fi
-  cmake --build build-fuzz -j"$jobs" --target "${targets[@]}"
+  cmake --build build-clang -j"$jobs" --target "${targets[@]}"
   runs=${SAMPLELINE_FUZZ_RUNS:-20000}
   for t in "${targets[@]}"; do
     name=${t%_fuzz}
-    bin=$(find build-fuzz/tests/fuzz -type f -name "$t" | head -n 1)
-    scratch=build-fuzz/fuzz-smoke/$name
+    bin=$(find build-clang/tests/fuzz -type f -name "$t" | head -n 1)
+    scratch=build-clang/fuzz-smoke/$name
     rm -rf "$scratch"
     mkdir -p "$scratch"
     dirs=()
@@ -75,7 +82,7 @@ if [[ " $stages " == *" fuzz "* ]]; then
     [[ -f tests/fuzz/$name.dict ]] && dict=(-dict="tests/fuzz/$name.dict")
     echo "--- $t: $runs executions"
     # New inputs go to the scratch corpus (the first directory); a finding is written
-    # as build-fuzz/fuzz-smoke/<target>/crash-* and fails the stage.
+    # as build-clang/fuzz-smoke/<target>/crash-* and fails the stage.
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
       "$bin" "${dict[@]}" -runs="$runs" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$scratch/" "$scratch" "${dirs[@]}"
