@@ -238,13 +238,14 @@ TEST_F(DashboardFlood, TwoHundredThousandForeignStationChannels) {
   const std::size_t rss_after = testing::ResidentBytes();
   std::cout << "RSS before " << rss_before / 1024 << " KiB, after " << rss_after / 1024 << " KiB; "
             << probes << " probes, slowest " << slowest_probe_s << " s\n";
-  // Bound: the hub keeps <= 64 channels and <= 8 MB of JSON (HubOptions). What still grows
-  // with the number of distinct names is outside the dashboard: liblcm remembers every
-  // channel name it has seen (its handler cache, strdup + GPtrArray + hash entry, ~150 B)
-  // and DecoderCounters::per_channel counts every decoded channel (~110 B per std::map
-  // node). Measured: +55 MB for 200k names (~275 B each); issue 17 measured 347 MB. The
-  // bound asserted is that growth with a margin for the allocator: 96 MB.
-  EXPECT_LT(rss_after - std::min(rss_after, rss_before), 96u << 20);
+  // Bound: the hub keeps <= 64 channels and <= 8 MB of JSON (HubOptions), the decoder counts
+  // at most kMaxCountedChannels (1024) channels by name, and the log is read by our own
+  // reader (messaging/log_file.h), not liblcm, whose handler cache remembered every channel
+  // name it saw (~275 B a name, +55 MB for these 200k before the reader was ours). Nothing
+  // left grows with the number of distinct names: measured +1.4 MB for 200k (the allocator's
+  // high-water mark of the 200k decodes). The bound is 16 MB: flat, with the allocator's
+  // margin, far below the 55 MB a per-name cost would add.
+  EXPECT_LT(rss_after - std::min(rss_after, rss_before), 16u << 20);
   std::filesystem::remove(log_path);
 }
 
