@@ -37,6 +37,11 @@ target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_pla
                       sampleline_dem sampleline_messaging sampleline_dashboard
                       nlohmann_json::nlohmann_json Threads::Threads)
 sampleline_warnings(sampleline_twin)
+# The embedded texts are single literals longer than the 65 536 characters the standard
+# guarantees; gcc and clang take them, but clang's -Wpedantic says so (-Woverlength-strings).
+set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc
+                            ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
+                            PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
 add_executable(sampleline main.cc)
 target_link_libraries(sampleline PRIVATE sampleline_twin yaml-cpp CLI11::CLI11)
