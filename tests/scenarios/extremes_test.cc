@@ -1,12 +1,12 @@
 // Issue 17: no value that validate accepts may make a run fail. Every numeric schema key
 // of the plant is set (through --set, as a user would) to each end of its range, and
-// to 0 where 0 means "off"; the result must either be rejected at load with a located
-// message, or run to completion on the geometric model. (The particle stage's keys are
-// checked by tests/twin/dem_factory_test.cc: a DEM run at each bound is hours of work.)
+// to 0 where 0 means "off"; the result must either be rejected at load or by the run
+// budget (what `validate` checks) with a located message, or run to completion on the
+// geometric model, within the work the budget estimated for it. (The particle stage's keys
+// are checked by tests/twin/dem_factory_test.cc: a DEM run at each bound is hours of work.)
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -14,6 +14,7 @@
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
+#include "twin/run_budget.h"
 
 namespace sampleline::scenarios {
 namespace {
@@ -22,6 +23,36 @@ std::string Text(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.15g", v);
   return buf;
+}
+
+enum class Outcome { kRejected, kRan };
+
+// What `validate` then `run` do with `flags` on the geometric model. A rejection must name
+// a --set flag (through the error's file); an accepted scenario must run to completion and
+// dispatch no more events than the budget's estimate, an upper bound (twin/run_budget.h):
+// the bounded work is asserted as a count, not a wall time, so that it holds on a loaded
+// machine and under the sanitizers alike.
+Outcome ValidateThenRun(const std::vector<std::string>& flags) {
+  Scenario sc;
+  try {
+    sc = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides(flags));
+    twin::CheckRunBudget(sc, twin::RunCaps{});
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(e.file().rfind("--set ", 0), 0u) << e.what();
+    return Outcome::kRejected;
+  }
+  const twin::RunEstimate estimate = twin::EstimateRun(sc, twin::RunCaps{});
+  plant::GeometricPassModel model(sc.geometric);
+  try {
+    const plant::LineResults r = plant::RunLine(sc.line, model);
+    EXPECT_EQ(r.cycles.size(), static_cast<std::size_t>(sc.line.cycles));
+    EXPECT_LE(static_cast<double>(r.stats.events_dispatched),
+              estimate.events.value / estimate.replicates)
+        << "the run did more work than its budget estimated: " << estimate.events.dominant;
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "accepted, then the run failed: " << e.what();
+  }
+  return Outcome::kRan;
 }
 
 TEST(Extremes, EveryBoundIsRejectedWithALocationOrRuns) {
@@ -34,32 +65,12 @@ TEST(Extremes, EveryBoundIsRejectedWithALocationOrRuns) {
       if (p.key == "seed" || (p.key == "cycles" && v > 3) || (p.key == "replicates")) continue;
       const std::string flag = p.key + "=" + Text(v);
       SCOPED_TRACE(flag);
-      Scenario sc;
-      try {
-        sc = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({flag}));
-      } catch (const ScenarioError& e) {
-        // A cross-field rejection names the flag that caused it.
-        EXPECT_EQ(e.file(), "--set " + flag) << e.what();
-        ++rejected;
-        continue;
-      }
-      plant::GeometricPassModel model(sc.geometric);
-      const auto start = std::chrono::steady_clock::now();
-      try {
-        const plant::LineResults r = plant::RunLine(sc.line, model);
-        EXPECT_EQ(r.cycles.size(), static_cast<std::size_t>(sc.line.cycles));
-      } catch (const std::exception& e) {
-        ADD_FAILURE() << "accepted, then the run failed: " << e.what();
-      }
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      if (wall > 30.0) ADD_FAILURE() << "run took " << wall << " s";
-      ++runs;
+      (ValidateThenRun({flag}) == Outcome::kRejected ? rejected : runs) += 1;
     }
   }
   // Every plant key has a range: about 60 keys at two ends.
   EXPECT_GT(runs + rejected, 100);
-  std::printf("%d bound(s) ran, %d rejected at load\n", runs, rejected);
+  std::printf("%d bound(s) ran, %d rejected by validate\n", runs, rejected);
 }
 
 // Bounds of several keys at once: deterministic random draws of 6 plant keys each at an
@@ -88,23 +99,9 @@ TEST(Extremes, CombinationsOfBoundsAreRejectedWithALocationOrRun) {
     std::string all;
     for (const auto& f : flags) all += " --set " + f;
     SCOPED_TRACE(all);
-    Scenario sc;
-    try {
-      sc = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides(flags));
-    } catch (const ScenarioError& e) {
-      EXPECT_EQ(e.file().rfind("--set ", 0), 0u) << e.what();
-      ++rejected;
-      continue;
-    }
-    plant::GeometricPassModel model(sc.geometric);
-    try {
-      plant::RunLine(sc.line, model);
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "accepted, then the run failed: " << e.what();
-    }
-    ++runs;
+    (ValidateThenRun(flags) == Outcome::kRejected ? rejected : runs) += 1;
   }
-  std::printf("%d combination(s) ran, %d rejected at load\n", runs, rejected);
+  std::printf("%d combination(s) ran, %d rejected by validate\n", runs, rejected);
 }
 
 }  // namespace

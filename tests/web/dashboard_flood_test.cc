@@ -245,7 +245,11 @@ TEST_F(DashboardFlood, TwoHundredThousandForeignStationChannels) {
   // left grows with the number of distinct names: measured +1.4 MB for 200k (the allocator's
   // high-water mark of the 200k decodes). The bound is 16 MB: flat, with the allocator's
   // margin, far below the 55 MB a per-name cost would add.
-  EXPECT_LT(rss_after - std::min(rss_after, rss_before), 16u << 20);
+  if (testing::kAddressSanitizer) {
+    std::cout << "RSS bound not checked under ASan (its quarantine holds freed memory)\n";
+  } else {
+    EXPECT_LT(rss_after - std::min(rss_after, rss_before), 16u << 20);
+  }
   std::filesystem::remove(log_path);
 }
 
