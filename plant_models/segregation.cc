@@ -313,13 +313,9 @@ PileSegregation::PileSegregation(const SegregationConfig& config, const Material
   s.nx = m.nx;
   s.nz = m.nz;
   s.nc = m.nc;
-  s.diameter_m.resize(m.nc);
-  for (int c = 0; c < m.nc; ++c) s.diameter_m[c] = material.classes[c].diameter_m;
-  s.log_ratio.assign(static_cast<std::size_t>(m.nc) * m.nc, 0.0);
-  for (int a = 0; a < m.nc; ++a)
-    for (int b = 0; b < m.nc; ++b)
-      if (s.diameter_m[b] > s.diameter_m[a])
-        s.log_ratio[a * m.nc + b] = std::log(s.diameter_m[b] / s.diameter_m[a]);
+  std::vector<double> diameters_m(static_cast<std::size_t>(m.nc));
+  for (int c = 0; c < m.nc; ++c) diameters_m[c] = material.classes[c].diameter_m;
+  s.SetDiameters(std::move(diameters_m));
   m.mass_kg.assign(static_cast<std::size_t>(m.nx) * m.nz * m.nc, 0.0);
 }
 

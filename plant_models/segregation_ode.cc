@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace sampleline::plant::segregation_detail {
 
@@ -50,6 +51,19 @@ void Remap(std::span<const double> from_edges, std::span<const double> to_edges,
       given += share;
       for (int c = 0; c < stride; ++c) out[jj * stride + c] += share * in[i * stride + c];
       if (last) break;
+    }
+  }
+}
+
+void PileOdeSystem::SetDiameters(std::vector<double> diameters_m) {
+  diameter_m = std::move(diameters_m);
+  pairs.clear();
+  const int n = static_cast<int>(diameter_m.size());
+  for (int a = 0; a < n; ++a) {
+    for (int b = 0; b < n; ++b) {
+      if (diameter_m[b] <= diameter_m[a]) continue;
+      const double lr = std::log(diameter_m[b] / diameter_m[a]);
+      if (lr > 0.0) pairs.push_back({a, b, lr});
     }
   }
 }
@@ -110,16 +124,12 @@ void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
         // Pairwise exchange: the smaller class a of the upper cell swaps places with the
         // larger class b of the lower cell (equal volumes, so each cell's total stays).
         const double q = scale * percolation_scale_m * shear;
-        for (int a = 0; a < nc; ++a) {
-          for (int b = 0; b < nc; ++b) {
-            const double lr = log_ratio[a * nc + b];
-            if (lr <= 0.0) continue;
-            const double r = q * lr * pu[a] * pl[b];
-            du[a] -= r;
-            dl[a] += r;
-            dl[b] -= r;
-            du[b] += r;
-          }
+        for (const PercolationPair& p : pairs) {
+          const double r = q * p.log_ratio * pu[p.a] * pl[p.b];
+          du[p.a] -= r;
+          dl[p.a] += r;
+          dl[p.b] -= r;
+          du[p.b] += r;
         }
       }
       if (diffusion && shear > 0.0) {

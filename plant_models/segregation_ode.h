@@ -63,7 +63,13 @@ class PileOdeSystem final : public kernel::ContinuousSystem {
  public:
   int nx = 0, nz = 0, nc = 0;
   std::vector<double> diameter_m;
-  std::vector<double> log_ratio;  // [a * nc + b] = ln(d_b / d_a) where d_b > d_a, else 0
+  // The percolating pairs: class a smaller than class b, ln(d_b / d_a) > 0, in the order
+  // a, then b (the order the fluxes are summed in; SetDiameters builds it).
+  struct PercolationPair {
+    int a = 0, b = 0;
+    double log_ratio = 0.0;
+  };
+  std::vector<PercolationPair> pairs;
   // Per cell: whether it holds material (an empty cell has no concentrations).
   std::vector<char> occupied;
   // Vertical faces (column i, between layers K-1 and K, K = 1..nz-1): index i*(nz-1)+K-1.
@@ -87,6 +93,9 @@ class PileOdeSystem final : public kernel::ContinuousSystem {
   bool bdf_banded = false;
   mutable std::vector<double> phi;     // scratch: concentrations
   mutable std::vector<double> d_mean;  // scratch: local mean diameter per cell
+
+  /// Sets diameter_m (one per class, nc of them) and the percolating pairs.
+  void SetDiameters(std::vector<double> diameters_m);
 
   std::string name() const override { return "pile_segregation"; }
   int state_size() const override { return nx * nz * nc; }

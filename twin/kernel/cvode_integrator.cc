@@ -13,6 +13,8 @@
 #include <cstdlib>
 #include <string>
 
+#include "twin/kernel/serial_vector_ops.h"
+
 namespace sampleline::kernel {
 
 void CvodeIntegrator::ContextDeleter::operator()(_SUNContext* c) const {
@@ -98,6 +100,8 @@ CvodeIntegrator::CvodeIntegrator(const ContinuousSystem& system, double t0_s,
   // The N_Vector is a view on x_: x_ owns the data, so no copy in or out is needed.
   x_view_.reset(N_VMake_Serial(n, x_.data(), ctx));
   if (!x_view_) throw IntegrationError("N_VMake_Serial failed");
+  // Before CVodeInit: CVODE's work vectors are clones and inherit these operations.
+  UseCompiledSerialOps(x_view_.get());
 
   const IntegratorSettings s = system_.settings();
   const int method = s.method == IntegratorSettings::Method::kAdams ? CV_ADAMS : CV_BDF;
