@@ -50,6 +50,9 @@ struct Scenario {
   std::string description;  // free text from the file
   plant::LineConfig line;
   std::string pass_model = "geometric";  // "geometric" or "dem"
+  /// Station-state samples and the 1 s twin status: "auto" (on for a live run, off for a
+  /// run that is only logged), "on" or "off" (twin/twin.h, StateSamplesOn).
+  std::string state_samples = "auto";
   int replicates = 1;
   /// The particle stage's settings (`dem:`), mapped onto dem::DemConfig by twin/.
   DemSettings dem;

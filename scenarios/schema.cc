@@ -121,7 +121,7 @@ void AddPlantParams(std::vector<Param>& s) {
     seed.integer64 = [](Scenario& c) -> std::uint64_t& { return c.line.seed; };
     s.push_back(std::move(seed));
   }
-  s.push_back(Integer("cycles", 1, 10000, "Primary cuts to simulate, each with its vezin cycle",
+  s.push_back(Integer("cycles", 1, 100000, "Primary cuts to simulate, each with its vezin cycle",
                       [](Scenario& c) -> int& { return c.line.cycles; }));
   s.push_back(Integer("replicates", 1, 1000, "Replicates of the run (differing only in seed)",
                       [](Scenario& c) -> int& { return c.replicates; }));
@@ -132,6 +132,12 @@ void AddPlantParams(std::vector<Param>& s) {
   s.push_back(ZeroOr(Number("state_sample_period_s", "s", 1.0, 0.001, 3600,
                             "Period of station-state samples on the bus (0: none)",
                             [](Scenario& c) -> double& { return c.line.state_sample_period_s; })));
+  s.push_back(Text("state_samples", {"auto", "on", "off"},
+                   "Station-state samples (every state_sample_period_s) and a twin status every "
+                   "second: 'auto' sends them on a live run (--lcm-url or --realtime) or when "
+                   "state_sample_period_s is given, and leaves them out of a run that is only "
+                   "logged (a status every 60 s instead); 'on' always; 'off' never",
+                   [](Scenario& c) -> std::string& { return c.state_samples; }));
 
   // Material (plant.md, "The ore").
   s.push_back(Number(

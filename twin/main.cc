@@ -112,7 +112,9 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
   // The budget of the run as it will run (command-line overrides applied), before any work.
   scenarios::Scenario planned = sc;
   if (replicates > 0) planned.replicates = replicates;
-  twin::CheckRunBudget(planned, caps);
+  twin::RunCaps run_caps = caps;
+  run_caps.live = !lcm_url.empty() || realtime > 0.0;  // as RunScenario decides it
+  twin::CheckRunBudget(planned, run_caps);
   const std::filesystem::path dir = std::filesystem::path(out_dir) / sc.line.name;
   RequireWritableFolder(dir, "--out", out_dir);
   if (!vtk_dir.empty()) {
@@ -124,7 +126,7 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
     RequireWritableFolder(vtk_dir, "--vtk", vtk_dir);
   }
   try {
-    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, caps), caps);
+    twin::CheckFreeDisk(dir, twin::EstimateRun(planned, run_caps), run_caps);
   } catch (const std::runtime_error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kFailed;
@@ -275,7 +277,7 @@ int main(int argc, char** argv) {
   run->add_option("--realtime", realtime, "Pace at K x real time (default: as fast as possible)")
       ->check(CLI::PositiveNumber);
   run->add_option("--cycles", cycles, "Cycles (default: the scenario's)")
-      ->check(CLI::Range(1, 10000));
+      ->check(CLI::Range(1, 100000));
   run->add_option("--lcm-url", lcm_url,
                   "Publish live on this LCM URL (default: $LCM_DEFAULT_URL, else none)");
   run->add_option("--channel-prefix", prefix, "Prefix of every LCM channel")->capture_default_str();

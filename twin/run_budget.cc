@@ -14,13 +14,12 @@
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
 #include "plant_models/segregation.h"
+#include "twin/state_sampling.h"
 
 namespace sampleline::twin {
 
 namespace {
 
-// The publisher's status period (messaging::BusPublisherOptions::status_period_s).
-constexpr double kStatusPeriodS = 1.0;
 // Stations sampled at each state sample (primary cutter, vezin, belts 1 and 2).
 constexpr int kStations = 4;
 // Events of a cycle besides the vezin's pass samples: cut, vezin start, stop and park,
@@ -40,11 +39,12 @@ constexpr double kResultsMarginBytes = 64e6;
 // The default segregation grid's state size (40 cells x 10 layers x 5 classes): a pile
 // step's work scales with the state size relative to it.
 constexpr double kPileStateDefault = 40.0 * 10.0 * 5.0;
-// One rotor step in default-pile steps, measured with `sampleline run` here: a default
-// pile step 1.6 ms (belt_shear_rate_1_per_s 5: 9.5 s for ~6000 steps counted by
-// PileSegregation::cvode_steps), a rotor step 25 us (vezin.rotor.drag_n_m_s 5000: 33 s
-// for 1.3e6 steps): 1/64.
-constexpr double kRotorStepWork = 1.0 / 64.0;
+// One estimated rotor step in default-pile steps, measured here (CPU time, with the
+// compiled vector operations of twin/kernel/serial_vector_ops.h; docs/performance.md): a
+// default pile step 0.044 ms (segregation_bench TripOriginal: 12.2 ms for 280 steps); the
+// rotor of budget_rotor_stiff_10_cycles.yaml (drag 100 N m s, inertia 0.01 kg m^2) runs one
+// cycle in 1.08 s for 1.26e6 estimated steps, 0.86 us each: 1/51.
+constexpr double kRotorStepWork = 1.0 / 51.0;
 // The kernel's time resolution: no period is shorter (plant_models/line.cc, Duration).
 constexpr double kTickS = 1e-6;
 
@@ -162,7 +162,9 @@ double RotorStepsPerCycle(const plant::LineConfig& c, double turn_s) {
 
 }  // namespace
 
-RunEstimate EstimateRun(const scenarios::Scenario& scenario, const RunCaps& caps) {
+RunEstimate EstimateRun(const scenarios::Scenario& scenario_as_given, const RunCaps& caps) {
+  // As the run will run: without state samples when they are off (twin/state_sampling.h).
+  const scenarios::Scenario scenario = WithStateSampling(scenario_as_given, caps.live);
   const plant::LineConfig& c = scenario.line;
   RunEstimate est;
   est.replicates = std::max(1, scenario.replicates);
@@ -227,7 +229,9 @@ RunEstimate EstimateRun(const scenarios::Scenario& scenario, const RunCaps& caps
     const double class_scale = std::max(1.0, static_cast<double>(c.material.classes.size()) / 5.0);
     const double increments = std::min(turns, predicted ? p.expected_increments + 2.0 : turns);
     const double state_total = samples * state_bytes;
-    const double status_total = t / kStatusPeriodS * StatusMessageBytes(channels);
+    const double status_s = StatusPeriodS(scenario, caps.live);
+    // One status per period, the first one and the last (at the run's end).
+    const double status_total = (t / status_s + 2.0) * StatusMessageBytes(channels);
     const double cycle_total =
         cycles * class_scale * (kCycleBytes5 + increments * kIncrementBytes5);
     est.log_bytes.value = (state_total + status_total + cycle_total) * reps;
@@ -237,7 +241,7 @@ RunEstimate EstimateRun(const scenarios::Scenario& scenario, const RunCaps& caps
                                " / state_sample_period_s)";
       est.log_bytes.keys = "state_sample_period_s, " + time_keys;
     } else if (status_total >= cycle_total) {
-      est.log_bytes.dominant = "status messages: " + sim_text + " / 1 s";
+      est.log_bytes.dominant = "status messages: " + sim_text + " / " + Sci(status_s) + " s";
       est.log_bytes.keys = time_keys;
     } else {
       est.log_bytes.dominant = "per-cycle messages: " + Sci(cycles) + " cycles";

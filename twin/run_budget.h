@@ -17,14 +17,16 @@ namespace sampleline::twin {
 
 /// The caps of one run (every replicate together). Defaults: docs/reliability.md.
 struct RunCaps {
-  double max_events = 2e7;              // --max-events: kernel events
+  double max_events = 1e8;              // --max-events: kernel events
   double max_log_bytes = 1024.0 * 1e6;  // --max-log-mb: LCM log bytes (0: no log is written)
   /// --max-ode-work: CVODE steps of the pile segregation model and the vezin rotor
   /// (stability lower bounds) in default-pile steps: a pile step weighted by its state
-  /// size over the default grid's (40 x 10 x 5), a rotor step by its measured cost (1/64).
-  /// One default-pile step costs about 1.6 ms here (docs/reliability.md).
-  double max_ode_work = 1e5;
+  /// size over the default grid's (40 x 10 x 5), a rotor step by its measured cost (1/51).
+  /// One default-pile step costs about 0.044 ms here (docs/performance.md).
+  double max_ode_work = 3e6;
   bool logging = true;  // the run writes an LCM log (run: yes; sweep: no)
+  /// The run publishes live (--lcm-url or --realtime): state samples on by default.
+  bool live = false;
 };
 
 /// One estimated quantity: its value and the term that dominates it, with the scenario

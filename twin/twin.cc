@@ -16,6 +16,7 @@
 #include "twin/kernel/simulator.h"
 #include "twin/labels.h"
 #include "twin/run_budget.h"
+#include "twin/state_sampling.h"
 #include "twin/version.h"
 
 namespace sampleline::twin {
@@ -92,9 +93,12 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
   }
 
+  // Live: someone may watch (a bus, or paced); else the run is only logged.
+  const bool live = !options.lcm_url.empty() || options.realtime_factor > 0.0;
+  const plant::LineConfig line_config = WithStateSampling(scenario, live).line;
   double events_used = 0.0, log_bytes_used = 0.0;
   for (int i = 0; i < replicates; ++i) {
-    plant::LineConfig config = scenario.line;
+    plant::LineConfig config = line_config;
     config.seed = kernel::RandomStreams::ReplicateSeed(base_seed, i);
     if (options.cycles > 0) config.cycles = options.cycles;
 
@@ -122,6 +126,7 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
       messaging::BusPublisherOptions po;
       po.channel_prefix = options.channel_prefix;
       po.target_realtime_factor = options.realtime_factor;
+      po.status_period_s = StatusPeriodS(scenario, live);
       po.replicate = i;
       po.replicates = replicates;
       po.class_sizes_mm = results.class_sizes_mm;

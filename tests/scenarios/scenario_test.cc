@@ -82,7 +82,7 @@ TEST(Scenario, OutOfRangeValues) {
             "and <= 1000 (mm))");
   EXPECT_EQ(ErrorOf("name: t\ncycles: 2.5\n"),
             "test.yaml:2:9: cycles: expected a whole number (decimal digits only) (value 2.5; "
-            "allowed: a whole number >= 1 and <= 10000)");
+            "allowed: a whole number >= 1 and <= 100000)");
 }
 
 TEST(Scenario, HugeNumbers) {

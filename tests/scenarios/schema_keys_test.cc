@@ -28,7 +28,8 @@ Fields Consumed(const Scenario& s) {
   f["line.cycles"] = l.cycles;                                             // line.cc
   f["replicates"] = s.replicates;                                          // twin.cc
   f["pass_model"] = s.pass_model == "dem" ? 1.0 : 0.0;                     // twin.cc
-  f["line.state_sample_period_s"] = l.state_sample_period_s;               // line.cc
+  f["state_samples"] = static_cast<double>(std::hash<std::string>{}(s.state_samples));  // twin.cc
+  f["line.state_sample_period_s"] = l.state_sample_period_s;                            // line.cc
   const auto& m = l.material;
   f["material.particle_density"] = m.particle_density_kg_per_m3;    // dem stream, contact law
   f["material.bulk_density"] = m.bulk_density_kg_per_m3;            // line.cc, segregation.cc
@@ -143,6 +144,7 @@ std::string Text(double v) {
 std::vector<std::string> Candidates(const ParameterInfo& p) {
   if (p.type == "boolean") return {p.default_text == "true" ? "false" : "true"};
   if (p.key == "pass_model") return {p.default_text == "dem" ? "geometric" : "dem"};
+  if (p.key == "state_samples") return {"on", "off"};
   if (p.type == "text") return {"another_text"};
   const double d = std::stod(p.default_text);
   const double step = 0.01 * (p.max - p.min);

@@ -77,7 +77,26 @@ struct Reproducer {
   const char* file;
   const char* key;   // a key the refusal must name
   const char* flag;  // the cap it passes, when the budget refuses it
+  /// The caps it is refused under (default: the defaults).
+  RunCaps caps = {};
 };
+
+// The ODE-work reproducers of issue 17 ran for minutes when the cap was set; with the
+// compiled vector operations (docs/performance.md) the same 10 cycles take 30 to 60 s and
+// pass the default cap (3e6). They stay refused under a cap of that run's old meaning:
+// 2e5 default-pile steps, about 9 s of pile work at 0.044 ms a step.
+RunCaps OdeCap() {
+  RunCaps caps;
+  caps.max_ode_work = 2e5;
+  return caps;
+}
+// A run only logged leaves state samples out (twin/state_sampling.h): the log-size
+// reproducers are refused as a live run, which sends them.
+RunCaps Live() {
+  RunCaps caps;
+  caps.live = true;
+  return caps;
+}
 
 std::string ParamName(const ::testing::TestParamInfo<Reproducer>& info) {
   std::string name = fs::path(info.param.file).stem().string();
@@ -122,7 +141,7 @@ class InRange : public ::testing::TestWithParam<Reproducer> {};
 // refuses them, naming the key and the cap.
 TEST_P(InRange, RefusedByTheBudget) {
   const Reproducer& r = GetParam();
-  const Refused e = Refusal(Regression(r.file));
+  const Refused e = Refusal(Regression(r.file), r.caps);
   EXPECT_FALSE(e.by_loader) << e.what;
   EXPECT_NE(e.key.find(r.key), std::string::npos) << e.what;
   EXPECT_NE(e.what.find(r.flag), std::string::npos) << e.what;
@@ -135,10 +154,11 @@ INSTANTIATE_TEST_SUITE_P(
         Reproducer{"budget_cycles_10000_day_interval.yaml", "primary.cut_interval_s",
                    "--max-events"},
         Reproducer{"budget_first_cut_day_sample_1ms.yaml", "state_sample_period_s", "--max-events"},
-        Reproducer{"budget_rotor_stiff_10_cycles.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work"},
+        Reproducer{"budget_rotor_stiff_10_cycles.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work",
+                   OdeCap()},
         Reproducer{"budget_pile_fine_grid_10_cycles.yaml", "belts.segregation.grid_cells",
-                   "--max-ode-work"},
-        Reproducer{"budget_replicates_1000.yaml", "replicates", "--max-log-mb"},
+                   "--max-ode-work", OdeCap()},
+        Reproducer{"budget_replicates_1000.yaml", "replicates", "--max-log-mb", Live()},
         Reproducer{"budget_vezin_run_day.yaml", "vezin.run_s", "--max-events"}),
     ParamName);
 
@@ -149,7 +169,12 @@ TEST(RunBudget, HoldsPastTheSchemaRanges) {
   const std::vector<std::pair<const char*, std::function<void(plant::LineConfig&)>>> cases = {
       {"primary.first_cut_s", [](auto& c) { c.primary.first_cut_s = 1e9; }},
       {"state_sample_period_s", [](auto& c) { c.state_sample_period_s = 1e-300; }},
-      {"belts.segregation.grid_cells", [](auto& c) { c.belts.segregation.grid_cells = 2000; }},
+      // One cycle of it is now about 2 minutes (docs/performance.md): ten are refused.
+      {"belts.segregation.grid_cells",
+       [](auto& c) {
+         c.belts.segregation.grid_cells = 2000;
+         c.cycles = 10;
+       }},
       {"belts.segregation.belt_shear_rate_1_per_s",
        [](auto& c) { c.belts.segregation.belt_shear_rate_1_per_s = 1e4; }},
       {"vezin.run_s", [](auto& c) { c.vezin.run_duration_s = 1e9; }},
@@ -159,6 +184,7 @@ TEST(RunBudget, HoldsPastTheSchemaRanges) {
   };
   for (const auto& [key, set] : cases) {
     scenarios::Scenario sc = base;
+    sc.state_samples = "on";  // state samples count (a run that is only logged has none)
     set(sc.line);
     try {
       CheckRunBudget(sc, {});
@@ -250,6 +276,7 @@ TEST(RunBudget, EstimateBoundsARealRun) {
 TEST(RunBudget, LogCapStopsTheRunAndKeepsTheLog) {
   scenarios::Scenario sc = scenarios::LoadScenario(Repo() / "scenarios/cds_original.yaml");
   sc.replicates = 2;
+  sc.state_samples = "on";  // the 1.3 MB below; a run only logged leaves them out
   const ScratchDir dir("logcap");
   TwinOptions options;
   options.log_dir = dir.path();
