@@ -11,6 +11,7 @@
 
 #include "plant_models/extraction.h"
 #include "twin/json_parts.h"
+#include "twin/json_stream.h"
 #include "twin/labels.h"
 #include "twin/verdict.h"
 
@@ -151,6 +152,75 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
   std::filesystem::rename(tmp, path);
 }
 
+namespace {
+
+// One cycle of results.json (its "cycles" array).
+json CycleJson(const plant::CycleRecord& c) {
+  json jc;
+  jc["cycle"] = c.cycle;
+  jc["complete"] = c.complete;
+  if (c.cut) {
+    const auto& p = c.primary;
+    jc["primary_increment"] = {{"mass_kg", plant::Sum(p.increment_kg)},
+                               {"class_mass_kg", Json(p.increment_kg)},
+                               {"start_s", p.start_s},
+                               {"enter_s", p.enter_s},
+                               {"leave_s", p.leave_s},
+                               {"end_s", p.end_s},
+                               {"direction", p.direction},
+                               {"speed_enter_m_per_s", p.speed_enter_m_per_s},
+                               {"speed_leave_m_per_s", p.speed_leave_m_per_s},
+                               {"constant_speed", p.constant_speed},
+                               {"stalled", p.stalled}};
+  }
+  json incs = json::array();
+  for (const auto& rec : c.increments) {
+    const auto& inc = rec.event;
+    incs.push_back({{"index", inc.index},
+                    {"start_s", inc.enter_s},
+                    {"end_s", inc.leave_s},
+                    {"speed_m_per_s", inc.speed_m_per_s},
+                    {"sample_kg", plant::Sum(inc.sample_kg)},
+                    {"class_sample_kg", Json(inc.sample_kg)},
+                    {"class_fed_kg", Json(inc.fed_kg)},
+                    {"extraction_pct", Json(rec.extraction)},
+                    {"model", rec.model}});
+  }
+  jc["vezin_increments"] = incs;
+  jc["composite"] = {{"sample_kg", plant::Sum(c.sample_kg)},
+                     {"class_sample_kg", Json(c.sample_kg)},
+                     {"extraction_pct", Json(c.extraction)},
+                     {"increments", static_cast<int>(c.increments.size())},
+                     {"passes", c.passes}};
+  auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
+  jc["timeline"] = {{"primary_cut_s", c.cut ? json(c.primary.start_s) : json(nullptr)},
+                    {"vezin_start_s", opt(c.vezin_start_s)},
+                    {"vezin_stop_s", opt(c.vezin_stop_s)},
+                    {"vezin_park_s", opt(c.vezin_park_s)},
+                    {"park_angle_rad", opt(c.park_angle_rad)},
+                    {"pile_head_s", opt(c.pile_head_s)},
+                    {"pile_tail_s", opt(c.pile_tail_s)}};
+  // The lot of this cycle and where it went; in_system is what had not yet reached
+  // the collector or the rejects when the cycle was summarised.
+  plant::PerClass in_system(c.lot_kg.size(), 0.0);
+  for (std::size_t k = 0; k < c.lot_kg.size(); ++k) {
+    in_system[k] = c.lot_kg[k] - (k < c.sample_kg.size() ? c.sample_kg[k] : 0.0) -
+                   (k < c.reject_kg.size() ? c.reject_kg[k] : 0.0);
+  }
+  jc["mass_balance"] = {
+      {"fed_kg", plant::Sum(c.lot_kg)},       {"sample_kg", plant::Sum(c.sample_kg)},
+      {"reject_kg", plant::Sum(c.reject_kg)}, {"in_system_kg", plant::Sum(in_system)},
+      {"lost_kg", plant::Sum(c.lost_kg)},     {"class_fed_kg", Json(c.lot_kg)},
+      {"class_sample_kg", Json(c.sample_kg)}, {"class_reject_kg", Json(c.reject_kg)},
+      {"class_in_system_kg", Json(in_system)}};
+  json checks = json::array();
+  for (const auto& ch : c.checks) checks.push_back(Json(ch));
+  jc["checks"] = checks;
+  return jc;
+}
+
+}  // namespace
+
 void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   json j;
   j["scenario"] = r.scenario;
@@ -181,71 +251,7 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
     if (!rep.log_file.empty()) jr["lcm_log"] = rep.log_file;
     if (!rep.error.empty()) jr["error"] = rep.error;
     jr["composite_extraction_pct"] = Json(rep.composite_pct);
-    json cycles = json::array();
-    for (const auto& c : line.cycles) {
-      json jc;
-      jc["cycle"] = c.cycle;
-      jc["complete"] = c.complete;
-      if (c.cut) {
-        const auto& p = c.primary;
-        jc["primary_increment"] = {{"mass_kg", plant::Sum(p.increment_kg)},
-                                   {"class_mass_kg", Json(p.increment_kg)},
-                                   {"start_s", p.start_s},
-                                   {"enter_s", p.enter_s},
-                                   {"leave_s", p.leave_s},
-                                   {"end_s", p.end_s},
-                                   {"direction", p.direction},
-                                   {"speed_enter_m_per_s", p.speed_enter_m_per_s},
-                                   {"speed_leave_m_per_s", p.speed_leave_m_per_s},
-                                   {"constant_speed", p.constant_speed},
-                                   {"stalled", p.stalled}};
-      }
-      json incs = json::array();
-      for (const auto& rec : c.increments) {
-        const auto& inc = rec.event;
-        incs.push_back({{"index", inc.index},
-                        {"start_s", inc.enter_s},
-                        {"end_s", inc.leave_s},
-                        {"speed_m_per_s", inc.speed_m_per_s},
-                        {"sample_kg", plant::Sum(inc.sample_kg)},
-                        {"class_sample_kg", Json(inc.sample_kg)},
-                        {"class_fed_kg", Json(inc.fed_kg)},
-                        {"extraction_pct", Json(rec.extraction)},
-                        {"model", rec.model}});
-      }
-      jc["vezin_increments"] = incs;
-      jc["composite"] = {{"sample_kg", plant::Sum(c.sample_kg)},
-                         {"class_sample_kg", Json(c.sample_kg)},
-                         {"extraction_pct", Json(c.extraction)},
-                         {"increments", static_cast<int>(c.increments.size())},
-                         {"passes", c.passes}};
-      auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
-      jc["timeline"] = {{"primary_cut_s", c.cut ? json(c.primary.start_s) : json(nullptr)},
-                        {"vezin_start_s", opt(c.vezin_start_s)},
-                        {"vezin_stop_s", opt(c.vezin_stop_s)},
-                        {"vezin_park_s", opt(c.vezin_park_s)},
-                        {"park_angle_rad", opt(c.park_angle_rad)},
-                        {"pile_head_s", opt(c.pile_head_s)},
-                        {"pile_tail_s", opt(c.pile_tail_s)}};
-      // The lot of this cycle and where it went; in_system is what had not yet reached
-      // the collector or the rejects when the cycle was summarised.
-      plant::PerClass in_system(c.lot_kg.size(), 0.0);
-      for (std::size_t k = 0; k < c.lot_kg.size(); ++k) {
-        in_system[k] = c.lot_kg[k] - (k < c.sample_kg.size() ? c.sample_kg[k] : 0.0) -
-                       (k < c.reject_kg.size() ? c.reject_kg[k] : 0.0);
-      }
-      jc["mass_balance"] = {
-          {"fed_kg", plant::Sum(c.lot_kg)},       {"sample_kg", plant::Sum(c.sample_kg)},
-          {"reject_kg", plant::Sum(c.reject_kg)}, {"in_system_kg", plant::Sum(in_system)},
-          {"lost_kg", plant::Sum(c.lost_kg)},     {"class_fed_kg", Json(c.lot_kg)},
-          {"class_sample_kg", Json(c.sample_kg)}, {"class_reject_kg", Json(c.reject_kg)},
-          {"class_in_system_kg", Json(in_system)}};
-      json checks = json::array();
-      for (const auto& ch : c.checks) checks.push_back(Json(ch));
-      jc["checks"] = checks;
-      cycles.push_back(jc);
-    }
-    jr["cycles"] = cycles;
+    jr["cycles"] = nullptr;  // streamed below, one cycle at a time
     const auto& b = line.balance;
     jr["mass_balance"] = {{"fed_kg", plant::Sum(b.fed_kg)},
                           {"mill_feed_kg", plant::Sum(b.mill_feed_kg)},
@@ -270,9 +276,9 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
     json checks = json::array();
     for (const auto& ch : line.timing_checks) checks.push_back(Json(ch));
     jr["timing_checks"] = checks;
-    reps.push_back(jr);
+    reps.push_back(std::move(jr));
   }
-  j["replicates"] = reps;
+  j["replicates"] = nullptr;  // streamed below
   json stats = json::array();
   for (std::size_t k = 0; k < r.class_stats.size(); ++k) {
     json s = Json(r.class_stats[k].stats);
@@ -283,11 +289,28 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   json rules = json::array();
   for (const auto& ch : r.rules) rules.push_back(Json(ch));
   j["rules"] = rules;
-  WriteFileAtomically(path, j.dump(1) + "\n");
+  // Written a replicate's header and a cycle at a time: the whole document as one tree
+  // took ~65 kB per cycle (docs/performance.md); these bytes are the same as j.dump(1)'s.
+  AtomicFile file(path);
+  WriteObjectStreaming(
+      file.stream(), j, "replicates", reps.size(),
+      [&](std::ostream& out, std::size_t i, int depth) {
+        const auto& cycles = r.replicates[i].line.cycles;
+        WriteObjectStreaming(
+            out, reps[i], "cycles", cycles.size(),
+            [&cycles](std::ostream& o, std::size_t k, int d) {
+              WriteJsonAt(o, CycleJson(cycles[k]), d);
+            },
+            depth);
+      },
+      0);
+  file.stream() << "\n";
+  file.Commit();
 }
 
 void WriteIncrementsCsv(const RunResults& r, const std::filesystem::path& path) {
-  std::ostringstream os;
+  AtomicFile file(path);
+  std::ostream& os = file.stream();
   os << "replicate,cycle,increment,start_s,end_s,speed_m_per_s,sample_kg";
   // Columns per class carry the class label people read everywhere (docs/outputs.md).
   for (const double d : r.class_sizes_mm) os << ",sample_kg " << ClassLabel(d);
@@ -310,7 +333,7 @@ void WriteIncrementsCsv(const RunResults& r, const std::filesystem::path& path) 
       }
     }
   }
-  WriteFileAtomically(path, os.str());
+  file.Commit();
 }
 
 RunResults ReadResultsJson(const std::filesystem::path& path) {

@@ -1,0 +1,46 @@
+#pragma once
+
+// Writes a JSON document piece by piece, byte for byte as nlohmann::json::dump(1) would
+// write it whole: results.json of a long run holds every cycle, and building it as one
+// tree took ~65 kB of memory per cycle (docs/performance.md). Each piece is a tree of
+// one cycle at most.
+
+#include <cstddef>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace sampleline::twin {
+
+/// Writes `value` as dump(1) does when it sits at nesting depth `depth`.
+void WriteJsonAt(std::ostream& out, const nlohmann::json& value, int depth);
+
+/// Writes the object `object` at depth `depth`, except that the member `streamed_key`
+/// (present in `object`, any value: it fixes the member's place in key order) is an
+/// array of `count` elements, element i written by `element(out, i, depth of element)`.
+void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
+                          const std::string& streamed_key, std::size_t count,
+                          const std::function<void(std::ostream&, std::size_t, int)>& element,
+                          int depth);
+
+/// A file written through a temporary and renamed into place when committed (a killed
+/// run never leaves a half-written file that a resumed sweep would take as finished).
+class AtomicFile {
+ public:
+  /// @throws std::runtime_error when the temporary cannot be created.
+  explicit AtomicFile(std::filesystem::path path);
+  ~AtomicFile();  // removes the temporary unless committed
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  std::ostream& stream() { return out_; }
+  /// Flushes and renames into place. @throws std::runtime_error on a write failure.
+  void Commit();
+
+ private:
+  std::filesystem::path path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
+
+}  // namespace sampleline::twin
