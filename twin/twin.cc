@@ -136,6 +136,7 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
 
     plant::ReplicateHooks hooks;
+    hooks.probe = options.probe;
     CycleProgress progress(options.on_cycle, i, config.cycles);
     if (options.on_cycle) hooks.observers.push_back(&progress);
     std::optional<EventCap> event_cap;

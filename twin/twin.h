@@ -11,6 +11,7 @@
 #include <string>
 
 #include "plant_models/cutter_pass.h"
+#include "plant_models/line.h"
 #include "scenarios/scenario.h"
 #include "twin/results.h"
 
@@ -38,6 +39,9 @@ struct TwinOptions {
   /// keeps what it recorded and says why (twin/run_budget.h; checked before the run too).
   double max_events = 0.0;
   double max_log_bytes = 0.0;
+  /// Called after every kernel event with the line (the soak's mass balance checks);
+  /// must outlive the run. Null: none.
+  plant::LineProbe* probe = nullptr;
 };
 
 /// Called after each replicate (index, replicates, its record).

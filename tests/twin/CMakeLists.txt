@@ -52,3 +52,12 @@ if(TARGET messaging_bus_driver)
     SAMPLELINE_BUS_DRIVER="$<TARGET_FILE:messaging_bus_driver>"
     SAMPLELINE_NETNS_SCRIPT="${PROJECT_SOURCE_DIR}/tests/messaging/netns_bus_test.sh")
 endif()
+
+# The soak of issue 16 (tests/twin/soak.cc): a month is a bench command
+# (build/tests/twin/sampleline_soak --cycles 4320 --flat); one day of plant time runs in CI.
+add_executable(sampleline_soak soak.cc)
+target_link_libraries(sampleline_soak PRIVATE sampleline_twin)
+sampleline_warnings(sampleline_soak)
+add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 64
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
