@@ -127,9 +127,17 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
   Invariant(result.sample_kg.size() == classes_ && result.fed_kg.size() == classes_,
             "pass model '" + model + "' returned the wrong number of classes");
   const double model_fed = Sum(result.fed_kg);
-  Invariant(std::abs(model_fed - fed_total) <= 1e-9 * fed_total + 1e-15,
-            "pass model '" + model + "' reports " + std::to_string(model_fed) +
-                " kg fed, the stream carried " + std::to_string(fed_total) + " kg");
+  // The stream reaches the pass model with its segment times as seconds in doubles; at
+  // t seconds each is off by up to half an ulp of t, so a model integrating flow x
+  // duration differs from the feed's exact microsecond sums by up to flow x ulp(t) per
+  // segment: 5e-10 s at a month (2.6e6 s), 1e-8 of a 0.01 s segment's mass.
+  double stream_flow = 0.0;
+  for (const auto& seg : request.stream.segments) stream_flow += Sum(seg.flow_kg_per_s);
+  const double time_ulp_s = std::nextafter(t_end, 2.0 * t_end + 1.0) - t_end;
+  Invariant(
+      std::abs(model_fed - fed_total) <= 1e-9 * fed_total + 1e-15 + 4.0 * time_ulp_s * stream_flow,
+      "pass model '" + model + "' reports " + std::to_string(model_fed) +
+          " kg fed, the stream carried " + std::to_string(fed_total) + " kg");
   PerClass retained = Zeros(classes_);
   if (result.resting_kg.size() == classes_) plant::AddTo(retained, result.resting_kg);
   if (result.in_flight_kg.size() == classes_) plant::AddTo(retained, result.in_flight_kg);

@@ -50,6 +50,31 @@ void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
   out << "\n" << std::string(static_cast<std::size_t>(depth), ' ') << "}";
 }
 
+void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object,
+                                 const std::string& streamed_key, std::size_t count,
+                                 const std::function<void(std::ostream&, std::size_t)>& element,
+                                 const std::function<std::string(std::string)>& filter) {
+  auto put = [&](std::string text) { out << (filter ? filter(std::move(text)) : text); };
+  out << "{";
+  bool first = true;
+  for (const auto& [key, value] : object.items()) {
+    if (!first) out << ",";
+    first = false;
+    put(nlohmann::json(key).dump() + ":");
+    if (key != streamed_key) {
+      put(value.dump());
+      continue;
+    }
+    out << "[";
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) out << ",";
+      element(out, i);
+    }
+    out << "]";
+  }
+  out << "}";
+}
+
 AtomicFile::AtomicFile(std::filesystem::path path)
     : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);

@@ -24,6 +24,13 @@ void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
                           const std::function<void(std::ostream&, std::size_t, int)>& element,
                           int depth);
 
+/// The same, compact (as dump() writes): no indentation, no spaces. Every piece of text
+/// goes through `filter` (identity when empty), e.g. to escape it for a script tag.
+void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object,
+                                 const std::string& streamed_key, std::size_t count,
+                                 const std::function<void(std::ostream&, std::size_t)>& element,
+                                 const std::function<std::string(std::string)>& filter = {});
+
 /// A file written through a temporary and renamed into place when committed (a killed
 /// run never leaves a half-written file that a resumed sweep would take as finished).
 class AtomicFile {

@@ -6,6 +6,7 @@
 
 #include "plant_models/extraction.h"
 #include "twin/json_parts.h"
+#include "twin/json_stream.h"
 #include "twin/labels.h"
 #include "twin/verdict.h"
 
@@ -114,9 +115,7 @@ json RunJson(const RunResults& r) {
     jr["seed"] = std::to_string(rep.seed);
     jr["composite"] = ExtractionJson(rep.composite_pct);
     jr["error"] = rep.error;
-    json cycles = json::array();
-    for (const auto& c : rep.line.cycles) cycles.push_back(CycleJson(c));
-    jr["cycles"] = cycles;
+    jr["cycles"] = nullptr;  // streamed by WriteReport, a cycle at a time
     jr["timing"] = ChecksJson(rep.line.timing_checks);
     json alarms = json::array();
     for (const auto& a : rep.line.alarms) {
@@ -132,24 +131,42 @@ json RunJson(const RunResults& r) {
   return j;
 }
 
-std::string Fill(std::string page, const std::string& title, const json& data) {
+// "</" inside a script tag would end it early; JSON allows "<\/".
+std::string ScriptSafe(std::string text) {
+  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+// The page around its data: the template with the title and Chart.js filled in, split
+// where the data goes (%DATA% comes before %CHARTJS% in report_page.html).
+struct PageParts {
+  std::string before, after;
+};
+PageParts Page(const std::string& title) {
+  std::string page = kReportPage;
   auto replace = [&page](const std::string& key, const std::string& value) {
     const auto at = page.find(key);
     if (at != std::string::npos) page.replace(at, key.size(), value);
   };
-  // "</" inside a script tag would end it early; JSON allows "<\/".
-  std::string text = data.dump();
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
   std::string safe_title;
   for (const char c : title)
     safe_title += c == '<'   ? std::string("&lt;")
                   : c == '&' ? std::string("&amp;")
                              : std::string(1, c);
   replace("%TITLE%", safe_title);
-  replace("%DATA%", text);
-  replace("%CHARTJS%", kChartJs);
-  return page;
+  const std::size_t at = page.find("%DATA%");
+  PageParts parts;
+  parts.before = page.substr(0, at);
+  parts.after = at == std::string::npos ? "" : page.substr(at + 6);
+  const std::size_t js = parts.after.find("%CHARTJS%");
+  if (js != std::string::npos) parts.after.replace(js, 9, kChartJs);
+  return parts;
+}
+
+std::string Fill(const std::string& title, const json& data) {
+  const PageParts page = Page(title);
+  return page.before + ScriptSafe(data.dump()) + page.after;
 }
 
 // "Vezin cutter aperture at the stream (mm)" for "vezin.aperture_mm": the schema's
@@ -169,7 +186,27 @@ std::string AxisTitle(const std::string& key) {
 void WriteReport(const RunResults& results, const std::filesystem::path& path) {
   json data = RunJson(results);
   data["kind"] = "run";
-  WriteFileAtomically(path, Fill(kReportPage, results.scenario, data));
+  // A replicate and a cycle at a time, as results.json: the whole data as one tree was
+  // the largest part of a long run's memory (docs/performance.md).
+  json reps = std::move(data["replicates"]);
+  data["replicates"] = nullptr;
+  const PageParts page = Page(results.scenario);
+  AtomicFile file(path);
+  file.stream() << page.before;
+  WriteCompactObjectStreaming(
+      file.stream(), data, "replicates", reps.size(),
+      [&](std::ostream& out, std::size_t i) {
+        const auto& cycles = results.replicates[i].line.cycles;
+        WriteCompactObjectStreaming(
+            out, reps[i], "cycles", cycles.size(),
+            [&cycles](std::ostream& o, std::size_t k) {
+              o << ScriptSafe(CycleJson(cycles[k]).dump());
+            },
+            ScriptSafe);
+      },
+      ScriptSafe);
+  file.stream() << page.after;
+  file.Commit();
 }
 
 void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,
@@ -192,7 +229,7 @@ void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResult
                  {"rules", ChecksJson(p.rules)}});
   }
   data["points"] = a;
-  WriteFileAtomically(path, Fill(kReportPage, sweep_name, data));
+  WriteFileAtomically(path, Fill(sweep_name, data));
 }
 
 }  // namespace sampleline::twin
