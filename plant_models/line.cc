@@ -259,6 +259,23 @@ LineResults SamplingLine::Results() const {
   return r;
 }
 
+LineResults SamplingLine::TakeResults() {
+  Impl& m = *impl_;
+  LineResults r;
+  r.config_name = m.config.name;
+  r.pass_model = m.pass_model.name();
+  r.seed = m.config.seed;
+  r.balance = m.Balance();
+  r.alarms = m.book.alarms();
+  r.rule_checks = CheckSamplingRules(m.config);
+  std::vector<CycleTimeline> timelines;
+  for (const auto& c : m.book.records()) timelines.push_back(c.Timeline());
+  r.timing_checks = CheckTiming(timelines, m.book.timing());
+  r.cycles.reserve(static_cast<std::size_t>(m.book.size()));
+  for (int k = 0; k < m.book.size(); ++k) r.cycles.push_back(std::move(m.book.at(k)));
+  return r;
+}
+
 // ---- Running a replicate -----------------------------------------------------------------
 
 namespace {
@@ -300,7 +317,7 @@ ReplicateRun RunReplicate(const LineConfig& config, CutterPassModel& pass_model,
     stats.end_time = sim.now();
   }
   line.Finish();
-  run.results = line.Results();
+  run.results = line.TakeResults();
   run.results.stats = stats;
   return run;
 }

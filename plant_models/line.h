@@ -86,6 +86,9 @@ class SamplingLine {
   const std::vector<CycleRecord>& cycles() const;
   const std::vector<AlarmEvent>& alarms() const;
   LineResults Results() const;
+  /// Results(), moving the cycle records out of the line instead of copying them (a
+  /// long run's largest holding, docs/performance.md): the line has no records after.
+  LineResults TakeResults();
 
  private:
   struct Impl;
