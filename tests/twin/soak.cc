@@ -132,12 +132,14 @@ int Main(int argc, char** argv) {
   const int day =
       std::max(1, static_cast<int>(std::lround(86400.0 / sc.line.primary.cut_interval_s)));
   const int week = 7 * day;
+  // Growth is measured from the first day (or the first quarter of a shorter run).
+  const int settled = std::min(day, std::max(1, cycles / 4));
   double rss_day = 0.0, rss_week = 0.0;
   int summarised = 0;
   options.on_cycle = [&](int, int cycle, int of) {
     probe.due = true;
     ++summarised;
-    if (cycle + 1 == day) rss_day = ResidentMb();
+    if (cycle + 1 == settled) rss_day = ResidentMb();
     if (cycle + 1 == week) rss_week = ResidentMb();
     if ((cycle + 1) % std::max(1, of / 10) == 0) {
       std::fprintf(stderr, "  cycle %d/%d: resident %.1f MB\n", cycle + 1, of, ResidentMb());
@@ -199,11 +201,12 @@ int Main(int argc, char** argv) {
   std::printf("  %d cycles (%.1f days of plant time) in %.1f s wall; outputs %.1f MB\n", cycles,
               cycles * sc.line.primary.cut_interval_s / 86400.0, run_s,
               static_cast<double>(bytes) / 1e6);
-  std::printf("  resident: %.1f MB after a day, %.1f MB after a week, %.1f MB at the end\n",
-              rss_day, rss_week, rss_end);
-  if (max_growth_kb >= 0.0 && cycles > day) {
-    const double per_cycle_kb = (rss_end - rss_day) * 1e3 / (cycles - day);
-    check(per_cycle_kb <= max_growth_kb, "memory growth past the first day " + Sci(per_cycle_kb) +
+  std::printf("  resident: %.1f MB after %d cycles, %.1f MB after a week, %.1f MB at the end\n",
+              rss_day, settled, rss_week, rss_end);
+  if (max_growth_kb >= 0.0) {
+    const double per_cycle_kb = (rss_end - rss_day) * 1e3 / (cycles - settled);
+    check(per_cycle_kb <= max_growth_kb, "memory growth past cycle " + std::to_string(settled) +
+                                             " " + Sci(per_cycle_kb) +
                                              " kB per cycle (<= " + Sci(max_growth_kb) + ")");
   }
   if (flat && rss_week > 0.0) {
