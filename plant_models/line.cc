@@ -244,35 +244,31 @@ void SamplingLine::Finish() {
 }
 
 LineResults SamplingLine::Results() const {
+  LineResults r = TakeResultsExceptCycles();
+  r.cycles = impl_->book.records();
+  return r;
+}
+
+LineResults SamplingLine::TakeResults() {
+  LineResults r = TakeResultsExceptCycles();
+  CycleBook& book = impl_->book;
+  r.cycles.reserve(static_cast<std::size_t>(book.size()));
+  for (int k = 0; k < book.size(); ++k) r.cycles.push_back(std::move(book.at(k)));
+  return r;
+}
+
+LineResults SamplingLine::TakeResultsExceptCycles() const {
   const Impl& m = *impl_;
   LineResults r;
   r.config_name = m.config.name;
   r.pass_model = m.pass_model.name();
   r.seed = m.config.seed;
-  r.cycles = m.book.records();
   r.balance = m.Balance();
   r.alarms = m.book.alarms();
   r.rule_checks = CheckSamplingRules(m.config);
   std::vector<CycleTimeline> timelines;
   for (const auto& c : m.book.records()) timelines.push_back(c.Timeline());
   r.timing_checks = CheckTiming(timelines, m.book.timing());
-  return r;
-}
-
-LineResults SamplingLine::TakeResults() {
-  Impl& m = *impl_;
-  LineResults r;
-  r.config_name = m.config.name;
-  r.pass_model = m.pass_model.name();
-  r.seed = m.config.seed;
-  r.balance = m.Balance();
-  r.alarms = m.book.alarms();
-  r.rule_checks = CheckSamplingRules(m.config);
-  std::vector<CycleTimeline> timelines;
-  for (const auto& c : m.book.records()) timelines.push_back(c.Timeline());
-  r.timing_checks = CheckTiming(timelines, m.book.timing());
-  r.cycles.reserve(static_cast<std::size_t>(m.book.size()));
-  for (int k = 0; k < m.book.size(); ++k) r.cycles.push_back(std::move(m.book.at(k)));
   return r;
 }
 

@@ -92,6 +92,8 @@ class SamplingLine {
 
  private:
   struct Impl;
+  /// Everything of Results() but the cycle records.
+  LineResults TakeResultsExceptCycles() const;
   std::unique_ptr<Impl> impl_;
 };
 
