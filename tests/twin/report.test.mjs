@@ -172,6 +172,34 @@ test('report of a failing run: why it failed first, alarms with times, any repli
   copyFileSync(shot, join(imgDir, 'report_failing.png'));
 });
 
+// A long run (more than 200 replicate-cycles, docs/outputs.md "Long runs"): the cycle
+// table becomes the distribution over the cycles, each figure from results.json.
+test('report of a long run: the cycles as a distribution, the odd ones listed', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'sampleline-report-long-'));
+  spawnSync(bin, ['run', 'scenarios/cds_original.yaml', '--pass-model', 'geometric', '--replicates', '2',
+                  '--cycles', '101', '--set', 'feed.rate_fluctuation_pct=10', '--out', dir], { stdio: 'ignore', cwd: src });
+  const results = JSON.parse(readFileSync(join(dir, 'cds_original/results.json')));
+  const cycles = results.replicates.flatMap(r => r.cycles);
+  assert.equal(cycles.length, 202);
+  const { result, errors } = await withReport(join(dir, 'cds_original/report.html'), null, async page => {
+    const rows = await tableRows(page, 'mass-summary');
+    assert.deepEqual(rows[0], ['per cycle', 'min', '5 %', 'median', 'mean', '95 %', 'max']);
+    assert.equal(rows.length, 1 + 4);
+    // Increments per cycle: min, median (the element at floor(n / 2) of the sorted list) and max.
+    const n = cycles.map(c => c.vezin_increments.length).sort((a, b) => a - b);
+    assert.deepEqual([rows[1][1], rows[1][3], rows[1][6]], [n[0], n[101], n[201]].map(String));
+    const kg = cycles.map(c => c.composite.sample_kg);
+    assert.equal(rows[2][4], (sum(kg) / kg.length).toFixed(3));
+    // Only the cycles that failed a timing check or were cut short are listed.
+    const odd = results.replicates.flatMap(r => r.cycles.filter(c => !c.complete ||
+      r.timing_checks.some(t => t.cycle === c.cycle && t.verdict === 'fail')));
+    assert.equal((await tableRows(page, 'mass-table')).length, odd.length ? 1 + odd.length : 0);
+    return true;
+  });
+  assert.deepEqual(errors, []);
+  assert.ok(result);
+});
+
 test('a sweep report puts the swept parameter on a numeric axis with its name and unit', async () => {
   const dir = mkdtempSync(join(tmpdir(), 'sampleline-sweep-report-'));
   execFileSync(bin, ['sweep', join(src, 'scenarios/study/ci_small.yaml'), '--out', dir, '--pass-model', 'geometric'], { stdio: 'ignore' });
