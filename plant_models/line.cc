@@ -244,12 +244,25 @@ void SamplingLine::Finish() {
 }
 
 LineResults SamplingLine::Results() const {
+  LineResults r = TakeResultsExceptCycles();
+  r.cycles = impl_->book.records();
+  return r;
+}
+
+LineResults SamplingLine::TakeResults() {
+  LineResults r = TakeResultsExceptCycles();
+  CycleBook& book = impl_->book;
+  r.cycles.reserve(static_cast<std::size_t>(book.size()));
+  for (int k = 0; k < book.size(); ++k) r.cycles.push_back(std::move(book.at(k)));
+  return r;
+}
+
+LineResults SamplingLine::TakeResultsExceptCycles() const {
   const Impl& m = *impl_;
   LineResults r;
   r.config_name = m.config.name;
   r.pass_model = m.pass_model.name();
   r.seed = m.config.seed;
-  r.cycles = m.book.records();
   r.balance = m.Balance();
   r.alarms = m.book.alarms();
   r.rule_checks = CheckSamplingRules(m.config);
@@ -300,7 +313,7 @@ ReplicateRun RunReplicate(const LineConfig& config, CutterPassModel& pass_model,
     stats.end_time = sim.now();
   }
   line.Finish();
-  run.results = line.Results();
+  run.results = line.TakeResults();
   run.results.stats = stats;
   return run;
 }
