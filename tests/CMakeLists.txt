@@ -37,3 +37,7 @@ foreach(dir kernel plant_models dem messaging scenarios twin web)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The LIGGGHTS reference engine lives in dem/liggghts/ (issue 13).
+if("dem" IN_LIST SAMPLELINE_COMPONENTS)
+  add_subdirectory(liggghts)
+endif()

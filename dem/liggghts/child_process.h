@@ -1,0 +1,36 @@
+#pragma once
+
+// Runs another program (LIGGGHTS, mpirun) as a child process with its output in a log file:
+// LIGGGHTS ends its whole process on an input error, so it never runs inside ours.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sampleline::dem::liggghts {
+
+struct ChildOptions {
+  std::vector<std::string> argv;  // argv[0] is looked up on PATH
+  std::filesystem::path cwd;
+  std::filesystem::path log_file;  // stdout and stderr, appended
+  /// Set in the child's environment (NAME=VALUE), after dropping every variable whose name
+  /// starts with one of `drop_prefixes` (an MPI rank's own Open MPI variables must not leak
+  /// into a job it starts).
+  std::vector<std::string> set_env;
+  std::vector<std::string> drop_prefixes;
+  double max_wall_s = 3600.0;  // then the child's process group is killed
+};
+
+struct ChildOutcome {
+  int exit_code = -1;  // when it exited
+  int signal = 0;      // when a signal ended it
+  bool timed_out = false;
+  double wall_s = 0.0;
+  bool ok() const { return exit_code == 0 && signal == 0 && !timed_out; }
+  std::string Describe() const;
+};
+
+/// @throws std::runtime_error if the program cannot be started at all.
+ChildOutcome RunChild(const ChildOptions& options);
+
+}  // namespace sampleline::dem::liggghts

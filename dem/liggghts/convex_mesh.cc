@@ -1,0 +1,132 @@
+#include "dem/liggghts/convex_mesh.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <stdexcept>
+
+namespace sampleline::dem::liggghts {
+namespace {
+
+Point3 Sub(const Point3& a, const Point3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+double Dot(const Point3& a, const Point3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+Point3 Cross(const Point3& a, const Point3& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double Norm(const Point3& a) { return std::sqrt(Dot(a, a)); }
+
+struct Plane {
+  Point3 n;  // unit, outward
+  double d;  // n . x = d on the plane
+};
+
+}  // namespace
+
+std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
+  // Distinct points only: the lips' corner lists repeat none, but a degenerate bevel could.
+  double scale = 0.0;
+  for (const auto& p : input)
+    scale = std::max({scale, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
+  const double tol = 1e-9 * std::max(scale, 1e-3);
+  std::vector<Point3> pts;
+  for (const auto& p : input) {
+    const bool seen = std::any_of(pts.begin(), pts.end(),
+                                  [&](const Point3& q) { return Norm(Sub(p, q)) <= tol; });
+    if (!seen) pts.push_back(p);
+  }
+  if (pts.size() < 4) {
+    throw std::invalid_argument("convex mesh: needs at least 4 distinct points, got " +
+                                std::to_string(pts.size()));
+  }
+  // A face of the hull is a plane through three points with every point on its inner side
+  // (the lips have a dozen corners, so trying every triple is cheap and exact).
+  std::vector<Plane> planes;
+  const std::size_t n = pts.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 1; j < n; ++j) {
+      for (std::size_t k = j + 1; k < n; ++k) {
+        Point3 normal = Cross(Sub(pts[j], pts[i]), Sub(pts[k], pts[i]));
+        const double len = Norm(normal);
+        if (len <= 1e-12 * std::max(scale * scale, 1e-6)) continue;  // collinear
+        for (double& c : normal) c /= len;
+        double above = 0.0, below = 0.0;
+        for (const auto& p : pts) {
+          const double s = Dot(normal, Sub(p, pts[i]));
+          above = std::max(above, s);
+          below = std::min(below, s);
+        }
+        if (above > tol && below < -tol) continue;  // points on both sides: not a face
+        if (above > tol) {
+          for (double& c : normal) c = -c;
+        }
+        const double d = Dot(normal, pts[i]);
+        const bool known = std::any_of(planes.begin(), planes.end(), [&](const Plane& q) {
+          return Norm(Sub(q.n, normal)) < 1e-9 && std::fabs(q.d - d) <= tol;
+        });
+        if (!known) planes.push_back({normal, d});
+      }
+    }
+  }
+  if (planes.size() < 4) throw std::invalid_argument("convex mesh: the points are coplanar");
+  std::vector<Triangle> out;
+  for (const Plane& pl : planes) {
+    std::vector<Point3> face;
+    for (const auto& p : pts) {
+      if (std::fabs(Dot(pl.n, p) - pl.d) <= tol) face.push_back(p);
+    }
+    if (face.size() < 3) continue;  // cannot happen for a plane through three hull points
+    Point3 c{0.0, 0.0, 0.0};
+    for (const auto& p : face) {
+      for (int a = 0; a < 3; ++a) c[a] += p[a] / static_cast<double>(face.size());
+    }
+    // In-plane axes; sort the face's corners counter-clockwise about the outward normal.
+    const Point3 u0 = Sub(face.front(), c);
+    const Point3 u = [&] {
+      Point3 r = u0;
+      const double l = Norm(r);
+      for (double& x : r) x /= l;
+      return r;
+    }();
+    const Point3 w = Cross(pl.n, u);
+    std::sort(face.begin(), face.end(), [&](const Point3& a, const Point3& b) {
+      const Point3 da = Sub(a, c);
+      const Point3 db = Sub(b, c);
+      return std::atan2(Dot(da, w), Dot(da, u)) < std::atan2(Dot(db, w), Dot(db, u));
+    });
+    for (std::size_t m = 1; m + 1 < face.size(); ++m) {
+      out.push_back({{face[0], face[m], face[m + 1]}, pl.n});
+    }
+  }
+  return out;
+}
+
+double SurfaceArea(const std::vector<Triangle>& surface) {
+  double a = 0.0;
+  for (const auto& t : surface) a += 0.5 * Norm(Cross(Sub(t.v[1], t.v[0]), Sub(t.v[2], t.v[0])));
+  return a;
+}
+
+double EnclosedVolume(const std::vector<Triangle>& surface) {
+  double v = 0.0;
+  for (const auto& t : surface) v += Dot(t.v[0], Cross(t.v[1], t.v[2])) / 6.0;
+  return v;
+}
+
+void WriteAsciiStl(const std::vector<Triangle>& surface, const std::string& name,
+                   const std::filesystem::path& file) {
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(file.c_str(), "w"),
+                                                          &std::fclose);
+  if (!f) throw std::runtime_error("cannot write mesh " + file.string());
+  std::fprintf(f.get(), "solid %s\n", name.c_str());
+  for (const auto& t : surface) {
+    std::fprintf(f.get(), "facet normal %.9g %.9g %.9g\nouter loop\n", t.normal[0], t.normal[1],
+                 t.normal[2]);
+    for (const auto& p : t.v) std::fprintf(f.get(), "vertex %.9g %.9g %.9g\n", p[0], p[1], p[2]);
+    std::fprintf(f.get(), "endloop\nendfacet\n");
+  }
+  std::fprintf(f.get(), "endsolid %s\n", name.c_str());
+  if (std::ferror(f.get())) throw std::runtime_error("cannot write mesh " + file.string());
+}
+
+}  // namespace sampleline::dem::liggghts

@@ -1,0 +1,81 @@
+#pragma once
+
+// The LIGGGHTS reference engine behind plant::CutterPassModel (issue 13, docs/dem.md,
+// "LIGGGHTS"). The same pass as BulletPassModel (bullet_pass_model.h), in the same order:
+//   1. material still in flight after this cutter's previous pass goes to reject;
+//   2. the stream over the window becomes the same particles (stream_generator.h, the same
+//      seed and random streams), entering as in the Bullet stage (entry_plan.h);
+//   3. particles resting on the lips after earlier passes are put back on the lips;
+//   4. LIGGGHTS runs the pass as its own process (pass_script.h: the lips are STL meshes of
+//      CutterModel's corner points moving with the plant's motion samples; the study's
+//      Hertz-Mindlin model, contact_mapping.h);
+//   5. its dump is read back (bounds-checked) and every particle classified with the Bullet
+//      stage's classifier: the first time its centre is seen below the lip bottom, traced
+//      back along its free fall to the lip bottom, CutterModel::InThroat at the cutter's
+//      pose then says sample, anything else reject; a particle that left the domain is
+//      reject; one above the lip bottom at the end is resting if it has been slower than the
+//      rest speed relative to the cutter for the rest duration, else in flight.
+// Invariant, per class, checked every pass (always on): fed + held before = sample + reject
+// + held after, in particles and in mass (held: resting + in flight + the stream's
+// remainder).
+
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "dem/liggghts/entry_plan.h"
+#include "dem/liggghts/liggghts_config.h"
+#include "plant_models/cutter_pass.h"
+
+namespace sampleline::dem::liggghts {
+
+/// What one pass cost (compare-pass and the benchmark read it).
+struct LiggghtsPassCost {
+  std::int64_t particles = 0;  // created in LIGGGHTS (stream + held)
+  std::int64_t steps = 0;
+  std::int64_t particle_steps = 0;  // sum over slices of the particles in the domain
+  std::int64_t redraws = 0;
+  double time_step_s = 0.0;
+  double simulated_s = 0.0;
+  double wall_s = 0.0;  // of the LIGGGHTS process
+  std::filesystem::path dir;
+};
+
+class LiggghtsPassModel : public plant::CutterPassModel {
+ public:
+  /// @throws std::invalid_argument on a bad configuration.
+  explicit LiggghtsPassModel(LiggghtsConfig config);
+  ~LiggghtsPassModel() override;
+  LiggghtsPassModel(const LiggghtsPassModel&) = delete;
+  LiggghtsPassModel& operator=(const LiggghtsPassModel&) = delete;
+
+  std::string name() const override { return "liggghts"; }
+  /// @throws std::invalid_argument on a bad request, std::runtime_error when LIGGGHTS
+  ///         fails (naming the pass and its log) or its output is malformed.
+  plant::CutterPassResult Pass(const plant::CutterPassRequest& request) override;
+
+  const LiggghtsConfig& config() const { return config_; }
+  const LiggghtsPassCost& last_cost() const { return cost_; }
+  const std::vector<HeldParticle>& resting(plant::CutterKind kind) const;
+
+ private:
+  struct CutterState {
+    std::vector<HeldParticle> resting;
+    std::vector<std::int64_t> in_flight_count;
+    plant::PerClass remainder_kg;
+    plant::PerClass unit_kg;
+  };
+
+  std::filesystem::path PassDir(const plant::CutterPassRequest& request) const;
+
+  LiggghtsConfig config_;
+  std::filesystem::path work_root_;
+  bool own_work_root_ = false;  // a temporary folder we made (removed if empty at the end)
+  std::map<plant::CutterKind, CutterState> states_;
+  std::int64_t next_id_ = 0;
+  LiggghtsPassCost cost_;
+};
+
+}  // namespace sampleline::dem::liggghts

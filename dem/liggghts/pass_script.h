@@ -1,0 +1,58 @@
+#pragma once
+
+// The LIGGGHTS input script of one cutter pass (docs/dem.md, "LIGGGHTS: one pass").
+//
+// The pass runs as a sequence of slices of `steps_per_slice` steps. Before slice k: the
+// cutter's speed for the slice is set (its mean over the slice, so the meshes' pose matches
+// the plant's motion samples at every slice boundary); the particles that enter during the
+// slice are created at the slice's start where their free fall puts them then (so they
+// reach the entry plane at their own times, exactly); then `run`. The dump writes every
+// particle at every slice boundary. From slice `first_settle` on the script stops early
+// once no particle above the lip bottom has moved faster than the rest speed (relative to
+// the cutter) for `rest_slices` slices. The last line prints kEndMarker.
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dem/liggghts/contact_mapping.h"
+#include "dem/liggghts/convex_mesh.h"
+
+namespace sampleline::dem::liggghts {
+
+inline constexpr const char* kEndMarker = "SAMPLELINE_PASS_END";
+
+struct ScriptParticle {
+  std::int64_t pid = 0;  // 1-based, written to the dump as f_pid
+  int type = 0;          // class index + 1
+  double diameter_m = 0.0;
+  Point3 x{};
+  Point3 v{};
+};
+
+struct ScriptSlice {
+  double cutter_rate = 0.0;  // rotary: rad/s about +z; linear: m/s along +x
+  std::vector<ScriptParticle> enter;
+};
+
+struct PassScript {
+  bool rotary = true;
+  PairTable table;
+  double density_kg_per_m3 = 0.0;
+  double time_step_s = 0.0;
+  int steps_per_slice = 1;
+  std::array<double, 6> box{};          // xlo xhi ylo yhi zlo zhi (m)
+  std::vector<std::string> mesh_files;  // relative to the pass folder
+  std::vector<ScriptSlice> slices;
+  int first_settle = 0;
+  int rest_slices = 1;
+  double rest_speed_m_per_s = 0.0;
+  double lip_bottom_z_m = 0.0;  // particles below it are falling to the chute or the reject
+  std::string dump_file = "pass.dump";
+};
+
+/// The script text. @throws std::invalid_argument on an inconsistent description.
+std::string PassScriptText(const PassScript& script);
+
+}  // namespace sampleline::dem::liggghts

@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <numeric>
+
+#include "dem/liggghts/liggghts_pass_model.h"
+#include "tests/dem/pass_fixtures.h"
+
+namespace sampleline::dem::liggghts {
+namespace {
+
+std::filesystem::path FreshDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sampleline_liggghts_test_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+double Sum(const plant::PerClass& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
+
+LiggghtsConfig TestConfig(const std::string& name) {
+  LiggghtsConfig c;
+  c.work_dir = FreshDir(name).string();
+  c.keep_files = true;
+  c.max_wall_s = 120.0;
+  return c;
+}
+
+// A vezin pass at 45 cm/s across a 40 mm stream with a 60 mm aperture (pass_fixtures.h):
+// about 550 particles, mostly 2.5 mm fines.
+TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
+  LiggghtsPassModel model(TestConfig("pass"));
+  const plant::CutterPassRequest request = testing::MakePass({});
+  const plant::CutterPassResult r = model.Pass(request);
+  EXPECT_EQ(r.model, "liggghts");
+  const LiggghtsPassCost& cost = model.last_cost();
+  EXPECT_GT(cost.particles, 300);
+  EXPECT_GT(cost.particle_steps, cost.particles);
+  // Mass: everything fed is in the sample, the reject, on the lips or in flight (the
+  // model throws otherwise; here the totals, as the plant's balance sees them).
+  const double fed = Sum(r.fed_kg);
+  const double out = Sum(r.sample_kg) + Sum(r.reject_kg) + Sum(r.resting_kg) + Sum(r.in_flight_kg);
+  EXPECT_NEAR(out, fed, 1e-12);
+  // An ideal cutter crossing the stream at constant speed takes the aperture's share of
+  // what falls during the window: A / (A + W) = 60 / (60 + 40) = 0.6. Bounces off the knife
+  // edges and material held on the blade tops move it by some per cent, not tens.
+  const double share = Sum(r.sample_kg) / fed;
+  EXPECT_NEAR(share, 0.6, 0.1) << "sample " << Sum(r.sample_kg) << " kg of " << fed << " kg";
+  // Its log and files are kept on request, beside each other.
+  EXPECT_TRUE(std::filesystem::exists(cost.dir / "liggghts.log"));
+  EXPECT_TRUE(std::filesystem::exists(cost.dir / "lip0.stl"));
+}
+
+TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
+  LiggghtsConfig c = TestConfig("fail");
+  // A stand-in for LIGGGHTS that fails the way it does: an ERROR line, then exit 1.
+  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
+  {
+    std::ofstream f(fake);
+    f << "#!/bin/sh\necho 'ERROR: Illegal something (./src/input.cpp:1)'\nexit 1\n";
+  }
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  c.liggghts_program = fake.string();
+  LiggghtsPassModel model(c);
+  try {
+    model.Pass(testing::MakePass({}));
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("vezin cycle 1 pass 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("exit code 1"), std::string::npos) << what;
+    EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
+    EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
+  }
+}
+
+}  // namespace
+}  // namespace sampleline::dem::liggghts
