@@ -80,22 +80,37 @@ std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
     for (const auto& p : face) {
       for (int a = 0; a < 3; ++a) c[a] += p[a] / static_cast<double>(face.size());
     }
-    // In-plane axes; sort the face's corners counter-clockwise about the outward normal.
-    const Point3 u0 = Sub(face.front(), c);
-    const Point3 u = [&] {
-      Point3 r = u0;
-      const double l = Norm(r);
-      for (double& x : r) x /= l;
-      return r;
-    }();
+    // In-plane axes (u, w = n x u): the face's corners are the 2-D convex hull of its
+    // points (Andrew's monotone chain, counter-clockwise about the outward normal), so a
+    // point inside a face or on an edge makes no sliver triangle.
+    Point3 u = Sub(face.front(), c);
+    const double lu = Norm(u);
+    for (double& x : u) x /= lu;
     const Point3 w = Cross(pl.n, u);
-    std::sort(face.begin(), face.end(), [&](const Point3& a, const Point3& b) {
-      const Point3 da = Sub(a, c);
-      const Point3 db = Sub(b, c);
-      return std::atan2(Dot(da, w), Dot(da, u)) < std::atan2(Dot(db, w), Dot(db, u));
-    });
-    for (std::size_t m = 1; m + 1 < face.size(); ++m) {
-      out.push_back({{face[0], face[m], face[m + 1]}, pl.n});
+    struct P2 {
+      double a, b;
+      Point3 p;
+    };
+    std::vector<P2> flat;
+    for (const auto& p : face) flat.push_back({Dot(Sub(p, c), u), Dot(Sub(p, c), w), p});
+    std::sort(flat.begin(), flat.end(),
+              [](const P2& x, const P2& y) { return x.a < y.a || (x.a == y.a && x.b < y.b); });
+    auto turn = [](const P2& o, const P2& x, const P2& y) {
+      return (x.a - o.a) * (y.b - o.b) - (x.b - o.b) * (y.a - o.a);
+    };
+    std::vector<P2> hull(2 * flat.size());
+    std::size_t m = 0;
+    for (std::size_t i = 0; i < flat.size(); ++i) {
+      while (m >= 2 && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * tol) --m;
+      hull[m++] = flat[i];
+    }
+    for (std::size_t i = flat.size() - 1, lower = m + 1; i-- > 0;) {
+      while (m >= lower && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * tol) --m;
+      hull[m++] = flat[i];
+    }
+    hull.resize(m - 1);  // the last point is the first again
+    for (std::size_t k = 1; k + 1 < hull.size(); ++k) {
+      out.push_back({{hull[0].p, hull[k].p, hull[k + 1].p}, pl.n});
     }
   }
   return out;

@@ -1,0 +1,89 @@
+// The adhesion LIGGGHTS really applies (contact_mapping.h): a 10 mm sphere resting on a
+// sampler plate is pulled up by a slowly rising force. The study's constant-force model
+// holds it until the pull exceeds its weight plus 0.58 of its weight; SJKR with the mapped
+// energy density must do the same: attached at 0.9 of the adhesion on top of the weight,
+// detached at 1.1.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "dem/contact_law.h"
+#include "dem/liggghts/contact_mapping.h"
+#include "dem/liggghts/convex_mesh.h"
+#include "dem/liggghts/dump_reader.h"
+#include "dem/liggghts/launcher.h"
+
+namespace sampleline::dem::liggghts {
+namespace {
+
+constexpr double kDiameter = 0.010, kDensity = 2830.0;
+
+// Height of the sphere's centre after the pull (m).
+double FinalHeight(double pull_fraction, const std::string& name) {
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("sampleline_liggghts_adhesion_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::vector<Point3> slab;
+  for (double x : {-0.02, 0.02}) {
+    for (double y : {-0.02, 0.02}) {
+      for (double z : {-0.004, 0.0}) slab.push_back({x, y, z});
+    }
+  }
+  WriteAsciiStl(ConvexHullSurface(slab), "plate", dir / "plate.stl");
+  const DemConfig config;
+  const PairTable table = MakePairTable(config.material, {kDiameter}, kDensity);
+  const double dt = DefaultTimeStep(config, {kDiameter}, kDensity);
+  const double r = 0.5 * kDiameter;
+  const double weight = kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r * kGravityMPerS2;
+  const double target = weight + pull_fraction * config.material.adhesion_fraction * weight;
+  const long settle = std::lround(0.05 / dt), ramp = std::lround(0.10 / dt),
+             hold = std::lround(0.05 / dt);
+  char pull[256];
+  std::snprintf(pull, sizeof pull,
+                "variable pull equal \"%.12g*((step-%ld)/%ld*(step<%ld)+(step>=%ld))\"\n", target,
+                settle, ramp, settle + ramp, settle + ramp);
+  std::ofstream in(dir / "pull.in");
+  in << "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n"
+        "communicate single vel yes\nunits si\nhard_particles yes\n"
+        "region domain block -0.05 0.05 -0.05 0.05 -0.01 0.1 units box\ncreate_box 2 domain\n"
+        "neighbor 0.001 bin\nneigh_modify delay 0\n"
+     << PropertyCommands(table) << "pair_style gran " << kContactModel << "\npair_coeff * *\n"
+     << "timestep " << dt << "\nfix pid all property/atom pid scalar no no no 0\n"
+     << "fix gravity all gravity 9.81 vector 0 0 -1\n"
+     << "fix plate all mesh/surface file plate.stl type 2\n"
+     << "fix walls all wall/gran " << kContactModel << " mesh n_meshes 1 meshes plate\n"
+     << "fix integrate all nve/sphere\nrun 0\n"
+     << "create_atoms 1 single 0 0 " << r << " units box\n"
+     << "set atom * diameter " << kDiameter << " density " << kDensity << " property/atom pid 1\n"
+     << "run " << settle << "\n"
+     << pull << "fix up all addforce 0 0 v_pull\nrun " << ramp + hold << "\n"
+     << "write_dump all custom end.dump f_pid type x y z vx vy vz modify format \"%.0f %d %.10g "
+        "%.10g %.10g %.10g %.10g %.10g\"\n";
+  in.close();
+  LiggghtsConfig lc;
+  lc.max_wall_s = 60.0;
+  RunLiggghts(lc, dir / "pull.in", dir, "adhesion test");
+  double z = -1.0;
+  ReadDump(dir / "end.dump", {1, 1, 2}, [&](const DumpFrame& f) {
+    if (!f.atoms.empty()) z = f.atoms.front().x[2];
+  });
+  return z;
+}
+
+TEST(LiggghtsAdhesionTest, PullOffForceIsTheStudysAdhesion) {
+  const double r = 0.5 * kDiameter;
+  // Held: the centre stays within a fraction of a millimetre of touching (the Hertz overlap
+  // under weight plus adhesion is microns).
+  EXPECT_NEAR(FinalHeight(0.9, "held"), r, 1e-4);
+  // Pulled off: free, it rises (net upward force 1.1 x 0.58 of its weight for tens of ms).
+  EXPECT_GT(FinalHeight(1.1, "free"), r + 1e-3);
+}
+
+}  // namespace
+}  // namespace sampleline::dem::liggghts
