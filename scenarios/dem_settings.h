@@ -5,6 +5,8 @@
 // onto dem::DemConfig field by field, and tests/twin/dem_factory_test.cc checks that the
 // defaults here are dem::DemConfig's (dem/dem_config.h has the sources of each figure).
 
+#include <string>
+
 namespace sampleline::scenarios {
 
 struct DemMaterialSettings {
@@ -39,6 +41,9 @@ struct DemSettings {
   double settle_max_s = 0.25;
   double rest_speed_m_per_s = 0.02;
   int rest_steps = 100;
+  // The LIGGGHTS reference engine (pass_model: liggghts; dem/liggghts/liggghts_config.h).
+  int liggghts_ranks = 1;
+  std::string liggghts_hostfile;  // empty: this machine
   DemMaterialSettings material;
   DemContactSettings contact;
 };

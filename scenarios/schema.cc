@@ -126,8 +126,9 @@ void AddPlantParams(std::vector<Param>& s) {
   s.push_back(Integer("replicates", 1, 1000, "Replicates of the run (differing only in seed)",
                       [](Scenario& c) -> int& { return c.replicates; }));
   s.push_back(
-      Text("pass_model", {"geometric", "dem"},
-           "What resolves each vezin cutter pass: the geometric model or the Bullet particle stage",
+      Text("pass_model", {"geometric", "dem", "liggghts"},
+           "What resolves each vezin cutter pass: the geometric model, the Bullet particle stage "
+           "or the LIGGGHTS reference engine (same dem.* physics)",
            [](Scenario& c) -> std::string& { return c.pass_model; }));
   s.push_back(ZeroOr(Number("state_sample_period_s", "s", 1.0, 0.001, 3600,
                             "Period of station-state samples on the bus (0: none)",

@@ -101,6 +101,15 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Number(k + "reference_impact_speed_m_per_s", "m/s", 1.0, 0.01, 100,
                      "Impact speed at which the Hertz stiffness is linearised (soft contacts)",
                      [](S& c) -> double& { return c.dem.contact.reference_impact_speed_m_per_s; }));
+
+  // The LIGGGHTS reference engine (pass_model: liggghts, docs/dem.md "LIGGGHTS"): the same
+  // dem.* physics, run as a child process on this many MPI ranks.
+  s.push_back(Integer("dem.liggghts_ranks", 1, 4096,
+                      "MPI ranks of each LIGGGHTS pass (1: liggghts alone; more: mpirun -np N)",
+                      [](S& c) -> int& { return c.dem.liggghts_ranks; }));
+  s.push_back(Text("dem.liggghts_hostfile", {},
+                   "Open MPI hostfile for the LIGGGHTS passes (empty: this machine only)",
+                   [](S& c) -> std::string& { return c.dem.liggghts_hostfile; }));
 }
 
 }  // namespace sampleline::scenarios::detail

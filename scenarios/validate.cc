@@ -129,7 +129,7 @@ void CheckGeometry(const Scenario& sc, const Checker& check) {
                "drives the cutter to " + FormatNumber(steady) + " m/s",
                "a steady cutter speed (torque / drag x radius) of at most 10 m/s");
   }
-  if (sc.pass_model == "dem") {
+  if (sc.pass_model == "dem" || sc.pass_model == "liggghts") {
     // The particle stage's cutter lips reach half the simulated slice plus the margin
     // from the cutting radius toward the axis (dem/cutter.cc).
     const double depth = l.vezin.stream_depth_m;
