@@ -34,7 +34,7 @@ add_library(sampleline_twin
 add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models
-                      sampleline_dem sampleline_messaging sampleline_dashboard
+                      sampleline_dem sampleline_dem_liggghts sampleline_messaging sampleline_dashboard
                       nlohmann_json::nlohmann_json Threads::Threads)
 sampleline_warnings(sampleline_twin)
 

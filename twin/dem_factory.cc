@@ -1,6 +1,7 @@
 #include "twin/dem_factory.h"
 
 #include "dem/bullet_pass_model.h"
+#include "dem/liggghts/liggghts_pass_model.h"
 
 namespace sampleline::twin {
 
@@ -39,6 +40,16 @@ std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenar
   dem::DemConfig config = MakeDemConfig(scenario.dem);
   config.vtk_dir = vtk_dir.string();
   return std::make_unique<dem::BulletPassModel>(config);
+}
+
+std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
+    const scenarios::Scenario& scenario, const std::filesystem::path& work_dir) {
+  dem::liggghts::LiggghtsConfig config;
+  config.dem = MakeDemConfig(scenario.dem);
+  config.ranks = scenario.dem.liggghts_ranks;
+  config.hostfile = scenario.dem.liggghts_hostfile;
+  config.work_dir = work_dir.string();
+  return std::make_unique<dem::liggghts::LiggghtsPassModel>(config);
 }
 
 }  // namespace sampleline::twin

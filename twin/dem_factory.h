@@ -18,4 +18,10 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& settings);
 std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
                                                          const std::filesystem::path& vtk_dir = {});
 
+/// The LIGGGHTS reference engine with the same dem.* physics (dem/liggghts/), on
+/// dem.liggghts_ranks ranks. Each pass's script, meshes, dump and log go to a folder under
+/// `work_dir` (a temporary folder when empty), kept when the pass fails.
+std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
+    const scenarios::Scenario& scenario, const std::filesystem::path& work_dir = {});
+
 }  // namespace sampleline::twin

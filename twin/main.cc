@@ -270,8 +270,9 @@ int main(int argc, char** argv) {
   auto* seed_opt = run->add_option("--seed", seed_text, "Base seed (default: the scenario's)");
   run->add_option("--out", out_dir, "Output folder (results/<name>/ below it)")
       ->capture_default_str();
-  run->add_option("--pass-model", pass_model, "geometric or dem (default: the scenario's)")
-      ->check(CLI::IsMember({"geometric", "dem"}));
+  run->add_option("--pass-model", pass_model,
+                  "geometric, dem or liggghts (default: the scenario's)")
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
   run->add_option("--realtime", realtime, "Pace at K x real time (default: as fast as possible)")
       ->check(CLI::PositiveNumber);
   run->add_option("--cycles", cycles, "Cycles (default: the scenario's)")
@@ -303,7 +304,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
-      ->check(CLI::IsMember({"geometric", "dem"}));
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
   sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
   AddCapOptions(sweep, &caps);
 

@@ -48,7 +48,9 @@ std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario&
     return std::make_unique<plant::GeometricPassModel>(scenario.geometric);
   }
   if (model == "dem") return MakeDemPassModel(scenario, vtk_dir);
-  throw std::invalid_argument("unknown pass model '" + model + "' (allowed: geometric, dem)");
+  if (model == "liggghts") return MakeLiggghtsPassModel(scenario, vtk_dir);
+  throw std::invalid_argument("unknown pass model '" + model +
+                              "' (allowed: geometric, dem, liggghts)");
 }
 
 RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& options,
@@ -100,11 +102,15 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
 
     // A fresh pass model per replicate: the particle stage keeps material on the blades
     // from pass to pass, which must not leak between replicates.
+    // LIGGGHTS: each pass's files (kept when it fails) beside the replicate's log.
+    const std::string replicate_dir = "replicate_" + std::to_string(HumanNumber(i));
+    const std::filesystem::path pass_files =
+        results.pass_model == "liggghts"
+            ? (options.log_dir.empty() ? options.log_dir
+                                       : options.log_dir / ("liggghts_" + replicate_dir))
+            : (options.vtk_dir.empty() ? options.vtk_dir : options.vtk_dir / replicate_dir);
     std::unique_ptr<plant::CutterPassModel> pass_model =
-        MakePassModel(scenario, results.pass_model,
-                      options.vtk_dir.empty()
-                          ? options.vtk_dir
-                          : options.vtk_dir / ("replicate_" + std::to_string(HumanNumber(i))));
+        MakePassModel(scenario, results.pass_model, pass_files);
     std::unique_ptr<messaging::LogWriter> log;
     std::string log_path;
     if (!options.log_dir.empty()) {

@@ -19,7 +19,7 @@ namespace sampleline::twin {
 struct TwinOptions {
   int replicates = 0;                 // 0: the scenario's
   std::optional<std::uint64_t> seed;  // base seed; default: the scenario's
-  std::string pass_model;             // "" : the scenario's; "geometric" or "dem"
+  std::string pass_model;             // "" : the scenario's; "geometric", "dem", "liggghts"
   int cycles = 0;                     // 0: the scenario's
   double realtime_factor = 0.0;       // 0: as fast as possible; K: paced at K x real time
   std::string lcm_url;                // "" : no live bus (the log is still written)
@@ -44,8 +44,9 @@ struct TwinOptions {
 using ReplicateCallback = std::function<void(int, int, const ReplicateRecord&)>;
 
 /// The cutter pass model a scenario asks for (`vtk_dir`: VTK frames of the particle
-/// stage's passes). @throws std::invalid_argument for an unknown model, bad model
-/// settings (scenario.dem) or a VTK folder with the geometric model.
+/// stage's passes; for "liggghts", the folder of its passes' files). @throws std::invalid_argument
+/// for an unknown model, bad model settings (scenario.dem) or a VTK folder with the geometric
+/// model.
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
                                                       const std::string& model,
                                                       const std::filesystem::path& vtk_dir = {});

@@ -15,14 +15,13 @@ namespace sampleline::dem::liggghts {
 namespace {
 
 std::vector<ContactSide> Sides(const std::vector<double>& diameters_m, double density) {
-  std::vector<ContactSide> sides;
+  std::vector<ContactSide> sides = {{SurfaceKind::kSampler, 0.0, 0.0}};  // kWallType
   for (double d : diameters_m) {
     if (!(d > 0.0)) throw std::invalid_argument("liggghts: a class diameter must be > 0");
     const double r = 0.5 * d;
     sides.push_back(
         {SurfaceKind::kParticle, r, density * 4.0 / 3.0 * std::numbers::pi * r * r * r});
   }
-  sides.push_back({SurfaceKind::kSampler, 0.0, 0.0});
   return sides;
 }
 
@@ -111,8 +110,8 @@ double DefaultTimeStep(const DemConfig& config, const std::vector<double>& diame
   const std::vector<ContactSide> sides = Sides(diameters_m, density_kg_per_m3);
   const HertzMindlinContactLaw law(config.material, config.knobs);
   double dt = 1.0;
-  for (std::size_t i = 0; i + 1 < sides.size(); ++i) {
-    for (std::size_t j = i; j < sides.size(); ++j)
+  for (std::size_t i = 1; i < sides.size(); ++i) {  // every particle, with walls and particles
+    for (std::size_t j = 0; j < sides.size(); ++j)
       dt = std::min(dt, law.MaxTimeStep(sides[i], sides[j]));
   }
   return dt;

@@ -1,7 +1,8 @@
 #pragma once
 
 // The study's contact model in LIGGGHTS 3.8 terms (docs/dem.md, "LIGGGHTS: the contact
-// model"). Atom types 1..n are the size classes, type n+1 the sampler's walls.
+// model"). Atom type 1 is the sampler's walls, types 2..n+1 the size classes (LIGGGHTS
+// wants the smallest type in use to be 1, and the walls are always there).
 //
 //   normal      `model hertz`: Hertz with E per type and Poisson's ratio per type, the
 //               damping that gives the restitution e of every pair (Tsuji/EDEM form);
@@ -25,8 +26,12 @@
 
 namespace sampleline::dem::liggghts {
 
+/// Atom type of a size class (0-based index).
+inline int ClassType(int class_index) { return class_index + 2; }
+inline constexpr int kWallType = 1;
+
 struct PairTable {
-  int types = 0;                                         // n classes + 1 wall type
+  int types = 0;                                         // 1 wall type + n classes
   std::vector<double> young_pa;                          // per type
   std::vector<double> poisson;                           // per type
   std::vector<double> restitution;                       // per pair, row-major types x types

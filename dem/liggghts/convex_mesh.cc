@@ -17,8 +17,8 @@ Point3 Cross(const Point3& a, const Point3& b) {
 double Norm(const Point3& a) { return std::sqrt(Dot(a, a)); }
 
 struct Plane {
-  Point3 n;  // unit, outward
-  double d;  // n . x = d on the plane
+  Point3 n;                   // unit, outward
+  std::vector<bool> members;  // which points lie on it
 };
 
 }  // namespace
@@ -28,7 +28,9 @@ std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
   double scale = 0.0;
   for (const auto& p : input)
     scale = std::max({scale, std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2])});
-  const double tol = 1e-9 * std::max(scale, 1e-3);
+  // Corners come in float (btScalar) and rotated: points of one face are coplanar only to
+  // ~1e-7 of the coordinates; 1e-6 of them is far below any feature of a lip (mm).
+  const double tol = 1e-6 * std::max(scale, 1e-3);
   std::vector<Point3> pts;
   for (const auto& p : input) {
     const bool seen = std::any_of(pts.begin(), pts.end(),
@@ -60,11 +62,14 @@ std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
         if (above > tol) {
           for (double& c : normal) c = -c;
         }
-        const double d = Dot(normal, pts[i]);
-        const bool known = std::any_of(planes.begin(), planes.end(), [&](const Plane& q) {
-          return Norm(Sub(q.n, normal)) < 1e-9 && std::fabs(q.d - d) <= tol;
-        });
-        if (!known) planes.push_back({normal, d});
+        // One face, however many triples span it: a face is the set of points on it.
+        std::vector<bool> members(n);
+        for (std::size_t m = 0; m < n; ++m) {
+          members[m] = std::fabs(Dot(normal, Sub(pts[m], pts[i]))) <= tol;
+        }
+        const bool known = std::any_of(planes.begin(), planes.end(),
+                                       [&](const Plane& q) { return q.members == members; });
+        if (!known) planes.push_back({normal, std::move(members)});
       }
     }
   }
@@ -72,8 +77,8 @@ std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
   std::vector<Triangle> out;
   for (const Plane& pl : planes) {
     std::vector<Point3> face;
-    for (const auto& p : pts) {
-      if (std::fabs(Dot(pl.n, p) - pl.d) <= tol) face.push_back(p);
+    for (std::size_t m = 0; m < n; ++m) {
+      if (pl.members[m]) face.push_back(pts[m]);
     }
     if (face.size() < 3) continue;  // cannot happen for a plane through three hull points
     Point3 c{0.0, 0.0, 0.0};
@@ -101,11 +106,11 @@ std::vector<Triangle> ConvexHullSurface(const std::vector<Point3>& input) {
     std::vector<P2> hull(2 * flat.size());
     std::size_t m = 0;
     for (std::size_t i = 0; i < flat.size(); ++i) {
-      while (m >= 2 && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * tol) --m;
+      while (m >= 2 && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * lu) --m;
       hull[m++] = flat[i];
     }
     for (std::size_t i = flat.size() - 1, lower = m + 1; i-- > 0;) {
-      while (m >= lower && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * tol) --m;
+      while (m >= lower && turn(hull[m - 2], hull[m - 1], flat[i]) <= tol * lu) --m;
       hull[m++] = flat[i];
     }
     hull.resize(m - 1);  // the last point is the first again

@@ -37,8 +37,8 @@ EntryPlan PlanEntries(const EntryPlanInput& in, kernel::RandomEngine& redraw_rng
     plan.class_of_pid.push_back(h.class_index);
     held_world.push_back(ToPoint(x));
     plan.per_slice.front().push_back({static_cast<std::int64_t>(plan.class_of_pid.size()),
-                                      h.class_index + 1, 2.0 * radius(h.class_index), ToPoint(x),
-                                      ToPoint(v)});
+                                      ClassType(h.class_index), 2.0 * radius(h.class_index),
+                                      ToPoint(x), ToPoint(v)});
   }
 
   // Stream particles in entry order; the ones still in free fall above the knife plane are
@@ -87,7 +87,8 @@ EntryPlan PlanEntries(const EntryPlanInput& in, kernel::RandomEngine& redraw_rng
     const Point3 v{0.0, 0.0, -(k.v_entry_m_per_s - g * back)};
     plan.class_of_pid.push_back(sp.class_index);
     plan.per_slice[static_cast<std::size_t>(slice)].push_back(
-        {static_cast<std::int64_t>(plan.class_of_pid.size()), sp.class_index + 1, 2.0 * r, at, v});
+        {static_cast<std::int64_t>(plan.class_of_pid.size()), ClassType(sp.class_index), 2.0 * r,
+         at, v});
   }
   return plan;
 }

@@ -93,7 +93,6 @@ LiggghtsPassModel::LiggghtsPassModel(LiggghtsConfig config) : config_(std::move(
         (std::filesystem::temp_directory_path() / "sampleline_liggghts_XXXXXX").string();
     if (!mkdtemp(tmpl.data())) throw std::runtime_error("liggghts: cannot make a temporary folder");
     work_root_ = tmpl;
-    own_work_root_ = true;
   } else {
     work_root_ = config_.work_dir;
     std::filesystem::create_directories(work_root_);
@@ -102,8 +101,8 @@ LiggghtsPassModel::LiggghtsPassModel(LiggghtsConfig config) : config_(std::move(
 
 LiggghtsPassModel::~LiggghtsPassModel() {
   std::error_code ec;
-  if (own_work_root_ && std::filesystem::is_empty(work_root_, ec))
-    std::filesystem::remove(work_root_, ec);
+  // Passes that succeeded leave nothing behind unless kept: an empty folder goes too.
+  if (std::filesystem::is_empty(work_root_, ec)) std::filesystem::remove(work_root_, ec);
 }
 
 const std::vector<HeldParticle>& LiggghtsPassModel::resting(plant::CutterKind kind) const {

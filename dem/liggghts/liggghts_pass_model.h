@@ -72,7 +72,6 @@ class LiggghtsPassModel : public plant::CutterPassModel {
 
   LiggghtsConfig config_;
   std::filesystem::path work_root_;
-  bool own_work_root_ = false;  // a temporary folder we made (removed if empty at the end)
   std::map<plant::CutterKind, CutterState> states_;
   std::int64_t next_id_ = 0;
   LiggghtsPassCost cost_;

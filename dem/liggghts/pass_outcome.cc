@@ -48,7 +48,7 @@ PassOutcome ClassifyPass(const OutcomeInput& in) {
   DumpLimits limits;
   limits.max_atoms = static_cast<std::int64_t>(n_pid);
   limits.max_pid = static_cast<std::int64_t>(n_pid);
-  limits.max_type = static_cast<int>(in.classes);
+  limits.max_type = ClassType(static_cast<int>(in.classes) - 1);
   ReadDump(in.dump, limits, [&](const DumpFrame& frame) {
     if (frame.timestep % in.steps_per_slice != 0) return;  // only slice boundaries count
     const std::int64_t f = frame.timestep / in.steps_per_slice;
@@ -65,10 +65,10 @@ PassOutcome ClassifyPass(const OutcomeInput& in) {
     for (const DumpAtom& a : frame.atoms) {
       const auto i = static_cast<std::size_t>(a.pid - 1);
       const int cls = in.class_of_pid[i];
-      if (a.type != cls + 1) {
+      if (a.type != ClassType(cls)) {
         throw std::runtime_error("liggghts dump: particle " + std::to_string(a.pid) + " has type " +
                                  std::to_string(a.type) + ", its class is " +
-                                 std::to_string(cls + 1));
+                                 std::to_string(ClassType(cls)));
       }
       Track& tr = tracks[i];
       if (tr.last_frame == f)

@@ -29,7 +29,7 @@ void Validate(const PassScript& s) {
 
 std::string PassScriptText(const PassScript& s) {
   Validate(s);
-  const int wall_type = s.table.types;
+  const int wall_type = kWallType;
   std::string o;
   o += "# One cutter pass, written by sampleline (dem/liggghts/pass_script.h).\n";
   o += "atom_style granular\natom_modify map array sort 0 0\n";

@@ -25,7 +25,7 @@ inline constexpr const char* kEndMarker = "SAMPLELINE_PASS_END";
 
 struct ScriptParticle {
   std::int64_t pid = 0;  // 1-based, written to the dump as f_pid
-  int type = 0;          // class index + 1
+  int type = 0;          // ClassType(class index)
   double diameter_m = 0.0;
   Point3 x{};
   Point3 v{};

@@ -32,31 +32,33 @@ TEST(ContactMappingTest, TableCarriesTheStudysParametersPerPair) {
   const std::vector<double> d = {0.0025, 0.010};
   const PairTable t = MakePairTable(m, d, 2830.0);
   ASSERT_EQ(t.types, 3);  // two classes and the sampler
+  // 0-based indices of the wall (type 1) and the classes (types 2, 3).
+  const int wall = kWallType - 1, fine = ClassType(0) - 1, coarse = ClassType(1) - 1;
   auto at = [&](const std::vector<double>& v, int i, int j) {
     return v[static_cast<std::size_t>(i * t.types + j)];
   };
-  EXPECT_EQ(t.young_pa[0], 1e7);
-  EXPECT_EQ(t.young_pa[2], 1e11);
-  EXPECT_EQ(at(t.friction, 0, 1), 0.90);  // particle-particle
-  EXPECT_EQ(at(t.friction, 1, 2), 0.50);  // particle-sampler
-  EXPECT_EQ(at(t.restitution, 0, 2), 0.30);
-  EXPECT_EQ(at(t.rolling_friction, 1, 1), 0.69);
+  EXPECT_EQ(t.young_pa[static_cast<std::size_t>(fine)], 1e7);
+  EXPECT_EQ(t.young_pa[static_cast<std::size_t>(wall)], 1e11);
+  EXPECT_EQ(at(t.friction, fine, coarse), 0.90);  // particle-particle
+  EXPECT_EQ(at(t.friction, coarse, wall), 0.50);  // particle-sampler
+  EXPECT_EQ(at(t.restitution, fine, wall), 0.30);
+  EXPECT_EQ(at(t.rolling_friction, coarse, coarse), 0.69);
   // Pull-off of a sphere from the sampler = 0.58 of its weight (the study's adhesion).
   for (int c = 0; c < 2; ++c) {
     const double rad = 0.5 * d[static_cast<std::size_t>(c)];
     const double mass = 2830.0 * 4.0 / 3.0 * std::numbers::pi * rad * rad * rad;
     const double e_star = EffectiveModulus(m, SurfaceKind::kParticle, SurfaceKind::kSampler);
-    EXPECT_NEAR(PullOffForce(at(t.cohesion_energy_density_j_per_m3, c, 2), rad, e_star),
-                0.58 * mass * kGravityMPerS2, 1e-12);
+    const double k = at(t.cohesion_energy_density_j_per_m3, ClassType(c) - 1, wall);
+    EXPECT_NEAR(PullOffForce(k, rad, e_star), 0.58 * mass * kGravityMPerS2, 1e-12);
   }
   // Between two particles the lighter one's weight counts, and the table is symmetric.
-  EXPECT_EQ(at(t.cohesion_energy_density_j_per_m3, 0, 1),
-            at(t.cohesion_energy_density_j_per_m3, 1, 0));
-  const double fine = 2830.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.00125, 3);
+  const double k_pp = at(t.cohesion_energy_density_j_per_m3, fine, coarse);
+  EXPECT_EQ(k_pp, at(t.cohesion_energy_density_j_per_m3, coarse, fine));
+  const double fine_mass = 2830.0 * 4.0 / 3.0 * std::numbers::pi * std::pow(0.00125, 3);
   const double r_star = 1.0 / (1.0 / 0.00125 + 1.0 / 0.005);
-  EXPECT_NEAR(PullOffForce(at(t.cohesion_energy_density_j_per_m3, 0, 1), r_star,
+  EXPECT_NEAR(PullOffForce(k_pp, r_star,
                            EffectiveModulus(m, SurfaceKind::kParticle, SurfaceKind::kParticle)),
-              0.58 * fine * kGravityMPerS2, 1e-12);
+              0.58 * fine_mass * kGravityMPerS2, 1e-12);
 }
 
 TEST(ContactMappingTest, DefaultStepResolvesTheShortestContact) {

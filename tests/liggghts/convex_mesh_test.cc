@@ -92,3 +92,42 @@ TEST(ConvexMeshTest, LipMeshesEncloseTheCutterModelsPrisms) {
 
 }  // namespace
 }  // namespace sampleline::dem::liggghts
+
+namespace sampleline::dem::liggghts {
+namespace {
+
+// The rotor's lips at any angle (world corners in float, so a face is only nearly flat):
+// the same faces, none twice (LIGGGHTS refuses duplicate elements), the same volume.
+TEST(ConvexMeshTest, RotatedRotorLipsKeepTheirFaces) {
+  plant::CutterGeometry g;
+  g.kind = plant::CutterKind::kVezinRotary;
+  g.aperture_m = 0.06;
+  g.edge_angle_rad = plant::DegToRad(70.0);
+  g.blade_height_m = 0.05;
+  g.cutting_radius_m = 0.3;
+  const CutterModel cutter(g, 0.04, 0.008);
+  for (std::size_t lip = 0; lip < 2; ++lip) {
+    std::vector<Point3> local;
+    for (const auto& p : cutter.lips()[lip]) local.push_back(ToPoint(p));
+    const auto reference = ConvexHullSurface(local);
+    for (const double s : {0.0, 0.21, 0.9, 2.7, 5.5}) {
+      std::vector<Point3> world;
+      for (const auto& p : cutter.lips()[lip]) world.push_back(ToPoint(cutter.Pose(s) * p));
+      const auto mesh = ConvexHullSurface(world);
+      EXPECT_EQ(mesh.size(), reference.size()) << "s = " << s;
+      EXPECT_NEAR(EnclosedVolume(mesh), EnclosedVolume(reference),
+                  1e-5 * EnclosedVolume(reference));
+      for (std::size_t a = 0; a < mesh.size(); ++a) {
+        for (std::size_t b = a + 1; b < mesh.size(); ++b) {
+          // Overlapping triangles (duplicates in any vertex order) share their centroid.
+          const Point3 ca = Centroid(mesh[a]), cb = Centroid(mesh[b]);
+          EXPECT_GT(std::hypot(ca[0] - cb[0], ca[1] - cb[1], ca[2] - cb[2]), 1e-6)
+              << "triangles " << a << " and " << b << " overlap at s = " << s;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sampleline::dem::liggghts

@@ -56,10 +56,10 @@ double FinalHeight(double pull_fraction, const std::string& name) {
      << PropertyCommands(table) << "pair_style gran " << kContactModel << "\npair_coeff * *\n"
      << "timestep " << dt << "\nfix pid all property/atom pid scalar no no no 0\n"
      << "fix gravity all gravity 9.81 vector 0 0 -1\n"
-     << "fix plate all mesh/surface file plate.stl type 2\n"
+     << "fix plate all mesh/surface file plate.stl type " << kWallType << "\n"
      << "fix walls all wall/gran " << kContactModel << " mesh n_meshes 1 meshes plate\n"
      << "fix integrate all nve/sphere\nrun 0\n"
-     << "create_atoms 1 single 0 0 " << r << " units box\n"
+     << "create_atoms " << ClassType(0) << " single 0 0 " << r << " units box\n"
      << "set atom * diameter " << kDiameter << " density " << kDensity << " property/atom pid 1\n"
      << "run " << settle << "\n"
      << pull << "fix up all addforce 0 0 v_pull\nrun " << ramp + hold << "\n"
@@ -70,7 +70,7 @@ double FinalHeight(double pull_fraction, const std::string& name) {
   lc.max_wall_s = 60.0;
   RunLiggghts(lc, dir / "pull.in", dir, "adhesion test");
   double z = -1.0;
-  ReadDump(dir / "end.dump", {1, 1, 2}, [&](const DumpFrame& f) {
+  ReadDump(dir / "end.dump", {1, 1, ClassType(0)}, [&](const DumpFrame& f) {
     if (!f.atoms.empty()) z = f.atoms.front().x[2];
   });
   return z;
