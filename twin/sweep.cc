@@ -12,6 +12,7 @@
 #include "twin/labels.h"
 #include "twin/progress.h"
 #include "twin/report.h"
+#include "twin/sweep_shards.h"
 
 namespace sampleline::twin {
 namespace {
@@ -41,13 +42,30 @@ bool LoadFinishedPoint(const std::filesystem::path& file, const scenarios::Sweep
   }
 }
 
+// Every point from its results.json, as a resumed sweep takes them (after other processes
+// ran them). @throws std::runtime_error naming the points that are missing.
+void GatherPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
+  std::string missing;
+  for (std::size_t k = 0; k < spec.values.size(); ++k) {
+    const auto file = outcome->dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
+    if (!LoadFinishedPoint(file, spec, spec.values[k], &outcome->points[k])) {
+      missing += (missing.empty() ? "" : ", ") + PointDirName(spec.parameter, spec.values[k]);
+    }
+  }
+  if (!missing.empty()) {
+    throw std::runtime_error("sweep " + spec.name + ": no complete results for " + missing);
+  }
+}
+
 }  // namespace
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  const Shard shard = ShardFromEnvironment();
   SweepOutcome outcome;
   outcome.name = spec.name;
   outcome.dir = options.out_dir / spec.name;
+  if (shard.child() && shard.sweep != spec.name) return outcome;  // another child's sweep
   std::filesystem::create_directories(outcome.dir);
   const std::size_t n = spec.values.size();
   outcome.points.resize(n);
@@ -57,9 +75,28 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
     done[k] = LoadFinishedPoint(file, spec, spec.values[k], &outcome.points[k]);
     if (done[k]) ++outcome.resumed;
   }
+  const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
+  const bool particles = model == "dem" || model == "liggghts";
+  const bool progress_on = options.progress && shard.count == 1;
+  if (particles && options.jobs > 1 && shard.count == 1) {
+    // Bullet keeps process-wide state (contact thresholds, the contact callback, the task
+    // scheduler): particle-engine points run in parallel as processes (sweep_shards.h).
+    if (progress_on) {
+      std::fprintf(stderr, "sweep %s: %d points in %d processes\n", spec.name.c_str(),
+                   static_cast<int>(n) - outcome.resumed, options.jobs);
+    }
+    RunSweepChildren(spec.name, options.jobs, outcome.dir / ".jobs");
+    GatherPoints(spec, &outcome);
+    outcome.ran = static_cast<int>(n) - outcome.resumed;
+    outcome.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    WriteSweepTables(outcome, outcome.dir);
+    WriteSweepReport(spec.name, outcome.points, outcome.dir / "report.html");
+    return outcome;
+  }
   // Per point run, with an ETA from the points run so far (resumed points took no time,
   // so they are not counted in the rate); on a terminal only.
-  Progress progress(static_cast<int>(n) - outcome.resumed, options.progress);
+  Progress progress(static_cast<int>(n) - outcome.resumed, progress_on);
   const std::string resumed_note =
       outcome.resumed > 0 ? " (" + std::to_string(outcome.resumed) + " resumed)" : "";
   std::atomic<std::size_t> next{0};
@@ -69,7 +106,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
     for (;;) {
       const std::size_t k = next++;
       if (k >= n) return;
-      if (done[k]) continue;
+      if (done[k] || !shard.Mine(k)) continue;
       try {
         scenarios::Scenario sc = spec.base;
         scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
@@ -104,25 +141,25 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
       }
     }
   };
-  // Bullet keeps process-wide state (contact thresholds, the contact callback, the task
-  // scheduler), so two particle-stage runs cannot share a process at once: with the
-  // particle stage the points run one after another and the stage uses its own threads.
-  const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
-  int jobs = std::max(1, options.jobs);
-  if (model == "dem" && jobs > 1) {
-    if (options.progress) {
-      std::fprintf(
-          stderr, "sweep: the particle stage runs one point at a time (--jobs %d ignored)\n", jobs);
-    }
-    jobs = 1;
-  }
+  // Threads only for the geometric model: two particle-engine runs cannot share a process
+  // (above); a rank or a child runs its points one after another.
+  const int jobs = particles || shard.count > 1 ? 1 : std::max(1, options.jobs);
   std::vector<std::thread> threads;
   for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
   worker();
   for (auto& t : threads) t.join();
   progress.Finish();
-  if (!first_error.empty())
-    throw std::runtime_error("sweep " + spec.name + " failed at " + first_error);
+  const std::string error =
+      first_error.empty() ? std::string() : "sweep " + spec.name + " failed at " + first_error;
+  if (shard.mpi) {
+    MarkRankDone(outcome.dir, shard, error);
+    if (!error.empty()) throw std::runtime_error(error);
+    if (shard.index != 0) return outcome;  // rank 0 gathers
+    WaitForRanks(outcome.dir, shard);
+  }
+  if (!error.empty()) throw std::runtime_error(error);
+  if (shard.child()) return outcome;  // the parent gathers
+  if (shard.count > 1) GatherPoints(spec, &outcome);
   outcome.ran = static_cast<int>(n) - outcome.resumed;
   outcome.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

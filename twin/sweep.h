@@ -18,7 +18,9 @@ namespace sampleline::twin {
 
 struct SweepOptions {
   std::filesystem::path out_dir = "results";
-  int jobs = 1;  // points in parallel (geometric model; the particle stage runs one at a time)
+  /// Points in parallel: threads for the geometric model, processes for the particle
+  /// engines (sweep_shards.h). Under mpirun, the ranks share the points instead.
+  int jobs = 1;
   std::string pass_model;  // "" : the sweep's
   bool progress = true;    // per point with an ETA on stderr, on a terminal only
 };

@@ -59,14 +59,16 @@ std::string ChildOutcome::Describe() const {
   return "exit code " + std::to_string(exit_code);
 }
 
-ChildOutcome RunChild(const ChildOptions& o) {
-  if (o.argv.empty()) throw std::invalid_argument("RunChild: no program");
-  const auto start = std::chrono::steady_clock::now();
+ChildProcess::ChildProcess(const ChildOptions& o)
+    : max_wall_s_(o.max_wall_s), start_(std::chrono::steady_clock::now()) {
+  if (o.argv.empty()) throw std::invalid_argument("ChildProcess: no program");
   SpawnHandles h;
   posix_spawn_file_actions_addopen(&h.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&h.actions, STDOUT_FILENO, o.log_file.c_str(),
-                                   O_WRONLY | O_CREAT | O_APPEND, 0644);
-  posix_spawn_file_actions_adddup2(&h.actions, STDOUT_FILENO, STDERR_FILENO);
+  if (!o.log_file.empty()) {
+    posix_spawn_file_actions_addopen(&h.actions, STDOUT_FILENO, o.log_file.c_str(),
+                                     O_WRONLY | O_CREAT | O_APPEND, 0644);
+    posix_spawn_file_actions_adddup2(&h.actions, STDOUT_FILENO, STDERR_FILENO);
+  }
   if (!o.cwd.empty()) posix_spawn_file_actions_addchdir_np(&h.actions, o.cwd.c_str());
   // A process group of its own: a time-out ends mpirun and every rank it started.
   posix_spawnattr_setflags(&h.attr, POSIX_SPAWN_SETPGROUP);
@@ -79,31 +81,43 @@ ChildOutcome RunChild(const ChildOptions& o) {
   std::vector<char*> envp;
   for (const auto& e : env_strings) envp.push_back(const_cast<char*>(e.c_str()));
   envp.push_back(nullptr);
+  const int rc = posix_spawnp(&pid_, argv[0], &h.actions, &h.attr, argv.data(), envp.data());
+  if (rc != 0) throw std::runtime_error("cannot start " + o.argv[0] + ": " + std::strerror(rc));
+}
 
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, argv[0], &h.actions, &h.attr, argv.data(), envp.data());
-  if (rc != 0) {
-    throw std::runtime_error("cannot start " + o.argv[0] + ": " + std::strerror(rc));
+ChildProcess::~ChildProcess() {
+  if (pid_ <= 0) return;
+  // Never waited for (an exception on the way): end it and reap it, leaving no zombie.
+  kill(-pid_, SIGKILL);
+  int status = 0;
+  while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
   }
+}
+
+ChildOutcome ChildProcess::Wait() {
+  if (pid_ <= 0) throw std::logic_error("ChildProcess::Wait: already waited for");
   ChildOutcome out;
   int status = 0;
   for (;;) {
-    const pid_t w = waitpid(pid, &status, WNOHANG);
-    if (w == pid) break;
+    const pid_t w = waitpid(pid_, &status, WNOHANG);
+    if (w == pid_) break;
     if (w < 0 && errno != EINTR)
       throw std::runtime_error("waitpid: " + std::string(std::strerror(errno)));
     const double elapsed =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (elapsed > o.max_wall_s && !out.timed_out) {
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if (elapsed > max_wall_s_ && !out.timed_out) {
       out.timed_out = true;
-      kill(-pid, SIGKILL);  // the group we made for it
+      kill(-pid_, SIGKILL);  // the group we made for it
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  pid_ = 0;
+  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   if (WIFEXITED(status)) out.exit_code = WEXITSTATUS(status);
   if (WIFSIGNALED(status)) out.signal = WTERMSIG(status);
   return out;
 }
+
+ChildOutcome RunChild(const ChildOptions& o) { return ChildProcess(o).Wait(); }
 
 }  // namespace sampleline::dem::liggghts

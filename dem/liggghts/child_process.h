@@ -3,6 +3,9 @@
 // Runs another program (LIGGGHTS, mpirun) as a child process with its output in a log file:
 // LIGGGHTS ends its whole process on an input error, so it never runs inside ours.
 
+#include <sys/types.h>
+
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -12,7 +15,7 @@ namespace sampleline::dem::liggghts {
 struct ChildOptions {
   std::vector<std::string> argv;  // argv[0] is looked up on PATH
   std::filesystem::path cwd;
-  std::filesystem::path log_file;  // stdout and stderr, appended
+  std::filesystem::path log_file;  // stdout and stderr, appended; empty: ours
   /// Set in the child's environment (NAME=VALUE), after dropping every variable whose name
   /// starts with one of `drop_prefixes` (an MPI rank's own Open MPI variables must not leak
   /// into a job it starts).
@@ -30,7 +33,23 @@ struct ChildOutcome {
   std::string Describe() const;
 };
 
-/// @throws std::runtime_error if the program cannot be started at all.
+/// A started child; Wait() for it (a child never waited for is killed and reaped).
+class ChildProcess {
+ public:
+  /// @throws std::runtime_error if the program cannot be started at all.
+  explicit ChildProcess(const ChildOptions& options);
+  ~ChildProcess();
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+  ChildOutcome Wait();
+
+ private:
+  pid_t pid_ = 0;
+  double max_wall_s_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+/// Starts it and waits. @throws std::runtime_error if it cannot be started at all.
 ChildOutcome RunChild(const ChildOptions& options);
 
 }  // namespace sampleline::dem::liggghts

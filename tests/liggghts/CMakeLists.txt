@@ -8,3 +8,9 @@ sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc
   LIBS sampleline_dem_liggghts
   LABELS liggghts)
+# Sweeps over threads, processes and MPI ranks (twin/sweep_shards.h): needs mpirun.
+sampleline_test(sweep_parallel_test
+  SOURCES sweep_parallel_test.cc
+  LABELS mpi)
+target_include_directories(sweep_parallel_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(sweep_parallel_test sampleline)
