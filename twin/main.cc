@@ -18,6 +18,7 @@
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
+#include "twin/compare_pass_cli.h"
 #include "twin/dashboard_command.h"
 #include "twin/progress.h"
 #include "twin/report.h"
@@ -338,6 +339,8 @@ int main(int argc, char** argv) {
   replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
       ->capture_default_str();
 
+  twin::ComparePassOptions compare_options;
+  auto* compare = twin::AddComparePassCommand(app, &compare_options);
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
   dash->add_option("--lcm-url", lcm_url, "LCM URL to listen on (default: $LCM_DEFAULT_URL)");
@@ -396,6 +399,7 @@ int main(int argc, char** argv) {
       }
       return kOk;
     }
+    if (*compare) return twin::ComparePassCommand(compare_options);
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);
   } catch (const scenarios::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
