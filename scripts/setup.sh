@@ -14,6 +14,10 @@ packages=(
 )
 # VTK's own reader checks the particle stage's frames (tests/twin/cli_output_test.cc).
 packages+=(python3-vtk9)
+# The reference DEM engine (pass_model: liggghts, compare-pass) and MPI sweeps (issue 13):
+# LIGGGHTS 3.8 runs as a child process, under mpirun for several ranks (tests/liggghts/);
+# coreutils' stdbuf keeps its log line-buffered.
+packages+=(liggghts libliggghts-dev openmpi-bin)
 
 missing=()
 for p in "${packages[@]}"; do
