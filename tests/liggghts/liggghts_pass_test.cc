@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "dem/liggghts/liggghts_pass_model.h"
 #include "tests/dem/pass_fixtures.h"
@@ -45,8 +46,11 @@ TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
   // An ideal cutter crossing the stream at constant speed takes the aperture's share of
   // what falls during the window: A / (A + W) = 60 / (60 + 40) = 0.6. Bounces off the knife
   // edges and material held on the blade tops move it by some per cent, not tens.
-  const double share = Sum(r.sample_kg) / fed;
-  EXPECT_NEAR(share, 0.6, 0.1) << "sample " << Sum(r.sample_kg) << " kg of " << fed << " kg";
+  // The fines (about 500 particles) show it; the total mass, dominated by a few coarse
+  // particles, is too noisy for one pass. Binomial spread of 500 around 0.6: 0.022.
+  const double share = r.sample_kg[0] / r.fed_kg[0];
+  EXPECT_NEAR(share, 0.6, 0.1) << "fines: sample " << r.sample_kg[0] << " kg of " << r.fed_kg[0]
+                               << " kg";
   // Its log and files are kept on request, beside each other.
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "liggghts.log"));
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "lip0.stl"));
@@ -73,6 +77,40 @@ TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
     EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
     EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
   }
+}
+
+}  // namespace
+}  // namespace sampleline::dem::liggghts
+
+namespace sampleline::dem::liggghts {
+namespace {
+
+// The same pass on two MPI ranks (mpirun, started by the launcher with the variables Open
+// MPI wants as root): a domain split in two must still conserve every particle and take the
+// aperture's share (a decomposition changes round-off, so not the same bits).
+TEST(LiggghtsPassTest, RunsOnTwoRanks) {
+  LiggghtsConfig c = TestConfig("ranks");
+  c.ranks = 2;
+  c.dem.settle_max_s = 0.05;  // the split is what is tested, not the settling
+  LiggghtsPassModel model(c);
+  // A thinner stream (about 130 particles): two ranks on a loaded 2-core machine wait on
+  // each other at every step.
+  testing::PassSpec spec;
+  spec.flow_kg_per_s = 0.05;
+  const plant::CutterPassResult r = model.Pass(testing::MakePass(spec));
+  const double fed = Sum(r.fed_kg);
+  EXPECT_NEAR(Sum(r.sample_kg) + Sum(r.reject_kg) + Sum(r.resting_kg) + Sum(r.in_flight_kg), fed,
+              1e-12);
+  // A / (A + W) of the fines, as on one rank; fewer particles, a wider margin (binomial
+  // spread of 120 particles around 0.6: 0.045).
+  EXPECT_NEAR(r.sample_kg[0] / r.fed_kg[0], 0.6, 0.15);
+  // LIGGGHTS says how it split the domain: two ranks, not one.
+  std::ifstream log(model.last_cost().dir / "liggghts.log");
+  std::stringstream buffer;
+  buffer << log.rdbuf();
+  const std::string text = buffer.str();
+  EXPECT_NE(text.find("MPI processor grid"), std::string::npos);
+  EXPECT_EQ(text.find("1 by 1 by 1 MPI processor grid"), std::string::npos);
 }
 
 }  // namespace
