@@ -79,15 +79,18 @@ plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const Pas
   plant::CutterPassRequest r;
   r.seed = seed;
   r.material = line.material;
-  r.geometry.kind = plant::CutterKind::kVezinRotary;
-  r.geometry.aperture_m = v.aperture_m;
-  r.geometry.edge_angle_rad = v.edge_angle_rad;
-  r.geometry.inclination_rad = z.inclination_rad;
-  r.geometry.blade_height_m = z.blade_height_m;
-  r.geometry.cutting_radius_m = z.cutting_radius_m;
-  r.stream.width_m = z.stream_width_m;
-  r.stream.depth_m = z.stream_depth_m;
-  r.stream.drop_height_m = z.drop_height_m;
+  r.geometry = {.kind = plant::CutterKind::kVezinRotary,
+                .aperture_m = v.aperture_m,
+                .edge_angle_rad = v.edge_angle_rad,
+                .inclination_rad = z.inclination_rad,
+                .blade_height_m = z.blade_height_m,
+                .cutting_radius_m = z.cutting_radius_m,
+                .edges_correct = z.radial_edges};
+  r.stream = {.start_m = 0.0,
+              .width_m = z.stream_width_m,
+              .depth_m = z.stream_depth_m,
+              .drop_height_m = z.drop_height_m,
+              .segments = {}};
   const double t_enter = 1.0;
   r.window_start_s = t_enter;
   r.window_end_s = t_enter + (v.aperture_m + z.stream_width_m) / v.speed_m_per_s;

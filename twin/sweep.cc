@@ -78,6 +78,15 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
   const bool particles = model == "dem" || model == "liggghts";
   const bool progress_on = options.progress && shard.count == 1;
+  // The end of every way of running: the tables from all points.
+  auto finish = [&] {
+    outcome.ran = static_cast<int>(n) - outcome.resumed;
+    outcome.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    WriteSweepTables(outcome, outcome.dir);
+    WriteSweepReport(spec.name, outcome.points, outcome.dir / "report.html");
+    return outcome;
+  };
   if (particles && options.jobs > 1 && shard.count == 1) {
     // Bullet keeps process-wide state (contact thresholds, the contact callback, the task
     // scheduler): particle-engine points run in parallel as processes (sweep_shards.h).
@@ -87,12 +96,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
     }
     RunSweepChildren(spec.name, options.jobs, outcome.dir / ".jobs");
     GatherPoints(spec, &outcome);
-    outcome.ran = static_cast<int>(n) - outcome.resumed;
-    outcome.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    WriteSweepTables(outcome, outcome.dir);
-    WriteSweepReport(spec.name, outcome.points, outcome.dir / "report.html");
-    return outcome;
+    return finish();
   }
   // Per point run, with an ETA from the points run so far (resumed points took no time,
   // so they are not counted in the rate); on a terminal only.
@@ -160,12 +164,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   if (!error.empty()) throw std::runtime_error(error);
   if (shard.child()) return outcome;  // the parent gathers
   if (shard.count > 1) GatherPoints(spec, &outcome);
-  outcome.ran = static_cast<int>(n) - outcome.resumed;
-  outcome.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  WriteSweepTables(outcome, outcome.dir);
-  WriteSweepReport(spec.name, outcome.points, outcome.dir / "report.html");
-  return outcome;
+  return finish();
 }
 
 void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& dir) {

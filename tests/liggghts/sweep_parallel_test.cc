@@ -45,13 +45,19 @@ void ExpectSameResults(const fs::path& a, const fs::path& b) {
   EXPECT_EQ(in_a, in_b);
 }
 
+// The sweep in `dir` with --jobs 1 into one/ and --jobs 2 into two/.
+void RunOneAndTwoJobs(const fs::path& dir) {
+  for (const char* jobs : {"1", "2"}) {
+    const std::string out = std::string(jobs) == "1" ? "one" : "two";
+    const Outcome o = RunProgram("sweep sweep.yaml --out " + out + " --jobs " + jobs, dir);
+    ASSERT_EQ(o.status, 0) << o.err;
+  }
+}
+
 TEST(SweepParallel, JobsAndMpiRanksGiveTheSameResultsAsOneProcess) {
   const fs::path dir = TempDir("sweep_parallel");
   WriteSweep(dir, "geometric", "[30, 42, 54, 60]", 2);
-  const Outcome one = RunProgram("sweep sweep.yaml --out one --jobs 1", dir);
-  ASSERT_EQ(one.status, 0) << one.err;
-  const Outcome two = RunProgram("sweep sweep.yaml --out two --jobs 2", dir);
-  ASSERT_EQ(two.status, 0) << two.err;
+  RunOneAndTwoJobs(dir);
   // As a user starts it: mpirun as root needs its two variables (platform-notes.md);
   // --oversubscribe: the CI machine may have fewer free cores than ranks.
   const Outcome mpi = RunProgram(
@@ -67,10 +73,7 @@ TEST(SweepParallel, JobsAndMpiRanksGiveTheSameResultsAsOneProcess) {
 TEST(SweepParallel, ParticleStagePointsRunAsProcesses) {
   const fs::path dir = TempDir("sweep_processes");
   WriteSweep(dir, "dem", "[45, 60]", 1);
-  const Outcome one = RunProgram("sweep sweep.yaml --out one --jobs 1", dir);
-  ASSERT_EQ(one.status, 0) << one.err;
-  const Outcome two = RunProgram("sweep sweep.yaml --out two --jobs 2", dir);
-  ASSERT_EQ(two.status, 0) << two.err;
+  RunOneAndTwoJobs(dir);
   ExpectSameResults(dir / "one/s", dir / "two/s");
   // Resumable the same way: a second run takes every point from disk.
   const Outcome again = RunProgram("sweep sweep.yaml --out two --jobs 2", dir);
