@@ -82,6 +82,11 @@ LiggghtsPassModel::LiggghtsPassModel(LiggghtsConfig config) : config_(std::move(
         "liggghts: time step in [0, 1e-3] s (0: automatic), slice and "
         "wall-time limit > 0");
   }
+  if (!config_.hostfile.empty() &&
+      (config_.hostfile.front() == '-' || !std::filesystem::is_regular_file(config_.hostfile))) {
+    throw std::invalid_argument("liggghts: hostfile '" + config_.hostfile +
+                                "' is not a file (an Open MPI hostfile: one host per line)");
+  }
   const DemConfig& d = config_.dem;
   if (!(d.lip_width_m > 0.0) || !(d.injection_height_m > 0.0) || d.rest_steps < 1 ||
       !(d.settle_max_s >= 0.0) || !(d.time_step_s > 0.0)) {
