@@ -42,14 +42,20 @@ std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenar
   return std::make_unique<dem::BulletPassModel>(config);
 }
 
+dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::DemSettings& settings,
+                                                 const std::filesystem::path& work_dir) {
+  dem::liggghts::LiggghtsConfig config;
+  config.dem = MakeDemConfig(settings);
+  config.ranks = settings.liggghts_ranks;
+  config.hostfile = settings.liggghts_hostfile;
+  config.work_dir = work_dir.string();
+  return config;
+}
+
 std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
     const scenarios::Scenario& scenario, const std::filesystem::path& work_dir) {
-  dem::liggghts::LiggghtsConfig config;
-  config.dem = MakeDemConfig(scenario.dem);
-  config.ranks = scenario.dem.liggghts_ranks;
-  config.hostfile = scenario.dem.liggghts_hostfile;
-  config.work_dir = work_dir.string();
-  return std::make_unique<dem::liggghts::LiggghtsPassModel>(config);
+  return std::make_unique<dem::liggghts::LiggghtsPassModel>(
+      MakeLiggghtsConfig(scenario.dem, work_dir));
 }
 
 }  // namespace sampleline::twin

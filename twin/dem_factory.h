@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "dem/dem_config.h"
+#include "dem/liggghts/liggghts_config.h"
 #include "plant_models/cutter_pass.h"
 #include "scenarios/scenario.h"
 
@@ -21,6 +22,8 @@ std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenar
 /// The LIGGGHTS reference engine with the same dem.* physics (dem/liggghts/), on
 /// dem.liggghts_ranks ranks. Each pass's script, meshes, dump and log go to a folder under
 /// `work_dir` (a temporary folder when empty), kept when the pass fails.
+dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::DemSettings& settings,
+                                                 const std::filesystem::path& work_dir = {});
 std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
     const scenarios::Scenario& scenario, const std::filesystem::path& work_dir = {});
 

@@ -40,8 +40,11 @@ void Check(const plant::CutterPassRequest& r) {
 // The domain: every lip corner over the pass and every entry point, with room around
 // (a particle that leaves it is reject, as one far from the cutter is in the Bullet stage).
 std::array<double, 6> Domain(const CutterModel& cutter, const std::vector<double>& positions,
-                             const EntryPlan& plan, double z_top) {
-  std::array<double, 6> b{1e30, -1e30, 1e30, -1e30, -cutter.blade_height_m() - 0.03, z_top};
+                             const EntryPlan& plan, double z_top, double slice_s) {
+  // Below the lips: room for a particle to be written at least once after it passed the lip
+  // bottom (30 mm, and two slices' fall at 4 m/s) before it leaves the domain.
+  const double below = 0.03 + 2.0 * 4.0 * slice_s;
+  std::array<double, 6> b{1e30, -1e30, 1e30, -1e30, -cutter.blade_height_m() - below, z_top};
   auto grow = [&](const Point3& p) {
     b[0] = std::min(b[0], p[0]);
     b[1] = std::max(b[1], p[0]);
@@ -221,7 +224,7 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
         entry_slice.resize(static_cast<std::size_t>(p.pid), k);
       }
     }
-    script.box = Domain(cutter, positions, plan, entry.z_entry_m + 0.05);
+    script.box = Domain(cutter, positions, plan, entry.z_entry_m + 0.05, slice_s);
 
     const std::filesystem::path dir = PassDir(request);
     std::filesystem::remove_all(dir);

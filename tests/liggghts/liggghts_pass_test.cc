@@ -92,6 +92,11 @@ TEST(LiggghtsPassTest, RunsOnTwoRanks) {
   LiggghtsConfig c = TestConfig("ranks");
   c.ranks = 2;
   c.dem.settle_max_s = 0.05;  // the split is what is tested, not the settling
+  // Every `run` command costs two ranks many collective calls; on a loaded machine with more
+  // ranks than free cores each waits for the other's time slice (measured: ~2 s per `run`
+  // at a load average of 10). Fewer, longer slices (the entry stays exact, liggghts_config.h).
+  c.slice_s = 5e-3;
+  c.max_wall_s = 600.0;
   LiggghtsPassModel model(c);
   // A thinner stream (about 130 particles): two ranks on a loaded 2-core machine wait on
   // each other at every step.

@@ -122,6 +122,9 @@ Fields Consumed(const Scenario& s) {
   f["dem.rolling_scale"] = d.knobs.rolling_scale;              // dem contact law
   f["dem.soft_contacts"] = d.knobs.soft_contacts;              // dem contact law
   f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;  // dem contact law
+  const auto lc = twin::MakeLiggghtsConfig(s.dem);
+  f["dem.liggghts_ranks"] = lc.ranks;  // dem/liggghts/launcher.cc
+  f["dem.liggghts_hostfile"] = static_cast<double>(std::hash<std::string>{}(lc.hostfile));
   return f;
 }
 
