@@ -18,6 +18,7 @@
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
+#include "twin/compare_pass_cli.h"
 #include "twin/dashboard_command.h"
 #include "twin/progress.h"
 #include "twin/report.h"
@@ -272,8 +273,9 @@ int main(int argc, char** argv) {
   auto* seed_opt = run->add_option("--seed", seed_text, "Base seed (default: the scenario's)");
   run->add_option("--out", out_dir, "Output folder (results/<name>/ below it)")
       ->capture_default_str();
-  run->add_option("--pass-model", pass_model, "geometric or dem (default: the scenario's)")
-      ->check(CLI::IsMember({"geometric", "dem"}));
+  run->add_option("--pass-model", pass_model,
+                  "geometric, dem or liggghts (default: the scenario's)")
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
   run->add_option("--realtime", realtime, "Pace at K x real time (default: as fast as possible)")
       ->check(CLI::PositiveNumber);
   run->add_option("--cycles", cycles, "Cycles (default: the scenario's)")
@@ -305,7 +307,7 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   sweep->add_option("--pass-model", pass_model, "Override the sweep's pass model")
-      ->check(CLI::IsMember({"geometric", "dem"}));
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
   sweep->add_option("--set", sets, set_help + " (on every sweep's base)")->type_name("KEY=VALUE");
   AddCapOptions(sweep, &caps);
 
@@ -339,6 +341,8 @@ int main(int argc, char** argv) {
   replay->add_option("--channel-prefix", prefix, "Prefix of the recorded twin's channels")
       ->capture_default_str();
 
+  twin::ComparePassOptions compare_options;
+  auto* compare = twin::AddComparePassCommand(app, &compare_options);
   auto* dash = app.add_subcommand("dashboard", "Serve the live dashboard (127.0.0.1 by default)");
   std::string bind = "127.0.0.1";
   dash->add_option("--lcm-url", lcm_url, "LCM URL to listen on (default: $LCM_DEFAULT_URL)");
@@ -397,6 +401,7 @@ int main(int argc, char** argv) {
       }
       return kOk;
     }
+    if (*compare) return twin::ComparePassCommand(compare_options);
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);
   } catch (const scenarios::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
