@@ -10,17 +10,20 @@ add_library(sampleline_dem
   particle_world.cc
   cutter.cc
   stream_generator.cc
+  head_pulley_discharge.cc
   vtk_writer.cc
   bullet_pass_model.cc
   calibration.cc
+  calibration_design.cc
+  calibration_report.cc
+  draw_down_test.cc
+  lab_tools.cc
+  svg_plot.cc
+  size_spread_pass_model.cc
 )
 target_include_directories(sampleline_dem PUBLIC ${PROJECT_SOURCE_DIR})
 # Of the plant only its boundary headers (cutter_pass.h, config.h), not its stations.
 target_link_libraries(sampleline_dem PUBLIC sampleline_kernel sampleline_plant_boundary
                                             PkgConfig::BULLET Threads::Threads)
 sampleline_warnings(sampleline_dem)
-
-# Prints the virtual calibration report (heap angle of repose, drop-test restitution).
-add_executable(sampleline_dem_calibrate dem_calibrate_main.cc)
-target_link_libraries(sampleline_dem_calibrate PRIVATE sampleline_dem)
-sampleline_warnings(sampleline_dem_calibrate)
+# The virtual calibration runs as `sampleline calibrate` (twin/calibrate_command.h).

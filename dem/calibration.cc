@@ -1,48 +1,25 @@
 #include "dem/calibration.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <numbers>
 #include <random>
-#include <sstream>
 
 #include "dem/contact_laws.h"
+#include "dem/lab_tools.h"
 #include "dem/lab_world.h"
-#include "dem/task_scheduler.h"
 
 namespace sampleline::dem {
-namespace {
-
-// A flat slab, top face at z = 0.
-std::vector<btVector3> Slab(double half_x_m, double half_y_m, double thickness_m) {
-  std::vector<btVector3> pts;
-  for (double x : {-half_x_m, half_x_m}) {
-    for (double y : {-half_y_m, half_y_m}) {
-      for (double z : {-thickness_m, 0.0}) {
-        pts.emplace_back(static_cast<btScalar>(x), static_cast<btScalar>(y),
-                         static_cast<btScalar>(z));
-      }
-    }
-  }
-  return pts;
-}
-
-btTransform Identity() {
-  btTransform t;
-  t.setIdentity();
-  return t;
-}
-
-}  // namespace
 
 DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
                            double height_m) {
   LabWorld lab(config, {diameter_m}, density_kg_per_m3, 1);
   ParticleWorld& world = lab.world;
-  world.AddWall(Slab(0.1, 0.1, 0.02), SurfaceKind::kSampler, Identity(), false);
+  world.AddWall(Box(-0.1, 0.1, -0.1, 0.1, -0.02, 0.0), SurfaceKind::kSampler, IdentityPose(),
+                false);
   const double r = 0.5 * diameter_m;
   const int slot = world.AddParticle(0, 0, btVector3(0, 0, static_cast<btScalar>(r + height_m)),
                                      btVector3(0, 0, 0));
@@ -71,32 +48,34 @@ DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double de
   return out;
 }
 
-HeapTestResult RunHeapTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
-                           int count, std::uint64_t seed) {
+HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig& material,
+                           int count, std::uint64_t seed, const HeapOptions& options) {
   const auto wall_start = std::chrono::steady_clock::now();
-  LabWorld lab(config, {diameter_m}, density_kg_per_m3, config.threads);
+  const std::vector<double> diameters = ClassDiameters(material);
+  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
   ParticleWorld& world = lab.world;
-  world.AddWall(Slab(0.5, 0.5, 0.02), SurfaceKind::kBelt, Identity(), false);
-  std::mt19937_64 rng(seed);
+  world.AddWall(Box(-0.5, 0.5, -0.5, 0.5, -0.02, 0.0), SurfaceKind::kBelt, IdentityPose(), false);
+  const std::vector<int> sequence = PouredClassSequence(material, count, seed);
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const double d = diameter_m;
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const double d_med = CountMedianDiameter(material, count);
   const double dt = config.time_step_s;
-  // Pour slowly (a particle every 2 ms) from 3 diameters above the heap top, so the heap
-  // builds by avalanches like a lab pour rather than by impacts.
-  const auto interval = static_cast<int>(std::ceil(0.002 / dt));
+  const auto interval = std::max<std::int64_t>(
+      1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
+  const auto settle_steps = static_cast<std::int64_t>(std::ceil(options.settle_max_s / dt));
   double top = 0.0;
-  int poured = 0;
-  int step = 0;
-  const int settle = static_cast<int>(std::ceil(0.5 / dt));
-  int settle_left = settle;
+  std::size_t poured = 0;
+  std::int64_t step = 0;
+  std::int64_t settle_left = settle_steps;
   while (settle_left > 0) {
-    if (poured < count && step % interval == 0) {
-      const double rho = 0.75 * d * std::sqrt(unit(rng));
+    if (poured < sequence.size() && step % interval == 0) {
+      const double rho = 0.75 * d_max * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      world.AddParticle(0, poured,
+      world.AddParticle(sequence[poured], static_cast<std::int64_t>(poured),
                         btVector3(static_cast<btScalar>(rho * std::cos(phi)),
                                   static_cast<btScalar>(rho * std::sin(phi)),
-                                  static_cast<btScalar>(top + 3.0 * d)),
+                                  static_cast<btScalar>(top + 3.0 * d_max)),
                         btVector3(0, 0, -0.3f));
       ++poured;
     }
@@ -110,114 +89,94 @@ HeapTestResult RunHeapTest(const DemConfig& config, double diameter_m, double de
         }
       }
     }
-    if (poured == count) --settle_left;
+    if (poured == sequence.size()) {
+      --settle_left;
+      if (step % 25 == 0 && MaxSpeed(world) < options.rest_speed_m_per_s) break;
+    }
   }
-  // Surface: highest particle top per ring around the heap axis; slope fitted over the
-  // flank (20 % to 80 % of the heap radius), away from the rounded top and the loose foot.
-  std::vector<std::array<double, 2>> rz;
+  // Surface: the highest particle top per ring around the heap's axis (its centroid).
   double cx = 0.0;
   double cy = 0.0;
   for (int s : world.active()) {
-    const btVector3 x = world.Position(s);
-    cx += static_cast<double>(x.x());
-    cy += static_cast<double>(x.y());
+    cx += static_cast<double>(world.Position(s).x());
+    cy += static_cast<double>(world.Position(s).y());
   }
-  const auto n = static_cast<double>(world.active().size());
+  const auto n = static_cast<double>(std::max<std::size_t>(1, world.active().size()));
   cx /= n;
   cy /= n;
+  std::vector<std::array<double, 2>> rz;
+  double r_outer = 0.0;
   for (int s : world.active()) {
     const btVector3 x = world.Position(s);
-    rz.push_back({std::hypot(static_cast<double>(x.x()) - cx, static_cast<double>(x.y()) - cy),
-                  static_cast<double>(x.z()) + 0.5 * d});
+    const double r = std::hypot(static_cast<double>(x.x()) - cx, static_cast<double>(x.y()) - cy);
+    rz.push_back({r, static_cast<double>(x.z()) + world.particle(s).radius_m});
+    r_outer = std::max(r_outer, r);
   }
-  double r_outer = 0.0;
-  for (const auto& p : rz) r_outer = std::max(r_outer, p[0]);
-  const double bin = 0.5 * d;
+  // Rings half a diameter wide (half the mean of the median and the top size when mixed):
+  // a ring wider than the grains would see the surface's roughness, narrower ones hold no
+  // particle on top.
+  const double bin = 0.5 * std::max(d_med, 0.5 * d_max);
   const int bins = static_cast<int>(std::ceil(r_outer / bin)) + 1;
   std::vector<double> surface(static_cast<std::size_t>(bins), -1.0);
   for (const auto& p : rz) {
     const auto b = static_cast<std::size_t>(p[0] / bin);
     if (b < surface.size()) surface[b] = std::max(surface[b], p[1]);
   }
-  // The heap's foot: the first ring, going out, where the surface is down to two layers
-  // (particles that rolled away beyond it do not belong to the heap).
   double r_heap = r_outer;
   for (int b = 0; b < bins; ++b) {
-    if (surface[static_cast<std::size_t>(b)] < 2.0 * d) {
+    if (surface[static_cast<std::size_t>(b)] < 2.0 * d_med) {
       r_heap = b * bin;
       break;
     }
   }
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  int m = 0;
+  std::vector<std::array<double, 2>> flank;
   for (int b = 0; b < bins; ++b) {
     const double rc = (b + 0.5) * bin;
-    if (rc < 0.2 * r_heap || rc > 0.8 * r_heap || surface[static_cast<std::size_t>(b)] < 0)
-      continue;
     const double z = surface[static_cast<std::size_t>(b)];
-    sx += rc;
-    sy += z;
-    sxx += rc * rc;
-    sxy += rc * z;
-    ++m;
+    if (rc < 0.2 * r_heap || rc > 0.8 * r_heap || z < 0) continue;
+    flank.push_back({rc, z});
   }
   HeapTestResult out;
   out.particles = static_cast<int>(world.active().size());
   out.radius_m = r_heap;
-  out.height_m = *std::max_element(surface.begin(), surface.end());
-  if (std::getenv("SAMPLELINE_DEM_HEAP_PROFILE") != nullptr) {
-    for (int b = 0; b < bins; ++b) {
-      std::fprintf(stderr, "r %.4f z %.4f\n", (b + 0.5) * bin,
-                   surface[static_cast<std::size_t>(b)]);
-    }
-  }
-  if (m >= 2) {
-    const double slope = (m * sxy - sx * sy) / (m * sxx - sx * sx);
-    out.angle_rad = std::atan(-slope);
-  }
+  out.height_m = surface.empty() ? 0.0 : *std::max_element(surface.begin(), surface.end());
+  out.angle_rad = flank.size() >= 2 ? std::atan(-FitSlope(flank)) : 0.0;
+  out.simulated_s = static_cast<double>(step) * dt;
+  out.particle_steps = world.stats().particle_steps;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }
 
-CalibrationReport Calibrate(const DemConfig& config, int heap_count, std::uint64_t heap_seed) {
-  CalibrationReport report;
-  report.config = config;
-  const double density = 2830.0;
-  const std::vector<double> diameters = {0.0025, 0.010};
-  const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
-  const ContactTable table(*law, diameters, density);
-  report.pair_names = {"particle-particle 2.5 mm", "particle-particle 10 mm",
-                       "particle(10 mm)-sampler", "particle(10 mm)-belt"};
-  report.pairs = {table.Params(0, 0), table.Params(1, 1), table.Params(1, table.sampler_index()),
-                  table.Params(1, table.belt_index())};
-  report.drop = RunDropTest(config, 0.010, density, 0.05);
-  // 10 mm spheres move < 2 mm per step at 4e-4 s: no need for the pass's fine step.
-  DemConfig heap_config = config;
-  heap_config.time_step_s = kHeapTimeStepS;
-  report.heap = RunHeapTest(heap_config, 0.010, density, heap_count, heap_seed);
-  return report;
+double LabTimeStep(const DemConfig& config, const plant::MaterialConfig& material) {
+  const auto law = MakeContactLaw(config);
+  if (!law->soft()) return kLabTimeStepS;
+  const ContactTable table(*law, ClassDiameters(material), material.particle_density_kg_per_m3);
+  return std::min(kLabTimeStepS, table.max_time_step_s());
 }
 
-std::string CalibrationReport::Format() const {
-  std::ostringstream o;
-  const double deg = 180.0 / std::numbers::pi;
-  o << "DEM -> Bullet mapping (knobs: restitution_scale " << config.knobs.restitution_scale
-    << ", rolling_scale " << config.knobs.rolling_scale << ", soft contacts "
-    << (config.knobs.soft_contacts ? "on" : "off") << ", dt " << config.time_step_s << " s)\n";
-  for (std::size_t i = 0; i < pairs.size(); ++i) {
-    const auto& p = pairs[i];
-    o << "  " << pair_names[i] << ": friction " << p.friction << ", rolling arm "
-      << p.rolling_friction_m * 1e3 << " mm, restitution " << p.restitution << ", k "
-      << p.stiffness_n_per_m << " N/m, c " << p.damping_n_s_per_m << " N s/m\n";
+PairTable MappedPairs(const DemConfig& config, const plant::MaterialConfig& material) {
+  const std::unique_ptr<const ContactLaw> law = MakeContactLaw(config);
+  const std::vector<double> diameters = ClassDiameters(material);
+  const ContactTable table(*law, diameters, material.particle_density_kg_per_m3);
+  PairTable out;
+  const auto mm = [](double d) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.1f mm", d * 1e3);
+    return std::string(buf);
+  };
+  // A soft law's parameters depend on the overlap: shown at 1 um, a resting contact's order.
+  const double gap = law->depends_on_overlap() ? -1e-6 : 0.0;
+  for (std::size_t j = 0; j < diameters.size(); ++j) {
+    const int c = static_cast<int>(j);
+    const std::string d = mm(diameters[j]);
+    out.names.push_back("particle-particle, " + d);
+    out.params.push_back(table.Params(c, c, gap));
+    out.names.push_back("particle-sampler, " + d);
+    out.params.push_back(table.Params(c, table.sampler_index(), gap));
+    out.names.push_back("particle-belt, " + d);
+    out.params.push_back(table.Params(c, table.belt_index(), gap));
   }
-  o << "drop test (10 mm sphere on the sampler plate, 50 mm): impact " << drop.impact_speed_m_per_s
-    << " m/s, rebound " << drop.rebound_speed_m_per_s << " m/s, restitution " << drop.restitution
-    << " (target " << config.material.restitution << ")\n";
-  o << "poured heap (" << heap.particles
-    << " spheres of 10 mm on the belt surface): angle of repose " << heap.angle_rad * deg
-    << " deg (target 29), height " << heap.height_m * 1e3 << " mm, radius " << heap.radius_m * 1e3
-    << " mm, wall " << heap.wall_s << " s\n";
-  return o.str();
+  return out;
 }
 
 }  // namespace sampleline::dem

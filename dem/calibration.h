@@ -1,8 +1,10 @@
 #pragma once
 
-// Virtual calibration tests like the study's (physics.md): a drop test for the coefficient
-// of restitution and a poured heap for the angle of repose, run with the stage's own
-// contact mapping; and the report of the mapped Bullet parameters that reproduce them.
+// The virtual lab (issue 12 item 4), the study's calibration tests reproduced with the
+// stage's own contact law (physics.md, "How the study calibrated them"): a drop test for the
+// coefficient of restitution, a poured heap (free-flow test) for the angle of repose, and a
+// central-flow test for the draw-down angle (draw_down_test.h). The designed experiment
+// over the contact knobs that uses them is calibration_design.h.
 
 #include <cstdint>
 #include <string>
@@ -10,6 +12,7 @@
 
 #include "dem/contact_law.h"
 #include "dem/dem_config.h"
+#include "plant_models/config.h"
 
 namespace sampleline::dem {
 
@@ -23,32 +26,48 @@ struct DropTestResult {
 DropTestResult RunDropTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
                            double height_m);
 
+struct HeapOptions {
+  /// One particle enters every this long, from a small inlet 3 largest diameters above the
+  /// heap's top: the heap builds by avalanches, as a lab pour does, not by impacts.
+  double pour_interval_s = 5e-4;
+  /// After the last particle: settle until every particle is slower than rest_speed, at
+  /// most this long.
+  double settle_max_s = 0.3;
+  double rest_speed_m_per_s = 0.01;
+};
+
 struct HeapTestResult {
   int particles = 0;
   double angle_rad = 0.0;  // fitted slope of the heap's surface
   double height_m = 0.0;
   double radius_m = 0.0;
+  double simulated_s = 0.0;
+  std::int64_t particle_steps = 0;
   double wall_s = 0.0;
 };
 
-/// Pours `count` spheres of `diameter_m` from a small inlet just above the heap top onto a
-/// belt-surface floor, lets them settle, and fits the heap's surface slope.
-HeapTestResult RunHeapTest(const DemConfig& config, double diameter_m, double density_kg_per_m3,
-                           int count, std::uint64_t seed);
+/// Pours `count` particles of `material`'s size distribution (by mass, as counts) onto a
+/// belt-surface floor, lets them settle and fits the heap's surface slope: the highest
+/// particle top per ring around the heap axis, a line over 20-80 % of the heap radius (away
+/// from the rounded top and the loose foot). The foot is the first ring going out whose
+/// surface is down to two count-median diameters.
+HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig& material,
+                           int count, std::uint64_t seed, const HeapOptions& options = {});
 
-constexpr double kHeapTimeStepS = 4e-4;
+/// The lab's time step for the impulse law (s): the fines (1.25 mm radius) poured from
+/// 3 x 15 mm fall at about 1 m/s, 0.4 mm per step, under half a radius (the tunnelling
+/// bound of dem_config.h).
+constexpr double kLabTimeStepS = 4e-4;
 
-/// The mapped parameters for each pair type, and what the two tests give with them.
-struct CalibrationReport {
-  DemConfig config;
-  std::vector<std::string> pair_names;
-  std::vector<BulletContactParams> pairs;
-  DropTestResult drop;
-  HeapTestResult heap;
-  std::string Format() const;
+/// The time step a lab test runs at with `config`'s law: kLabTimeStepS for an impulse law,
+/// the law's resolving step for the material's smallest class for a soft law.
+double LabTimeStep(const DemConfig& config, const plant::MaterialConfig& material);
+
+/// The mapped Bullet parameters of each pair type (printed with the calibration report).
+struct PairTable {
+  std::vector<std::string> names;
+  std::vector<BulletContactParams> params;
 };
-
-/// `heap_count` spheres of 10 mm (class 3 of the ore) for the heap.
-CalibrationReport Calibrate(const DemConfig& config, int heap_count, std::uint64_t heap_seed = 29);
+PairTable MappedPairs(const DemConfig& config, const plant::MaterialConfig& material);
 
 }  // namespace sampleline::dem

@@ -34,7 +34,7 @@ double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind 
 BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
                                          const ContactSide& a, const ContactSide& b) {
   BulletContactParams p;
-  p.friction = PairFriction(material, a.kind, b.kind);
+  p.friction = PairFriction(material, a.kind, b.kind) * knobs.friction_scale;
   p.rolling_friction_m =
       material.rolling_friction * Reduced(a.radius_m, b.radius_m) * knobs.rolling_scale;
   return p;

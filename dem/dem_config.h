@@ -28,6 +28,13 @@ struct DemMaterial {
 struct ContactKnobs {
   double restitution_scale = 1.0;
   double rolling_scale = 0.35;
+  /// Bullet Coulomb cap = the pair's sliding friction * friction_scale (the third knob of
+  /// the designed experiment, dem/calibration_design.h).
+  double friction_scale = 1.0;
+  /// The soft law (Hertz-Mindlin) sizes its dashpot for e * soft_restitution_scale: a
+  /// contact that cannot pull rebounds faster than the dashpot's nominal e (0.39 at the
+  /// nominal 0.30, docs/dem.md), so the drop test calibrates this factor (docs/calibration.md).
+  double soft_restitution_scale = 1.0;
   /// Soft contacts: Bullet's per-contact stiffness and damping (from Hertz and e).
   bool soft_contacts = false;
   /// Impact speed at which the Hertz stiffness is linearised (the stream's speed at the
@@ -37,6 +44,40 @@ struct ContactKnobs {
 
 /// Which contact law resolves the contacts (contact_laws.h).
 enum class ContactLawKind { kImpulse, kHertzMindlin };
+
+/// Where the falling stream's particles come from (stream_generator.h).
+enum class StreamModel {
+  /// Thrown off belt 2's head pulley (head_pulley_discharge.h): positions and velocities
+  /// at the cutter from the belt speed, the pulley radius and the drop height.
+  kHeadPulley,
+  /// Uniform over the request's footprint (width x depth), vertical free fall from the drop
+  /// height (the stage before issue 12 item 3; kept for comparisons and fixtures).
+  kUniformFootprint,
+};
+
+/// Belt 2's head pulley and the bed on the belt (issue 12 item 3). The belt speed and width
+/// are the plant's (`belts.belt_2.*`, copied by twin/dem_factory); the rest is assumed,
+/// each value with its source in docs/dem.md ("The stream from the head pulley").
+struct DischargeConfig {
+  double belt_speed_m_per_s = 0.10;  // plant.md: belt 2, assumed 10 cm/s
+  double belt_width_m = 0.30;        // plant_models/config.h BeltConfig default (assumed)
+  /// Pulley radius: assumed 0.1 m (a 200 mm drum, the smallest CEMA drum for a light
+  /// 300 mm sample belt; no figure in the study).
+  double pulley_radius_m = 0.10;
+  /// Direction the belt runs, in the cutter frame, from the cutter path (+s) towards +q
+  /// (across the path, radially outward for the vezin). Assumed 0: the belt runs along
+  /// the cutter's motion, so the bed's thickness lies along the path.
+  double belt_heading_rad = 0.0;
+};
+
+/// Optional size spread within a class (issue 12 item 2). The study simulated one size per
+/// class (physics.md), so the default is none. With spread s > 0 the diameters of a class
+/// are uniform by number over [d (1 - s), d (1 + s)], resolved as `subclasses` equal-width
+/// sub-classes of their own diameter and mass (size_spread_pass_model.h).
+struct SizeSpreadConfig {
+  double fraction = 0.0;
+  int subclasses = 5;
+};
 
 struct DemConfig {
   /// Worker threads of the stage's task scheduler (1: everything on the calling thread).
@@ -72,6 +113,9 @@ struct DemConfig {
   /// kHertzMindlin needs a time step that resolves its contacts (about 1e-5 s for the fines,
   /// HertzMindlinContactLaw::MaxTimeStep); the stage refuses a longer one.
   ContactLawKind contact_law = ContactLawKind::kImpulse;
+  StreamModel stream_model = StreamModel::kHeadPulley;
+  DischargeConfig discharge;
+  SizeSpreadConfig size_spread;
 };
 
 }  // namespace sampleline::dem

@@ -16,7 +16,8 @@ BulletContactParams HertzMindlinContactLaw::SolverParams(const ContactRecord& co
   p.restitution = 0.0;  // the dashpot dissipates; no impulse on top
   p.stiffness_n_per_m = 4.0 / 3.0 * e_star * root;
   const double s_n = 2.0 * e_star * root;
-  p.damping_n_s_per_m = 2.0 * std::sqrt(5.0 / 6.0) * DampingRatio(material_.restitution) *
+  p.damping_n_s_per_m = 2.0 * std::sqrt(5.0 / 6.0) *
+                        DampingRatio(material_.restitution * knobs_.soft_restitution_scale) *
                         std::sqrt(s_n * Reduced(contact.a.mass_kg, contact.b.mass_kg));
   return p;
 }

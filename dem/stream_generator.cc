@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <stdexcept>
 #include <string>
+
+#include "dem/contact_law.h"
+#include "dem/head_pulley_discharge.h"
 
 namespace sampleline::dem {
 
@@ -23,9 +27,56 @@ double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m) 
   return std::min(slice_depth_m > 0.0 ? slice_depth_m : depth, depth);
 }
 
+InjectionState StateAbove(const StreamParticle& p, double height_m) {
+  const double g = kGravityMPerS2;
+  // Back in time from the crossing: z(-tau) = -v_z tau - g tau^2 / 2 = height.
+  const double vz = p.v_z_m_per_s;
+  const double apex = vz * vz / (2.0 * g);
+  const double h = std::min(height_m, apex);
+  const double tau = (-vz - std::sqrt(std::max(0.0, vz * vz - 2.0 * g * h))) / g;
+  InjectionState s;
+  s.lead_s = tau;
+  s.s_m = p.s_m - p.v_s_m_per_s * tau;
+  s.q_m = p.q_m - p.v_q_m_per_s * tau;
+  s.z_m = h;
+  s.v_s_m_per_s = p.v_s_m_per_s;
+  s.v_q_m_per_s = p.v_q_m_per_s;
+  s.v_z_m_per_s = vz + g * tau;
+  return s;
+}
+
+namespace {
+
+// The feed chute between the pulley and the cutter: its outlet is the plant's stream
+// footprint (width along the cutter path, depth across it). In the belt frame, centred on
+// the footprint's centre: a bed wider than the outlet is funnelled into it (the lateral
+// position scaled, the funnel's lateral impulses not resolved); along the belt the
+// trajectory is kept, and one that would pass the outlet's wall is reflected off it with
+// the material's restitution (the wall's position, the particle a radius off it).
+void FeedChute(const HeadPulleyDischarge& discharge, double flow, double r,
+               const plant::StreamDescription& stream, const StreamOptions& options,
+               DischargePoint* d) {
+  const double c = std::fabs(std::cos(options.discharge.belt_heading_rad));
+  const double sn = std::fabs(std::sin(options.discharge.belt_heading_rad));
+  const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
+  const double along = std::max(0.0, 0.5 * (c * stream.width_m + sn * depth) - r);
+  const double across = std::max(0.0, 0.5 * (sn * stream.width_m + c * depth) - r);
+  const double bed_half = discharge.Bed(flow).half_width_m;
+  if (bed_half > across) d->y_m *= across / bed_half;
+  d->x_m -= discharge.CentreX(flow);
+  for (int bounce = 0; bounce < 4 && std::fabs(d->x_m) > along; ++bounce) {
+    const double wall = std::copysign(along, d->x_m);
+    d->x_m = 2.0 * wall - d->x_m;
+    d->vx_m_per_s *= -options.restitution;
+  }
+  d->x_m = std::clamp(d->x_m, -along, along);
+}
+
+}  // namespace
+
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
                                const plant::PerClass& carried_kg, std::int64_t first_id,
-                               kernel::RandomEngine& rng) {
+                               kernel::RandomEngine& rng, const StreamOptions& options) {
   const auto& stream = request.stream;
   const std::size_t n_classes = request.material.classes.size();
   const double ws = request.window_start_s;
@@ -33,12 +84,26 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
   const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
   const double slice = SliceDepth(stream, slice_depth_m);
   const std::vector<double> masses = ParticleMasses(request.material);
+  std::vector<double> diameters;
+  for (const auto& c : request.material.classes) diameters.push_back(c.diameter_m);
   GeneratedStream out;
   out.fed_kg.assign(n_classes, 0.0);
   out.count.assign(n_classes, 0);
   out.remainder_kg.assign(n_classes, 0.0);
   out.slice_depth_m = slice;
   out.multiplicity = depth / slice;
+  const bool pulley = options.model == StreamModel::kHeadPulley &&
+                      request.geometry.kind == plant::CutterKind::kVezinRotary;
+  std::optional<HeadPulleyDischarge> discharge;
+  if (pulley) {
+    if (out.multiplicity != 1.0) {
+      throw std::invalid_argument(
+          "stream: the head-pulley stream is simulated whole (slice depth 0), not a slice of " +
+          std::to_string(slice) + " m of " + std::to_string(depth) + " m");
+    }
+    discharge.emplace(options.discharge, request.material, stream.drop_height_m);
+  }
+  const double v_fall = std::sqrt(2.0 * kGravityMPerS2 * stream.drop_height_m);
   if (!carried_kg.empty() && carried_kg.size() != n_classes) {
     throw std::invalid_argument("stream: " + std::to_string(carried_kg.size()) +
                                 " carried remainders for " + std::to_string(n_classes) +
@@ -103,8 +168,24 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
       const std::size_t pi = std::min<std::size_t>(
           static_cast<std::size_t>(it - cumulative.begin()), pieces.size() - 1);
       sp.cross_time_s = pieces[pi].t0 + unit(rng) * (pieces[pi].t1 - pieces[pi].t0);
-      sp.s_m = stream.start_m + unit(rng) * stream.width_m;
-      sp.q_m = (unit(rng) - 0.5) * slice;
+      if (discharge) {
+        double flow = 0.0;
+        for (double f : pieces[pi].segment->flow_kg_per_s) flow += f;
+        const double r = 0.5 * diameters[j];
+        DischargePoint d = discharge->Draw(flow, r, rng);
+        FeedChute(*discharge, flow, r, stream, options, &d);
+        const double c = std::cos(options.discharge.belt_heading_rad);
+        const double sn = std::sin(options.discharge.belt_heading_rad);
+        sp.s_m = stream.start_m + 0.5 * stream.width_m + d.x_m * c - d.y_m * sn;
+        sp.q_m = d.x_m * sn + d.y_m * c;
+        sp.v_s_m_per_s = d.vx_m_per_s * c - d.vy_m_per_s * sn;
+        sp.v_q_m_per_s = d.vx_m_per_s * sn + d.vy_m_per_s * c;
+        sp.v_z_m_per_s = d.vz_m_per_s;
+      } else {
+        sp.s_m = stream.start_m + unit(rng) * stream.width_m;
+        sp.q_m = (unit(rng) - 0.5) * slice;
+        sp.v_z_m_per_s = -v_fall;
+      }
       out.particles.push_back(sp);
     }
   }

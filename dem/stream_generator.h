@@ -14,10 +14,20 @@
 // crossing times are drawn with density proportional to the flow (the order statistics of
 // a stream of independent arrivals); positions are uniform over the stream footprint (path
 // coordinate across the stream width, offset across the path within the slice).
+//
+// Stream models (DemConfig::stream_model). Uniform footprint: positions as above, vertical
+// free fall from the drop height. Head pulley (issue 12 item 3, the vezin's stream): each
+// particle's crossing point and velocity come from its trajectory off belt 2's head pulley
+// (head_pulley_discharge.h), drawn in the bed the flow at its crossing time makes; the
+// distribution inside the feed chute's outlet (the plant's stream footprint) follows from
+// the belt speed, pulley radius, bed and drop height: along the belt the bed's thickness
+// thrown off the pulley (top layers farther), across it the bed funnelled into the outlet.
+// The whole stream is simulated (no slice).
 
 #include <cstdint>
 #include <vector>
 
+#include "dem/dem_config.h"
 #include "plant_models/cutter_pass.h"
 #include "twin/kernel/random.h"
 
@@ -29,6 +39,30 @@ struct StreamParticle {
   double cross_time_s = 0.0;  // when its centre would cross the knife-edge plane
   double s_m = 0.0;           // path coordinate
   double q_m = 0.0;           // offset across the path (radial for the rotor)
+  /// Velocity as it crosses the knife plane (m/s): along the path, across it, up (< 0).
+  double v_s_m_per_s = 0.0;
+  double v_q_m_per_s = 0.0;
+  double v_z_m_per_s = 0.0;
+};
+
+/// Where a stream particle is, and how fast, `height_m` above the knife plane on its way
+/// down, and how long before its crossing (ballistic). A particle whose apex is lower is
+/// put at its apex.
+struct InjectionState {
+  double s_m = 0.0;
+  double q_m = 0.0;
+  double z_m = 0.0;
+  double v_s_m_per_s = 0.0;
+  double v_q_m_per_s = 0.0;
+  double v_z_m_per_s = 0.0;
+  double lead_s = 0.0;
+};
+InjectionState StateAbove(const StreamParticle& particle, double height_m);
+
+struct StreamOptions {
+  StreamModel model = StreamModel::kUniformFootprint;
+  DischargeConfig discharge;
+  double restitution = 0.30;  // off the feed chute's walls (the study's e)
 };
 
 struct GeneratedStream {
@@ -51,8 +85,10 @@ double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m);
 /// @param first_id ids continue from here (ids are unique within a model).
 /// @throws std::invalid_argument on an inconsistent stream (flow sizes, negative flows,
 ///         remainders of the wrong size or out of [0, k m_j)).
+/// @param options the stream model (the uniform footprint when omitted); the head pulley
+///        applies to the vezin (rotary) cutter, and needs the whole stream simulated.
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
                                const plant::PerClass& carried_kg, std::int64_t first_id,
-                               kernel::RandomEngine& rng);
+                               kernel::RandomEngine& rng, const StreamOptions& options = {});
 
 }  // namespace sampleline::dem

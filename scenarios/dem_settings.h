@@ -5,6 +5,8 @@
 // onto dem::DemConfig field by field, and tests/twin/dem_factory_test.cc checks that the
 // defaults here are dem::DemConfig's (dem/dem_config.h has the sources of each figure).
 
+#include <string>
+
 namespace sampleline::scenarios {
 
 struct DemMaterialSettings {
@@ -23,6 +25,8 @@ struct DemMaterialSettings {
 struct DemContactSettings {
   double restitution_scale = 1.0;
   double rolling_scale = 0.35;
+  double friction_scale = 1.0;
+  double soft_restitution_scale = 1.0;
   bool soft_contacts = false;
   double reference_impact_speed_m_per_s = 2.4;
 };
@@ -39,6 +43,12 @@ struct DemSettings {
   double settle_max_s = 0.25;
   double rest_speed_m_per_s = 0.02;
   int rest_steps = 100;
+  std::string contact_law = "impulse";       // impulse | hertz_mindlin
+  std::string stream_model = "head_pulley";  // head_pulley | uniform_footprint
+  double pulley_radius_m = 0.10;
+  double belt_heading_rad = 0.0;
+  double size_spread = 0.0;
+  int size_spread_subclasses = 5;
   DemMaterialSettings material;
   DemContactSettings contact;
 };

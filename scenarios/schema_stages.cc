@@ -57,6 +57,35 @@ void AddStageParams(std::vector<Param>& s) {
                       "Steps a particle must stay slow to count as at rest",
                       [](S& c) -> int& { return c.dem.rest_steps; }));
 
+  s.push_back(Text("dem.contact_law", {"impulse", "hertz_mindlin"},
+                   "Contact law of the particle stage: impulse contacts (restitution per impact) "
+                   "or the soft Hertz-Mindlin law (E, Poisson; its own resolving time step when "
+                   "dem.time_step_s is not given; docs/dem.md)",
+                   [](S& c) -> std::string& { return c.dem.contact_law; }));
+  s.push_back(Text("dem.stream_model", {"head_pulley", "uniform_footprint"},
+                   "Where the falling stream's particles come from: thrown off belt 2's head "
+                   "pulley (belt speed, pulley radius, drop height) or uniform over the vezin's "
+                   "stream footprint in vertical free fall",
+                   [](S& c) -> std::string& { return c.dem.stream_model; }));
+  s.push_back(Number("dem.discharge.pulley_radius_m", "m", 1.0, 0.02, 2,
+                     "Radius of belt 2's head pulley (assumed 0.1 m: a 200 mm drum)",
+                     [](S& c) -> double& { return c.dem.pulley_radius_m; }));
+  s.push_back(Number("dem.discharge.belt_heading_deg", "deg", kDeg, -180, 180,
+                     "Direction belt 2 runs in the cutter frame, from the cutter path towards "
+                     "across it (assumed 0: along the cutter's motion)",
+                     [](S& c) -> double& { return c.dem.belt_heading_rad; }));
+  {
+    Param p = Number("dem.size_spread", "", 1.0, 0.01, 0.5,
+                     "Size spread within a class: diameters uniform by number over "
+                     "d (1 +- this) (0: one size per class, as the study)",
+                     [](S& c) -> double& { return c.dem.size_spread; });
+    p.zero_allowed = true;
+    s.push_back(std::move(p));
+  }
+  s.push_back(Integer("dem.size_spread_subclasses", 1, 20,
+                      "Sub-classes that resolve the size spread of each class",
+                      [](S& c) -> int& { return c.dem.size_spread_subclasses; }));
+
   // The study's DEM material parameters (physics.md, "DEM parameters").
   const std::string m = "dem.material.";
   s.push_back(Number(m + "young_particle_pa", "Pa", 1.0, 1e5, 1e12,
@@ -95,6 +124,14 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Number(k + "rolling_scale", "", 1.0, 0, 10,
                      "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.35)",
                      [](S& c) -> double& { return c.dem.contact.rolling_scale; }));
+  s.push_back(Number(k + "friction_scale", "", 1.0, 0, 10,
+                     "Bullet Coulomb cap = sliding friction x this (calibrated, "
+                     "docs/calibration.md)",
+                     [](S& c) -> double& { return c.dem.contact.friction_scale; }));
+  s.push_back(Number(k + "soft_restitution_scale", "", 1.0, 0.01, 3,
+                     "Hertz-Mindlin dashpot sized for restitution x this (calibrated by the drop "
+                     "test, docs/calibration.md)",
+                     [](S& c) -> double& { return c.dem.contact.soft_restitution_scale; }));
   s.push_back(Boolean(k + "soft_contacts",
                       "Per-contact stiffness and damping from Hertz and the restitution",
                       [](S& c) -> bool& { return c.dem.contact.soft_contacts; }));

@@ -1,6 +1,13 @@
 #include "twin/dem_factory.h"
 
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
 #include "dem/bullet_pass_model.h"
+#include "dem/contact_laws.h"
+#include "dem/contact_table.h"
+#include "dem/size_spread_pass_model.h"
 
 namespace sampleline::twin {
 
@@ -17,6 +24,26 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
   c.settle_max_s = s.settle_max_s;
   c.rest_speed_m_per_s = s.rest_speed_m_per_s;
   c.rest_steps = s.rest_steps;
+  if (s.contact_law == "impulse") {
+    c.contact_law = dem::ContactLawKind::kImpulse;
+  } else if (s.contact_law == "hertz_mindlin") {
+    c.contact_law = dem::ContactLawKind::kHertzMindlin;
+  } else {
+    throw std::invalid_argument("dem.contact_law: '" + s.contact_law +
+                                "' is not impulse or hertz_mindlin");
+  }
+  if (s.stream_model == "head_pulley") {
+    c.stream_model = dem::StreamModel::kHeadPulley;
+  } else if (s.stream_model == "uniform_footprint") {
+    c.stream_model = dem::StreamModel::kUniformFootprint;
+  } else {
+    throw std::invalid_argument("dem.stream_model: '" + s.stream_model +
+                                "' is not head_pulley or uniform_footprint");
+  }
+  c.discharge.pulley_radius_m = s.pulley_radius_m;
+  c.discharge.belt_heading_rad = s.belt_heading_rad;
+  c.size_spread.fraction = s.size_spread;
+  c.size_spread.subclasses = s.size_spread_subclasses;
   c.material.young_particle_pa = s.material.young_particle_pa;
   c.material.young_boundary_pa = s.material.young_boundary_pa;
   c.material.poisson_ratio = s.material.poisson_ratio;
@@ -29,16 +56,46 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
   c.material.adhesion_fraction = s.material.adhesion_fraction;
   c.knobs.restitution_scale = s.contact.restitution_scale;
   c.knobs.rolling_scale = s.contact.rolling_scale;
+  c.knobs.friction_scale = s.contact.friction_scale;
+  c.knobs.soft_restitution_scale = s.contact.soft_restitution_scale;
   c.knobs.soft_contacts = s.contact.soft_contacts;
   c.knobs.reference_impact_speed_m_per_s = s.contact.reference_impact_speed_m_per_s;
   return c;
 }
 
+dem::DemConfig MakeDemConfig(const scenarios::Scenario& scenario) {
+  dem::DemConfig c = MakeDemConfig(scenario.dem);
+  c.discharge.belt_speed_m_per_s = scenario.line.belts.belt_2.speed_m_per_s;
+  c.discharge.belt_width_m = scenario.line.belts.belt_2.width_m;
+  const auto law = dem::MakeContactLaw(c);
+  if (law->soft() && scenario.where.count("dem.time_step_s") == 0) {
+    // The soft law's step must resolve its shortest contact (the smallest sphere of the
+    // material, a sub-class of it with a size spread, on a wall); the world refuses longer.
+    std::vector<double> diameters;
+    for (const auto& k : scenario.line.material.classes) {
+      diameters.push_back(k.diameter_m * (1.0 - c.size_spread.fraction));
+    }
+    const dem::ContactTable table(*law, diameters,
+                                  scenario.line.material.particle_density_kg_per_m3);
+    const double impulse_step = c.time_step_s;
+    c.time_step_s = std::min(c.time_step_s, table.max_time_step_s());
+    if (scenario.where.count("dem.rest_steps") == 0) {
+      c.rest_steps = static_cast<int>(
+          std::ceil(static_cast<double>(c.rest_steps) * impulse_step / c.time_step_s));
+    }
+  }
+  return c;
+}
+
 std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
                                                          const std::filesystem::path& vtk_dir) {
-  dem::DemConfig config = MakeDemConfig(scenario.dem);
+  dem::DemConfig config = MakeDemConfig(scenario);
   config.vtk_dir = vtk_dir.string();
-  return std::make_unique<dem::BulletPassModel>(config);
+  auto model = std::make_unique<dem::BulletPassModel>(config);
+  if (config.size_spread.fraction > 0.0) {
+    return std::make_unique<dem::SizeSpreadPassModel>(std::move(model), config.size_spread);
+  }
+  return model;
 }
 
 }  // namespace sampleline::twin

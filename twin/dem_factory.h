@@ -11,9 +11,17 @@ namespace sampleline::twin {
 
 /// The particle stage's configuration from the scenario's validated `dem:` settings
 /// (the schema in scenarios/ checked every key and range; this only maps fields).
+/// @throws std::invalid_argument on a contact law or stream model the stage does not know.
 dem::DemConfig MakeDemConfig(const scenarios::DemSettings& settings);
 
-/// The Bullet particle stage, configured from the scenario's `dem:` section.
+/// The whole scenario's particle-stage configuration: MakeDemConfig(scenario.dem), belt 2's
+/// speed and width from the plant (`belts.belt_2.*`, the head pulley's discharge), and with
+/// the soft law, unless the scenario sets `dem.time_step_s`, the law's resolving time step
+/// for the scenario's classes (rest_steps scaled to keep the same rest time unless set).
+dem::DemConfig MakeDemConfig(const scenarios::Scenario& scenario);
+
+/// The Bullet particle stage, configured from the scenario's `dem:` section (with a size
+/// spread, wrapped so that each class is resolved as its sub-classes).
 /// With `vtk_dir`, every pass writes VTK frames there (`run --vtk`).
 std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
                                                          const std::filesystem::path& vtk_dir = {});

@@ -18,6 +18,7 @@
 #include "plant_models/geometric_pass.h"
 #include "plant_models/line.h"
 #include "scenarios/scenario.h"
+#include "twin/calibrate_command.h"
 #include "twin/dashboard_command.h"
 #include "twin/progress.h"
 #include "twin/report.h"
@@ -345,6 +346,8 @@ int main(int argc, char** argv) {
   dash->add_option("--channel-prefix", prefix, "Prefix of the twin's channels")
       ->capture_default_str();
 
+  const twin::CalibrateCommand calibrate(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -396,6 +399,7 @@ int main(int argc, char** argv) {
       return kOk;
     }
     if (*dash) return twin::RunDashboardCommand(lcm_url, bind, port, prefix);
+    if (calibrate.parsed()) return calibrate.Run();
   } catch (const scenarios::ScenarioError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kBadInput;

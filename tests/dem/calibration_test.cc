@@ -3,10 +3,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+#include <sstream>
+
+#include "dem/calibration_design.h"
+#include "dem/calibration_report.h"
 
 namespace sampleline::dem {
 namespace {
+
+std::string ReadFile(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 TEST(CalibrationTest, DropTestGivesTheStudysRestitution) {
   // physics.md: coefficient of restitution 0.30. A single impact is deterministic; 0.01
@@ -19,19 +32,88 @@ TEST(CalibrationTest, DropTestGivesTheStudysRestitution) {
   }
 }
 
-TEST(CalibrationTest, PouredHeapStandsAtTheOresAngleOfRepose) {
-  // plant.md: angle of repose 29 deg. The surface fit of a 400-sphere heap scatters with a
-  // standard deviation of about 7 deg between seeds (measured: 33.2, 28.1, 38.6, 21.8 deg
-  // for seeds 29-32, docs/dem.md), so the mean of 4 heaps has about 3.5 deg: +-7 deg is two
-  // standard deviations. It tells the calibrated rolling resistance from none at all
-  // (rolling_scale 0.15: 17.6 deg) but only weakly from the raw EDEM value (1.0: 34-39 deg).
+TEST(CalibrationTest, SoftDampingIsCalibratedToTheStudysRestitution) {
+  // The soft law's dashpot sized for e = 0.30 rebounds at 0.39 when the contact cannot pull
+  // (docs/dem.md); the bisection finds the nominal e that rebounds at 0.30, so the scale
+  // is below 1, and the 10 mm drop test at it gives 0.30 to the bisection's resolution
+  // (the rebound moves by < 1e-3 per 1e-4 of scale). The other classes see other contact
+  // times per step: 0.03 allows their measured spread (docs/calibration.md).
   DemConfig config;
-  config.time_step_s = kHeapTimeStepS;
-  double sum_deg = 0.0;
-  for (std::uint64_t seed = 29; seed < 33; ++seed) {
-    sum_deg += RunHeapTest(config, 0.010, 2830.0, 400, seed).angle_rad * 180.0 / std::numbers::pi;
+  config.contact_law = ContactLawKind::kHertzMindlin;
+  const plant::MaterialConfig material;
+  const DampingCalibration c = CalibrateSoftDamping(config, material, 0.010, 0.05);
+  EXPECT_LT(c.scale, 1.0);
+  EXPECT_GT(c.scale, 0.3);
+  ASSERT_EQ(c.check.size(), material.classes.size());
+  for (const auto& [d, r] : c.check) {
+    EXPECT_NEAR(r.restitution, 0.30, d == 0.010 ? 0.002 : 0.03) << d;
   }
-  EXPECT_NEAR(sum_deg / 4.0, 29.0, 7.0);
+}
+
+TEST(CalibrationTest, FTailMatchesTables) {
+  // F tables: F(1, 2) = 18.51 and F(1, 4) = 7.709 at alpha 0.05; F(1, 1) = 161.4.
+  EXPECT_NEAR(FTailProbability(18.51, 1, 2), 0.05, 1e-3);
+  EXPECT_NEAR(FTailProbability(7.709, 1, 4), 0.05, 1e-3);
+  EXPECT_NEAR(FTailProbability(161.4, 1, 1), 0.05, 1e-3);
+  EXPECT_EQ(FTailProbability(0.0, 1, 3), 1.0);
+}
+
+// What `sampleline calibrate` runs, reduced: one factor (rolling) at two far-apart levels,
+// small heaps and a small draw-down box, two seeds per corner. Structure of the report, and
+// physics: rolling resistance steepens a heap (a sphere on a slope rolls when
+// sin g > mu_r s (cos g + f), so the critical slope grows with s), and the drop test, a
+// straight head-on impact, does not see rolling at all.
+TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
+  DesignOptions o;
+  o.factors = {{"rolling_scale", 0.05, 1.0}};
+  o.heap_particles = 300;
+  o.draw_down_particles = 300;
+  o.draw_down.box_length_m = 0.04;
+  o.draw_down.box_depth_m = 0.02;
+  o.draw_down.slot_width_m = 0.016;
+  o.replicates = 2;
+  o.centre_points = 1;
+  o.verify_seeds = 1;
+  CalibrationRecord record;
+  record.options = o;
+  record.design = RunDesign(record.base, o);
+  record.pairs = MappedPairs(record.base, o.material);
+  const DesignResult& d = record.design;
+  ASSERT_EQ(d.runs.size(), 2u * 2u + 1u + 1u);
+  ASSERT_EQ(d.analyses.size(), 3u);
+  double low = 0.0;
+  double high = 0.0;
+  for (const auto& run : d.runs) {
+    if (run.role != "factorial") continue;
+    EXPECT_EQ(run.heap.particles, 300);
+    (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
+  }
+  EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
+  for (const auto& a : d.analyses) {
+    ASSERT_EQ(a.effects.size(), 1u);
+    if (a.response == Response::kRestitution) {
+      EXPECT_NEAR(a.effects[0].effect, 0.0, 1e-9);
+    }
+    if (a.response == Response::kReposeAngle) {
+      EXPECT_GT(a.effects[0].effect, 5.0);
+    }
+  }
+  ASSERT_EQ(d.verified.size(), 3u);
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "sampleline_calibration_test";
+  std::filesystem::remove_all(dir);
+  const auto files = WriteCalibrationReport(dir, record);
+  ASSERT_EQ(files.size(), 4u);
+  const std::string md = ReadFile(dir / "calibration.md");
+  for (const char* heading : {"## Design", "## Runs", "## Analysis of variance",
+                              "### angle of repose", "## Chosen knobs", "## Plots"}) {
+    EXPECT_NE(md.find(heading), std::string::npos) << heading;
+  }
+  const std::string csv = ReadFile(dir / "runs.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), static_cast<long>(d.runs.size() + 1));
+  EXPECT_EQ(ReadFile(dir / "main_effects.svg").rfind("<svg", 0), 0u);
+  EXPECT_EQ(ReadFile(dir / "responses.svg").rfind("<svg", 0), 0u);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "dem/calibration.h"
 #include "dem/contact_laws.h"
 #include "dem/contact_table.h"
+#include "dem/draw_down_test.h"
 #include "plant_models/config.h"
 #include "tests/dem/pass_fixtures.h"
 
@@ -184,16 +185,25 @@ void EdgeAngleSweep(benchmark::State& state) {
 }
 BENCHMARK(EdgeAngleSweep)->Unit(benchmark::kSecond)->Iterations(1);
 
-// The virtual calibration report (printed once, timed as a whole).
-void PrintCalibrationReport(benchmark::State& state) {
+// One lab run of the designed experiment (calibration_design.h): a poured heap and a
+// draw-down test of N particles of the plant's distribution, the cost unit of
+// `sampleline calibrate` (docs/calibration.md).
+void LabRunCost(benchmark::State& state) {
+  const auto n = static_cast<int>(state.range(0));
+  DemConfig config;
+  config.time_step_s = kLabTimeStepS;
+  const plant::MaterialConfig material;
   for (auto _ : state) {
-    const CalibrationReport report = Calibrate(DemConfig{}, 400);
-    state.PauseTiming();
-    std::printf("%s", report.Format().c_str());
-    state.ResumeTiming();
+    const HeapTestResult heap = RunHeapTest(config, material, n, 29);
+    const DrawDownResult dd = RunDrawDownTest(config, material, n, 29);
+    state.counters["heap_deg"] = heap.angle_rad * 180.0 / 3.14159265358979323846;
+    state.counters["draw_down_deg"] = dd.angle_rad * 180.0 / 3.14159265358979323846;
+    state.counters["particle_steps"] = static_cast<double>(heap.particle_steps + dd.particle_steps);
+    state.counters["heap_s"] = heap.wall_s;
+    state.counters["draw_down_s"] = dd.wall_s;
   }
 }
-BENCHMARK(PrintCalibrationReport)->Unit(benchmark::kSecond)->Iterations(1);
+BENCHMARK(LabRunCost)->Arg(500)->Arg(2000)->Unit(benchmark::kSecond)->Iterations(1);
 
 }  // namespace
 }  // namespace sampleline::dem

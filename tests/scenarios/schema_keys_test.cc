@@ -120,8 +120,16 @@ Fields Consumed(const Scenario& s) {
   f["dem.adhesion_fraction"] = dm.adhesion_fraction;           // dem contact law
   f["dem.restitution_scale"] = d.knobs.restitution_scale;      // dem contact law
   f["dem.rolling_scale"] = d.knobs.rolling_scale;              // dem contact law
-  f["dem.soft_contacts"] = d.knobs.soft_contacts;              // dem contact law
-  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;  // dem contact law
+  f["dem.friction_scale"] = d.knobs.friction_scale;            // dem contact law
+  f["dem.soft_restitution_scale"] = d.knobs.soft_restitution_scale;  // hertz_mindlin law
+  f["dem.contact_law"] = static_cast<double>(d.contact_law);         // contact_laws.cc
+  f["dem.stream_model"] = static_cast<double>(d.stream_model);       // stream_generator.cc
+  f["dem.pulley_radius"] = d.discharge.pulley_radius_m;              // head_pulley_discharge.cc
+  f["dem.belt_heading"] = d.discharge.belt_heading_rad;              // head_pulley_discharge.cc
+  f["dem.size_spread"] = d.size_spread.fraction;                     // size_spread_pass_model.cc
+  f["dem.size_spread_subclasses"] = d.size_spread.subclasses;        // size_spread_pass_model.cc
+  f["dem.soft_contacts"] = d.knobs.soft_contacts;                    // dem contact law
+  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;    // dem contact law
   return f;
 }
 
@@ -143,6 +151,8 @@ std::string Text(double v) {
 std::vector<std::string> Candidates(const ParameterInfo& p) {
   if (p.type == "boolean") return {p.default_text == "true" ? "false" : "true"};
   if (p.key == "pass_model") return {p.default_text == "dem" ? "geometric" : "dem"};
+  if (p.key == "dem.contact_law") return {"hertz_mindlin"};
+  if (p.key == "dem.stream_model") return {"uniform_footprint"};
   if (p.type == "text") return {"another_text"};
   const double d = std::stod(p.default_text);
   const double step = 0.01 * (p.max - p.min);
@@ -262,6 +272,14 @@ TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
   EXPECT_EQ(m.adhesion_fraction, dm.adhesion_fraction);
   EXPECT_EQ(from_scenario.knobs.restitution_scale, defaults.knobs.restitution_scale);
   EXPECT_EQ(from_scenario.knobs.rolling_scale, defaults.knobs.rolling_scale);
+  EXPECT_EQ(from_scenario.knobs.friction_scale, defaults.knobs.friction_scale);
+  EXPECT_EQ(from_scenario.knobs.soft_restitution_scale, defaults.knobs.soft_restitution_scale);
+  EXPECT_EQ(from_scenario.contact_law, defaults.contact_law);
+  EXPECT_EQ(from_scenario.stream_model, defaults.stream_model);
+  EXPECT_EQ(from_scenario.discharge.pulley_radius_m, defaults.discharge.pulley_radius_m);
+  EXPECT_EQ(from_scenario.discharge.belt_heading_rad, defaults.discharge.belt_heading_rad);
+  EXPECT_EQ(from_scenario.size_spread.fraction, defaults.size_spread.fraction);
+  EXPECT_EQ(from_scenario.size_spread.subclasses, defaults.size_spread.subclasses);
   EXPECT_EQ(from_scenario.knobs.soft_contacts, defaults.knobs.soft_contacts);
   EXPECT_EQ(from_scenario.knobs.reference_impact_speed_m_per_s,
             defaults.knobs.reference_impact_speed_m_per_s);

@@ -6,7 +6,7 @@ add_dependencies(cli_test sampleline)
 # python3-vtk9 (scripts/setup.sh).
 sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json)
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
-add_dependencies(cli_output_test sampleline sampleline_dem_calibrate)
+add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
 add_dependencies(run_budget_test sampleline)
 

@@ -1,7 +1,7 @@
 // What `run` and `sweep` tell a user (issue 15): the exit status follows the verdicts, a
 // failure says why, user mistakes exit 2 with what to do, people's numbering and class
 // labels, progress only on a terminal, --version, --vtk frames with the cutter walls, and
-// sampleline_dem_calibrate --help.
+// sampleline calibrate --help.
 
 #include <gtest/gtest.h>
 
@@ -283,15 +283,15 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   EXPECT_EQ(py.out, "1 " + std::to_string(points) + " " + std::to_string(polygons) + " True\n");
 }
 
-TEST(CliOutput, DemCalibrateHelpAndBadArguments) {
+TEST(CliOutput, CalibrateHelpAndBadArguments) {
   const fs::path dir = cli::TempDir("calibrate");
-  const std::string bin = (cli::BuildDir() / "dem/sampleline_dem_calibrate").string();
-  const cli::Outcome help = cli::RunProgram("--help", dir, bin);  // printed "stoi" and exited 1
+  const std::string bin = (cli::BuildDir() / "sampleline").string();
+  const cli::Outcome help = cli::RunProgram("calibrate --help", dir, bin);
   EXPECT_EQ(help.status, 0) << help.err;
-  EXPECT_EQ(help.out.rfind("Usage: sampleline_dem_calibrate", 0), 0u) << help.out;
-  const cli::Outcome bad = cli::RunProgram("12abc", dir, bin);
+  EXPECT_NE(help.out.find("designed experiment"), std::string::npos) << help.out;
+  const cli::Outcome bad = cli::RunProgram("calibrate --factor rolling_scale=0.6:0.2", dir, bin);
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("HEAP_COUNT: '12abc' is not a whole number"), std::string::npos)
+  EXPECT_NE(bad.err.find("expected NAME=LOW:HIGH with 0 < LOW < HIGH"), std::string::npos)
       << bad.err;
 }
 

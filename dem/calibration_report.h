@@ -1,0 +1,40 @@
+#pragma once
+
+// The report of `sampleline calibrate` (docs/calibration.md shows one): calibration.md with
+// the design, every run, the analysis of variance and response surface of each response,
+// the chosen knobs with their verification and residuals, the soft law's damping and heap;
+// runs.csv (one row per lab run); main_effects.svg and responses.svg (the plots).
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "dem/calibration.h"
+#include "dem/calibration_design.h"
+
+namespace sampleline::dem {
+
+struct CalibrationRecord {
+  DemConfig base;
+  DesignOptions options;
+  DesignResult design;
+  std::optional<DampingCalibration> soft_damping;
+  std::optional<HeapTestResult> soft_heap;  // the soft law at the chosen knobs
+  ContactKnobs soft_knobs;
+  double soft_time_step_s = 0.0;
+  PairTable pairs;  // at the chosen knobs
+};
+
+/// The report as markdown (what calibration.md holds).
+std::string CalibrationMarkdown(const CalibrationRecord& record);
+
+/// One header line and one row per lab run.
+std::string CalibrationCsv(const CalibrationRecord& record);
+
+/// Writes calibration.md, runs.csv, main_effects.svg and responses.svg into `dir` (created).
+/// Returns the files written. @throws std::runtime_error when a file cannot be written.
+std::vector<std::filesystem::path> WriteCalibrationReport(const std::filesystem::path& dir,
+                                                          const CalibrationRecord& record);
+
+}  // namespace sampleline::dem

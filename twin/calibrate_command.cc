@@ -1,0 +1,166 @@
+#include "twin/calibrate_command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <numbers>
+#include <stdexcept>
+
+#include "dem/calibration_report.h"
+#include "scenarios/scenario.h"
+#include "twin/dem_factory.h"
+
+namespace sampleline::twin {
+namespace {
+
+// "NAME=LOW:HIGH" -> a factor. @throws std::invalid_argument saying what is allowed.
+dem::DesignFactor ParseFactor(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  const std::string allowed =
+      "--factor " + text +
+      ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of rolling_scale, "
+      "restitution_scale, friction_scale, soft_restitution_scale";
+  if (eq == std::string::npos || colon == std::string::npos) throw std::invalid_argument(allowed);
+  dem::DesignFactor f;
+  f.name = text.substr(0, eq);
+  char* end = nullptr;
+  const std::string lo = text.substr(eq + 1, colon - eq - 1);
+  const std::string hi = text.substr(colon + 1);
+  f.low = std::strtod(lo.c_str(), &end);
+  if (lo.empty() || *end != '\0') throw std::invalid_argument(allowed);
+  f.high = std::strtod(hi.c_str(), &end);
+  if (hi.empty() || *end != '\0' || !(f.low > 0.0 && f.high > f.low && f.high < 100.0)) {
+    throw std::invalid_argument(allowed);
+  }
+  dem::ContactKnobs probe;
+  try {
+    dem::KnobByName(probe, f.name);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(allowed);
+  }
+  return f;
+}
+
+}  // namespace
+
+CalibrateCommand::CalibrateCommand(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "calibrate",
+      "Calibrate the particle stage's contact knobs by a designed experiment (virtual lab: "
+      "drop test, poured heap, draw-down test) and write the report");
+  command_->add_option("FILE", file_, "Scenario whose material and dem: settings to start from")
+      ->check(CLI::ExistingFile);
+  command_->add_option("--law", law_, "Contact law whose knobs the design varies")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"impulse", "hertz_mindlin"}));
+  command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
+  command_->add_option("--heap-particles", heap_particles_, "Particles in each poured heap")
+      ->capture_default_str()
+      ->check(CLI::Range(50, 100000));
+  command_
+      ->add_option("--draw-down-particles", draw_down_particles_,
+                   "Particles in each draw-down test (0: no draw-down test)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_->add_option("--replicates", replicates_, "Seeds per factorial corner")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  command_->add_option("--centre-points", centre_points_, "Seeds at the design's centre")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
+  command_->add_option("--verify-seeds", verify_seeds_, "Seeds at the chosen knobs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 50));
+  command_->add_option("--seed", seed_, "First seed")->capture_default_str();
+  command_
+      ->add_option("--factor", factors_,
+                   "A knob and its two levels, NAME=LOW:HIGH (repeatable; default "
+                   "rolling_scale=0.1:0.9 restitution_scale=0.8:1.2 friction_scale=0.7:1.1)")
+      ->type_name("NAME=LOW:HIGH");
+  command_
+      ->add_option("--soft-heap-particles", soft_heap_particles_,
+                   "Also pour one heap this size with the soft law at the chosen knobs "
+                   "(0: none; its step is ~30 x shorter)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_->add_option("--threads", threads_, "Worker threads of the particle stage")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+}
+
+int CalibrateCommand::Run() const {
+  const scenarios::Scenario scenario =
+      file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
+                    : scenarios::LoadScenario(file_, {});
+  dem::CalibrationRecord record;
+  record.base = MakeDemConfig(scenario.dem);
+  record.base.threads = threads_;
+  record.base.contact_law =
+      law_ == "impulse" ? dem::ContactLawKind::kImpulse : dem::ContactLawKind::kHertzMindlin;
+  dem::DesignOptions& o = record.options;
+  o.material = scenario.line.material;
+  o.heap_particles = heap_particles_;
+  o.draw_down_particles = draw_down_particles_;
+  o.replicates = replicates_;
+  o.centre_points = centre_points_;
+  o.verify_seeds = verify_seeds_;
+  o.seed = seed_;
+  if (!factors_.empty()) {
+    o.factors.clear();
+    for (const auto& f : factors_) o.factors.push_back(ParseFactor(f));
+  } else if (law_ == "hertz_mindlin") {
+    // The soft law's restitution knob is its dashpot's; start from the drop test's value.
+    o.factors = {{"rolling_scale", 0.1, 0.9}, {"friction_scale", 0.7, 1.1}};
+  }
+  std::filesystem::create_directories(out_dir_);
+
+  // The soft law's dashpot first: a handful of single-sphere drop tests.
+  dem::DemConfig soft = record.base;
+  soft.contact_law = dem::ContactLawKind::kHertzMindlin;
+  record.soft_damping =
+      dem::CalibrateSoftDamping(soft, o.material, o.drop_diameter_m, o.drop_height_m);
+  record.soft_time_step_s = dem::LabTimeStep(soft, o.material);
+  std::cout << "soft law: soft_restitution_scale " << record.soft_damping->scale
+            << " gives the drop test's restitution " << record.base.material.restitution << "\n";
+  if (record.base.contact_law == dem::ContactLawKind::kHertzMindlin) {
+    record.base.knobs.soft_restitution_scale = record.soft_damping->scale;
+  }
+
+  const double deg = 180.0 / std::numbers::pi;
+  record.design = dem::RunDesign(record.base, o, [&](const dem::LabRun& run, int done, int total) {
+    std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
+              << "): restitution " << run.drop.restitution << ", repose "
+              << run.heap.angle_rad * deg << " deg, draw-down " << run.draw_down.angle_rad * deg
+              << " deg, " << run.heap.wall_s + run.draw_down.wall_s << " s" << std::endl;
+  });
+  dem::DemConfig chosen = record.base;
+  chosen.knobs = record.design.chosen;
+  record.pairs = dem::MappedPairs(chosen, o.material);
+  if (soft_heap_particles_ > 0) {
+    record.soft_knobs = record.design.chosen;
+    record.soft_knobs.soft_restitution_scale = record.soft_damping->scale;
+    dem::DemConfig c = soft;
+    c.knobs = record.soft_knobs;
+    c.time_step_s = record.soft_time_step_s;
+    record.soft_heap = dem::RunHeapTest(c, o.material, soft_heap_particles_, seed_, o.heap);
+  }
+  for (const auto& path : dem::WriteCalibrationReport(out_dir_, record)) {
+    std::cout << "wrote " << path.string() << "\n";
+  }
+  bool ok = true;
+  for (const auto& v : record.design.verified) {
+    double tolerance = 0.0;
+    for (const auto& a : record.design.analyses) {
+      if (a.response == v.response) tolerance = a.tolerance;
+    }
+    const bool met = std::fabs(v.residual) <= tolerance;
+    std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
+              << " (seed-to-seed sd) against " << v.target << " +- " << tolerance << ": "
+              << (met ? "met" : "MISSED") << "\n";
+    ok = ok && met;
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace sampleline::twin

@@ -1,0 +1,45 @@
+#pragma once
+
+// `sampleline calibrate`: the designed experiment that calibrates the particle stage's
+// contact knobs (dem/calibration_design.h, docs/calibration.md) and its report.
+//   sampleline calibrate [FILE] [--law impulse|hertz_mindlin] [--out DIR]
+//       [--heap-particles N] [--draw-down-particles N] [--replicates N] [--centre-points N]
+//       [--verify-seeds N] [--seed S] [--factor NAME=LOW:HIGH]... [--soft-heap-particles N]
+// FILE (optional) gives the material and the `dem:` settings the design starts from.
+// Exit status: 0 the chosen knobs meet every target within its tolerance (angle of repose
+// 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
+// input, 3 internal error.
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace sampleline::twin {
+
+class CalibrateCommand {
+ public:
+  /// Adds the `calibrate` subcommand and its options to `app`.
+  explicit CalibrateCommand(CLI::App& app);
+  bool parsed() const { return command_->parsed(); }
+  /// Runs the design and writes the report; returns the exit status.
+  /// @throws std::invalid_argument on bad input (exit 2 in main).
+  int Run() const;
+
+ private:
+  CLI::App* command_ = nullptr;
+  std::string file_;
+  std::string law_ = "impulse";
+  std::string out_dir_ = "results/calibration";
+  int heap_particles_ = 2000;
+  int draw_down_particles_ = 1000;
+  int replicates_ = 1;
+  int centre_points_ = 2;
+  int verify_seeds_ = 3;
+  std::uint64_t seed_ = 29;
+  std::vector<std::string> factors_;
+  int soft_heap_particles_ = 0;
+  int threads_ = 1;
+};
+
+}  // namespace sampleline::twin
