@@ -110,7 +110,9 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
   const kernel::RandomStreams streams(request.seed);
   kernel::RandomEngine rng = streams.Stream("dem.stream");
   kernel::RandomEngine redraw_rng = streams.Stream("dem.stream.redraw");
-  GeneratedStream gen = GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng);
+  GeneratedStream gen =
+      GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng,
+                     {config_.stream_model, config_.discharge, config_.material.restitution});
   state.remainder_kg = gen.remainder_kg;
   next_id_ += static_cast<std::int64_t>(gen.particles.size());
   result.fed_kg = gen.fed_kg;
@@ -178,13 +180,25 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
       // Mean speed over the step: the pose change divided by dt, in double precision.
       cutter.FrameVelocity((s_next - path.Position(t)) / dt, &lin, &ang);
       for (int w : lip_walls) world.SetWallTarget(w, pose_next, lin, ang);
-      while (next < gen.particles.size() && gen.particles[next].cross_time_s - tau < t_next) {
+      while (next < gen.particles.size() &&
+             gen.particles[next].cross_time_s - StateAbove(gen.particles[next], z_in).lead_s <
+                 t_next) {
         const StreamParticle& sp = gen.particles[next++];
-        const double delta = t - (sp.cross_time_s - tau);
-        const double z = z_in - (v_in * delta + 0.5 * g * delta * delta);
-        const btVector3 vel(0, 0, static_cast<btScalar>(-(v_in + g * delta)));
+        // Each particle on its own trajectory (stream_generator.h), z_in above the knives.
+        const InjectionState in = StateAbove(sp, z_in);
+        const double delta = t - (sp.cross_time_s - in.lead_s);
+        const double z = in.z_m + in.v_z_m_per_s * delta - 0.5 * g * delta * delta;
+        const double s_in = in.s_m + in.v_s_m_per_s * delta;
+        const double q_in = in.q_m + in.v_q_m_per_s * delta;
         const double r = 0.5 * diameters[static_cast<std::size_t>(sp.class_index)];
-        btVector3 x = cutter.StreamPoint(sp.s_m, sp.q_m, z);
+        btVector3 x = cutter.StreamPoint(s_in, q_in, z);
+        // Horizontal velocity in the world frame: the stream point's motion over 1 ms.
+        constexpr double kProbeS = 1e-3;
+        btVector3 vel = (cutter.StreamPoint(s_in + in.v_s_m_per_s * kProbeS,
+                                            q_in + in.v_q_m_per_s * kProbeS, z) -
+                         x) /
+                        static_cast<btScalar>(kProbeS);
+        vel.setZ(static_cast<btScalar>(in.v_z_m_per_s - g * delta));
         // Two spheres drawn on top of each other would be blown apart by the solver: draw
         // the entry point again (a few times) when it overlaps a particle in the domain.
         for (int attempt = 0; attempt < 8; ++attempt) {
