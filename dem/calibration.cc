@@ -72,23 +72,13 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
     if (poured < sequence.size() && step % interval == 0) {
       const double rho = 0.75 * d_max * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      world.AddParticle(sequence[poured], static_cast<std::int64_t>(poured),
-                        btVector3(static_cast<btScalar>(rho * std::cos(phi)),
-                                  static_cast<btScalar>(rho * std::sin(phi)),
-                                  static_cast<btScalar>(top + 3.0 * d_max)),
-                        btVector3(0, 0, -0.3f));
+      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured), rho * std::cos(phi),
+                   rho * std::sin(phi), top + 3.0 * d_max);
       ++poured;
     }
     world.Step();
     ++step;
-    if (step % 50 == 0) {
-      top = 0.0;
-      for (int s : world.active()) {
-        if (world.Velocity(s).length() < 0.05f) {
-          top = std::max(top, static_cast<double>(world.Position(s).z()));
-        }
-      }
-    }
+    if (step % 50 == 0) top = RestingTop(world);
     if (poured == sequence.size()) {
       --settle_left;
       if (step % 25 == 0 && MaxSpeed(world) < options.rest_speed_m_per_s) break;

@@ -315,7 +315,10 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
       x[static_cast<std::size_t>(i)] = -1.0 + 2.0 * static_cast<double>(rest % (steps + 1)) / steps;
       rest /= steps + 1;
     }
+    // Where the targets leave a valley of equal fits, the point nearest the design's
+    // centre (the least extrapolated): a tie-break 1e-6 of one tolerance squared.
     double j = 0.0;
+    for (double xi : x) j += 1e-6 * xi * xi;
     for (const auto& a : d.analyses) {
       const double z = (a.Predict(x) - a.target) / a.tolerance;
       j += z * z;

@@ -34,7 +34,7 @@ struct ContactKnobs {
   /// The soft law (Hertz-Mindlin) sizes its dashpot for e * soft_restitution_scale: a
   /// contact that cannot pull rebounds faster than the dashpot's nominal e (0.39 at the
   /// nominal 0.30, docs/dem.md), so the drop test calibrates this factor (docs/calibration.md).
-  double soft_restitution_scale = 1.0;
+  double soft_restitution_scale = 0.574;
   /// Soft contacts: Bullet's per-contact stiffness and damping (from Hertz and e).
   bool soft_contacts = false;
   /// Impact speed at which the Hertz stiffness is linearised (the stream's speed at the

@@ -82,21 +82,13 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
       const double r = 0.5 * diameters[static_cast<std::size_t>(c)];
       const double x = -hx + r + unit(rng) * (o.box_length_m - 2.0 * r);
       const double y = -hy + r + unit(rng) * (o.box_depth_m - 2.0 * r);
-      world.AddParticle(c, static_cast<std::int64_t>(poured),
-                        btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y),
-                                  static_cast<btScalar>(top + 2.0 * d_max)),
-                        btVector3(0, 0, -0.3f));
+      PourParticle(world, c, static_cast<std::int64_t>(poured), x, y, top + 2.0 * d_max);
       ++poured;
     }
     world.Step();
     ++step;
     if (step % 50 == 0) {
-      top = 0.0;
-      for (int s : world.active()) {
-        if (world.Velocity(s).length() < 0.05f) {
-          top = std::max(top, static_cast<double>(world.Position(s).z()));
-        }
-      }
+      top = RestingTop(world);
       if (top + 3.0 * d_max > wall_height) {
         throw std::invalid_argument("draw-down test: the box overflows while filling");
       }

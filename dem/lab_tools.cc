@@ -89,6 +89,24 @@ double CountMedianDiameter(const plant::MaterialConfig& material, int count) {
   return material.classes.back().diameter_m;
 }
 
+void PourParticle(ParticleWorld& world, int class_index, std::int64_t id, double x, double y,
+                  double z) {
+  world.AddParticle(
+      class_index, id,
+      btVector3(static_cast<btScalar>(x), static_cast<btScalar>(y), static_cast<btScalar>(z)),
+      btVector3(0, 0, -0.3f));
+}
+
+double RestingTop(const ParticleWorld& world) {
+  double top = 0.0;
+  for (int s : world.active()) {
+    if (world.Velocity(s).length() < 0.05f) {
+      top = std::max(top, static_cast<double>(world.Position(s).z()));
+    }
+  }
+  return top;
+}
+
 double MaxSpeed(const ParticleWorld& world) {
   double v = 0.0;
   for (int s : world.active()) v = std::max(v, static_cast<double>(world.Velocity(s).length()));

@@ -32,6 +32,14 @@ std::vector<double> ClassDiameters(const plant::MaterialConfig& material);
 /// profiles' bin width scale (the fines for the plant's ore, 92 % of the count).
 double CountMedianDiameter(const plant::MaterialConfig& material, int count);
 
+/// Adds a poured particle at (x, y, z) (m), entering at the pour's 0.3 m/s downwards.
+void PourParticle(ParticleWorld& world, int class_index, std::int64_t id, double x, double y,
+                  double z);
+
+/// Height of the highest resting particle's centre (slower than 5 cm/s; 0 for none): where
+/// the next poured particle must enter above.
+double RestingTop(const ParticleWorld& world);
+
 /// Largest speed of the particles in the world (m/s).
 double MaxSpeed(const ParticleWorld& world);
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
@@ -88,6 +89,7 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     EXPECT_EQ(run.heap.particles, 300);
     (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
   }
+  std::printf("heap angle: rolling 0.05 %.2f deg, rolling 1.0 %.2f deg\n", low, high);
   EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
   for (const auto& a : d.analyses) {
     ASSERT_EQ(a.effects.size(), 1u);

@@ -19,7 +19,9 @@ ContactSide Sphere(double d) { return {SurfaceKind::kParticle, 0.5 * d, SphereMa
 
 TEST(HertzMindlinContactLawTest, StiffnessGivesTheHertzForceAtTheOverlap) {
   const DemMaterial m;
-  const HertzMindlinContactLaw law(m, ContactKnobs{});
+  ContactKnobs nominal;
+  nominal.soft_restitution_scale = 1.0;  // the dashpot for e = 0.30 itself
+  const HertzMindlinContactLaw law(m, nominal);
   const ContactSide a = Sphere(0.010);
   // Two 10 mm spheres: E* = 1e7 / (2 x (1 - 0.25^2)) = 5.3333e6 Pa, R* = 2.5 mm; at 10 um
   // overlap Hertz gives F = 4/3 E* sqrt(R*) delta^1.5 = 4/3 x 5.3333e6 x 0.05 x 3.1623e-8
@@ -42,9 +44,10 @@ struct Collision {
 };
 
 // Two equal spheres meet head-on at relative speed v (along x; gravity acts on both alike).
-Collision HeadOn(double restitution, double d, double v, double dt) {
+Collision HeadOn(double restitution, double d, double v, double dt, double dashpot_scale = 1.0) {
   DemConfig config;
   config.contact_law = ContactLawKind::kHertzMindlin;
+  config.knobs.soft_restitution_scale = dashpot_scale;
   config.material.restitution = restitution;
   config.material.adhesion_fraction = 0.0;  // the bare contact
   config.time_step_s = dt;
@@ -98,6 +101,7 @@ Collision Ode(const HertzMindlinContactLaw& law, const ContactSide& s, double v0
 TEST(HertzMindlinContactLawTest, HeadOnCollisionFollowsHertzAndTheMappedDamping) {
   DemConfig config;
   config.material.restitution = 0.30;
+  config.knobs.soft_restitution_scale = 1.0;  // the nominal dashpot, before calibration
   const HertzMindlinContactLaw law(config.material, config.knobs);
   const double d = 0.010;
   const double v = 1.0;
@@ -130,6 +134,24 @@ TEST(HertzMindlinContactLawTest, HeadOnCollisionFollowsHertzAndTheMappedDamping)
   std::printf("e = 0.3 at the largest step %.3g s: e %.4f, %.4g ms\n", law.MaxTimeStep(s, wall),
               coarse.restitution, coarse.contact_time_s * 1e3);
   EXPECT_NEAR(coarse.restitution, unilateral.restitution, 0.05);
+}
+
+TEST(HertzMindlinContactLawTest, CalibratedDashpotReboundsAtTheStudysRestitution) {
+  // The shipped soft_restitution_scale comes from the drop test (a 10 mm sphere on the
+  // sampler plate, docs/calibration.md). Hertz-Mindlin's rebound depends on beta alone (k and
+  // c scale together with E*, R* and m*), so the same scale must give e = 0.30 head-on
+  // between two spheres too: the unilateral ODE to 0.01 (the drop test's bisection and
+  // the world's step), the world to 0.02 as above.
+  DemConfig config;
+  ASSERT_LT(config.knobs.soft_restitution_scale, 1.0);
+  const HertzMindlinContactLaw law(config.material, config.knobs);
+  const ContactSide s = Sphere(0.010);
+  const Collision unilateral = Ode(law, s, 1.0, false);
+  EXPECT_NEAR(unilateral.restitution, 0.30, 0.01);
+  const double t_c = law.HertzContactTime(s, s, 1.0);
+  const Collision world =
+      HeadOn(0.30, 0.010, 1.0, t_c / 200.0, config.knobs.soft_restitution_scale);
+  EXPECT_NEAR(world.restitution, 0.30, 0.02);
 }
 
 }  // namespace
