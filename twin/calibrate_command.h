@@ -32,7 +32,7 @@ class CalibrateCommand {
   std::string law_ = "impulse";
   std::string out_dir_ = "results/calibration";
   int heap_particles_ = 2000;
-  int draw_down_particles_ = 1000;
+  int draw_down_particles_ = 0;
   int replicates_ = 1;
   int centre_points_ = 2;
   int verify_seeds_ = 3;

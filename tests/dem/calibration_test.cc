@@ -60,18 +60,18 @@ TEST(CalibrationTest, FTailMatchesTables) {
 }
 
 // What `sampleline calibrate` runs, reduced: one factor (rolling) at two far-apart levels,
-// small heaps and a small draw-down box, two seeds per corner. Structure of the report, and
-// physics: rolling resistance steepens a heap (a sphere on a slope rolls when
-// sin g > mu_r s (cos g + f), so the critical slope grows with s), and the drop test, a
-// straight head-on impact, does not see rolling at all.
+// small heaps and a small draw-down box, two seeds per corner (about 25 s of CPU). Structure of the
+// report, and physics: rolling resistance steepens a heap (a sphere on a slope rolls when sin g >
+// mu_r s (cos g + f), so the critical slope grows with s), and the drop test, a straight head-on
+// impact, does not see rolling at all.
 TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   DesignOptions o;
   o.factors = {{"rolling_scale", 0.05, 1.0}};
   o.heap_particles = 300;
-  o.draw_down_particles = 300;
-  o.draw_down.box_length_m = 0.04;
+  o.draw_down_particles = 150;  // the test's structure only (docs/calibration.md)
+  o.draw_down.box_length_m = 0.03;
   o.draw_down.box_depth_m = 0.02;
-  o.draw_down.slot_width_m = 0.016;
+  o.draw_down.slot_width_m = 0.012;
   o.replicates = 2;
   o.centre_points = 1;
   o.verify_seeds = 1;
@@ -90,6 +90,8 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
   }
   std::printf("heap angle: rolling 0.05 %.2f deg, rolling 1.0 %.2f deg\n", low, high);
+  // Measured (seeds 29-32): -7.7 deg (the spheres spread nearly flat; the fit's noise) and
+  // 32.2 deg. 5 deg is far inside that gap and far above two small heaps' scatter.
   EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
   for (const auto& a : d.analyses) {
     ASSERT_EQ(a.effects.size(), 1u);
