@@ -172,6 +172,10 @@ ResponseAnalysis Analyse(Response r, const DesignResult& d, double target, doubl
     if (t == pooled || dof == 0) {
       row.f = std::numeric_limits<double>::quiet_NaN();
       row.p = std::numeric_limits<double>::quiet_NaN();
+    } else if (row.sum_squares <= 1e-24 * (1.0 + b0 * b0)) {
+      // Rounding noise of an effect that is zero (the drop test against rolling).
+      row.f = 0.0;
+      row.p = 1.0;
     } else if (a.error_mean_square > 0.0) {
       row.f = row.sum_squares / a.error_mean_square;
       row.p = FTailProbability(row.f, 1, dof);

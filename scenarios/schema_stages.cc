@@ -118,19 +118,21 @@ void AddStageParams(std::vector<Param>& s) {
 
   // The Bullet-side mapping of the contact law (docs/dem.md, "Virtual calibration").
   const std::string k = "dem.contact.";
-  s.push_back(Number(k + "restitution_scale", "", 1.0, 0, 10,
-                     "Bullet restitution = restitution x this (calibrated 1.0)",
-                     [](S& c) -> double& { return c.dem.contact.restitution_scale; }));
+  s.push_back(
+      Number(k + "restitution_scale", "", 1.0, 0, 10,
+             "Bullet restitution = restitution x this (calibrated 1.0, docs/calibration.md)",
+             [](S& c) -> double& { return c.dem.contact.restitution_scale; }));
   s.push_back(Number(k + "rolling_scale", "", 1.0, 0, 10,
-                     "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.35)",
+                     "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.32, "
+                     "docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.rolling_scale; }));
   s.push_back(Number(k + "friction_scale", "", 1.0, 0, 10,
-                     "Bullet Coulomb cap = sliding friction x this (calibrated, "
+                     "Bullet Coulomb cap = sliding friction x this (calibrated 0.91, "
                      "docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.friction_scale; }));
   s.push_back(Number(k + "soft_restitution_scale", "", 1.0, 0.01, 3,
-                     "Hertz-Mindlin dashpot sized for restitution x this (calibrated by the drop "
-                     "test, docs/calibration.md)",
+                     "Hertz-Mindlin dashpot sized for restitution x this (calibrated 0.574 by the "
+                     "drop test, docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.soft_restitution_scale; }));
   s.push_back(Boolean(k + "soft_contacts",
                       "Per-contact stiffness and damping from Hertz and the restitution",

@@ -36,22 +36,26 @@ TEST(ContactLawTest, ReducedTreatsZeroAsInfinite) {
 }
 
 TEST(ImpulseContactLawTest, FrictionCapIsThePairsCoefficient) {
-  const ImpulseContactLaw law(DemMaterial{}, ContactKnobs{});
+  ContactKnobs unscaled;
+  unscaled.friction_scale = 1.0;
+  const ImpulseContactLaw law(DemMaterial{}, unscaled);
   // Bullet caps the friction impulse at mu times the normal impulse: mu is the study's
   // coefficient of the pair, whatever the sizes (0.90 / 0.50 / 0.70, physics.md).
   EXPECT_EQ(law.SolverParams({Sphere(0.0025), Sphere(0.015), 0.0}).friction, 0.90);
   EXPECT_EQ(law.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50);
   EXPECT_EQ(law.SolverParams({kBelt, Sphere(0.010), 0.0}).friction, 0.70);
+  // The shipped friction_scale (0.91, docs/calibration.md) scales every pair alike.
+  const ImpulseContactLaw calibrated(DemMaterial{}, ContactKnobs{});
+  EXPECT_NEAR(calibrated.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50 * 0.91, 1e-15);
 }
 
 TEST(ImpulseContactLawTest, RollingArmIsMuRTimesTheReducedRadius) {
   const ImpulseContactLaw law(DemMaterial{}, ContactKnobs{});
   // Two 10 mm spheres: R* = 1 / (1/5 mm + 1/5 mm) = 2.5 mm; arm = mu_r R* rolling_scale =
-  // 0.69 x 2.5 mm x 0.35 = 0.60375 mm. Against a wall R* = R = 5 mm: 1.2075 mm.
-  EXPECT_NEAR(law.SolverParams({Sphere(0.010), Sphere(0.010), 0.0}).rolling_friction_m, 0.60375e-3,
+  // 0.69 x 2.5 mm x 0.32 = 0.552 mm. Against a wall R* = R = 5 mm: 1.104 mm.
+  EXPECT_NEAR(law.SolverParams({Sphere(0.010), Sphere(0.010), 0.0}).rolling_friction_m, 0.552e-3,
               1e-12);
-  EXPECT_NEAR(law.SolverParams({Sphere(0.010), kSampler, 0.0}).rolling_friction_m, 1.2075e-3,
-              1e-12);
+  EXPECT_NEAR(law.SolverParams({Sphere(0.010), kSampler, 0.0}).rolling_friction_m, 1.104e-3, 1e-12);
 }
 
 TEST(ImpulseContactLawTest, ImpulseRestitutionIsTheStudysTimesTheScale) {

@@ -21,6 +21,7 @@ TEST(HertzMindlinContactLawTest, StiffnessGivesTheHertzForceAtTheOverlap) {
   const DemMaterial m;
   ContactKnobs nominal;
   nominal.soft_restitution_scale = 1.0;  // the dashpot for e = 0.30 itself
+  nominal.friction_scale = 1.0;          // the study's coefficient itself
   const HertzMindlinContactLaw law(m, nominal);
   const ContactSide a = Sphere(0.010);
   // Two 10 mm spheres: E* = 1e7 / (2 x (1 - 0.25^2)) = 5.3333e6 Pa, R* = 2.5 mm; at 10 um

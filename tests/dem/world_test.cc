@@ -101,7 +101,8 @@ double SlopeDisplacement(const DemConfig& config, double gamma_rad) {
 TEST(ParticleWorldTest, SphereOnAnInclineStaysBelowTheCriticalAngleAndMovesAbove) {
   const DemConfig config;
   const DemMaterial& m = config.material;
-  const double slide = CriticalAngle(m.friction_particle_sampler, m.adhesion_fraction);
+  const double slide =
+      CriticalAngle(m.friction_particle_sampler * config.knobs.friction_scale, m.adhesion_fraction);
   const double roll =
       CriticalAngle(m.rolling_friction * config.knobs.rolling_scale, m.adhesion_fraction);
   const double critical = std::min(slide, roll);
