@@ -24,7 +24,9 @@ struct DemMaterialSettings {
 
 struct DemContactSettings {
   double restitution_scale = 1.0;
-  double rolling_scale = 0.35;
+  double rolling_scale = 0.32;
+  double friction_scale = 0.91;
+  double soft_restitution_scale = 0.574;
   bool soft_contacts = false;
   double reference_impact_speed_m_per_s = 2.4;
 };
@@ -41,6 +43,12 @@ struct DemSettings {
   double settle_max_s = 0.25;
   double rest_speed_m_per_s = 0.02;
   int rest_steps = 100;
+  std::string contact_law = "impulse";       // impulse | hertz_mindlin
+  std::string stream_model = "head_pulley";  // head_pulley | uniform_footprint
+  double pulley_radius_m = 0.10;
+  double belt_heading_rad = 0.0;
+  double size_spread = 0.0;
+  int size_spread_subclasses = 5;
   // The LIGGGHTS reference engine (pass_model: liggghts; dem/liggghts/liggghts_config.h).
   int liggghts_ranks = 1;
   std::string liggghts_hostfile;  // empty: this machine
