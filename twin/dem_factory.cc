@@ -111,8 +111,15 @@ dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::DemSettings& s
 
 std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
     const scenarios::Scenario& scenario, const std::filesystem::path& work_dir) {
-  return std::make_unique<dem::liggghts::LiggghtsPassModel>(
-      MakeLiggghtsConfig(scenario.dem, work_dir));
+  dem::liggghts::LiggghtsConfig config = MakeLiggghtsConfig(scenario.dem, work_dir);
+  // The same stream as the Bullet stage's: thrown off the plant's belt 2.
+  config.dem.discharge = MakeDemConfig(scenario).discharge;
+  const dem::SizeSpreadConfig spread = config.dem.size_spread;
+  auto model = std::make_unique<dem::liggghts::LiggghtsPassModel>(std::move(config));
+  if (spread.fraction > 0.0) {
+    return std::make_unique<dem::SizeSpreadPassModel>(std::move(model), spread);
+  }
+  return model;
 }
 
 }  // namespace sampleline::twin

@@ -7,6 +7,11 @@
 // stream's redraw stream. What differs is only how they are handed to the engine: LIGGGHTS
 // takes particles between `run` commands, so each is created at the start of the slice in
 // which it enters, where its free fall puts it then (position and velocity exact).
+// Not yet the same: with the head-pulley stream (dem.stream_model) the Bullet stage enters
+// each particle on its own ballistic trajectory (stream_generator.h, StateAbove), with the
+// horizontal speed it left the pulley with; here it enters in vertical free fall through
+// the point where that trajectory crosses the knife plane (same crossing point and time,
+// without the ~0.1 m/s horizontal component beside ~2.4 m/s down).
 
 #include <cstdint>
 #include <vector>

@@ -161,7 +161,10 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
   const kernel::RandomStreams streams(request.seed);
   kernel::RandomEngine rng = streams.Stream("dem.stream");
   kernel::RandomEngine redraw_rng = streams.Stream("dem.stream.redraw");
-  const GeneratedStream gen = GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng);
+  // The Bullet stage's stream (bullet_pass_model.cc): same generator, options and seed.
+  const GeneratedStream gen =
+      GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng,
+                     {dem.stream_model, dem.discharge, dem.material.restitution});
   state.remainder_kg = gen.remainder_kg;
   next_id_ += static_cast<std::int64_t>(gen.particles.size());
 
