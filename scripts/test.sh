@@ -3,8 +3,9 @@
 # runs every test with ctest. This is the README's second command and what CI runs.
 #
 # Then the reliability stages (docs/reliability.md), in one clang tree (build-clang/):
-#   2. sanitize: the unit tests built with ASan + UBSan (the browser, netns, study and slow
-#      labels left out), any sanitizer report fatal;
+#   2. sanitize: the unit tests built with ASan + UBSan (the browser, netns, study, slow,
+#      liggghts and mpi labels left out: those drive other programs, and run in stage 1),
+#      any sanitizer report fatal;
 #   3. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
 #      20000) from its seeds and reproducers.
 # SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage prints
@@ -54,7 +55,7 @@ if [[ " $stages " == *" sanitize "* ]]; then
     UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
     LSAN_OPTIONS=suppressions="$top/scripts/lsan.supp":print_suppressions=0 \
     ctest --test-dir build-clang -j"$jobs" --output-on-failure --timeout 1800 \
-    -LE 'browser|netns|study|slow'
+    -LE 'browser|netns|study|slow|liggghts|mpi'
   end sanitize
 fi
 
