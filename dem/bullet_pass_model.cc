@@ -56,6 +56,28 @@ const std::vector<RestingParticle>& BulletPassModel::resting(plant::CutterKind k
   return it == states_.end() ? kNone : it->second.resting;
 }
 
+plant::CycleEndResult BulletPassModel::EndCycle(plant::CutterKind kind, std::size_t class_count) {
+  plant::CycleEndResult end{plant::PerClass(class_count, 0.0), plant::PerClass(class_count, 0.0),
+                            plant::PerClass(class_count, 0.0)};
+  auto it = states_.find(kind);
+  if (it == states_.end() || it->second.class_count == 0) return end;
+  CutterState& state = it->second;
+  if (state.class_count != class_count) {
+    throw std::invalid_argument("dem: EndCycle with " + std::to_string(class_count) +
+                                " classes, the passes had " + std::to_string(state.class_count));
+  }
+  for (std::size_t c = 0; c < class_count; ++c) {
+    end.reject_kg[c] = static_cast<double>(state.in_flight_count[c]) * state.unit_kg[c];
+    state.in_flight_count[c] = 0;
+    end.carried_kg[c] = state.remainder_kg[c];
+  }
+  for (const auto& r : state.resting) {
+    const auto c = static_cast<std::size_t>(r.class_index);
+    end.carried_kg[c] += state.unit_kg[c];
+  }
+  return end;
+}
+
 plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& request) {
   const auto wall_start = std::chrono::steady_clock::now();
   Validate(request);
@@ -73,9 +95,8 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     // One simulated sphere stands for `multiplicity` plant spheres of its class (1 when the
     // whole stream depth is simulated); fixed for a cutter, since what it holds is counted
     // in spheres.
-    const double depth =
-        request.stream.depth_m > 0.0 ? request.stream.depth_m : request.stream.width_m;
-    const double multiplicity = depth / SliceDepth(request.stream, slice_cfg);
+    const double multiplicity =
+        request.stream.depth_or_width_m() / SliceDepth(request.stream, slice_cfg);
     plant::PerClass unit_kg = ParticleMasses(material);
     for (double& u : unit_kg) u *= multiplicity;
     if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
@@ -148,6 +169,8 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     for (const auto& lip : cutter.lips()) {
       lip_walls.push_back(world.AddWall(lip, SurfaceKind::kSampler, pose0, true));
     }
+    lip_walls.push_back(world.AddWall(cutter.chute(), SurfaceKind::kSampler, pose0, true));
+    const double z_exit = cutter.chute_exit_z_m() - r_max;
     for (const auto& r : state.resting) {
       const btVector3 x = (pose0 * r.local).getOrigin();
       world.AddParticle(r.class_index, r.id, x,
@@ -221,13 +244,18 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
             z > z_in + 1.0 ||
             std::hypot(static_cast<double>(x.x()), static_cast<double>(x.y())) > 2.0 + 2.0 * depth;
         if (z < -h || far) {
-          if (!far && cutter.InThroat(pose_next.invXform(x))) {
-            ++result.sample_count[c];
+          // Below the lips: in the throat's footprint it is in the chute, and sample once it
+          // has left the resolved chute (below it, or out of the footprint: the chute's
+          // walls carry it on); anywhere else it is reject.
+          const bool in_throat = !far && cutter.InThroat(pose_next.invXform(x));
+          p.in_chute = p.in_chute || in_throat;
+          if (p.in_chute && in_throat && z >= z_exit) {
+            // Still on or above the chute floor: stepped on (it may come to rest there).
           } else {
-            ++result.reject_count[c];
+            ++(p.in_chute ? result.sample_count[c] : result.reject_count[c]);
+            world.RemoveParticle(slot);
+            continue;
           }
-          world.RemoveParticle(slot);
-          continue;
         }
         const btVector3 v_rel = world.Velocity(slot) - cutter.VelocityAt(x, s_next, v_now);
         if (static_cast<double>(v_rel.length()) < config_.rest_speed_m_per_s) {

@@ -68,6 +68,10 @@ class BulletPassModel : public plant::CutterPassModel {
 
   std::string name() const override { return "dem"; }
   plant::CutterPassResult Pass(const plant::CutterPassRequest& request) override;
+  /// The cycle of `kind`'s cutter ends (the vezin parks out of the stream): the spheres in
+  /// flight fall to reject; those resting on the parked cutter (blade tops, chute) and the
+  /// stream's part-sphere remainders stay, carried over into the next cycle's first pass.
+  plant::CycleEndResult EndCycle(plant::CutterKind kind, std::size_t class_count) override;
 
   const DemConfig& config() const { return config_; }
   const PassDiagnostics& last_diagnostics() const { return diagnostics_; }

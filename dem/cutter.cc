@@ -46,20 +46,28 @@ double MotionPath::Speed(double t) const {
 }
 
 CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m,
-                         double lip_width_m)
+                         double default_lip_width_m)
     : geometry_(geometry), half_length_m_(slot_half_length_m) {
   const double a = geometry.aperture_m;
   const double h = geometry.blade_height_m;
   const double gamma = geometry.edge_angle_rad;
+  const double alpha = geometry.inclination_rad;
+  const double lip_width_m =
+      geometry.lip_width_m > 0.0 ? geometry.lip_width_m : default_lip_width_m;
   if (!(a > 0.0) || !(h > 0.0) || !(lip_width_m > 0.0) || !(slot_half_length_m > 0.0)) {
     throw std::invalid_argument(
         "cutter geometry: aperture, blade height, lip width and slot length must be > 0 (got "
         "aperture " +
-        std::to_string(a) + " m, blade height " + std::to_string(h) + " m)");
+        std::to_string(a) + " m, blade height " + std::to_string(h) + " m, lip width " +
+        std::to_string(lip_width_m) + " m)");
   }
   if (!(gamma > 0.0) || !(gamma < 0.5 * std::numbers::pi)) {
     throw std::invalid_argument("cutter geometry: edge angle must be in (0, 90) deg, got " +
                                 std::to_string(gamma * 180.0 / std::numbers::pi) + " deg");
+  }
+  if (!(alpha > 0.0) || !(alpha <= 0.5 * std::numbers::pi)) {
+    throw std::invalid_argument("cutter geometry: chute inclination must be in (0, 90] deg, got " +
+                                std::to_string(alpha * 180.0 / std::numbers::pi) + " deg");
   }
   if (geometry.kind == plant::CutterKind::kVezinRotary) {
     if (!(geometry.cutting_radius_m > slot_half_length_m)) {
@@ -68,9 +76,14 @@ CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half
           std::to_string(geometry.cutting_radius_m) + " m vs " +
           std::to_string(slot_half_length_m) + " m)");
     }
-    beta_rad_ = a / geometry.cutting_radius_m;
-    if (!(beta_rad_ < std::numbers::pi)) {
-      throw std::invalid_argument("cutter geometry: aperture wider than half the rotor");
+    // The one sector formula (cutter_pass.h): A is the opening at the stream's inner edge.
+    beta_rad_ = geometry.sector_angle_rad();
+    if (!(geometry.inner_radius_m > 0.0) || !std::isfinite(beta_rad_)) {
+      throw std::invalid_argument(
+          "cutter geometry: the aperture must be narrower than the diameter of the stream's "
+          "inner edge (aperture " +
+          std::to_string(a) + " m, inner radius " + std::to_string(geometry.inner_radius_m) +
+          " m)");
     }
   }
   const double w = lip_width_m;
@@ -109,6 +122,7 @@ CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half
       }
     }
   }
+  BuildChute(lip_width_m);
 }
 
 btTransform CutterModel::Pose(double s) const {
@@ -141,6 +155,42 @@ btVector3 CutterModel::VelocityAt(const btVector3& p, double /*s*/, double v) co
   return btVector3(static_cast<btScalar>(v), 0, 0);
 }
 
+void CutterModel::BuildChute(double lip_width_m) {
+  // The sample chute under the throat: a floor plate whose top starts at the lip bottom at
+  // the slot's inner end and descends along the slot at alpha (rotary: radially outward).
+  // It is resolved down to one blade height below the lips: a particle below that has left
+  // the cutter (after a rebound at e = 0.3 it rises at most 0.09 of its fall, so it cannot
+  // climb back through the throat). A steep chute is cut there, beyond it the particle
+  // falls freely to the sample.
+  const double h = geometry_.blade_height_m;
+  const double slope = std::tan(geometry_.inclination_rad);
+  const double length = 2.0 * half_length_m_;
+  const double drop = std::min(h, length * slope);
+  const double run = slope > 0.0 ? std::min(length, drop / slope) : length;
+  const double thickness = 0.005;
+  chute_exit_z_m_ = -h - drop;
+  const double lo = -half_length_m_;
+  const double ends[2] = {lo, lo + run};
+  const double tops[2] = {-h, -h - drop};
+  // Across the slot the plate reaches under both lips (their bevelled tops included).
+  for (int e = 0; e < 2; ++e) {
+    for (double z : {tops[e], tops[e] - thickness}) {
+      if (geometry_.kind == plant::CutterKind::kVezinRotary) {
+        const double r = geometry_.cutting_radius_m + ends[e];
+        for (double angle : {std::atan2(lip_width_m, r), -beta_rad_ - std::atan2(lip_width_m, r)}) {
+          chute_.emplace_back(static_cast<btScalar>(r * std::cos(angle)),
+                              static_cast<btScalar>(r * std::sin(angle)), static_cast<btScalar>(z));
+        }
+      } else {
+        for (double x : {lip_width_m, -geometry_.aperture_m - lip_width_m}) {
+          chute_.emplace_back(static_cast<btScalar>(x), static_cast<btScalar>(ends[e]),
+                              static_cast<btScalar>(z));
+        }
+      }
+    }
+  }
+}
+
 bool CutterModel::InThroat(const btVector3& local) const {
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
     const double r = std::hypot(static_cast<double>(local.x()), static_cast<double>(local.y()));
@@ -152,6 +202,10 @@ bool CutterModel::InThroat(const btVector3& local) const {
   const auto x = static_cast<double>(local.x());
   const auto y = static_cast<double>(local.y());
   return x < 0.0 && x > -geometry_.aperture_m && std::fabs(y) <= half_length_m_;
+}
+
+double CutterModel::OpeningAt(double offset_m) const {
+  return geometry_.OpeningAt(geometry_.cutting_radius_m + offset_m);
 }
 
 btVector3 CutterModel::StreamPoint(double s, double q, double z) const {

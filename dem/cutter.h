@@ -5,17 +5,30 @@
 // Frame: z up, the knife edges of both lips lie in the plane z = 0, the lips reach down to
 // z = -H (blade height). Rotary (vezin): the rotor axis is the z axis; in the cutter frame
 // the leading knife edge lies on the ray at angle 0 and the trailing one on the ray at
-// -beta = -A / r_c (radial edges: the aperture grows with radius, every part of the stream
-// gets the same chance); the cutter turns by theta = s / r_c for a path coordinate s (arc
-// length at the cutting radius r_c). Linear (primary): the knife edges are parallel to y,
-// the leading one at x = 0 and the trailing one at x = -A; the cutter translates by x = s.
+// -beta (radial edges: every part of the stream gets the same chance); the cutter turns by
+// theta = s / r_c for a path coordinate s (arc length at the cutting radius r_c).
+//
+// The aperture A is the narrowest opening the stream meets (issue 12 item 1: the width
+// that decides what can enter, as the theory-of-sampling rules use it). Between radial
+// edges the opening grows with the radius: a sphere centred at radius r on the sector's
+// bisector touches both edges when its radius is r sin(beta / 2), so the opening at r is
+// 2 r sin(beta / 2), narrowest at the stream's inner edge r_in = r_c - (stream depth) / 2.
+// Hence beta = 2 asin(A / (2 r_in)), and the edges open outward from there to
+// A r / r_in. (Before: beta = A / r_c, the arc at the stream centre, which left the
+// stream's inner part an opening narrower than A.) Linear: parallel edges, A everywhere. Linear
+// (primary): the knife edges are parallel to y, the leading one at x = 0 and the trailing one at x
+// = -A; the cutter translates by x = s.
 //
 // Each lip is a straight prism along its knife edge whose cross-section has the knife edge
 // as its top corner, a vertical inner wall (facing the aperture) down to -H, and a top
-// bevelled away from the aperture at the edge angle gamma over the lip width w. Below the
-// aperture, between the inner walls, is the throat; a particle whose centre passes below
-// the lip bottom (z < -H) inside the throat has entered the chute (inclined at alpha) and
-// is sample; anywhere else below z = -H it is reject.
+// bevelled away from the aperture at the edge angle gamma over the lip width w (the blade
+// top, loaded whenever it is under the stream). Below the aperture, between the inner
+// walls, is the throat; below the throat the sample chute, a floor plate inclined at alpha
+// along the slot (BuildChute). A particle whose centre passes below the lip bottom inside
+// the throat is in the chute: it is sample once it leaves the resolved chute (below
+// chute_exit_z_m, or out of the throat's footprint: the chute's walls carry it on), and it
+// may come to rest on a floor flatter than its rolling or sliding angle. Below z = -H
+// anywhere else it is reject.
 
 #include <array>
 #include <vector>
@@ -39,10 +52,12 @@ class MotionPath {
 
 class CutterModel {
  public:
-  /// `slot_half_length_m`: half the lips' length along the slot (stream half depth + margin);
-  /// `lip_width_m`: width of the bevelled top.
+  /// `slot_half_length_m`: half the lips' length along the slot (simulated half depth +
+  /// margin); `default_lip_width_m`: width of the bevelled top where the geometry gives none
+  /// (geometry.lip_width_m = 0). Rotary: the sector is geometry.sector_angle_rad().
   /// @throws std::invalid_argument on a geometry that cannot be built.
-  CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m, double lip_width_m);
+  CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m,
+              double default_lip_width_m);
 
   plant::CutterKind kind() const { return geometry_.kind; }
   double blade_height_m() const { return geometry_.blade_height_m; }
@@ -57,6 +72,16 @@ class CutterModel {
   /// True if a cutter-frame point lies in the throat's footprint (between the inner walls,
   /// within the lips' length).
   bool InThroat(const btVector3& local) const;
+  /// Opening between the knife edges for a sphere centred at `offset_m` across the path
+  /// from the stream centre (rotary: radial offset from r_c): A for parallel edges,
+  /// 2 (r_c + offset) sin(beta / 2) for radial ones.
+  double OpeningAt(double offset_m) const;
+  /// Rotary: the sector angle beta (rad); linear: 0.
+  double sector_rad() const { return beta_rad_; }
+  /// Corner points of the sample chute's floor plate (cutter frame).
+  const std::vector<btVector3>& chute() const { return chute_; }
+  /// Below this height a particle that entered the throat has left the resolved chute.
+  double chute_exit_z_m() const { return chute_exit_z_m_; }
   /// World point of the stream at path coordinate s, offset q across the path (radial for
   /// the rotor), height z.
   btVector3 StreamPoint(double s_m, double q_m, double z_m) const;
@@ -66,6 +91,10 @@ class CutterModel {
   double half_length_m_;
   double beta_rad_ = 0.0;  // rotary: sector angle of the aperture
   std::array<std::vector<btVector3>, 2> lips_;
+  std::vector<btVector3> chute_;
+  double chute_exit_z_m_ = 0.0;
+
+  void BuildChute(double lip_width_m);
 };
 
 }  // namespace sampleline::dem

@@ -46,7 +46,8 @@ struct Particle {
   int class_index = 0;
   double radius_m = 0.0;
   double mass_kg = 0.0;
-  int slow_steps = 0;  // consecutive steps slower than the rest speed relative to the cutter
+  int slow_steps = 0;     // consecutive steps slower than the rest speed relative to the cutter
+  bool in_chute = false;  // has passed below the lips inside the throat
   BodyTag tag;
   std::unique_ptr<btRigidBody> body;
 };

@@ -134,8 +134,11 @@ struct SampleBeltsConfig {
 struct VezinConfig {
   double aperture_m = 0.060;
   double edge_angle_rad = DegToRad(70.0);
-  // Not a scenario key: neither pass model reads CutterGeometry::inclination_rad yet.
+  /// Inclination alpha of the sample chute below the throat (plant.md: 70 deg).
   double inclination_rad = DegToRad(70.0);
+  /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
+  /// the study or plant.md; 8 mm, the particle stage's earlier lip_width_m).
+  double lip_width_m = 0.008;
   double cutter_speed_m_per_s = 0.45;  // at the cutting radius
   /// Cutting radius (derived: a 10 % radial sector whose arc at this radius is the
   /// aperture: r = A / (0.1 * 2 pi) = 0.0955 m).

@@ -4,7 +4,9 @@
 // stream: the geometric model here (plant_models/geometric_pass.h) or the Bullet particle
 // stage (dem/). The plant describes the pass; the model says where the material went.
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -14,27 +16,45 @@ namespace sampleline::plant {
 
 enum class CutterKind { kVezinRotary, kPrimaryLinear };
 
-/// Opening angle (rad) of a rotary cutter's radial sector: its aperture at the cutting
-/// radius over that radius. The one definition, for the vezin station (vezin.h) and the
-/// particle stage's cutter (dem/).
-inline double SectorAngleRad(double aperture_m, double cutting_radius_m) {
-  return aperture_m / cutting_radius_m;
+/// Sector angle (rad) of a rotary cutter whose aperture A is the narrowest opening the
+/// stream meets (issue 12 item 1: the width that decides what can enter, as the
+/// theory-of-sampling rules use it). Between radial edges a sphere centred on the bisector
+/// at radius r touches both edges when its radius is r sin(beta / 2): the opening at r is
+/// 2 r sin(beta / 2), narrowest at the stream's inner edge r_in. Hence
+/// beta = 2 asin(A / (2 r_in)). The one definition, for the vezin station (vezin.h), the
+/// geometric model and the particle stage's cutter (dem/). NaN unless 0 < A < 2 r_in.
+inline double SectorAngleRad(double aperture_m, double inner_radius_m) {
+  if (!(aperture_m > 0.0) || !(aperture_m < 2.0 * inner_radius_m)) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  return 2.0 * std::asin(aperture_m / (2.0 * inner_radius_m));
 }
 
 /// Geometry of the cutter at the stream.
 struct CutterGeometry {
   CutterKind kind = CutterKind::kVezinRotary;
-  double aperture_m = 0.0;       // opening width along the path, where it meets the stream
-  double edge_angle_rad = 0.0;   // gamma: blade edge angle
-  double inclination_rad = 0.0;  // alpha: cutter inclination to the horizontal
-  double blade_height_m = 0.0;
+  double aperture_m = 0.0;        // the narrowest opening the stream meets (see SectorAngleRad)
+  double edge_angle_rad = 0.0;    // gamma: blade edge angle (the bevel of the lip tops)
+  double inclination_rad = 0.0;   // alpha: the sample chute's inclination to the horizontal
+  double blade_height_m = 0.0;    // the lips' (and the throat's) height below the knife edges
   double cutting_radius_m = 0.0;  // rotary cutter only: radius of the stream centre
+  /// Rotary only: the radius of the stream's inner edge, where the opening is the
+  /// aperture (the cutting radius minus half the stream's depth).
+  double inner_radius_m = 0.0;
+  /// Width of each lip's bevelled top (the blade top), from the knife edge outward.
+  double lip_width_m = 0.0;
   /// True when the cutter edges are radial (rotary) or parallel (linear): every part of
   /// the stream gets the same chance.
   bool edges_correct = true;
 
-  /// Rotary cutter: the sector's opening angle (SectorAngleRad).
-  double sector_angle_rad() const { return SectorAngleRad(aperture_m, cutting_radius_m); }
+  /// Rotary cutter: the sector's opening angle (SectorAngleRad at the inner radius).
+  double sector_angle_rad() const { return SectorAngleRad(aperture_m, inner_radius_m); }
+  /// Opening between the knife edges for a sphere centred at `radius_m` from the rotor axis
+  /// (rotary: A r / r_in, the edges open outward); linear: the aperture everywhere.
+  double OpeningAt(double radius_m) const {
+    if (kind == CutterKind::kPrimaryLinear) return aperture_m;
+    return aperture_m * radius_m / inner_radius_m;
+  }
 };
 
 /// The cutter's motion through the pass window, as samples of its path coordinate
@@ -64,6 +84,9 @@ struct StreamDescription {
   double depth_m = 0.0;
   double drop_height_m = 0.3;  // free fall from the feed chute to the cutter lip
   std::vector<StreamSegment> segments;
+
+  /// The depth across the path; a missing depth falls back to the width.
+  double depth_or_width_m() const { return depth_m > 0.0 ? depth_m : width_m; }
 };
 
 struct CutterPassRequest {
@@ -96,14 +119,31 @@ struct CutterPassResult {
   double wall_seconds = 0.0;
 };
 
+/// What a pass model holds when a cutter's cycle ends (the vezin parks), per class: what
+/// drains now belongs to the ending cycle's sample or reject; what stays in the model
+/// (resting on the blade tops of the parked cutter, the stream's part-particle remainder)
+/// is carried over into the next cycle, reported, never charged silently.
+/// Invariant: held before = sample + reject + carried.
+struct CycleEndResult {
+  PerClass sample_kg;
+  PerClass reject_kg;
+  PerClass carried_kg;
+};
+
 /// A model that resolves cutter passes. Implementations may keep state across passes
-/// (material resting on blade tops); the plant calls Pass in time order.
+/// (material resting on blade tops); the plant calls Pass in time order, and EndCycle when
+/// a cutter's cycle ends.
 class CutterPassModel {
  public:
   virtual ~CutterPassModel() = default;
   virtual std::string name() const = 0;
   /// @throws std::invalid_argument on an inconsistent request.
   virtual CutterPassResult Pass(const CutterPassRequest& request) = 0;
+  /// The cycle of `kind`'s cutter ends. A model that holds nothing between passes (the
+  /// default) returns zeros for `class_count` classes.
+  virtual CycleEndResult EndCycle(CutterKind /*kind*/, std::size_t class_count) {
+    return {PerClass(class_count, 0.0), PerClass(class_count, 0.0), PerClass(class_count, 0.0)};
+  }
 };
 
 }  // namespace sampleline::plant

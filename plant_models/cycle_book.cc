@@ -40,7 +40,7 @@ CycleBook::CycleBook(const LineConfig& config, kernel::Simulator& simulator, con
     CycleRecord& r = records_[k];
     r.cycle = static_cast<int>(k);
     r.lot_kg = r.sample_kg = r.reject_kg = r.lost_kg = r.parked_sample_kg = r.overflow_kg =
-        Zeros(classes);
+        r.carried_in_kg = r.carried_out_kg = Zeros(classes);
   }
   burden_gone_.assign(records_.size(), false);
   vezin_done_.assign(records_.size(), false);

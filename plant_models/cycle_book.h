@@ -49,6 +49,12 @@ struct CycleRecord {
   PerClass lost_kg;           // reached the vezin while it stood (part of reject)
   PerClass parked_sample_kg;  // fell into a cutter parked in the stream (part of sample)
   PerClass overflow_kg;       // collector overflow (part of reject)
+  /// Held by the pass model when an earlier cycle ended and released into this cycle's
+  /// sample and reject (an input besides the lot); held when this cycle ended and carried
+  /// over to the next (an output besides sample and reject). Per class, exactly:
+  /// lot + carried_in = sample + reject + carried_out once the cycle is complete.
+  PerClass carried_in_kg;
+  PerClass carried_out_kg;
   Extraction extraction;
   std::vector<CheckResult> checks;
   bool complete = false;   // summarised (OnCycleSummary sent)

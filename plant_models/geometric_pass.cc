@@ -1,6 +1,7 @@
 #include "plant_models/geometric_pass.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,6 +15,19 @@ void Require(bool ok, const std::string& what) {
 
 double Overlap(double a0, double a1, double b0, double b1) {
   return std::max(0.0, std::min(a1, b1) - std::max(a0, b0));
+}
+
+// 4-point Gauss-Legendre on [-1, 1] (Abramowitz and Stegun 25.4.30): exact for cubics in r.
+constexpr std::array<double, 4> kGaussNodes = {-0.8611363115940526, -0.3399810435848563,
+                                               0.3399810435848563, 0.8611363115940526};
+constexpr std::array<double, 4> kGaussWeights = {0.3478548451374538, 0.6521451548625461,
+                                                 0.6521451548625461, 0.3478548451374538};
+
+// The cutter's whole opening along the path coordinate: the sector's arc at the cutting
+// radius (rotary), the aperture (linear).
+double FullOpening(const CutterGeometry& g) {
+  return g.kind == CutterKind::kVezinRotary ? g.cutting_radius_m * g.sector_angle_rad()
+                                            : g.aperture_m;
 }
 
 }  // namespace
@@ -35,6 +49,13 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
   Require(n > 0, "material has no size classes");
   Require(request.window_end_s >= request.window_start_s, "window ends before it starts");
   Require(request.geometry.aperture_m > 0.0, "aperture must be > 0");
+  if (request.geometry.kind == CutterKind::kVezinRotary) {
+    const double depth = request.stream.depth_or_width_m();
+    Require(std::isfinite(request.geometry.sector_angle_rad()),
+            "the aperture must be narrower than the diameter of the stream's inner edge");
+    Require(request.geometry.cutting_radius_m - 0.5 * depth > 0.0,
+            "the stream must lie outside the rotor axis");
+  }
   Require(request.stream.width_m > 0.0, "stream width must be > 0");
   Require(request.motion.size() >= 2, "need at least two motion samples");
   for (std::size_t i = 1; i < request.motion.size(); ++i) {
@@ -56,7 +77,6 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
 
   const double s0 = request.stream.start_m;
   const double s1 = s0 + request.stream.width_m;
-  const double aperture = request.geometry.aperture_m;
   const double t_lo = request.window_start_s;
   const double t_hi = request.window_end_s;
 
@@ -67,13 +87,13 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
     for (std::size_t j = 0; j < n; ++j) result.fed_kg[j] += seg.flow_kg_per_s[j] * (b - a);
   }
 
-  for (std::size_t j = 0; j < n; ++j) {
-    const double opening = EffectiveOpening(aperture, classes[j].diameter_m);
-    result.reject_kg[j] = result.fed_kg[j];  // until the sample is known
-    if (opening <= 0.0) continue;
+  // The sample of class j for an effective opening (path length at the cutting radius)
+  // centred in the cutter's opening: the integral of q_j / w times the overlap length.
+  const double full = FullOpening(request.geometry);
+  auto collected_for = [&](std::size_t j, double opening) {
     // The class's effective opening is centred in the aperture: its leading end sits
     // `inset` behind the leading edge.
-    const double inset = 0.5 * (aperture - opening);
+    const double inset = 0.5 * (full - opening);
     double collected = 0.0;
     for (const auto& seg : request.stream.segments) {
       const double q = seg.flow_kg_per_s[j];
@@ -123,6 +143,43 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
         }
       }
       collected += q / request.stream.width_m * length_seconds;
+    }
+    return collected;
+  };
+
+  const CutterGeometry& g = request.geometry;
+  const bool rotary = g.kind == CutterKind::kVezinRotary;
+  // The stream's mass is spread uniformly across its depth: radially [r_lo, r_hi] on the
+  // rotor (the cutter's opening there is A r / r_in), along the parallel edges of a linear
+  // cutter (the opening is A everywhere).
+  const double depth = request.stream.depth_or_width_m();
+  const double r_lo = g.cutting_radius_m - 0.5 * depth;
+  const double r_hi = g.cutting_radius_m + 0.5 * depth;
+  for (std::size_t j = 0; j < n; ++j) {
+    result.reject_kg[j] = result.fed_kg[j];  // until the sample is known
+    const double d = classes[j].diameter_m;
+    double collected = 0.0;
+    if (!rotary) {
+      const double opening = EffectiveOpening(g.aperture_m, d);
+      if (opening > 0.0) collected = collected_for(j, opening);
+    } else {
+      // A particle enters only where the opening exceeds its diameter: a(r) > d, i.e. at
+      // r > d r_in / A. Across that part of the depth the sector's opening at the cutting
+      // radius is r_c beta; the edge band f d of the opening a(r) is lost, the share
+      // f d / a(r) of the sector (Gauss-Legendre over r, exact without the band).
+      const double r_enter = std::max(r_lo, d * g.inner_radius_m / g.aperture_m);
+      if (r_enter < r_hi) {
+        const double half = 0.5 * (r_hi - r_enter);
+        const double mid = 0.5 * (r_hi + r_enter);
+        for (std::size_t k = 0; k < kGaussNodes.size(); ++k) {
+          const double r = mid + half * kGaussNodes[k];
+          const double a_r = g.OpeningAt(r);
+          const double share = EffectiveOpening(a_r, d) / a_r;
+          if (share <= 0.0) continue;
+          // Each node's weight over the whole depth: (half / depth) w_k.
+          collected += kGaussWeights[k] * half / (r_hi - r_lo) * collected_for(j, full * share);
+        }
+      }
     }
     result.sample_kg[j] = std::min(collected, result.fed_kg[j]);
     result.reject_kg[j] = result.fed_kg[j] - result.sample_kg[j];

@@ -13,14 +13,20 @@
 // opening follows the cutter's recorded motion (linear between the samples), so a cutter
 // that slows down inside the stream takes more, one that accelerates takes less.
 //
-// Exclusion: a particle at least as large as the aperture cannot enter (d >= A: never
-// sampled).
+// The opening (cutter_pass.h): A is the narrowest opening the stream meets. A linear
+// cutter's parallel edges are A apart everywhere; a rotary cutter's radial edges open
+// outward from A at the stream's inner edge r_in to a(r) = A r / r_in. The stream's mass is
+// spread uniformly across its depth (radially on the rotor), and a particle of diameter d
+// enters only where a(r) > d: the part of the depth with r > d r_in / A. So a class's
+// extraction follows from the stream's radial extent and the opening, the same geometry as
+// the particle stage's cutter (dem/cutter.h); on the rotor the sector's path length at the
+// cutting radius is r_c beta.
 //
 // Edge rebound (optional, off by default): a particle whose centre falls within d/2 of a
 // blade edge strikes the edge; a fraction `edge_rebound_fraction` of those bounce away
-// from the opening. Equivalently the effective opening of class j is A - f * d_j (the
-// band of width f * d / 2 at each edge is lost), which biases against coarse classes as
-// the aperture approaches the top size, the trend the study saw below 3 D.
+// from the opening. Equivalently the effective opening of class j is a - f * d_j (the
+// band of width f * d / 2 at each edge of the local opening a is lost), which biases against coarse
+// classes as the aperture approaches the top size, the trend the study saw below 3 D.
 //
 // The split is exact: for every class fed = sample + reject (the reject is computed as
 // fed - sample); nothing is retained on the cutter.

@@ -23,7 +23,24 @@ VezinGeometry VezinGeometry::FromConfig(const VezinConfig& config) {
   g.aperture_m = config.aperture_m;
   g.stream_angle_rad = config.stream_angle_rad;
   g.stream_width_m = config.stream_width_m;
+  g.stream_depth_m = config.stream_depth_m;
+  g.lip_width_m = config.lip_width_m;
   g.park_angle_rad = config.park_angle_rad;
+  return g;
+}
+
+CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
+  const VezinGeometry v = VezinGeometry::FromConfig(config);
+  CutterGeometry g;
+  g.kind = CutterKind::kVezinRotary;
+  g.aperture_m = config.aperture_m;
+  g.edge_angle_rad = config.edge_angle_rad;
+  g.inclination_rad = config.inclination_rad;
+  g.blade_height_m = config.blade_height_m;
+  g.cutting_radius_m = config.cutting_radius_m;
+  g.inner_radius_m = v.inner_radius_m();
+  g.lip_width_m = config.lip_width_m;
+  g.edges_correct = config.radial_edges;
   return g;
 }
 
@@ -68,9 +85,12 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
 VezinRotorSystem::VezinRotorSystem(const VezinGeometry& geometry, const RotorDynamics& dynamics)
     : geometry_(geometry), dynamics_(dynamics) {
   if (!(geometry_.aperture_m > 0.0 && geometry_.stream_width_m > 0.0 &&
-        geometry_.sector_rad() + 2.0 * geometry_.stream_half_rad() < 2.0 * std::numbers::pi)) {
+        geometry_.lip_width_m >= 0.0 &&
+        geometry_.leave_angle_rad() - geometry_.enter_angle_rad() < 2.0 * std::numbers::pi)) {
     throw std::invalid_argument(
-        "vezin: aperture and stream width must be > 0 and fit in one turn together");
+        "vezin: aperture and stream width must be > 0, the aperture narrower than the "
+        "diameter of the stream's inner edge, and the sector, its lips and the stream must "
+        "fit in one turn together");
   }
 }
 
@@ -177,6 +197,7 @@ void Vezin::Start(int cycle) {
                 {{"cycle", cycle}});
     const int previous = cycle_;
     if (previous >= 0 && !book_.vezin_done(previous)) {
+      passes_.EndCycle(previous);
       book_.MarkVezinDone(previous);
       book_.TryComplete(previous);
     }
@@ -192,7 +213,7 @@ void Vezin::Start(int cycle) {
     sim_.Activate(id_, x0);
     parked_coverage_ = 0.0;
     if (system_.geometry().StreamCoverage(parked_theta_) > 0.0) {
-      passes_.Begin(start.theta_rad, start.omega_rad_per_s, system_.geometry().enter_angle_rad());
+      passes_.Begin(start.theta_rad, start.omega_rad_per_s, system_.geometry());
     }
   }
   phase_ = Phase::kRunning;
@@ -240,7 +261,7 @@ void Vezin::OnWitness(int witness, std::span<double> x) {
     case VezinRotorSystem::kEnters:
       if (!passes_.in_pass()) {
         ResolveTo(sim_.now());
-        passes_.Begin(st.theta_rad, st.omega_rad_per_s, system_.geometry().enter_angle_rad());
+        passes_.Begin(st.theta_rad, st.omega_rad_per_s, system_.geometry());
       }
       break;
     case VezinRotorSystem::kLeaves:
@@ -280,6 +301,7 @@ void Vezin::OnWitness(int witness, std::span<double> x) {
             {{"cycle", cycle}, {"angle_rad", angle}, {"stream_coverage", parked_coverage_}});
       }
       book_.Notify([&](LineObserver& o) { o.OnVezinPark(sim_.now(), cycle, angle); });
+      passes_.EndCycle(cycle);
       book_.MarkVezinDone(cycle);
       book_.TryComplete(cycle);
       break;

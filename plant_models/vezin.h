@@ -20,6 +20,7 @@
 // sensor sees the park flag (only while armed), the rotor stops (only while braking).
 // The integrator's step is bounded so that no turn's crossing can be stepped over.
 
+#include <cmath>
 #include <optional>
 #include <span>
 #include <string>
@@ -40,18 +41,31 @@ struct VezinGeometry {
   double aperture_m = 0.06;
   double stream_angle_rad = 0.0;
   double stream_width_m = 0.04;
+  double stream_depth_m = 0.04;
+  double lip_width_m = 0.008;
   double park_angle_rad = 3.14159;
 
   static VezinGeometry FromConfig(const VezinConfig& config);
-  double sector_rad() const { return SectorAngleRad(aperture_m, cutting_radius_m); }
+  /// The stream's inner edge, where the opening is the aperture (cutter_pass.h).
+  double inner_radius_m() const { return cutting_radius_m - 0.5 * stream_depth_m; }
+  double sector_rad() const { return SectorAngleRad(aperture_m, inner_radius_m()); }
   double stream_half_rad() const { return 0.5 * stream_width_m / cutting_radius_m; }
-  /// Leading-edge angle at which the leading edge meets the stream.
-  double enter_angle_rad() const { return stream_angle_rad - stream_half_rad(); }
-  /// Leading-edge angle at which the trailing edge leaves the stream.
-  double leave_angle_rad() const { return stream_angle_rad + stream_half_rad() + sector_rad(); }
+  /// Angle by which a lip's top reaches beyond its knife edge where the stream meets it
+  /// first: the lip is w wide, so widest in angle at the stream's inner edge.
+  double lip_rad() const { return std::atan2(lip_width_m, inner_radius_m()); }
+  /// Leading-edge angle at which the leading lip's outer edge meets the stream (the pass
+  /// window opens: the lips are loaded whenever they are under the stream).
+  double enter_angle_rad() const { return stream_angle_rad - stream_half_rad() - lip_rad(); }
+  /// Leading-edge angle at which the trailing lip's outer edge leaves the stream.
+  double leave_angle_rad() const {
+    return stream_angle_rad + stream_half_rad() + sector_rad() + lip_rad();
+  }
   /// Fraction of the stream width the sector covers with its leading edge at `theta`.
   double StreamCoverage(double theta_rad) const;
 };
+
+/// The vezin's cutter as the pass models see it (one builder for both).
+CutterGeometry VezinCutterGeometry(const VezinConfig& config);
 
 struct RotorDynamics {
   double inertia_kg_m2 = 0.5;

@@ -9,6 +9,7 @@
 #include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/per_class.h"
+#include "plant_models/vezin.h"
 #include "plant_models/vezin_state.h"
 
 namespace sampleline::plant {
@@ -38,18 +39,23 @@ VezinPasses::VezinPasses(const LineConfig& config, kernel::Simulator& simulator,
       collector_(collector),
       rejects_(rejects),
       classes_(config.material.classes.size()),
-      model_retained_kg_(Zeros(config.material.classes.size())) {
+      model_retained_kg_(Zeros(config.material.classes.size())),
+      carried_kg_(Zeros(config.material.classes.size())) {
   if (!(config.vezin.pass_motion_sample_period_s > 0.0 && config.vezin.stream_depth_m > 0.0)) {
     throw std::logic_error("vezin: pass_motion_sample_period and stream_depth must be > 0");
   }
   ev_motion_sample_ = sim_.RegisterEventType("vezin.motion_sample", 5);
 }
 
-void VezinPasses::Begin(double theta, double omega, double enter) {
+void VezinPasses::Begin(double theta, double omega, const VezinGeometry& geometry) {
   // Unwrapped enter angle of this turn: the leading edge is at or just past it.
+  const double enter = geometry.enter_angle_rad();
   const double nearest =
       enter + 2.0 * std::numbers::pi * std::round((theta - enter) / (2.0 * std::numbers::pi));
-  base_rad_ = nearest <= theta + 1e-9 ? nearest : nearest - 2.0 * std::numbers::pi;
+  // The path coordinate is 0 where the leading knife edge meets the stream, a lip's width
+  // after the window opens (cutter_pass.h: the stream starts at 0).
+  base_rad_ =
+      (nearest <= theta + 1e-9 ? nearest : nearest - 2.0 * std::numbers::pi) + geometry.lip_rad();
   in_pass_ = true;
   enter_ = sim_.now();
   const double r = config_.vezin.cutting_radius_m;
@@ -76,13 +82,7 @@ CutterPassRequest VezinPasses::Request(int cycle, int increment,
                                           std::to_string(increment));
   request.window_start_s = enter_.seconds();
   request.window_end_s = sim_.now().seconds();
-  request.geometry.kind = CutterKind::kVezinRotary;
-  request.geometry.aperture_m = config_.vezin.aperture_m;
-  request.geometry.edge_angle_rad = config_.vezin.edge_angle_rad;
-  request.geometry.inclination_rad = config_.vezin.inclination_rad;
-  request.geometry.blade_height_m = config_.vezin.blade_height_m;
-  request.geometry.cutting_radius_m = config_.vezin.cutting_radius_m;
-  request.geometry.edges_correct = config_.vezin.radial_edges;
+  request.geometry = VezinCutterGeometry(config_.vezin);
   request.motion = motion_;
   request.stream.start_m = 0.0;
   request.stream.width_m = config_.vezin.stream_width_m;
@@ -121,6 +121,9 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
   }
   CycleRecord& rec = book_.at(cycle);
   const CutterPassRequest request = Request(cycle, static_cast<int>(rec.increments.size()), taken);
+  // What an ended cycle left in the model is released into this pass: an input of its cycle.
+  plant::AddTo(rec.carried_in_kg, carried_kg_);
+  carried_kg_ = Zeros(classes_);
 
   const CutterPassResult result = pass_model_.Pass(request);
   const std::string model = pass_model_.name();
@@ -143,7 +146,8 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
               "pass model '" + model + "' sampled more than it was fed");
   }
   model_retained_kg_ = retained;
-  Deliver(sample_kg, reject_kg, taken);
+  retained_cycle_ = cycle;
+  Deliver(sample_kg, reject_kg, taken, cycle);
 
   IncrementRecord inc;
   inc.model = model;
@@ -170,18 +174,56 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
 }
 
 void VezinPasses::Deliver(const PerClass& sample_kg, const PerClass& reject_kg,
-                          const VezinFeed::Taken& taken) {
-  // Attribute to cycles in proportion to what each fed, per class.
+                          const VezinFeed::Taken& taken, int main_cycle) {
+  // Every other cycle gets its share of the sample (at most what it fed) and the rest of
+  // what it fed as reject; the main cycle gets the remainder, which includes the change of
+  // what the model holds (booked to it). So each cycle's books close exactly.
+  PerClass main_sample = sample_kg;
+  PerClass main_reject = reject_kg;
   for (const auto& [c, kg] : taken.by_cycle_kg) {
+    if (c == main_cycle) continue;
     PerClass s = Zeros(classes_), rj = Zeros(classes_);
     for (std::size_t j = 0; j < classes_; ++j) {
       const double share = taken.total_kg[j] > 0.0 ? kg[j] / taken.total_kg[j] : 0.0;
-      s[j] = sample_kg[j] * share;
-      rj[j] = reject_kg[j] * share;
+      s[j] = std::clamp(sample_kg[j] * share, 0.0, kg[j]);
+      rj[j] = kg[j] - s[j];
+      main_sample[j] -= s[j];
+      main_reject[j] -= rj[j];
     }
     collector_.Add(c, s);
     rejects_.Add(c, rj);
   }
+  collector_.Add(main_cycle, main_sample);
+  rejects_.Add(main_cycle, main_reject);
+}
+
+void VezinPasses::EndCycle(int vezin_cycle) {
+  const CycleEndResult end = pass_model_.EndCycle(CutterKind::kVezinRotary, classes_);
+  const std::string model = pass_model_.name();
+  Invariant(end.sample_kg.size() == classes_ && end.reject_kg.size() == classes_ &&
+                end.carried_kg.size() == classes_,
+            "pass model '" + model + "' ended a cycle with the wrong number of classes");
+  for (std::size_t j = 0; j < classes_; ++j) {
+    const double held = model_retained_kg_[j];
+    const double out = end.sample_kg[j] + end.reject_kg[j] + end.carried_kg[j];
+    Invariant(end.sample_kg[j] >= 0.0 && end.reject_kg[j] >= 0.0 && end.carried_kg[j] >= 0.0 &&
+                  std::abs(out - held) <= 1e-9 * std::max(held, 1e-12),
+              "pass model '" + model + "' ended a cycle with " + std::to_string(out) +
+                  " kg of class " + std::to_string(j) + ", it held " + std::to_string(held) +
+                  " kg");
+  }
+  // The books that hold the model's material: the cycle of the last pass that used it (or,
+  // if none did since the last end, the vezin's cycle, which then released nothing).
+  const int cycle = retained_cycle_ >= 0 ? retained_cycle_ : vezin_cycle;
+  if (cycle < 0) return;
+  CycleRecord& rec = book_.at(cycle);
+  plant::AddTo(rec.carried_in_kg, carried_kg_);  // carried through a cycle without a pass
+  collector_.Add(cycle, end.sample_kg);
+  rejects_.Add(cycle, end.reject_kg);
+  plant::AddTo(rec.carried_out_kg, end.carried_kg);
+  carried_kg_ = end.carried_kg;
+  model_retained_kg_ = end.carried_kg;
+  retained_cycle_ = -1;
 }
 
 void VezinPasses::ResolveTo(SimTime t, std::optional<double> parked_coverage) {

@@ -32,21 +32,28 @@ class VezinPasses {
 
   void set_rotor(kernel::SubsystemId rotor) { rotor_ = rotor; }
   bool in_pass() const { return in_pass_; }
-  /// The leading edge is in the stream at `theta_rad` (at or just past `enter_angle_rad`).
-  void Begin(double theta_rad, double omega_rad_per_s, double enter_angle_rad);
+  /// The leading lip's outer edge is in the stream at `theta_rad` (at or just past
+  /// `geometry.enter_angle_rad()`).
+  void Begin(double theta_rad, double omega_rad_per_s, const VezinGeometry& geometry);
   /// The trailing edge has left the stream (or the rotor stopped in it); `cycle` is the
   /// vezin's current cycle (-1: none yet).
   void Finish(double theta_rad, double omega_rad_per_s, int cycle);
   /// Resolves the feed up to `t` outside a pass. `parked_coverage`: set while the vezin
   /// stands (the fraction of the stream its parked cutter catches).
   void ResolveTo(kernel::SimTime t, std::optional<double> parked_coverage);
+  /// The vezin has finished with `cycle` (parked, or restarted for the next one): what the
+  /// pass model still holds drains into that cycle's sample or reject, or is carried over
+  /// (CycleRecord::carried_out_kg; the next cycle that uses the model books it as
+  /// carried_in_kg).
+  void EndCycle(int cycle);
 
   void AddTo(MassBalance& balance) const;
 
  private:
   void SampleMotion();
   CutterPassRequest Request(int cycle, int increment, const VezinFeed::Taken& taken) const;
-  void Deliver(const PerClass& sample_kg, const PerClass& reject_kg, const VezinFeed::Taken& taken);
+  void Deliver(const PerClass& sample_kg, const PerClass& reject_kg, const VezinFeed::Taken& taken,
+               int main_cycle);
 
   const LineConfig& config_;
   kernel::Simulator& sim_;
@@ -64,6 +71,8 @@ class VezinPasses {
   std::vector<MotionSample> motion_;
   kernel::EventId motion_event_;
   PerClass model_retained_kg_;  // what the pass model holds (resting or in flight)
+  PerClass carried_kg_;         // of which carried over from an ended cycle, not yet booked
+  int retained_cycle_ = -1;     // the cycle whose books hold model_retained_kg_
 };
 
 }  // namespace sampleline::plant

@@ -1,6 +1,6 @@
 sampleline_test(dem_test
   SOURCES contact_law_test.cc bullet_globals_test.cc task_scheduler_test.cc world_test.cc
-          stream_generator_test.cc hertz_mindlin_test.cc
+          stream_generator_test.cc hertz_mindlin_test.cc cutter_test.cc
           pass_test.cc
   LIBS sampleline_dem)
 # Four poured heaps take ~25 s of wall time on one core: their own binary and label.

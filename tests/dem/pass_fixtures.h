@@ -17,6 +17,8 @@ struct PassSpec {
   plant::CutterKind kind = plant::CutterKind::kVezinRotary;
   double aperture_m = 0.060;
   double edge_angle_deg = 70.0;
+  double inclination_deg = 70.0;  // plant.md: the vezin's alpha
+  double lip_width_m = 0.008;     // assumed, as VezinConfig::lip_width_m
   double speed_m_per_s = 0.45;
   double stream_width_m = 0.04;
   double stream_depth_m = 0.04;
@@ -44,16 +46,25 @@ inline plant::CutterPassRequest MakePass(const PassSpec& spec) {
   r.geometry.kind = spec.kind;
   r.geometry.aperture_m = spec.aperture_m;
   r.geometry.edge_angle_rad = plant::DegToRad(spec.edge_angle_deg);
-  r.geometry.inclination_rad = plant::DegToRad(70.0);
+  r.geometry.inclination_rad = plant::DegToRad(spec.inclination_deg);
   r.geometry.blade_height_m = 0.05;
   r.geometry.cutting_radius_m = 0.060 / (0.1 * 2.0 * std::numbers::pi);
+  r.geometry.inner_radius_m = r.geometry.cutting_radius_m - 0.5 * spec.stream_depth_m;
+  r.geometry.lip_width_m = spec.lip_width_m;
   r.stream.start_m = 0.0;
   r.stream.width_m = spec.stream_width_m;
   r.stream.depth_m = spec.stream_depth_m;
   r.stream.drop_height_m = spec.drop_height_m;
+  // As the line times it (vezin.h): the window opens when the leading lip's outer edge
+  // meets the stream and closes when the trailing lip's leaves it.
+  const bool rotary = spec.kind == plant::CutterKind::kVezinRotary;
+  const double r_c = r.geometry.cutting_radius_m;
+  const double lip =
+      rotary ? r_c * std::atan2(spec.lip_width_m, r.geometry.inner_radius_m) : spec.lip_width_m;
+  const double opening = rotary ? r_c * r.geometry.sector_angle_rad() : spec.aperture_m;
   const double t_in = 1.0;
-  r.window_start_s = t_in;
-  r.window_end_s = t_in + (spec.aperture_m + spec.stream_width_m) / spec.speed_m_per_s;
+  r.window_start_s = t_in - lip / spec.speed_m_per_s;
+  r.window_end_s = t_in + (opening + spec.stream_width_m + lip) / spec.speed_m_per_s;
   for (double t = t_in - 0.2; t <= r.window_end_s + 0.2; t += 0.01) {
     r.motion.push_back({t, r.stream.start_m + spec.speed_m_per_s * (t - t_in), spec.speed_m_per_s});
   }

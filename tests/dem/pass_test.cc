@@ -109,23 +109,52 @@ TEST(BulletPassModelTest, SameSeedGivesTheSameResultForAnyThreadCount) {
   }
 }
 
-TEST(BulletPassModelTest, ParticleLargerThanTheApertureNeverReachesTheSample) {
-  // 15 mm spheres, 12 mm between parallel knife edges: passing would need the rigid lips
-  // to overlap the sphere by 1.5 mm on each side at once. Rotary: 10 mm at the cutting
-  // radius opens to 10 * (r_c + 27.5 mm) / r_c = 12.9 mm at the lips' outer end, still < 15.
-  for (auto kind : {plant::CutterKind::kPrimaryLinear, plant::CutterKind::kVezinRotary}) {
-    BulletPassModel model;
-    PassSpec spec;
-    spec.kind = kind;
-    spec.aperture_m = kind == plant::CutterKind::kPrimaryLinear ? 0.012 : 0.010;
-    spec.material = OneClass(0.015);
-    spec.stream_depth_m = 0.015;
-    spec.flow_kg_per_s = 2.0;
+TEST(BulletPassModelTest, NoSphereWiderThanTheApertureEntersBetweenParallelEdges) {
+  // Linear cutter: parallel edges, so the narrowest opening is the opening everywhere.
+  // A 15 mm sphere against A = 14.9 mm: passing needs the lips to overlap it by 50 um on
+  // each side (60 um with the 10 um wall margin) at once. Not at A = D exactly: there the
+  // interference is the 2 x 10 um margin only, and about one sphere in 20 is pressed
+  // through (measured, 4 seeds, 10 and 40 solver iterations), as the study's soft spheres
+  // would be: E* = E / (1 - nu^2) = 1.07e7 Pa gives a Hertz overlap
+  // (9 F^2 / (16 R E*^2))^(1/3) = 20 um under F = 0.1 N on R = 7.5 mm (docs/dem.md).
+  BulletPassModel model;
+  PassSpec spec;
+  spec.kind = plant::CutterKind::kPrimaryLinear;
+  spec.aperture_m = 0.0149;
+  spec.material = OneClass(0.015);
+  spec.stream_depth_m = 0.04;
+  spec.flow_kg_per_s = 2.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    spec.seed = seed;
     const plant::CutterPassResult r = model.Pass(MakePass(spec));
-    EXPECT_GT(r.reject_count[0], 20);  // the test saw enough particles to mean something
+    EXPECT_GT(r.reject_count[0], 15);  // the test saw enough particles to mean something
     EXPECT_EQ(r.sample_count[0], 0);
     EXPECT_EQ(r.sample_kg[0], 0.0);
   }
+}
+
+TEST(BulletPassModelTest, RadialEdgesAdmitASphereOnlyWhereTheyAreWideEnough) {
+  // Vezin at the plant's footprint (40 x 40 mm stream, r_c = 95.5 mm): the opening grows
+  // from A at the stream's inner edge (75.5 mm) to A x 135.5 / 75.5 at the lips' outer end
+  // (r_c + 20 mm + the 20 mm margin), where a sphere squeezed outward between the edges
+  // can still go. With A = 15 mm x 75.5 / 135.5 = 8.36 mm the widest opening anywhere is
+  // 15 mm: no 15 mm sphere enters. At A = D = 15 mm the edges open to 22.9 mm at the
+  // stream's outer edge: 15 mm spheres enter there (the edges do open outward), though not
+  // all of them (the inner part of the stream meets less than 15 mm plus the lips' width).
+  PassSpec spec;
+  spec.material = OneClass(0.015);
+  spec.flow_kg_per_s = 2.0;
+  spec.aperture_m = 0.015 * 75.5 / 135.5;
+  {
+    BulletPassModel model;
+    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    EXPECT_GT(r.reject_count[0], 20);
+    EXPECT_EQ(r.sample_count[0], 0);
+  }
+  spec.aperture_m = 0.015;
+  BulletPassModel model;
+  const plant::CutterPassResult r = model.Pass(MakePass(spec));
+  EXPECT_GT(r.sample_count[0], 0);
 }
 
 TEST(BulletPassModelTest, NoParticleTunnelsThroughABladeAtTopSpeed) {

@@ -9,10 +9,12 @@ namespace {
 
 // A pass of a cutter of aperture A at constant speed V across a stream of width w, with
 // the per-class flow `q` for the whole window: the leading edge meets the stream at t = 0
-// and the trailing edge leaves it at (A + w) / V.
+// and the trailing edge leaves it at (A + w) / V. A linear cutter: parallel edges, the
+// opening is A everywhere.
 CutterPassRequest ConstantSpeedPass(double aperture, double width, double speed, const PerClass& q,
                                     const std::vector<double>& diameters) {
   CutterPassRequest r;
+  r.geometry.kind = CutterKind::kPrimaryLinear;
   r.geometry.aperture_m = aperture;
   r.window_start_s = 0.0;
   r.window_end_s = (aperture + width) / speed;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "plant_models/geometric_pass.h"
+#include "plant_models/vezin.h"
 
 namespace sampleline::plant {
 namespace {
@@ -70,9 +71,9 @@ Verdict VerdictOf(const std::vector<CheckResult>& checks, const std::string& rul
   return Verdict::kFail;
 }
 
-// The number of pass windows (each (A + w) / V long, one per turn of period T) that meet
-// a burden discharging over D seconds: the windows' starts must fall in an open interval
-// of length D + (A + w) / V, which holds floor or ceil of (D + (A + w)/V) / T of them.
+// The number of pass windows (each W long, one per turn of period T) that meet a burden
+// discharging over D seconds: the windows' starts must fall in an open interval of length
+// D + W, which holds floor or ceil of (D + W) / T of them.
 // T = 2 pi r / v from the slowest and fastest increments bounds it on both sides.
 void ExpectIncrementCountFromGeometry(const CycleRecord& c, const LineConfig& config) {
   ASSERT_TRUE(c.pile_head_s && c.pile_tail_s);
@@ -83,7 +84,9 @@ void ExpectIncrementCountFromGeometry(const CycleRecord& c, const LineConfig& co
     v_max = std::max(v_max, inc.event.speed_m_per_s);
   }
   const double r = config.vezin.cutting_radius_m;
-  const double window = (config.vezin.aperture_m + config.vezin.stream_width_m) / v_min;
+  // The window (vezin.h): the sector's arc at r_c, the stream and both lips' tops.
+  const VezinGeometry g = VezinGeometry::FromConfig(config.vezin);
+  const double window = r * (g.leave_angle_rad() - g.enter_angle_rad()) / v_min;
   const double x = *c.pile_tail_s - *c.pile_head_s + window;
   const double lo = std::floor(x / (2.0 * std::numbers::pi * r / v_min));
   const double hi = std::ceil(x / (2.0 * std::numbers::pi * r / v_max));
@@ -97,18 +100,22 @@ void ExpectIncrementCountFromGeometry(const CycleRecord& c, const LineConfig& co
 // antiderivative of k - f (range at most f (1 - f) T) and q of total variation TV from 0
 // back to 0, S - f M = -integral K dq, so |S / M - f| <= f (1 - f) T TV / (2 M).
 void ExpectKeptFractionWithinBound(const CycleRecord& c, const LineConfig& config) {
-  const double f =
-      config.vezin.aperture_m / (2.0 * std::numbers::pi * config.vezin.cutting_radius_m);
+  // The sector beta = 2 asin(A / (2 r_in)) (cutter_pass.h) keeps beta / (2 pi): 13.0 % at
+  // the plant's A = 60 mm, r_in = 75.5 mm (0.81706 rad).
+  const double f = VezinGeometry::FromConfig(config.vezin).sector_rad() / (2.0 * std::numbers::pi);
   const double turn =
       2.0 * std::numbers::pi * config.vezin.cutting_radius_m / config.vezin.cutter_speed_m_per_s;
   const double m = Sum(c.lot_kg);
   const double bound = f * (1.0 - f) * turn * c.feed_variation_kg_per_s / (2.0 * m);
   const double kept = Sum(c.sample_kg) / m;
   EXPECT_NEAR(kept, f, bound) << "cycle " << c.cycle;
-  EXPECT_LT(bound, 0.02);  // so "about 10 %" means within 2 percentage points
+  // So the share means within 2.5 percentage points (the bound grows with f (1 - f): 2.10
+  // points at the original settings' 13.0 %, 1.67 at the 10 % of the sector before it was the
+  // narrowest opening's).
+  EXPECT_LT(bound, 0.025);
 }
 
-TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTenPercent) {
+TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
   const LineConfig config;
   const LineResults r = RunCycles(config, 3);
   ASSERT_EQ(r.cycles.size(), 3u);

@@ -57,7 +57,7 @@ TEST(VezinRotor, BrakesToRestAsTheClosedFormSays) {
 TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   // Full drive from rest: w(t) = w0 (1 - e^(-t)), w0 = 0.45 / 0.09549 = 4.7124 rad/s. Once
   // settled, successive "enters" are one turn apart, 2 pi / w0 = 1.3333 s, and each pass
-  // lasts (A + w) / V = 0.2222 s (leading edge in to trailing edge out).
+  // lasts 0.3071 s (leading lip's outer edge in to trailing lip's out, below).
   const VezinConfig c;
   Rotor r{c};
   const RotorDynamics d = RotorDynamics::FromConfig(c);
@@ -77,7 +77,14 @@ TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   ASSERT_LT(k, leave.size());
   double dt = leave[k] - enter[k];
   if (dt < 0.0) dt = leave[k + 1] - enter[k];
-  EXPECT_NEAR(dt, (0.06 + 0.04) / 0.45, 1e-6);
+  // The window opens when the leading lip's outer edge meets the stream and closes when
+  // the trailing lip's leaves it: (r_c beta + w + 2 r_c atan(l / r_in)) / V with beta =
+  // 2 asin(A / (2 r_in)) = 0.81706 rad (r_in = 95.5 - 20 = 75.5 mm), lip width l = 8 mm:
+  // (78.03 + 40 + 2 x 10.08) mm / 0.45 m/s = 0.3071 s.
+  const double r_c = c.cutting_radius_m;
+  const double beta = 2.0 * std::asin(0.06 / (2.0 * (r_c - 0.02)));
+  EXPECT_NEAR(dt, (r_c * beta + 0.04 + 2.0 * r_c * std::atan2(0.008, r_c - 0.02)) / 0.45, 1e-6);
+  EXPECT_NEAR(dt, 0.3071, 5e-4);
   // The sensor was never armed and the brake never on: no such crossings.
   EXPECT_TRUE(r.times[VezinRotorSystem::kSensorSeesFlag].empty());
   EXPECT_TRUE(r.times[VezinRotorSystem::kStopped].empty());
@@ -154,9 +161,10 @@ std::vector<std::string> Rules(const CycleBook& book) {
 TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
   // A steady 0.1 kg/s stream falls from 0 to 100 s; the vezin starts at 1 s. The first
   // second reaches it parked out of the stream (180 deg): lost, 0.1 kg. Once at speed a
-  // pass (leading edge in to trailing edge out) lasts (A + w) / V = 0.2222 s of every
-  // 1.3333 s turn, so the passes see about 1/6 of the stream and keep half of that
-  // (KeepFraction): sample about 0.1 * 99 / 12 = 0.825 kg. Everything is accounted for.
+  // pass (leading lip's outer edge in to trailing lip's out, OnePassPerTurnAtFullSpeed)
+  // lasts 0.3071 s of every 1.3333 s turn, so the passes see 0.2303 of the stream and keep
+  // half of that (KeepFraction): sample about 0.1 * 99 * 0.2303 / 2 = 1.140 kg. Everything
+  // is accounted for.
   LineConfig c;
   c.cycles = 1;
   VezinStation s{c};
@@ -170,7 +178,7 @@ TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
   s.sim.RunUntil(Seconds(200));
   const CycleRecord& r = s.book.at(0);
   EXPECT_NEAR(Sum(r.lost_kg), 0.1, 1e-12);
-  EXPECT_NEAR(Sum(r.sample_kg), 0.1 * 99.0 / 12.0, 0.02);
+  EXPECT_NEAR(Sum(r.sample_kg), 0.1 * 99.0 * (0.3071 / (4.0 / 3.0)) / 2.0, 0.02);
   EXPECT_EQ(static_cast<int>(r.increments.size()), s.model.passes);
   // 99 s at one pass per 1.3333 s turn: 74 or 75 passes meet material.
   EXPECT_NEAR(s.model.passes, 99.0 / (4.0 / 3.0), 1.0);
