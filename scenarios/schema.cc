@@ -261,6 +261,13 @@ void AddPlantParams(std::vector<Param>& s) {
              [](Scenario& c) -> double& { return c.line.vezin.cutting_radius_m; }));
   s.push_back(Number("vezin.blade_height_mm", "mm", kMm, 1, 2000, "Cutter blade height (assumed)",
                      [](Scenario& c) -> double& { return c.line.vezin.blade_height_m; }));
+  s.push_back(Number("vezin.lip_width_mm", "mm", kMm, 0.5, 100,
+                     "Width of each cutter lip's bevelled top, the blade top (assumed: 8 mm)",
+                     [](Scenario& c) -> double& { return c.line.vezin.lip_width_m; }));
+  s.push_back(Number("vezin.inclination_deg", "deg", kDeg, 1, 90,
+                     "Inclination alpha of the sample chute below the cutter (70 deg; below "
+                     "the rolling angle material rests in it)",
+                     [](Scenario& c) -> double& { return c.line.vezin.inclination_rad; }));
   s.push_back(Number("vezin.stream_angle_deg", "deg", kDeg, -360, 360,
                      "Angular position of the feed stream's centre",
                      [](Scenario& c) -> double& { return c.line.vezin.stream_angle_rad; }));
@@ -348,10 +355,6 @@ const std::vector<ParameterInfo>& ListInfos() {
 
 const std::vector<RetiredKey>& RetiredKeys() {
   static const std::vector<RetiredKey> keys = {
-      {"vezin.inclination_deg",
-       "is not modelled: neither pass model reads the cutter inclination yet (the "
-       "particle-stage issue implements it)",
-       ""},
       {"material.moisture_pct", "is not modelled: no station or pass model reads the moisture", ""},
       {"material.drawdown_angle_deg",
        "is not modelled: no station or pass model reads the draw-down angle", ""},

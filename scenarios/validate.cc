@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "plant_models/cutter_pass.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {
@@ -105,21 +106,28 @@ void CheckGeometry(const Scenario& sc, const Checker& check) {
                l.primary.aperture_m * 1e3, "is wider than the cutter's whole travel",
                "< stream width + 2 park clearances");
   }
-  // The vezin cutter is a sector of the rotor: its opening angle A / r must stay below
-  // half a turn.
-  if (l.vezin.aperture_m >= std::numbers::pi * l.vezin.cutting_radius_m) {
+  // The vezin cutter is a sector of the rotor whose narrowest opening, at the stream's inner
+  // edge r_in = cutting radius - stream depth / 2, is the aperture (plant_models/
+  // cutter_pass.h): beta = 2 asin(A / (2 r_in)) exists only for A < 2 r_in.
+  const double r_c = l.vezin.cutting_radius_m;
+  const double r_in = r_c - 0.5 * l.vezin.stream_depth_m;
+  const double beta = plant::SectorAngleRad(l.vezin.aperture_m, r_in);
+  if (!std::isfinite(beta)) {
     check.Fail({"vezin.aperture_mm", "vezin.cutting_radius_mm"}, l.vezin.aperture_m * 1e3,
-               "spans more than half the rotor at the cutting radius (" +
-                   FormatNumber(l.vezin.cutting_radius_m * 1e3) + " mm)",
-               "< pi x vezin.cutting_radius_mm");
-  }
-  // The cutter sector and the stream's footprint must fit in one turn (vezin.cc).
-  if (l.vezin.aperture_m + l.vezin.stream_width_m >=
-      2 * std::numbers::pi * l.vezin.cutting_radius_m) {
-    check.Fail({"vezin.stream_width_mm", "vezin.aperture_mm", "vezin.cutting_radius_mm"},
+               "is not narrower than the diameter of the stream's inner edge (2 x (" +
+                   FormatNumber(r_c * 1e3) + " - " +
+                   FormatNumber(0.5 * l.vezin.stream_depth_m * 1e3) + ") mm)",
+               "< 2 x (vezin.cutting_radius_mm - half the stream depth)");
+  } else if (r_c * (beta + 2.0 * std::atan2(l.vezin.lip_width_m, r_in)) + l.vezin.stream_width_m >=
+             2 * std::numbers::pi * r_c) {
+    // The cutter's sector, its lips' tops and the stream's footprint must fit in one turn
+    // (vezin.cc: the pass window).
+    check.Fail({"vezin.stream_width_mm", "vezin.aperture_mm", "vezin.lip_width_mm",
+                "vezin.cutting_radius_mm"},
                l.vezin.stream_width_m * 1e3,
-               "with the aperture does not fit in one turn at the cutting radius",
-               "vezin.aperture_mm + vezin.stream_width_mm < 2 pi x vezin.cutting_radius_mm");
+               "with the cutter's sector and its lips does not fit in one turn at the cutting "
+               "radius",
+               "sector + lips + stream width < 2 pi x vezin.cutting_radius_mm");
   }
   // A set drive torque fixes the rotor's steady speed: torque / drag (rad/s).
   const double steady =

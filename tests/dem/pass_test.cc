@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
@@ -155,6 +156,67 @@ TEST(BulletPassModelTest, RadialEdgesAdmitASphereOnlyWhereTheyAreWideEnough) {
   BulletPassModel model;
   const plant::CutterPassResult r = model.Pass(MakePass(spec));
   EXPECT_GT(r.sample_count[0], 0);
+}
+
+TEST(BulletPassModelTest, TheChuteInclinationChangesWhatTheChuteReturns) {
+  // The sample chute under the throat (cutter.h) is a floor inclined at alpha. At the
+  // plant's 70 deg it is far steeper than both critical angles of a sphere on the sampler
+  // surface (sliding: tan g = mu = 0.5, 26.6 deg; rolling: the lever arm mu_r R s = 0.24 R,
+  // about 14 deg; docs/dem.md), so nothing stays in it. At 5 deg, below both, spheres that
+  // land on it lose their speed and rest there: held by the stage (resting), not returned
+  // as sample in this pass. Same seed, same stream of 10 mm spheres (about 60 in the
+  // window); the lips steep (70 deg) in both, so whatever rests is in the chute or on the
+  // heap it forms there, below the knife edges.
+  PassSpec spec;
+  spec.material = OneClass(0.010);
+  spec.flow_kg_per_s = 0.3;
+  spec.seed = 41;
+  plant::PerClass sample_at, resting_at;
+  for (double alpha : {70.0, 5.0}) {
+    BulletPassModel model;
+    spec.inclination_deg = alpha;
+    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    sample_at.push_back(Sum(r.sample_kg));
+    resting_at.push_back(Sum(r.resting_kg));
+    // Whatever rests lies below the knife edges, in the throat's footprint.
+    for (const RestingParticle& p : model.resting(plant::CutterKind::kVezinRotary)) {
+      if (alpha == 70.0) ADD_FAILURE() << "a sphere rests in a 70 deg chute";
+      EXPECT_LT(static_cast<double>(p.local.getOrigin().z()), -0.005);
+    }
+  }
+  EXPECT_EQ(resting_at[0], 0.0);
+  EXPECT_GT(resting_at[1], 0.0);
+  EXPECT_LT(sample_at[1], sample_at[0]);
+  std::printf("alpha 70 deg: sample %.4f kg, held %.4f kg; 5 deg: sample %.4f kg, held %.4f kg\n",
+              sample_at[0], resting_at[0], sample_at[1], resting_at[1]);
+}
+
+TEST(BulletPassModelTest, EndCycleDrainsWhatFliesAndCarriesWhatRests) {
+  // After a pass at gamma = 1 deg (fines rest on the flat blade tops) the stage holds
+  // resting spheres, spheres in flight and each class's part-sphere remainder. EndCycle:
+  // the in-flight spheres to reject, the rest carried over; what it returns is what it
+  // held, and after it nothing is in flight.
+  BulletPassModel model;
+  PassSpec spec;
+  spec.edge_angle_deg = 1.0;
+  spec.seed = 100;
+  const plant::CutterPassResult r = model.Pass(MakePass(spec));
+  const std::size_t n = r.fed_kg.size();
+  const plant::CycleEndResult end = model.EndCycle(plant::CutterKind::kVezinRotary, n);
+  const std::vector<double> m = ParticleMasses(spec.material);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double held = r.resting_kg[c] + r.in_flight_kg[c];
+    EXPECT_NEAR(end.sample_kg[c] + end.reject_kg[c] + end.carried_kg[c], held, 1e-15);
+    EXPECT_EQ(end.sample_kg[c], 0.0);
+    // The reject is whole spheres.
+    EXPECT_NEAR(std::fmod(end.reject_kg[c] / m[c] + 0.5, 1.0), 0.5, 1e-9);
+  }
+  EXPECT_GT(Sum(end.carried_kg), 0.0);
+  // Nothing more to drain: a second end returns only the carried material again.
+  const plant::CycleEndResult again = model.EndCycle(plant::CutterKind::kVezinRotary, n);
+  EXPECT_EQ(Sum(again.reject_kg), 0.0);
+  EXPECT_EQ(again.carried_kg, end.carried_kg);
+  EXPECT_THROW(model.EndCycle(plant::CutterKind::kVezinRotary, n + 1), std::invalid_argument);
 }
 
 TEST(BulletPassModelTest, NoParticleTunnelsThroughABladeAtTopSpeed) {

@@ -74,6 +74,8 @@ Fields Consumed(const Scenario& s) {
   f["vezin.speed"] = v.cutter_speed_m_per_s;          // vezin.cc
   f["vezin.radius"] = v.cutting_radius_m;             // vezin.cc, dem/cutter.cc
   f["vezin.blade_height"] = v.blade_height_m;         // dem/cutter.cc
+  f["vezin.lip_width"] = v.lip_width_m;               // vezin.cc, dem/cutter.cc
+  f["vezin.inclination"] = v.inclination_rad;         // dem/cutter.cc (the chute)
   f["vezin.stream_angle"] = v.stream_angle_rad;       // vezin.cc
   f["vezin.stream_width"] = v.stream_width_m;         // vezin.cc
   f["vezin.inertia"] = v.rotor_inertia_kg_m2;         // vezin.cc
@@ -185,21 +187,20 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
   EXPECT_GT(keys, 80);
 }
 
-// The check above cannot pass by accident: a field that no model reads (here the cutter
-// inclination, which only the unused CutterGeometry::inclination_rad carries) changes
-// nothing in the consumed list, so a key mapped to it would fail.
+// The check above cannot pass by accident: a field that no model reads (here the moisture
+// and the draw-down angle) changes nothing in the consumed list, so a key mapped to it
+// would fail.
 TEST(SchemaKeys, AFieldNoModelReadsIsInvisible) {
   Scenario a = LoadScenarioText("name: t\n", "t.yaml");
   Scenario b = a;
-  b.line.vezin.inclination_rad *= 0.5;
   b.line.material.moisture_fraction *= 2.0;
   b.line.material.drawdown_angle_rad *= 0.5;
   EXPECT_TRUE(Changed(Consumed(a), Consumed(b)).empty());
 }
 
 TEST(SchemaKeys, KeysNoModelReadsAreRejectedWithALocation) {
-  for (const std::string key : {"vezin: {inclination_deg: 70}", "material: {moisture_pct: 2.3}",
-                                "material: {drawdown_angle_deg: 67}"}) {
+  for (const std::string key :
+       {"material: {moisture_pct: 2.3}", "material: {drawdown_angle_deg: 67}"}) {
     try {
       LoadScenarioText("name: t\n" + key + "\n", "t.yaml");
       ADD_FAILURE() << key << " was accepted";

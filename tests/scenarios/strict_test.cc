@@ -139,7 +139,8 @@ TEST(Strict, ValuesRunWouldRejectAreRejectedAtLoadWithALocation) {
               "test.yaml:2:31: feed.composition_drift_pct: would take the finest class's fraction "
               "(25 %) outside (0, 100) %");
   ExpectError(ErrorOf("name: t\nvezin: {aperture_mm: 1000}\n"),
-              "test.yaml:2:22: vezin.aperture_mm: spans more than half the rotor");
+              "test.yaml:2:22: vezin.aperture_mm: is not narrower than the diameter of the "
+              "stream's inner edge");
   ExpectError(ErrorOf("name: t\nvezin: {edge_angle_deg: 90}\n"),
               "test.yaml:2:25: vezin.edge_angle_deg: out of range");
   ExpectError(ErrorOf("name: t\nmaterial: {bulk_density_g_per_cm3: 3}\n"),
@@ -183,8 +184,8 @@ TEST(Strict, SetFlagsAreValidatedLikeTheFileAndNamed) {
               "--set vezin.aperture_mm: expected KEY=VALUE");
   ExpectError(ErrorOf("name: t\n", {"vezin.aperture_mm="}),
               "--set vezin.aperture_mm=: has no value");
-  ExpectError(ErrorOf("name: t\n", {"vezin.inclination_deg=70"}),
-              "--set vezin.inclination_deg=70: is not modelled");
+  ExpectError(ErrorOf("name: t\n", {"material.moisture_pct=2"}),
+              "--set material.moisture_pct=2: is not modelled");
   // The overlay comes before the cross-field checks, which blame the flag.
   ExpectError(ErrorOf("name: t\n", {"primary.cut_interval_s=100"}),
               "--set primary.cut_interval_s=100: vezin.delay_s: the vezin delay is not shorter");

@@ -204,7 +204,7 @@ TEST(Cli, ValidateRunAndCheckTimingRejectTheSameFilesWithTheSameLine) {
       {"aperture.yaml", "name: t\nvezin: {aperture_mm: 1000}\n"},
       {"repose.yaml", "name: t\nmaterial: {repose_angle_deg: 90}\n"},
       {"delay.yaml", "name: t\nprimary: {cut_interval_s: 100}\n"},
-      {"not_modelled.yaml", "name: t\nvezin: {inclination_deg: 70}\n"},
+      {"not_modelled.yaml", "name: t\nmaterial: {moisture_pct: 2}\n"},
       {"classes.yaml", classes},
   };
   for (const auto& [name, text] : files) {
