@@ -9,3 +9,7 @@ sampleline_test(dem_calibration_test
   LIBS sampleline_dem
   LABELS slow)
 sampleline_benchmark(dem_bench SOURCES dem_bench.cc LIBS sampleline_dem)
+# The particle stage in the whole line: three cycles of the original settings at a 1 deg
+# edge angle (~18 s of CPU on this machine): its own binary and label.
+sampleline_test(dem_line_test SOURCES line_cycles_test.cc LIBS sampleline_dem sampleline_plant_models
+  LABELS slow)

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 
 namespace sampleline::plant {
@@ -116,6 +117,78 @@ TEST(GeometricPass, RejectsInconsistentRequests) {
   EXPECT_THROW(model.Pass(r), std::invalid_argument);
   r = ConstantSpeedPass(0.06, 0.04, 0.45, {1.0}, {0.01});
   r.window_end_s = -1.0;
+  EXPECT_THROW(model.Pass(r), std::invalid_argument);
+}
+
+// The vezin at the plant's footprint: r_c = 95.5 mm (config.h), stream 40 mm wide along
+// the path and 40 mm deep radially, so r_in = 75.5 mm and r_out = 115.5 mm; constant speed
+// V. The sector beta = 2 asin(A / (2 r_in)) sweeps the path length r_c beta.
+CutterPassRequest RotorPass(double aperture, double speed, const std::vector<double>& diameters) {
+  const double r_c = 0.0955;
+  const double beta = 2.0 * std::asin(aperture / (2.0 * 0.0755));
+  CutterPassRequest r =
+      ConstantSpeedPass(r_c * beta, 0.04, speed, PerClass(diameters.size(), 1.0), diameters);
+  r.geometry.kind = CutterKind::kVezinRotary;
+  r.geometry.aperture_m = aperture;
+  r.geometry.cutting_radius_m = r_c;
+  r.geometry.inner_radius_m = 0.0755;
+  r.stream.depth_m = 0.04;
+  return r;
+}
+
+TEST(GeometricPass, RotorAdmitsAClassWhereTheOpeningExceedsItsDiameter) {
+  // A = 12 mm at r_in: the opening a(r) = 12 r / 75.5 mm. The 2.5 and 10 mm classes fit
+  // everywhere (a(r_in) = 12 mm > d) and get the sector's q r_c beta / V. The 15 mm class
+  // fits only at r > 15 x 75.5 / 12 = 94.375 mm: (115.5 - 94.375) / 40 = 0.528125 of the
+  // depth. With flow q = 1 kg/s per class.
+  GeometricPassModel model;
+  const CutterPassRequest r = RotorPass(0.012, 0.45, {0.0025, 0.010, 0.015});
+  const CutterPassResult out = model.Pass(r);
+  const double sector = 0.0955 * 2.0 * std::asin(0.012 / 0.151) / 0.45;  // q r_c beta / V
+  EXPECT_NEAR(out.sample_kg[0], sector, 1e-14);
+  EXPECT_NEAR(out.sample_kg[1], sector, 1e-14);
+  EXPECT_NEAR(out.sample_kg[2], 0.528125 * sector, 1e-13);
+  for (std::size_t j = 0; j < 3; ++j) {
+    EXPECT_NEAR(out.fed_kg[j], out.sample_kg[j] + out.reject_kg[j], 1e-15);
+  }
+}
+
+TEST(GeometricPass, NoSphereEntersWhereTheRotorsOpeningIsNarrowerThanIt) {
+  // At A = D = 15 mm the opening is D only at the stream's inner edge and wider outward, so
+  // the D class enters over the whole depth (as between the particle stage's radial edges,
+  // tests/dem/pass_test.cc). With A = 9.8 mm the widest opening in the stream is
+  // 9.8 x 115.5 / 75.5 = 14.99 mm < D: no 15 mm sphere enters anywhere, and 10 mm enters
+  // beyond r = 10 x 75.5 / 9.8 = 77.04 mm.
+  GeometricPassModel model;
+  const CutterPassResult at_d = model.Pass(RotorPass(0.015, 0.45, {0.015}));
+  EXPECT_NEAR(at_d.sample_kg[0], 0.0955 * 2.0 * std::asin(0.015 / 0.151) / 0.45, 1e-14);
+  const double a = 0.0098;
+  const CutterPassResult narrow = model.Pass(RotorPass(a, 0.45, {0.015, 0.010}));
+  EXPECT_EQ(narrow.sample_kg[0], 0.0);
+  EXPECT_EQ(narrow.reject_kg[0], narrow.fed_kg[0]);
+  const double sector = 0.0955 * 2.0 * std::asin(a / 0.151) / 0.45;
+  EXPECT_NEAR(narrow.sample_kg[1], (0.1155 - 0.010 * 0.0755 / a) / 0.04 * sector, 1e-13);
+  // A linear cutter at A = D: parallel edges, D nowhere enters.
+  const auto linear = ConstantSpeedPass(0.015, 0.04, 0.45, {1.0}, {0.015});
+  EXPECT_EQ(model.Pass(linear).sample_kg[0], 0.0);
+}
+
+TEST(GeometricPass, RotorEdgeReboundLosesTheBandOfTheLocalOpening) {
+  // Rebound fraction f: at radius r the class keeps (a(r) - f d) / a(r) of the sector. For
+  // f = 0.5, d = 15 mm, A = 30 mm: the mean over r in [75.5, 115.5] mm of
+  // 1 - 7.5 / (30 r / 75.5) = 1 - (18.875 / 40) ln(115.5 / 75.5) = 0.799378, integrated by
+  // the model's 4-point Gauss rule (error ~1e-6 for this smooth 1 / r).
+  GeometricPassModel model({.edge_rebound_fraction = 0.5});
+  const CutterPassResult out = model.Pass(RotorPass(0.030, 0.45, {0.015}));
+  const double sector = 0.0955 * 2.0 * std::asin(0.030 / 0.151) / 0.45;
+  const double mean_share = 1.0 - 18.875 / 40.0 * std::log(115.5 / 75.5);
+  EXPECT_NEAR(out.sample_kg[0] / sector, mean_share, 1e-5);
+}
+
+TEST(GeometricPass, RotorRefusesAnApertureWiderThanTheInnerEdge) {
+  GeometricPassModel model;
+  CutterPassRequest r = RotorPass(0.012, 0.45, {0.01});
+  r.geometry.aperture_m = 0.152;  // > 2 r_in = 151 mm: no sector has that opening there
   EXPECT_THROW(model.Pass(r), std::invalid_argument);
 }
 
