@@ -256,7 +256,10 @@ CyclePrediction PredictCycle(const LineConfig& config) {
   p.burden_length_belt_1_m = shape.length_m;
   p.burden_discharge_s = shape.length_m / b1.speed_m_per_s;
   const auto& v = config.vezin;
-  p.pass_duration_s = (v.aperture_m + v.stream_width_m) / v.cutter_speed_m_per_s;
+  // The pass window (vezin.h): the sector's arc, the stream and both lips' tops.
+  const VezinGeometry vg = VezinGeometry::FromConfig(v);
+  p.pass_duration_s =
+      v.cutting_radius_m * (vg.leave_angle_rad() - vg.enter_angle_rad()) / v.cutter_speed_m_per_s;
   p.turn_s = 2.0 * std::numbers::pi * v.cutting_radius_m / v.cutter_speed_m_per_s;
   p.expected_increments = (p.burden_discharge_s + p.pass_duration_s) / p.turn_s;
   const double lay_end_s = leave_s + pc.discharge_delay_s + pc.discharge_duration_s;
@@ -266,8 +269,8 @@ CyclePrediction PredictCycle(const LineConfig& config) {
   const double column_s = p.burden_discharge_s / static_cast<double>(shape.column_fraction.size());
   const double peak_fraction =
       *std::max_element(shape.column_fraction.begin(), shape.column_fraction.end());
-  p.peak_vezin_increment_kg =
-      peak_fraction * p.increment_kg / column_s * v.aperture_m / v.cutter_speed_m_per_s;
+  p.peak_vezin_increment_kg = peak_fraction * p.increment_kg / column_s * v.cutting_radius_m *
+                              vg.sector_rad() / v.cutter_speed_m_per_s;
   return p;
 }
 

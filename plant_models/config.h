@@ -115,8 +115,9 @@ struct SegregationConfig {
 // point. Front at the head of belt 1: 5.872 + (0.60 - 0.210) / 0.03 = 18.86 s; transfer
 // 0.5 s; belt 2 (10.6 m at 0.10 m/s): head into the vezin feed at 125.4 s, i.e. 5.4 s after
 // the vezin start (5 rotor time constants: at full speed). The burden discharges over
-// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts (A + w) / V =
-// 0.22 s and a turn 1.333 s, so (10.5 + 0.22) / 1.333 = 8.06 passes meet material: 8
+// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts 0.307 s (the
+// sector's 78.0 mm at r, the 40 mm stream and both lips' 10.1 mm tops at V, vezin.h) and a
+// turn 1.333 s, so (10.5 + 0.307) / 1.333 = 8.12 passes meet material: 8
 // increments (the plant's figure), tail at 135.9 s, well before the stop at 240 s.
 // Improved settings (60 t/h, 0.34 m/s, belt 1 at 0.015 m/s): m = 2.451 kg, r = 0.121 m,
 // l = 0.0525 m, burden 0.294 m, discharging over 19.6 s: 14.9 passes; head at 141.2 s,
@@ -141,7 +142,9 @@ struct VezinConfig {
   double lip_width_m = 0.008;
   double cutter_speed_m_per_s = 0.45;  // at the cutting radius
   /// Cutting radius (derived: a 10 % radial sector whose arc at this radius is the
-  /// aperture: r = A / (0.1 * 2 pi) = 0.0955 m).
+  /// aperture: r = A / (0.1 * 2 pi) = 0.0955 m). With the aperture the narrowest opening
+  /// the stream meets (cutter_pass.h) the sector at this radius keeps 13.0 %, not 10 %
+  /// (docs/plant_model.md, "Kept fraction").
   double cutting_radius_m = 0.060 / (0.1 * 2.0 * std::numbers::pi);
   double blade_height_m = 0.05;  // assumed
   /// Angular position of the feed stream's centre, and its width along the cutter path

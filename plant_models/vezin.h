@@ -2,10 +2,13 @@
 
 // The vezin rotor (plant.md, station 5) as a CVODE subsystem.
 //
-// The cutter is a radial sector of angle phi = A / r (aperture A at the cutting radius r)
-// whose leading edge is at the rotor angle theta; it turns in +theta. The feed stream
-// falls at the stream angle with a footprint of width w along the cutter path, i.e. the
-// angles [theta_s - w / 2r, theta_s + w / 2r].
+// The cutter is a radial sector of angle beta = 2 asin(A / (2 r_in)) (SectorAngleRad: the
+// aperture A is the narrowest opening the stream meets, at its inner edge r_in = r - depth
+// / 2) whose leading edge is at the rotor angle theta; it turns in +theta. The feed stream
+// falls at the stream angle with a footprint of width w along the cutter path at the
+// cutting radius r, i.e. the angles [theta_s - w / 2r, theta_s + w / 2r]. Each lip's top
+// reaches atan(l / r_in) beyond its knife edge (l the lip width): the pass window opens when
+// the leading lip's outer edge meets the stream and closes when the trailing lip's leaves.
 //
 // Continuous state (RotorState) [theta, omega] (and inert slots, see RotorState):
 //   theta' = omega
@@ -18,6 +21,7 @@
 // Witnesses (all rising crossings of periodic functions of theta, so each fires once per
 // turn): the leading edge enters the stream, the trailing edge leaves it, the position
 // sensor sees the park flag (only while armed), the rotor stops (only while braking).
+// (The first two are the lips' outer edges, see above; the names are the bus's.)
 // The integrator's step is bounded so that no turn's crossing can be stepped over.
 
 #include <cmath>

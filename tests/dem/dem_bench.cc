@@ -90,9 +90,7 @@ BENCHMARK(SoftReferencePass)->Unit(benchmark::kMillisecond)->Iterations(2);
 // One cycle (primary cut to vezin park, 242 s of plant time): its 8 particle-resolved vezin
 // passes. The ratio real_time_ratio = 242 s / wall time of the 8 passes must be >= 30
 // (issue 12).
-void VezinCycle(benchmark::State& state) {
-  DemConfig config;
-  config.threads = static_cast<int>(state.range(0));
+void RunVezinCycles(benchmark::State& state, const DemConfig& config) {
   double wall = 0, cycles = 0, steps = 0;
   for (auto _ : state) {
     BulletPassModel model(config);
@@ -111,27 +109,17 @@ void VezinCycle(benchmark::State& state) {
   state.counters["real_time_ratio"] = 242.0 * cycles / wall;
   state.counters["particle_steps_per_s"] = steps / wall;
 }
+
+void VezinCycle(benchmark::State& state) {
+  DemConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  RunVezinCycles(state, config);
+}
 BENCHMARK(VezinCycle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // The same cycle with the soft Hertz-Mindlin law (its cost beside the impulse law's).
 void SoftVezinCycle(benchmark::State& state) {
-  double wall = 0, cycles = 0, steps = 0;
-  for (auto _ : state) {
-    testing::PassSpec spec;
-    BulletPassModel model(SoftConfig(spec.material));
-    spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
-    for (int i = 0; i < 8; ++i) {
-      spec.seed = 1000 + static_cast<std::uint64_t>(i);
-      spec.increment = i;
-      model.Pass(testing::MakePass(spec));
-      wall += model.last_diagnostics().wall_s;
-      steps += static_cast<double>(model.last_diagnostics().particle_steps);
-    }
-    cycles += 1;
-  }
-  state.counters["wall_per_cycle_s"] = wall / cycles;
-  state.counters["real_time_ratio"] = 242.0 * cycles / wall;
-  state.counters["particle_steps_per_s"] = steps / wall;
+  RunVezinCycles(state, SoftConfig(testing::PassSpec{}.material));
 }
 BENCHMARK(SoftVezinCycle)->Unit(benchmark::kMillisecond)->Iterations(1);
 

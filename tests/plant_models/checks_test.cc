@@ -28,7 +28,9 @@ TEST(SamplingRules, OriginalSettingsPassEveryRule) {
   for (const auto& c : checks) EXPECT_EQ(c.verdict, Verdict::kPass) << c.rule << ": " << c.text;
   const CheckResult* n = Find(checks, "min_increments_per_primary_predicted");
   ASSERT_NE(n, nullptr);
-  EXPECT_NEAR(n->figures[0].second, 8.06, 0.02);  // config.h derivation
+  // config.h derivation, with the window of vezin.h (sector 78.0 mm at r_c, stream 40 mm,
+  // lips 2 x 10.1 mm at 0.45 m/s: 0.307 s): (10.52 + 0.307) / 1.333 = 8.12.
+  EXPECT_NEAR(n->figures[0].second, 8.12, 0.02);
 }
 
 TEST(SamplingRules, StudyApertureLevels) {

@@ -121,7 +121,8 @@ TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
   ASSERT_EQ(r.cycles.size(), 3u);
   for (const auto& c : r.cycles) {
     EXPECT_TRUE(c.complete && !c.cut_short);
-    // config.h derivation: (10.52 + 0.22) / 1.333 = 8.06 passes meet the burden.
+    // config.h derivation with the window of vezin.h: (10.52 + 0.307) / 1.333 = 8.12
+    // passes meet the burden.
     EXPECT_GE(c.increments.size(), 7u);
     EXPECT_LE(c.increments.size(), 9u);
     ExpectIncrementCountFromGeometry(c, config);
