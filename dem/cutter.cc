@@ -70,11 +70,11 @@ CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half
                                 std::to_string(alpha * 180.0 / std::numbers::pi) + " deg");
   }
   if (geometry.kind == plant::CutterKind::kVezinRotary) {
-    if (!(geometry.cutting_radius_m > slot_half_length_m)) {
+    if (!(geometry.centre_radius_m > slot_half_length_m)) {
       throw std::invalid_argument(
-          "cutter geometry: the cutting radius must exceed the half length of the lips (" +
-          std::to_string(geometry.cutting_radius_m) + " m vs " +
-          std::to_string(slot_half_length_m) + " m)");
+          "cutter geometry: the stream centre's radius must exceed the half length of the lips (" +
+          std::to_string(geometry.centre_radius_m) + " m vs " + std::to_string(slot_half_length_m) +
+          " m)");
     }
     // The one sector formula (cutter_pass.h): A is the opening at the stream's inner edge.
     beta_rad_ = geometry.sector_angle_rad();
@@ -103,7 +103,7 @@ CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half
     for (const auto& [u, z] : section) {
       for (double along : {lo, hi}) {
         if (geometry.kind == plant::CutterKind::kVezinRotary) {
-          const double r = geometry.cutting_radius_m + along;
+          const double r = geometry.centre_radius_m + along;
           if (lip == 0) {
             pts.emplace_back(static_cast<btScalar>(r), static_cast<btScalar>(u),
                              static_cast<btScalar>(z));
@@ -130,7 +130,7 @@ btTransform CutterModel::Pose(double s) const {
   t.setIdentity();
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
     t.setRotation(
-        btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(s / geometry_.cutting_radius_m)));
+        btQuaternion(btVector3(0, 0, 1), static_cast<btScalar>(s / geometry_.centre_radius_m)));
   } else {
     t.setOrigin(btVector3(static_cast<btScalar>(s), 0, 0));
   }
@@ -140,7 +140,7 @@ btTransform CutterModel::Pose(double s) const {
 void CutterModel::FrameVelocity(double v, btVector3* linear, btVector3* angular) const {
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
     *linear = btVector3(0, 0, 0);
-    *angular = btVector3(0, 0, static_cast<btScalar>(v / geometry_.cutting_radius_m));
+    *angular = btVector3(0, 0, static_cast<btScalar>(v / geometry_.centre_radius_m));
   } else {
     *linear = btVector3(static_cast<btScalar>(v), 0, 0);
     *angular = btVector3(0, 0, 0);
@@ -149,7 +149,7 @@ void CutterModel::FrameVelocity(double v, btVector3* linear, btVector3* angular)
 
 btVector3 CutterModel::VelocityAt(const btVector3& p, double /*s*/, double v) const {
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
-    const auto omega = static_cast<btScalar>(v / geometry_.cutting_radius_m);
+    const auto omega = static_cast<btScalar>(v / geometry_.centre_radius_m);
     return btVector3(0, 0, omega).cross(btVector3(p.x(), p.y(), 0));
   }
   return btVector3(static_cast<btScalar>(v), 0, 0);
@@ -176,7 +176,7 @@ void CutterModel::BuildChute(double lip_width_m) {
   for (int e = 0; e < 2; ++e) {
     for (double z : {tops[e], tops[e] - thickness}) {
       if (geometry_.kind == plant::CutterKind::kVezinRotary) {
-        const double r = geometry_.cutting_radius_m + ends[e];
+        const double r = geometry_.centre_radius_m + ends[e];
         for (double angle : {std::atan2(lip_width_m, r), -beta_rad_ - std::atan2(lip_width_m, r)}) {
           chute_.emplace_back(static_cast<btScalar>(r * std::cos(angle)),
                               static_cast<btScalar>(r * std::sin(angle)), static_cast<btScalar>(z));
@@ -194,7 +194,7 @@ void CutterModel::BuildChute(double lip_width_m) {
 bool CutterModel::InThroat(const btVector3& local) const {
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
     const double r = std::hypot(static_cast<double>(local.x()), static_cast<double>(local.y()));
-    const double c = geometry_.cutting_radius_m;
+    const double c = geometry_.centre_radius_m;
     if (r < c - half_length_m_ || r > c + half_length_m_) return false;
     const double angle = std::atan2(static_cast<double>(local.y()), static_cast<double>(local.x()));
     return angle < 0.0 && angle > -beta_rad_;
@@ -205,12 +205,12 @@ bool CutterModel::InThroat(const btVector3& local) const {
 }
 
 double CutterModel::OpeningAt(double offset_m) const {
-  return geometry_.OpeningAt(geometry_.cutting_radius_m + offset_m);
+  return geometry_.OpeningAt(geometry_.centre_radius_m + offset_m);
 }
 
 btVector3 CutterModel::StreamPoint(double s, double q, double z) const {
   if (geometry_.kind == plant::CutterKind::kVezinRotary) {
-    const double c = geometry_.cutting_radius_m;
+    const double c = geometry_.centre_radius_m;
     const double angle = s / c;
     return btVector3(static_cast<btScalar>((c + q) * std::cos(angle)),
                      static_cast<btScalar>((c + q) * std::sin(angle)), static_cast<btScalar>(z));

@@ -6,16 +6,18 @@
 // z = -H (blade height). Rotary (vezin): the rotor axis is the z axis; in the cutter frame
 // the leading knife edge lies on the ray at angle 0 and the trailing one on the ray at
 // -beta (radial edges: every part of the stream gets the same chance); the cutter turns by
-// theta = s / r_c for a path coordinate s (arc length at the cutting radius r_c).
+// theta = s / r_c for a path coordinate s (arc length at the stream centre r_c,
+// CutterGeometry::centre_radius_m; the lips are centred there).
 //
 // The aperture A is the narrowest opening the stream meets (issue 12 item 1: the width
 // that decides what can enter, as the theory-of-sampling rules use it). Between radial
 // edges the opening grows with the radius: a sphere centred at radius r on the sector's
 // bisector touches both edges when its radius is r sin(beta / 2), so the opening at r is
-// 2 r sin(beta / 2), narrowest at the stream's inner edge r_in = r_c - (stream depth) / 2.
-// Hence beta = 2 asin(A / (2 r_in)), and the edges open outward from there to
-// A r / r_in. (Before: beta = A / r_c, the arc at the stream centre, which left the
-// stream's inner part an opening narrower than A.) Linear: parallel edges, A everywhere. Linear
+// 2 r sin(beta / 2), narrowest at the stream's inner edge r_in = r_c - (stream depth) / 2,
+// the vezin's effective cutting radius (plant_models/config.h). Hence
+// beta = 2 asin(A / (2 r_in)), and the edges open outward from there to A r / r_in.
+// (Before: beta = A / r_c, the arc at the stream centre, which left the stream's inner
+// part an opening narrower than A.) Linear: parallel edges, A everywhere. Linear
 // (primary): the knife edges are parallel to y, the leading one at x = 0 and the trailing one at x
 // = -A; the cutter translates by x = s.
 //

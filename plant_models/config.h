@@ -5,6 +5,7 @@
 // (../shared/spec/plant.md). A value marked "assumed" or "derived" has no figure in the
 // study and is a scenario parameter with this default.
 
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <string>
@@ -140,12 +141,13 @@ struct VezinConfig {
   /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
   /// the study or plant.md; 8 mm, the particle stage's earlier lip_width_m).
   double lip_width_m = 0.008;
-  double cutter_speed_m_per_s = 0.45;  // at the cutting radius
-  /// Cutting radius (derived: a 10 % radial sector whose arc at this radius is the
-  /// aperture: r = A / (0.1 * 2 pi) = 0.0955 m). With the aperture the narrowest opening
-  /// the stream meets (cutter_pass.h) the sector at this radius keeps 13.0 %, not 10 %
-  /// (docs/plant_model.md, "Kept fraction").
-  double cutting_radius_m = 0.060 / (0.1 * 2.0 * std::numbers::pi);
+  double cutter_speed_m_per_s = 0.45;  // Vmax, at the (effective) cutting radius
+  /// Effective cutting radius r_e: where the cutter's opening is the aperture A and its speed
+  /// is cutter_speed; the stream's inner edge lies there (the narrowest opening it meets,
+  /// cutter_pass.h), the stream spans r_e .. r_e + stream_depth. Derived from the plant's
+  /// 10 % split with radial edges (plant.md, station 5): a sector of 0.1 x 2 pi = 36 deg
+  /// whose chord opening is A at r_e, r_e = A / (2 sin(pi x 0.1)) = 0.0971 m.
+  double cutting_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi * 0.1));
   double blade_height_m = 0.05;  // assumed
   /// Angular position of the feed stream's centre, and its width along the cutter path
   /// at the cutting radius (assumed: the feed chute's footprint).

@@ -33,13 +33,16 @@ inline double SectorAngleRad(double aperture_m, double inner_radius_m) {
 /// Geometry of the cutter at the stream.
 struct CutterGeometry {
   CutterKind kind = CutterKind::kVezinRotary;
-  double aperture_m = 0.0;        // the narrowest opening the stream meets (see SectorAngleRad)
-  double edge_angle_rad = 0.0;    // gamma: blade edge angle (the bevel of the lip tops)
-  double inclination_rad = 0.0;   // alpha: the sample chute's inclination to the horizontal
-  double blade_height_m = 0.0;    // the lips' (and the throat's) height below the knife edges
-  double cutting_radius_m = 0.0;  // rotary cutter only: radius of the stream centre
-  /// Rotary only: the radius of the stream's inner edge, where the opening is the
-  /// aperture (the cutting radius minus half the stream's depth).
+  double aperture_m = 0.0;       // the narrowest opening the stream meets (see SectorAngleRad)
+  double edge_angle_rad = 0.0;   // gamma: blade edge angle (the bevel of the lip tops)
+  double inclination_rad = 0.0;  // alpha: the sample chute's inclination to the horizontal
+  double blade_height_m = 0.0;   // the lips' (and the throat's) height below the knife edges
+  /// Rotary only: the radius of the stream's centre (its inner edge plus half its depth).
+  /// The path coordinate (MotionSample) is arc length at this radius, where the stream's
+  /// width is measured.
+  double centre_radius_m = 0.0;
+  /// Rotary only: the radius of the stream's inner edge, where the opening is the aperture:
+  /// the vezin's effective cutting radius (config.h).
   double inner_radius_m = 0.0;
   /// Width of each lip's bevelled top (the blade top), from the knife edge outward.
   double lip_width_m = 0.0;
@@ -58,7 +61,8 @@ struct CutterGeometry {
 };
 
 /// The cutter's motion through the pass window, as samples of its path coordinate
-/// (m along the cutter path; arc length at the cutting radius for the rotor) and speed.
+/// (m along the cutter path; arc length at the stream centre for the rotor,
+/// CutterGeometry::centre_radius_m) and speed.
 /// The path coordinate of the aperture's leading edge is `position_m`; the trailing edge
 /// is at position_m - aperture_m. Samples are dense enough to interpolate linearly.
 struct MotionSample {

@@ -23,10 +23,10 @@ constexpr std::array<double, 4> kGaussNodes = {-0.8611363115940526, -0.339981043
 constexpr std::array<double, 4> kGaussWeights = {0.3478548451374538, 0.6521451548625461,
                                                  0.6521451548625461, 0.3478548451374538};
 
-// The cutter's whole opening along the path coordinate: the sector's arc at the cutting
-// radius (rotary), the aperture (linear).
+// The cutter's whole opening along the path coordinate: the sector's arc at the stream
+// centre (rotary), the aperture (linear).
 double FullOpening(const CutterGeometry& g) {
-  return g.kind == CutterKind::kVezinRotary ? g.cutting_radius_m * g.sector_angle_rad()
+  return g.kind == CutterKind::kVezinRotary ? g.centre_radius_m * g.sector_angle_rad()
                                             : g.aperture_m;
 }
 
@@ -53,7 +53,7 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
     const double depth = request.stream.depth_or_width_m();
     Require(std::isfinite(request.geometry.sector_angle_rad()),
             "the aperture must be narrower than the diameter of the stream's inner edge");
-    Require(request.geometry.cutting_radius_m - 0.5 * depth > 0.0,
+    Require(request.geometry.centre_radius_m - 0.5 * depth > 0.0,
             "the stream must lie outside the rotor axis");
   }
   Require(request.stream.width_m > 0.0, "stream width must be > 0");
@@ -87,7 +87,7 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
     for (std::size_t j = 0; j < n; ++j) result.fed_kg[j] += seg.flow_kg_per_s[j] * (b - a);
   }
 
-  // The sample of class j for an effective opening (path length at the cutting radius)
+  // The sample of class j for an effective opening (path length at the stream centre)
   // centred in the cutter's opening: the integral of q_j / w times the overlap length.
   const double full = FullOpening(request.geometry);
   auto collected_for = [&](std::size_t j, double opening) {
@@ -153,8 +153,8 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
   // rotor (the cutter's opening there is A r / r_in), along the parallel edges of a linear
   // cutter (the opening is A everywhere).
   const double depth = request.stream.depth_or_width_m();
-  const double r_lo = g.cutting_radius_m - 0.5 * depth;
-  const double r_hi = g.cutting_radius_m + 0.5 * depth;
+  const double r_lo = g.centre_radius_m - 0.5 * depth;
+  const double r_hi = g.centre_radius_m + 0.5 * depth;
   for (std::size_t j = 0; j < n; ++j) {
     result.reject_kg[j] = result.fed_kg[j];  // until the sample is known
     const double d = classes[j].diameter_m;
@@ -164,8 +164,8 @@ CutterPassResult GeometricPassModel::Pass(const CutterPassRequest& request) {
       if (opening > 0.0) collected = collected_for(j, opening);
     } else {
       // A particle enters only where the opening exceeds its diameter: a(r) > d, i.e. at
-      // r > d r_in / A. Across that part of the depth the sector's opening at the cutting
-      // radius is r_c beta; the edge band f d of the opening a(r) is lost, the share
+      // r > d r_in / A. Across that part of the depth the sector's opening at the stream
+      // centre is r_c beta; the edge band f d of the opening a(r) is lost, the share
       // f d / a(r) of the sector (Gauss-Legendre over r, exact without the band).
       const double r_enter = std::max(r_lo, d * g.inner_radius_m / g.aperture_m);
       if (r_enter < r_hi) {

@@ -37,7 +37,7 @@ CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
   g.edge_angle_rad = config.edge_angle_rad;
   g.inclination_rad = config.inclination_rad;
   g.blade_height_m = config.blade_height_m;
-  g.cutting_radius_m = config.cutting_radius_m;
+  g.centre_radius_m = v.centre_radius_m();
   g.inner_radius_m = v.inner_radius_m();
   g.lip_width_m = config.lip_width_m;
   g.edges_correct = config.radial_edges;
@@ -74,6 +74,8 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
   RotorDynamics d;
   d.inertia_kg_m2 = config.rotor_inertia_kg_m2;
   d.drag_n_m_s = config.rotor_drag_n_m_s;
+  // The cutter speed Vmax is quoted at the effective cutting radius (plant.md: 45 cm/s at
+  // 0.097 m is 0.74 turns/s).
   d.target_rad_per_s = config.cutter_speed_m_per_s / config.cutting_radius_m;
   d.full_drive_n_m =
       config.drive_torque_n_m > 0.0 ? config.drive_torque_n_m : d.drag_n_m_s * d.target_rad_per_s;

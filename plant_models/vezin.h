@@ -2,13 +2,15 @@
 
 // The vezin rotor (plant.md, station 5) as a CVODE subsystem.
 //
-// The cutter is a radial sector of angle beta = 2 asin(A / (2 r_in)) (SectorAngleRad: the
-// aperture A is the narrowest opening the stream meets, at its inner edge r_in = r - depth
-// / 2) whose leading edge is at the rotor angle theta; it turns in +theta. The feed stream
-// falls at the stream angle with a footprint of width w along the cutter path at the
-// cutting radius r, i.e. the angles [theta_s - w / 2r, theta_s + w / 2r]. Each lip's top
-// reaches atan(l / r_in) beyond its knife edge (l the lip width): the pass window opens when
-// the leading lip's outer edge meets the stream and closes when the trailing lip's leaves.
+// The cutter is a radial sector of angle beta = 2 asin(A / (2 r_e)) (SectorAngleRad: the
+// aperture A is the narrowest opening the stream meets, at its inner edge, which lies at
+// the effective cutting radius r_e, config.h) whose leading edge is at the rotor angle
+// theta; it turns in +theta. The stream spans r_e .. r_e + depth radially; it falls at the
+// stream angle with a footprint of width w along the cutter path at its centre
+// r_c = r_e + depth / 2, i.e. the angles [theta_s - w / 2r_c, theta_s + w / 2r_c]. Each
+// lip's top reaches atan(l / r_e) beyond its knife edge (l the lip width): the pass window
+// opens when the leading lip's outer edge meets the stream and closes when the trailing
+// lip's leaves. The rotor's target speed is Vmax / r_e (the cutter speed is quoted at r_e).
 //
 // Continuous state (RotorState) [theta, omega] (and inert slots, see RotorState):
 //   theta' = omega
@@ -41,7 +43,7 @@
 namespace sampleline::plant {
 
 struct VezinGeometry {
-  double cutting_radius_m = 0.0955;
+  double cutting_radius_m = 0.0971;  // effective: the stream's inner edge (config.h)
   double aperture_m = 0.06;
   double stream_angle_rad = 0.0;
   double stream_width_m = 0.04;
@@ -50,10 +52,13 @@ struct VezinGeometry {
   double park_angle_rad = 3.14159;
 
   static VezinGeometry FromConfig(const VezinConfig& config);
-  /// The stream's inner edge, where the opening is the aperture (cutter_pass.h).
-  double inner_radius_m() const { return cutting_radius_m - 0.5 * stream_depth_m; }
+  /// The stream's inner edge, where the opening is the aperture (cutter_pass.h): the
+  /// effective cutting radius itself.
+  double inner_radius_m() const { return cutting_radius_m; }
+  /// The stream's centre, where its width along the path is measured.
+  double centre_radius_m() const { return cutting_radius_m + 0.5 * stream_depth_m; }
   double sector_rad() const { return SectorAngleRad(aperture_m, inner_radius_m()); }
-  double stream_half_rad() const { return 0.5 * stream_width_m / cutting_radius_m; }
+  double stream_half_rad() const { return 0.5 * stream_width_m / centre_radius_m(); }
   /// Angle by which a lip's top reaches beyond its knife edge where the stream meets it
   /// first: the lip is w wide, so widest in angle at the stream's inner edge.
   double lip_rad() const { return std::atan2(lip_width_m, inner_radius_m()); }

@@ -58,7 +58,7 @@ void VezinPasses::Begin(double theta, double omega, const VezinGeometry& geometr
       (nearest <= theta + 1e-9 ? nearest : nearest - 2.0 * std::numbers::pi) + geometry.lip_rad();
   in_pass_ = true;
   enter_ = sim_.now();
-  const double r = config_.vezin.cutting_radius_m;
+  const double r = geometry.centre_radius_m();  // the path coordinate's radius (cutter_pass.h)
   motion_ = {{sim_.now().seconds(), r * (theta - base_rad_), r * omega}};
   motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
                                      ev_motion_sample_, [this] { SampleMotion(); });
@@ -67,7 +67,7 @@ void VezinPasses::Begin(double theta, double omega, const VezinGeometry& geometr
 void VezinPasses::SampleMotion() {
   if (!in_pass_ || !sim_.IsActive(rotor_)) return;
   const RotorState x = RotorState::Of(sim_.State(rotor_));
-  const double r = config_.vezin.cutting_radius_m;
+  const double r = VezinGeometry::FromConfig(config_.vezin).centre_radius_m();
   motion_.push_back({sim_.now().seconds(), r * (x.theta_rad - base_rad_), r * x.omega_rad_per_s});
   motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
                                      ev_motion_sample_, [this] { SampleMotion(); });
@@ -94,7 +94,7 @@ CutterPassRequest VezinPasses::Request(int cycle, int increment,
 }
 
 void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
-  const double r = config_.vezin.cutting_radius_m;
+  const double r = VezinGeometry::FromConfig(config_.vezin).centre_radius_m();
   const double t_end = sim_.now().seconds();
   if (motion_.empty() || motion_.back().t_s < t_end) {
     motion_.push_back({t_end, r * (theta - base_rad_), r * omega});

@@ -257,7 +257,8 @@ void AddPlantParams(std::vector<Param>& s) {
                      [](Scenario& c) -> double& { return c.line.vezin.cutter_speed_m_per_s; }));
   s.push_back(
       Number("vezin.cutting_radius_mm", "mm", kMm, 10, 5000,
-             "Radius of the stream centre from the rotor axis (derived from the 10 % split)",
+             "Effective cutting radius: where the opening is the aperture and the speed the "
+             "cutter speed; the stream's inner edge (97.1 mm, from the 10 % split)",
              [](Scenario& c) -> double& { return c.line.vezin.cutting_radius_m; }));
   s.push_back(Number("vezin.blade_height_mm", "mm", kMm, 1, 2000, "Cutter blade height (assumed)",
                      [](Scenario& c) -> double& { return c.line.vezin.blade_height_m; }));

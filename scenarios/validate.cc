@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant_models/cutter_pass.h"
+#include "plant_models/vezin.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {
@@ -107,27 +107,26 @@ void CheckGeometry(const Scenario& sc, const Checker& check) {
                "< stream width + 2 park clearances");
   }
   // The vezin cutter is a sector of the rotor whose narrowest opening, at the stream's inner
-  // edge r_in = cutting radius - stream depth / 2, is the aperture (plant_models/
-  // cutter_pass.h): beta = 2 asin(A / (2 r_in)) exists only for A < 2 r_in.
-  const double r_c = l.vezin.cutting_radius_m;
-  const double r_in = r_c - 0.5 * l.vezin.stream_depth_m;
-  const double beta = plant::SectorAngleRad(l.vezin.aperture_m, r_in);
-  if (!std::isfinite(beta)) {
+  // edge (the effective cutting radius r_e), is the aperture (plant_models/cutter_pass.h):
+  // beta = 2 asin(A / (2 r_e)) exists only for A < 2 r_e. The geometry is the station's
+  // (plant_models/vezin.h): the stream's width is measured at its centre r_e + depth / 2.
+  const plant::VezinGeometry vg = plant::VezinGeometry::FromConfig(l.vezin);
+  const double r_e = vg.inner_radius_m();
+  if (!std::isfinite(vg.sector_rad())) {
     check.Fail({"vezin.aperture_mm", "vezin.cutting_radius_mm"}, l.vezin.aperture_m * 1e3,
-               "is not narrower than the diameter of the stream's inner edge (2 x (" +
-                   FormatNumber(r_c * 1e3) + " - " +
-                   FormatNumber(0.5 * l.vezin.stream_depth_m * 1e3) + ") mm)",
-               "< 2 x (vezin.cutting_radius_mm - half the stream depth)");
-  } else if (r_c * (beta + 2.0 * std::atan2(l.vezin.lip_width_m, r_in)) + l.vezin.stream_width_m >=
-             2 * std::numbers::pi * r_c) {
+               "is not narrower than the diameter of the stream's inner edge (2 x " +
+                   FormatNumber(r_e * 1e3) + " mm, the effective cutting radius)",
+               "< 2 x vezin.cutting_radius_mm");
+  } else if (vg.leave_angle_rad() - vg.enter_angle_rad() >= 2 * std::numbers::pi) {
     // The cutter's sector, its lips' tops and the stream's footprint must fit in one turn
-    // (vezin.cc: the pass window).
+    // (vezin.h: the pass window).
     check.Fail({"vezin.stream_width_mm", "vezin.aperture_mm", "vezin.lip_width_mm",
                 "vezin.cutting_radius_mm"},
                l.vezin.stream_width_m * 1e3,
-               "with the cutter's sector and its lips does not fit in one turn at the cutting "
-               "radius",
-               "sector + lips + stream width < 2 pi x vezin.cutting_radius_mm");
+               "with the cutter's sector and its lips does not fit in one turn at the stream "
+               "centre",
+               "sector + 2 lips + stream width / (vezin.cutting_radius_mm + stream depth / 2) "
+               "< 2 pi");
   }
   // A set drive torque fixes the rotor's steady speed: torque / drag (rad/s).
   const double steady =
@@ -139,17 +138,19 @@ void CheckGeometry(const Scenario& sc, const Checker& check) {
   }
   if (sc.pass_model == "dem") {
     // The particle stage's cutter lips reach half the simulated slice plus the margin
-    // from the cutting radius toward the axis (dem/cutter.cc).
+    // from the stream centre toward the axis (dem/cutter.cc).
     const double depth = l.vezin.stream_depth_m;
     const double slice =
         sc.dem.vezin_slice_depth_m > 0.0 ? std::min(sc.dem.vezin_slice_depth_m, depth) : depth;
     const double half = 0.5 * slice + sc.dem.lip_margin_m;
-    if (!(l.vezin.cutting_radius_m > half)) {
+    if (!(vg.centre_radius_m() > half)) {
       check.Fail({"vezin.cutting_radius_mm", "dem.lip_margin_m", "dem.vezin_slice_depth_m"},
                  l.vezin.cutting_radius_m * 1e3,
-                 "is not beyond the particle stage's cutter lips (" + FormatNumber(half * 1e3) +
-                     " mm from the cutting radius)",
-                 "> dem.vezin_slice_depth_m / 2 + dem.lip_margin_m");
+                 "puts the stream centre (" + FormatNumber(vg.centre_radius_m() * 1e3) +
+                     " mm) within the particle stage's cutter lips (" + FormatNumber(half * 1e3) +
+                     " mm from the stream centre)",
+                 "vezin.cutting_radius_mm + stream depth / 2 > dem.vezin_slice_depth_m / 2 + "
+                 "dem.lip_margin_m");
     }
   }
 }
