@@ -159,8 +159,12 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
   e.leave_s = t_end;
   const auto& m0 = motion_.front();
   const auto& m1 = motion_.back();
+  // The path coordinate is arc length at the stream centre; the cutter's speed is quoted at
+  // the effective cutting radius (config.h, as vezin.cutter_speed_cm_per_s).
+  const VezinGeometry vg = VezinGeometry::FromConfig(config_.vezin);
   e.speed_m_per_s =
-      m1.t_s > m0.t_s ? (m1.position_m - m0.position_m) / (m1.t_s - m0.t_s) : m0.speed_m_per_s;
+      (m1.t_s > m0.t_s ? (m1.position_m - m0.position_m) / (m1.t_s - m0.t_s) : m0.speed_m_per_s) *
+      vg.inner_radius_m() / vg.centre_radius_m();
   e.fed_kg = taken.total_kg;
   e.sample_kg = sample_kg;
   e.reject_kg = reject_kg;

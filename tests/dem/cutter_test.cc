@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "plant_models/config.h"
@@ -20,8 +21,10 @@ plant::CutterGeometry Vezin(double aperture_m) {
   g.edge_angle_rad = plant::DegToRad(70.0);
   g.inclination_rad = plant::DegToRad(70.0);  // plant.md: alpha
   g.blade_height_m = 0.05;
-  g.cutting_radius_m = 0.0955;  // config.h: the vezin's cutting radius
-  g.inner_radius_m = 0.0755;    // the plant's 40 mm deep stream's inner edge: 95.5 - 20 mm
+  // config.h: the effective cutting radius r_e = A / (2 sin 18 deg) = 97.08 mm is the plant's
+  // 40 mm deep stream's inner edge; its centre is 20 mm further out.
+  g.inner_radius_m = 0.06 / (2.0 * std::sin(std::numbers::pi / 10.0));
+  g.centre_radius_m = g.inner_radius_m + 0.020;
   return g;
 }
 
@@ -35,18 +38,20 @@ double DistanceToEdge(double x, double y, const btVector3& a, const btVector3& b
 }
 
 TEST(CutterModelTest, RadialEdgesOpenOutwardFromTheNarrowestOpening) {
-  // The plant's vezin stream is 40 mm deep: it meets the cutter between r_in = 95.5 - 20 =
-  // 75.5 mm and r_out = 115.5 mm. A = 60 mm at r_in: beta = 2 asin(60 / 151) = 0.8171 rad.
+  // The plant's vezin stream is 40 mm deep: it meets the cutter between r_in = r_e =
+  // 97.08 mm and r_out = 137.08 mm. A = 60 mm at r_in: beta = 2 asin(A / (2 r_e)) = 36 deg
+  // exactly (r_e is derived so, config.h: the plant's 10 % split).
   const CutterModel c(Vezin(0.060), 0.040, 0.008);
-  EXPECT_NEAR(c.sector_rad(), 2.0 * std::asin(0.060 / 0.151), 1e-15);
+  const double r_in = Vezin(0.060).inner_radius_m;
+  EXPECT_NEAR(c.sector_rad(), 0.1 * 2.0 * std::numbers::pi, 1e-15);
   EXPECT_NEAR(c.OpeningAt(-0.020), 0.060, 1e-15);
-  EXPECT_NEAR(c.OpeningAt(0.020), 0.060 * 115.5 / 75.5, 1e-12);  // 91.8 mm at r_out
+  EXPECT_NEAR(c.OpeningAt(0.020), 0.060 * (r_in + 0.040) / r_in, 1e-12);  // 84.7 mm at r_out
   // The knife edges as built: the first two corners of each lip are its knife edge
   // (u = 0, z = 0) at both ends of the slot. A sphere of diameter A centred on the bisector
   // at r_in touches both edges.
   const double half = 0.5 * c.sector_rad();
-  const double x = 0.0755 * std::cos(half);
-  const double y = -0.0755 * std::sin(half);
+  const double x = r_in * std::cos(half);
+  const double y = -r_in * std::sin(half);
   for (int lip = 0; lip < 2; ++lip) {
     const auto& pts = c.lips()[static_cast<std::size_t>(lip)];
     EXPECT_NEAR(DistanceToEdge(x, y, pts[0], pts[1]), 0.030, 1e-6) << "lip " << lip;
@@ -64,8 +69,8 @@ TEST(CutterModelTest, ParallelEdgesHaveTheApertureEverywhere) {
 }
 
 TEST(CutterModelTest, RejectsAnApertureWiderThanTheInnerEdgeAllows) {
-  // r_in = 75.5 mm: no sector has a chord-opening of 151 mm or more there.
-  EXPECT_THROW(CutterModel(Vezin(0.151), 0.040, 0.008), std::invalid_argument);
+  // r_in = 97.08 mm: no sector has a chord-opening of 194.2 mm or more there.
+  EXPECT_THROW(CutterModel(Vezin(0.195), 0.040, 0.008), std::invalid_argument);
 }
 
 TEST(CutterModelTest, TheChuteFloorDescendsAtTheInclination) {

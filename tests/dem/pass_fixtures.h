@@ -48,8 +48,9 @@ inline plant::CutterPassRequest MakePass(const PassSpec& spec) {
   r.geometry.edge_angle_rad = plant::DegToRad(spec.edge_angle_deg);
   r.geometry.inclination_rad = plant::DegToRad(spec.inclination_deg);
   r.geometry.blade_height_m = 0.05;
-  r.geometry.cutting_radius_m = 0.060 / (0.1 * 2.0 * std::numbers::pi);
-  r.geometry.inner_radius_m = r.geometry.cutting_radius_m - 0.5 * spec.stream_depth_m;
+  // config.h: the effective cutting radius A / (2 sin 18 deg) is the stream's inner edge.
+  r.geometry.inner_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi / 10.0));
+  r.geometry.centre_radius_m = r.geometry.inner_radius_m + 0.5 * spec.stream_depth_m;
   r.geometry.lip_width_m = spec.lip_width_m;
   r.stream.start_m = 0.0;
   r.stream.width_m = spec.stream_width_m;
@@ -58,7 +59,7 @@ inline plant::CutterPassRequest MakePass(const PassSpec& spec) {
   // As the line times it (vezin.h): the window opens when the leading lip's outer edge
   // meets the stream and closes when the trailing lip's leaves it.
   const bool rotary = spec.kind == plant::CutterKind::kVezinRotary;
-  const double r_c = r.geometry.cutting_radius_m;
+  const double r_c = r.geometry.centre_radius_m;  // the path coordinate's radius
   const double lip =
       rotary ? r_c * std::atan2(spec.lip_width_m, r.geometry.inner_radius_m) : spec.lip_width_m;
   const double opening = rotary ? r_c * r.geometry.sector_angle_rad() : spec.aperture_m;

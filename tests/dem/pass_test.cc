@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
@@ -135,17 +136,18 @@ TEST(BulletPassModelTest, NoSphereWiderThanTheApertureEntersBetweenParallelEdges
 }
 
 TEST(BulletPassModelTest, RadialEdgesAdmitASphereOnlyWhereTheyAreWideEnough) {
-  // Vezin at the plant's footprint (40 x 40 mm stream, r_c = 95.5 mm): the opening grows
-  // from A at the stream's inner edge (75.5 mm) to A x 135.5 / 75.5 at the lips' outer end
-  // (r_c + 20 mm + the 20 mm margin), where a sphere squeezed outward between the edges
-  // can still go. With A = 15 mm x 75.5 / 135.5 = 8.36 mm the widest opening anywhere is
-  // 15 mm: no 15 mm sphere enters. At A = D = 15 mm the edges open to 22.9 mm at the
+  // Vezin at the plant's footprint (40 x 40 mm stream, inner edge r_e = 97.08 mm, config.h):
+  // the opening grows from A at the stream's inner edge to A x 157.08 / 97.08 at the lips'
+  // outer end (r_e + 40 mm + the 20 mm margin), where a sphere squeezed outward between the
+  // edges can still go. With A = 15 mm x 97.08 / 157.08 = 9.27 mm the widest opening anywhere is
+  // 15 mm: no 15 mm sphere enters. At A = D = 15 mm the edges open to 21.2 mm at the
   // stream's outer edge: 15 mm spheres enter there (the edges do open outward), though not
   // all of them (the inner part of the stream meets less than 15 mm plus the lips' width).
   PassSpec spec;
   spec.material = OneClass(0.015);
   spec.flow_kg_per_s = 2.0;
-  spec.aperture_m = 0.015 * 75.5 / 135.5;
+  const double r_e = 0.060 / (2.0 * std::sin(std::numbers::pi / 10.0));  // pass_fixtures.h
+  spec.aperture_m = 0.015 * r_e / (r_e + 0.060);
   {
     BulletPassModel model;
     const plant::CutterPassResult r = model.Pass(MakePass(spec));

@@ -28,9 +28,11 @@ TEST(SamplingRules, OriginalSettingsPassEveryRule) {
   for (const auto& c : checks) EXPECT_EQ(c.verdict, Verdict::kPass) << c.rule << ": " << c.text;
   const CheckResult* n = Find(checks, "min_increments_per_primary_predicted");
   ASSERT_NE(n, nullptr);
-  // config.h derivation, with the window of vezin.h (sector 78.0 mm at r_c, stream 40 mm,
-  // lips 2 x 10.1 mm at 0.45 m/s: 0.307 s): (10.52 + 0.307) / 1.333 = 8.12.
-  EXPECT_NEAR(n->figures[0].second, 8.12, 0.02);
+  // config.h derivation, with the window of vezin.h in angle at w = Vmax / r_e (sector
+  // 36 deg = 61.0 mm at r_e, the 40 mm stream at its centre r_e + 20 mm = 33.2 mm at r_e,
+  // lips 2 x 8.0 mm, at 0.45 m/s: 0.2447 s) and the turn 2 pi r_e / Vmax = 1.3555 s:
+  // (10.52 + 0.2447) / 1.3555 = 7.94.
+  EXPECT_NEAR(n->figures[0].second, 7.94, 0.02);
 }
 
 TEST(SamplingRules, StudyApertureLevels) {
@@ -132,7 +134,7 @@ TEST(TimingChecks, EachFaultOfTheTimelineIsNamed) {
     EXPECT_EQ(VerdictOf(checks, "increment_head_after_vezin_start"), Verdict::kPass);
   }
   {  // Parked with the leading edge at 10 deg: the 36 deg sector covers the stream
-     // (0 +- 12 deg at the cutting radius).
+     // (0 +- 9.8 deg: 40 mm at its centre, 117.1 mm out).
     auto t = GoodTimeline();
     t.park_angle_rad = DegToRad(10.0);
     EXPECT_EQ(VerdictOf(CheckCycleTiming(t, g), "vezin_parks_outside_stream"), Verdict::kFail);

@@ -120,9 +120,10 @@ TEST(GeometricPass, RejectsInconsistentRequests) {
   EXPECT_THROW(model.Pass(r), std::invalid_argument);
 }
 
-// The vezin at the plant's footprint: r_c = 95.5 mm (config.h), stream 40 mm wide along
-// the path and 40 mm deep radially, so r_in = 75.5 mm and r_out = 115.5 mm; constant speed
-// V. The sector beta = 2 asin(A / (2 r_in)) sweeps the path length r_c beta.
+// A rotor footprint (a test geometry: the stream centre r_c = 95.5 mm, the pre-issue-12
+// default), stream 40 mm wide along the path and 40 mm deep radially, so r_in = 75.5 mm and
+// r_out = 115.5 mm; constant speed V at the centre (the path coordinate's radius). The
+// sector beta = 2 asin(A / (2 r_in)) sweeps the path length r_c beta.
 CutterPassRequest RotorPass(double aperture, double speed, const std::vector<double>& diameters) {
   const double r_c = 0.0955;
   const double beta = 2.0 * std::asin(aperture / (2.0 * 0.0755));
@@ -130,7 +131,7 @@ CutterPassRequest RotorPass(double aperture, double speed, const std::vector<dou
       ConstantSpeedPass(r_c * beta, 0.04, speed, PerClass(diameters.size(), 1.0), diameters);
   r.geometry.kind = CutterKind::kVezinRotary;
   r.geometry.aperture_m = aperture;
-  r.geometry.cutting_radius_m = r_c;
+  r.geometry.centre_radius_m = r_c;
   r.geometry.inner_radius_m = 0.0755;
   r.stream.depth_m = 0.04;
   return r;

@@ -84,7 +84,8 @@ void ExpectIncrementCountFromGeometry(const CycleRecord& c, const LineConfig& co
     v_max = std::max(v_max, inc.event.speed_m_per_s);
   }
   const double r = config.vezin.cutting_radius_m;
-  // The window (vezin.h): the sector's arc at r_c, the stream and both lips' tops.
+  // The window (vezin.h): the sector, the stream and both lips' tops, in angle; the event's
+  // speed is the cutter's at the effective cutting radius r (vezin_pass.cc).
   const VezinGeometry g = VezinGeometry::FromConfig(config.vezin);
   const double window = r * (g.leave_angle_rad() - g.enter_angle_rad()) / v_min;
   const double x = *c.pile_tail_s - *c.pile_head_s + window;
@@ -100,18 +101,21 @@ void ExpectIncrementCountFromGeometry(const CycleRecord& c, const LineConfig& co
 // antiderivative of k - f (range at most f (1 - f) T) and q of total variation TV from 0
 // back to 0, S - f M = -integral K dq, so |S / M - f| <= f (1 - f) T TV / (2 M).
 void ExpectKeptFractionWithinBound(const CycleRecord& c, const LineConfig& config) {
-  // The sector beta = 2 asin(A / (2 r_in)) (cutter_pass.h) keeps beta / (2 pi): 13.0 % at
-  // the plant's A = 60 mm, r_in = 75.5 mm (0.81706 rad).
+  // The sector beta = 2 asin(A / (2 r_e)) (cutter_pass.h) keeps beta / (2 pi): 10 % at the
+  // plant's A = 60 mm, r_e = 97.08 mm (config.h derives r_e from that 10 % split).
   const double f = VezinGeometry::FromConfig(config.vezin).sector_rad() / (2.0 * std::numbers::pi);
+  if (config.vezin.cutting_radius_m == VezinConfig{}.cutting_radius_m &&
+      config.vezin.aperture_m == VezinConfig{}.aperture_m) {
+    EXPECT_NEAR(f, 0.1, 1e-12);  // plant.md: "about 10 %"
+  }
   const double turn =
       2.0 * std::numbers::pi * config.vezin.cutting_radius_m / config.vezin.cutter_speed_m_per_s;
   const double m = Sum(c.lot_kg);
   const double bound = f * (1.0 - f) * turn * c.feed_variation_kg_per_s / (2.0 * m);
   const double kept = Sum(c.sample_kg) / m;
   EXPECT_NEAR(kept, f, bound) << "cycle " << c.cycle;
-  // So the share means within 2.5 percentage points (the bound grows with f (1 - f): 2.10
-  // points at the original settings' 13.0 %, 1.67 at the 10 % of the sector before it was the
-  // narrowest opening's).
+  // So the share means within 2.5 percentage points (the bound grows with f (1 - f): 1.67
+  // points at the original settings' 10 %).
   EXPECT_LT(bound, 0.025);
 }
 
@@ -121,7 +125,7 @@ TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
   ASSERT_EQ(r.cycles.size(), 3u);
   for (const auto& c : r.cycles) {
     EXPECT_TRUE(c.complete && !c.cut_short);
-    // config.h derivation with the window of vezin.h: (10.52 + 0.307) / 1.333 = 8.12
+    // config.h derivation with the window of vezin.h: (10.52 + 0.2447) / 1.3555 = 7.94
     // passes meet the burden.
     EXPECT_GE(c.increments.size(), 7u);
     EXPECT_LE(c.increments.size(), 9u);

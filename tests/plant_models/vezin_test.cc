@@ -55,13 +55,15 @@ TEST(VezinRotor, BrakesToRestAsTheClosedFormSays) {
 }
 
 TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
-  // Full drive from rest: w(t) = w0 (1 - e^(-t)), w0 = 0.45 / 0.09549 = 4.7124 rad/s. Once
-  // settled, successive "enters" are one turn apart, 2 pi / w0 = 1.3333 s, and each pass
-  // lasts 0.3071 s (leading lip's outer edge in to trailing lip's out, below).
+  // Full drive from rest: w(t) = w0 (1 - e^(-t)), w0 = Vmax / r_e = 0.45 / 0.09708 =
+  // 4.6353 rad/s (0.738 turns/s, plant.md's "about 0.74"). Once settled, successive "enters"
+  // are one turn apart, 2 pi / w0 = 1.3555 s, and each pass lasts 0.2447 s (leading lip's
+  // outer edge in to trailing lip's out, below).
   const VezinConfig c;
   Rotor r{c};
   const RotorDynamics d = RotorDynamics::FromConfig(c);
   EXPECT_NEAR(d.target_rad_per_s, 0.45 / c.cutting_radius_m, 1e-12);
+  EXPECT_NEAR(d.target_rad_per_s / (2.0 * std::numbers::pi), 0.7377, 1e-4);
   r.system.set_drive({d.full_drive_n_m, false, false});
   double x0[RotorState::kSize];
   RotorState{c.park_angle_rad, 0.0}.WriteTo(x0);
@@ -78,22 +80,27 @@ TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   double dt = leave[k] - enter[k];
   if (dt < 0.0) dt = leave[k + 1] - enter[k];
   // The window opens when the leading lip's outer edge meets the stream and closes when
-  // the trailing lip's leaves it: (r_c beta + w + 2 r_c atan(l / r_in)) / V with beta =
-  // 2 asin(A / (2 r_in)) = 0.81706 rad (r_in = 95.5 - 20 = 75.5 mm), lip width l = 8 mm:
-  // (78.03 + 40 + 2 x 10.08) mm / 0.45 m/s = 0.3071 s.
-  const double r_c = c.cutting_radius_m;
-  const double beta = 2.0 * std::asin(0.06 / (2.0 * (r_c - 0.02)));
-  EXPECT_NEAR(dt, (r_c * beta + 0.04 + 2.0 * r_c * std::atan2(0.008, r_c - 0.02)) / 0.45, 1e-6);
-  EXPECT_NEAR(dt, 0.3071, 5e-4);
+  // the trailing lip's leaves it: the angle beta + w / r_c + 2 atan(l / r_e) at w0 = V / r_e,
+  // i.e. (r_e beta + w r_e / r_c + 2 r_e atan(l / r_e)) / V with beta = 2 asin(A / (2 r_e))
+  // = 36 deg (r_e = 97.08 mm, config.h), the stream 40 mm wide at its centre r_c = r_e +
+  // 20 mm, lip width l = 8 mm: (61.00 + 33.17 + 15.96) mm / 0.45 m/s = 0.2447 s.
+  const double r_e = c.cutting_radius_m;
+  const double r_c = r_e + 0.02;
+  const double beta = 2.0 * std::asin(0.06 / (2.0 * r_e));
+  EXPECT_NEAR(beta, 0.1 * 2.0 * std::numbers::pi, 1e-12);  // the plant's 10 % split
+  EXPECT_NEAR(dt, (r_e * beta + 0.04 * r_e / r_c + 2.0 * r_e * std::atan2(0.008, r_e)) / 0.45,
+              1e-6);
+  EXPECT_NEAR(dt, 0.2447, 5e-4);
   // The sensor was never armed and the brake never on: no such crossings.
   EXPECT_TRUE(r.times[VezinRotorSystem::kSensorSeesFlag].empty());
   EXPECT_TRUE(r.times[VezinRotorSystem::kStopped].empty());
 }
 
 TEST(VezinGeometry, StreamCoverageOfTheSector) {
-  // Sector 36 deg (A / r = 0.6283 rad), stream 0 +- 12 deg. Leading edge at 180 deg: clear.
-  // At 12 deg the sector [-24, 12] covers the whole stream; at 0 deg it covers [-12, 0],
-  // half of it; wrapped at 372 deg the same as at 12 deg.
+  // Sector 36 deg (2 asin(A / 2 r_e) = 0.6283 rad), stream 0 +- 9.79 deg (w / 2 r_c, its
+  // centre r_c = 117.08 mm). Leading edge at 180 deg: clear. At 9.79 deg the sector
+  // [-26.2, 9.79] covers the whole stream; at 0 deg it covers [-9.79, 0], half of it;
+  // wrapped at 369.79 deg the same as at 9.79 deg.
   const VezinGeometry g = VezinGeometry::FromConfig(VezinConfig{});
   const double half = g.stream_half_rad();
   EXPECT_EQ(g.StreamCoverage(std::numbers::pi), 0.0);
@@ -162,8 +169,8 @@ TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
   // A steady 0.1 kg/s stream falls from 0 to 100 s; the vezin starts at 1 s. The first
   // second reaches it parked out of the stream (180 deg): lost, 0.1 kg. Once at speed a
   // pass (leading lip's outer edge in to trailing lip's out, OnePassPerTurnAtFullSpeed)
-  // lasts 0.3071 s of every 1.3333 s turn, so the passes see 0.2303 of the stream and keep
-  // half of that (KeepFraction): sample about 0.1 * 99 * 0.2303 / 2 = 1.140 kg. Everything
+  // lasts 0.2447 s of every 1.3555 s turn, so the passes see 0.1805 of the stream and keep
+  // half of that (KeepFraction): sample about 0.1 * 99 * 0.1805 / 2 = 0.894 kg. Everything
   // is accounted for.
   LineConfig c;
   c.cycles = 1;
@@ -178,17 +185,22 @@ TEST(Vezin, PassesTakeTheirShareOfAStreamAndTheRestIsRejectOrLost) {
   s.sim.RunUntil(Seconds(200));
   const CycleRecord& r = s.book.at(0);
   EXPECT_NEAR(Sum(r.lost_kg), 0.1, 1e-12);
-  EXPECT_NEAR(Sum(r.sample_kg), 0.1 * 99.0 * (0.3071 / (4.0 / 3.0)) / 2.0, 0.02);
+  EXPECT_NEAR(Sum(r.sample_kg), 0.1 * 99.0 * (0.2447 / 1.3555) / 2.0, 0.02);
   EXPECT_EQ(static_cast<int>(r.increments.size()), s.model.passes);
-  // 99 s at one pass per 1.3333 s turn: 74 or 75 passes meet material.
-  EXPECT_NEAR(s.model.passes, 99.0 / (4.0 / 3.0), 1.0);
+  // 99 s at one pass per 1.3555 s turn, less the spin-up from rest (tau = J / c = 1 s: the
+  // rotor lags w0 tau = 4.635 rad, 0.74 turns, behind full speed): 72.3 turns, so 72 or 73
+  // passes meet material.
+  EXPECT_NEAR(s.model.passes, 99.0 / 1.3555 - 0.74, 1.0);
   EXPECT_LT(s.Residual(), 1e-12);
   // Stop command at 1 + 120 s; the sensor sees the flag at 180 deg and the brake stops the
-  // rotor just past it (well within a tenth of a radian at creep speed).
+  // rotor just past it: at most w0^2 J / (2 T_brake) = 4.635^2 x 0.5 / 40 = 0.269 rad past
+  // (the flag seen at full speed at the latest, the drag only helps; at creep speed 0.024).
   ASSERT_TRUE(r.vezin_stop_s && r.vezin_park_s && r.park_angle_rad);
   EXPECT_EQ(*r.vezin_stop_s, 121.0);
   EXPECT_GT(*r.park_angle_rad, c.vezin.park_angle_rad);
-  EXPECT_LT(*r.park_angle_rad, c.vezin.park_angle_rad + 0.1);
+  const double w0 = c.vezin.cutter_speed_m_per_s / c.vezin.cutting_radius_m;
+  EXPECT_LT(*r.park_angle_rad, c.vezin.park_angle_rad + w0 * w0 * c.vezin.rotor_inertia_kg_m2 /
+                                                            (2.0 * c.vezin.brake_torque_n_m));
   EXPECT_TRUE(s.vezin.parked());
   EXPECT_TRUE(s.book.vezin_done(0));
   EXPECT_TRUE(Rules(s.book).empty());

@@ -153,15 +153,16 @@ TEST(Strict, ValuesRunWouldRejectAreRejectedAtLoadWithALocation) {
   ExpectError(ErrorOf(classes),
               "test.yaml:5:5: material.classes: too many items (value 128 items; allowed: at "
               "most 127)");
-  // The particle stage's lips must fit inside the cutting radius (dem/cutter.cc threw):
-  // at 60 mm the 60 mm sector exists (2 x (60 - 20) mm > A) but not 20 + 100 mm of lips.
+  // The particle stage's lips must fit inside the stream centre's radius (dem/cutter.cc
+  // threw): at r_e = 60 mm the 60 mm sector exists (2 x 60 mm > A) but the stream centre,
+  // 60 + 20 = 80 mm out, is within 20 + 100 mm of lips.
   ExpectError(ErrorOf("name: t\npass_model: dem\nvezin: {cutting_radius_mm: 60}\n"
                       "dem: {lip_margin_m: 0.1}\n"),
-              "test.yaml:3:28: vezin.cutting_radius_mm: is not beyond the particle stage's cutter "
-              "lips");
+              "test.yaml:3:28: vezin.cutting_radius_mm: puts the stream centre (80 mm) within "
+              "the particle stage's cutter lips");
   EXPECT_NO_THROW(LoadScenarioText(
       "name: t\nvezin: {cutting_radius_mm: 60}\ndem: {lip_margin_m: 0.1}\n", "t.yaml"));
-  // No sector has the aperture's opening at the stream's inner edge (r_in = 30 - 20 mm).
+  // No sector has the aperture's opening at the stream's inner edge (r_e = 30 mm < A / 2).
   ExpectError(ErrorOf("name: t\nvezin: {cutting_radius_mm: 30}\n"),
               "test.yaml:2:28: vezin.cutting_radius_mm: vezin.aperture_mm: is not narrower "
               "than the diameter of the stream's inner edge");

@@ -109,9 +109,10 @@ TEST(Cli, RunWritesResultsWhoseBalanceCloses) {
       EXPECT_NEAR(b["sample_kg"].get<double>() + b["reject_kg"].get<double>() +
                       b["in_system_kg"].get<double>(),
                   fed, 1e-9 * fed);
-      // The sector's share of the primary increment is kept: beta / (2 pi) = 13.0 % with
-      // beta = 2 asin(A / (2 r_in)) = 0.81706 rad (A = 60 mm, r_in = 75.5 mm; cutter_pass.h).
-      EXPECT_NEAR(b["sample_kg"].get<double>() / fed, 0.130, 0.025);
+      // The sector's share of the primary increment is kept: beta / (2 pi) = 10 % with
+      // beta = 2 asin(A / (2 r_e)) = 36 deg (A = 60 mm at the effective cutting radius
+      // r_e = 97.08 mm, config.h's derivation from the plant's 10 % split; cutter_pass.h).
+      EXPECT_NEAR(b["sample_kg"].get<double>() / fed, 0.100, 0.025);
     }
     EXPECT_LT(rep["mass_balance"]["max_relative_residual"].get<double>(), 1e-9);
   }
