@@ -92,17 +92,28 @@ TEST(Faults, BeltStopWhileDischargingSplitsTheIncrement) {
 TEST(Faults, SensorMissKeepsTheRotorTurningUntilTheBackupStop) {
   // Original timing: stop command at 250 s, flag seen on the next pass at ~251.5 s.
   const LineResults ok = RunWith(LineConfig{});
-  // One miss: the rotor creeps one more turn (at ~0.3 of 4.71 rad/s, ~4.5 s a turn) and
-  // parks at the flag on the next pass.
+  // One miss: the rotor creeps one more turn (at ~0.3 of w0 = 0.45 / 0.09708 = 4.635 rad/s,
+  // ~4.5 s a turn) and parks at the flag on the next pass.
   LineConfig one;
   one.faults = {{K::kSensorMiss, 0.0, 0.0, "", 1}};
   const LineResults a = RunWith(one);
   EXPECT_EQ(CountAlarms(a, "sensor_missed_flag"), 1);
   EXPECT_EQ(CountAlarms(a, "vezin_backup_stop"), 0);
   const double extra = *a.cycles[0].vezin_park_s - *ok.cycles[0].vezin_park_s;
-  EXPECT_GT(extra, 2.0 * std::numbers::pi / 4.712);  // slower than a full-speed turn
-  EXPECT_LT(extra, 2.0 * std::numbers::pi / (0.3 * 4.712) + 0.5);
-  EXPECT_NEAR(*a.cycles[0].park_angle_rad, *ok.cycles[0].park_angle_rad, 0.05);
+  EXPECT_GT(extra, 2.0 * std::numbers::pi / 4.635);  // slower than a full-speed turn
+  EXPECT_LT(extra, 2.0 * std::numbers::pi / (0.3 * 4.635) + 0.5);
+  // Both park past the flag by the brake's stopping angle w^2 J / (2 T_brake) (the drag only
+  // shortens it): the working sensor sees the flag ~1.5 s after the stop command, the rotor
+  // still slowing from w0 (at most 4.635^2 x 0.5 / 40 = 0.269 rad); after the missed turn
+  // it is at creep speed, 0.3 w0 (0.024 rad; x 1.2 for the e^-4.5 of the decay left).
+  const LineConfig d;
+  const double flag = d.vezin.park_angle_rad;
+  const double stop_rad = d.vezin.rotor_inertia_kg_m2 / (2.0 * d.vezin.brake_torque_n_m);
+  const double w0 = d.vezin.cutter_speed_m_per_s / d.vezin.cutting_radius_m;
+  EXPECT_GT(*ok.cycles[0].park_angle_rad, flag);
+  EXPECT_LT(*ok.cycles[0].park_angle_rad, flag + w0 * w0 * stop_rad);
+  EXPECT_GT(*a.cycles[0].park_angle_rad, flag);
+  EXPECT_LT(*a.cycles[0].park_angle_rad, flag + 1.2 * (0.09 * w0 * w0) * stop_rad);
   // It never sees the flag: backup stop sensor_timeout (10 s) after the stop command,
   // then the brake: parked within a fraction of a second of 260 s.
   LineConfig never;
