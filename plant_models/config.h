@@ -116,12 +116,13 @@ struct SegregationConfig {
 // point. Front at the head of belt 1: 5.872 + (0.60 - 0.210) / 0.03 = 18.86 s; transfer
 // 0.5 s; belt 2 (10.6 m at 0.10 m/s): head into the vezin feed at 125.4 s, i.e. 5.4 s after
 // the vezin start (5 rotor time constants: at full speed). The burden discharges over
-// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts 0.307 s (the
-// sector's 78.0 mm at r, the 40 mm stream and both lips' 10.1 mm tops at V, vezin.h) and a
-// turn 1.333 s, so (10.5 + 0.307) / 1.333 = 8.12 passes meet material: 8
+// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts 0.245 s (the
+// 36 deg sector, the 40 mm stream at its centre and both lips' 8 mm tops, in angle at
+// w = V / r_e, vezin.h) and a turn 2 pi r_e / V = 1.356 s, so (10.5 + 0.245) / 1.356 = 7.94
+// passes meet material: 8
 // increments (the plant's figure), tail at 135.9 s, well before the stop at 240 s.
 // Improved settings (60 t/h, 0.34 m/s, belt 1 at 0.015 m/s): m = 2.451 kg, r = 0.121 m,
-// l = 0.0525 m, burden 0.294 m, discharging over 19.6 s: 14.9 passes; head at 141.2 s,
+// l = 0.0525 m, burden 0.294 m, discharging over 19.6 s: 14.6 passes; head at 141.2 s,
 // tail at 160.8 s: inside the window [120, 240] s.
 // The lead's first guess (10.2 m, discharge 2 s) gave the head at 121 s, with the rotor
 // still at 63 % of its speed, and a 9.7 s burden: 7.4 passes.
