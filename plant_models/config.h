@@ -5,6 +5,7 @@
 // (../shared/spec/plant.md). A value marked "assumed" or "derived" has no figure in the
 // study and is a scenario parameter with this default.
 
+#include <cmath>
 #include <cstdint>
 #include <numbers>
 #include <string>
@@ -115,11 +116,13 @@ struct SegregationConfig {
 // point. Front at the head of belt 1: 5.872 + (0.60 - 0.210) / 0.03 = 18.86 s; transfer
 // 0.5 s; belt 2 (10.6 m at 0.10 m/s): head into the vezin feed at 125.4 s, i.e. 5.4 s after
 // the vezin start (5 rotor time constants: at full speed). The burden discharges over
-// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts (A + w) / V =
-// 0.22 s and a turn 1.333 s, so (10.5 + 0.22) / 1.333 = 8.06 passes meet material: 8
+// 0.316 / 0.03 = 10.5 s (the stretch v2/v1 cancels), each pass window lasts 0.245 s (the
+// 36 deg sector, the 40 mm stream at its centre and both lips' 8 mm tops, in angle at
+// w = V / r_e, vezin.h) and a turn 2 pi r_e / V = 1.356 s, so (10.5 + 0.245) / 1.356 = 7.94
+// passes meet material: 8
 // increments (the plant's figure), tail at 135.9 s, well before the stop at 240 s.
 // Improved settings (60 t/h, 0.34 m/s, belt 1 at 0.015 m/s): m = 2.451 kg, r = 0.121 m,
-// l = 0.0525 m, burden 0.294 m, discharging over 19.6 s: 14.9 passes; head at 141.2 s,
+// l = 0.0525 m, burden 0.294 m, discharging over 19.6 s: 14.6 passes; head at 141.2 s,
 // tail at 160.8 s: inside the window [120, 240] s.
 // The lead's first guess (10.2 m, discharge 2 s) gave the head at 121 s, with the rotor
 // still at 63 % of its speed, and a 9.7 s burden: 7.4 passes.
@@ -134,12 +137,18 @@ struct SampleBeltsConfig {
 struct VezinConfig {
   double aperture_m = 0.060;
   double edge_angle_rad = DegToRad(70.0);
-  // Not a scenario key: neither pass model reads CutterGeometry::inclination_rad yet.
+  /// Inclination alpha of the sample chute below the throat (plant.md: 70 deg).
   double inclination_rad = DegToRad(70.0);
-  double cutter_speed_m_per_s = 0.45;  // at the cutting radius
-  /// Cutting radius (derived: a 10 % radial sector whose arc at this radius is the
-  /// aperture: r = A / (0.1 * 2 pi) = 0.0955 m).
-  double cutting_radius_m = 0.060 / (0.1 * 2.0 * std::numbers::pi);
+  /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
+  /// the study or plant.md; 8 mm, the particle stage's earlier lip_width_m).
+  double lip_width_m = 0.008;
+  double cutter_speed_m_per_s = 0.45;  // Vmax, at the (effective) cutting radius
+  /// Effective cutting radius r_e: where the cutter's opening is the aperture A and its speed
+  /// is cutter_speed; the stream's inner edge lies there (the narrowest opening it meets,
+  /// cutter_pass.h), the stream spans r_e .. r_e + stream_depth. Derived from the plant's
+  /// 10 % split with radial edges (plant.md, station 5): a sector of 0.1 x 2 pi = 36 deg
+  /// whose chord opening is A at r_e, r_e = A / (2 sin(pi x 0.1)) = 0.0971 m.
+  double cutting_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi * 0.1));
   double blade_height_m = 0.05;  // assumed
   /// Angular position of the feed stream's centre, and its width along the cutter path
   /// at the cutting radius (assumed: the feed chute's footprint).

@@ -23,7 +23,24 @@ VezinGeometry VezinGeometry::FromConfig(const VezinConfig& config) {
   g.aperture_m = config.aperture_m;
   g.stream_angle_rad = config.stream_angle_rad;
   g.stream_width_m = config.stream_width_m;
+  g.stream_depth_m = config.stream_depth_m;
+  g.lip_width_m = config.lip_width_m;
   g.park_angle_rad = config.park_angle_rad;
+  return g;
+}
+
+CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
+  const VezinGeometry v = VezinGeometry::FromConfig(config);
+  CutterGeometry g;
+  g.kind = CutterKind::kVezinRotary;
+  g.aperture_m = config.aperture_m;
+  g.edge_angle_rad = config.edge_angle_rad;
+  g.inclination_rad = config.inclination_rad;
+  g.blade_height_m = config.blade_height_m;
+  g.centre_radius_m = v.centre_radius_m();
+  g.inner_radius_m = v.inner_radius_m();
+  g.lip_width_m = config.lip_width_m;
+  g.edges_correct = config.radial_edges;
   return g;
 }
 
@@ -57,6 +74,8 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
   RotorDynamics d;
   d.inertia_kg_m2 = config.rotor_inertia_kg_m2;
   d.drag_n_m_s = config.rotor_drag_n_m_s;
+  // The cutter speed Vmax is quoted at the effective cutting radius (plant.md: 45 cm/s at
+  // 0.097 m is 0.74 turns/s).
   d.target_rad_per_s = config.cutter_speed_m_per_s / config.cutting_radius_m;
   d.full_drive_n_m =
       config.drive_torque_n_m > 0.0 ? config.drive_torque_n_m : d.drag_n_m_s * d.target_rad_per_s;
@@ -68,9 +87,12 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
 VezinRotorSystem::VezinRotorSystem(const VezinGeometry& geometry, const RotorDynamics& dynamics)
     : geometry_(geometry), dynamics_(dynamics) {
   if (!(geometry_.aperture_m > 0.0 && geometry_.stream_width_m > 0.0 &&
-        geometry_.sector_rad() + 2.0 * geometry_.stream_half_rad() < 2.0 * std::numbers::pi)) {
+        geometry_.lip_width_m >= 0.0 &&
+        geometry_.leave_angle_rad() - geometry_.enter_angle_rad() < 2.0 * std::numbers::pi)) {
     throw std::invalid_argument(
-        "vezin: aperture and stream width must be > 0 and fit in one turn together");
+        "vezin: aperture and stream width must be > 0, the aperture narrower than the "
+        "diameter of the stream's inner edge, and the sector, its lips and the stream must "
+        "fit in one turn together");
   }
 }
 
@@ -177,6 +199,7 @@ void Vezin::Start(int cycle) {
                 {{"cycle", cycle}});
     const int previous = cycle_;
     if (previous >= 0 && !book_.vezin_done(previous)) {
+      passes_.EndCycle(previous);
       book_.MarkVezinDone(previous);
       book_.TryComplete(previous);
     }
@@ -192,7 +215,7 @@ void Vezin::Start(int cycle) {
     sim_.Activate(id_, x0);
     parked_coverage_ = 0.0;
     if (system_.geometry().StreamCoverage(parked_theta_) > 0.0) {
-      passes_.Begin(start.theta_rad, start.omega_rad_per_s, system_.geometry().enter_angle_rad());
+      passes_.Begin(start.theta_rad, start.omega_rad_per_s, system_.geometry());
     }
   }
   phase_ = Phase::kRunning;
@@ -240,7 +263,7 @@ void Vezin::OnWitness(int witness, std::span<double> x) {
     case VezinRotorSystem::kEnters:
       if (!passes_.in_pass()) {
         ResolveTo(sim_.now());
-        passes_.Begin(st.theta_rad, st.omega_rad_per_s, system_.geometry().enter_angle_rad());
+        passes_.Begin(st.theta_rad, st.omega_rad_per_s, system_.geometry());
       }
       break;
     case VezinRotorSystem::kLeaves:
@@ -280,6 +303,7 @@ void Vezin::OnWitness(int witness, std::span<double> x) {
             {{"cycle", cycle}, {"angle_rad", angle}, {"stream_coverage", parked_coverage_}});
       }
       book_.Notify([&](LineObserver& o) { o.OnVezinPark(sim_.now(), cycle, angle); });
+      passes_.EndCycle(cycle);
       book_.MarkVezinDone(cycle);
       book_.TryComplete(cycle);
       break;

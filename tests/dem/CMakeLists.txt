@@ -1,7 +1,7 @@
 sampleline_test(dem_test
   SOURCES contact_law_test.cc bullet_globals_test.cc task_scheduler_test.cc world_test.cc
           stream_generator_test.cc hertz_mindlin_test.cc head_pulley_discharge_test.cc
-          size_spread_test.cc
+          size_spread_test.cc cutter_test.cc
           pass_test.cc
   LIBS sampleline_dem sampleline_plant_models)
 # The virtual lab and a reduced designed experiment: their own binary and label.
@@ -10,3 +10,7 @@ sampleline_test(dem_calibration_test
   LIBS sampleline_dem
   LABELS slow)
 sampleline_benchmark(dem_bench SOURCES dem_bench.cc LIBS sampleline_dem)
+# The particle stage in the whole line: three cycles of the original settings at a 1 deg
+# edge angle (~18 s of CPU on this machine): its own binary and label.
+sampleline_test(dem_line_test SOURCES line_cycles_test.cc LIBS sampleline_dem sampleline_plant_models
+  LABELS slow)

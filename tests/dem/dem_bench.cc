@@ -89,10 +89,9 @@ void SoftReferencePass(benchmark::State& state) {
 BENCHMARK(SoftReferencePass)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 // One cycle (primary cut to vezin park, 242 s of plant time): its 8 particle-resolved vezin
-// passes. The ratio real_time_ratio = 242 s / wall time of the 8 passes must be >= 10.
-void VezinCycle(benchmark::State& state) {
-  DemConfig config;
-  config.threads = static_cast<int>(state.range(0));
+// passes. The ratio real_time_ratio = 242 s / wall time of the 8 passes must be >= 30
+// (issue 12).
+void RunVezinCycles(benchmark::State& state, const DemConfig& config) {
   double wall = 0, cycles = 0, steps = 0;
   for (auto _ : state) {
     BulletPassModel model(config);
@@ -111,7 +110,19 @@ void VezinCycle(benchmark::State& state) {
   state.counters["real_time_ratio"] = 242.0 * cycles / wall;
   state.counters["particle_steps_per_s"] = steps / wall;
 }
+
+void VezinCycle(benchmark::State& state) {
+  DemConfig config;
+  config.threads = static_cast<int>(state.range(0));
+  RunVezinCycles(state, config);
+}
 BENCHMARK(VezinCycle)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+// The same cycle with the soft Hertz-Mindlin law (its cost beside the impulse law's).
+void SoftVezinCycle(benchmark::State& state) {
+  RunVezinCycles(state, SoftConfig(testing::PassSpec{}.material));
+}
+BENCHMARK(SoftVezinCycle)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Cost against the primary feed rate, 60 to 120 t/h (the vezin feed scales with it).
 void FeedRate(benchmark::State& state) {

@@ -1,11 +1,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <numbers>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dem/bullet_pass_model.h"
 #include "dem/stream_generator.h"
@@ -109,23 +112,126 @@ TEST(BulletPassModelTest, SameSeedGivesTheSameResultForAnyThreadCount) {
   }
 }
 
-TEST(BulletPassModelTest, ParticleLargerThanTheApertureNeverReachesTheSample) {
-  // 15 mm spheres, 12 mm between parallel knife edges: passing would need the rigid lips
-  // to overlap the sphere by 1.5 mm on each side at once. Rotary: 10 mm at the cutting
-  // radius opens to 10 * (r_c + 27.5 mm) / r_c = 12.9 mm at the lips' outer end, still < 15.
-  for (auto kind : {plant::CutterKind::kPrimaryLinear, plant::CutterKind::kVezinRotary}) {
-    BulletPassModel model;
-    PassSpec spec;
-    spec.kind = kind;
-    spec.aperture_m = kind == plant::CutterKind::kPrimaryLinear ? 0.012 : 0.010;
-    spec.material = OneClass(0.015);
-    spec.stream_depth_m = 0.015;
-    spec.flow_kg_per_s = 2.0;
+TEST(BulletPassModelTest, NoSphereWiderThanTheApertureEntersBetweenParallelEdges) {
+  // Linear cutter: parallel edges, so the narrowest opening is the opening everywhere.
+  // A 15 mm sphere against A = 14.9 mm: passing needs the lips to overlap it by 50 um on
+  // each side (60 um with the 10 um wall margin) at once. Not at A = D exactly: there the
+  // interference is the 2 x 10 um margin only, and about one sphere in 20 is pressed
+  // through (measured, 4 seeds, 10 and 40 solver iterations), as the study's soft spheres
+  // would be: E* = E / (1 - nu^2) = 1.07e7 Pa gives a Hertz overlap
+  // (9 F^2 / (16 R E*^2))^(1/3) = 20 um under F = 0.1 N on R = 7.5 mm (docs/dem.md).
+  BulletPassModel model;
+  PassSpec spec;
+  spec.kind = plant::CutterKind::kPrimaryLinear;
+  spec.aperture_m = 0.0149;
+  spec.material = OneClass(0.015);
+  spec.stream_depth_m = 0.04;
+  spec.flow_kg_per_s = 2.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    spec.seed = seed;
     const plant::CutterPassResult r = model.Pass(MakePass(spec));
-    EXPECT_GT(r.reject_count[0], 20);  // the test saw enough particles to mean something
+    EXPECT_GT(r.reject_count[0], 15);  // the test saw enough particles to mean something
     EXPECT_EQ(r.sample_count[0], 0);
     EXPECT_EQ(r.sample_kg[0], 0.0);
   }
+}
+
+TEST(BulletPassModelTest, RadialEdgesAdmitASphereOnlyWhereTheyAreWideEnough) {
+  // Vezin at the plant's footprint (40 x 40 mm stream, inner edge r_e = 97.08 mm, config.h):
+  // the opening grows from A at the stream's inner edge to A x 157.08 / 97.08 at the lips'
+  // outer end (r_e + 40 mm + the 20 mm margin), where a sphere squeezed outward between the
+  // edges can still go. With A = 15 mm x 97.08 / 157.08 = 9.27 mm the widest opening anywhere is
+  // 15 mm: no 15 mm sphere enters. At A = D = 15 mm the edges open to 21.2 mm at the
+  // stream's outer edge: 15 mm spheres enter there (the edges do open outward), though not
+  // all of them (the inner part of the stream meets less than 15 mm plus the lips' width).
+  PassSpec spec;
+  spec.material = OneClass(0.015);
+  spec.flow_kg_per_s = 2.0;
+  const double r_e = 0.060 / (2.0 * std::sin(std::numbers::pi / 10.0));  // pass_fixtures.h
+  spec.aperture_m = 0.015 * r_e / (r_e + 0.060);
+  {
+    BulletPassModel model;
+    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    EXPECT_GT(r.reject_count[0], 20);
+    EXPECT_EQ(r.sample_count[0], 0);
+  }
+  spec.aperture_m = 0.015;
+  BulletPassModel model;
+  const plant::CutterPassResult r = model.Pass(MakePass(spec));
+  EXPECT_GT(r.sample_count[0], 0);
+}
+
+TEST(BulletPassModelTest, TheChuteInclinationChangesWhatTheChuteReturns) {
+  // The sample chute under the throat (cutter.h) is a floor inclined at alpha. At the
+  // plant's 70 deg it is far steeper than both critical angles of a sphere on the sampler
+  // surface (sliding: tan g = mu = 0.5, 26.6 deg; rolling: the lever arm mu_r R s = 0.24 R,
+  // about 14 deg; docs/dem.md), so nothing stays in it. At 5 deg, below both, spheres that
+  // land on it lose their speed and rest there: held by the stage (resting), not returned
+  // as sample in this pass. Same seed, same stream of 10 mm spheres (about 60 in the
+  // window); the lips steep (70 deg) in both, so whatever rests is in the chute or on the
+  // heap it forms there, below the knife edges.
+  PassSpec spec;
+  spec.material = OneClass(0.010);
+  spec.flow_kg_per_s = 0.3;
+  spec.seed = 41;
+  // A sphere may also come to rest balanced on a knife edge (a point contact whose lever
+  // arm is inside the rolling-resistance cone, about 14 deg off the vertical): that is not
+  // in the chute, so the chute's spheres are those resting below the knife edges.
+  plant::PerClass sample_at;
+  std::vector<int> in_chute, on_edges;
+  for (double alpha : {70.0, 5.0}) {
+    BulletPassModel model;
+    spec.inclination_deg = alpha;
+    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    sample_at.push_back(Sum(r.sample_kg));
+    int chute = 0, edges = 0;
+    for (const RestingParticle& p : model.resting(plant::CutterKind::kVezinRotary)) {
+      if (static_cast<double>(p.local.getOrigin().z()) < -0.005) {
+        ++chute;
+      } else {
+        // Balanced on a knife edge: its centre one radius (5 mm) from the edge, above z = 0.
+        EXPECT_GT(static_cast<double>(p.local.getOrigin().z()), 0.0);
+        ++edges;
+      }
+    }
+    in_chute.push_back(chute);
+    on_edges.push_back(edges);
+  }
+  EXPECT_EQ(in_chute[0], 0);
+  EXPECT_GT(in_chute[1], 0);
+  EXPECT_LT(sample_at[1], sample_at[0]);
+  std::printf(
+      "alpha 70 deg: sample %.4f kg, %d spheres rest in the chute, %d on a knife edge; 5 deg: "
+      "sample %.4f kg, %d in the chute, %d on a knife edge\n",
+      sample_at[0], in_chute[0], on_edges[0], sample_at[1], in_chute[1], on_edges[1]);
+}
+
+TEST(BulletPassModelTest, EndCycleDrainsWhatFliesAndCarriesWhatRests) {
+  // After a pass at gamma = 1 deg (fines rest on the flat blade tops) the stage holds
+  // resting spheres, spheres in flight and each class's part-sphere remainder. EndCycle:
+  // the in-flight spheres to reject, the rest carried over; what it returns is what it
+  // held, and after it nothing is in flight.
+  BulletPassModel model;
+  PassSpec spec;
+  spec.edge_angle_deg = 1.0;
+  spec.seed = 100;
+  const plant::CutterPassResult r = model.Pass(MakePass(spec));
+  const std::size_t n = r.fed_kg.size();
+  const plant::CycleEndResult end = model.EndCycle(plant::CutterKind::kVezinRotary, n);
+  const std::vector<double> m = ParticleMasses(spec.material);
+  for (std::size_t c = 0; c < n; ++c) {
+    const double held = r.resting_kg[c] + r.in_flight_kg[c];
+    EXPECT_NEAR(end.sample_kg[c] + end.reject_kg[c] + end.carried_kg[c], held, 1e-15);
+    EXPECT_EQ(end.sample_kg[c], 0.0);
+    // The reject is whole spheres.
+    EXPECT_NEAR(std::fmod(end.reject_kg[c] / m[c] + 0.5, 1.0), 0.5, 1e-9);
+  }
+  EXPECT_GT(Sum(end.carried_kg), 0.0);
+  // Nothing more to drain: a second end returns only the carried material again.
+  const plant::CycleEndResult again = model.EndCycle(plant::CutterKind::kVezinRotary, n);
+  EXPECT_EQ(Sum(again.reject_kg), 0.0);
+  EXPECT_EQ(again.carried_kg, end.carried_kg);
+  EXPECT_THROW(model.EndCycle(plant::CutterKind::kVezinRotary, n + 1), std::invalid_argument);
 }
 
 TEST(BulletPassModelTest, NoParticleTunnelsThroughABladeAtTopSpeed) {

@@ -139,7 +139,8 @@ TEST(Strict, ValuesRunWouldRejectAreRejectedAtLoadWithALocation) {
               "test.yaml:2:31: feed.composition_drift_pct: would take the finest class's fraction "
               "(25 %) outside (0, 100) %");
   ExpectError(ErrorOf("name: t\nvezin: {aperture_mm: 1000}\n"),
-              "test.yaml:2:22: vezin.aperture_mm: spans more than half the rotor");
+              "test.yaml:2:22: vezin.aperture_mm: is not narrower than the diameter of the "
+              "stream's inner edge");
   ExpectError(ErrorOf("name: t\nvezin: {edge_angle_deg: 90}\n"),
               "test.yaml:2:25: vezin.edge_angle_deg: out of range");
   ExpectError(ErrorOf("name: t\nmaterial: {bulk_density_g_per_cm3: 3}\n"),
@@ -152,11 +153,19 @@ TEST(Strict, ValuesRunWouldRejectAreRejectedAtLoadWithALocation) {
   ExpectError(ErrorOf(classes),
               "test.yaml:5:5: material.classes: too many items (value 128 items; allowed: at "
               "most 127)");
-  // The particle stage's lips must fit inside the cutting radius (dem/cutter.cc threw).
-  ExpectError(ErrorOf("name: t\npass_model: dem\nvezin: {cutting_radius_mm: 30}\n"),
-              "test.yaml:3:28: vezin.cutting_radius_mm: is not beyond the particle stage's cutter "
-              "lips");
-  EXPECT_NO_THROW(LoadScenarioText("name: t\nvezin: {cutting_radius_mm: 30}\n", "t.yaml"));
+  // The particle stage's lips must fit inside the stream centre's radius (dem/cutter.cc
+  // threw): at r_e = 60 mm the 60 mm sector exists (2 x 60 mm > A) but the stream centre,
+  // 60 + 20 = 80 mm out, is within 20 + 100 mm of lips.
+  ExpectError(ErrorOf("name: t\npass_model: dem\nvezin: {cutting_radius_mm: 60}\n"
+                      "dem: {lip_margin_m: 0.1}\n"),
+              "test.yaml:3:28: vezin.cutting_radius_mm: puts the stream centre (80 mm) within "
+              "the particle stage's cutter lips");
+  EXPECT_NO_THROW(LoadScenarioText(
+      "name: t\nvezin: {cutting_radius_mm: 60}\ndem: {lip_margin_m: 0.1}\n", "t.yaml"));
+  // No sector has the aperture's opening at the stream's inner edge (r_e = 30 mm < A / 2).
+  ExpectError(ErrorOf("name: t\nvezin: {cutting_radius_mm: 30}\n"),
+              "test.yaml:2:28: vezin.cutting_radius_mm: vezin.aperture_mm: is not narrower "
+              "than the diameter of the stream's inner edge");
 }
 
 TEST(Strict, FaultsOutsideTheRunAreErrors) {
@@ -183,8 +192,8 @@ TEST(Strict, SetFlagsAreValidatedLikeTheFileAndNamed) {
               "--set vezin.aperture_mm: expected KEY=VALUE");
   ExpectError(ErrorOf("name: t\n", {"vezin.aperture_mm="}),
               "--set vezin.aperture_mm=: has no value");
-  ExpectError(ErrorOf("name: t\n", {"vezin.inclination_deg=70"}),
-              "--set vezin.inclination_deg=70: is not modelled");
+  ExpectError(ErrorOf("name: t\n", {"material.moisture_pct=2"}),
+              "--set material.moisture_pct=2: is not modelled");
   // The overlay comes before the cross-field checks, which blame the flag.
   ExpectError(ErrorOf("name: t\n", {"primary.cut_interval_s=100"}),
               "--set primary.cut_interval_s=100: vezin.delay_s: the vezin delay is not shorter");

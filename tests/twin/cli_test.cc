@@ -109,8 +109,10 @@ TEST(Cli, RunWritesResultsWhoseBalanceCloses) {
       EXPECT_NEAR(b["sample_kg"].get<double>() + b["reject_kg"].get<double>() +
                       b["in_system_kg"].get<double>(),
                   fed, 1e-9 * fed);
-      // About 10 % of the primary increment is kept (plant.md).
-      EXPECT_NEAR(b["sample_kg"].get<double>() / fed, 0.10, 0.02);
+      // The sector's share of the primary increment is kept: beta / (2 pi) = 10 % with
+      // beta = 2 asin(A / (2 r_e)) = 36 deg (A = 60 mm at the effective cutting radius
+      // r_e = 97.08 mm, config.h's derivation from the plant's 10 % split; cutter_pass.h).
+      EXPECT_NEAR(b["sample_kg"].get<double>() / fed, 0.100, 0.025);
     }
     EXPECT_LT(rep["mass_balance"]["max_relative_residual"].get<double>(), 1e-9);
   }
@@ -204,7 +206,7 @@ TEST(Cli, ValidateRunAndCheckTimingRejectTheSameFilesWithTheSameLine) {
       {"aperture.yaml", "name: t\nvezin: {aperture_mm: 1000}\n"},
       {"repose.yaml", "name: t\nmaterial: {repose_angle_deg: 90}\n"},
       {"delay.yaml", "name: t\nprimary: {cut_interval_s: 100}\n"},
-      {"not_modelled.yaml", "name: t\nvezin: {inclination_deg: 70}\n"},
+      {"not_modelled.yaml", "name: t\nmaterial: {moisture_pct: 2}\n"},
       {"classes.yaml", classes},
   };
   for (const auto& [name, text] : files) {
