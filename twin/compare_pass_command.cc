@@ -10,6 +10,7 @@
 #include "dem/bullet_pass_model.h"
 #include "dem/liggghts/liggghts_pass_model.h"
 #include "plant_models/extraction.h"
+#include "plant_models/vezin.h"
 #include "twin/compare_pass_report.h"
 #include "twin/dem_factory.h"
 #include "twin/kernel/random.h"
@@ -73,19 +74,28 @@ std::vector<PassVariant> ComparePassVariants(const plant::LineConfig& line, bool
   return out;
 }
 
+plant::VezinConfig VariantVezin(const plant::LineConfig& line, const PassVariant& v) {
+  plant::VezinConfig z = line.vezin;
+  z.aperture_m = v.aperture_m;
+  z.edge_angle_rad = v.edge_angle_rad;
+  z.cutter_speed_m_per_s = v.speed_m_per_s;
+  return z;
+}
+
 plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const PassVariant& v,
                                         double flow_kg_per_s, std::uint64_t seed) {
-  const plant::VezinConfig& z = line.vezin;
+  // The variant's vezin, and its pass as the line times it (plant_models/vezin.h,
+  // vezin_pass.cc): the window opens when the leading lip's outer edge meets the stream and
+  // closes when the trailing lip's leaves; the path coordinate is the arc at the stream's
+  // centre, 0 where the leading knife edge meets the stream; Vmax is quoted at r_e.
+  const plant::VezinConfig z = VariantVezin(line, v);
+  const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(z);
+  const double omega = v.speed_m_per_s / g.inner_radius_m();
+  const double r_c = g.centre_radius_m();
   plant::CutterPassRequest r;
   r.seed = seed;
   r.material = line.material;
-  r.geometry = {.kind = plant::CutterKind::kVezinRotary,
-                .aperture_m = v.aperture_m,
-                .edge_angle_rad = v.edge_angle_rad,
-                .inclination_rad = z.inclination_rad,
-                .blade_height_m = z.blade_height_m,
-                .cutting_radius_m = z.cutting_radius_m,
-                .edges_correct = z.radial_edges};
+  r.geometry = plant::VezinCutterGeometry(z);
   r.stream = {.start_m = 0.0,
               .width_m = z.stream_width_m,
               .depth_m = z.stream_depth_m,
@@ -93,13 +103,13 @@ plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const Pas
               .segments = {}};
   const double t_enter = 1.0;
   r.window_start_s = t_enter;
-  r.window_end_s = t_enter + (v.aperture_m + z.stream_width_m) / v.speed_m_per_s;
+  r.window_end_s = t_enter + (g.leave_angle_rad() - g.enter_angle_rad()) / omega;
   // Constant speed, sampled as the plant samples it, from well before to well after.
   const double period = z.pass_motion_sample_period_s;
   const int samples = static_cast<int>(std::ceil((r.window_end_s - t_enter + 0.4) / period)) + 1;
   for (int i = 0; i < samples; ++i) {
     const double t = t_enter - 0.2 + i * period;
-    r.motion.push_back({t, v.speed_m_per_s * (t - t_enter), v.speed_m_per_s});
+    r.motion.push_back({t, r_c * (omega * (t - t_enter) - g.lip_rad()), r_c * omega});
   }
   plant::StreamSegment steady{0.0, r.window_end_s + 1.0, {}};
   for (const auto& c : line.material.classes)
@@ -144,7 +154,10 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
   for (const PassVariant& v : ComparePassVariants(line, options.reference_only)) {
     VariantComparison cmp;
     cmp.variant = v;
-    cmp.ideal_share = v.aperture_m / (v.aperture_m + line.vezin.stream_width_m);
+    // A correct cutter keeps the stream for the time its sector is over it: the sector's
+    // angle over the angle the leading edge turns through in the window.
+    const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(VariantVezin(line, v));
+    cmp.ideal_share = g.sector_rad() / (g.leave_angle_rad() - g.enter_angle_rad());
     std::vector<EngineDraw> bullet, liggghts;
     for (int i = 0; i < options.draws; ++i) {
       const auto request = VariantRequest(line, v, options.flow_kg_per_s,

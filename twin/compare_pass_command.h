@@ -67,7 +67,7 @@ struct EngineSummary {
 
 struct VariantComparison {
   PassVariant variant;
-  double ideal_share = 0.0;  // A / (A + W): an ideal cutter's share of what falls in the window
+  double ideal_share = 0.0;  // sector / window angle: a correct cutter's share of what falls in the window
   EngineSummary bullet, liggghts;
   /// Welch's two-sample t-test of the engines' per-class extractions (nullopt: not enough
   /// draws with an extraction); the draws are paired (same particles), Welch ignores that,
@@ -88,8 +88,12 @@ struct ComparePassResult {
 /// The reference pass and the study's levels around it (see above).
 std::vector<PassVariant> ComparePassVariants(const plant::LineConfig& line, bool reference_only);
 
-/// The vezin's pass with the variant's cutter: constant speed, the window from the leading
-/// edge entering the stream (t = 1 s) to the trailing edge leaving it.
+/// The plant's vezin with the variant's aperture, edge angle and speed.
+plant::VezinConfig VariantVezin(const plant::LineConfig& line, const PassVariant& v);
+
+/// The vezin's pass with the variant's cutter at constant speed, timed as the line times it:
+/// the window from the leading lip's outer edge meeting the stream (t = 1 s) to the trailing
+/// lip's leaving it.
 plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const PassVariant& v,
                                         double flow_kg_per_s, std::uint64_t seed);
 

@@ -212,7 +212,7 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
 
     std::vector<double> positions;
     for (int k = 0; k <= slices; ++k) positions.push_back(path.Position(t0 + k * slice_s));
-    const double to_rate = rotary ? 1.0 / request.geometry.cutting_radius_m : 1.0;
+    const double to_rate = rotary ? 1.0 / request.geometry.centre_radius_m : 1.0;
     EntryPlanInput in{&gen,      &state.resting, &cutter, &path,   &request.stream,
                       diameters, entry,          t0,      slice_s, slices};
     const EntryPlan plan = PlanEntries(in, redraw_rng);

@@ -104,7 +104,8 @@ TEST(ConvexMeshTest, RotatedRotorLipsKeepTheirFaces) {
   g.aperture_m = 0.06;
   g.edge_angle_rad = plant::DegToRad(70.0);
   g.blade_height_m = 0.05;
-  g.cutting_radius_m = 0.3;
+  g.centre_radius_m = 0.3;  // a stream 40 mm deep (the cutter's 0.04 below) centred at 0.3 m
+  g.inner_radius_m = 0.28;  // its inner edge, where the opening is the aperture
   const CutterModel cutter(g, 0.04, 0.008);
   for (std::size_t lip = 0; lip < 2; ++lip) {
     std::vector<Point3> local;
