@@ -47,9 +47,9 @@ struct DesignOptions {
       {"rolling_scale", 0.1, 0.9}, {"restitution_scale", 0.8, 1.2}, {"friction_scale", 0.7, 1.1}};
   int heap_particles = 2000;
   int draw_down_particles = 0;  // 0: none (docs/calibration.md: not yet usable)
-  int replicates = 1;     // seeds per factorial corner (the study: one)
-  int centre_points = 2;  // seeds at the centre (pure error, curvature)
-  int verify_seeds = 3;   // seeds at the chosen knobs
+  int replicates = 1;           // seeds per factorial corner (the study: one)
+  int centre_points = 2;        // seeds at the centre (pure error, curvature)
+  int verify_seeds = 3;         // seeds at the chosen knobs
   std::uint64_t seed = 29;
   double drop_diameter_m = 0.010;
   double drop_height_m = 0.05;

@@ -122,7 +122,8 @@ int CalibrateCommand::Run() const {
       dem::CalibrateSoftDamping(soft, o.material, o.drop_diameter_m, o.drop_height_m);
   record.soft_time_step_s = dem::LabTimeStep(soft, o.material);
   std::cout << "soft law: soft_restitution_scale " << record.soft_damping->scale
-            << " gives the drop test's restitution " << record.base.material.restitution << std::endl;
+            << " gives the drop test's restitution " << record.base.material.restitution
+            << std::endl;
   if (record.base.contact_law == dem::ContactLawKind::kHertzMindlin) {
     record.base.knobs.soft_restitution_scale = record.soft_damping->scale;
   }

@@ -145,7 +145,7 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
   for (const auto& c : line.material.classes) result.class_sizes_mm.push_back(c.diameter_m * 1e3);
   const std::size_t n = line.material.classes.size();
   dem::DemConfig bullet_config = MakeDemConfig(scenario);  // the plant's belt 2 throws the stream
-  bullet_config.threads = 1;  // one core each
+  bullet_config.threads = 1;                               // one core each
   dem::liggghts::LiggghtsConfig liggghts_config;
   liggghts_config.dem = bullet_config;
   liggghts_config.ranks = options.liggghts_ranks;

@@ -67,7 +67,8 @@ struct EngineSummary {
 
 struct VariantComparison {
   PassVariant variant;
-  double ideal_share = 0.0;  // sector / window angle: a correct cutter's share of what falls in the window
+  double ideal_share =
+      0.0;  // sector / window angle: a correct cutter's share of what falls in the window
   EngineSummary bullet, liggghts;
   /// Welch's two-sample t-test of the engines' per-class extractions (nullopt: not enough
   /// draws with an extraction); the draws are paired (same particles), Welch ignores that,
