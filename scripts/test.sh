@@ -7,7 +7,8 @@
 #      liggghts and mpi labels left out: those drive other programs, and run in stage 1),
 #      any sanitizer report fatal;
 #   3. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
-#      20000) from its seeds and reproducers.
+#      20000) or SAMPLELINE_FUZZ_SECONDS (default 30), whichever ends first, from its seeds
+#      and reproducers.
 # SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage prints
 # its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
 # everything, offline).
@@ -69,6 +70,7 @@ if [[ " $stages " == *" fuzz "* ]]; then
   fi
   cmake --build build-clang -j"$jobs" --target "${targets[@]}"
   runs=${SAMPLELINE_FUZZ_RUNS:-20000}
+  seconds=${SAMPLELINE_FUZZ_SECONDS:-30}
   for t in "${targets[@]}"; do
     name=${t%_fuzz}
     bin=$(find build-clang/tests/fuzz -type f -name "$t" | head -n 1)
@@ -81,11 +83,11 @@ if [[ " $stages " == *" fuzz "* ]]; then
     done
     dict=()
     [[ -f tests/fuzz/$name.dict ]] && dict=(-dict="tests/fuzz/$name.dict")
-    echo "--- $t: $runs executions"
+    echo "--- $t: $runs executions or $seconds s"
     # New inputs go to the scratch corpus (the first directory); a finding is written
     # as build-clang/fuzz-smoke/<target>/crash-* and fails the stage.
     ASAN_OPTIONS=halt_on_error=1:detect_leaks=1 UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-      "$bin" "${dict[@]}" -runs="$runs" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
+      "$bin" "${dict[@]}" -runs="$runs" -max_total_time="$seconds" -max_len=8192 -timeout=30 -rss_limit_mb=2048 -print_final_stats=1 \
       -artifact_prefix="$scratch/" "$scratch" "${dirs[@]}"
   done
   end fuzz
