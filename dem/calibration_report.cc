@@ -20,9 +20,6 @@ std::string Fmt(double v, int digits = 4) {
   return buf;
 }
 
-constexpr std::array<Response, kResponseCount> kAll = {
-    Response::kReposeAngle, Response::kDrawDownAngle, Response::kRestitution};
-
 bool Measured(const CalibrationRecord& r, Response resp) {
   for (const auto& a : r.design.analyses) {
     if (a.response == resp) return true;
