@@ -28,6 +28,7 @@
 
 #include "plant_models/extraction.h"
 #include "scenarios/scenario.h"
+#include "tests/address_sanitizer.h"
 #include "twin/report.h"
 #include "twin/results.h"
 #include "twin/twin.h"
@@ -203,6 +204,11 @@ int Main(int argc, char** argv) {
               static_cast<double>(bytes) / 1e6);
   std::printf("  resident: %.1f MB after %d cycles, %.1f MB after a week, %.1f MB at the end\n",
               rss_day, settled, rss_week, rss_end);
+  if (sampleline::build_info::kAddressSanitizer && (max_growth_kb >= 0.0 || flat)) {
+    std::printf("  memory bounds not checked: an ASan build's RSS is mostly its quarantine\n");
+    max_growth_kb = -1.0;
+    flat = false;
+  }
   if (max_growth_kb >= 0.0) {
     const double per_cycle_kb = (rss_end - rss_day) * 1e3 / (cycles - settled);
     check(per_cycle_kb <= max_growth_kb, "memory growth past cycle " + std::to_string(settled) +

@@ -17,6 +17,8 @@
 #include <optional>
 #include <string>
 
+#include "tests/address_sanitizer.h"
+
 namespace sampleline::messaging::dashboard::testing {
 
 /// A connected socket from `source` (e.g. "127.0.0.7") to 127.0.0.1:port; -1 on failure.
@@ -100,20 +102,7 @@ inline ProbeResult Probe(int port, const std::string& path, const std::string& s
   return result;
 }
 
-/// True in a build with AddressSanitizer (scripts/test.sh's sanitize stage), where the
-/// resident set holds ASan's quarantine of freed blocks (256 MB by default) and its shadow
-/// memory: a process's RSS then says nothing about what the program itself keeps.
-#if defined(__SANITIZE_ADDRESS__)
-inline constexpr bool kAddressSanitizer = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-inline constexpr bool kAddressSanitizer = true;
-#else
-inline constexpr bool kAddressSanitizer = false;
-#endif
-#else
-inline constexpr bool kAddressSanitizer = false;
-#endif
+using sampleline::build_info::kAddressSanitizer;  // tests/address_sanitizer.h
 
 /// Resident set size of this process, bytes (/proc/self/status VmRSS).
 inline std::size_t ResidentBytes() {
