@@ -20,8 +20,37 @@ EntryKinematics EntryFor(double drop_height_m, double injection_height_m, double
   return e;
 }
 
-EntryPlan PlanEntries(const EntryPlanInput& in, kernel::RandomEngine& redraw_rng) {
+EntryState StreamEntry(const CutterModel& cutter, const StreamParticle& particle,
+                       double z_entry_m) {
+  // The Bullet stage's entry (bullet_pass_model.cc): StateAbove gives the trajectory's
+  // state z_entry above the knife plane in path coordinates; the world velocity across is
+  // the stream point's motion over 1 ms, the vertical one exact.
+  const InjectionState s = StateAbove(particle, z_entry_m);
+  EntryState e;
+  e.t_s = particle.cross_time_s - s.lead_s;
+  e.lead_s = s.lead_s;
+  const btVector3 x = cutter.StreamPoint(s.s_m, s.q_m, s.z_m);
+  constexpr double kProbeS = 1e-3;
+  const btVector3 ahead =
+      cutter.StreamPoint(s.s_m + s.v_s_m_per_s * kProbeS, s.q_m + s.v_q_m_per_s * kProbeS, s.z_m);
+  e.x = ToPoint(x);
+  const Point3 d = ToPoint(ahead - x);
+  e.v = {d[0] / kProbeS, d[1] / kProbeS, s.v_z_m_per_s};
+  return e;
+}
+
+EntryState Ballistic(const EntryState& e, double dt_s) {
   const double g = kGravityMPerS2;
+  EntryState out = e;
+  out.t_s = e.t_s + dt_s;
+  out.lead_s = e.lead_s - dt_s;
+  out.x = {e.x[0] + e.v[0] * dt_s, e.x[1] + e.v[1] * dt_s,
+           e.x[2] + e.v[2] * dt_s - 0.5 * g * dt_s * dt_s};
+  out.v = {e.v[0], e.v[1], e.v[2] - g * dt_s};
+  return out;
+}
+
+EntryPlan PlanEntries(const EntryPlanInput& in, kernel::RandomEngine& redraw_rng) {
   const EntryKinematics& k = in.entry;
   EntryPlan plan;
   plan.per_slice.resize(static_cast<std::size_t>(in.slices));
@@ -41,54 +70,48 @@ EntryPlan PlanEntries(const EntryPlanInput& in, kernel::RandomEngine& redraw_rng
                                       ToPoint(x), ToPoint(v)});
   }
 
-  // Stream particles in entry order; the ones still in free fall above the knife plane are
-  // where their fall puts them, so a new entry point is checked against those (and against
-  // the held particles, whose heap may reach the entry plane).
-  struct Falling {
-    double t_entry;
-    Point3 x;
-    double r;
-  };
-  std::vector<Falling> falling;
+  // Stream particles in entry order; the ones still in flight above the knife plane are
+  // where their trajectories put them, so a new entry point is checked against those (and
+  // against the held particles, whose heap may reach the entry plane).
+  std::vector<EntryState> falling;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double depth = in.stream->slice_depth_m;
   for (const StreamParticle& sp : in.stream->particles) {
-    const double t_entry = sp.cross_time_s - k.entry_to_knife_s;
-    const double r = radius(sp.class_index);
+    EntryState e = StreamEntry(*in.cutter, sp, k.z_entry_m);
+    e.r_m = radius(sp.class_index);
     auto overlaps = [&](const Point3& x) {
-      for (const Falling& f : falling) {
-        const double dt = t_entry - f.t_entry;
-        if (dt > k.entry_to_knife_s) continue;  // at or below the knife plane by now
-        const double z = f.x[2] - (k.v_entry_m_per_s * dt + 0.5 * g * dt * dt);
-        if (std::hypot(x[0] - f.x[0], x[1] - f.x[1], x[2] - z) < f.r + r) return true;
+      for (const EntryState& f : falling) {
+        const double dt = e.t_s - f.t_s;
+        if (dt > f.lead_s) continue;  // at or below the knife plane by now
+        const Point3 at = Ballistic(f, dt).x;
+        if (std::hypot(x[0] - at[0], x[1] - at[1], x[2] - at[2]) < f.r_m + e.r_m) return true;
       }
       for (std::size_t i = 0; i < held_world.size(); ++i) {
         const Point3& h = held_world[i];
         const double rh = radius((*in.held)[i].class_index);
-        if (std::hypot(x[0] - h[0], x[1] - h[1], x[2] - h[2]) < rh + r) return true;
+        if (std::hypot(x[0] - h[0], x[1] - h[1], x[2] - h[2]) < rh + e.r_m) return true;
       }
       return false;
     };
-    Point3 x = ToPoint(in.cutter->StreamPoint(sp.s_m, sp.q_m, k.z_entry_m));
-    for (int attempt = 0; attempt < 8 && overlaps(x); ++attempt) {
+    for (int attempt = 0; attempt < 8 && overlaps(e.x); ++attempt) {
+      // As the Bullet stage: a new point in the footprint at the same height, the same
+      // velocity.
       ++plan.redraws;
       const double s = in.description->start_m + unit(redraw_rng) * in.description->width_m;
-      x = ToPoint(in.cutter->StreamPoint(s, (unit(redraw_rng) - 0.5) * depth, k.z_entry_m));
+      e.x = ToPoint(in.cutter->StreamPoint(s, (unit(redraw_rng) - 0.5) * depth, e.x[2]));
     }
-    falling.push_back({t_entry, x, r});
-    // Keep only the last few hundred falling ones: older ones are far below.
+    falling.push_back(e);
+    // Keep only the last few hundred in flight: older ones are far below.
     if (falling.size() > 512) falling.erase(falling.begin(), falling.begin() + 256);
 
-    const double rel = (t_entry - in.t0_s) / in.slice_s;
+    const double rel = (e.t_s - in.t0_s) / in.slice_s;
     const int slice = std::clamp(static_cast<int>(std::floor(rel)), 0, in.slices - 1);
-    const double back = t_entry - (in.t0_s + slice * in.slice_s);  // >= 0 up to rounding
-    Point3 at = x;
-    at[2] = x[2] + k.v_entry_m_per_s * back - 0.5 * g * back * back;
-    const Point3 v{0.0, 0.0, -(k.v_entry_m_per_s - g * back)};
+    // Created at the slice's start where its trajectory puts it then (>= 0 up to rounding).
+    const EntryState at = Ballistic(e, (in.t0_s + slice * in.slice_s) - e.t_s);
     plan.class_of_pid.push_back(sp.class_index);
     plan.per_slice[static_cast<std::size_t>(slice)].push_back(
-        {static_cast<std::int64_t>(plan.class_of_pid.size()), ClassType(sp.class_index), 2.0 * r,
-         at, v});
+        {static_cast<std::int64_t>(plan.class_of_pid.size()), ClassType(sp.class_index),
+         2.0 * e.r_m, at.x, at.v});
   }
   return plan;
 }

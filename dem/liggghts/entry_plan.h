@@ -1,17 +1,17 @@
 #pragma once
 
 // Where and when the stream's particles enter the LIGGGHTS domain: the same entry as the
-// Bullet stage (bullet_pass_model.h, step 2): the stream generator's particles (same seed,
-// same random stream) enter injection_height above the knife edges in free fall from the
-// drop height, an entry point that overlaps a particle already there drawn again from the
-// stream's redraw stream. What differs is only how they are handed to the engine: LIGGGHTS
-// takes particles between `run` commands, so each is created at the start of the slice in
-// which it enters, where its free fall puts it then (position and velocity exact).
-// Not yet the same: with the head-pulley stream (dem.stream_model) the Bullet stage enters
-// each particle on its own ballistic trajectory (stream_generator.h, StateAbove), with the
-// horizontal speed it left the pulley with; here it enters in vertical free fall through
-// the point where that trajectory crosses the knife plane (same crossing point and time,
-// without the ~0.1 m/s horizontal component beside ~2.4 m/s down).
+// Bullet stage (bullet_pass_model.cc, step 2): the stream generator's particles (same seed,
+// same random stream) enter injection_height above the knife edges on their own
+// trajectories (stream_generator.h, StateAbove: with the head-pulley stream, the horizontal
+// speed they left the pulley with; with the uniform footprint, vertical free fall from the
+// drop height), an entry point that overlaps a particle already there drawn again from the
+// stream's redraw stream at the same height with the same velocity. What differs is only
+// how they are handed to the engine: LIGGGHTS takes particles between `run` commands, so
+// each is created at the start of the slice in which it enters, where its ballistic
+// trajectory puts it then (position and velocity exact: it reaches the entry plane at its
+// own time in the Bullet stage's state; LIGGGHTS' velocity Verlet integrates free flight
+// under gravity exactly).
 
 #include <cstdint>
 #include <vector>
@@ -32,6 +32,21 @@ struct EntryKinematics {
 };
 
 EntryKinematics EntryFor(double drop_height_m, double injection_height_m, double r_max_m);
+
+/// A stream particle's entry: time, world position and velocity, its radius, and the time
+/// from there to its crossing of the knife plane.
+struct EntryState {
+  double t_s = 0.0;
+  double lead_s = 0.0;
+  double r_m = 0.0;
+  Point3 x{};
+  Point3 v{};
+};
+
+/// The state in which the Bullet stage injects `particle` (z_entry above the knife plane).
+EntryState StreamEntry(const CutterModel& cutter, const StreamParticle& particle, double z_entry_m);
+/// Free flight under gravity from `e` for dt (either sign).
+EntryState Ballistic(const EntryState& e, double dt_s);
 
 /// A particle at rest on the lips from an earlier pass, in the cutter frame.
 struct HeldParticle {

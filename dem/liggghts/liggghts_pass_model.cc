@@ -37,14 +37,21 @@ void Check(const plant::CutterPassRequest& r) {
   if (r.motion.empty()) fail("no cutter motion samples");
 }
 
-// The domain: every lip corner over the pass and every entry point, with room around
+// The cutter's walls, as the Bullet stage builds them: the two lips and the sample chute.
+std::array<const std::vector<btVector3>*, 3> Walls(const CutterModel& cutter) {
+  return {&cutter.lips()[0], &cutter.lips()[1], &cutter.chute()};
+}
+
+// The domain: every wall corner over the pass and every entry point, with room around
 // (a particle that leaves it is reject, as one far from the cutter is in the Bullet stage).
 std::array<double, 6> Domain(const CutterModel& cutter, const std::vector<double>& positions,
                              const EntryPlan& plan, double z_top, double slice_s) {
   // Below the lips: room for a particle to be written at least once after it passed the lip
   // bottom (30 mm, and two slices' fall at 4 m/s) before it leaves the domain.
+  // The chute's exit is as low as, or below, the lip bottom.
   const double below = 0.03 + 2.0 * 4.0 * slice_s;
-  std::array<double, 6> b{1e30, -1e30, 1e30, -1e30, -cutter.blade_height_m() - below, z_top};
+  const double bottom = std::min(-cutter.blade_height_m(), cutter.chute_exit_z_m()) - below;
+  std::array<double, 6> b{1e30, -1e30, 1e30, -1e30, bottom, z_top};
   auto grow = [&](const Point3& p) {
     b[0] = std::min(b[0], p[0]);
     b[1] = std::max(b[1], p[0]);
@@ -54,12 +61,12 @@ std::array<double, 6> Domain(const CutterModel& cutter, const std::vector<double
   };
   const std::size_t stride = std::max<std::size_t>(1, positions.size() / 64);
   for (std::size_t k = 0; k < positions.size(); k += stride) {
-    for (const auto& lip : cutter.lips()) {
-      for (const auto& p : lip) grow(ToPoint(cutter.Pose(positions[k]) * p));
+    for (const auto& wall : Walls(cutter)) {
+      for (const auto& p : *wall) grow(ToPoint(cutter.Pose(positions[k]) * p));
     }
   }
-  for (const auto& lip : cutter.lips()) {
-    for (const auto& p : lip) grow(ToPoint(cutter.Pose(positions.back()) * p));
+  for (const auto& wall : Walls(cutter)) {
+    for (const auto& p : *wall) grow(ToPoint(cutter.Pose(positions.back()) * p));
   }
   for (const auto& slice : plan.per_slice) {
     for (const auto& p : slice) grow(p.x);
@@ -184,8 +191,10 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     const double h = request.geometry.blade_height_m;
     // From the first entry (or the window start) until the last particle has had time to
     // fall through the lips; then settling, at most settle_max_s.
-    const double t0 = std::min(gen.particles.front().cross_time_s - entry.entry_to_knife_s,
-                               request.window_start_s);
+    double t0 = request.window_start_s;
+    for (const StreamParticle& sp : gen.particles) {
+      t0 = std::min(t0, sp.cross_time_s - StateAbove(sp, entry.z_entry_m).lead_s);
+    }
     const double v = entry.v_knife_m_per_s;
     const double t_clear = (std::sqrt(v * v + 2.0 * g * (h + 2.0 * r_max)) - v) / g;
     const double t_min_end =
@@ -208,7 +217,9 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     script.rest_slices =
         std::max(1, static_cast<int>(std::ceil(dem.rest_steps * dem.time_step_s / slice_s)));
     script.rest_speed_m_per_s = dem.rest_speed_m_per_s;
-    script.lip_bottom_z_m = -h;
+    // Particles in the chute may come to rest there: the rest check reaches its exit.
+    const double z_exit = cutter.chute_exit_z_m() - r_max;
+    script.rest_floor_z_m = std::min(-h, z_exit);
 
     std::vector<double> positions;
     for (int k = 0; k <= slices; ++k) positions.push_back(path.Position(t0 + k * slice_s));
@@ -233,12 +244,13 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const btTransform pose0 = cutter.Pose(positions.front());
-    for (std::size_t lip = 0; lip < cutter.lips().size(); ++lip) {
+    const auto walls = Walls(cutter);
+    for (std::size_t w = 0; w < walls.size(); ++w) {
       std::vector<Point3> corners;
-      for (const auto& p : cutter.lips()[lip]) corners.push_back(ToPoint(pose0 * p));
-      const std::string file = "lip" + std::to_string(lip) + ".stl";
-      WriteAsciiStl(ConvexHullSurface(corners), "lip" + std::to_string(lip), dir / file);
-      script.mesh_files.push_back(file);
+      for (const auto& p : *walls[w]) corners.push_back(ToPoint(pose0 * p));
+      const std::string name = w < 2 ? "lip" + std::to_string(w) : "chute";
+      WriteAsciiStl(ConvexHullSurface(corners), name, dir / (name + ".stl"));
+      script.mesh_files.push_back(name + ".stl");
     }
     {
       std::ofstream out(dir / "pass.in");
@@ -264,6 +276,7 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     oi.t0_s = t0;
     oi.slice_s = slice_s;
     oi.lip_bottom_z_m = -h;
+    oi.chute_exit_z_m = z_exit;
     oi.rest_speed_m_per_s = dem.rest_speed_m_per_s;
     oi.rest_slices = script.rest_slices;
     PassOutcome po;

@@ -6,15 +6,17 @@
 //   2. the stream over the window becomes the same particles (stream_generator.h, the same
 //      seed and random streams), entering as in the Bullet stage (entry_plan.h);
 //   3. particles resting on the lips after earlier passes are put back on the lips;
-//   4. LIGGGHTS runs the pass as its own process (pass_script.h: the lips are STL meshes of
-//      CutterModel's corner points moving with the plant's motion samples; the study's
-//      Hertz-Mindlin model, contact_mapping.h);
+//   4. LIGGGHTS runs the pass as its own process (pass_script.h: the lips and the sample
+//      chute are STL meshes of CutterModel's corner points moving with the plant's motion
+//      samples; the study's Hertz-Mindlin model, contact_mapping.h);
 //   5. its dump is read back (bounds-checked) and every particle classified with the Bullet
 //      stage's classifier: the first time its centre is seen below the lip bottom, traced
 //      back along its free fall to the lip bottom, CutterModel::InThroat at the cutter's
-//      pose then says sample, anything else reject; a particle that left the domain is
-//      reject; one above the lip bottom at the end is resting if it has been slower than the
-//      rest speed relative to the cutter for the rest duration, else in flight.
+//      pose then says whether it entered the chute (else reject); in the chute it is sample
+//      once it is below the chute's exit or out of the throat's footprint; a particle that
+//      left the domain is reject; one still on the lips or in the chute at the end is
+//      resting if it has been slower than the rest speed relative to the cutter for the
+//      rest duration, else in flight.
 // Invariant, per class, checked every pass (always on): fed + held before = sample + reject
 // + held after, in particles and in mass (held: resting + in flight + the stream's
 // remainder).

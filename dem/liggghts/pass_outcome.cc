@@ -16,6 +16,7 @@ struct Track {
   Fate fate = Fate::kUnseen;
   std::int64_t last_frame = -1;
   int slow_frames = 0;
+  bool in_chute = false;  // passed the lip bottom inside the throat
   Point3 x{};
 };
 
@@ -78,23 +79,39 @@ PassOutcome ClassifyPass(const OutcomeInput& in) {
       tr.fate = Fate::kInDomain;
       tr.x = {a.x[0], a.x[1], a.x[2]};
       const double h = -in.lip_bottom_z_m;
-      if (a.x[2] < -h) {
-        // In free fall since it passed the lip bottom (nothing is below the lips): back
-        // along the parabola to z = -h, where the Bullet stage classifies it.
-        const double down = -a.v[2];
-        const double disc = down * down + 2.0 * g * (a.x[2] + h);
-        double back = disc >= 0.0 ? (down - std::sqrt(disc)) / g : 0.0;
-        back = std::clamp(back, 0.0, in.slice_s);
-        const double tc = t - back;
-        const btVector3 at(static_cast<btScalar>(a.x[0] - a.v[0] * back),
-                           static_cast<btScalar>(a.x[1] - a.v[1] * back),
-                           static_cast<btScalar>(-h));
-        const btTransform pose = in.cutter->Pose(position_at(tc));
-        tr.fate = in.cutter->InThroat(pose.invXform(at)) ? Fate::kSample : Fate::kReject;
-        continue;
-      }
       const btVector3 xb(static_cast<btScalar>(a.x[0]), static_cast<btScalar>(a.x[1]),
                          static_cast<btScalar>(a.x[2]));
+      if (a.x[2] < -h) {
+        // Below the lips, as the Bullet stage: in the throat's footprint it is in the chute,
+        // and sample once it has left the resolved chute (below its exit, or out of the
+        // footprint); below the lips anywhere else it is reject.
+        const btTransform pose = in.cutter->Pose(position_at(t));
+        const bool in_throat = in.cutter->InThroat(pose.invXform(xb));
+        if (!tr.in_chute) {
+          // First seen below the lip bottom: back along its free fall to z = -h (nothing
+          // but the chute is below the lips, which it meets only in the throat), where the
+          // Bullet stage decides whether it entered the throat.
+          const double down = -a.v[2];
+          const double disc = down * down + 2.0 * g * (a.x[2] + h);
+          double back = disc >= 0.0 ? (down - std::sqrt(disc)) / g : 0.0;
+          back = std::clamp(back, 0.0, in.slice_s);
+          const double tc = t - back;
+          const btVector3 at(static_cast<btScalar>(a.x[0] - a.v[0] * back),
+                             static_cast<btScalar>(a.x[1] - a.v[1] * back),
+                             static_cast<btScalar>(-h));
+          const btTransform pose_c = in.cutter->Pose(position_at(tc));
+          tr.in_chute = in.cutter->InThroat(pose_c.invXform(at));
+          if (!tr.in_chute) {
+            tr.fate = Fate::kReject;
+            continue;
+          }
+        }
+        if (!in_throat || a.x[2] < in.chute_exit_z_m) {
+          tr.fate = Fate::kSample;
+          continue;
+        }
+        // Still on or above the chute floor: tracked (it may come to rest there).
+      }
       const btVector3 vc = in.cutter->VelocityAt(xb, position_at(t), rate);
       const double rel =
           std::hypot(a.v[0] - static_cast<double>(vc.x()), a.v[1] - static_cast<double>(vc.y()),

@@ -23,6 +23,9 @@ struct OutcomeInput {
   double t0_s = 0.0;
   double slice_s = 0.0;
   double lip_bottom_z_m = 0.0;
+  /// A particle in the throat's footprint above this height is still in the sample chute
+  /// (CutterModel::chute_exit_z_m less the largest radius, as the Bullet stage).
+  double chute_exit_z_m = 0.0;
   double rest_speed_m_per_s = 0.0;
   int rest_slices = 1;
 };

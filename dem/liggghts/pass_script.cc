@@ -48,7 +48,7 @@ std::string PassScriptText(const PassScript& s) {
   o += "fix gravity all gravity 9.81 vector 0 0 -1\n";
   std::string meshes;
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {
-    const std::string id = "lip" + std::to_string(i);
+    const std::string id = "wall" + std::to_string(i);
     o += "fix " + id + " all mesh/surface file " + s.mesh_files[i] + " type " +
          std::to_string(wall_type) + "\n";
     meshes += " " + id;
@@ -58,7 +58,7 @@ std::string PassScriptText(const PassScript& s) {
   const double rate0 = s.slices.empty() ? 0.0 : s.slices.front().cutter_rate;
   o += "variable w equal " + Num(rate0) + "\nvariable zero equal 0\n";
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {
-    const std::string id = "lip" + std::to_string(i);
+    const std::string id = "wall" + std::to_string(i);
     if (s.rotary) {
       o += "fix move" + std::to_string(i) + " all move/mesh mesh " + id +
            " rotate/variable origin 0 0 0 axis 0 0 1 omega v_w\n";
@@ -68,9 +68,9 @@ std::string PassScriptText(const PassScript& s) {
     }
   }
   o += "fix integrate all nve/sphere\n";
-  // Speed relative to the cutter of the particles above the lip bottom.
+  // Speed relative to the cutter of the particles still in or on it.
   const std::string rel = s.rotary ? "(vx+v_w*y)^2+(vy-v_w*x)^2+vz^2" : "(vx-v_w)^2+vy^2+vz^2";
-  o += "variable fast atom \"(z > " + Num(s.lip_bottom_z_m) + ")*((" + rel + ") > " +
+  o += "variable fast atom \"(z > " + Num(s.rest_floor_z_m) + ")*((" + rel + ") > " +
        Num(s.rest_speed_m_per_s * s.rest_speed_m_per_s) + ")\"\n";
   o += "compute nfast all reduce sum v_fast\nvariable nfast equal c_nfast\n";
   // Thermo on the last step of every run keeps c_nfast current for the checks below.

@@ -48,7 +48,9 @@ struct PassScript {
   int first_settle = 0;
   int rest_slices = 1;
   double rest_speed_m_per_s = 0.0;
-  double lip_bottom_z_m = 0.0;  // particles below it are falling to the chute or the reject
+  /// Particles below it have left the cutter (to the sample or the reject): the rest check
+  /// looks above it (the lip bottom, or the chute's exit when lower).
+  double rest_floor_z_m = 0.0;
   std::string dump_file = "pass.dump";
 };
 

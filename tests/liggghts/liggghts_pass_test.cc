@@ -24,7 +24,9 @@ LiggghtsConfig TestConfig(const std::string& name) {
   LiggghtsConfig c;
   c.work_dir = FreshDir(name).string();
   c.keep_files = true;
-  c.max_wall_s = 120.0;
+  // A safety stop, not a timing check: a pass takes seconds on a free core, minutes on a
+  // machine loaded many times over.
+  c.max_wall_s = 900.0;
   return c;
 }
 
