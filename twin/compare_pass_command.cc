@@ -60,17 +60,62 @@ std::vector<double> ClassValues(const EngineSummary& s, std::size_t c) {
 
 }  // namespace
 
+plant::CutterPassRequest PrimaryRequest(const plant::LineConfig& line, std::uint64_t seed) {
+  const plant::PrimaryCutterConfig& p = line.primary;
+  const plant::VezinConfig& z = line.vezin;
+  plant::CutterPassRequest r;
+  r.seed = seed;
+  r.material = line.material;
+  r.geometry.kind = plant::CutterKind::kPrimaryLinear;
+  r.geometry.aperture_m = p.aperture_m;
+  r.geometry.edge_angle_rad = z.edge_angle_rad;
+  r.geometry.inclination_rad = z.inclination_rad;
+  r.geometry.blade_height_m = z.blade_height_m;
+  r.geometry.lip_width_m = z.lip_width_m;
+  const double w = line.feed.stream_width_m;
+  r.stream = {
+      .start_m = 0.0, .width_m = w, .depth_m = w, .drop_height_m = z.drop_height_m, .segments = {}};
+  const double v = p.speed_m_per_s, t_in = 1.0;
+  r.window_start_s = t_in - z.lip_width_m / v;
+  r.window_end_s = t_in + (p.aperture_m + w + z.lip_width_m) / v;
+  const double period = z.pass_motion_sample_period_s;
+  const int samples =
+      static_cast<int>(std::ceil((r.window_end_s - r.window_start_s + 0.4) / period)) + 1;
+  for (int i = 0; i < samples; ++i) {
+    const double t = r.window_start_s - 0.2 + i * period;
+    r.motion.push_back({t, v * (t - t_in), v});
+  }
+  plant::StreamSegment steady{0.0, r.window_end_s + 1.0, {}};
+  for (const auto& c : line.material.classes)
+    steady.flow_kg_per_s.push_back(line.feed.total_rate_kg_per_s * c.mass_fraction);
+  r.stream.segments = {steady};
+  return r;
+}
+
+double IdealShare(const plant::LineConfig& line, const PassVariant& v) {
+  if (v.primary) {
+    // The aperture over the stream for A / V of the window's (lip + A + W + lip) / V.
+    const double a = line.primary.aperture_m;
+    return a / (a + line.feed.stream_width_m + 2.0 * line.vezin.lip_width_m);
+  }
+  // A correct cutter keeps the stream for the time its sector is over it: the sector's
+  // angle over the angle the leading edge turns through in the window.
+  const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(VariantVezin(line, v));
+  return g.sector_rad() / (g.leave_angle_rad() - g.enter_angle_rad());
+}
+
 std::vector<PassVariant> ComparePassVariants(const plant::LineConfig& line, bool reference_only) {
   const plant::VezinConfig& v = line.vezin;
   const double d = line.material.top_size_m;
   std::vector<PassVariant> out = {
-      {"reference", v.aperture_m, v.edge_angle_rad, v.cutter_speed_m_per_s}};
+      {"reference", false, v.aperture_m, v.edge_angle_rad, v.cutter_speed_m_per_s}};
   if (reference_only) return out;
   // The study's levels (physics.md, "parameter sweeps") around the reference, one at a time.
-  out.push_back({"A = 1 D", 1.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
-  out.push_back({"A = 2 D", 2.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
-  out.push_back({"edge 20 deg", v.aperture_m, plant::DegToRad(20.0), v.cutter_speed_m_per_s});
-  out.push_back({"105 cm/s", v.aperture_m, v.edge_angle_rad, 1.05});
+  out.push_back({"A = 1 D", false, 1.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
+  out.push_back({"A = 2 D", false, 2.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
+  out.push_back(
+      {"edge 20 deg", false, v.aperture_m, plant::DegToRad(20.0), v.cutter_speed_m_per_s});
+  out.push_back({"105 cm/s", false, v.aperture_m, v.edge_angle_rad, 1.05});
   return out;
 }
 
@@ -136,7 +181,10 @@ std::optional<double> WelchPValue(const std::vector<double>& a, const std::vecto
 ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
                                  const ComparePassOptions& options,
                                  const std::function<void(const std::string&)>& note) {
-  if (options.draws < 2) throw std::invalid_argument("compare-pass: --draws must be at least 2");
+  // Intervals and the test need two draws; the study-scale pass may be run once.
+  if (options.draws < (options.primary ? 1 : 2)) {
+    throw std::invalid_argument("compare-pass: --draws must be at least 2 (1 with --primary)");
+  }
   const plant::LineConfig& line = scenario.line;
   ComparePassResult result;
   result.scenario = scenario.line.name;
@@ -149,19 +197,25 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
   dem::liggghts::LiggghtsConfig liggghts_config;
   liggghts_config.dem = bullet_config;
   liggghts_config.ranks = options.liggghts_ranks;
+  liggghts_config.slice_s = options.liggghts_slice_s;
   liggghts_config.work_dir = (std::filesystem::path(options.out_dir) / "liggghts").string();
 
-  for (const PassVariant& v : ComparePassVariants(line, options.reference_only)) {
+  std::vector<PassVariant> variants;
+  if (options.primary) {
+    const plant::PrimaryCutterConfig& p = line.primary;
+    variants.push_back({"primary", true, p.aperture_m, line.vezin.edge_angle_rad, p.speed_m_per_s});
+  } else {
+    variants = ComparePassVariants(line, options.reference_only);
+  }
+  for (const PassVariant& v : variants) {
     VariantComparison cmp;
     cmp.variant = v;
-    // A correct cutter keeps the stream for the time its sector is over it: the sector's
-    // angle over the angle the leading edge turns through in the window.
-    const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(VariantVezin(line, v));
-    cmp.ideal_share = g.sector_rad() / (g.leave_angle_rad() - g.enter_angle_rad());
+    cmp.ideal_share = IdealShare(line, v);
     std::vector<EngineDraw> bullet, liggghts;
     for (int i = 0; i < options.draws; ++i) {
-      const auto request = VariantRequest(line, v, options.flow_kg_per_s,
-                                          kernel::RandomStreams::ReplicateSeed(options.seed, i));
+      const std::uint64_t seed = kernel::RandomStreams::ReplicateSeed(options.seed, i);
+      const auto request = v.primary ? PrimaryRequest(line, seed)
+                                     : VariantRequest(line, v, options.flow_kg_per_s, seed);
       const std::string what =
           v.label + ", draw " + std::to_string(i + 1) + "/" + std::to_string(options.draws);
       if (note) note(what + ": Bullet");

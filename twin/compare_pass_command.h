@@ -9,7 +9,8 @@
 // reference pass of the scenario, and around it the study's levels A = D, 2D (4D is the
 // reference's 60 mm), edge angle 20 deg (70 is the reference's), speed 105 cm/s (45 is the
 // reference's). Draw i has seed ReplicateSeed(seed, i); both engines get the same request,
-// so the same particles (stream_generator.h). Every pass starts on a clean cutter.
+// so the same particles (stream_generator.h). Every pass starts on a clean cutter. With
+// --primary, the set is the one primary cutter pass (PrimaryRequest) instead.
 
 #include <cstdint>
 #include <functional>
@@ -36,10 +37,17 @@ struct ComparePassOptions {
   bool reference_only = false;
   /// LIGGGHTS ranks (1: one core each, as the wall-time ratio wants).
   int liggghts_ranks = 1;
+  /// LIGGGHTS' slice (s, LiggghtsConfig::slice_s): how often particles enter and the state
+  /// is written; longer slices mean fewer `run` commands, which several ranks pay for.
+  double liggghts_slice_s = 1e-3;
+  /// Instead of the vezin set: the primary cutter's pass across the whole feed stream (the
+  /// study-scale pass; see PrimaryRequest), simulated slice dem.primary_slice_depth_m.
+  bool primary = false;
 };
 
 struct PassVariant {
   std::string label;
+  bool primary = false;  // the primary (linear) cutter, else the vezin
   double aperture_m = 0.0;
   double edge_angle_rad = 0.0;
   double speed_m_per_s = 0.0;
@@ -97,6 +105,18 @@ plant::VezinConfig VariantVezin(const plant::LineConfig& line, const PassVariant
 /// lip's leaving it.
 plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const PassVariant& v,
                                         double flow_kg_per_s, std::uint64_t seed);
+
+/// The primary cutter's pass (linear, the plant's aperture and speed, constant speed) across
+/// the feed's falling stream: the plant's total feed rate over feed.stream_width_m along the
+/// path and as deep across it (assumed: the plant gives only the width), falling from the
+/// vezin's drop height. The plant gives the primary cutter no blade geometry: its lips are
+/// the vezin's (edge angle, blade height, lip width, chute inclination). Timed as the vezin's
+/// pass: the window opens when the leading lip's outer edge meets the stream (leading knife
+/// edge at the stream at t = 1 s) and closes when the trailing lip's leaves it.
+plant::CutterPassRequest PrimaryRequest(const plant::LineConfig& line, std::uint64_t seed);
+
+/// A correct cutter's share of what falls in the variant's window.
+double IdealShare(const plant::LineConfig& line, const PassVariant& v);
 
 /// Two-sided p-value of Welch's t-test (nullopt with fewer than 2 values on a side).
 std::optional<double> WelchPValue(const std::vector<double>& a, const std::vector<double>& b);
