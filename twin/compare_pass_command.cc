@@ -1,5 +1,7 @@
 #include "twin/compare_pass_command.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
@@ -25,15 +27,26 @@ double Median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
+// CPU seconds (user + system) of this process or of its waited-for children so far.
+double CpuSeconds(int who) {
+  rusage u{};
+  getrusage(who, &u);
+  auto sec = [](const timeval& t) {
+    return static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_usec);
+  };
+  return sec(u.ru_utime) + sec(u.ru_stime);
+}
+
 EngineSummary Summarise(std::vector<EngineDraw> draws, std::size_t classes) {
   EngineSummary s;
   std::vector<plant::Extraction> extractions;
-  std::vector<double> share, top, wall, rate, speed;
+  std::vector<double> share, top, wall, cpu, rate, speed;
   for (const EngineDraw& d : draws) {
     extractions.push_back(plant::ComputeExtraction(d.sample_kg, d.fed_kg));
     share.push_back(plant::Sum(d.sample_kg) / plant::Sum(d.fed_kg));
     top.push_back(plant::Sum(d.resting_kg));
     wall.push_back(d.wall_s);
+    cpu.push_back(d.cpu_s);
     rate.push_back(d.particle_steps / d.wall_s);
     speed.push_back(d.simulated_s / d.wall_s);
   }
@@ -42,6 +55,7 @@ EngineSummary Summarise(std::vector<EngineDraw> draws, std::size_t classes) {
   s.sample_share = plant::ComputeReplicateStats(share, 0.95, 0.0);
   s.blade_top_kg = plant::ComputeReplicateStats(top, 0.95, 0.0);
   s.wall_s = plant::ComputeReplicateStats(wall, 0.95, 0.0);
+  s.cpu_s = plant::ComputeReplicateStats(cpu, 0.95, 0.0);
   s.particle_steps_per_s = plant::ComputeReplicateStats(rate, 0.95, 0.0);
   s.simulated_s_per_wall_s = plant::ComputeReplicateStats(speed, 0.95, 0.0);
   s.draws = std::move(draws);
@@ -220,29 +234,35 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
           v.label + ", draw " + std::to_string(i + 1) + "/" + std::to_string(options.draws);
       if (note) note(what + ": Bullet");
       {
+        const double cpu0 = CpuSeconds(RUSAGE_SELF);
         dem::BulletPassModel model(bullet_config);  // a clean cutter, Bullet's globals per pass
         const plant::CutterPassResult r = model.Pass(request);
         const dem::PassDiagnostics& dg = model.last_diagnostics();
         bullet.push_back({r.fed_kg, r.sample_kg, r.resting_kg, dg.particles_generated,
-                          r.wall_seconds, static_cast<double>(dg.particle_steps), dg.simulated_s,
+                          r.wall_seconds, CpuSeconds(RUSAGE_SELF) - cpu0,
+                          static_cast<double>(dg.particle_steps), dg.simulated_s,
                           bullet_config.time_step_s});
       }
       if (note) note(what + ": LIGGGHTS");
       {
+        // The LIGGGHTS processes (and mpirun) are children, waited for within the pass.
+        const double cpu0 = CpuSeconds(RUSAGE_CHILDREN);
         dem::liggghts::LiggghtsPassModel model(liggghts_config);
         const plant::CutterPassResult r = model.Pass(request);
         const auto& cost = model.last_cost();
         liggghts.push_back({r.fed_kg, r.sample_kg, r.resting_kg, cost.particles, r.wall_seconds,
+                            CpuSeconds(RUSAGE_CHILDREN) - cpu0,
                             static_cast<double>(cost.particle_steps), cost.simulated_s,
                             cost.time_step_s});
       }
     }
-    std::vector<double> ratio;
-    for (int i = 0; i < options.draws; ++i) {
-      ratio.push_back(bullet[static_cast<std::size_t>(i)].wall_s /
-                      liggghts[static_cast<std::size_t>(i)].wall_s);
+    std::vector<double> ratio, cpu_ratio;
+    for (std::size_t i = 0; i < bullet.size(); ++i) {
+      ratio.push_back(bullet[i].wall_s / liggghts[i].wall_s);
+      cpu_ratio.push_back(bullet[i].cpu_s / liggghts[i].cpu_s);
     }
     cmp.wall_ratio = Median(ratio);
+    cmp.cpu_ratio = Median(cpu_ratio);
     cmp.bullet = Summarise(std::move(bullet), n);
     cmp.liggghts = Summarise(std::move(liggghts), n);
     for (std::size_t c = 0; c < n; ++c) {

@@ -58,6 +58,9 @@ struct EngineDraw {
   plant::PerClass fed_kg, sample_kg, resting_kg;
   std::int64_t particles = 0;
   double wall_s = 0.0;  // the whole pass as the plant waits for it
+  /// CPU seconds of the pass (Bullet: this process; LIGGGHTS: its processes, all ranks):
+  /// the engine's cost on a machine shared with other work, where wall time is its share.
+  double cpu_s = 0.0;
   double particle_steps = 0.0;
   double simulated_s = 0.0;
   double time_step_s = 0.0;
@@ -69,6 +72,7 @@ struct EngineSummary {
   plant::ReplicateStats sample_share;                            // sample / fed, total mass
   plant::ReplicateStats blade_top_kg;                            // held on the lips after the pass
   plant::ReplicateStats wall_s;
+  plant::ReplicateStats cpu_s;
   plant::ReplicateStats particle_steps_per_s;
   plant::ReplicateStats simulated_s_per_wall_s;
 };
@@ -84,6 +88,8 @@ struct VariantComparison {
   std::vector<std::optional<double>> p_value;
   /// Bullet wall time over LIGGGHTS wall time, median over draws (one core each).
   double wall_ratio = 0.0;
+  /// Bullet CPU time over LIGGGHTS CPU time, median over draws.
+  double cpu_ratio = 0.0;
 };
 
 struct ComparePassResult {

@@ -48,6 +48,7 @@ json Engine(const EngineSummary& e) {
                      {"blade_top_kg", d.resting_kg},
                      {"particles", d.particles},
                      {"wall_s", d.wall_s},
+                     {"cpu_s", d.cpu_s},
                      {"particle_steps", d.particle_steps},
                      {"simulated_s", d.simulated_s},
                      {"time_step_s", d.time_step_s}});
@@ -56,6 +57,7 @@ json Engine(const EngineSummary& e) {
           {"sample_share", Stats(e.sample_share)},
           {"blade_top_kg", Stats(e.blade_top_kg)},
           {"wall_s", Stats(e.wall_s)},
+          {"cpu_s", Stats(e.cpu_s)},
           {"particle_steps_per_s", Stats(e.particle_steps_per_s)},
           {"simulated_s_per_wall_s", Stats(e.simulated_s_per_wall_s)},
           {"draws", draws}};
@@ -76,7 +78,8 @@ void WriteComparePassJson(const ComparePassResult& r, const std::filesystem::pat
                         {"bullet", Engine(v.bullet)},
                         {"liggghts", Engine(v.liggghts)},
                         {"welch_p", p},
-                        {"wall_ratio_bullet_over_liggghts", v.wall_ratio}});
+                        {"wall_ratio_bullet_over_liggghts", v.wall_ratio},
+                        {"cpu_ratio_bullet_over_liggghts", v.cpu_ratio}});
   }
   WriteFileAtomically(file, json({{"scenario", r.scenario},
                                   {"class_sizes_mm", r.class_sizes_mm},
@@ -91,13 +94,16 @@ std::string ComparePassMarkdown(const ComparePassResult& r) {
   std::ostringstream o;
   o << "Per-class extraction (%, mean ± 95 % half-width over " << r.draws
     << " draws; same particles in both engines), sample share of the mass fed in the window "
-       "(ideal A / (A + W)), mass on the blade tops after the pass, and cost (one core each). "
+       "(ideal A / (A + W)), mass on the blade tops after the pass, and cost (one core each: wall "
+       "and CPU seconds "
+       "per pass, rates per wall second). "
        "p: Welch's t-test of the two engines' extractions.\n\n";
   o << "| pass | engine |";
   for (double d : r.class_sizes_mm) o << " " << ClassLabel(d) << " |";
-  o << " sample share | blade top (g) | wall (s) | particle-steps/s | sim s / wall s |\n|---|---|";
+  o << " sample share | blade top (g) | wall (s) | CPU (s) | particle-steps/s | sim s / wall s "
+       "|\n|---|---|";
   for (std::size_t i = 0; i < r.class_sizes_mm.size(); ++i) o << "---|";
-  o << "---|---|---|---|---|\n";
+  o << "---|---|---|---|---|---|\n";
   for (const VariantComparison& v : r.variants) {
     const std::string pass = v.variant.label + " (A " + Fixed(v.variant.aperture_m * 1e3, 0) +
                              " mm, " + Fixed(v.variant.edge_angle_rad * 180.0 / M_PI, 0) +
@@ -109,13 +115,14 @@ std::string ComparePassMarkdown(const ComparePassResult& r) {
       o << " " << Interval(e->sample_share, 3) << " |"
         << " " << Fixed(e->blade_top_kg.mean * 1e3, 2) << " |"
         << " " << Fixed(e->wall_s.mean, 2) << " |"
+        << " " << Fixed(e->cpu_s.mean, 2) << " |"
         << " " << Sci(e->particle_steps_per_s.mean) << " |"
         << " " << Sci(e->simulated_s_per_wall_s.mean) << " |\n";
     }
-    o << "| | p (ideal share " << Fixed(v.ideal_share, 3) << ", wall ratio Bullet/LIGGGHTS "
-      << Fixed(v.wall_ratio, 2) << ") |";
+    o << "| | p (ideal share " << Fixed(v.ideal_share, 3) << ", Bullet/LIGGGHTS wall "
+      << Fixed(v.wall_ratio, 3) << ", CPU " << Fixed(v.cpu_ratio, 3) << ") |";
     for (const auto& p : v.p_value) o << " " << (p ? Fixed(*p, 2) : std::string("-")) << " |";
-    o << " | | | | |\n";
+    o << " | | | | | |\n";
   }
   return o.str();
 }
