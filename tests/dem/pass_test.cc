@@ -12,6 +12,8 @@
 
 #include "dem/bullet_pass_model.h"
 #include "dem/stream_generator.h"
+#include "plant_models/vezin.h"
+#include "tests/dem/homogeneity.h"
 #include "tests/dem/pass_fixtures.h"
 
 namespace sampleline::dem {
@@ -181,8 +183,14 @@ TEST(BulletPassModelTest, TheChuteInclinationChangesWhatTheChuteReturns) {
   std::vector<int> in_chute, on_edges;
   for (double alpha : {70.0, 5.0}) {
     BulletPassModel model;
-    spec.inclination_deg = alpha;
-    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    // The geometry as the line builds it (plant_models/vezin.cc) from the field
+    // `vezin.inclination_deg` sets (schema_keys_test.cc): the key reaches the chute.
+    plant::VezinConfig vezin;
+    vezin.inclination_rad = plant::DegToRad(alpha);
+    plant::CutterPassRequest request = MakePass(spec);
+    request.geometry = plant::VezinCutterGeometry(vezin);
+    ASSERT_NEAR(request.geometry.centre_radius_m, MakePass(spec).geometry.centre_radius_m, 1e-12);
+    const plant::CutterPassResult r = model.Pass(request);
     sample_at.push_back(Sum(r.sample_kg));
     int chute = 0, edges = 0;
     for (const RestingParticle& p : model.resting(plant::CutterKind::kVezinRotary)) {
@@ -251,49 +259,98 @@ TEST(BulletPassModelTest, NoParticleTunnelsThroughABladeAtTopSpeed) {
   EXPECT_LT(d.max_wall_penetration_fraction, 1.0);
 }
 
-TEST(BulletPassModelTest, WideApertureSteepEdgesExtractEveryClassAlike) {
-  // Aperture 90 mm = 6 D, gamma = 80 deg, constant speed across a well-mixed steady stream:
-  // every particle has the same chance p of the sample whatever its size, so the extraction
-  // E_j = (m_js / m_s) / (m_jl / m_l) of every class is 100 %. Test of homogeneity on the
-  // 2 x 5 table of counts (sample / reject per class): Pearson chi-square with 4 degrees of
-  // freedom, rejected above 18.47 (alpha = 0.001). Equal-count feed, ~600 particles per
-  // class: a class extracted at 80 % instead of 100 % gives a noncentrality of about 42
-  // and is detected with power about 0.93 (noncentral chi-square, Monte Carlo 1e6 draws).
+// Sampled and rejected spheres per class over `passes` passes of `spec` (seeds from
+// `first_seed`), and the extraction E_j = (m_js / m_s) / (m_jl / m_l) per class; prints both.
+struct ClassCounts {
+  std::vector<double> sampled, rejected, extraction;
+};
+
+ClassCounts CountOverPasses(PassSpec spec, int passes, std::uint64_t first_seed) {
   DemConfig config;
   config.threads = 2;
   BulletPassModel model(config);
+  const std::size_t n = spec.material.classes.size();
+  ClassCounts out{std::vector<double>(n, 0.0), std::vector<double>(n, 0.0), {}};
+  std::vector<double> ms(n, 0.0), ml(n, 0.0);
+  for (int i = 0; i < passes; ++i) {
+    spec.seed = first_seed + static_cast<std::uint64_t>(i);
+    const plant::CutterPassResult r = model.Pass(MakePass(spec));
+    for (std::size_t c = 0; c < n; ++c) {
+      out.sampled[c] += static_cast<double>(r.sample_count[c]);
+      out.rejected[c] += static_cast<double>(r.reject_count[c]);
+      ms[c] += r.sample_kg[c];
+      ml[c] += r.fed_kg[c];
+    }
+  }
+  for (std::size_t c = 0; c < n; ++c) {
+    out.extraction.push_back((ms[c] / Sum(ms)) / (ml[c] / Sum(ml)));
+    std::printf("class %zu: %g sampled of %g, extraction %.1f %%\n", c, out.sampled[c],
+                out.sampled[c] + out.rejected[c], 100 * out.extraction.back());
+  }
+  return out;
+}
+
+// Row totals and the overall sampled fraction of a 2 x K table.
+std::vector<double> Rows(const ClassCounts& t) {
+  std::vector<double> rows;
+  for (std::size_t c = 0; c < t.sampled.size(); ++c) rows.push_back(t.sampled[c] + t.rejected[c]);
+  return rows;
+}
+
+double SampledFraction(const ClassCounts& t) {
+  const std::vector<double> rows = Rows(t);
+  return Sum(t.sampled) / std::accumulate(rows.begin(), rows.end(), 0.0);
+}
+
+TEST(BulletPassModelTest, WideApertureSteepEdgesExtractEveryClassAlike) {
+  // Aperture 90 mm = 6 D, gamma = 80 deg, constant speed across a well-mixed steady stream:
+  // every particle has the same chance p of the sample whatever its size, so the extraction
+  // of every class is 100 %. Test of homogeneity on the 2 x 5 table of counts (sample /
+  // reject per class, homogeneity.h): Pearson chi-square with 4 degrees of freedom at
+  // alpha = 0.001 (critical 18.47). Equal-count feed, 12 passes, ~800 particles per class;
+  // the power against one class sampled at 0.8 p is computed from the observed counts and
+  // must be >= 0.8 (measured: 0.99, at p = 0.62; chi-square 2.1).
   PassSpec spec;
   spec.aperture_m = 0.09;
   spec.edge_angle_deg = 80.0;
   spec.material = testing::EqualCountMaterial();
   spec.flow_kg_per_s = 1.8;
-  const std::size_t n = spec.material.classes.size();
-  std::vector<double> ns(n, 0.0), nr(n, 0.0), ms(n, 0.0), ml(n, 0.0);
-  for (int i = 0; i < 12; ++i) {
-    spec.seed = 300 + static_cast<std::uint64_t>(i);
-    const plant::CutterPassResult r = model.Pass(MakePass(spec));
-    for (std::size_t c = 0; c < n; ++c) {
-      ns[c] += static_cast<double>(r.sample_count[c]);
-      nr[c] += static_cast<double>(r.reject_count[c]);
-      ms[c] += r.sample_kg[c];
-      ml[c] += r.fed_kg[c];
-    }
-  }
-  const double total_s = std::accumulate(ns.begin(), ns.end(), 0.0);
-  const double total = total_s + std::accumulate(nr.begin(), nr.end(), 0.0);
-  double chi2 = 0.0;
-  for (std::size_t c = 0; c < n; ++c) {
-    const double row = ns[c] + nr[c];
-    ASSERT_GT(row, 400.0) << "class " << c;
-    const double es = row * total_s / total;
-    const double er = row - es;
-    chi2 += (ns[c] - es) * (ns[c] - es) / es + (nr[c] - er) * (nr[c] - er) / er;
-    const double extraction = (ms[c] / Sum(ms)) / (ml[c] / Sum(ml));
-    std::printf("class %zu: %g sampled of %g, extraction %.1f %%\n", c, ns[c], row,
-                100 * extraction);
-  }
-  std::printf("chi-square %.2f (4 dof, reject above 18.47)\n", chi2);
-  EXPECT_LT(chi2, 18.47);
+  const ClassCounts t = CountOverPasses(spec, 12, 300);
+  for (double row : Rows(t)) ASSERT_GT(row, 400.0);
+  const double power = testing::HomogeneityPower(Rows(t), SampledFraction(t), 0.8, 0.001);
+  const double chi2 = testing::PearsonChiSquare(t.sampled, t.rejected);
+  std::printf("chi-square %.2f (4 dof, reject above 18.47), power %.3f, p %.3f\n", chi2, power,
+              SampledFraction(t));
+  EXPECT_GE(power, 0.8);
+  EXPECT_LT(chi2, testing::ChiSquareCritical(0.001, 4));
+}
+
+TEST(BulletPassModelTest, ApertureThreeTimesTheTopSizeExtractsEveryClassAlike) {
+  // The theory-of-sampling rule A >= 3 D at its bound: the vezin as built (radial edges,
+  // the narrowest opening A = 45 mm = 3 x 15 mm at the stream's inner edge, the plant's
+  // gamma = 70 deg and alpha = 70 deg, 45 cm/s) across a steady well-mixed stream of the
+  // plant's footprint: every class should have the same chance of the sample. Test of
+  // homogeneity of the 2 x 5 table (sample / reject counts per class): Pearson chi-square,
+  // 4 degrees of freedom, alpha = 0.01 (critical 13.28, homogeneity.h).
+  // Power: against one class sampled at 0.8 p (a 20 % relative extraction deficit) with
+  // n per class and p the sampled fraction, the noncentrality is 0.032 n p^2 / (p_bar
+  // (1 - p_bar)), p_bar = 0.96 p. At p = 0.48 (the sector's 54.8 mm arc at the stream centre
+  // against the ~114 mm the cutter travels in the window) the power is 0.83 at n = 600
+  // (checked by a 4000-draw binomial simulation of the table: 0.829). Measured p is 0.456,
+  // which needs n = 620 for 0.8: equal-count feed at 1.8 kg/s, 16 passes, about 700 spheres
+  // per class (power 0.86). The power is computed again from the observed counts and p, and
+  // must be >= 0.8. Measured with 14 passes: extractions 98.0-104.5 %, chi-square 1.23.
+  PassSpec spec;
+  spec.aperture_m = 0.045;
+  spec.material = testing::EqualCountMaterial();
+  spec.flow_kg_per_s = 1.8;
+  const ClassCounts t = CountOverPasses(spec, 16, 700);
+  const double power = testing::HomogeneityPower(Rows(t), SampledFraction(t), 0.8, 0.01);
+  const double chi2 = testing::PearsonChiSquare(t.sampled, t.rejected);
+  std::printf("chi-square %.2f (4 dof, reject above 13.28), power %.3f, p %.3f\n", chi2, power,
+              SampledFraction(t));
+  EXPECT_GE(power, 0.8);
+  EXPECT_LT(chi2, testing::ChiSquareCritical(0.01, 4));
 }
 
 TEST(BulletPassModelTest, EmptyStreamLeavesTheLipsAlone) {
