@@ -43,10 +43,10 @@ BulletPassModel::BulletPassModel(DemConfig config)
   if (!(config_.time_step_s > 0.0) || config_.time_step_s > 1e-2) {
     throw std::invalid_argument("DemConfig: time step must be in (0, 0.01] s");
   }
-  if (!(config_.lip_width_m > 0.0) || !(config_.injection_height_m > 0.0) ||
-      config_.rest_steps < 1 || !(config_.settle_max_s >= 0.0) || config_.vtk_every_steps < 1) {
+  if (!(config_.injection_height_m > 0.0) || config_.rest_steps < 1 ||
+      !(config_.settle_max_s >= 0.0) || config_.vtk_every_steps < 1) {
     throw std::invalid_argument(
-        "DemConfig: lip width, injection height > 0; rest steps, vtk period >= 1; settle >= 0");
+        "DemConfig: injection height > 0; rest steps, vtk period >= 1; settle >= 0");
   }
 }
 
@@ -146,8 +146,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
 
   if (!gen.particles.empty()) {
     const ContactTable table(*law_, diameters, material.particle_density_kg_per_m3);
-    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + config_.lip_margin_m,
-                             config_.lip_width_m);
+    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + config_.lip_margin_m);
     const MotionPath path(request.motion);
     ParticleWorld world(config_, table, *scheduler_, globals_);
 

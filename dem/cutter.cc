@@ -45,15 +45,13 @@ double MotionPath::Speed(double t) const {
   return a.speed_m_per_s + f * (b.speed_m_per_s - a.speed_m_per_s);
 }
 
-CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m,
-                         double default_lip_width_m)
+CutterModel::CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m)
     : geometry_(geometry), half_length_m_(slot_half_length_m) {
   const double a = geometry.aperture_m;
   const double h = geometry.blade_height_m;
   const double gamma = geometry.edge_angle_rad;
   const double alpha = geometry.inclination_rad;
-  const double lip_width_m =
-      geometry.lip_width_m > 0.0 ? geometry.lip_width_m : default_lip_width_m;
+  const double lip_width_m = geometry.lip_width_m;
   if (!(a > 0.0) || !(h > 0.0) || !(lip_width_m > 0.0) || !(slot_half_length_m > 0.0)) {
     throw std::invalid_argument(
         "cutter geometry: aperture, blade height, lip width and slot length must be > 0 (got "

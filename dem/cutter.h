@@ -55,11 +55,12 @@ class MotionPath {
 class CutterModel {
  public:
   /// `slot_half_length_m`: half the lips' length along the slot (simulated half depth +
-  /// margin); `default_lip_width_m`: width of the bevelled top where the geometry gives none
-  /// (geometry.lip_width_m = 0). Rotary: the sector is geometry.sector_angle_rad().
-  /// @throws std::invalid_argument on a geometry that cannot be built.
-  CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m,
-              double default_lip_width_m);
+  /// margin). The width of the bevelled tops is the geometry's (geometry.lip_width_m, the
+  /// one source: `vezin.lip_width_mm` for the vezin). Rotary: the sector is
+  /// geometry.sector_angle_rad().
+  /// @throws std::invalid_argument on a geometry that cannot be built (a lip width <= 0
+  /// included).
+  CutterModel(const plant::CutterGeometry& geometry, double slot_half_length_m);
 
   plant::CutterKind kind() const { return geometry_.kind; }
   double blade_height_m() const { return geometry_.blade_height_m; }

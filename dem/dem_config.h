@@ -96,10 +96,9 @@ struct DemConfig {
   /// D simulates one sphere for every D / d of the stream (stream_generator.h).
   double vezin_slice_depth_m = 0.0;
   double primary_slice_depth_m = 0.02;
-  /// Geometry the plant does not describe (assumed): width of each lip's bevelled top,
-  /// how far the lips reach beyond the stream along the slot, height above the knife edges
-  /// where particles enter the domain.
-  double lip_width_m = 0.008;
+  /// Geometry the plant does not describe (assumed): how far the lips reach beyond the
+  /// stream along the slot, height above the knife edges where particles enter the domain.
+  /// (The lips' width is the cutter's, plant::CutterGeometry::lip_width_m.)
   double lip_margin_m = 0.02;
   double injection_height_m = 0.035;
   /// After the window: keep stepping until every particle is classified or at rest on the

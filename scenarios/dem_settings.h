@@ -37,7 +37,6 @@ struct DemSettings {
   int solver_iterations = 10;
   double vezin_slice_depth_m = 0.0;  // 0: the whole stream depth
   double primary_slice_depth_m = 0.02;
-  double lip_width_m = 0.008;
   double lip_margin_m = 0.02;
   double injection_height_m = 0.035;
   double settle_max_s = 0.25;

@@ -368,6 +368,8 @@ const std::vector<RetiredKey>& RetiredKeys() {
        "is not modelled: no station or pass model reads the draw-down angle", ""},
       {"dem.edge_rebound_fraction", "belongs to the geometric model",
        "geometric.edge_rebound_fraction"},
+      {"dem.lip_width_m", "is the cutter's: the lip width is part of the vezin's geometry",
+       "vezin.lip_width_mm"},
   };
   return keys;
 }

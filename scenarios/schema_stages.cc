@@ -37,9 +37,6 @@ void AddStageParams(std::vector<Param>& s) {
     p.zero_allowed = true;
     s.push_back(std::move(p));
   }
-  s.push_back(Number("dem.lip_width_m", "m", 1.0, 0.0005, 0.1,
-                     "Width of each cutter lip's bevelled top (assumed)",
-                     [](S& c) -> double& { return c.dem.lip_width_m; }));
   s.push_back(Number("dem.lip_margin_m", "m", 1.0, 0, 0.2,
                      "How far the lips reach beyond the stream along the slot (assumed)",
                      [](S& c) -> double& { return c.dem.lip_margin_m; }));

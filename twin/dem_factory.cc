@@ -19,7 +19,6 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
   c.solver_iterations = s.solver_iterations;
   c.vezin_slice_depth_m = s.vezin_slice_depth_m;
   c.primary_slice_depth_m = s.primary_slice_depth_m;
-  c.lip_width_m = s.lip_width_m;
   c.lip_margin_m = s.lip_margin_m;
   c.injection_height_m = s.injection_height_m;
   c.settle_max_s = s.settle_max_s;

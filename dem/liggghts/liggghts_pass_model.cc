@@ -91,10 +91,9 @@ LiggghtsPassModel::LiggghtsPassModel(LiggghtsConfig config) : config_(std::move(
                                 "' is not a file (an Open MPI hostfile: one host per line)");
   }
   const DemConfig& d = config_.dem;
-  if (!(d.lip_width_m > 0.0) || !(d.injection_height_m > 0.0) || d.rest_steps < 1 ||
-      !(d.settle_max_s >= 0.0) || !(d.time_step_s > 0.0)) {
-    throw std::invalid_argument(
-        "liggghts: lip width, injection height, rest steps, Bullet step > 0");
+  if (!(d.injection_height_m > 0.0) || d.rest_steps < 1 || !(d.settle_max_s >= 0.0) ||
+      !(d.time_step_s > 0.0)) {
+    throw std::invalid_argument("liggghts: injection height, rest steps, Bullet step > 0");
   }
   if (config_.work_dir.empty()) {
     std::string tmpl =
@@ -175,8 +174,7 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     std::vector<double> diameters;
     for (const auto& c : material.classes) diameters.push_back(c.diameter_m);
     const double r_max = 0.5 * *std::max_element(diameters.begin(), diameters.end());
-    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + dem.lip_margin_m,
-                             dem.lip_width_m);
+    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + dem.lip_margin_m);
     const MotionPath path(request.motion);
     const EntryKinematics entry =
         EntryFor(request.stream.drop_height_m, dem.injection_height_m, r_max);

@@ -25,6 +25,7 @@ plant::CutterGeometry Vezin(double aperture_m) {
   // 40 mm deep stream's inner edge; its centre is 20 mm further out.
   g.inner_radius_m = 0.06 / (2.0 * std::sin(std::numbers::pi / 10.0));
   g.centre_radius_m = g.inner_radius_m + 0.020;
+  g.lip_width_m = 0.008;  // assumed, as VezinConfig::lip_width_m
   return g;
 }
 
@@ -41,7 +42,7 @@ TEST(CutterModelTest, RadialEdgesOpenOutwardFromTheNarrowestOpening) {
   // The plant's vezin stream is 40 mm deep: it meets the cutter between r_in = r_e =
   // 97.08 mm and r_out = 137.08 mm. A = 60 mm at r_in: beta = 2 asin(A / (2 r_e)) = 36 deg
   // exactly (r_e is derived so, config.h: the plant's 10 % split).
-  const CutterModel c(Vezin(0.060), 0.040, 0.008);
+  const CutterModel c(Vezin(0.060), 0.040);
   const double r_in = Vezin(0.060).inner_radius_m;
   EXPECT_NEAR(c.sector_rad(), 0.1 * 2.0 * std::numbers::pi, 1e-15);
   EXPECT_NEAR(c.OpeningAt(-0.020), 0.060, 1e-15);
@@ -61,7 +62,7 @@ TEST(CutterModelTest, RadialEdgesOpenOutwardFromTheNarrowestOpening) {
 TEST(CutterModelTest, ParallelEdgesHaveTheApertureEverywhere) {
   plant::CutterGeometry g = Vezin(0.050);
   g.kind = plant::CutterKind::kPrimaryLinear;
-  const CutterModel c(g, 0.17, 0.008);
+  const CutterModel c(g, 0.17);
   EXPECT_EQ(c.OpeningAt(-0.15), 0.050);
   EXPECT_EQ(c.OpeningAt(0.15), 0.050);
   EXPECT_TRUE(c.InThroat(btVector3(-0.025f, 0.1f, -0.06f)));
@@ -70,7 +71,7 @@ TEST(CutterModelTest, ParallelEdgesHaveTheApertureEverywhere) {
 
 TEST(CutterModelTest, RejectsAnApertureWiderThanTheInnerEdgeAllows) {
   // r_in = 97.08 mm: no sector has a chord-opening of 194.2 mm or more there.
-  EXPECT_THROW(CutterModel(Vezin(0.195), 0.040, 0.008), std::invalid_argument);
+  EXPECT_THROW(CutterModel(Vezin(0.195), 0.040), std::invalid_argument);
 }
 
 TEST(CutterModelTest, TheChuteFloorDescendsAtTheInclination) {
@@ -82,7 +83,7 @@ TEST(CutterModelTest, TheChuteFloorDescendsAtTheInclination) {
   g.kind = plant::CutterKind::kPrimaryLinear;
   for (double deg : {5.0, 10.0, 70.0}) {
     g.inclination_rad = plant::DegToRad(deg);
-    const CutterModel c(g, 0.17, 0.008);
+    const CutterModel c(g, 0.17);
     const double drop = std::min(0.05, 0.34 * std::tan(g.inclination_rad));
     EXPECT_NEAR(c.chute_exit_z_m(), -0.05 - drop, 1e-12) << deg;
     // Its top corners: (x, y, z) at the slot's inner end at -H, at its far end -H - drop.
@@ -94,7 +95,24 @@ TEST(CutterModelTest, TheChuteFloorDescendsAtTheInclination) {
     EXPECT_NEAR(drop / run, std::tan(g.inclination_rad), 1e-5) << deg;
   }
   g.inclination_rad = 0.0;
-  EXPECT_THROW(CutterModel(g, 0.17, 0.008), std::invalid_argument);
+  EXPECT_THROW(CutterModel(g, 0.17), std::invalid_argument);
+}
+
+TEST(CutterModelTest, TheLipWidthIsTheGeometrysOnly) {
+  // The one source of the lips' width is the request's geometry (the stage has no default
+  // of its own since dem.lip_width_m was retired): without one the cutter cannot be built.
+  plant::CutterGeometry g = Vezin(0.060);
+  g.lip_width_m = 0.0;
+  EXPECT_THROW(CutterModel(g, 0.040), std::invalid_argument);
+  // The bevelled top of each lip reaches w from its knife edge: at gamma = 70 deg over
+  // w = 12 mm it falls w tan 70 deg = 33.0 mm (less than H = 50 mm), the section's corner
+  // at (w, -w tan gamma).
+  g.lip_width_m = 0.012;
+  const CutterModel c(g, 0.040);
+  const auto& lead = c.lips()[0];  // corners: (r, u, z), u the distance from the knife edge
+  ASSERT_EQ(lead.size(), 8u);
+  EXPECT_NEAR(static_cast<double>(lead[4].y()), 0.012, 1e-7);
+  EXPECT_NEAR(static_cast<double>(lead[4].z()), -0.012 * std::tan(plant::DegToRad(70.0)), 1e-7);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -145,56 +146,68 @@ void FeedRate(benchmark::State& state) {
 }
 BENCHMARK(FeedRate)->DenseRange(60, 120, 15)->Unit(benchmark::kMillisecond)->Iterations(4);
 
-// Edge-angle sweep (issue 12): what the blade tops hold after each of 3 reference passes and
-// the extraction per class over them, against the edge angle, for both contact laws.
-// Printed as the table in docs/dem.md.
+// Edge-angle sweep (issue 12): what the blade tops hold after each of N reference passes
+// (8: one vezin cycle), and the extraction per class over them, against the edge angle, for
+// one contact law (argument 0: impulse, 1: Hertz-Mindlin); the same N streams (seeds 500 ..)
+// at every angle. Printed as the table in docs/dem.md, with the contact knobs it ran with.
 void EdgeAngleSweep(benchmark::State& state) {
+  const bool soft = state.range(0) == 1;
+  const int passes = static_cast<int>(state.range(1));
   for (auto _ : state) {
+    const ContactKnobs k = DemConfig{}.knobs;
     std::printf(
-        "| law | edge angle | held after pass 1 / 2 / 3 (g) | extraction 2.5 / 6.3 / 10 / 13.3 / "
-        "15 mm (%%) |\n");
-    for (const bool soft : {false, true}) {
-      for (const double gamma : {1.0, 10.0, 20.0, 45.0, 70.0}) {
-        testing::PassSpec spec;
-        spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
-        spec.edge_angle_deg = gamma;
-        BulletPassModel model(soft ? SoftConfig(spec.material) : DemConfig{});
-        const std::size_t n = spec.material.classes.size();
-        std::vector<double> sample(n, 0.0), fed(n, 0.0);
-        std::string held;
-        for (int i = 0; i < 3; ++i) {
-          spec.seed = 500 + static_cast<std::uint64_t>(i);
-          spec.increment = i;
-          const plant::CutterPassResult r = model.Pass(testing::MakePass(spec));
-          double resting = 0.0;
-          for (std::size_t c = 0; c < n; ++c) {
-            sample[c] += r.sample_kg[c];
-            fed[c] += r.fed_kg[c];
-            resting += r.resting_kg[c];
-          }
-          char buf[32];
-          std::snprintf(buf, sizeof buf, "%s%.2f", i == 0 ? "" : " / ", resting * 1e3);
-          held += buf;
-        }
-        double s_total = 0.0, f_total = 0.0;
+        "knobs: rolling_scale %.3g, restitution_scale %.3g, friction_scale %.3g, "
+        "soft_restitution_scale %.3g\n",
+        k.rolling_scale, k.restitution_scale, k.friction_scale, k.soft_restitution_scale);
+    std::printf(
+        "| law | edge angle | held after pass 1 .. %d (g) | sample per pass (g) | extraction 2.5 / "
+        "6.3 / 10 / 13.3 / 15 mm (%%) | CPU (s) |\n",
+        passes);
+    for (const double gamma : {1.0, 10.0, 20.0, 45.0, 70.0}) {
+      testing::PassSpec spec;
+      spec.flow_kg_per_s = VezinFeedKgPerS(73.0);
+      spec.edge_angle_deg = gamma;
+      BulletPassModel model(soft ? SoftConfig(spec.material) : DemConfig{});
+      const std::size_t n = spec.material.classes.size();
+      std::vector<double> sample(n, 0.0), fed(n, 0.0);
+      std::string held;
+      const std::clock_t cpu0 = std::clock();
+      for (int i = 0; i < passes; ++i) {
+        spec.seed = 500 + static_cast<std::uint64_t>(i);
+        spec.increment = i;
+        const plant::CutterPassResult r = model.Pass(testing::MakePass(spec));
+        double resting = 0.0;
         for (std::size_t c = 0; c < n; ++c) {
-          s_total += sample[c];
-          f_total += fed[c];
+          sample[c] += r.sample_kg[c];
+          fed[c] += r.fed_kg[c];
+          resting += r.resting_kg[c];
         }
-        std::string extraction;
-        for (std::size_t c = 0; c < n; ++c) {
-          char buf[32];
-          std::snprintf(buf, sizeof buf, "%s%.0f", c == 0 ? "" : " / ",
-                        100.0 * (sample[c] / s_total) / (fed[c] / f_total));
-          extraction += buf;
-        }
-        std::printf("| %s | %.0f deg | %s | %s |\n", soft ? "Hertz-Mindlin" : "impulse", gamma,
-                    held.c_str(), extraction.c_str());
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.2f", i == 0 ? "" : " / ", resting * 1e3);
+        held += buf;
       }
+      const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
+      double s_total = 0.0, f_total = 0.0;
+      for (std::size_t c = 0; c < n; ++c) {
+        s_total += sample[c];
+        f_total += fed[c];
+      }
+      std::string extraction;
+      for (std::size_t c = 0; c < n; ++c) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%s%.0f", c == 0 ? "" : " / ",
+                      100.0 * (sample[c] / s_total) / (fed[c] / f_total));
+        extraction += buf;
+      }
+      std::printf("| %s | %.0f deg | %s | %.1f | %s | %.1f |\n", soft ? "Hertz-Mindlin" : "impulse",
+                  gamma, held.c_str(), s_total * 1e3 / passes, extraction.c_str(), cpu_s);
+      std::fflush(stdout);
     }
   }
 }
-BENCHMARK(EdgeAngleSweep)->Unit(benchmark::kSecond)->Iterations(1);
+
+// The soft law costs ~10 x per pass: 3 passes (seeds 500-502) per angle instead of 8.
+BENCHMARK(EdgeAngleSweep)->Args({0, 8})->Args({1, 3})->Unit(benchmark::kSecond)->Iterations(1);
 
 // One lab run of the designed experiment (calibration_design.h): a poured heap and a
 // draw-down test of N particles of the plant's distribution, the cost unit of

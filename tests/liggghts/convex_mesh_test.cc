@@ -70,7 +70,8 @@ TEST(ConvexMeshTest, LipMeshesEncloseTheCutterModelsPrisms) {
     g.blade_height_m = 0.05;
     g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (plant.md: alpha 70 deg)
     const double half_length = 0.04, w = 0.008;
-    const CutterModel cutter(g, half_length, w);
+    g.lip_width_m = w;
+    const CutterModel cutter(g, half_length);
     const double drop = w * std::tan(g.edge_angle_rad);
     const double section = w * g.blade_height_m - 0.5 * w * drop;
     for (const auto& lip : cutter.lips()) {
@@ -108,7 +109,8 @@ TEST(ConvexMeshTest, RotatedRotorLipsKeepTheirFaces) {
   g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (plant.md: alpha 70 deg)
   g.centre_radius_m = 0.3;  // a stream 40 mm deep (the cutter's 0.04 below) centred at 0.3 m
   g.inner_radius_m = 0.28;  // its inner edge, where the opening is the aperture
-  const CutterModel cutter(g, 0.04, 0.008);
+  g.lip_width_m = 0.008;
+  const CutterModel cutter(g, 0.04);
   for (std::size_t lip = 0; lip < 2; ++lip) {
     std::vector<Point3> local;
     for (const auto& p : cutter.lips()[lip]) local.push_back(ToPoint(p));

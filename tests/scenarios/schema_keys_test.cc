@@ -104,7 +104,6 @@ Fields Consumed(const Scenario& s) {
   f["dem.solver_iterations"] = d.solver_iterations;  // particle_world.cc
   f["dem.vezin_slice"] = d.vezin_slice_depth_m;      // bullet_pass_model.cc
   f["dem.primary_slice"] = d.primary_slice_depth_m;  // bullet_pass_model.cc
-  f["dem.lip_width"] = d.lip_width_m;                // cutter.cc
   f["dem.lip_margin"] = d.lip_margin_m;              // bullet_pass_model.cc
   f["dem.injection_height"] = d.injection_height_m;  // bullet_pass_model.cc
   f["dem.settle_max"] = d.settle_max_s;              // bullet_pass_model.cc
@@ -232,6 +231,16 @@ TEST(SchemaKeys, KeysNoModelReadsAreRejectedWithALocation) {
               "t.yaml:2:7: dem.edge_rebound_fraction: belongs to the geometric model (allowed: "
               "write geometric.edge_rebound_fraction instead)");
   }
+  // The lip width has one source, the cutter's geometry (issue 12): the particle stage's
+  // old key names it.
+  try {
+    LoadScenarioText("name: t\ndem: {lip_width_m: 0.008}\n", "t.yaml");
+    ADD_FAILURE();
+  } catch (const ScenarioError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "t.yaml:2:7: dem.lip_width_m: is the cutter's: the lip width is part of the "
+              "vezin's geometry (allowed: write vezin.lip_width_mm instead)");
+  }
 }
 
 TEST(SchemaKeys, ListsReachTheLine) {
@@ -258,7 +267,6 @@ TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
   EXPECT_EQ(from_scenario.solver_iterations, defaults.solver_iterations);
   EXPECT_EQ(from_scenario.vezin_slice_depth_m, defaults.vezin_slice_depth_m);
   EXPECT_EQ(from_scenario.primary_slice_depth_m, defaults.primary_slice_depth_m);
-  EXPECT_EQ(from_scenario.lip_width_m, defaults.lip_width_m);
   EXPECT_EQ(from_scenario.lip_margin_m, defaults.lip_margin_m);
   EXPECT_EQ(from_scenario.injection_height_m, defaults.injection_height_m);
   EXPECT_EQ(from_scenario.settle_max_s, defaults.settle_max_s);
