@@ -302,6 +302,21 @@ double SampledFraction(const ClassCounts& t) {
   return Sum(t.sampled) / std::accumulate(rows.begin(), rows.end(), 0.0);
 }
 
+// The homogeneity test of the 2 x 5 table at level alpha (homogeneity.h), and its power
+// against one class sampled at 0.8 x the others' rate, from the observed counts: >= 0.8.
+void ExpectEveryClassAlike(const PassSpec& spec, int passes, std::uint64_t first_seed,
+                           double alpha) {
+  const ClassCounts t = CountOverPasses(spec, passes, first_seed);
+  const double p = SampledFraction(t);
+  const double power = testing::HomogeneityPower(Rows(t), p, 0.8, alpha);
+  const double chi2 = testing::PearsonChiSquare(t.sampled, t.rejected);
+  const double critical = testing::ChiSquareCritical(alpha, 4);
+  std::printf("chi-square %.2f (4 dof, reject above %.2f), power %.3f, p %.3f\n", chi2, critical,
+              power, p);
+  EXPECT_GE(power, 0.8);
+  EXPECT_LT(chi2, critical);
+}
+
 TEST(BulletPassModelTest, WideApertureSteepEdgesExtractEveryClassAlike) {
   // Aperture 90 mm = 6 D, gamma = 80 deg, constant speed across a well-mixed steady stream:
   // every particle has the same chance p of the sample whatever its size, so the extraction
@@ -315,14 +330,7 @@ TEST(BulletPassModelTest, WideApertureSteepEdgesExtractEveryClassAlike) {
   spec.edge_angle_deg = 80.0;
   spec.material = testing::EqualCountMaterial();
   spec.flow_kg_per_s = 1.8;
-  const ClassCounts t = CountOverPasses(spec, 12, 300);
-  for (double row : Rows(t)) ASSERT_GT(row, 400.0);
-  const double power = testing::HomogeneityPower(Rows(t), SampledFraction(t), 0.8, 0.001);
-  const double chi2 = testing::PearsonChiSquare(t.sampled, t.rejected);
-  std::printf("chi-square %.2f (4 dof, reject above 18.47), power %.3f, p %.3f\n", chi2, power,
-              SampledFraction(t));
-  EXPECT_GE(power, 0.8);
-  EXPECT_LT(chi2, testing::ChiSquareCritical(0.001, 4));
+  ExpectEveryClassAlike(spec, 12, 300, 0.001);
 }
 
 TEST(BulletPassModelTest, ApertureThreeTimesTheTopSizeExtractsEveryClassAlike) {
@@ -339,18 +347,13 @@ TEST(BulletPassModelTest, ApertureThreeTimesTheTopSizeExtractsEveryClassAlike) {
   // (checked by a 4000-draw binomial simulation of the table: 0.829). Measured p is 0.456,
   // which needs n = 620 for 0.8: equal-count feed at 1.8 kg/s, 16 passes, about 700 spheres
   // per class (power 0.86). The power is computed again from the observed counts and p, and
-  // must be >= 0.8. Measured with 14 passes: extractions 98.0-104.5 %, chi-square 1.23.
+  // must be >= 0.8. Measured: 704 spheres per class, p = 0.455, extractions 98.5-106.8 %,
+  // chi-square 2.40, power 0.863.
   PassSpec spec;
   spec.aperture_m = 0.045;
   spec.material = testing::EqualCountMaterial();
   spec.flow_kg_per_s = 1.8;
-  const ClassCounts t = CountOverPasses(spec, 16, 700);
-  const double power = testing::HomogeneityPower(Rows(t), SampledFraction(t), 0.8, 0.01);
-  const double chi2 = testing::PearsonChiSquare(t.sampled, t.rejected);
-  std::printf("chi-square %.2f (4 dof, reject above 13.28), power %.3f, p %.3f\n", chi2, power,
-              SampledFraction(t));
-  EXPECT_GE(power, 0.8);
-  EXPECT_LT(chi2, testing::ChiSquareCritical(0.01, 4));
+  ExpectEveryClassAlike(spec, 16, 700, 0.01);
 }
 
 TEST(BulletPassModelTest, EmptyStreamLeavesTheLipsAlone) {
