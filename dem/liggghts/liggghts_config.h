@@ -11,7 +11,7 @@
 namespace sampleline::dem::liggghts {
 
 struct LiggghtsConfig {
-  /// The pass as the Bullet stage describes it: material, lip width and margin, injection
+  /// The pass as the Bullet stage describes it: material, lip margin, injection
   /// height, settle time and rest criterion (rest_steps * time_step_s is the rest duration).
   DemConfig dem;
   /// MPI ranks of the LIGGGHTS process: 1 runs `liggghts` alone, more run it under

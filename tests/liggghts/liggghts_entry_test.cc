@@ -34,8 +34,7 @@ TEST(LiggghtsEntryTest, HeadPulleyParticlesFollowTheBulletStagesTrajectories) {
                                        {dem.stream_model, dem.discharge, dem.material.restitution});
   std::vector<double> diameters;
   for (const auto& c : request.material.classes) diameters.push_back(c.diameter_m);
-  const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + dem.lip_margin_m,
-                           dem.lip_width_m);
+  const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + dem.lip_margin_m);
   const MotionPath path(request.motion);
   const EntryKinematics entry =
       EntryFor(request.stream.drop_height_m, dem.injection_height_m, 0.5 * diameters.back());
