@@ -41,3 +41,10 @@ target_include_directories(sampleline_plant_boundary INTERFACE ${PROJECT_SOURCE_
 target_sources(sampleline_plant_boundary INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES config.h cutter_pass.h)
 target_link_libraries(sampleline_plant_models PUBLIC sampleline_plant_boundary)
+
+# Fitting the segregation model to discharge curves (docs/segregation.md, "Fitting the
+# model"): its own library, as it needs Eigen, which the stations do not.
+add_library(sampleline_segregation_fit
+  segregation_trip.cc segregation_least_squares.cc segregation_fit.cc)
+target_link_libraries(sampleline_segregation_fit PUBLIC sampleline_plant_models Eigen3::Eigen)
+sampleline_warnings(sampleline_segregation_fit)

@@ -28,13 +28,13 @@ add_custom_target(sampleline_version_source
 
 add_library(sampleline_twin
   twin.cc results.cc report.cc sweep.cc sweep_shards.cc compare_pass_command.cc
-  compare_pass_report.cc calibrate_command.cc timeline.cc dem_factory.cc dashboard_command.cc
+  compare_pass_report.cc calibrate_command.cc calibrate_segregation.cc timeline.cc dem_factory.cc dashboard_command.cc
   labels.cc verdict.cc run_summary.cc progress.cc json_parts.cc run_budget.cc json_stream.cc
   ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models
+target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models sampleline_segregation_fit
                       sampleline_dem sampleline_dem_liggghts sampleline_messaging sampleline_dashboard
                       nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
 sampleline_warnings(sampleline_twin)

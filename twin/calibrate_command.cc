@@ -87,9 +87,11 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_option("--threads", threads_, "Worker threads of the particle stage")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+  segregation_.emplace(*command_);
 }
 
 int CalibrateCommand::Run() const {
+  if (segregation_->parsed()) return segregation_->Run();
   const scenarios::Scenario scenario =
       file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
                     : scenarios::LoadScenario(file_, {});

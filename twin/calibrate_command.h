@@ -9,11 +9,16 @@
 // Exit status: 0 the chosen knobs meet every target within its tolerance (angle of repose
 // 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
 // input, 3 internal error.
+// `sampleline calibrate segregation ...` fits the belt segregation model instead
+// (twin/calibrate_segregation.h).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "twin/calibrate_segregation.h"
 
 namespace sampleline::twin {
 
@@ -40,6 +45,7 @@ class CalibrateCommand {
   std::vector<std::string> factors_;
   int soft_heap_particles_ = 0;
   int threads_ = 1;
+  std::optional<CalibrateSegregationCommand> segregation_;
 };
 
 }  // namespace sampleline::twin

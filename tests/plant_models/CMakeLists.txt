@@ -18,6 +18,8 @@ sampleline_test(plant_line_runs_test
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_test.cc)
   sampleline_test(segregation_test SOURCES segregation_test.cc LIBS sampleline_plant_models)
 endif()
+sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_segregation_fit)
+sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_segregation_fit)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_bench.cc)
   sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
 endif()

@@ -9,6 +9,9 @@ target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
 add_dependencies(run_budget_test sampleline)
+sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_twin)
+target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(calibrate_segregation_test sampleline)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)

@@ -1,0 +1,132 @@
+// `sampleline calibrate segregation` (twin/calibrate_segregation.h): the discharge CSV's
+// reader and its errors, and the command end to end on synthetic runs written as a user's
+// data file. The fit procedure itself is tested in tests/plant_models/segregation_fit_test.cc.
+
+#include "twin/calibrate_segregation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
+#include <random>
+#include <string>
+
+#include "tests/twin/cli_util.h"
+
+namespace sampleline::twin {
+namespace {
+
+using sampleline::testing::RunProgram;
+using sampleline::testing::Slurp;
+using sampleline::testing::TempDir;
+
+constexpr const char* kHeader = "seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg\n";
+
+std::string Error(const std::filesystem::path& file, const std::string& text) {
+  std::ofstream(file) << text;
+  try {
+    ReadDischargeCsv(file, plant::MaterialConfig{});
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(CalibrateSegregationTest, ReadsTheDischargeCsv) {
+  const auto dir = TempDir("seg_csv");
+  const auto file = dir / "runs.csv";
+  // Two seeds, two bins of 0.5 s, class 0 (2.5 mm) only: the other classes read as zero.
+  std::ofstream(file) << kHeader << "4,0,0.5,0,0.0025,0.1\n4,0.5,1.0,0,0.0025,0.2\n"
+                      << "9,0.5,1.0,0,0.0025,0.3\n9,0,0.5,0,0.0025,0.4\n";
+  const plant::DischargeRuns runs = ReadDischargeCsv(file, plant::MaterialConfig{});
+  ASSERT_EQ(runs.runs.size(), 2u);
+  EXPECT_EQ(runs.seeds[0], 4);
+  EXPECT_EQ(runs.seeds[1], 9);
+  EXPECT_DOUBLE_EQ(runs.runs[0].bin_s, 0.5);
+  EXPECT_DOUBLE_EQ(runs.runs[1].mass_kg[0][0], 0.4);
+  EXPECT_DOUBLE_EQ(runs.runs[1].mass_kg[1][0], 0.3);
+  EXPECT_DOUBLE_EQ(runs.runs[1].mass_kg[1][4], 0.0);
+}
+
+// Every error names the file and line, the column, the value and what is allowed.
+TEST(CalibrateSegregationTest, RejectsBadRowsNamingFileLineAndValue) {
+  const auto dir = TempDir("seg_bad");
+  const auto file = dir / "bad.csv";
+  EXPECT_NE(Error(file, "seed,t,class\n").find("bad.csv:1: header"), std::string::npos);
+  EXPECT_NE(
+      Error(file, std::string(kHeader) + "1,0,0.5,0,0.0030,0.1\n")
+          .find("bad.csv:2: diameter_m '0.0030': class 0 of the scenario's material is 0.0025"),
+      std::string::npos);
+  EXPECT_NE(
+      Error(file, std::string(kHeader) + "1,0,0.5,7,0.0025,0.1\n").find("bad.csv:2: class '7'"),
+      std::string::npos);
+  EXPECT_NE(Error(file, std::string(kHeader) + "1,0,0.5,0,0.0025,0.1\n1,0.5,0.75,0,0.0025,0.1\n")
+                .find("bad.csv:3: bin_end_s '0.75': every bin must be 0.5 s wide"),
+            std::string::npos);
+  EXPECT_NE(Error(file, std::string(kHeader) + "1,0,0.5,0,0.0025,-1\n").find("mass_kg '-1'"),
+            std::string::npos);
+  EXPECT_NE(Error(file, std::string(kHeader) + "1,0,0.5,0,0.0025,0.1\n1,0,0.5,0,0.0025,0.1\n")
+                .find("bad.csv:3: class '0': a second row"),
+            std::string::npos);
+  EXPECT_NE(Error(file, kHeader).find("no data rows"), std::string::npos);
+}
+
+// End to end: two synthetic runs of the built-in plant at belt_surface_speed_ratio 3
+// (default 5) with noise of sd 1 g per bin and class, fitting only that parameter from its
+// default: the command exits 0 (converged), the truth lies in the reported interval, and
+// the report and curves are written.
+TEST(CalibrateSegregationTest, CommandFitsADataFile) {
+  const auto dir = TempDir("seg_cmd");
+  const plant::LineConfig line;
+  const double kg =
+      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
+  plant::PerClass increment;
+  for (const auto& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
+  plant::SegregationOptions options;
+  options.belt_surface_speed_ratio = 3.0;
+  const plant::DischargeCurves clean = plant::SimulateDischarge(
+      plant::SegregationTrip::FromLine(line, increment), line.belts.segregation, options, 0.5);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> noise(0.0, 0.001);
+  {
+    std::ofstream csv(dir / "runs.csv");
+    csv << kHeader << std::setprecision(12);
+    for (int seed : {1, 2}) {
+      for (std::size_t b = 0; b < clean.mass_kg.size(); ++b) {
+        for (std::size_t c = 0; c < increment.size(); ++c) {
+          csv << seed << "," << b * 0.5 << "," << (b + 1) * 0.5 << "," << c << ","
+              << line.material.classes[c].diameter_m << ","
+              << std::max(0.0, clean.mass_kg[b][c] + noise(rng)) << "\n";
+        }
+      }
+    }
+  }
+  const auto o =
+      RunProgram("calibrate segregation runs.csv --fit belt_surface_speed_ratio --out fit", dir);
+  ASSERT_EQ(o.status, 0) << o.out << o.err;
+  const std::string report = Slurp(dir / "fit" / "segregation_fit.md");
+  EXPECT_NE(report.find("`belt_surface_speed_ratio`"), std::string::npos) << report;
+  EXPECT_NE(report.find("converged"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir / "fit" / "segregation_fit_curves.csv"));
+  // "belt_surface_speed_ratio: <estimate> (95 % <lower> .. <upper>, start 5)"
+  const auto at = o.out.find("(95 % ");
+  ASSERT_NE(at, std::string::npos) << o.out;
+  const double lower = std::stod(o.out.substr(at + 6));
+  const double upper = std::stod(o.out.substr(o.out.find(" .. ", at) + 4));
+  EXPECT_LE(lower, 3.0) << o.out;
+  EXPECT_GE(upper, 3.0) << o.out;
+  // A bad data file is bad input: exit status 2; so are scenarios not matching the files.
+  std::ofstream(dir / "bad.csv") << "nonsense\n";
+  EXPECT_EQ(RunProgram("calibrate segregation bad.csv --out fit", dir).status, 2);
+  std::ofstream(dir / "plant.yaml") << "name: plant\n";
+  const auto mismatch =
+      RunProgram("calibrate segregation runs.csv runs.csv --scenario plant.yaml --out fit", dir);
+  EXPECT_EQ(mismatch.status, 2);
+  EXPECT_NE(mismatch.err.find("1 --scenario files for 2 data files"), std::string::npos)
+      << mismatch.err;
+}
+
+}  // namespace
+}  // namespace sampleline::twin

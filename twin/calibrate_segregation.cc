@@ -1,0 +1,234 @@
+#include "twin/calibrate_segregation.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+#include "scenarios/scenario.h"
+
+namespace sampleline::twin {
+namespace {
+
+constexpr const char* kHeader = "seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg";
+
+[[noreturn]] void Bad(const std::filesystem::path& path, int line, const std::string& column,
+                      const std::string& value, const std::string& allowed) {
+  throw std::invalid_argument(path.string() + ":" + std::to_string(line) + ": " + column + " '" +
+                              value + "': " + allowed);
+}
+
+double Number(const std::filesystem::path& path, int line, const std::string& column,
+              const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
+    Bad(path, line, column, text, "expected a finite number");
+  }
+  return v;
+}
+
+std::string Fixed(double v, int digits) {
+  std::ostringstream s;
+  s << std::setprecision(digits) << v;
+  return s.str();
+}
+
+}  // namespace
+
+plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
+                                      const plant::MaterialConfig& material) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path.string() + ": cannot open the discharge data");
+  std::string text;
+  int line = 0;
+  if (!std::getline(in, text) || (++line, text != kHeader)) {
+    Bad(path, 1, "header", text, std::string("expected '") + kHeader + "'");
+  }
+  const std::size_t classes = material.classes.size();
+  double bin_s = 0.0;
+  std::map<long long, std::vector<plant::PerClass>> runs;
+  std::map<long long, std::vector<std::vector<bool>>> seen;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty()) continue;
+    std::vector<std::string> f;
+    std::stringstream row(text);
+    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
+    if (f.size() != 6) Bad(path, line, "row", text, "expected 6 comma-separated columns");
+    char* end = nullptr;
+    const long long seed = std::strtoll(f[0].c_str(), &end, 10);
+    if (f[0].empty() || *end != '\0') Bad(path, line, "seed", f[0], "expected an integer");
+    const double t0 = Number(path, line, "bin_start_s", f[1]);
+    const double t1 = Number(path, line, "bin_end_s", f[2]);
+    if (!(t1 > t0 && t0 >= 0.0)) {
+      Bad(path, line, "bin_end_s", f[2], "expected bin_end_s > bin_start_s >= 0");
+    }
+    if (bin_s == 0.0) bin_s = t1 - t0;
+    if (std::fabs((t1 - t0) - bin_s) > 1e-9 * bin_s) {
+      Bad(path, line, "bin_end_s", f[2], "every bin must be " + Fixed(bin_s, 9) + " s wide");
+    }
+    const double index = t0 / bin_s;
+    const long bin = std::lround(index);
+    if (std::fabs(index - static_cast<double>(bin)) > 1e-6) {
+      Bad(path, line, "bin_start_s", f[1],
+          "bins must start at multiples of " + Fixed(bin_s, 9) + " s");
+    }
+    const long c = std::strtol(f[3].c_str(), &end, 10);
+    if (f[3].empty() || *end != '\0' || c < 0 || c >= static_cast<long>(classes)) {
+      Bad(path, line, "class", f[3],
+          "expected a class index 0.." + std::to_string(classes - 1) +
+              " of the scenario's material");
+    }
+    const double d = Number(path, line, "diameter_m", f[4]);
+    const double want = material.classes[static_cast<std::size_t>(c)].diameter_m;
+    if (std::fabs(d - want) > 1e-6 * want) {
+      Bad(path, line, "diameter_m", f[4],
+          "class " + f[3] + " of the scenario's material is " + Fixed(want, 9) + " m");
+    }
+    const double kg = Number(path, line, "mass_kg", f[5]);
+    if (kg < 0.0) Bad(path, line, "mass_kg", f[5], "expected a mass >= 0");
+    auto& curve = runs[seed];
+    auto& marks = seen[seed];
+    if (curve.size() <= static_cast<std::size_t>(bin)) {
+      curve.resize(static_cast<std::size_t>(bin) + 1, plant::PerClass(classes, 0.0));
+      marks.resize(static_cast<std::size_t>(bin) + 1, std::vector<bool>(classes, false));
+    }
+    if (marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)]) {
+      Bad(path, line, "class", f[3], "a second row for seed " + f[0] + ", bin " + f[1] + " s");
+    }
+    marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = true;
+    curve[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = kg;
+  }
+  if (runs.empty()) throw std::invalid_argument(path.string() + ": no data rows after the header");
+  plant::DischargeRuns data;
+  for (auto& [seed, curve] : runs) {
+    data.seeds.push_back(seed);
+    plant::DischargeCurves d;
+    d.bin_s = bin_s;
+    d.mass_kg = std::move(curve);
+    data.runs.push_back(std::move(d));
+  }
+  return data;
+}
+
+CalibrateSegregationCommand::CalibrateSegregationCommand(CLI::App& calibrate) {
+  command_ = calibrate.add_subcommand(
+      "segregation",
+      "Fit the belt segregation model's parameters to per-class discharge flow at belt 2's "
+      "head pulley (particle runs), with 95 % intervals, and write the report");
+  command_
+      ->add_option("DATA", data_, "Discharge CSV, one per configuration: " + std::string(kHeader))
+      ->required()
+      ->check(CLI::ExistingFile);
+  command_
+      ->add_option("--scenario", scenarios_,
+                   "Scenario giving the plant of each DATA file in turn (none: the built-in plant)")
+      ->check(CLI::ExistingFile);
+  command_->add_option("--fit", fit_, "Parameters to fit (repeatable)")
+      ->capture_default_str()
+      ->check(CLI::IsMember(plant::FittableSegregationParameters()));
+  command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
+}
+
+int CalibrateSegregationCommand::Run() const {
+  if (!scenarios_.empty() && scenarios_.size() != data_.size()) {
+    throw std::invalid_argument("calibrate segregation: " + std::to_string(scenarios_.size()) +
+                                " --scenario files for " + std::to_string(data_.size()) +
+                                " data files (give none, or one per data file in order)");
+  }
+  std::vector<plant::SegregationExperiment> experiments;
+  std::vector<std::string> plants;
+  plant::SegregationFitSetup setup;
+  for (std::size_t i = 0; i < data_.size(); ++i) {
+    const scenarios::Scenario scenario =
+        scenarios_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
+                           : scenarios::LoadScenario(scenarios_[i], {});
+    const plant::LineConfig& line = scenario.line;
+    plant::SegregationExperiment e;
+    e.name = std::filesystem::path(data_[i]).filename().string();
+    e.data = ReadDischargeCsv(data_[i], line.material);
+    plant::PerClass increment(line.material.classes.size(), 0.0);
+    for (const plant::DischargeCurves& run : e.data.runs) {
+      const plant::PerClass total = run.Total();
+      for (std::size_t c = 0; c < total.size(); ++c) increment[c] += total[c] / e.data.runs.size();
+    }
+    e.trip = plant::SegregationTrip::FromLine(line, increment);
+    // The parameters not fitted, and the grid, come from the first file's plant.
+    if (i == 0) setup.config = line.belts.segregation;
+    plants.push_back(scenarios_.empty() ? "the built-in plant"
+                                        : std::filesystem::path(scenarios_[i]).filename().string());
+    experiments.push_back(std::move(e));
+  }
+  setup.parameters = fit_;
+  const auto started = std::chrono::steady_clock::now();
+  const plant::SegregationFitResult fit = plant::FitSegregation(setup, experiments);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  std::filesystem::create_directories(out_dir_);
+  const std::filesystem::path curves =
+      std::filesystem::path(out_dir_) / "segregation_fit_curves.csv";
+  {
+    std::ofstream out(curves);
+    out << "data,bin_start_s,bin_end_s,class,diameter_m,observed_mean_kg,fitted_kg\n";
+    out << std::setprecision(9);
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+      const plant::DischargeCurves& model = fit.fitted[e];
+      const plant::DischargeRuns& data = experiments[e].data;
+      const plant::MaterialConfig& material = experiments[e].trip.material;
+      for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
+        for (std::size_t c = 0; c < model.mass_kg[b].size(); ++c) {
+          double mean = 0.0;
+          for (const plant::DischargeCurves& run : data.runs) {
+            if (b < run.mass_kg.size()) mean += run.mass_kg[b][c] / data.runs.size();
+          }
+          out << experiments[e].name << "," << b * model.bin_s << "," << (b + 1) * model.bin_s
+              << "," << c << "," << material.classes[c].diameter_m << "," << mean << ","
+              << model.mass_kg[b][c] << "\n";
+        }
+      }
+    }
+  }
+  const std::filesystem::path report = std::filesystem::path(out_dir_) / "segregation_fit.md";
+  std::ofstream md(report);
+  md << "# Segregation fit\n\n| data | plant | runs (seeds) | bin (s) |\n|---|---|---|---|\n";
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const plant::DischargeRuns& data = experiments[e].data;
+    md << "| " << experiments[e].name << " | " << plants[e] << " | " << data.runs.size() << " (";
+    for (std::size_t r = 0; r < data.seeds.size(); ++r) md << (r ? " " : "") << data.seeds[r];
+    md << ") | " << data.runs.front().bin_s << " |\n";
+  }
+  md << "\n| parameter | start | estimate | 95 % interval | sd of ln |\n|---|---|---|---|---|\n";
+  for (const plant::FittedParameter& f : fit.parameters) {
+    md << "| `" << f.name << "` | " << Fixed(f.start, 6) << " | " << Fixed(f.estimate, 6) << " | "
+       << Fixed(f.lower_95, 6) << " .. " << Fixed(f.upper_95, 6) << " | " << Fixed(f.log_sd, 3)
+       << " |\n";
+  }
+  md << "\nCorrelation of the ln parameters:\n\n";
+  const std::size_t p = fit.parameters.size();
+  for (std::size_t a = 0; a < p; ++a) {
+    md << "    ";
+    for (std::size_t b = 0; b < p; ++b) md << std::setw(7) << Fixed(fit.correlation[a * p + b], 3);
+    md << "\n";
+  }
+  md << "\nResidual sd " << Fixed(fit.residual_sd_kg * 1000.0, 4) << " g per bin and class over "
+     << fit.residual_count << " residuals; " << fit.iterations << " iterations, " << fit.model_runs
+     << " model runs, " << (fit.converged ? "converged" : "NOT converged") << " ("
+     << fit.stop_reason << "); wall time " << Fixed(wall_s, 3)
+     << " s.\n\nCurves: " << curves.filename().string() << ".\n";
+  for (const plant::FittedParameter& f : fit.parameters) {
+    std::cout << f.name << ": " << f.estimate << " (95 % " << f.lower_95 << " .. " << f.upper_95
+              << ", start " << f.start << ")\n";
+  }
+  std::cout << "residual sd " << fit.residual_sd_kg << " kg, " << fit.model_runs << " model runs, "
+            << wall_s << " s\nwrote " << report.string() << "\nwrote " << curves.string() << "\n";
+  return fit.converged ? 0 : 1;
+}
+
+}  // namespace sampleline::twin
