@@ -20,6 +20,8 @@ add_library(sampleline_dem
   lab_tools.cc
   svg_plot.cc
   size_spread_pass_model.cc
+  belt_transfer_belt.cc
+  belt_transfer_discharge.cc
 )
 target_include_directories(sampleline_dem PUBLIC ${PROJECT_SOURCE_DIR})
 # Of the plant only its boundary headers (cutter_pass.h, config.h), not its stations.

@@ -9,6 +9,8 @@ sampleline_test(dem_calibration_test
   SOURCES calibration_test.cc
   LIBS sampleline_dem
   LABELS slow)
+# The belt-transfer experiment's parts (issue 14).
+sampleline_test(dem_belt_transfer_test SOURCES belt_transfer_test.cc LIBS sampleline_dem)
 sampleline_benchmark(dem_bench SOURCES dem_bench.cc LIBS sampleline_dem)
 # The particle stage in the whole line: three cycles of the original settings at a 1 deg
 # edge angle (~18 s of CPU on this machine): its own binary and label.

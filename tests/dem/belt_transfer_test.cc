@@ -1,0 +1,94 @@
+// The belt-transfer experiment's parts (dem/belt_transfer_belt.h,
+// dem/belt_transfer_discharge.h): a running belt carries what lands on it at its speed,
+// and the discharge counter bins per-class mass as `sampleline calibrate segregation`
+// reads it. Every expected number says where it comes from.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <sstream>
+
+#include "dem/belt_transfer_belt.h"
+#include "dem/belt_transfer_discharge.h"
+#include "dem/lab_tools.h"
+#include "dem/lab_world.h"
+
+namespace sampleline::dem {
+namespace {
+
+// A 10 mm sphere set down on belt 2 (0.10 m/s, plant.md) from rest: friction (particle-
+// belt 0.70 * the calibrated friction_scale 0.91, dem_config.h) accelerates it at mu g =
+// 6.2 m/s2 until it rolls without slipping, within v / (mu g) = 16 ms of sliding (a sliding
+// sphere reaches rolling at 2/7 of that for the spin, so sooner); then the rolling
+// resistance brings it to rest on the belt, carried at the belt's speed. After 0.5 s its
+// speed must be the belt's within 2 % and it must have stayed on the belt's surface (its
+// centre one radius above it, within 0.1 mm: Bullet's wall margin is 0.01 mm).
+TEST(BeltTransferTest, RunningBeltCarriesAParticleAtItsSpeed) {
+  const DemConfig config;
+  LabWorld lab(config, {0.010}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
+  RunningBelt belt(world, -0.5, 0.5, 0.3, 0.0, 0.10);
+  const int slot = world.AddParticle(0, 1, btVector3(0, 0, 0.0051f), btVector3(0, 0, 0));
+  const auto steps = static_cast<int>(std::lround(0.5 / config.time_step_s));
+  for (int i = 0; i < steps; ++i) {
+    belt.Hold();
+    world.Step();
+  }
+  const btVector3 v = world.Velocity(slot);
+  EXPECT_NEAR(static_cast<double>(v.x()), 0.10, 0.002);
+  EXPECT_NEAR(static_cast<double>(v.y()), 0.0, 0.002);
+  EXPECT_NEAR(static_cast<double>(world.Position(slot).z()), 0.005, 1e-4);
+  // The belt itself has not moved.
+  EXPECT_NEAR(static_cast<double>(world.WallPose(belt.wall()).getOrigin().x()), 0.0, 1e-9);
+}
+
+// Counting: each particle once, at its first crossing; bins from the first crossing; the
+// masses summed exactly; rows in the data file's format (class, diameter, kg per bin).
+TEST(BeltTransferTest, DischargeCounterBinsEachParticleOnce) {
+  DischargeCounter counter(2, 0.0, 0.5);
+  counter.Count(7, 0, 0.001, 10.2);
+  counter.Count(7, 0, 0.001, 10.3);  // the same particle again: not counted
+  counter.Count(8, 1, 0.004, 10.8);
+  counter.Count(9, 1, 0.004, 11.3);
+  const auto bins = counter.BinnedMass();
+  ASSERT_EQ(bins.size(), 3u);  // 10.2 + [0, 0.5), [0.5, 1.0), [1.0, 1.5)
+  EXPECT_DOUBLE_EQ(bins[0][0], 0.001);
+  EXPECT_DOUBLE_EQ(bins[0][1], 0.0);
+  EXPECT_DOUBLE_EQ(bins[0][1] + bins[1][1] + bins[2][1], 0.008);
+  EXPECT_DOUBLE_EQ(counter.Total()[1], 0.008);
+  std::ostringstream csv;
+  WriteDischargeHeader(csv);
+  counter.WriteRows(csv, 3, {0.0025, 0.0063});
+  EXPECT_EQ(csv.str().substr(0, csv.str().find('\n')),
+            "seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg");
+  EXPECT_NE(csv.str().find("\n3,0,0.5,0,0.0025,0.001\n"), std::string::npos) << csv.str();
+  EXPECT_NE(csv.str().find("\n3,1,1.5,1,0.0063,0.004\n"), std::string::npos) << csv.str();
+  EXPECT_THROW(counter.Count(10, 2, 0.001, 12.0), std::invalid_argument);
+}
+
+// Observe finds the particles whose centre has passed the plane: a sphere carried by the
+// belt from x = -0.02 m at 0.10 m/s crosses x = 0 after 0.2 s (plus the few ms it takes
+// to come up to speed, above).
+TEST(BeltTransferTest, ObserveCountsACarriedParticleWhenItCrosses) {
+  const DemConfig config;
+  LabWorld lab(config, {0.010}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
+  RunningBelt belt(world, -0.5, 0.5, 0.3, 0.0, 0.10);
+  world.AddParticle(0, 1, btVector3(-0.02f, 0, 0.0051f), btVector3(0, 0, 0));
+  DischargeCounter counter(1, 0.0, 0.01);
+  double crossed_at = -1.0;
+  const auto steps = static_cast<int>(std::lround(0.4 / config.time_step_s));
+  for (int i = 1; i <= steps; ++i) {
+    belt.Hold();
+    world.Step();
+    const double t = i * config.time_step_s;
+    counter.Observe(world, t);
+    if (crossed_at < 0.0 && counter.Total()[0] > 0.0) crossed_at = t;
+  }
+  EXPECT_GT(crossed_at, 0.2);
+  EXPECT_LT(crossed_at, 0.23);
+  EXPECT_DOUBLE_EQ(counter.Total()[0], world.particle(world.active().front()).mass_kg);
+}
+
+}  // namespace
+}  // namespace sampleline::dem
