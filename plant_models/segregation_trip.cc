@@ -26,6 +26,14 @@ SegregationTrip SegregationTrip::FromLine(const LineConfig& line, const PerClass
   return trip;
 }
 
+SegregationTrip SegregationTrip::Nominal(const LineConfig& line) {
+  const double kg =
+      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
+  PerClass increment;
+  for (const SizeClass& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
+  return FromLine(line, increment);
+}
+
 PerClass DischargeCurves::Total() const {
   PerClass total;
   for (const PerClass& bin : mass_kg) {

@@ -8,23 +8,10 @@
 #include <random>
 
 #include "plant_models/segregation_fit.h"
+#include "tests/plant_models/segregation_plants.h"
 
 namespace sampleline::plant {
 namespace {
-
-SegregationTrip Trip(bool improved) {
-  LineConfig line;
-  if (improved) {  // plant.md: 60 t/h, primary cutter 0.34 m/s, belt 1 at 0.015 m/s
-    line.feed.total_rate_kg_per_s = TonnesPerHourToKgPerS(60.0);
-    line.primary.speed_m_per_s = 0.34;
-    line.belts.belt_1.speed_m_per_s = 0.015;
-  }
-  const double kg =
-      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
-  PerClass increment;
-  for (const SizeClass& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
-  return SegregationTrip::FromLine(line, increment);
-}
 
 void Fit(benchmark::State& state) {
   SegregationConfig grid;
@@ -39,7 +26,7 @@ void Fit(benchmark::State& state) {
   std::normal_distribution<double> noise(0.0, 0.0015);
   std::vector<SegregationExperiment> experiments;
   for (bool improved : {false, true}) {
-    SegregationExperiment e{improved ? "improved" : "original", Trip(improved), {}};
+    SegregationExperiment e{improved ? "improved" : "original", PlantTrip(improved), {}};
     const DischargeCurves clean = SimulateDischarge(e.trip, truth, truth_options, 0.25);
     for (int r = 0; r < 3; ++r) {
       DischargeCurves run = clean;

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "plant_models/statistics.h"
+#include "tests/plant_models/segregation_plants.h"
 
 namespace sampleline::plant {
 namespace {
@@ -26,23 +27,6 @@ double Normal(std::mt19937_64& rng) {
   auto uniform = [&] { return (static_cast<double>(rng() >> 11) + 0.5) * 0x1.0p-53; };
   const double u1 = uniform(), u2 = uniform();
   return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * std::numbers::pi * u2);
-}
-
-// The plant's original configuration (config.h defaults) with the primary increment of the
-// feed make-up: 73 t/h * 0.05 m / 0.45 m/s = 2.253 kg (plant.md, station 2). Improved
-// (plant.md): 60 t/h, primary cutter 0.34 m/s, belt 1 at 0.015 m/s: 2.451 kg.
-SegregationTrip PlantTrip(bool improved = false) {
-  LineConfig line;
-  if (improved) {
-    line.feed.total_rate_kg_per_s = TonnesPerHourToKgPerS(60.0);
-    line.primary.speed_m_per_s = 0.34;
-    line.belts.belt_1.speed_m_per_s = 0.015;
-  }
-  const double kg =
-      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
-  PerClass increment;
-  for (const SizeClass& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
-  return SegregationTrip::FromLine(line, increment);
 }
 
 // A reduced grid (20 x 6 instead of 40 x 10) keeps each model run to a few ms; the fit's

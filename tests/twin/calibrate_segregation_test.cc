@@ -80,14 +80,12 @@ TEST(CalibrateSegregationTest, RejectsBadRowsNamingFileLineAndValue) {
 TEST(CalibrateSegregationTest, CommandFitsADataFile) {
   const auto dir = TempDir("seg_cmd");
   const plant::LineConfig line;
-  const double kg =
-      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
-  plant::PerClass increment;
-  for (const auto& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
+  const plant::SegregationTrip trip = plant::SegregationTrip::Nominal(line);
+  const plant::PerClass& increment = trip.increment_kg;
   plant::SegregationOptions options;
   options.belt_surface_speed_ratio = 3.0;
-  const plant::DischargeCurves clean = plant::SimulateDischarge(
-      plant::SegregationTrip::FromLine(line, increment), line.belts.segregation, options, 0.5);
+  const plant::DischargeCurves clean =
+      plant::SimulateDischarge(trip, line.belts.segregation, options, 0.5);
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, 0.001);
   {
