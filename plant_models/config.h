@@ -183,6 +183,11 @@ struct VezinConfig {
 
 struct CollectorConfig {
   double capacity_kg = 50.0;  // assumed: lab sample bucket; overflow goes to the rejects
+  /// The lab's change-over: every this many seconds of plant time (from the run's start)
+  /// the composite in the collector is taken away and an empty collector put in place.
+  /// Assumed: once per 8 h shift, the usual composite period of a plant's shift lab.
+  /// 0: never (the collector fills and overflows).
+  double change_period_s = 8.0 * 3600.0;
 };
 
 /// Rejects of the vezin (and collector overflow) run down a return belt system to the

@@ -1,6 +1,8 @@
 #include "plant_models/cycle_book.h"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include "plant_models/per_class.h"
 
@@ -34,16 +36,53 @@ CycleTimeline CycleRecord::Timeline() const {
 
 CycleBook::CycleBook(const LineConfig& config, kernel::Simulator& simulator, const VezinFeed& feed)
     : config_(config), sim_(simulator), feed_(feed), timing_(TimingGeometry::FromConfig(config)) {
-  const std::size_t classes = config.material.classes.size();
-  records_.resize(static_cast<std::size_t>(std::max(0, config.cycles)));
-  for (std::size_t k = 0; k < records_.size(); ++k) {
-    CycleRecord& r = records_[k];
-    r.cycle = static_cast<int>(k);
-    r.lot_kg = r.sample_kg = r.reject_kg = r.lost_kg = r.parked_sample_kg = r.overflow_kg =
-        r.carried_in_kg = r.carried_out_kg = Zeros(classes);
+  cycles_ = std::max(0, config.cycles);
+  classes_ = config.material.classes.size();
+  burden_gone_.assign(static_cast<std::size_t>(cycles_), false);
+  vezin_done_.assign(static_cast<std::size_t>(cycles_), false);
+}
+
+CycleRecord& CycleBook::at(int cycle) {
+  if (cycle < 0 || cycle >= cycles_) {
+    throw std::logic_error("cycle book: cycle " + std::to_string(cycle) + " out of range (0 to " +
+                           std::to_string(cycles_ - 1) + ")");
   }
-  burden_gone_.assign(records_.size(), false);
-  vezin_done_.assign(records_.size(), false);
+  if (cycle < first_live_) {
+    throw std::logic_error("cycle book: cycle " + std::to_string(cycle) +
+                           " was changed after it was retired (complete, with the next one)");
+  }
+  while (first_live_ + static_cast<int>(live_.size()) <= cycle) {
+    CycleRecord& r = live_.emplace_back();
+    r.cycle = first_live_ + static_cast<int>(live_.size()) - 1;
+    r.lot_kg = r.sample_kg = r.reject_kg = r.lost_kg = r.parked_sample_kg = r.overflow_kg =
+        r.carried_in_kg = r.carried_out_kg = Zeros(classes_);
+  }
+  return live_[static_cast<std::size_t>(cycle - first_live_)];
+}
+
+bool CycleBook::complete(int cycle) const {
+  if (cycle < first_live_) return true;
+  const auto k = static_cast<std::size_t>(cycle - first_live_);
+  return k < live_.size() && live_[k].complete;
+}
+
+void CycleBook::Retire() {
+  // The oldest cycle goes once it and the next one are complete (or it is the last).
+  while (first_live_ < cycles_ && complete(first_live_) &&
+         (first_live_ + 1 == cycles_ || complete(first_live_ + 1))) {
+    CycleRecord rec = std::move(live_.front());
+    live_.pop_front();
+    ++first_live_;
+    std::optional<double> next;
+    if (!live_.empty() && live_.front().cut) next = live_.front().primary.start_s;
+    std::vector<CheckResult> timing = CheckCycleTiming(rec.Timeline(), timing_, next);
+    if (sink_ != nullptr) {
+      sink_->OnCycleRetired(std::move(rec), std::move(timing));
+    } else {
+      kept_records_.push_back(std::move(rec));
+      kept_timing_.insert(kept_timing_.end(), timing.begin(), timing.end());
+    }
+  }
 }
 
 void CycleBook::Alarm(const std::string& rule, Severity severity, const std::string& text,
@@ -58,12 +97,8 @@ void CycleBook::Alarm(const std::string& rule, Severity severity, const std::str
   for (LineObserver* o : observers_) o->OnAlarm(a);
 }
 
-bool CycleBook::AllComplete() const {
-  return std::all_of(records_.begin(), records_.end(),
-                     [](const CycleRecord& c) { return c.complete; });
-}
-
 void CycleBook::TryComplete(int cycle, bool force) {
+  if (retired(cycle)) return;
   CycleRecord& rec = at(cycle);
   if (rec.complete) return;
   if (!force) {
@@ -72,6 +107,7 @@ void CycleBook::TryComplete(int cycle, bool force) {
     if (rec.pile_tail_s && feed_.cursor().seconds() < *rec.pile_tail_s) return;
   }
   rec.complete = true;
+  ++completed_;
   rec.extraction = ComputeExtraction(rec.sample_kg, rec.lot_kg);
   std::optional<double> next_cut;
   if (cycle + 1 < config_.cycles) {
@@ -107,6 +143,7 @@ void CycleBook::TryComplete(int cycle, bool force) {
   s.has_extraction = HasExtraction(rec.extraction);
   s.checks = rec.checks;
   for (LineObserver* o : observers_) o->OnCycleSummary(s);
+  Retire();
   if (stop_when_done_ && AllComplete()) sim_.RequestStop();
 }
 

@@ -4,7 +4,14 @@
 // passes them, the alarms, and the observers they report to. A cycle is complete when
 // its burden has left belt 2, the vezin has parked and the vezin feed is resolved past
 // the burden's tail; it is then summarised (checks, OnCycleSummary).
+//
+// Retired cycles. Once a cycle and the next one are complete (its timing checks need the
+// next cut's time), the book retires it: hands the record and its timing checks to the
+// cycle sink, in cycle order, and keeps nothing of it. Without a sink the book keeps
+// every retired cycle itself (short runs and tests); with one, the book holds only the
+// cycles still in the line, so a long run's memory does not grow with its cycles.
 
+#include <deque>
 #include <optional>
 #include <string>
 #include <utility>
@@ -63,6 +70,14 @@ struct CycleRecord {
   CycleTimeline Timeline() const;
 };
 
+/// Takes each retired cycle: the complete record and its timing checks (CheckTiming's
+/// for this cycle, against the next cycle's actual cut), in cycle order.
+class CycleSink {
+ public:
+  virtual ~CycleSink() = default;
+  virtual void OnCycleRetired(CycleRecord record, std::vector<CheckResult> timing_checks) = 0;
+};
+
 class CycleBook {
  public:
   /// `feed` tells how far the vezin feed is resolved. @throws std::invalid_argument on a
@@ -79,12 +94,23 @@ class CycleBook {
   void Alarm(const std::string& rule, Severity severity, const std::string& text,
              std::vector<std::pair<std::string, double>> figures = {});
   const std::vector<AlarmEvent>& alarms() const { return alarms_; }
+  kernel::SimTime now() const { return sim_.now(); }
 
   // ---- Records ----
-  int size() const { return static_cast<int>(records_.size()); }
-  CycleRecord& at(int cycle) { return records_.at(static_cast<std::size_t>(cycle)); }
-  const std::vector<CycleRecord>& records() const { return records_; }
+  int size() const { return cycles_; }
+  /// The record of a cycle still in the line. @throws std::logic_error for a retired
+  /// cycle (nothing may change a cycle once it is retired) or one out of range.
+  CycleRecord& at(int cycle);
+  bool retired(int cycle) const { return cycle < first_live_; }
+  bool complete(int cycle) const;
   const TimingGeometry& timing() const { return timing_; }
+
+  /// Where retired cycles go (null: kept by the book). Set before the run.
+  void set_sink(CycleSink* sink) { sink_ = sink; }
+  /// Without a sink: the retired cycles and their timing checks (in cycle order), moved
+  /// out of the book.
+  std::vector<CycleRecord> TakeKeptRecords() { return std::move(kept_records_); }
+  std::vector<CheckResult> TakeKeptTimingChecks() { return std::move(kept_timing_); }
 
   // ---- Completion ----
   /// The cycle's burden has left the line (or there was none).
@@ -94,7 +120,7 @@ class CycleBook {
   bool vezin_done(int cycle) const { return vezin_done_.at(static_cast<std::size_t>(cycle)); }
   /// Summarises the cycle if it is complete (or with `force`, as it stands).
   void TryComplete(int cycle, bool force = false);
-  bool AllComplete() const;
+  bool AllComplete() const { return completed_ == cycles_; }
   /// When set, the simulator is asked to stop once every cycle is complete.
   void set_stop_when_done(bool stop) { stop_when_done_ = stop; }
 
@@ -104,8 +130,17 @@ class CycleBook {
   const VezinFeed& feed_;
   TimingGeometry timing_;
   std::vector<LineObserver*> observers_;
-  std::vector<CycleRecord> records_;
-  std::vector<bool> burden_gone_, vezin_done_;
+  int cycles_ = 0;
+  std::size_t classes_ = 0;
+  // Cycles [first_live_, first_live_ + live_.size()) in the line, created as first used.
+  std::deque<CycleRecord> live_;
+  int first_live_ = 0;
+  int completed_ = 0;
+  std::vector<bool> burden_gone_, vezin_done_;  // one bit per cycle
+  CycleSink* sink_ = nullptr;
+  std::vector<CycleRecord> kept_records_;  // retired, without a sink
+  std::vector<CheckResult> kept_timing_;
+  void Retire();
   std::vector<AlarmEvent> alarms_;
   bool stop_when_done_ = false;
 };

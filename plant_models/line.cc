@@ -227,14 +227,14 @@ bool SamplingLine::done() const { return impl_->book.AllComplete(); }
 kernel::SimTime SamplingLine::Horizon() const { return impl_->Horizon(); }
 MassBalance SamplingLine::Balance() const { return impl_->Balance(); }
 const LineConfig& SamplingLine::config() const { return impl_->config; }
-const std::vector<CycleRecord>& SamplingLine::cycles() const { return impl_->book.records(); }
+void SamplingLine::set_cycle_sink(CycleSink* sink) { impl_->book.set_sink(sink); }
 const std::vector<AlarmEvent>& SamplingLine::alarms() const { return impl_->book.alarms(); }
 
 void SamplingLine::Finish() {
   Impl& m = *impl_;
   m.vezin.ResolveTo(m.sim.now());
   for (int k = 0; k < m.config.cycles; ++k) {
-    if (m.book.at(k).complete) continue;
+    if (m.book.complete(k)) continue;
     m.book.Alarm("cycle_incomplete", Severity::kWarning,
                  "cycle " + std::to_string(k) + " had not finished when the run ended",
                  {{"cycle", k}});
@@ -243,32 +243,23 @@ void SamplingLine::Finish() {
   }
 }
 
-LineResults SamplingLine::Results() const {
-  LineResults r = TakeResultsExceptCycles();
-  r.cycles = impl_->book.records();
-  return r;
-}
-
 LineResults SamplingLine::TakeResults() {
-  LineResults r = TakeResultsExceptCycles();
-  CycleBook& book = impl_->book;
-  r.cycles.reserve(static_cast<std::size_t>(book.size()));
-  for (int k = 0; k < book.size(); ++k) r.cycles.push_back(std::move(book.at(k)));
+  LineResults r = ResultsExceptCycles();
+  r.cycles = impl_->book.TakeKeptRecords();
+  r.timing_checks = impl_->book.TakeKeptTimingChecks();
   return r;
 }
 
-LineResults SamplingLine::TakeResultsExceptCycles() const {
+LineResults SamplingLine::ResultsExceptCycles() const {
   const Impl& m = *impl_;
   LineResults r;
   r.config_name = m.config.name;
   r.pass_model = m.pass_model.name();
   r.seed = m.config.seed;
   r.balance = m.Balance();
+  r.lab_composites = m.collector.Composites(m.sim.now());
   r.alarms = m.book.alarms();
   r.rule_checks = CheckSamplingRules(m.config);
-  std::vector<CycleTimeline> timelines;
-  for (const auto& c : m.book.records()) timelines.push_back(c.Timeline());
-  r.timing_checks = CheckTiming(timelines, m.book.timing());
   return r;
 }
 
@@ -301,6 +292,7 @@ ReplicateRun RunReplicate(const LineConfig& config, CutterPassModel& pass_model,
   }
   if (hooks.on_start) hooks.on_start(sim.now());
   line.set_stop_when_done(true);
+  if (hooks.cycle_sink != nullptr) line.set_cycle_sink(hooks.cycle_sink);
   ReplicateRun run;
   kernel::RunStats stats;
   try {

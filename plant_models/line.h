@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "plant_models/checks.h"
+#include "plant_models/collector.h"
 #include "plant_models/config.h"
 #include "plant_models/cutter_pass.h"
 #include "plant_models/cycle_book.h"
@@ -43,8 +44,12 @@ struct LineResults {
   std::string config_name;
   std::string pass_model;
   std::uint64_t seed = 0;
+  /// Every cycle, unless a cycle sink took them as they retired (then empty, as
+  /// timing_checks).
   std::vector<CycleRecord> cycles;
   MassBalance balance;
+  /// The lab composites taken from the collector, the last one still in it at the end.
+  std::vector<LabComposite> lab_composites;
   std::vector<AlarmEvent> alarms;
   std::vector<CheckResult> rule_checks;
   std::vector<CheckResult> timing_checks;
@@ -82,18 +87,20 @@ class SamplingLine {
   /// summarises incomplete cycles (flagged incomplete).
   void Finish();
 
+  /// Retired cycles go to `sink` (must outlive the run) instead of being kept by the
+  /// line (cycle_book.h): a long run's memory then does not grow with its cycles. Set
+  /// before Start.
+  void set_cycle_sink(CycleSink* sink);
+
   const LineConfig& config() const;
-  const std::vector<CycleRecord>& cycles() const;
   const std::vector<AlarmEvent>& alarms() const;
-  LineResults Results() const;
-  /// Results(), moving the cycle records out of the line instead of copying them (a
-  /// long run's largest holding, docs/performance.md): the line has no records after.
+  /// What the line recorded, the kept cycle records moved out (the line has none after).
   LineResults TakeResults();
 
  private:
   struct Impl;
-  /// Everything of Results() but the cycle records.
-  LineResults TakeResultsExceptCycles() const;
+  /// Everything of TakeResults() but the cycle records and their timing checks.
+  LineResults ResultsExceptCycles() const;
   std::unique_ptr<Impl> impl_;
 };
 
@@ -110,6 +117,8 @@ struct ReplicateHooks {
   std::vector<LineObserver*> observers;                      // line events
   std::vector<kernel::SimulatorObserver*> kernel_observers;  // every kernel event
   LineProbe* probe = nullptr;
+  /// Takes the cycles as they retire (null: LineResults keeps them).
+  CycleSink* cycle_sink = nullptr;
   kernel::RunOptions options;
   /// Called once the line is built, before it starts, with the simulator's start time.
   std::function<void(kernel::SimTime start)> on_start;

@@ -313,6 +313,12 @@ void AddPlantParams(std::vector<Param>& s) {
                      [](Scenario& c) -> double& { return c.line.vezin.sensor_timeout_s; }));
   s.push_back(Number("collector.capacity_kg", "kg", 1.0, 0.01, 1e6, "Sample collector capacity",
                      [](Scenario& c) -> double& { return c.line.collector.capacity_kg; }));
+  s.push_back(
+      ZeroOr(Number("collector.change_period_s", "s", 1.0, 60, 365 * kDay,
+                    "The lab's change-over: every this long the composite is taken "
+                    "away and an empty collector put in place (28800 s: an 8 h "
+                    "shift; 0: never)",
+                    [](Scenario& c) -> double& { return c.line.collector.change_period_s; })));
 
   // Sampling-rule thresholds (physics.md): they change verdicts, never the run.
   s.push_back(Number("rules.min_aperture_top_sizes", "D", 1.0, 0, 100,

@@ -18,10 +18,8 @@ void WriteJsonAt(std::ostream& out, const nlohmann::json& value, int depth) {
   out.write(text.data() + from, static_cast<std::streamsize>(text.size() - from));
 }
 
-void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
-                          const std::string& streamed_key, std::size_t count,
-                          const std::function<void(std::ostream&, std::size_t, int)>& element,
-                          int depth) {
+void WriteObjectWithMembers(std::ostream& out, const nlohmann::json& object,
+                            const std::map<std::string, MemberWriter>& members, int depth) {
   // dump(1): "{", then each member on its own line at depth + 1, "}" at depth.
   const std::string inner(static_cast<std::size_t>(depth) + 1, ' ');
   out << "{\n";
@@ -30,30 +28,41 @@ void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
     if (!first) out << ",\n";
     first = false;
     out << inner << nlohmann::json(key).dump() << ": ";
-    if (key != streamed_key) {
+    const auto it = members.find(key);
+    if (it == members.end()) {
       WriteJsonAt(out, value, depth + 1);
-      continue;
+    } else {
+      it->second(out, depth + 1);
     }
-    if (count == 0) {
-      out << "[]";
-      continue;
-    }
-    const std::string element_pad(static_cast<std::size_t>(depth) + 2, ' ');
-    out << "[\n";
-    for (std::size_t i = 0; i < count; ++i) {
-      if (i > 0) out << ",\n";
-      out << element_pad;
-      element(out, i, depth + 2);
-    }
-    out << "\n" << inner << "]";
   }
   out << "\n" << std::string(static_cast<std::size_t>(depth), ' ') << "}";
 }
 
-void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object,
-                                 const std::string& streamed_key, std::size_t count,
-                                 const std::function<void(std::ostream&, std::size_t)>& element,
-                                 const std::function<std::string(std::string)>& filter) {
+void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
+                          const std::string& streamed_key, std::size_t count,
+                          const std::function<void(std::ostream&, std::size_t, int)>& element,
+                          int depth) {
+  const MemberWriter array = [&](std::ostream& o, int member_depth) {
+    if (count == 0) {
+      o << "[]";
+      return;
+    }
+    const std::string element_pad(static_cast<std::size_t>(member_depth) + 1, ' ');
+    o << "[\n";
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) o << ",\n";
+      o << element_pad;
+      element(o, i, member_depth + 1);
+    }
+    o << "\n" << std::string(static_cast<std::size_t>(member_depth), ' ') << "]";
+  };
+  WriteObjectWithMembers(out, object, {{streamed_key, array}}, depth);
+}
+
+void WriteCompactObjectWithMembers(
+    std::ostream& out, const nlohmann::json& object,
+    const std::map<std::string, std::function<void(std::ostream&)>>& members,
+    const std::function<std::string(std::string)>& filter) {
   auto put = [&](std::string text) { out << (filter ? filter(std::move(text)) : text); };
   out << "{";
   bool first = true;
@@ -61,18 +70,29 @@ void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object
     if (!first) out << ",";
     first = false;
     put(nlohmann::json(key).dump() + ":");
-    if (key != streamed_key) {
+    const auto it = members.find(key);
+    if (it == members.end()) {
       put(value.dump());
-      continue;
+    } else {
+      it->second(out);
     }
-    out << "[";
-    for (std::size_t i = 0; i < count; ++i) {
-      if (i > 0) out << ",";
-      element(out, i);
-    }
-    out << "]";
   }
   out << "}";
+}
+
+void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object,
+                                 const std::string& streamed_key, std::size_t count,
+                                 const std::function<void(std::ostream&, std::size_t)>& element,
+                                 const std::function<std::string(std::string)>& filter) {
+  const std::function<void(std::ostream&)> array = [&](std::ostream& o) {
+    o << "[";
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) o << ",";
+      element(o, i);
+    }
+    o << "]";
+  };
+  WriteCompactObjectWithMembers(out, object, {{streamed_key, array}}, filter);
 }
 
 AtomicFile::AtomicFile(std::filesystem::path path)

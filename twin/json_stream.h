@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -23,6 +24,21 @@ void WriteObjectStreaming(std::ostream& out, const nlohmann::json& object,
                           const std::string& streamed_key, std::size_t count,
                           const std::function<void(std::ostream&, std::size_t, int)>& element,
                           int depth);
+
+/// Writes a member's whole value (`depth`: the member's nesting depth).
+using MemberWriter = std::function<void(std::ostream&, int depth)>;
+
+/// Writes the object `object` at depth `depth`, except that each member named in
+/// `members` (present in `object`: it fixes the member's place in key order) is written
+/// by its writer, e.g. copied from a file that already holds its bytes.
+void WriteObjectWithMembers(std::ostream& out, const nlohmann::json& object,
+                            const std::map<std::string, MemberWriter>& members, int depth);
+
+/// The same, compact (as dump() writes): each listed member's writer writes its value.
+void WriteCompactObjectWithMembers(
+    std::ostream& out, const nlohmann::json& object,
+    const std::map<std::string, std::function<void(std::ostream&)>>& members,
+    const std::function<std::string(std::string)>& filter = {});
 
 /// The same, compact (as dump() writes): no indentation, no spaces. Every piece of text
 /// goes through `filter` (identity when empty), e.g. to escape it for a script tag.

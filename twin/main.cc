@@ -145,6 +145,7 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
   options.channel_prefix = prefix;
   options.network_rate_limit_hz = lcm_rate;
   options.log_dir = dir;
+  options.spool_dir = dir;  // the cycles go to disk as they retire (flat memory)
   options.vtk_dir = vtk_dir;
   // Progress per cycle on a terminal (quiet otherwise).
   const int n_replicates = replicates > 0 ? replicates : sc.replicates;
@@ -160,7 +161,7 @@ int Run(const std::string& file, int replicates, const std::optional<std::string
         if (rep.error.empty()) return;
         progress.Finish();
         std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
-                     rep.line.cycles.size(), rep.error.c_str());
+                     static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
       });
   progress.Finish();
   twin::WriteResultsJson(r, dir / "results.json");

@@ -52,16 +52,20 @@ json StatsJson(const RunResults& r) {
 
 json ChecksJson(const std::vector<plant::CheckResult>& checks) {
   json a = json::array();
-  for (const auto& c : checks) {
-    a.push_back({{"rule", c.rule},
-                 {"verdict", plant::ToString(c.verdict)},
-                 {"text", c.text},
-                 {"cycle", c.cycle >= 0 ? json(HumanNumber(c.cycle)) : json(nullptr)}});
-  }
+  for (const auto& c : checks) a.push_back(ReportCheckJson(c));
   return a;
 }
 
-json CycleJson(const plant::CycleRecord& c) {
+}  // namespace
+
+json ReportCheckJson(const plant::CheckResult& c) {
+  return {{"rule", c.rule},
+          {"verdict", plant::ToString(c.verdict)},
+          {"text", c.text},
+          {"cycle", c.cycle >= 0 ? json(HumanNumber(c.cycle)) : json(nullptr)}};
+}
+
+json ReportCycleJson(const plant::CycleRecord& c) {
   json jc;
   jc["number"] = HumanNumber(c.cycle);
   jc["complete"] = c.complete && !c.cut_short;
@@ -90,6 +94,15 @@ json CycleJson(const plant::CycleRecord& c) {
   jc["increments"] = incs;
   return jc;
 }
+
+// "</" inside a script tag would end it early; JSON allows "<\/".
+std::string ScriptSafe(std::string text) {
+  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
+    text.replace(at, 2, "<\\/");
+  return text;
+}
+
+namespace {
 
 json RunJson(const RunResults& r) {
   json j;
@@ -129,13 +142,6 @@ json RunJson(const RunResults& r) {
   }
   j["replicates"] = reps;
   return j;
-}
-
-// "</" inside a script tag would end it early; JSON allows "<\/".
-std::string ScriptSafe(std::string text) {
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
-  return text;
 }
 
 // The page around its data: the template with the title and Chart.js filled in, split
@@ -196,11 +202,22 @@ void WriteReport(const RunResults& results, const std::filesystem::path& path) {
   WriteCompactObjectStreaming(
       file.stream(), data, "replicates", reps.size(),
       [&](std::ostream& out, std::size_t i) {
-        const auto& cycles = results.replicates[i].line.cycles;
+        const ReplicateRecord& rep = results.replicates[i];
+        if (rep.spool) {
+          WriteCompactObjectWithMembers(
+              out, reps[i],
+              {{"cycles",
+                [&rep](std::ostream& o) { rep.spool->Copy(CycleSpool::kReportCycles, o); }},
+               {"timing",
+                [&rep](std::ostream& o) { rep.spool->Copy(CycleSpool::kReportTiming, o); }}},
+              ScriptSafe);
+          return;
+        }
+        const auto& cycles = rep.line.cycles;
         WriteCompactObjectStreaming(
             out, reps[i], "cycles", cycles.size(),
             [&cycles](std::ostream& o, std::size_t k) {
-              o << ScriptSafe(CycleJson(cycles[k]).dump());
+              o << ScriptSafe(ReportCycleJson(cycles[k]).dump());
             },
             ScriptSafe);
       },

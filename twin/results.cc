@@ -28,7 +28,9 @@ json Json(const plant::Extraction& v) {
   return a;
 }
 
-json Json(const plant::CheckResult& c) {
+}  // namespace
+
+json ResultsCheckJson(const plant::CheckResult& c) {
   json figures = json::object();
   for (const auto& [k, v] : c.figures) figures[k] = std::isfinite(v) ? json(v) : json(nullptr);
   return {{"rule", c.rule},
@@ -37,6 +39,10 @@ json Json(const plant::CheckResult& c) {
           {"cycle", c.cycle},
           {"figures", figures}};
 }
+
+namespace {
+
+json Json(const plant::CheckResult& c) { return ResultsCheckJson(c); }
 
 json Json(const std::optional<plant::ReplicateStats>& s) {
   if (!s) return nullptr;
@@ -51,6 +57,23 @@ json Json(const std::optional<plant::ReplicateStats>& s) {
           {"high_pct", opt(s->high())}};
 }
 
+// A lab composite: when it was taken, its mass and make-up, the cycles in it.
+json LabCompositeJson(const plant::LabComposite& c) {
+  const double kg = plant::Sum(c.kg);
+  json pct = json::array();
+  for (const double m : c.kg) pct.push_back(kg > 0.0 ? json(100.0 * m / kg) : json(nullptr));
+  return {{"composite", c.number},
+          {"start_s", c.start_s},
+          {"end_s", c.end_s},
+          {"taken_away", c.taken},
+          {"mass_kg", kg},
+          {"class_mass_kg", Json(c.kg)},
+          {"class_pct", pct},
+          {"overflow_kg", plant::Sum(c.overflow_kg)},
+          {"first_cycle", c.first_cycle >= 0 ? json(c.first_cycle) : json(nullptr)},
+          {"last_cycle", c.last_cycle >= 0 ? json(c.last_cycle) : json(nullptr)}};
+}
+
 std::string Fixed(double v, int decimals) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(decimals) << v;
@@ -59,19 +82,14 @@ std::string Fixed(double v, int decimals) {
 
 }  // namespace
 
-ReplicateRecord MakeReplicate(int index, plant::LineResults line) {
+ReplicateRecord MakeReplicate(int index, plant::LineResults line, CycleDigest digest,
+                              std::shared_ptr<CycleSpool> spool) {
   ReplicateRecord rep;
   rep.index = index;
   rep.seed = line.seed;
-  std::size_t classes = 0;
-  for (const auto& c : line.cycles) classes = std::max(classes, c.lot_kg.size());
-  plant::PerClass lot(classes, 0.0), sample(classes, 0.0);
-  for (const auto& c : line.cycles) {
-    if (!c.complete) continue;
-    for (std::size_t j = 0; j < c.lot_kg.size(); ++j) lot[j] += c.lot_kg[j];
-    for (std::size_t j = 0; j < c.sample_kg.size() && j < classes; ++j) sample[j] += c.sample_kg[j];
-  }
-  rep.composite_pct = plant::ComputeExtraction(sample, lot);
+  rep.digest = spool ? std::move(digest) : DigestOf(line.cycles, line.timing_checks);
+  rep.spool = std::move(spool);
+  rep.composite_pct = plant::ComputeExtraction(rep.digest.sample_kg(), rep.digest.lot_kg());
   rep.wall_seconds = line.stats.wall_seconds;
   rep.line = std::move(line);
   return rep;
@@ -152,10 +170,8 @@ void WriteFileAtomically(const std::filesystem::path& path, const std::string& t
   std::filesystem::rename(tmp, path);
 }
 
-namespace {
-
 // One cycle of results.json (its "cycles" array).
-json CycleJson(const plant::CycleRecord& c) {
+json ResultsCycleJson(const plant::CycleRecord& c) {
   json jc;
   jc["cycle"] = c.cycle;
   jc["complete"] = c.complete;
@@ -219,7 +235,21 @@ json CycleJson(const plant::CycleRecord& c) {
   return jc;
 }
 
-}  // namespace
+void WriteIncrementRows(std::ostream& os, int replicate, const plant::CycleRecord& c) {
+  os << std::setprecision(10);
+  for (const auto& rec : c.increments) {
+    const auto& inc = rec.event;
+    os << HumanNumber(replicate) << "," << HumanNumber(c.cycle) << "," << HumanNumber(inc.index)
+       << "," << inc.enter_s << "," << inc.leave_s << "," << inc.speed_m_per_s << ","
+       << plant::Sum(inc.sample_kg);
+    for (const double m : inc.sample_kg) os << "," << m;
+    for (const auto& e : rec.extraction) {
+      os << ",";
+      if (e) os << *e;  // empty cell: no extraction
+    }
+    os << "\n";
+  }
+}
 
 void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   json j;
@@ -273,9 +303,12 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
                         {"figures", figures}});
     }
     jr["alarms"] = alarms;
+    json composites = json::array();
+    for (const auto& c : line.lab_composites) composites.push_back(LabCompositeJson(c));
+    jr["lab_composites"] = composites;
     json checks = json::array();
     for (const auto& ch : line.timing_checks) checks.push_back(Json(ch));
-    jr["timing_checks"] = checks;
+    jr["timing_checks"] = checks;  // streamed below when spooled
     reps.push_back(std::move(jr));
   }
   j["replicates"] = nullptr;  // streamed below
@@ -295,11 +328,22 @@ void WriteResultsJson(const RunResults& r, const std::filesystem::path& path) {
   WriteObjectStreaming(
       file.stream(), j, "replicates", reps.size(),
       [&](std::ostream& out, std::size_t i, int depth) {
-        const auto& cycles = r.replicates[i].line.cycles;
+        const ReplicateRecord& rep = r.replicates[i];
+        if (rep.spool) {
+          WriteObjectWithMembers(
+              out, reps[i],
+              {{"cycles",
+                [&rep](std::ostream& o, int) { rep.spool->Copy(CycleSpool::kResultsCycles, o); }},
+               {"timing_checks",
+                [&rep](std::ostream& o, int) { rep.spool->Copy(CycleSpool::kResultsTiming, o); }}},
+              depth);
+          return;
+        }
+        const auto& cycles = rep.line.cycles;
         WriteObjectStreaming(
             out, reps[i], "cycles", cycles.size(),
             [&cycles](std::ostream& o, std::size_t k, int d) {
-              WriteJsonAt(o, CycleJson(cycles[k]), d);
+              WriteJsonAt(o, ResultsCycleJson(cycles[k]), d);
             },
             depth);
       },
@@ -316,22 +360,12 @@ void WriteIncrementsCsv(const RunResults& r, const std::filesystem::path& path) 
   for (const double d : r.class_sizes_mm) os << ",sample_kg " << ClassLabel(d);
   for (const double d : r.class_sizes_mm) os << ",extraction_pct " << ClassLabel(d);
   os << "\n";
-  os << std::setprecision(10);
   for (const auto& rep : r.replicates) {
-    for (const auto& c : rep.line.cycles) {
-      for (const auto& rec : c.increments) {
-        const auto& inc = rec.event;
-        os << HumanNumber(rep.index) << "," << HumanNumber(c.cycle) << "," << HumanNumber(inc.index)
-           << "," << inc.enter_s << "," << inc.leave_s << "," << inc.speed_m_per_s << ","
-           << plant::Sum(inc.sample_kg);
-        for (const double m : inc.sample_kg) os << "," << m;
-        for (const auto& e : rec.extraction) {
-          os << ",";
-          if (e) os << *e;  // empty cell: no extraction
-        }
-        os << "\n";
-      }
+    if (rep.spool) {
+      rep.spool->Copy(CycleSpool::kIncrementRows, os);
+      continue;
     }
+    for (const auto& c : rep.line.cycles) WriteIncrementRows(os, rep.index, c);
   }
   file.Commit();
 }

@@ -7,6 +7,8 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
@@ -15,14 +17,20 @@
 #include "plant_models/line.h"
 #include "plant_models/statistics.h"
 #include "scenarios/scenario.h"
+#include "twin/cycle_digest.h"
+#include "twin/cycle_spool.h"
 
 namespace sampleline::twin {
 
 struct ReplicateRecord {
   int index = 0;
   std::uint64_t seed = 0;
-  plant::LineResults line;          // everything the plant model recorded
-  plant::Extraction composite_pct;  // over all cycles of the replicate
+  /// Everything the plant model recorded; its cycles and timing checks are empty when
+  /// they were streamed to `spool` as they retired.
+  plant::LineResults line;
+  CycleDigest digest;                 // of every cycle, kept or streamed
+  std::shared_ptr<CycleSpool> spool;  // the streamed cycles (null: in line.cycles)
+  plant::Extraction composite_pct;    // over all cycles of the replicate
   double wall_seconds = 0.0;
   std::uint64_t bus_messages = 0;
   std::string log_file;  // the LCM log of this replicate, if written
@@ -53,7 +61,16 @@ struct RunResults {
 };
 
 /// A replicate from what the line recorded; computes its composite over all cycles.
-ReplicateRecord MakeReplicate(int index, plant::LineResults line);
+/// With a spool the cycles were streamed and `digest` is theirs; without, the digest is
+/// made from line.cycles.
+ReplicateRecord MakeReplicate(int index, plant::LineResults line, CycleDigest digest = {},
+                              std::shared_ptr<CycleSpool> spool = nullptr);
+
+/// One cycle of results.json's "cycles" array; one check of its check arrays.
+nlohmann::json ResultsCycleJson(const plant::CycleRecord& cycle);
+nlohmann::json ResultsCheckJson(const plant::CheckResult& check);
+/// The increments.csv rows of one cycle.
+void WriteIncrementRows(std::ostream& out, int replicate, const plant::CycleRecord& cycle);
 
 /// Fills class_stats from the replicates' composites.
 void ComputeStatistics(RunResults* results);

@@ -26,23 +26,11 @@ std::string Where(int replicate, int cycle) {
   return s.empty() ? s : s + ": ";
 }
 
-// The worst timing verdict of one cycle of one replicate.
-plant::Verdict CycleTiming(const ReplicateRecord& rep, int cycle) {
-  plant::Verdict worst = plant::Verdict::kPass;
-  for (const auto& c : rep.line.timing_checks) {
-    if (c.cycle == cycle && static_cast<int>(c.verdict) > static_cast<int>(worst))
-      worst = c.verdict;
-  }
-  return worst;
-}
-
-int CycleAlarms(const ReplicateRecord& rep, const plant::CycleRecord& c) {
+int CycleAlarms(const ReplicateRecord& rep, const CycleRow& c, const CycleRow* next) {
   // Alarms between this cycle's cut and the next one's (the last cycle: to the end).
-  const double from = c.cut ? c.primary.start_s : 0.0;
-  double to = 1e300;
-  for (const auto& other : rep.line.cycles) {
-    if (other.cycle == c.cycle + 1 && other.cut) to = other.primary.start_s;
-  }
+  const double from = c.cut ? c.cut_s : 0.0;
+  const double to =
+      next != nullptr && next->cycle == c.cycle + 1 && next->cut ? next->cut_s : 1e300;
   int n = 0;
   for (const auto& a : rep.line.alarms) {
     const double t = a.time.seconds();
@@ -57,11 +45,9 @@ void PrintTotals(const RunResults& r, std::ostream& out) {
   std::size_t increments = 0;
   double sample = 0.0, lot = 0.0;
   for (const auto& rep : r.replicates) {
-    for (const auto& c : rep.line.cycles) {
-      increments += c.increments.size();
-      sample += plant::Sum(c.sample_kg);
-      lot += plant::Sum(c.lot_kg);
-    }
+    increments += rep.digest.increments();
+    sample += rep.digest.total_sample_kg();
+    lot += rep.digest.total_lot_kg();
   }
   out << "  in all: " << increments << " vezin increments, " << Fixed(sample, 3)
       << " kg of sample from " << Fixed(lot, 2) << " kg of primary increments\n";
@@ -69,17 +55,21 @@ void PrintTotals(const RunResults& r, std::ostream& out) {
 
 void PrintCycles(const RunResults& r, std::ostream& out) {
   int rows = 0;
-  for (const auto& rep : r.replicates) rows += static_cast<int>(rep.line.cycles.size());
+  for (const auto& rep : r.replicates) rows += rep.digest.cycles();
   out << "Vezin increments and sample mass per cycle:\n";
   if (rows <= kMaxCycleRows) {
+    static_assert(kMaxCycleRows <= static_cast<int>(CycleDigest::kMaxRows));
     out << "  replicate  cycle  increments  sample kg  primary increment kg  timing  alarms\n";
     for (const auto& rep : r.replicates) {
-      for (const auto& c : rep.line.cycles) {
+      const auto& kept = rep.digest.rows();
+      for (std::size_t k = 0; k < kept.size(); ++k) {
+        const CycleRow& c = kept[k];
+        const CycleRow* next = k + 1 < kept.size() ? &kept[k + 1] : nullptr;
         out << std::setw(11) << HumanNumber(rep.index) << std::setw(7) << HumanNumber(c.cycle)
-            << std::setw(12) << c.increments.size() << std::setw(11)
-            << Fixed(plant::Sum(c.sample_kg), 3) << std::setw(22) << Fixed(plant::Sum(c.lot_kg), 2)
-            << std::setw(8) << plant::ToString(CycleTiming(rep, c.cycle)) << std::setw(8)
-            << CycleAlarms(rep, c) << (c.complete && !c.cut_short ? "" : "  (cut short)") << "\n";
+            << std::setw(12) << c.increments << std::setw(11) << Fixed(c.sample_kg, 3)
+            << std::setw(22) << Fixed(c.lot_kg, 2) << std::setw(8) << plant::ToString(c.timing)
+            << std::setw(8) << CycleAlarms(rep, c, next) << (c.finished ? "" : "  (cut short)")
+            << "\n";
       }
     }
     PrintTotals(r, out);
@@ -89,16 +79,15 @@ void PrintCycles(const RunResults& r, std::ostream& out) {
   double inc_min = 1e300, inc_max = 0, inc_sum = 0, kg_min = 1e300, kg_max = 0, kg_sum = 0;
   int failed = 0;
   for (const auto& rep : r.replicates) {
-    for (const auto& c : rep.line.cycles) {
-      const double n = static_cast<double>(c.increments.size()), kg = plant::Sum(c.sample_kg);
-      inc_min = std::min(inc_min, n);
-      inc_max = std::max(inc_max, n);
-      inc_sum += n;
-      kg_min = std::min(kg_min, kg);
-      kg_max = std::max(kg_max, kg);
-      kg_sum += kg;
-      if (CycleTiming(rep, c.cycle) == plant::Verdict::kFail) ++failed;
-    }
+    const CycleDigest& d = rep.digest;
+    if (d.cycles() == 0) continue;
+    inc_min = std::min(inc_min, d.increments_min());
+    inc_max = std::max(inc_max, d.increments_max());
+    inc_sum += d.increments_sum();
+    kg_min = std::min(kg_min, d.sample_kg_min());
+    kg_max = std::max(kg_max, d.sample_kg_max());
+    kg_sum += d.sample_kg_sum();
+    failed += d.cycles_failing_timing();
   }
   out << "  " << rows << " cycles (" << r.replicates.size() << " replicate(s))\n"
       << "  increments per cycle: min " << Fixed(inc_min, 0) << ", mean "
@@ -115,17 +104,19 @@ void PrintTiming(const RunResults& r, std::ostream& out) {
   std::map<std::string, std::pair<int, int>> tally;  // rule -> (passed or warned, total)
   std::map<std::string, plant::Verdict> worst;
   std::map<std::string, std::vector<std::string>> bad;
+  std::map<std::string, int> bad_count;
   for (const auto& rep : r.replicates) {
-    for (const auto& c : rep.line.timing_checks) {
-      if (!tally.count(c.rule)) order.push_back(c.rule);
-      auto& t = tally[c.rule];
-      ++t.second;
-      if (c.verdict != plant::Verdict::kFail) ++t.first;
-      auto& w = worst.try_emplace(c.rule, plant::Verdict::kPass).first->second;
-      if (static_cast<int>(c.verdict) > static_cast<int>(w)) w = c.verdict;
-      if (c.verdict != plant::Verdict::kPass)
-        bad[c.rule].push_back(Where(rep.index, c.cycle) + plant::ToString(c.verdict) + ", " +
-                              c.text);
+    for (const RuleTally& t : rep.digest.timing_by_rule()) {
+      if (!tally.count(t.rule)) order.push_back(t.rule);
+      auto& n = tally[t.rule];
+      n.first += t.passed;
+      n.second += t.total;
+      auto& w = worst.try_emplace(t.rule, plant::Verdict::kPass).first->second;
+      if (static_cast<int>(t.worst) > static_cast<int>(w)) w = t.worst;
+      bad_count[t.rule] += t.bad;
+      for (const auto& b : t.first_bad)
+        bad[t.rule].push_back(Where(rep.index, b.cycle) + plant::ToString(b.verdict) + ", " +
+                              b.text);
     }
   }
   out << "Timing checks (cycles passed of cycles checked, all replicates):\n";
@@ -135,8 +126,8 @@ void PrintTiming(const RunResults& r, std::ostream& out) {
         << rule << std::right << " " << t.first << "/" << t.second << "\n";
     const auto& lines = bad[rule];
     for (std::size_t k = 0; k < lines.size() && k < 3; ++k) out << "          " << lines[k] << "\n";
-    if (lines.size() > 3)
-      out << "          ... and " << lines.size() - 3 << " more (results.json)\n";
+    const int more = bad_count[rule] - 3;
+    if (more > 0) out << "          ... and " << more << " more (results.json)\n";
   }
 }
 
@@ -168,6 +159,38 @@ void PrintAlarms(const RunResults& r, std::ostream& out) {
   if (shown > kMax) out << "  ... and " << shown - kMax << " more (results.json, report.html)\n";
 }
 
+void PrintComposites(const RunResults& r, std::ostream& out) {
+  // Only runs that passed a change-over: a short run's one composite is its sample.
+  bool any = false;
+  for (const auto& rep : r.replicates)
+    for (const auto& c : rep.line.lab_composites) any = any || c.taken;
+  if (!any) return;
+  out << "\nLab composites (the collector changed every "
+      << Fixed(r.replicates.front().line.lab_composites.front().end_s -
+                   r.replicates.front().line.lab_composites.front().start_s,
+               0)
+      << " s; results.json lab_composites):\n";
+  for (const auto& rep : r.replicates) {
+    int taken = 0;
+    double lo = 1e300, hi = 0, held = 0, overflow = 0;
+    for (const auto& c : rep.line.lab_composites) {
+      const double kg = plant::Sum(c.kg);
+      overflow += plant::Sum(c.overflow_kg);
+      if (!c.taken) {
+        held = kg;
+        continue;
+      }
+      ++taken;
+      lo = std::min(lo, kg);
+      hi = std::max(hi, kg);
+    }
+    out << "  replicate " << HumanNumber(rep.index) << ": " << taken << " taken away, "
+        << (taken > 0 ? Fixed(lo, 3) + " to " + Fixed(hi, 3) + " kg each" : std::string("-"))
+        << "; " << Fixed(held, 3) << " kg in the collector at the end; " << Fixed(overflow, 3)
+        << " kg overflowed\n";
+  }
+}
+
 }  // namespace
 
 void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostream& out) {
@@ -183,6 +206,7 @@ void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostrea
   PrintRules(r, out);
   out << "\n";
   PrintAlarms(r, out);
+  PrintComposites(r, out);
   if (!verdict.warnings.empty()) {
     out << "\nWarnings:\n";
     for (const auto& w : verdict.warnings) {

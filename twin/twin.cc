@@ -143,8 +143,14 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
 
     plant::ReplicateHooks hooks;
     hooks.probe = options.probe;
+    CycleDigest digest;
+    std::shared_ptr<CycleSpool> spool;
+    if (!options.spool_dir.empty()) spool = std::make_shared<CycleSpool>(options.spool_dir, i);
+    CycleStreamer streamer(digest, spool.get());
+    if (spool) hooks.cycle_sink = &streamer;
     CycleProgress progress(options.on_cycle, i, config.cycles);
     if (options.on_cycle) hooks.observers.push_back(&progress);
+    for (plant::LineObserver* o : options.observers) hooks.observers.push_back(o);
     std::optional<EventCap> event_cap;
     if (options.max_events > 0.0) {
       event_cap.emplace(std::max(0.0, options.max_events - events_used));
@@ -161,7 +167,8 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     }
     const auto wall_start = std::chrono::steady_clock::now();
     plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
-    ReplicateRecord rep = MakeReplicate(i, std::move(run.results));
+    if (spool) spool->Finish();
+    ReplicateRecord rep = MakeReplicate(i, std::move(run.results), std::move(digest), spool);
     rep.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     rep.error = run.error;

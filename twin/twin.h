@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "plant_models/cutter_pass.h"
 #include "plant_models/line.h"
@@ -42,6 +43,12 @@ struct TwinOptions {
   /// Called after every kernel event with the line (the soak's mass balance checks);
   /// must outlive the run. Null: none.
   plant::LineProbe* probe = nullptr;
+  /// Also told of every replicate's line events (must outlive the run).
+  std::vector<plant::LineObserver*> observers;
+  /// Where each replicate's per-cycle detail goes as its cycles retire (twin/cycle_spool.h;
+  /// the writers copy it into results.json, increments.csv and report.html): memory then
+  /// does not grow with the cycles. "" : the cycles are kept in memory.
+  std::filesystem::path spool_dir;
 };
 
 /// Called after each replicate (index, replicates, its record).

@@ -2,7 +2,6 @@
 
 #include <cstdio>
 #include <map>
-#include <set>
 
 #include "twin/labels.h"
 
@@ -59,35 +58,13 @@ RunVerdict JudgeRun(const RunResults& r) {
                  "stopped at " + std::to_string(rep.line.stats.end_time.seconds()) +
                      " s simulated: " + rep.error});
     }
-    // The timing checks cover every cycle; the per-cycle list adds the overflow checks.
-    std::set<std::pair<std::string, int>> seen;
-    std::set<int> empty_cycles;  // their "no increment" finding says what the count check would
-    for (const auto& cycle : rep.line.cycles)
-      if (cycle.cut && cycle.increments.empty()) empty_cycles.insert(cycle.cycle);
-    for (const auto& c : rep.line.timing_checks) {
-      seen.insert({c.rule, c.cycle});
-      if (c.verdict == plant::Verdict::kPass) continue;
-      if (c.rule == "min_increments_per_primary" && empty_cycles.count(c.cycle)) continue;
-      add(c.verdict == plant::Verdict::kFail, {"timing", c.rule, rep.index, c.cycle, -1, c.text});
-    }
-    for (const auto& cycle : rep.line.cycles) {
-      for (const auto& c : cycle.checks) {
-        if (seen.count({c.rule, c.cycle}) || c.verdict == plant::Verdict::kPass) continue;
-        add(c.verdict == plant::Verdict::kFail, {"rule", c.rule, rep.index, c.cycle, -1, c.text});
-      }
-      if (cycle.cut && cycle.increments.empty()) {
-        // Say why, from the timing checks of that cycle when one of them explains it.
-        std::string why;
-        for (const auto& c : rep.line.timing_checks) {
-          if (c.cycle == cycle.cycle && c.verdict == plant::Verdict::kFail &&
-              c.rule != "min_increments_per_primary") {
-            why += (why.empty() ? ": " : "; ") + c.text;
-          }
-        }
-        add(true, {"increments", "no_increment", rep.index, cycle.cycle, -1,
-                   "the vezin took no increment, nothing of this primary increment was "
-                   "sampled" +
-                       why});
+    // Gathered as the cycles retired (cycle_digest.h): the timing checks, then the
+    // per-cycle checks and the cycles without an increment.
+    for (const auto* list : {&rep.digest.timing_findings(), &rep.digest.cycle_findings()}) {
+      for (const CycleFinding& f : *list) {
+        Finding found = f.finding;
+        found.replicate = rep.index;
+        add(f.fail, found);
       }
     }
     for (const auto& a : rep.line.alarms) {

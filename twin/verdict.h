@@ -17,14 +17,7 @@
 
 namespace sampleline::twin {
 
-struct Finding {
-  std::string kind;    // "rule", "timing", "alarm", "increments", "error", "replicates"
-  std::string rule;    // the check's or alarm's rule name
-  int replicate = -1;  // 0-based; -1: the configuration
-  int cycle = -1;      // 0-based; -1: not one cycle
-  double time_s = -1;  // alarms: simulated time
-  std::string text;    // for a person, with the figures behind it
-};
+// Finding: twin/cycle_digest.h (a replicate's digest gathers its cycles' findings).
 
 struct RunVerdict {
   std::vector<Finding> failures;

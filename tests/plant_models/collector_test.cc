@@ -46,6 +46,64 @@ TEST(Collector, KeepsUpToItsCapacityAndOverflowsTheRestToTheRejects) {
   EXPECT_NEAR(Sum(b.sample_kg) + Sum(b.reject_kg), 1.2, 1e-15);
 }
 
+TEST(Collector, TheLabTakesTheCompositeAwayEveryChangePeriod) {
+  // Capacity 1 kg, changed every 100 s: 0.6 kg at 10 s and 0.6 kg at 120 s fall into two
+  // composites and nothing overflows (without the change-over 0.2 kg would). Nothing
+  // arrives between 200 s and 300 s: that composite is empty. 0.3 kg at 310 s is what
+  // the collector holds when the run ends at 350 s.
+  LineConfig c;
+  c.cycles = 3;
+  c.collector.capacity_kg = 1.0;
+  c.collector.change_period_s = 100.0;
+  Station s{c};
+  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(120), s.ev_test, [&] { s.collector.Add(1, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(310), s.ev_test, [&] { s.collector.Add(2, s.InFeedProportions(0.3)); });
+  s.sim.RunUntil(Seconds(350));
+  EXPECT_TRUE(s.book.alarms().empty());
+  EXPECT_EQ(Sum(s.book.at(1).overflow_kg), 0.0);
+  EXPECT_NEAR(Sum(s.collector.held_kg()), 0.3, 1e-15);
+  // The balance counts every composite with the sample: 0.6 + 0.6 + 0.3 kg.
+  EXPECT_NEAR(Sum(s.Balance().sample_kg), 1.5, 1e-15);
+  const std::vector<LabComposite> got = s.collector.Composites(Seconds(350));
+  ASSERT_EQ(got.size(), 4u);
+  const double kg[] = {0.6, 0.6, 0.0, 0.3}, start[] = {0, 100, 200, 300},
+               end[] = {100, 200, 300, 350};
+  const int first[] = {0, 1, -1, 2};
+  for (std::size_t k = 0; k < got.size(); ++k) {
+    SCOPED_TRACE(k);
+    EXPECT_EQ(got[k].number, static_cast<int>(k));
+    EXPECT_NEAR(Sum(got[k].kg), kg[k], 1e-15);
+    EXPECT_EQ(got[k].start_s, start[k]);
+    EXPECT_EQ(got[k].end_s, end[k]);
+    EXPECT_EQ(got[k].first_cycle, first[k]);
+    EXPECT_EQ(got[k].last_cycle, first[k]);
+    EXPECT_EQ(got[k].taken, k < 3);
+    EXPECT_EQ(Sum(got[k].overflow_kg), 0.0);
+  }
+}
+
+TEST(Collector, WithoutChangeOversOneCompositeFillsAndOverflows) {
+  // change_period_s = 0: the same loads as above overflow 0.5 kg of the 1.5 kg.
+  LineConfig c;
+  c.cycles = 3;
+  c.collector.capacity_kg = 1.0;
+  c.collector.change_period_s = 0.0;
+  Station s{c};
+  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(120), s.ev_test, [&] { s.collector.Add(1, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(310), s.ev_test, [&] { s.collector.Add(2, s.InFeedProportions(0.3)); });
+  s.sim.RunUntil(Seconds(350));
+  const std::vector<LabComposite> got = s.collector.Composites(Seconds(350));
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_NEAR(Sum(got[0].kg), 1.0, 1e-15);
+  EXPECT_NEAR(Sum(got[0].overflow_kg), 0.5, 1e-15);
+  EXPECT_FALSE(got[0].taken);
+  EXPECT_EQ(got[0].first_cycle, 0);
+  EXPECT_EQ(got[0].last_cycle, 2);
+  ASSERT_EQ(s.book.alarms().size(), 1u);
+}
+
 TEST(RejectReturn, RejectsReachTheMillFeedAfterTheTransit) {
   // transit 60 s (default): a reject at 10 s is back on the mill feed belt at 70 s.
   LineConfig c;

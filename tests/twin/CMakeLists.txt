@@ -8,6 +8,8 @@ sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::n
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
+# Flat memory (issue 16): streamed cycles write what kept cycles write.
+sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin)
 add_dependencies(run_budget_test sampleline)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).

@@ -66,6 +66,18 @@ class BalanceProbe final : public plant::LineProbe {
   double worst = 0.0;
 };
 
+// Per cycle, as each is summarised: lot = sample + reject (the parts are each summed from
+// the cycle's own transfers, so the closure is exact up to round-off).
+class CycleClosure final : public plant::LineObserver {
+ public:
+  void OnCycleSummary(const plant::CycleSummaryEvent& s) override {
+    const double lot = plant::Sum(s.lot_kg);
+    const double parts = plant::Sum(s.sample_kg) + plant::Sum(s.reject_kg);
+    if (lot > 0.0) worst = std::max(worst, std::abs(lot - parts) / lot);
+  }
+  double worst = 0.0;
+};
+
 // A fault of every kind once a day, at times inside a cycle's window, so that a month
 // stops belts and feeders and stalls the primary 30 times each.
 std::vector<plant::FaultConfig> DailyFaults(const plant::LineConfig& c) {
@@ -127,9 +139,12 @@ int Main(int argc, char** argv) {
   const fs::path dir = fs::temp_directory_path() / ("sampleline_soak_" + std::to_string(getpid()));
   fs::create_directories(dir);
   BalanceProbe probe;
+  CycleClosure closure;
   TwinOptions options;
   options.log_dir = dir;
+  options.spool_dir = dir;  // as `run` does: the cycles go to disk as they retire
   options.probe = &probe;
+  options.observers.push_back(&closure);
   const int day =
       std::max(1, static_cast<int>(std::lround(86400.0 / sc.line.primary.cut_interval_s)));
   const int week = 7 * day;
@@ -162,19 +177,9 @@ int Main(int argc, char** argv) {
   };
   const ReplicateRecord& rep = r.replicates.at(0);
   check(rep.error.empty(), "the run completed" + (rep.error.empty() ? "" : ": " + rep.error));
-  int complete = 0;
-  std::size_t increments = 0;
-  double worst_cycle = 0.0;
-  for (const auto& c : rep.line.cycles) {
-    complete += c.complete && !c.cut_short ? 1 : 0;
-    increments += c.increments.size();
-    // lot = sample + reject + in the line: the parts are each summed from the cycle's own
-    // transfers, so the closure is exact up to round-off.
-    const double lot = plant::Sum(c.lot_kg);
-    const double parts = plant::Sum(c.sample_kg) + plant::Sum(c.reject_kg);
-    if (lot > 0.0 && c.complete && !c.cut_short)
-      worst_cycle = std::max(worst_cycle, std::abs(lot - parts) / lot);
-  }
+  const int complete = rep.digest.finished();
+  const std::size_t increments = rep.digest.increments();
+  const double worst_cycle = closure.worst;
   check(complete == cycles,
         std::to_string(complete) + " of " + std::to_string(cycles) + " cycles summarised complete");
   check(summarised == cycles, std::to_string(summarised) + " cycle summaries seen");
@@ -197,6 +202,7 @@ int Main(int argc, char** argv) {
     check(rows == increments + 1, std::to_string(rows - 1) + " increments in increments.csv, " +
                                       std::to_string(increments) + " recorded");
   }
+  for (auto& rp : r.replicates) rp.spool.reset();  // copied into the outputs: removed
   std::uintmax_t bytes = 0;
   for (const auto& e : fs::directory_iterator(dir)) bytes += fs::file_size(e.path());
   std::printf("  %d cycles (%.1f days of plant time) in %.1f s wall; outputs %.1f MB\n", cycles,

@@ -1,0 +1,104 @@
+#include "twin/cycle_digest.h"
+
+#include <algorithm>
+#include <set>
+
+#include "plant_models/extraction.h"
+
+namespace sampleline::twin {
+namespace {
+
+constexpr const char* kCountRule = "min_increments_per_primary";
+
+bool Worse(plant::Verdict a, plant::Verdict b) { return static_cast<int>(a) > static_cast<int>(b); }
+
+}  // namespace
+
+void CycleDigest::Add(const plant::CycleRecord& c, const std::vector<plant::CheckResult>& timing) {
+  ++cycles_;
+  if (c.complete && !c.cut_short) ++finished_;
+  // The composite: complete cycles, per class, in cycle order (as summed before).
+  if (lot_kg_.size() < c.lot_kg.size()) {
+    lot_kg_.resize(c.lot_kg.size(), 0.0);
+    sample_kg_.resize(c.lot_kg.size(), 0.0);
+  }
+  if (c.complete) {
+    for (std::size_t j = 0; j < c.lot_kg.size(); ++j) lot_kg_[j] += c.lot_kg[j];
+    for (std::size_t j = 0; j < c.sample_kg.size() && j < sample_kg_.size(); ++j)
+      sample_kg_[j] += c.sample_kg[j];
+  }
+  const double n = static_cast<double>(c.increments.size()), kg = plant::Sum(c.sample_kg);
+  increments_ += c.increments.size();
+  total_sample_kg_ += kg;
+  total_lot_kg_ += plant::Sum(c.lot_kg);
+  inc_min_ = std::min(inc_min_, n);
+  inc_max_ = std::max(inc_max_, n);
+  inc_sum_ += n;
+  kg_min_ = std::min(kg_min_, kg);
+  kg_max_ = std::max(kg_max_, kg);
+  kg_sum_ += kg;
+
+  const bool empty = c.cut && c.increments.empty();
+  plant::Verdict worst = plant::Verdict::kPass;
+  std::set<std::string> seen;
+  for (const auto& t : timing) {
+    seen.insert(t.rule);
+    if (Worse(t.verdict, worst)) worst = t.verdict;
+    auto it = std::find_if(tallies_.begin(), tallies_.end(),
+                           [&t](const RuleTally& r) { return r.rule == t.rule; });
+    if (it == tallies_.end()) {
+      tallies_.push_back({});
+      it = std::prev(tallies_.end());
+      it->rule = t.rule;
+    }
+    ++it->total;
+    if (t.verdict != plant::Verdict::kFail) ++it->passed;
+    if (Worse(t.verdict, it->worst)) it->worst = t.verdict;
+    if (t.verdict == plant::Verdict::kPass) continue;
+    ++it->bad;
+    if (it->first_bad.size() < RuleTally::kKeptBad)
+      it->first_bad.push_back({t.cycle, t.verdict, t.text});
+    if (t.rule == kCountRule && empty) continue;
+    timing_findings_.push_back(
+        {t.verdict == plant::Verdict::kFail, {"timing", t.rule, -1, t.cycle, -1, t.text}});
+  }
+  if (worst == plant::Verdict::kFail) ++timing_failed_;
+  // The per-cycle list adds the overflow checks to the timing checks.
+  for (const auto& ch : c.checks) {
+    if (seen.count(ch.rule) || ch.verdict == plant::Verdict::kPass) continue;
+    cycle_findings_.push_back(
+        {ch.verdict == plant::Verdict::kFail, {"rule", ch.rule, -1, ch.cycle, -1, ch.text}});
+  }
+  if (empty) {
+    // Say why, from the timing checks of that cycle when one of them explains it.
+    std::string why;
+    for (const auto& t : timing) {
+      if (t.verdict == plant::Verdict::kFail && t.rule != kCountRule)
+        why += (why.empty() ? ": " : "; ") + t.text;
+    }
+    cycle_findings_.push_back({true,
+                               {"increments", "no_increment", -1, c.cycle, -1,
+                                "the vezin took no increment, nothing of this primary increment "
+                                "was sampled" +
+                                    why}});
+  }
+  if (rows_.size() <= kMaxRows) {
+    rows_.push_back({c.cycle, c.increments.size(), kg, plant::Sum(c.lot_kg), worst, c.cut,
+                     c.cut ? c.primary.start_s : 0.0, c.complete && !c.cut_short});
+  }
+}
+
+CycleDigest DigestOf(const std::vector<plant::CycleRecord>& cycles,
+                     const std::vector<plant::CheckResult>& timing_checks) {
+  CycleDigest d;
+  std::size_t t = 0;
+  for (const auto& c : cycles) {
+    std::vector<plant::CheckResult> mine;
+    while (t < timing_checks.size() && timing_checks[t].cycle == c.cycle)
+      mine.push_back(timing_checks[t++]);
+    d.Add(c, mine);
+  }
+  return d;
+}
+
+}  // namespace sampleline::twin

@@ -1,0 +1,111 @@
+#pragma once
+
+// What the verdict, the terminal summary and the composite need of a replicate's cycles,
+// gathered a cycle at a time as the cycles retire (plant_models/cycle_book.h): running
+// sums, per-rule tallies, the findings of the cycles that did not pass, and the rows of a
+// short run. Its size does not grow with the cycles that pass, so a month's run keeps no
+// per-cycle record to the end; the per-cycle detail goes to disk (twin/cycle_spool.h).
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "plant_models/checks.h"
+#include "plant_models/cycle_book.h"
+#include "plant_models/per_class.h"
+
+namespace sampleline::twin {
+
+struct Finding {
+  std::string kind;    // "rule", "timing", "alarm", "increments", "error", "replicates"
+  std::string rule;    // the check's or alarm's rule name
+  int replicate = -1;  // 0-based; -1: the configuration
+  int cycle = -1;      // 0-based; -1: not one cycle
+  double time_s = -1;  // alarms: simulated time
+  std::string text;    // for a person, with the figures behind it
+};
+
+/// A finding of one cycle (replicate not yet set) and whether it fails the run.
+struct CycleFinding {
+  bool fail = false;
+  Finding finding;
+};
+
+/// One row of a short run's cycle table.
+struct CycleRow {
+  int cycle = 0;
+  std::size_t increments = 0;
+  double sample_kg = 0.0, lot_kg = 0.0;
+  plant::Verdict timing = plant::Verdict::kPass;  // the worst timing verdict of the cycle
+  bool cut = false;
+  double cut_s = 0.0;     // the primary cut's command, when cut
+  bool finished = false;  // complete and not cut short
+};
+
+/// One timing rule over the cycles: how many passed (or warned) of how many, the worst
+/// verdict, and the first few that did not pass.
+struct RuleTally {
+  struct Bad {
+    int cycle = -1;
+    plant::Verdict verdict = plant::Verdict::kPass;
+    std::string text;
+  };
+  std::string rule;
+  int passed = 0, total = 0;
+  plant::Verdict worst = plant::Verdict::kPass;
+  std::vector<Bad> first_bad;  // at most kKeptBad
+  int bad = 0;                 // all that did not pass
+  static constexpr std::size_t kKeptBad = 3;
+};
+
+class CycleDigest {
+ public:
+  /// Rows are kept for the first `max_rows` cycles only (a short run's table).
+  static constexpr std::size_t kMaxRows = 12;
+
+  /// Adds a retired cycle and its timing checks (in cycle order).
+  void Add(const plant::CycleRecord& cycle, const std::vector<plant::CheckResult>& timing);
+
+  int cycles() const { return cycles_; }
+  /// Complete and not cut short by the run's end.
+  int finished() const { return finished_; }
+  /// Over complete cycles, per class: the lot (primary increments) and the sample.
+  const plant::PerClass& lot_kg() const { return lot_kg_; }
+  const plant::PerClass& sample_kg() const { return sample_kg_; }
+  /// Over every cycle.
+  std::size_t increments() const { return increments_; }
+  double total_sample_kg() const { return total_sample_kg_; }
+  double total_lot_kg() const { return total_lot_kg_; }
+  double increments_min() const { return inc_min_; }
+  double increments_max() const { return inc_max_; }
+  double increments_sum() const { return inc_sum_; }
+  double sample_kg_min() const { return kg_min_; }
+  double sample_kg_max() const { return kg_max_; }
+  double sample_kg_sum() const { return kg_sum_; }
+  int cycles_failing_timing() const { return timing_failed_; }
+  const std::vector<CycleRow>& rows() const { return rows_; }
+  const std::vector<RuleTally>& timing_by_rule() const { return tallies_; }
+  /// The timing checks that did not pass, in order (a cycle without an increment's
+  /// increment-count check left out: its "no_increment" finding says it).
+  const std::vector<CycleFinding>& timing_findings() const { return timing_findings_; }
+  /// Per-cycle rule checks that did not pass and cycles that took no increment.
+  const std::vector<CycleFinding>& cycle_findings() const { return cycle_findings_; }
+
+ private:
+  int cycles_ = 0, finished_ = 0;
+  plant::PerClass lot_kg_, sample_kg_;
+  std::size_t increments_ = 0;
+  double total_sample_kg_ = 0.0, total_lot_kg_ = 0.0;
+  double inc_min_ = 1e300, inc_max_ = 0, inc_sum_ = 0, kg_min_ = 1e300, kg_max_ = 0, kg_sum_ = 0;
+  int timing_failed_ = 0;
+  std::vector<CycleRow> rows_;
+  std::vector<RuleTally> tallies_;
+  std::vector<CycleFinding> timing_findings_, cycle_findings_;
+};
+
+/// The digest of cycles kept whole, with their timing checks (in cycle order, as
+/// CheckTiming gives them).
+CycleDigest DigestOf(const std::vector<plant::CycleRecord>& cycles,
+                     const std::vector<plant::CheckResult>& timing_checks);
+
+}  // namespace sampleline::twin
