@@ -6,7 +6,8 @@
 Wall times (`wall_s`), the program `version` and the LCM log's path (`lcm_log`) are
 ignored by default: they differ between any two runs. Numbers must be equal exactly;
 each difference is printed with its path, both values and, for numbers, the absolute
-difference. Fields present on one side only are named. Exit 0 when nothing differs,
+difference. Fields present on one side only are named. Lists of entries with a "key" (the
+scenario's parameters) are compared by key. Exit 0 when nothing differs,
 1 otherwise.
 """
 
@@ -15,6 +16,10 @@ import json
 import sys
 
 DEFAULT_IGNORED = {"wall_s", "version", "lcm_log"}
+
+
+def keyed(v):
+    return isinstance(v, list) and v and all(isinstance(e, dict) and "key" in e for e in v)
 
 
 def walk(a, b, path, ignored, out):
@@ -29,6 +34,9 @@ def walk(a, b, path, ignored, out):
                 out.append((p, "only before", a[k], None))
             else:
                 walk(a[k], b[k], p, ignored, out)
+    elif keyed(a) and keyed(b):
+        # A list of named entries (the parameters): compared by name, not by position.
+        walk({e["key"]: e for e in a}, {e["key"]: e for e in b}, path, ignored, out)
     elif isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):
             out.append((path, f"length {len(a)} -> {len(b)}", None, None))

@@ -60,6 +60,8 @@ endif()
 add_executable(sampleline_soak soak.cc)
 target_link_libraries(sampleline_soak PRIVATE sampleline_twin)
 sampleline_warnings(sampleline_soak)
-add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 64
+# The bound: with the cycles streamed a day grows by <= 0 kB per cycle past its first
+# quarter (docs/performance.md); keeping each cycle's record cost ~32 kB per cycle.
+add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 8
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
