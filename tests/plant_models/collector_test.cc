@@ -46,20 +46,30 @@ TEST(Collector, KeepsUpToItsCapacityAndOverflowsTheRestToTheRejects) {
   EXPECT_NEAR(Sum(b.sample_kg) + Sum(b.reject_kg), 1.2, 1e-15);
 }
 
+// Three cycles, capacity 1 kg, the collector changed every `period_s` (0: never).
+LineConfig ThreeCycles(double period_s) {
+  LineConfig c;
+  c.cycles = 3;
+  c.collector.capacity_kg = 1.0;
+  c.collector.change_period_s = period_s;
+  return c;
+}
+
+// 0.6 kg at 10 s, 0.6 kg at 120 s, 0.3 kg at 310 s; the run ends at 350 s.
+void RunThreeLoads(Station& s) {
+  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(120), s.ev_test, [&] { s.collector.Add(1, s.InFeedProportions(0.6)); });
+  s.sim.Schedule(Seconds(310), s.ev_test, [&] { s.collector.Add(2, s.InFeedProportions(0.3)); });
+  s.sim.RunUntil(Seconds(350));
+}
+
 TEST(Collector, TheLabTakesTheCompositeAwayEveryChangePeriod) {
   // Capacity 1 kg, changed every 100 s: 0.6 kg at 10 s and 0.6 kg at 120 s fall into two
   // composites and nothing overflows (without the change-over 0.2 kg would). Nothing
   // arrives between 200 s and 300 s: that composite is empty. 0.3 kg at 310 s is what
   // the collector holds when the run ends at 350 s.
-  LineConfig c;
-  c.cycles = 3;
-  c.collector.capacity_kg = 1.0;
-  c.collector.change_period_s = 100.0;
-  Station s{c};
-  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
-  s.sim.Schedule(Seconds(120), s.ev_test, [&] { s.collector.Add(1, s.InFeedProportions(0.6)); });
-  s.sim.Schedule(Seconds(310), s.ev_test, [&] { s.collector.Add(2, s.InFeedProportions(0.3)); });
-  s.sim.RunUntil(Seconds(350));
+  Station s{ThreeCycles(100.0)};
+  RunThreeLoads(s);
   EXPECT_TRUE(s.book.alarms().empty());
   EXPECT_EQ(Sum(s.book.at(1).overflow_kg), 0.0);
   EXPECT_NEAR(Sum(s.collector.held_kg()), 0.3, 1e-15);
@@ -85,15 +95,8 @@ TEST(Collector, TheLabTakesTheCompositeAwayEveryChangePeriod) {
 
 TEST(Collector, WithoutChangeOversOneCompositeFillsAndOverflows) {
   // change_period_s = 0: the same loads as above overflow 0.5 kg of the 1.5 kg.
-  LineConfig c;
-  c.cycles = 3;
-  c.collector.capacity_kg = 1.0;
-  c.collector.change_period_s = 0.0;
-  Station s{c};
-  s.sim.Schedule(Seconds(10), s.ev_test, [&] { s.collector.Add(0, s.InFeedProportions(0.6)); });
-  s.sim.Schedule(Seconds(120), s.ev_test, [&] { s.collector.Add(1, s.InFeedProportions(0.6)); });
-  s.sim.Schedule(Seconds(310), s.ev_test, [&] { s.collector.Add(2, s.InFeedProportions(0.3)); });
-  s.sim.RunUntil(Seconds(350));
+  Station s{ThreeCycles(0.0)};
+  RunThreeLoads(s);
   const std::vector<LabComposite> got = s.collector.Composites(Seconds(350));
   ASSERT_EQ(got.size(), 1u);
   EXPECT_NEAR(Sum(got[0].kg), 1.0, 1e-15);
