@@ -8,6 +8,8 @@ sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::n
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
+# Flat memory (issue 16): streamed cycles write what kept cycles write.
+sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin)
 add_dependencies(run_budget_test sampleline)
 sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_twin)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
@@ -61,6 +63,8 @@ endif()
 add_executable(sampleline_soak soak.cc)
 target_link_libraries(sampleline_soak PRIVATE sampleline_twin)
 sampleline_warnings(sampleline_soak)
-add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 64
+# The bound: with the cycles streamed a day grows by <= 0 kB per cycle past its first
+# quarter (docs/performance.md); keeping each cycle's record cost ~32 kB per cycle.
+add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 8
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
