@@ -16,6 +16,7 @@ add_library(sampleline_dem
   calibration.cc
   calibration_design.cc
   calibration_report.cc
+  heap_surface.cc
   draw_down_test.cc
   lab_tools.cc
   svg_plot.cc

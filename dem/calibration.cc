@@ -84,53 +84,23 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
       if (step % 25 == 0 && MaxSpeed(world) < options.rest_speed_m_per_s) break;
     }
   }
-  // Surface: the highest particle top per ring around the heap's axis (its centroid).
-  double cx = 0.0;
-  double cy = 0.0;
-  for (int s : world.active()) {
-    cx += static_cast<double>(world.Position(s).x());
-    cy += static_cast<double>(world.Position(s).y());
-  }
-  const auto n = static_cast<double>(std::max<std::size_t>(1, world.active().size()));
-  cx /= n;
-  cy /= n;
-  std::vector<std::array<double, 2>> rz;
-  double r_outer = 0.0;
+  HeapTestResult out;
   for (int s : world.active()) {
     const btVector3 x = world.Position(s);
-    const double r = std::hypot(static_cast<double>(x.x()) - cx, static_cast<double>(x.y()) - cy);
-    rz.push_back({r, static_cast<double>(x.z()) + world.particle(s).radius_m});
-    r_outer = std::max(r_outer, r);
+    out.grains.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()),
+                          static_cast<double>(x.z()), world.particle(s).radius_m});
   }
   // Rings half a diameter wide (half the mean of the median and the top size when mixed):
   // a ring wider than the grains would see the surface's roughness, narrower ones hold no
   // particle on top.
-  const double bin = 0.5 * std::max(d_med, 0.5 * d_max);
-  const int bins = static_cast<int>(std::ceil(r_outer / bin)) + 1;
-  std::vector<double> surface(static_cast<std::size_t>(bins), -1.0);
-  for (const auto& p : rz) {
-    const auto b = static_cast<std::size_t>(p[0] / bin);
-    if (b < surface.size()) surface[b] = std::max(surface[b], p[1]);
-  }
-  double r_heap = r_outer;
-  for (int b = 0; b < bins; ++b) {
-    if (surface[static_cast<std::size_t>(b)] < 2.0 * d_med) {
-      r_heap = b * bin;
-      break;
-    }
-  }
-  std::vector<std::array<double, 2>> flank;
-  for (int b = 0; b < bins; ++b) {
-    const double rc = (b + 0.5) * bin;
-    const double z = surface[static_cast<std::size_t>(b)];
-    if (rc < 0.2 * r_heap || rc > 0.8 * r_heap || z < 0) continue;
-    flank.push_back({rc, z});
-  }
-  HeapTestResult out;
+  HeapSurfaceOptions surface;
+  surface.ring_width_m = 0.5 * std::max(d_med, 0.5 * d_max);
+  surface.foot_height_m = 2.0 * d_med;
+  out.surface = MeasureHeapSurface(out.grains, surface);
   out.particles = static_cast<int>(world.active().size());
-  out.radius_m = r_heap;
-  out.height_m = surface.empty() ? 0.0 : *std::max_element(surface.begin(), surface.end());
-  out.angle_rad = flank.size() >= 2 ? std::atan(-FitSlope(flank)) : 0.0;
+  out.radius_m = out.surface.foot_radius_m;
+  out.height_m = out.surface.height_m;
+  out.angle_rad = out.surface.angle_rad;
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -12,6 +12,7 @@
 
 #include "dem/contact_law.h"
 #include "dem/dem_config.h"
+#include "dem/heap_surface.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
@@ -38,19 +39,20 @@ struct HeapOptions {
 
 struct HeapTestResult {
   int particles = 0;
-  double angle_rad = 0.0;  // fitted slope of the heap's surface
+  double angle_rad = 0.0;  // the cone's angle (surface.angle_rad)
   double height_m = 0.0;
-  double radius_m = 0.0;
+  double radius_m = 0.0;             // the foot's
+  HeapSurface surface;               // the profile, per-sector angles and the heap's error bar
+  std::vector<SettledGrain> grains;  // the settled heap (for the report's dumps)
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;
 };
 
 /// Pours `count` particles of `material`'s size distribution (by mass, as counts) onto a
-/// belt-surface floor, lets them settle and fits the heap's surface slope: the highest
-/// particle top per ring around the heap axis, a line over 20-80 % of the heap radius (away
-/// from the rounded top and the loose foot). The foot is the first ring going out whose
-/// surface is down to two count-median diameters.
+/// belt-surface floor, lets them settle and measures the heap's angle (heap_surface.h) on
+/// rings half a grain wide (half the mean of the count-median and the top size), 8 sectors,
+/// the foot where the surface is down to two count-median diameters.
 HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig& material,
                            int count, std::uint64_t seed, const HeapOptions& options = {});
 

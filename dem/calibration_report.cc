@@ -1,5 +1,6 @@
 #include "dem/calibration_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -128,13 +129,22 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
     << "| factor | low (-1) | high (+1) |\n|---|---|---|\n";
   for (const auto& f : d.factors)
     m << "| " << f.name << " | " << Fmt(f.low) << " | " << Fmt(f.high) << " |\n";
-  m << "\n## Runs\n\n| # | role | seed | coded | restitution | repose (deg) | draw-down (deg) | "
-       "heap particles | drained | wall (s) |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  m << "\n## Runs\n\nrepose: the cone fit over the ring medians (dem/heap_surface.h); +- its "
+       "standard error over the sectors; ring max: the highest-particle-per-ring estimator of "
+       "2026-12-15 on the same heap.\n\n"
+       "| # | role | seed | coded | restitution | repose (deg) | +- (deg) | ring max (deg) | "
+       "draw-down (deg) | heap particles | drained | wall (s) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < d.runs.size(); ++i) {
     const auto& run = d.runs[i];
     m << "| " << i + 1 << " | " << run.role << " | " << run.seed << " | " << Coded(run.coded)
       << " | " << Fmt(run.drop.restitution) << " | "
       << (Measured(r, Response::kReposeAngle) ? Fmt(run.heap.angle_rad * deg, 3) : "-") << " | "
+      << (Measured(r, Response::kReposeAngle)
+              ? Fmt(run.heap.surface.standard_error_rad * deg, 2) + " | " +
+                    Fmt(run.heap.surface.ring_max_angle_rad * deg, 3)
+              : "- | -")
+      << " | "
       << (Measured(r, Response::kDrawDownAngle) ? Fmt(run.draw_down.angle_rad * deg, 3) : "-")
       << " | " << run.heap.particles << " | " << run.draw_down.drained << " | "
       << Fmt(run.heap.wall_s + run.draw_down.wall_s, 3) << " |\n";
@@ -159,10 +169,12 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
   }
   m << "## Chosen knobs\n\nAt coded " << Coded(d.chosen_coded) << ": **" << Knobs(r, d.chosen)
     << "**.\n\n| response | target | surface predicts | verified mean | seed-to-seed sd | "
-       "residual |\n|---|---|---|---|---|---|\n";
+       "standard error of the mean | residual |\n|---|---|---|---|---|---|---|\n";
   for (const auto& v : d.verified) {
     m << "| " << ResponseName(v.response) << " | " << Fmt(v.target) << " | " << Fmt(v.predicted)
-      << " | " << Fmt(v.mean) << " | " << Fmt(v.sd) << " | " << Fmt(v.residual) << " |\n";
+      << " | " << Fmt(v.mean) << " | " << Fmt(v.sd) << " | "
+      << Fmt(v.sd / std::sqrt(static_cast<double>(std::max(1, o.verify_seeds)))) << " | "
+      << Fmt(v.residual) << " |\n";
   }
   if (r.soft_damping) {
     const auto& s = *r.soft_damping;
@@ -180,8 +192,10 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
   if (r.soft_heap) {
     const auto& h = *r.soft_heap;
     m << "\nSoft-law heap at the chosen rolling and friction knobs (" << h.particles
-      << " particles, one seed): angle of repose " << Fmt(h.angle_rad * deg, 3) << " deg, "
-      << Fmt(h.wall_s, 3) << " s wall.\n";
+      << " particles, one seed): angle of repose " << Fmt(h.angle_rad * deg, 3) << " +- "
+      << Fmt(h.surface.standard_error_rad * deg, 2) << " deg (height " << Fmt(h.height_m * 1e3, 3)
+      << " mm, foot radius " << Fmt(h.radius_m * 1e3, 3) << " mm, " << h.surface.fitted_rings.size()
+      << " rings fitted), " << Fmt(h.wall_s, 3) << " s wall.\n";
   }
   m << "\n## Mapped parameters at the chosen knobs\n\n| pair | friction | rolling arm (mm) | "
        "restitution |\n|---|---|---|---|\n";
@@ -199,18 +213,61 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
   const double deg = 180.0 / std::numbers::pi;
   c << "run,role,seed";
   for (const auto& f : r.design.factors) c << "," << f.name;
-  c << ",restitution,repose_deg,draw_down_deg,heap_particles,drained,particle_steps,wall_s\n";
+  c << ",restitution,repose_deg,repose_se_deg,ring_max_deg,height_mm,foot_radius_mm,draw_down_deg,"
+       "heap_particles,drained,particle_steps,wall_s\n";
   for (std::size_t i = 0; i < r.design.runs.size(); ++i) {
     const auto& run = r.design.runs[i];
     c << i + 1 << "," << run.role << "," << run.seed;
     ContactKnobs k = run.knobs;
     for (const auto& f : r.design.factors) c << "," << Fmt(KnobByName(k, f.name), 6);
     c << "," << Fmt(run.drop.restitution, 6) << "," << Fmt(run.heap.angle_rad * deg, 6) << ","
-      << Fmt(run.draw_down.angle_rad * deg, 6) << "," << run.heap.particles << ","
-      << run.draw_down.drained << "," << run.heap.particle_steps + run.draw_down.particle_steps
-      << "," << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "\n";
+      << Fmt(run.heap.surface.standard_error_rad * deg, 4) << ","
+      << Fmt(run.heap.surface.ring_max_angle_rad * deg, 6) << "," << Fmt(run.heap.height_m * 1e3, 5)
+      << "," << Fmt(run.heap.radius_m * 1e3, 5) << "," << Fmt(run.draw_down.angle_rad * deg, 6)
+      << "," << run.heap.particles << "," << run.draw_down.drained << ","
+      << run.heap.particle_steps + run.draw_down.particle_steps << ","
+      << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "\n";
   }
   return c.str();
+}
+
+std::string HeapGrainsCsv(const HeapTestResult& heap) {
+  std::ostringstream c;
+  c << "x_mm,y_mm,z_mm,radius_mm\n";
+  for (const auto& g : heap.grains) {
+    c << Fmt(g.x * 1e3, 6) << "," << Fmt(g.y * 1e3, 6) << "," << Fmt(g.z * 1e3, 6) << ","
+      << Fmt(g.radius * 1e3, 6) << "\n";
+  }
+  return c.str();
+}
+
+std::string HeapProfileCsv(const HeapTestResult& heap) {
+  const HeapSurface& s = heap.surface;
+  std::ostringstream c;
+  c << "r_mm,surface_mm,fitted";
+  const std::size_t sectors = s.cell_z_m.empty() ? 0 : s.cell_z_m.front().size();
+  for (std::size_t k = 0; k < sectors; ++k) c << ",sector_" << k << "_mm";
+  c << "\n";
+  for (std::size_t b = 0; b < s.ring_r_m.size(); ++b) {
+    const bool fitted = std::find(s.fitted_rings.begin(), s.fitted_rings.end(),
+                                  static_cast<int>(b)) != s.fitted_rings.end();
+    c << Fmt(s.ring_r_m[b] * 1e3, 5) << ","
+      << (s.ring_z_m[b] < 0 ? "-1" : Fmt(s.ring_z_m[b] * 1e3, 5)) << "," << (fitted ? 1 : 0);
+    for (double z : s.cell_z_m[b]) c << "," << (z < 0 ? "-1" : Fmt(z * 1e3, 5));
+    c << "\n";
+  }
+  return c.str();
+}
+
+std::vector<std::filesystem::path> WriteHeapDump(const std::filesystem::path& dir,
+                                                 const std::string& stem,
+                                                 const HeapTestResult& heap) {
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path grains = dir / (stem + "_grains.csv");
+  const std::filesystem::path profile = dir / (stem + "_profile.csv");
+  Write(grains, HeapGrainsCsv(heap));
+  Write(profile, HeapProfileCsv(heap));
+  return {grains, profile};
 }
 
 std::vector<std::filesystem::path> WriteCalibrationReport(const std::filesystem::path& dir,

@@ -32,6 +32,19 @@ std::string CalibrationMarkdown(const CalibrationRecord& record);
 /// One header line and one row per lab run.
 std::string CalibrationCsv(const CalibrationRecord& record);
 
+/// A settled heap's particles, one row each: x, y, z (centre), radius (mm, the heap's axis
+/// not subtracted).
+std::string HeapGrainsCsv(const HeapTestResult& heap);
+
+/// A settled heap's surface profile, one row per ring: radius, the ring's surface (median
+/// over sectors), whether the ring is fitted, then each sector's cell (mm; empty cell: -1).
+std::string HeapProfileCsv(const HeapTestResult& heap);
+
+/// Writes `stem`_grains.csv and `stem`_profile.csv into `dir` (created); returns them.
+std::vector<std::filesystem::path> WriteHeapDump(const std::filesystem::path& dir,
+                                                 const std::string& stem,
+                                                 const HeapTestResult& heap);
+
 /// Writes calibration.md, runs.csv, main_effects.svg and responses.svg into `dir` (created).
 /// Returns the files written. @throws std::runtime_error when a file cannot be written.
 std::vector<std::filesystem::path> WriteCalibrationReport(const std::filesystem::path& dir,

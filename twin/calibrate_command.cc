@@ -84,9 +84,31 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
                    "(0: none; its step is ~30 x shorter)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  command_->add_flag("--heap-only", heap_only_,
+                     "Pour one heap at FILE's knobs and write its particles and profile (no "
+                     "design)");
   command_->add_option("--threads", threads_, "Worker threads of the particle stage")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
+}
+
+int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
+                                  const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
+  const double deg = 180.0 / std::numbers::pi;
+  std::cout << "heap (" << law_ << ", " << heap.particles << " particles, seed " << seed_
+            << ", step " << config.time_step_s << " s): angle " << heap.angle_rad * deg << " +- "
+            << heap.surface.standard_error_rad * deg << " deg (ring max "
+            << heap.surface.ring_max_angle_rad * deg << "), height " << heap.height_m * 1e3
+            << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
+            << heap.surface.fitted_rings.size() << " rings fitted, " << heap.wall_s << " s\n";
+  const std::string stem = "heap_" + law_ + "_seed" + std::to_string(seed_);
+  for (const auto& path : dem::WriteHeapDump(out_dir_, stem, heap)) {
+    std::cout << "wrote " << path.string() << "\n";
+  }
+  return 0;
 }
 
 int CalibrateCommand::Run() const {
@@ -114,6 +136,7 @@ int CalibrateCommand::Run() const {
     o.factors = {{"rolling_scale", 0.1, 0.9}, {"friction_scale", 0.7, 1.1}};
   }
   std::filesystem::create_directories(out_dir_);
+  if (heap_only_) return RunHeapOnly(record.base, o.material);
 
   // The soft law's dashpot first: a handful of single-sphere drop tests.
   dem::DemConfig soft = record.base;
@@ -129,11 +152,19 @@ int CalibrateCommand::Run() const {
   }
 
   const double deg = 180.0 / std::numbers::pi;
+  // Every heap's particles and profile as it settles (heaps/), so that a long design leaves
+  // its data behind even when it is stopped, and the estimator can be checked on them.
+  const std::filesystem::path heaps = std::filesystem::path(out_dir_) / "heaps";
   record.design = dem::RunDesign(record.base, o, [&](const dem::LabRun& run, int done, int total) {
     std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
               << "): restitution " << run.drop.restitution << ", repose "
-              << run.heap.angle_rad * deg << " deg, draw-down " << run.draw_down.angle_rad * deg
-              << " deg, " << run.heap.wall_s + run.draw_down.wall_s << " s" << std::endl;
+              << run.heap.angle_rad * deg << " +- " << run.heap.surface.standard_error_rad * deg
+              << " deg (ring max " << run.heap.surface.ring_max_angle_rad * deg << "), draw-down "
+              << run.draw_down.angle_rad * deg << " deg, " << run.heap.wall_s + run.draw_down.wall_s
+              << " s" << std::endl;
+    if (o.heap_particles > 0) {
+      dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
+    }
   });
   dem::DemConfig chosen = record.base;
   chosen.knobs = record.design.chosen;
@@ -145,6 +176,7 @@ int CalibrateCommand::Run() const {
     c.knobs = record.soft_knobs;
     c.time_step_s = record.soft_time_step_s;
     record.soft_heap = dem::RunHeapTest(c, o.material, soft_heap_particles_, seed_, o.heap);
+    dem::WriteHeapDump(heaps, "soft", *record.soft_heap);
   }
   for (const auto& path : dem::WriteCalibrationReport(out_dir_, record)) {
     std::cout << "wrote " << path.string() << "\n";

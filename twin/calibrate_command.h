@@ -5,6 +5,9 @@
 //   sampleline calibrate [FILE] [--law impulse|hertz_mindlin] [--out DIR]
 //       [--heap-particles N] [--draw-down-particles N] [--replicates N] [--centre-points N]
 //       [--verify-seeds N] [--seed S] [--factor NAME=LOW:HIGH]... [--soft-heap-particles N]
+//   sampleline calibrate [FILE] --heap-only [--law L] [--heap-particles N] [--seed S]
+//       pours one heap at FILE's knobs, prints its angle and writes its particles and
+//       surface profile into --out (no design; exit 0).
 // FILE (optional) gives the material and the `dem:` settings the design starts from.
 // Exit status: 0 the chosen knobs meet every target within its tolerance (angle of repose
 // 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
@@ -14,6 +17,9 @@
 #include <cstdint>
 #include <string>
 #include <vector>
+
+#include "dem/dem_config.h"
+#include "plant_models/config.h"
 
 namespace sampleline::twin {
 
@@ -40,6 +46,8 @@ class CalibrateCommand {
   std::vector<std::string> factors_;
   int soft_heap_particles_ = 0;
   int threads_ = 1;
+  bool heap_only_ = false;
+  int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
 };
 
 }  // namespace sampleline::twin
