@@ -15,6 +15,7 @@ add_library(sampleline_dem
   bullet_pass_model.cc
   calibration.cc
   calibration_design.cc
+  calibration_jobs.cc
   calibration_report.cc
   heap_surface.cc
   draw_down_test.cc

@@ -59,7 +59,6 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double d_max = *std::max_element(diameters.begin(), diameters.end());
-  const double d_med = CountMedianDiameter(material, count);
   const double dt = config.time_step_s;
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
@@ -90,21 +89,32 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
     out.grains.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()),
                           static_cast<double>(x.z()), world.particle(s).radius_m});
   }
-  // Rings half a diameter wide (half the mean of the median and the top size when mixed):
-  // a ring wider than the grains would see the surface's roughness, narrower ones hold no
-  // particle on top.
-  HeapSurfaceOptions surface;
-  surface.ring_width_m = 0.5 * std::max(d_med, 0.5 * d_max);
-  surface.foot_height_m = 2.0 * d_med;
-  out.surface = MeasureHeapSurface(out.grains, surface);
   out.particles = static_cast<int>(world.active().size());
-  out.radius_m = out.surface.foot_radius_m;
-  out.height_m = out.surface.height_m;
-  out.angle_rad = out.surface.angle_rad;
+  MeasureHeap(out, HeapSurfaceOptionsFor(material, count));
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
+}
+
+HeapSurfaceOptions HeapSurfaceOptionsFor(const plant::MaterialConfig& material, int count) {
+  const std::vector<double> diameters = ClassDiameters(material);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const double d_med = CountMedianDiameter(material, count);
+  // Rings half a diameter wide (half the mean of the median and the top size when mixed):
+  // a ring wider than the grains would see the surface's roughness, narrower ones hold no
+  // particle on top.
+  HeapSurfaceOptions o;
+  o.ring_width_m = 0.5 * std::max(d_med, 0.5 * d_max);
+  o.foot_height_m = 2.0 * d_med;
+  return o;
+}
+
+void MeasureHeap(HeapTestResult& heap, const HeapSurfaceOptions& options) {
+  heap.surface = MeasureHeapSurface(heap.grains, options);
+  heap.radius_m = heap.surface.foot_radius_m;
+  heap.height_m = heap.surface.height_m;
+  heap.angle_rad = heap.surface.angle_rad;
 }
 
 double LabTimeStep(const DemConfig& config, const plant::MaterialConfig& material) {

@@ -56,6 +56,14 @@ struct HeapTestResult {
 HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig& material,
                            int count, std::uint64_t seed, const HeapOptions& options = {});
 
+/// The surface grid of a heap of `count` particles of `material`: rings half a grain wide
+/// (half the mean of the count-median and the top size), the foot at two count-median
+/// diameters, 8 sectors, the 20-80 % height band.
+HeapSurfaceOptions HeapSurfaceOptionsFor(const plant::MaterialConfig& material, int count);
+
+/// Measures `heap`'s surface from its grains and sets its angle, height and foot radius.
+void MeasureHeap(HeapTestResult& heap, const HeapSurfaceOptions& options);
+
 /// The lab's time step for the impulse law (s): the fines (1.25 mm radius) poured from
 /// 3 x 15 mm fall at about 1 m/s, 0.4 mm per step, under half a radius (the tunnelling
 /// bound of dem_config.h).

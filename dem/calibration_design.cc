@@ -10,6 +10,8 @@
 #include <set>
 #include <stdexcept>
 
+#include "dem/calibration_jobs.h"
+
 namespace sampleline::dem {
 namespace {
 
@@ -77,8 +79,10 @@ double TermValue(const std::vector<int>& term, const std::vector<double>& coded)
   return v;
 }
 
-LabRun RunLab(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs,
-              std::vector<double> coded, std::uint64_t seed, std::string role) {
+}  // namespace
+
+LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs,
+                   std::vector<double> coded, std::uint64_t seed, std::string role) {
   DemConfig config = base;
   config.knobs = knobs;
   config.time_step_s = LabTimeStep(config, o.material);
@@ -97,6 +101,8 @@ LabRun RunLab(const DemConfig& base, const DesignOptions& o, const ContactKnobs&
   }
   return run;
 }
+
+namespace {
 
 ContactKnobs KnobsAt(const ContactKnobs& base, const std::vector<DesignFactor>& factors,
                      const std::vector<double>& coded) {
@@ -277,24 +283,26 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
   const int corners = 1 << k;
   const int total = corners * o.replicates + o.centre_points + o.verify_seeds;
   int done = 0;
-  const auto record = [&](LabRun run) {
+  const auto record = [&](const LabRun& run) {
     d.particle_steps += run.heap.particle_steps + run.draw_down.particle_steps;
-    d.runs.push_back(std::move(run));
+    d.runs.push_back(run);
     ++done;
     if (progress) progress(d.runs.back(), done, total);
   };
   std::uint64_t seed = o.seed;
+  std::vector<LabPlan> plans;
   for (int rep = 0; rep < o.replicates; ++rep) {
     for (int c = 0; c < corners; ++c) {
       std::vector<double> x(static_cast<std::size_t>(k));
       for (int i = 0; i < k; ++i) x[static_cast<std::size_t>(i)] = (c >> i) & 1 ? 1.0 : -1.0;
-      record(RunLab(base, o, KnobsAt(base.knobs, o.factors, x), x, seed++, "factorial"));
+      plans.push_back({KnobsAt(base.knobs, o.factors, x), x, seed++, "factorial"});
     }
   }
   for (int c = 0; c < o.centre_points; ++c) {
     const std::vector<double> x(static_cast<std::size_t>(k), 0.0);
-    record(RunLab(base, o, KnobsAt(base.knobs, o.factors, x), x, seed++, "centre"));
+    plans.push_back({KnobsAt(base.knobs, o.factors, x), x, seed++, "centre"});
   }
+  RunLabs(base, o, plans, o.jobs, record);
   const double deg = std::numbers::pi / 180.0;
   const double targets[kResponseCount] = {
       (o.repose_target_rad > 0.0 ? o.repose_target_rad : o.material.repose_angle_rad) / deg,
@@ -333,9 +341,11 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     }
   }
   d.chosen = KnobsAt(base.knobs, o.factors, d.chosen_coded);
+  plans.clear();
   for (int s = 0; s < o.verify_seeds; ++s) {
-    record(RunLab(base, o, d.chosen, d.chosen_coded, seed++, "verify"));
+    plans.push_back({d.chosen, d.chosen_coded, seed++, "verify"});
   }
+  RunLabs(base, o, plans, o.jobs, record);
   for (const auto& a : d.analyses) {
     VerifiedResponse v;
     v.response = a.response;

@@ -50,6 +50,7 @@ struct DesignOptions {
   int replicates = 1;           // seeds per factorial corner (the study: one)
   int centre_points = 2;        // seeds at the centre (pure error, curvature)
   int verify_seeds = 3;         // seeds at the chosen knobs
+  int jobs = 1;                 // lab runs at a time, each in its own process (calibration_jobs.h)
   std::uint64_t seed = 29;
   double drop_diameter_m = 0.010;
   double drop_height_m = 0.05;
@@ -117,6 +118,11 @@ struct DesignResult {
   double wall_s = 0.0;
   std::int64_t particle_steps = 0;
 };
+
+/// One lab run: the drop test, the heap and the draw-down test (as `options` asks) at `knobs`
+/// with `base`'s law and material, the lab's time step (LabTimeStep).
+LabRun RunLabTests(const DemConfig& base, const DesignOptions& options, const ContactKnobs& knobs,
+                   std::vector<double> coded, std::uint64_t seed, std::string role);
 
 using DesignProgress = std::function<void(const LabRun& run, int done, int total)>;
 

@@ -87,6 +87,12 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_flag("--heap-only", heap_only_,
                      "Pour one heap at FILE's knobs and write its particles and profile (no "
                      "design)");
+  command_
+      ->add_option("--jobs", jobs_,
+                   "Lab runs at a time, each in its own process (the design's runs are "
+                   "independent)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
   command_->add_option("--threads", threads_, "Worker threads of the particle stage")
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
@@ -128,6 +134,7 @@ int CalibrateCommand::Run() const {
   o.centre_points = centre_points_;
   o.verify_seeds = verify_seeds_;
   o.seed = seed_;
+  o.jobs = jobs_;
   if (!factors_.empty()) {
     o.factors.clear();
     for (const auto& f : factors_) o.factors.push_back(ParseFactor(f));

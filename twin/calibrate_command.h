@@ -5,6 +5,7 @@
 //   sampleline calibrate [FILE] [--law impulse|hertz_mindlin] [--out DIR]
 //       [--heap-particles N] [--draw-down-particles N] [--replicates N] [--centre-points N]
 //       [--verify-seeds N] [--seed S] [--factor NAME=LOW:HIGH]... [--soft-heap-particles N]
+//       [--jobs N]
 //   sampleline calibrate [FILE] --heap-only [--law L] [--heap-particles N] [--seed S]
 //       pours one heap at FILE's knobs, prints its angle and writes its particles and
 //       surface profile into --out (no design; exit 0).
@@ -46,6 +47,7 @@ class CalibrateCommand {
   std::vector<std::string> factors_;
   int soft_heap_particles_ = 0;
   int threads_ = 1;
+  int jobs_ = 1;
   bool heap_only_ = false;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
 };

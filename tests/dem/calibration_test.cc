@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dem/calibration_design.h"
+#include "dem/calibration_jobs.h"
 #include "dem/calibration_report.h"
 
 namespace sampleline::dem {
@@ -118,6 +119,36 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   EXPECT_EQ(ReadFile(dir / "main_effects.svg").rfind("<svg", 0), 0u);
   EXPECT_EQ(ReadFile(dir / "responses.svg").rfind("<svg", 0), 0u);
   std::filesystem::remove_all(dir);
+}
+
+// `calibrate --jobs N` forks each lab run into its own process (Bullet's globals allow one
+// stage per process); a run depends only on its knobs and seed, so two runs in two workers
+// give exactly what they give in this process, heap surface included (measured again from the
+// grains the worker sends back).
+TEST(CalibrationTest, LabRunsInWorkerProcessesGiveTheSameResults) {
+  DesignOptions o;
+  o.heap_particles = 150;
+  ContactKnobs rough;
+  rough.rolling_scale = 1.0;
+  const std::vector<LabPlan> plans = {{ContactKnobs{}, {0.0}, 5, "centre"},
+                                      {rough, {1.0}, 6, "factorial"}};
+  int seen = 0;
+  const auto here = RunLabs(DemConfig{}, o, plans, 1, {});
+  const auto forked = RunLabs(DemConfig{}, o, plans, 2, [&](const LabRun&) { ++seen; });
+  EXPECT_EQ(seen, 2);
+  ASSERT_EQ(here.size(), 2u);
+  ASSERT_EQ(forked.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(forked[i].seed, plans[i].seed);
+    EXPECT_EQ(forked[i].role, plans[i].role);
+    EXPECT_EQ(forked[i].drop.restitution, here[i].drop.restitution);
+    EXPECT_EQ(forked[i].heap.particles, 150);
+    EXPECT_EQ(forked[i].heap.particle_steps, here[i].heap.particle_steps);
+    EXPECT_EQ(forked[i].heap.grains.size(), here[i].heap.grains.size());
+    EXPECT_EQ(forked[i].heap.angle_rad, here[i].heap.angle_rad);
+    EXPECT_EQ(forked[i].heap.height_m, here[i].heap.height_m);
+    EXPECT_EQ(forked[i].heap.surface.sector_angle_rad, here[i].heap.surface.sector_angle_rad);
+  }
 }
 
 }  // namespace
