@@ -64,6 +64,8 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
       1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
   const auto settle_steps = static_cast<std::int64_t>(std::ceil(options.settle_max_s / dt));
   double top = 0.0;
+  int overlapping = 0;
+  double deepest = 0.0;
   std::size_t poured = 0;
   std::int64_t step = 0;
   std::int64_t settle_left = settle_steps;
@@ -71,8 +73,22 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
     if (poured < sequence.size() && step % interval == 0) {
       const double rho = 0.75 * d_max * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured), rho * std::cos(phi),
-                   rho * std::sin(phi), top + 3.0 * d_max);
+      const btVector3 at(static_cast<btScalar>(rho * std::cos(phi)),
+                         static_cast<btScalar>(rho * std::sin(phi)),
+                         static_cast<btScalar>(top + 3.0 * d_max));
+      // Counted, not prevented: does the new particle enter inside one poured before it?
+      const double r_new = 0.5 * diameters[static_cast<std::size_t>(sequence[poured])];
+      double overlap = 0.0;
+      for (int s : world.active()) {
+        const double gap = static_cast<double>((world.Position(s) - at).length()) - r_new -
+                           world.particle(s).radius_m;
+        overlap = std::max(overlap, -gap);
+      }
+      if (overlap > 0.0) ++overlapping;
+      deepest = std::max(deepest, overlap);
+      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured),
+                   static_cast<double>(at.x()), static_cast<double>(at.y()),
+                   static_cast<double>(at.z()));
       ++poured;
     }
     world.Step();
@@ -84,6 +100,8 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
     }
   }
   HeapTestResult out;
+  out.overlapping_pours = overlapping;
+  out.deepest_pour_overlap_m = deepest;
   for (int s : world.active()) {
     const btVector3 x = world.Position(s);
     out.grains.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()),

@@ -44,6 +44,10 @@ struct HeapTestResult {
   double radius_m = 0.0;             // the foot's
   HeapSurface surface;               // the profile, per-sector angles and the heap's error bar
   std::vector<SettledGrain> grains;  // the settled heap (for the report's dumps)
+  /// Particles that entered overlapping one poured before them, and the deepest overlap (m):
+  /// the inlet's particles are not yet spread (docs/calibration.md, "The soft law").
+  int overlapping_pours = 0;
+  double deepest_pour_overlap_m = 0.0;
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;

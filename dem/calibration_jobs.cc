@@ -46,14 +46,18 @@ struct HeapScalars {
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;
+  int overlapping_pours = 0;
+  double deepest_pour_overlap_m = 0.0;
   std::uint64_t grains = 0;
 };
 
 void Send(int fd, const LabRun& run) {
   WriteAll(fd, &run.drop, sizeof run.drop);
   WriteAll(fd, &run.draw_down, sizeof run.draw_down);
-  const HeapScalars h{run.heap.particles, run.heap.simulated_s, run.heap.particle_steps,
-                      run.heap.wall_s, run.heap.grains.size()};
+  const HeapScalars h{run.heap.particles,         run.heap.simulated_s,
+                      run.heap.particle_steps,    run.heap.wall_s,
+                      run.heap.overlapping_pours, run.heap.deepest_pour_overlap_m,
+                      run.heap.grains.size()};
   WriteAll(fd, &h, sizeof h);
   WriteAll(fd, run.heap.grains.data(), run.heap.grains.size() * sizeof(SettledGrain));
 }
@@ -78,6 +82,8 @@ LabRun Receive(int fd, const LabPlan& plan, const DesignOptions& o) {
   run.heap.simulated_s = h.simulated_s;
   run.heap.particle_steps = h.particle_steps;
   run.heap.wall_s = h.wall_s;
+  run.heap.overlapping_pours = h.overlapping_pours;
+  run.heap.deepest_pour_overlap_m = h.deepest_pour_overlap_m;
   if (o.heap_particles > 0) {
     MeasureHeap(run.heap, HeapSurfaceOptionsFor(o.material, o.heap_particles));
   }

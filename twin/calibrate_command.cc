@@ -104,12 +104,16 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
   config.time_step_s = dem::LabTimeStep(config, material);
   const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
   const double deg = 180.0 / std::numbers::pi;
-  std::cout << "heap (" << law_ << ", " << heap.particles << " particles, seed " << seed_
-            << ", step " << config.time_step_s << " s): angle " << heap.angle_rad * deg << " +- "
-            << heap.surface.standard_error_rad * deg << " deg (ring max "
+  std::cout << "heap (" << law_ << ", rolling_scale " << config.knobs.rolling_scale
+            << ", friction_scale " << config.knobs.friction_scale << ", restitution_scale "
+            << config.knobs.restitution_scale << ", " << heap.particles << " particles, seed "
+            << seed_ << ", step " << config.time_step_s << " s): angle " << heap.angle_rad * deg
+            << " +- " << heap.surface.standard_error_rad * deg << " deg (ring max "
             << heap.surface.ring_max_angle_rad * deg << "), height " << heap.height_m * 1e3
             << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
-            << heap.surface.fitted_rings.size() << " rings fitted, " << heap.wall_s << " s\n";
+            << heap.surface.fitted_rings.size() << " rings fitted, " << heap.overlapping_pours
+            << " particles poured overlapping an earlier one (deepest "
+            << heap.deepest_pour_overlap_m * 1e3 << " mm), " << heap.wall_s << " s\n";
   const std::string stem = "heap_" + law_ + "_seed" + std::to_string(seed_);
   for (const auto& path : dem::WriteHeapDump(out_dir_, stem, heap)) {
     std::cout << "wrote " << path.string() << "\n";
