@@ -91,8 +91,9 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
   }
   std::printf("heap angle: rolling 0.05 %.2f deg, rolling 1.0 %.2f deg\n", low, high);
-  // Measured (seeds 29-32, the shipped knobs): -1.2 deg (the spheres spread nearly flat:
-  // the fit's noise) and 35.6 deg; 5 deg is far inside that gap.
+  // Measured (seeds 29-32, the ring-median cone estimator of heap_surface.h): -0.15 deg (the
+  // spheres spread nearly flat: no flank or the fit's noise) and 34.1 deg (the estimator of
+  // 2026-12-15: -1.2 and 35.6 deg); 5 deg is far inside that gap.
   EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
   for (const auto& a : d.analyses) {
     ASSERT_EQ(a.effects.size(), 1u);
