@@ -23,16 +23,17 @@ struct DemMaterial {
 };
 
 /// Bullet-side scale factors of the mapping, from the designed experiment of
-/// `sampleline calibrate` (docs/calibration.md: rolling 0.32, restitution 1.0, friction 0.91;
-/// its verification misses the 29 deg heap by +5.7 deg, sd 6.1 over 3 seeds):
+/// `sampleline calibrate` (docs/calibration.md, run of 2026-12-18: rolling 0.14, restitution
+/// 1.0 from the drop test, friction 0.75, the point of the rolling x friction design that
+/// reaches the 29 deg heap; its verification over 6 seeds is in docs/calibration.md):
 /// Bullet restitution = restitution * restitution_scale; Bullet rolling friction (a
 /// length) = rolling_friction * R* * rolling_scale.
 struct ContactKnobs {
   double restitution_scale = 1.0;
-  double rolling_scale = 0.32;
+  double rolling_scale = 0.14;
   /// Bullet Coulomb cap = the pair's sliding friction * friction_scale (the third knob of
   /// the designed experiment, dem/calibration_design.h).
-  double friction_scale = 0.91;
+  double friction_scale = 0.75;
   /// The soft law (Hertz-Mindlin) sizes its dashpot for e * soft_restitution_scale: a
   /// contact that cannot pull rebounds faster than the dashpot's nominal e (0.39 at the
   /// nominal 0.30, docs/dem.md), so the drop test calibrates this factor (docs/calibration.md).

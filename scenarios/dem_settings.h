@@ -24,8 +24,8 @@ struct DemMaterialSettings {
 
 struct DemContactSettings {
   double restitution_scale = 1.0;
-  double rolling_scale = 0.32;
-  double friction_scale = 0.91;
+  double rolling_scale = 0.14;
+  double friction_scale = 0.75;
   double soft_restitution_scale = 0.574;
   bool soft_contacts = false;
   double reference_impact_speed_m_per_s = 2.4;

@@ -123,11 +123,11 @@ void AddStageParams(std::vector<Param>& s) {
              "Bullet restitution = restitution x this (calibrated 1.0, docs/calibration.md)",
              [](S& c) -> double& { return c.dem.contact.restitution_scale; }));
   s.push_back(Number(k + "rolling_scale", "", 1.0, 0, 10,
-                     "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.32, "
+                     "Bullet rolling lever arm = rolling_friction x R* x this (calibrated 0.14, "
                      "docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.rolling_scale; }));
   s.push_back(Number(k + "friction_scale", "", 1.0, 0, 10,
-                     "Bullet Coulomb cap = sliding friction x this (calibrated 0.91, "
+                     "Bullet Coulomb cap = sliding friction x this (calibrated 0.75, "
                      "docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.friction_scale; }));
   s.push_back(Number(k + "soft_restitution_scale", "", 1.0, 0.01, 3,

@@ -44,9 +44,9 @@ TEST(ImpulseContactLawTest, FrictionCapIsThePairsCoefficient) {
   EXPECT_EQ(law.SolverParams({Sphere(0.0025), Sphere(0.015), 0.0}).friction, 0.90);
   EXPECT_EQ(law.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50);
   EXPECT_EQ(law.SolverParams({kBelt, Sphere(0.010), 0.0}).friction, 0.70);
-  // The shipped friction_scale (0.91, docs/calibration.md) scales every pair alike.
+  // The shipped friction_scale (0.75, docs/calibration.md) scales every pair alike.
   const ImpulseContactLaw calibrated(DemMaterial{}, ContactKnobs{});
-  EXPECT_NEAR(calibrated.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50 * 0.91, 1e-15);
+  EXPECT_NEAR(calibrated.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50 * 0.75, 1e-15);
 }
 
 TEST(ImpulseContactLawTest, RollingArmIsMuRTimesTheReducedRadius) {
