@@ -52,10 +52,11 @@ TEST(ImpulseContactLawTest, FrictionCapIsThePairsCoefficient) {
 TEST(ImpulseContactLawTest, RollingArmIsMuRTimesTheReducedRadius) {
   const ImpulseContactLaw law(DemMaterial{}, ContactKnobs{});
   // Two 10 mm spheres: R* = 1 / (1/5 mm + 1/5 mm) = 2.5 mm; arm = mu_r R* rolling_scale =
-  // 0.69 x 2.5 mm x 0.32 = 0.552 mm. Against a wall R* = R = 5 mm: 1.104 mm.
-  EXPECT_NEAR(law.SolverParams({Sphere(0.010), Sphere(0.010), 0.0}).rolling_friction_m, 0.552e-3,
+  // 0.69 x 2.5 mm x 0.14 (the shipped rolling_scale, docs/calibration.md) = 0.2415 mm. Against
+  // a wall R* = R = 5 mm: 0.483 mm.
+  EXPECT_NEAR(law.SolverParams({Sphere(0.010), Sphere(0.010), 0.0}).rolling_friction_m, 0.2415e-3,
               1e-12);
-  EXPECT_NEAR(law.SolverParams({Sphere(0.010), kSampler, 0.0}).rolling_friction_m, 1.104e-3, 1e-12);
+  EXPECT_NEAR(law.SolverParams({Sphere(0.010), kSampler, 0.0}).rolling_friction_m, 0.483e-3, 1e-12);
 }
 
 TEST(ImpulseContactLawTest, ImpulseRestitutionIsTheStudysTimesTheScale) {
