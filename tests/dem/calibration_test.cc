@@ -78,6 +78,11 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   o.verify_seeds = 1;
   CalibrationRecord record;
   record.options = o;
+  // The other knobs pinned where the figures below were measured (friction_scale 0.91), not
+  // at the shipped defaults: at 0.75 a 300-particle heap has no flank of 2 rings (0 deg at
+  // both levels), and the test is about rolling's sign, not the defaults.
+  record.base.knobs.friction_scale = 0.91;
+  record.base.knobs.restitution_scale = 1.0;
   record.design = RunDesign(record.base, o);
   record.pairs = MappedPairs(record.base, o.material);
   const DesignResult& d = record.design;
