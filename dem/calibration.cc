@@ -59,12 +59,13 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double d_max = *std::max_element(diameters.begin(), diameters.end());
-  const double d_med = CountMedianDiameter(material, count);
   const double dt = config.time_step_s;
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
   const auto settle_steps = static_cast<std::int64_t>(std::ceil(options.settle_max_s / dt));
   double top = 0.0;
+  int overlapping = 0;
+  double deepest = 0.0;
   std::size_t poured = 0;
   std::int64_t step = 0;
   std::int64_t settle_left = settle_steps;
@@ -72,8 +73,22 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
     if (poured < sequence.size() && step % interval == 0) {
       const double rho = 0.75 * d_max * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured), rho * std::cos(phi),
-                   rho * std::sin(phi), top + 3.0 * d_max);
+      const btVector3 at(static_cast<btScalar>(rho * std::cos(phi)),
+                         static_cast<btScalar>(rho * std::sin(phi)),
+                         static_cast<btScalar>(top + 3.0 * d_max));
+      // Counted, not prevented: does the new particle enter inside one poured before it?
+      const double r_new = 0.5 * diameters[static_cast<std::size_t>(sequence[poured])];
+      double overlap = 0.0;
+      for (int s : world.active()) {
+        const double gap = static_cast<double>((world.Position(s) - at).length()) - r_new -
+                           world.particle(s).radius_m;
+        overlap = std::max(overlap, -gap);
+      }
+      if (overlap > 0.0) ++overlapping;
+      deepest = std::max(deepest, overlap);
+      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured),
+                   static_cast<double>(at.x()), static_cast<double>(at.y()),
+                   static_cast<double>(at.z()));
       ++poured;
     }
     world.Step();
@@ -84,57 +99,40 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
       if (step % 25 == 0 && MaxSpeed(world) < options.rest_speed_m_per_s) break;
     }
   }
-  // Surface: the highest particle top per ring around the heap's axis (its centroid).
-  double cx = 0.0;
-  double cy = 0.0;
-  for (int s : world.active()) {
-    cx += static_cast<double>(world.Position(s).x());
-    cy += static_cast<double>(world.Position(s).y());
-  }
-  const auto n = static_cast<double>(std::max<std::size_t>(1, world.active().size()));
-  cx /= n;
-  cy /= n;
-  std::vector<std::array<double, 2>> rz;
-  double r_outer = 0.0;
+  HeapTestResult out;
+  out.overlapping_pours = overlapping;
+  out.deepest_pour_overlap_m = deepest;
   for (int s : world.active()) {
     const btVector3 x = world.Position(s);
-    const double r = std::hypot(static_cast<double>(x.x()) - cx, static_cast<double>(x.y()) - cy);
-    rz.push_back({r, static_cast<double>(x.z()) + world.particle(s).radius_m});
-    r_outer = std::max(r_outer, r);
+    out.grains.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()),
+                          static_cast<double>(x.z()), world.particle(s).radius_m});
   }
-  // Rings half a diameter wide (half the mean of the median and the top size when mixed):
-  // a ring wider than the grains would see the surface's roughness, narrower ones hold no
-  // particle on top.
-  const double bin = 0.5 * std::max(d_med, 0.5 * d_max);
-  const int bins = static_cast<int>(std::ceil(r_outer / bin)) + 1;
-  std::vector<double> surface(static_cast<std::size_t>(bins), -1.0);
-  for (const auto& p : rz) {
-    const auto b = static_cast<std::size_t>(p[0] / bin);
-    if (b < surface.size()) surface[b] = std::max(surface[b], p[1]);
-  }
-  double r_heap = r_outer;
-  for (int b = 0; b < bins; ++b) {
-    if (surface[static_cast<std::size_t>(b)] < 2.0 * d_med) {
-      r_heap = b * bin;
-      break;
-    }
-  }
-  std::vector<std::array<double, 2>> flank;
-  for (int b = 0; b < bins; ++b) {
-    const double rc = (b + 0.5) * bin;
-    const double z = surface[static_cast<std::size_t>(b)];
-    if (rc < 0.2 * r_heap || rc > 0.8 * r_heap || z < 0) continue;
-    flank.push_back({rc, z});
-  }
-  HeapTestResult out;
   out.particles = static_cast<int>(world.active().size());
-  out.radius_m = r_heap;
-  out.height_m = surface.empty() ? 0.0 : *std::max_element(surface.begin(), surface.end());
-  out.angle_rad = flank.size() >= 2 ? std::atan(-FitSlope(flank)) : 0.0;
+  MeasureHeap(out, HeapSurfaceOptionsFor(material, count));
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
+}
+
+HeapSurfaceOptions HeapSurfaceOptionsFor(const plant::MaterialConfig& material, int count) {
+  const std::vector<double> diameters = ClassDiameters(material);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const double d_med = CountMedianDiameter(material, count);
+  // Rings half a diameter wide (half the mean of the median and the top size when mixed):
+  // a ring wider than the grains would see the surface's roughness, narrower ones hold no
+  // particle on top.
+  HeapSurfaceOptions o;
+  o.ring_width_m = 0.5 * std::max(d_med, 0.5 * d_max);
+  o.foot_height_m = 2.0 * d_med;
+  return o;
+}
+
+void MeasureHeap(HeapTestResult& heap, const HeapSurfaceOptions& options) {
+  heap.surface = MeasureHeapSurface(heap.grains, options);
+  heap.radius_m = heap.surface.foot_radius_m;
+  heap.height_m = heap.surface.height_m;
+  heap.angle_rad = heap.surface.angle_rad;
 }
 
 double LabTimeStep(const DemConfig& config, const plant::MaterialConfig& material) {

@@ -12,6 +12,7 @@
 
 #include "dem/contact_law.h"
 #include "dem/dem_config.h"
+#include "dem/heap_surface.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
@@ -38,21 +39,34 @@ struct HeapOptions {
 
 struct HeapTestResult {
   int particles = 0;
-  double angle_rad = 0.0;  // fitted slope of the heap's surface
+  double angle_rad = 0.0;  // the cone's angle (surface.angle_rad)
   double height_m = 0.0;
-  double radius_m = 0.0;
+  double radius_m = 0.0;             // the foot's
+  HeapSurface surface;               // the profile, per-sector angles and the heap's error bar
+  std::vector<SettledGrain> grains;  // the settled heap (for the report's dumps)
+  /// Particles that entered overlapping one poured before them, and the deepest overlap (m):
+  /// the inlet's particles are not yet spread (docs/calibration.md, "The soft law").
+  int overlapping_pours = 0;
+  double deepest_pour_overlap_m = 0.0;
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;
 };
 
 /// Pours `count` particles of `material`'s size distribution (by mass, as counts) onto a
-/// belt-surface floor, lets them settle and fits the heap's surface slope: the highest
-/// particle top per ring around the heap axis, a line over 20-80 % of the heap radius (away
-/// from the rounded top and the loose foot). The foot is the first ring going out whose
-/// surface is down to two count-median diameters.
+/// belt-surface floor, lets them settle and measures the heap's angle (heap_surface.h) on
+/// rings half a grain wide (half the mean of the count-median and the top size), 8 sectors,
+/// the foot where the surface is down to two count-median diameters.
 HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig& material,
                            int count, std::uint64_t seed, const HeapOptions& options = {});
+
+/// The surface grid of a heap of `count` particles of `material`: rings half a grain wide
+/// (half the mean of the count-median and the top size), the foot at two count-median
+/// diameters, 8 sectors, the 20-80 % height band.
+HeapSurfaceOptions HeapSurfaceOptionsFor(const plant::MaterialConfig& material, int count);
+
+/// Measures `heap`'s surface from its grains and sets its angle, height and foot radius.
+void MeasureHeap(HeapTestResult& heap, const HeapSurfaceOptions& options);
 
 /// The lab's time step for the impulse law (s): the fines (1.25 mm radius) poured from
 /// 3 x 15 mm fall at about 1 m/s, 0.4 mm per step, under half a radius (the tunnelling

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "dem/calibration_design.h"
+#include "dem/calibration_jobs.h"
 #include "dem/calibration_report.h"
 
 namespace sampleline::dem {
@@ -77,6 +78,11 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   o.verify_seeds = 1;
   CalibrationRecord record;
   record.options = o;
+  // The other knobs pinned where the figures below were measured (friction_scale 0.91), not
+  // at the shipped defaults: at 0.75 a 300-particle heap has no flank of 2 rings (0 deg at
+  // both levels), and the test is about rolling's sign, not the defaults.
+  record.base.knobs.friction_scale = 0.91;
+  record.base.knobs.restitution_scale = 1.0;
   record.design = RunDesign(record.base, o);
   record.pairs = MappedPairs(record.base, o.material);
   const DesignResult& d = record.design;
@@ -90,8 +96,9 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
   }
   std::printf("heap angle: rolling 0.05 %.2f deg, rolling 1.0 %.2f deg\n", low, high);
-  // Measured (seeds 29-32, the shipped knobs): -1.2 deg (the spheres spread nearly flat:
-  // the fit's noise) and 35.6 deg; 5 deg is far inside that gap.
+  // Measured (seeds 29-32, the ring-median cone estimator of heap_surface.h): -0.15 deg (the
+  // spheres spread nearly flat: no flank or the fit's noise) and 34.1 deg (the estimator of
+  // 2026-12-15: -1.2 and 35.6 deg); 5 deg is far inside that gap.
   EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
   for (const auto& a : d.analyses) {
     ASSERT_EQ(a.effects.size(), 1u);
@@ -118,6 +125,36 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   EXPECT_EQ(ReadFile(dir / "main_effects.svg").rfind("<svg", 0), 0u);
   EXPECT_EQ(ReadFile(dir / "responses.svg").rfind("<svg", 0), 0u);
   std::filesystem::remove_all(dir);
+}
+
+// `calibrate --jobs N` forks each lab run into its own process (Bullet's globals allow one
+// stage per process); a run depends only on its knobs and seed, so two runs in two workers
+// give exactly what they give in this process, heap surface included (measured again from the
+// grains the worker sends back).
+TEST(CalibrationTest, LabRunsInWorkerProcessesGiveTheSameResults) {
+  DesignOptions o;
+  o.heap_particles = 150;
+  ContactKnobs rough;
+  rough.rolling_scale = 1.0;
+  const std::vector<LabPlan> plans = {{ContactKnobs{}, {0.0}, 5, "centre"},
+                                      {rough, {1.0}, 6, "factorial"}};
+  int seen = 0;
+  const auto here = RunLabs(DemConfig{}, o, plans, 1, {});
+  const auto forked = RunLabs(DemConfig{}, o, plans, 2, [&](const LabRun&) { ++seen; });
+  EXPECT_EQ(seen, 2);
+  ASSERT_EQ(here.size(), 2u);
+  ASSERT_EQ(forked.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(forked[i].seed, plans[i].seed);
+    EXPECT_EQ(forked[i].role, plans[i].role);
+    EXPECT_EQ(forked[i].drop.restitution, here[i].drop.restitution);
+    EXPECT_EQ(forked[i].heap.particles, 150);
+    EXPECT_EQ(forked[i].heap.particle_steps, here[i].heap.particle_steps);
+    EXPECT_EQ(forked[i].heap.grains.size(), here[i].heap.grains.size());
+    EXPECT_EQ(forked[i].heap.angle_rad, here[i].heap.angle_rad);
+    EXPECT_EQ(forked[i].heap.height_m, here[i].heap.height_m);
+    EXPECT_EQ(forked[i].heap.surface.sector_angle_rad, here[i].heap.surface.sector_angle_rad);
+  }
 }
 
 }  // namespace
