@@ -94,7 +94,8 @@ std::string ComparePassMarkdown(const ComparePassResult& r) {
   std::ostringstream o;
   o << "Per-class extraction (%, mean ± 95 % half-width over " << r.draws
     << " draws; same particles in both engines), sample share of the mass fed in the window "
-       "(ideal A / (A + W)), mass on the blade tops after the pass, and cost (one core each: wall "
+       "(ideal: the sector's share of the window, in each p row), mass on the blade tops after the "
+       "pass, and cost (one core each: wall "
        "and CPU seconds "
        "per pass, rates per wall second). "
        "p: Welch's t-test of the two engines' extractions.\n\n";
