@@ -125,6 +125,37 @@ for (const name of Object.keys(spread)) md.push('| ' + name + ' | ' + spread[nam
 const reduced = sizes.map((_, j) => spread.cds_improved[j] !== null && spread.cds_original[j] !== null && spread.cds_improved[j] < spread.cds_original[j]);
 md.push('', 'The improved settings ' + (reduced.every(Boolean) ? 'reduced the spread between increments for every class.' :
   'reduced the spread for ' + reduced.filter(Boolean).length + ' of ' + sizes.length + ' classes.'), '');
+// Spread between replicates (issue 14 item 4: each replicate draws its own pile): per class,
+// the standard deviation over replicates of one increment's fed share of its class (the
+// increment's class mass over the cycle's) and of its extraction, for every (cycle,
+// increment) position that at least two replicates have, averaged over those positions.
+const betweenReplicates = (r, value) => sizes.map((_, j) => {
+  const groups = new Map();
+  r.replicates.forEach(rep => rep.cycles.forEach((c, ci) => {
+    const fedTotal = c.vezin_increments.reduce((a, i) => a + i.class_fed_kg[j], 0);
+    c.vezin_increments.forEach((inc, k) => {
+      const v = value(inc, j, fedTotal);
+      if (v === null || !Number.isFinite(v)) return;
+      const key = ci + ':' + k;
+      if (!groups.has(key)) groups.set(key, []);
+      groups.get(key).push(v);
+    });
+  }));
+  const sds = [...groups.values()].filter(v => v.length >= 2).map(v => {
+    const m = v.reduce((a, b) => a + b, 0) / v.length;
+    return Math.sqrt(v.reduce((a, b) => a + (b - m) ** 2, 0) / (v.length - 1));
+  });
+  return sds.length ? sds.reduce((a, b) => a + b, 0) / sds.length : null;
+});
+md.push('Spread between replicates at the same increment (standard deviation over replicates, mean over the cycle\'s increment positions): the fed share of each class (% of the cycle\'s class mass in that increment), then the per-increment extraction (%):', '');
+md.push('| configuration | quantity | ' + sizes.map(classLabel).join(' | ') + ' |', '|---|---|' + sizes.map(() => '---').join('|') + '|');
+for (const [name, r] of Object.entries(configs)) {
+  const fed = betweenReplicates(r, (inc, j, total) => total > 0 ? 100 * inc.class_fed_kg[j] / total : null);
+  const ext = betweenReplicates(r, (inc, j) => inc.extraction_pct[j]);
+  md.push('| ' + name + ' | fed share | ' + fed.map(f1).join(' | ') + ' |');
+  md.push('| ' + name + ' | extraction | ' + ext.map(f1).join(' | ') + ' |');
+}
+md.push('');
 for (const name of Object.keys(configs)) {
   const img = join(imgDir, name + '_increments.png');
   await shoot(browser, join(out, 'configs', name, 'report.html'), '#per-increment', img);
