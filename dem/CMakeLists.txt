@@ -9,6 +9,8 @@ add_library(sampleline_dem
   task_scheduler.cc
   particle_world.cc
   cutter.cc
+  pass_leftovers.cc
+  rest_angle.cc
   stream_generator.cc
   head_pulley_discharge.cc
   vtk_writer.cc

@@ -34,6 +34,7 @@
 #include "dem/bullet_globals.h"
 #include "dem/contact_law.h"
 #include "dem/dem_config.h"
+#include "dem/pass_leftovers.h"
 #include "dem/task_scheduler.h"
 #include "plant_models/cutter_pass.h"
 
@@ -50,6 +51,8 @@ struct PassDiagnostics {
   double max_wall_penetration_fraction = 0.0;
   double simulated_s = 0.0;
   double wall_s = 0.0;
+  /// The particles still simulated at the end (resting and in flight), pass_leftovers.h.
+  std::vector<LeftParticle> left;
 };
 
 struct RestingParticle {

@@ -64,6 +64,10 @@ class CutterModel {
 
   plant::CutterKind kind() const { return geometry_.kind; }
   double blade_height_m() const { return geometry_.blade_height_m; }
+  /// The geometry it was built from.
+  const plant::CutterGeometry& geometry() const { return geometry_; }
+  /// Half the lips' length along the slot (the constructor's slot_half_length_m).
+  double half_length_m() const { return half_length_m_; }
   /// Corner points of the two lips (0: leading, 1: trailing) in the cutter frame.
   const std::array<std::vector<btVector3>, 2>& lips() const { return lips_; }
   /// Pose of the cutter frame in the world at path coordinate s.

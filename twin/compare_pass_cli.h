@@ -34,6 +34,8 @@ inline CLI::App* AddComparePassCommand(CLI::App& app, ComparePassOptions* o) {
                 "LIGGGHTS slice: particles enter and the state is written this often (s)")
       ->capture_default_str()
       ->check(CLI::Range(1e-5, 0.05));
+  c->add_flag("--keep-liggghts-files", o->keep_liggghts_files,
+              "Keep each LIGGGHTS pass's script, meshes, dump and log under OUT/liggghts");
   c->add_option("--set", o->sets, "KEY=VALUE on the scenario")->type_name("KEY=VALUE");
   return c;
 }

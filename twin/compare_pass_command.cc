@@ -213,6 +213,7 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
   liggghts_config.ranks = options.liggghts_ranks;
   liggghts_config.slice_s = options.liggghts_slice_s;
   liggghts_config.work_dir = (std::filesystem::path(options.out_dir) / "liggghts").string();
+  liggghts_config.keep_files = options.keep_liggghts_files;
 
   std::vector<PassVariant> variants;
   if (options.primary) {
@@ -241,19 +242,26 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
         bullet.push_back({r.fed_kg, r.sample_kg, r.resting_kg, dg.particles_generated,
                           r.wall_seconds, CpuSeconds(RUSAGE_SELF) - cpu0,
                           static_cast<double>(dg.particle_steps), dg.simulated_s,
-                          bullet_config.time_step_s});
+                          bullet_config.time_step_s, dg.left});
       }
       if (note) note(what + ": LIGGGHTS");
       {
         // The LIGGGHTS processes (and mpirun) are children, waited for within the pass.
         const double cpu0 = CpuSeconds(RUSAGE_CHILDREN);
-        dem::liggghts::LiggghtsPassModel model(liggghts_config);
+        dem::liggghts::LiggghtsConfig lc = liggghts_config;
+        if (options.keep_liggghts_files) {
+          // Each pass in its own folder: OUT/liggghts/<pass>_draw_<i>/<cutter pass>/.
+          std::string name = v.label + "_draw_" + std::to_string(i + 1);
+          std::replace(name.begin(), name.end(), ' ', '_');
+          lc.work_dir = (std::filesystem::path(liggghts_config.work_dir) / name).string();
+        }
+        dem::liggghts::LiggghtsPassModel model(lc);
         const plant::CutterPassResult r = model.Pass(request);
         const auto& cost = model.last_cost();
         liggghts.push_back({r.fed_kg, r.sample_kg, r.resting_kg, cost.particles, r.wall_seconds,
                             CpuSeconds(RUSAGE_CHILDREN) - cpu0,
                             static_cast<double>(cost.particle_steps), cost.simulated_s,
-                            cost.time_step_s});
+                            cost.time_step_s, cost.left});
       }
     }
     std::vector<double> ratio, cpu_ratio;

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/pass_leftovers.h"
 #include "plant_models/config.h"
 #include "plant_models/cutter_pass.h"
 #include "plant_models/statistics.h"
@@ -43,6 +44,8 @@ struct ComparePassOptions {
   /// Instead of the vezin set: the primary cutter's pass across the whole feed stream (the
   /// study-scale pass; see PrimaryRequest), simulated slice dem.primary_slice_depth_m.
   bool primary = false;
+  /// Keep each LIGGGHTS pass's folder (script, meshes, dump, log) under out_dir/liggghts.
+  bool keep_liggghts_files = false;
 };
 
 struct PassVariant {
@@ -64,6 +67,9 @@ struct EngineDraw {
   double particle_steps = 0.0;
   double simulated_s = 0.0;
   double time_step_s = 0.0;
+  /// The particles still simulated at the end of the pass (dem/pass_leftovers.h): where
+  /// the resting ("blade-top") mass is, and what is still moving.
+  std::vector<dem::LeftParticle> left;
 };
 
 struct EngineSummary {

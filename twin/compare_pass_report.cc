@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -38,7 +39,52 @@ json Stats(const plant::ReplicateStats& s) {
           {"n", s.n}};
 }
 
-json Engine(const EngineSummary& e) {
+json Left(const std::vector<dem::LeftParticle>& left, const std::vector<double>& sizes_mm) {
+  json a = json::array();
+  for (const dem::LeftParticle& p : left) {
+    a.push_back({{"id", p.id},
+                 {"class_mm", sizes_mm.at(static_cast<std::size_t>(p.class_index))},
+                 {"cutter_frame_mm", {p.local[0] * 1e3, p.local[1] * 1e3, p.local[2] * 1e3}},
+                 {"place", dem::CutterPlaceName(p.place)},
+                 {"speed_m_per_s", p.speed_m_per_s},
+                 {"slow_s", p.slow_s},
+                 {"resting", p.resting}});
+  }
+  return a;
+}
+
+// "4 (chute 3, lip 1; 2.5 mm 4)": how many of `left` are resting (or in flight), where, and
+// of which classes, over all the draws.
+std::string LeftSummary(const EngineSummary& e, bool resting,
+                        const std::vector<double>& sizes_mm) {
+  std::map<std::string, int> places;
+  std::vector<int> classes(sizes_mm.size(), 0);
+  int n = 0;
+  for (const EngineDraw& d : e.draws) {
+    for (const dem::LeftParticle& p : d.left) {
+      if (p.resting != resting) continue;
+      ++n;
+      ++places[dem::CutterPlaceName(p.place)];
+      ++classes.at(static_cast<std::size_t>(p.class_index));
+    }
+  }
+  std::string o = std::to_string(n);
+  if (n == 0) return o;
+  std::string sep = " (";
+  for (const auto& [place, k] : places) {
+    o += sep + place + " " + std::to_string(k);
+    sep = ", ";
+  }
+  sep = "; ";
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    if (classes[c] == 0) continue;
+    o += sep + ClassLabel(sizes_mm[c]) + " " + std::to_string(classes[c]);
+    sep = ", ";
+  }
+  return o + ")";
+}
+
+json Engine(const EngineSummary& e, const std::vector<double>& sizes_mm) {
   json classes = json::array();
   for (const auto& s : e.extraction) classes.push_back(s ? Stats(*s) : json(nullptr));
   json draws = json::array();
@@ -51,7 +97,8 @@ json Engine(const EngineSummary& e) {
                      {"cpu_s", d.cpu_s},
                      {"particle_steps", d.particle_steps},
                      {"simulated_s", d.simulated_s},
-                     {"time_step_s", d.time_step_s}});
+                     {"time_step_s", d.time_step_s},
+                     {"left", Left(d.left, sizes_mm)}});
   }
   return {{"extraction_pct", classes},
           {"sample_share", Stats(e.sample_share)},
@@ -75,8 +122,8 @@ void WriteComparePassJson(const ComparePassResult& r, const std::filesystem::pat
                         {"edge_angle_deg", v.variant.edge_angle_rad * 180.0 / M_PI},
                         {"speed_cm_per_s", v.variant.speed_m_per_s * 100.0},
                         {"ideal_share", v.ideal_share},
-                        {"bullet", Engine(v.bullet)},
-                        {"liggghts", Engine(v.liggghts)},
+                        {"bullet", Engine(v.bullet, r.class_sizes_mm)},
+                        {"liggghts", Engine(v.liggghts, r.class_sizes_mm)},
                         {"welch_p", p},
                         {"wall_ratio_bullet_over_liggghts", v.wall_ratio},
                         {"cpu_ratio_bullet_over_liggghts", v.cpu_ratio}});
@@ -124,6 +171,18 @@ std::string ComparePassMarkdown(const ComparePassResult& r) {
       << Fixed(v.wall_ratio, 3) << ", CPU " << Fixed(v.cpu_ratio, 3) << ") |";
     for (const auto& p : v.p_value) o << " " << (p ? Fixed(*p, 2) : std::string("-")) << " |";
     o << " | | | | | |\n";
+  }
+  // Where the blade-top mass is (dem/pass_leftovers.h), and what still moved at the end.
+  o << "\nLeft on or in the cutter at the end of the pass, particles over all draws, by place "
+       "(cutter frame) and class: resting (the blade-top column) and in flight.\n\n"
+       "| pass | engine | resting | in flight |\n|---|---|---|---|\n";
+  for (const VariantComparison& v : r.variants) {
+    for (const auto* e : {&v.bullet, &v.liggghts}) {
+      o << "| " << (e == &v.bullet ? v.variant.label : "") << " | "
+        << (e == &v.bullet ? "Bullet" : "LIGGGHTS") << " | "
+        << LeftSummary(*e, true, r.class_sizes_mm) << " | "
+        << LeftSummary(*e, false, r.class_sizes_mm) << " |\n";
+    }
   }
   return o.str();
 }

@@ -269,6 +269,12 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     oi.slice_position_m = positions;
     oi.class_of_pid = plan.class_of_pid;
     oi.entry_slice_of_pid = entry_slice;
+    // pid 1..held are the held particles, then the stream's in its order (entry_plan.h).
+    oi.id_of_pid.assign(plan.class_of_pid.size(), -1);
+    const std::size_t held = plan.class_of_pid.size() - gen.particles.size();
+    for (std::size_t k = 0; k < gen.particles.size(); ++k) {
+      oi.id_of_pid[held + k] = gen.particles[k].id;
+    }
     oi.classes = n;
     oi.steps_per_slice = script.steps_per_slice;
     oi.t0_s = t0;
@@ -297,6 +303,10 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     cost_.particle_steps = po.particle_steps;
     cost_.simulated_s = po.end_s - t0;
     cost_.dir = dir;
+    cost_.left = std::move(po.left);
+    std::vector<double> radii;
+    for (double d : diameters) radii.push_back(0.5 * d);
+    PlaceLeftovers(cutter, radii, &cost_.left);
     if (!config_.keep_files) std::filesystem::remove_all(dir);
   }
   state.in_flight_count = flying;

@@ -29,6 +29,7 @@
 
 #include "dem/liggghts/entry_plan.h"
 #include "dem/liggghts/liggghts_config.h"
+#include "dem/pass_leftovers.h"
 #include "plant_models/cutter_pass.h"
 
 namespace sampleline::dem::liggghts {
@@ -43,6 +44,9 @@ struct LiggghtsPassCost {
   double simulated_s = 0.0;
   double wall_s = 0.0;  // of the LIGGGHTS process
   std::filesystem::path dir;
+  /// The particles in the domain at the last frame (resting and in flight),
+  /// pass_leftovers.h.
+  std::vector<LeftParticle> left;
 };
 
 class LiggghtsPassModel : public plant::CutterPassModel {

@@ -16,6 +16,7 @@ struct Track {
   Fate fate = Fate::kUnseen;
   std::int64_t last_frame = -1;
   int slow_frames = 0;
+  double speed = 0.0;     // relative to the cutter at the last frame it was tracked
   bool in_chute = false;  // passed the lip bottom inside the throat
   Point3 x{};
 };
@@ -116,6 +117,7 @@ PassOutcome ClassifyPass(const OutcomeInput& in) {
       const double rel =
           std::hypot(a.v[0] - static_cast<double>(vc.x()), a.v[1] - static_cast<double>(vc.y()),
                      a.v[2] - static_cast<double>(vc.z()));
+      tr.speed = rel;
       tr.slow_frames = rel < in.rest_speed_m_per_s ? tr.slow_frames + 1 : 0;
     }
   });
@@ -144,10 +146,24 @@ PassOutcome ClassifyPass(const OutcomeInput& in) {
       case Fate::kInDomain:
         if (tr.last_frame < last_frame) {
           ++out.reject_count[c];  // left the domain: far from the cutter, as in Bullet
-        } else if (tr.slow_frames >= in.rest_slices) {
-          out.resting.push_back({static_cast<int>(c), ToPoint(pose_end.invXform(ToBt(tr.x)))});
-        } else {
-          ++out.flying_count[c];
+          break;
+        }
+        {
+          const Point3 local = ToPoint(pose_end.invXform(ToBt(tr.x)));
+          const bool rests = tr.slow_frames >= in.rest_slices;
+          LeftParticle left;
+          left.id = i < in.id_of_pid.size() ? in.id_of_pid[i] : -1;
+          left.class_index = static_cast<int>(c);
+          left.local = local;
+          left.speed_m_per_s = tr.speed;
+          left.slow_s = static_cast<double>(tr.slow_frames) * in.slice_s;
+          left.resting = rests;
+          out.left.push_back(left);
+          if (rests) {
+            out.resting.push_back({static_cast<int>(c), local});
+          } else {
+            ++out.flying_count[c];
+          }
         }
         break;
     }

@@ -9,6 +9,7 @@
 
 #include "dem/cutter.h"
 #include "dem/liggghts/entry_plan.h"
+#include "dem/pass_leftovers.h"
 
 namespace sampleline::dem::liggghts {
 
@@ -18,6 +19,7 @@ struct OutcomeInput {
   std::vector<double> slice_position_m;  // cutter path coordinate at every slice boundary
   std::vector<int> class_of_pid;         // pid - 1 -> class
   std::vector<int> entry_slice_of_pid;   // pid - 1 -> slice it was created before
+  std::vector<std::int64_t> id_of_pid;   // pid - 1 -> stream particle id (-1: held)
   std::size_t classes = 0;
   int steps_per_slice = 1;
   double t0_s = 0.0;
@@ -35,6 +37,9 @@ struct PassOutcome {
   std::vector<std::int64_t> reject_count;
   std::vector<std::int64_t> flying_count;
   std::vector<HeldParticle> resting;  // cutter frame at the end
+  /// Every particle in the domain at the last frame, resting or in flight (its place not
+  /// set: PlaceLeftovers).
+  std::vector<LeftParticle> left;
   std::int64_t frames = 0;
   std::int64_t particle_steps = 0;
   double end_s = 0.0;  // time of the last frame

@@ -67,6 +67,20 @@ TEST(BulletPassModelTest, MassAccountingIsExactAndBladeTopsHoldFines) {
       held += m[static_cast<std::size_t>(p.class_index)];
     }
     EXPECT_NEAR(held, Sum(r.resting_kg), 1e-15);
+    // The diagnostic of what is left (pass_leftovers.h) names the same resting particles,
+    // each slow for the rest duration, on the 1 deg blade tops or the knife edges.
+    const auto& left = model.last_diagnostics().left;
+    const DemConfig defaults;  // the model's: rest_steps 100 of 0.16 ms, rest speed 0.02 m/s
+    std::size_t rests = 0;
+    for (const LeftParticle& p : left) {
+      if (!p.resting) continue;
+      ++rests;
+      EXPECT_GE(p.slow_s, defaults.rest_steps * defaults.time_step_s - 1e-12);
+      EXPECT_LT(p.speed_m_per_s, defaults.rest_speed_m_per_s);
+      EXPECT_NE(p.place, CutterPlace::kElsewhere)
+          << p.class_index << " at " << p.local[0] << " " << p.local[1] << " " << p.local[2];
+    }
+    EXPECT_EQ(rests, model.resting(plant::CutterKind::kVezinRotary).size());
   }
   EXPECT_GT(max_resting, 0.0);
 }

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "dem/lab_world.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {
@@ -74,16 +75,8 @@ TEST(ParticleWorldTest, SphereComesToRestOnAPlateWithOneContact) {
 // Sphere on a sampler plate tilted by gamma: with the constant adhesion f m g pressing it on,
 // the normal force is m g (cos gamma + f). It slides when sin gamma > mu (cos gamma + f) and
 // rolls when sin gamma > (a / R) (cos gamma + f), a = mu_r R rolling_scale being Bullet's
-// rolling lever arm; it stays below the smaller of the two critical angles.
-double CriticalAngle(double coefficient, double f) {
-  double lo = 0.0;
-  double hi = 0.5 * std::numbers::pi;
-  for (int i = 0; i < 60; ++i) {
-    const double g = 0.5 * (lo + hi);
-    (std::sin(g) > coefficient * (std::cos(g) + f) ? hi : lo) = g;
-  }
-  return lo;
-}
+// rolling lever arm; it stays below the smaller of the two critical angles (rest_angle.h).
+double CriticalAngle(double coefficient, double f) { return RestAngleRad(coefficient, f); }
 
 double SlopeDisplacement(const DemConfig& config, double gamma_rad) {
   const double d = 0.0063;

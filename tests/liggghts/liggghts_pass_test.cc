@@ -53,6 +53,10 @@ TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
   const double share = r.sample_kg[0] / r.fed_kg[0];
   EXPECT_NEAR(share, 0.6, 0.1) << "fines: sample " << r.sample_kg[0] << " kg of " << r.fed_kg[0]
                                << " kg";
+  // What is left at the end (pass_leftovers.h): the resting ones are those the model keeps.
+  std::size_t rests = 0;
+  for (const LeftParticle& p : cost.left) rests += p.resting ? 1 : 0;
+  EXPECT_EQ(rests, model.resting(plant::CutterKind::kVezinRotary).size());
   // Its log and files are kept on request, beside each other.
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "liggghts.log"));
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "lip0.stl"));
