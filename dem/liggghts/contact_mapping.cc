@@ -56,6 +56,25 @@ double CohesionForPullOff(double force_n, double reduced_radius_m, double effect
   return c / (2.0 * std::numbers::pi * reduced_radius_m);
 }
 
+double RestingHertzForce(double k, double reduced_radius_m, double effective_modulus_pa,
+                         double load_n) {
+  const double c = 2.0 * std::numbers::pi * reduced_radius_m * k;
+  const double kh = HertzK(reduced_radius_m, effective_modulus_pa);
+  if (load_n < -PullOffForce(k, reduced_radius_m, effective_modulus_pa)) {
+    throw std::invalid_argument("SJKR contact: a pull beyond the pull-off force has no rest");
+  }
+  // With u = sqrt(delta): f(u) = K u^3 - C u^2 - load grows from u* = 2C / 3K (the pull-off
+  // point, f <= 0 there) and is >= 0 at C / K + cbrt(max(load, 0) / K).
+  double lo = 2.0 * c / (3.0 * kh);
+  double hi = c / kh + std::cbrt(std::max(load_n, 0.0) / kh) + 1e-300;
+  for (int i = 0; i < 200; ++i) {
+    const double u = 0.5 * (lo + hi);
+    (kh * u * u * u - c * u * u - load_n > 0.0 ? hi : lo) = u;
+  }
+  const double u = 0.5 * (lo + hi);
+  return kh * u * u * u;
+}
+
 PairTable MakePairTable(const DemMaterial& material, const std::vector<double>& diameters_m,
                         double density_kg_per_m3) {
   const std::vector<ContactSide> sides = Sides(diameters_m, density_kg_per_m3);

@@ -53,6 +53,17 @@ double CohesionForPullOff(double force_n, double reduced_radius_m, double effect
 /// that pulls the pair apart (4 C^3 / 27 K^2, see above).
 double PullOffForce(double k_j_per_m3, double reduced_radius_m, double effective_modulus_pa);
 
+/// The Hertz (repulsive) force of an SJKR contact at rest under a normal load `load_n`
+/// pressing the surfaces together (N; negative: pulling them apart, down to minus the
+/// pull-off force): the overlap where K delta^1.5 = load + C delta, on the stable branch
+/// (delta > delta*). LIGGGHTS 3.8's Coulomb cap (mu |F_n|) and EPSD2 rolling cap
+/// (mu_r R* |F_n|) see this force, not the net load: SJKR adds its cohesion to them only
+/// with `tangential_reduce on`, which the pass does not set (the default off). At zero
+/// load it is C^3 / K^2, 27/4 of the pull-off force. @throws std::invalid_argument on a
+/// load below minus the pull-off force.
+double RestingHertzForce(double k_j_per_m3, double reduced_radius_m, double effective_modulus_pa,
+                         double load_n);
+
 /// The `fix property/global` lines of the table (youngsModulus ... cohesionEnergyDensity).
 std::string PropertyCommands(const PairTable& table);
 

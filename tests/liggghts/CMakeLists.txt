@@ -6,6 +6,7 @@ sampleline_test(liggghts_unit_test
   LIBS sampleline_dem_liggghts)
 sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc liggghts_entry_test.cc
+          liggghts_incline_test.cc
   LIBS sampleline_dem_liggghts
   LABELS liggghts)
 # Sweeps over threads, processes and MPI ranks (twin/sweep_shards.h): needs mpirun.

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "dem/contact_law.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
@@ -25,6 +26,57 @@ TEST(ContactMappingTest, PullOffForceIsTheMaximumNetAttraction) {
   EXPECT_NEAR(PullOffForce(k, r, e), best, 1e-6 * best);
   // And the mapping inverts it.
   EXPECT_NEAR(PullOffForce(CohesionForPullOff(1.3e-4, r, e), r, e), 1.3e-4, 1e-15);
+}
+
+// At rest the SJKR contact's Hertz force balances the load and the cohesion k A at the
+// overlap where they meet (contact_mapping.h): with no load K d^1.5 = C d at d = (C/K)^2,
+// i.e. C^3 / K^2, which is 27/4 of the pull-off force 4 C^3 / 27 K^2.
+TEST(ContactMappingTest, RestingHertzForceBalancesLoadAndCohesion) {
+  const double r = 0.00125, e = 1.0667e7, k = 8.0e4;
+  const double c = 2.0 * std::numbers::pi * r * k;
+  const double kh = 4.0 / 3.0 * e * std::sqrt(r);
+  const double pull_off = PullOffForce(k, r, e);
+  EXPECT_NEAR(RestingHertzForce(k, r, e, 0.0), 27.0 / 4.0 * pull_off, 1e-9 * pull_off);
+  for (double load : {-0.5 * pull_off, 3.0 * pull_off, 100.0 * pull_off}) {
+    const double f = RestingHertzForce(k, r, e, load);
+    const double d = std::pow(f / kh, 2.0 / 3.0);
+    EXPECT_NEAR(f - c * d, load, 1e-9 * f) << load;  // Hertz less cohesion is the load
+    EXPECT_GT(d, std::pow(2.0 * c / (3.0 * kh), 2.0));  // the stable branch
+  }
+  // At minus the pull-off force the two branches meet at d* = (2C / 3K)^2.
+  EXPECT_NEAR(RestingHertzForce(k, r, e, -pull_off), kh * std::pow(2.0 * c / (3.0 * kh), 3.0),
+              1e-6 * pull_off);
+  EXPECT_THROW(RestingHertzForce(k, r, e, -1.01 * pull_off), std::invalid_argument);
+}
+
+// Why LIGGGHTS keeps particles on the 70 deg blade tops and chute (docs/dem.md, "Blade
+// tops"): for the study's pull-off 0.58 m g the contact at rest carries 27/4 x 0.58 m g of
+// cohesion and more, which its Coulomb cap sees: a 2.5 mm sphere on a sampler face stays up
+// to a vertical face, where the study's constant force (0.58 m g added to the normal force)
+// lets it go above 41.6 deg.
+TEST(ContactMappingTest, SjkrCohesionHoldsASphereWhereTheStudysAdhesionLetsItSlide) {
+  const DemMaterial m;
+  const double d = 0.0025, rho = 2830.0, r = 0.5 * d;
+  const PairTable t = MakePairTable(m, {d}, rho);
+  // Row-major by 0-based type: the 2.5 mm class with the sampler.
+  const double k = t.cohesion_energy_density_j_per_m3[static_cast<std::size_t>(
+      (ClassType(0) - 1) * t.types + (kWallType - 1))];
+  const double weight = rho * 4.0 / 3.0 * std::numbers::pi * r * r * r * kGravityMPerS2;
+  const double e_star = EffectiveModulus(m, SurfaceKind::kParticle, SurfaceKind::kSampler);
+  const double mu = m.friction_particle_sampler;
+  // The study's criterion (rest_angle.h): sliding governs, mu 0.5 < mu_r 0.69.
+  const double study = std::min(RestAngleRad(mu, m.adhesion_fraction),
+                                RestAngleRad(m.rolling_friction, m.adhesion_fraction));
+  EXPECT_NEAR(study * 180.0 / std::numbers::pi, 41.6, 0.05);
+  for (double deg : {45.0, 70.0, 90.0}) {
+    const double a = deg * std::numbers::pi / 180.0;
+    const double hertz = RestingHertzForce(k, r, e_star, weight * std::cos(a));
+    EXPECT_GT(mu * hertz, weight * std::sin(a)) << deg << " deg: held by friction";
+    EXPECT_GT(m.rolling_friction * hertz, weight * std::sin(a)) << deg << " deg: and rolling";
+  }
+  // At zero load (a vertical face) the contact carries 27/4 x 0.58 = 3.9 weights.
+  EXPECT_NEAR(RestingHertzForce(k, r, e_star, 0.0) / weight, 27.0 / 4.0 * m.adhesion_fraction,
+              1e-6);
 }
 
 TEST(ContactMappingTest, TableCarriesTheStudysParametersPerPair) {

@@ -17,6 +17,7 @@
 #include "dem/liggghts/convex_mesh.h"
 #include "dem/liggghts/dump_reader.h"
 #include "dem/liggghts/launcher.h"
+#include "tests/liggghts/plate_script.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
@@ -25,17 +26,8 @@ constexpr double kDiameter = 0.010, kDensity = 2830.0;
 
 // Height of the sphere's centre after the pull (m).
 double FinalHeight(double pull_fraction, const std::string& name) {
-  const auto dir =
-      std::filesystem::temp_directory_path() / ("sampleline_liggghts_adhesion_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  std::vector<Point3> slab;
-  for (double x : {-0.02, 0.02}) {
-    for (double y : {-0.02, 0.02}) {
-      for (double z : {-0.004, 0.0}) slab.push_back({x, y, z});
-    }
-  }
-  WriteAsciiStl(ConvexHullSurface(slab), "plate", dir / "plate.stl");
+  const auto dir = testing::PlateDir("adhesion_" + name);
+  testing::WritePlate(dir, 0.0);
   const DemConfig config;
   const PairTable table = MakePairTable(config.material, {kDiameter}, kDensity);
   const double dt = DefaultTimeStep(config, {kDiameter}, kDensity);
@@ -49,16 +41,7 @@ double FinalHeight(double pull_fraction, const std::string& name) {
                 "variable pull equal \"%.12g*((step-%ld)/%ld*(step<%ld)+(step>=%ld))\"\n", target,
                 settle, ramp, settle + ramp, settle + ramp);
   std::ofstream in(dir / "pull.in");
-  in << "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n"
-        "communicate single vel yes\nunits si\nhard_particles yes\n"
-        "region domain block -0.05 0.05 -0.05 0.05 -0.01 0.1 units box\ncreate_box 2 domain\n"
-        "neighbor 0.001 bin\nneigh_modify delay 0\n"
-     << PropertyCommands(table) << "pair_style gran " << kContactModel << "\npair_coeff * *\n"
-     << "timestep " << dt << "\nfix pid all property/atom pid scalar no no no 0\n"
-     << "fix gravity all gravity 9.81 vector 0 0 -1\n"
-     << "fix plate all mesh/surface file plate.stl type " << kWallType << "\n"
-     << "fix walls all wall/gran " << kContactModel << " mesh n_meshes 1 meshes plate\n"
-     << "fix integrate all nve/sphere\nrun 0\n"
+  in << testing::PlatePreamble(table, dt, "")
      << "create_atoms " << ClassType(0) << " single 0 0 " << r << " units box\n"
      << "set atom * diameter " << kDiameter << " density " << kDensity << " property/atom pid 1\n"
      << "run " << settle << "\n"

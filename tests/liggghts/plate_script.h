@@ -1,0 +1,55 @@
+#pragma once
+
+// One sphere on a sampler plate in LIGGGHTS with the pass's contact model
+// (contact_mapping.h): the adhesion and incline tests' scene.
+
+#include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "dem/liggghts/contact_mapping.h"
+#include "dem/liggghts/convex_mesh.h"
+
+namespace sampleline::dem::liggghts::testing {
+
+/// A fresh folder for one LIGGGHTS run.
+inline std::filesystem::path PlateDir(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("sampleline_liggghts_plate_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+/// A 40 x 40 x 4 mm slab whose top face is the plane z = 0 turned by `tilt_rad` about the
+/// y axis, written to dir/plate.stl.
+inline void WritePlate(const std::filesystem::path& dir, double tilt_rad) {
+  std::vector<Point3> slab;
+  const double c = std::cos(tilt_rad), s = std::sin(tilt_rad);
+  for (double x : {-0.02, 0.02}) {
+    for (double y : {-0.02, 0.02}) {
+      for (double z : {-0.004, 0.0}) slab.push_back({c * x + s * z, y, -s * x + c * z});
+    }
+  }
+  WriteAsciiStl(ConvexHullSurface(slab), "plate", dir / "plate.stl");
+}
+
+/// The script up to `fix integrate`: box, the table's properties, the contact model on
+/// particles and on the plate (plus `extra`, e.g. " tangential_reduce on"), time step.
+inline std::string PlatePreamble(const PairTable& table, double dt_s, const std::string& extra) {
+  char step[64];
+  std::snprintf(step, sizeof step, "timestep %.12g\n", dt_s);
+  return std::string(
+             "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n"
+             "communicate single vel yes\nunits si\nhard_particles yes\n"
+             "region domain block -0.05 0.05 -0.05 0.05 -0.05 0.1 units box\ncreate_box 2 "
+             "domain\nneighbor 0.001 bin\nneigh_modify delay 0\n") +
+         PropertyCommands(table) + "pair_style gran " + kContactModel + extra +
+         "\npair_coeff * *\n" + step + "fix pid all property/atom pid scalar no no no 0\n" +
+         "fix gravity all gravity 9.81 vector 0 0 -1\n" +
+         "fix plate all mesh/surface file plate.stl type " + std::to_string(kWallType) + "\n" +
+         "fix walls all wall/gran " + kContactModel + " mesh n_meshes 1 meshes plate" + extra +
+         "\nfix integrate all nve/sphere\nrun 0\n";
+}
+
+}  // namespace sampleline::dem::liggghts::testing
