@@ -40,22 +40,15 @@ double FinalHeight(double pull_fraction, const std::string& name) {
   std::snprintf(pull, sizeof pull,
                 "variable pull equal \"%.12g*((step-%ld)/%ld*(step<%ld)+(step>=%ld))\"\n", target,
                 settle, ramp, settle + ramp, settle + ramp);
-  std::ofstream in(dir / "pull.in");
-  in << testing::PlatePreamble(table, dt, "")
-     << "create_atoms " << ClassType(0) << " single 0 0 " << r << " units box\n"
-     << "set atom * diameter " << kDiameter << " density " << kDensity << " property/atom pid 1\n"
-     << "run " << settle << "\n"
-     << pull << "fix up all addforce 0 0 v_pull\nrun " << ramp + hold << "\n"
-     << "write_dump all custom end.dump f_pid type x y z vx vy vz modify format \"%.0f %d %.10g "
-        "%.10g %.10g %.10g %.10g %.10g\"\n";
-  in.close();
-  LiggghtsConfig lc;
-  lc.max_wall_s = 60.0;
-  RunLiggghts(lc, dir / "pull.in", dir, "adhesion test");
-  double z = -1.0;
-  ReadDump(dir / "end.dump", {1, 1, ClassType(0)}, [&](const DumpFrame& f) {
-    if (!f.atoms.empty()) z = f.atoms.front().x[2];
-  });
+  const auto x = testing::RunPlate(
+      dir,
+      testing::PlatePreamble(table, dt, "") + "create_atoms " + std::to_string(ClassType(0)) +
+          " single 0 0 " + std::to_string(r) + " units box\nset atom * diameter " +
+          std::to_string(kDiameter) + " density " + std::to_string(kDensity) +
+          " property/atom pid 1\nrun " + std::to_string(settle) + "\n" + pull +
+          "fix up all addforce 0 0 v_pull\nrun " + std::to_string(ramp + hold) + "\n",
+      60.0, "adhesion test");
+  const double z = x ? (*x)[2] : 1.0;  // left the box: pulled far off
   return z;
 }
 

@@ -38,24 +38,16 @@ double Travel(double tilt_deg, const std::string& extra, const std::string& name
   const double dt = DefaultTimeStep(config, {kDiameter}, kDensity);
   const double r = 0.5 * kDiameter;
   const double x0 = r * std::sin(a), z0 = r * std::cos(a);  // on the plate's normal
-  std::ofstream in(dir / "incline.in");
-  in << testing::PlatePreamble(table, dt, extra) << "create_atoms " << ClassType(0) << " single "
-     << x0 << " 0 " << z0 << " units box\n"
-     << "set atom * diameter " << kDiameter << " density " << kDensity << " property/atom pid 1\n"
-     << "thermo_modify lost ignore\nrun " << std::lround(kRunS / dt) << "\n"
-     << "write_dump all custom end.dump f_pid type x y z vx vy vz modify format \"%.0f %d %.10g "
-        "%.10g %.10g %.10g %.10g %.10g\"\n";
-  in.close();
-  LiggghtsConfig lc;
-  lc.max_wall_s = 120.0;
-  RunLiggghts(lc, dir / "incline.in", dir, "incline test");
-  double travel = 1.0;  // left the box: far
-  ReadDump(dir / "end.dump", {1, 1, ClassType(0)}, [&](const DumpFrame& f) {
-    if (!f.atoms.empty()) {
-      const auto& x = f.atoms.front().x;
-      travel = std::hypot(x[0] - x0, x[1], x[2] - z0);
-    }
-  });
+  char at[96];
+  std::snprintf(at, sizeof at, " single %.12g 0 %.12g units box\n", x0, z0);
+  const auto x = testing::RunPlate(
+      dir,
+      testing::PlatePreamble(table, dt, extra) + "create_atoms " + std::to_string(ClassType(0)) +
+          at + "set atom * diameter " + std::to_string(kDiameter) + " density " +
+          std::to_string(kDensity) + " property/atom pid 1\nthermo_modify lost ignore\nrun " +
+          std::to_string(std::lround(kRunS / dt)) + "\n",
+      120.0, "incline test");
+  const double travel = x ? std::hypot((*x)[0] - x0, (*x)[1], (*x)[2] - z0) : 1.0;  // 1: left
   return travel;
 }
 

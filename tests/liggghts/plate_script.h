@@ -5,11 +5,15 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/liggghts/contact_mapping.h"
 #include "dem/liggghts/convex_mesh.h"
+#include "dem/liggghts/dump_reader.h"
+#include "dem/liggghts/launcher.h"
 
 namespace sampleline::dem::liggghts::testing {
 
@@ -50,6 +54,26 @@ inline std::string PlatePreamble(const PairTable& table, double dt_s, const std:
          "fix plate all mesh/surface file plate.stl type " + std::to_string(kWallType) + "\n" +
          "fix walls all wall/gran " + kContactModel + " mesh n_meshes 1 meshes plate" + extra +
          "\nfix integrate all nve/sphere\nrun 0\n";
+}
+
+/// Runs `script` (PlatePreamble and what follows it) in `dir` as plate.in, writes the end
+/// state and returns the centre of the one sphere (class 0), nullopt if it left the box.
+inline std::optional<Point3> RunPlate(const std::filesystem::path& dir, const std::string& script,
+                                      double max_wall_s, const std::string& what) {
+  {
+    std::ofstream in(dir / "plate.in");
+    in << script
+       << "write_dump all custom end.dump f_pid type x y z vx vy vz modify format \"%.0f %d "
+          "%.10g %.10g %.10g %.10g %.10g %.10g\"\n";
+  }
+  LiggghtsConfig lc;
+  lc.max_wall_s = max_wall_s;
+  RunLiggghts(lc, dir / "plate.in", dir, what);
+  std::optional<Point3> x;
+  ReadDump(dir / "end.dump", {1, 1, ClassType(0)}, [&](const DumpFrame& f) {
+    if (!f.atoms.empty()) x = Point3{f.atoms.front().x[0], f.atoms.front().x[1], f.atoms.front().x[2]};
+  });
+  return x;
 }
 
 }  // namespace sampleline::dem::liggghts::testing
