@@ -299,12 +299,14 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
       const btVector3 local = pose_end.invXform(x);
       const btVector3 v_rel =
           world.Velocity(slot) - cutter.VelocityAt(x, path.Position(t_end), v_end);
-      diagnostics_.left.push_back(
-          {p.id, p.class_index,
-           {static_cast<double>(local.x()), static_cast<double>(local.y()),
-            static_cast<double>(local.z())},
-           PlaceOf(cutter, local, 0.5 * diameters[c]), static_cast<double>(v_rel.length()),
-           static_cast<double>(p.slow_steps) * dt, p.slow_steps >= config_.rest_steps});
+      diagnostics_.left.push_back({p.id,
+                                   p.class_index,
+                                   {static_cast<double>(local.x()), static_cast<double>(local.y()),
+                                    static_cast<double>(local.z())},
+                                   PlaceOf(cutter, local, 0.5 * diameters[c]),
+                                   static_cast<double>(v_rel.length()),
+                                   static_cast<double>(p.slow_steps) * dt,
+                                   p.slow_steps >= config_.rest_steps});
       if (p.slow_steps >= config_.rest_steps) {
         state.resting.push_back({p.id, p.class_index, pose_end.inverse() * world.Transform(slot)});
         ++resting_count[c];

@@ -18,12 +18,12 @@ namespace sampleline::dem {
 
 /// Where a particle left at the end of a pass is, from its centre in the cutter frame.
 enum class CutterPlace : std::uint8_t {
-  kKnifeEdge,   // above the knife plane, within its radius of a knife edge across it
-  kLip,         // above the lip bottom, over a lip's bevelled top (the blade top)
-  kThroat,      // between the inner walls, between the knife plane and the lip bottom
-  kChute,       // below the lip bottom in the throat's footprint: on or over the chute plate
-  kAbove,       // over the aperture, above the knife plane
-  kElsewhere,   // anywhere else (beside the lips, below them outside the throat)
+  kKnifeEdge,  // above the knife plane, within its radius of a knife edge across it
+  kLip,        // above the lip bottom, over a lip's bevelled top (the blade top)
+  kThroat,     // between the inner walls, between the knife plane and the lip bottom
+  kChute,      // below the lip bottom in the throat's footprint: on or over the chute plate
+  kAbove,      // over the aperture, above the knife plane
+  kElsewhere,  // anywhere else (beside the lips, below them outside the throat)
 };
 
 /// "knife edge", "blade top", "throat", "chute", "above", "elsewhere".
@@ -42,9 +42,9 @@ struct LeftParticle {
   int class_index = 0;
   std::array<double, 3> local{};  // centre in the cutter frame at the end (m)
   CutterPlace place = CutterPlace::kElsewhere;
-  double speed_m_per_s = 0.0;     // relative to the cutter at its centre, at the end
-  double slow_s = 0.0;            // how long it had been slower than the rest speed
-  bool resting = false;           // the rest criterion held: kept as resting
+  double speed_m_per_s = 0.0;  // relative to the cutter at its centre, at the end
+  double slow_s = 0.0;         // how long it had been slower than the rest speed
+  bool resting = false;        // the rest criterion held: kept as resting
 };
 
 /// Fills `place` from `local` for each particle.

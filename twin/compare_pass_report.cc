@@ -55,8 +55,7 @@ json Left(const std::vector<dem::LeftParticle>& left, const std::vector<double>&
 
 // "4 (chute 3, lip 1; 2.5 mm 4)": how many of `left` are resting (or in flight), where, and
 // of which classes, over all the draws.
-std::string LeftSummary(const EngineSummary& e, bool resting,
-                        const std::vector<double>& sizes_mm) {
+std::string LeftSummary(const EngineSummary& e, bool resting, const std::vector<double>& sizes_mm) {
   std::map<std::string, int> places;
   std::vector<int> classes(sizes_mm.size(), 0);
   int n = 0;

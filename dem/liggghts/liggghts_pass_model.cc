@@ -259,9 +259,11 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     RunLiggghts(config_, dir / "pass.in", dir, what);
     cost_.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    if (!LogHasLine(dir / "liggghts.log", kEndMarker)) {
-      throw std::runtime_error(what + ": LIGGGHTS stopped before the end of its script; log: " +
-                               (dir / "liggghts.log").string());
+    // The marker file, not the log: on several ranks the log is mpirun's forwarding of
+    // the ranks' output, which may lose its last lines (pass_script.h).
+    if (!LogHasLine(dir / script.end_file, kEndMarker)) {
+      throw std::runtime_error(what + ": LIGGGHTS stopped before the end of its script (no " +
+                               script.end_file + "); log: " + (dir / "liggghts.log").string());
     }
     OutcomeInput oi;
     oi.dump = dir / script.dump_file;

@@ -103,7 +103,7 @@ std::string PassScriptText(const PassScript& s) {
            "\" then \"jump SELF settled\"\n";
     }
   }
-  o += "label settled\nprint \"" + std::string(kEndMarker) + "\"\n";
+  o += "label settled\nprint \"" + std::string(kEndMarker) + "\" file " + s.end_file + "\n";
   return o;
 }
 

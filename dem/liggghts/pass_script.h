@@ -9,7 +9,11 @@
 // reach the entry plane at their own times, exactly); then `run`. The dump writes every
 // particle at every slice boundary. From slice `first_settle` on the script stops early
 // once no particle above the lip bottom has moved faster than the rest speed (relative to
-// the cutter) for `rest_slices` slices. The last line prints kEndMarker.
+// the cutter) for `rest_slices` slices. The last line prints kEndMarker to the log and to
+// `end_file`: LIGGGHTS' rank 0 writes and closes that file itself, whereas on several ranks
+// its standard output reaches the log through mpirun's forwarding, which may not have
+// written the last lines when the job ends (a 2-rank pass under load 20+ once ended with
+// exit code 0 and no marker in its log).
 
 #include <array>
 #include <cstdint>
@@ -52,6 +56,7 @@ struct PassScript {
   /// looks above it (the lip bottom, or the chute's exit when lower).
   double rest_floor_z_m = 0.0;
   std::string dump_file = "pass.dump";
+  std::string end_file = "pass.end";  // holds kEndMarker once the script has ended
 };
 
 /// The script text. @throws std::invalid_argument on an inconsistent description.

@@ -40,7 +40,7 @@ TEST(ContactMappingTest, RestingHertzForceBalancesLoadAndCohesion) {
   for (double load : {-0.5 * pull_off, 3.0 * pull_off, 100.0 * pull_off}) {
     const double f = RestingHertzForce(k, r, e, load);
     const double d = std::pow(f / kh, 2.0 / 3.0);
-    EXPECT_NEAR(f - c * d, load, 1e-9 * f) << load;  // Hertz less cohesion is the load
+    EXPECT_NEAR(f - c * d, load, 1e-9 * f) << load;     // Hertz less cohesion is the load
     EXPECT_GT(d, std::pow(2.0 * c / (3.0 * kh), 2.0));  // the stable branch
   }
   // At minus the pull-off force the two branches meet at d* = (2C / 3K)^2.

@@ -19,6 +19,7 @@
 #include "dem/liggghts/launcher.h"
 #include "dem/stream_generator.h"
 #include "tests/dem/pass_fixtures.h"
+#include "tests/liggghts/test_dir.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
@@ -104,9 +105,7 @@ TEST(LiggghtsEntryTest, HeadPulleyParticlesFollowTheBulletStagesTrajectories) {
   script.rest_speed_m_per_s = 0.0;
   script.rest_floor_z_m = box[4];
   // A small plate in a corner of the box, far from every trajectory: the script needs a mesh.
-  const auto dir = std::filesystem::temp_directory_path() / "sampleline_liggghts_entry_test";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = testing::FreshTestDir("entry_test");
   std::vector<Point3> plate;
   for (double x : {box[0] + 0.001, box[0] + 0.005}) {
     for (double y : {box[2] + 0.001, box[2] + 0.005}) {

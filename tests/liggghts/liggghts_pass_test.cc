@@ -6,16 +6,15 @@
 #include <sstream>
 
 #include "dem/liggghts/liggghts_pass_model.h"
+#include "dem/liggghts/pass_script.h"
 #include "tests/dem/pass_fixtures.h"
+#include "tests/liggghts/test_dir.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
 
 std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("sampleline_liggghts_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return testing::FreshTestDir("test_" + name);
 }
 
 double Sum(const plant::PerClass& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
@@ -94,6 +93,31 @@ namespace {
 // The same pass on two MPI ranks (mpirun, started by the launcher with the variables Open
 // MPI wants as root): a domain split in two must still conserve every particle and take the
 // aperture's share (a decomposition changes round-off, so not the same bits).
+// The end of the script is known from the marker file LIGGGHTS' rank 0 writes itself
+// (pass_script.h), not from the log: on several ranks the log is mpirun's forwarding of the
+// ranks' output, which may miss its last lines. An engine that exits 0 with the marker in
+// its output but no marker file has not finished the script.
+TEST(LiggghtsPassTest, TheEndOfTheScriptIsItsMarkerFile) {
+  LiggghtsConfig c = TestConfig("no_end_file");
+  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
+  {
+    std::ofstream f(fake);
+    f << "#!/bin/sh\necho " << kEndMarker << "\nexit 0\n";
+  }
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  c.liggghts_program = fake.string();
+  LiggghtsPassModel model(c);
+  try {
+    model.Pass(testing::MakePass({}));
+    FAIL() << "expected an error";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("stopped before the end of its script (no pass.end)"), std::string::npos)
+        << what;
+    EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
+  }
+}
+
 TEST(LiggghtsPassTest, RunsOnTwoRanks) {
   LiggghtsConfig c = TestConfig("ranks");
   c.ranks = 2;
