@@ -29,6 +29,26 @@ LiggghtsConfig TestConfig(const std::string& name) {
   return c;
 }
 
+// A stand-in for LIGGGHTS (a shell script of `body`) in c's folder, and the error message of
+// the vezin pass it runs (it must fail).
+std::string ErrorOfFakeEngine(LiggghtsConfig c, const std::string& body) {
+  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
+  {
+    std::ofstream f(fake);
+    f << "#!/bin/sh\n" << body;
+  }
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  c.liggghts_program = fake.string();
+  LiggghtsPassModel model(c);
+  try {
+    model.Pass(testing::MakePass({}));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error";
+  return {};
+}
+
 // A vezin pass at 45 cm/s across a 40 mm stream with a 60 mm aperture (pass_fixtures.h):
 // about 550 particles, mostly 2.5 mm fines.
 TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
@@ -62,26 +82,13 @@ TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
 }
 
 TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
-  LiggghtsConfig c = TestConfig("fail");
-  // A stand-in for LIGGGHTS that fails the way it does: an ERROR line, then exit 1.
-  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
-  {
-    std::ofstream f(fake);
-    f << "#!/bin/sh\necho 'ERROR: Illegal something (./src/input.cpp:1)'\nexit 1\n";
-  }
-  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
-  c.liggghts_program = fake.string();
-  LiggghtsPassModel model(c);
-  try {
-    model.Pass(testing::MakePass({}));
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("vezin cycle 1 pass 1"), std::string::npos) << what;
-    EXPECT_NE(what.find("exit code 1"), std::string::npos) << what;
-    EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
-    EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
-  }
+  // Fails the way LIGGGHTS does: an ERROR line, then exit 1.
+  const std::string what = ErrorOfFakeEngine(
+      TestConfig("fail"), "echo 'ERROR: Illegal something (./src/input.cpp:1)'\nexit 1\n");
+  EXPECT_NE(what.find("vezin cycle 1 pass 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("exit code 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
+  EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
 }
 
 }  // namespace
@@ -90,34 +97,21 @@ TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
 namespace sampleline::dem::liggghts {
 namespace {
 
-// The same pass on two MPI ranks (mpirun, started by the launcher with the variables Open
-// MPI wants as root): a domain split in two must still conserve every particle and take the
-// aperture's share (a decomposition changes round-off, so not the same bits).
 // The end of the script is known from the marker file LIGGGHTS' rank 0 writes itself
 // (pass_script.h), not from the log: on several ranks the log is mpirun's forwarding of the
 // ranks' output, which may miss its last lines. An engine that exits 0 with the marker in
 // its output but no marker file has not finished the script.
 TEST(LiggghtsPassTest, TheEndOfTheScriptIsItsMarkerFile) {
-  LiggghtsConfig c = TestConfig("no_end_file");
-  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
-  {
-    std::ofstream f(fake);
-    f << "#!/bin/sh\necho " << kEndMarker << "\nexit 0\n";
-  }
-  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
-  c.liggghts_program = fake.string();
-  LiggghtsPassModel model(c);
-  try {
-    model.Pass(testing::MakePass({}));
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("stopped before the end of its script (no pass.end)"), std::string::npos)
-        << what;
-    EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
-  }
+  const std::string what = ErrorOfFakeEngine(TestConfig("no_end_file"),
+                                             "echo " + std::string(kEndMarker) + "\nexit 0\n");
+  EXPECT_NE(what.find("stopped before the end of its script (no pass.end)"), std::string::npos)
+      << what;
+  EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
 }
 
+// The same pass on two MPI ranks (mpirun, started by the launcher with the variables Open
+// MPI wants as root): a domain split in two must still conserve every particle and take the
+// aperture's share (a decomposition changes round-off, so not the same bits).
 TEST(LiggghtsPassTest, RunsOnTwoRanks) {
   LiggghtsConfig c = TestConfig("ranks");
   c.ranks = 2;
