@@ -259,9 +259,11 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     RunLiggghts(config_, dir / "pass.in", dir, what);
     cost_.wall_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    if (!LogHasLine(dir / "liggghts.log", kEndMarker)) {
-      throw std::runtime_error(what + ": LIGGGHTS stopped before the end of its script; log: " +
-                               (dir / "liggghts.log").string());
+    // The marker file, not the log: on several ranks the log is mpirun's forwarding of
+    // the ranks' output, which may lose its last lines (pass_script.h).
+    if (!LogHasLine(dir / script.end_file, kEndMarker)) {
+      throw std::runtime_error(what + ": LIGGGHTS stopped before the end of its script (no " +
+                               script.end_file + "); log: " + (dir / "liggghts.log").string());
     }
     OutcomeInput oi;
     oi.dump = dir / script.dump_file;
@@ -269,6 +271,12 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     oi.slice_position_m = positions;
     oi.class_of_pid = plan.class_of_pid;
     oi.entry_slice_of_pid = entry_slice;
+    // pid 1..held are the held particles, then the stream's in its order (entry_plan.h).
+    oi.id_of_pid.assign(plan.class_of_pid.size(), -1);
+    const std::size_t held = plan.class_of_pid.size() - gen.particles.size();
+    for (std::size_t k = 0; k < gen.particles.size(); ++k) {
+      oi.id_of_pid[held + k] = gen.particles[k].id;
+    }
     oi.classes = n;
     oi.steps_per_slice = script.steps_per_slice;
     oi.t0_s = t0;
@@ -297,6 +305,10 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
     cost_.particle_steps = po.particle_steps;
     cost_.simulated_s = po.end_s - t0;
     cost_.dir = dir;
+    cost_.left = std::move(po.left);
+    std::vector<double> radii;
+    for (double d : diameters) radii.push_back(0.5 * d);
+    PlaceLeftovers(cutter, radii, &cost_.left);
     if (!config_.keep_files) std::filesystem::remove_all(dir);
   }
   state.in_flight_count = flying;

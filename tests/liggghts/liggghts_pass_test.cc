@@ -6,16 +6,15 @@
 #include <sstream>
 
 #include "dem/liggghts/liggghts_pass_model.h"
+#include "dem/liggghts/pass_script.h"
 #include "tests/dem/pass_fixtures.h"
+#include "tests/liggghts/test_dir.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
 
 std::filesystem::path FreshDir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("sampleline_liggghts_test_" + name);
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return testing::FreshTestDir("test_" + name);
 }
 
 double Sum(const plant::PerClass& v) { return std::accumulate(v.begin(), v.end(), 0.0); }
@@ -28,6 +27,26 @@ LiggghtsConfig TestConfig(const std::string& name) {
   // machine loaded many times over.
   c.max_wall_s = 900.0;
   return c;
+}
+
+// A stand-in for LIGGGHTS (a shell script of `body`) in c's folder, and the error message of
+// the vezin pass it runs (it must fail).
+std::string ErrorOfFakeEngine(LiggghtsConfig c, const std::string& body) {
+  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
+  {
+    std::ofstream f(fake);
+    f << "#!/bin/sh\n" << body;
+  }
+  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
+  c.liggghts_program = fake.string();
+  LiggghtsPassModel model(c);
+  try {
+    model.Pass(testing::MakePass({}));
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an error";
+  return {};
 }
 
 // A vezin pass at 45 cm/s across a 40 mm stream with a 60 mm aperture (pass_fixtures.h):
@@ -53,32 +72,23 @@ TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
   const double share = r.sample_kg[0] / r.fed_kg[0];
   EXPECT_NEAR(share, 0.6, 0.1) << "fines: sample " << r.sample_kg[0] << " kg of " << r.fed_kg[0]
                                << " kg";
+  // What is left at the end (pass_leftovers.h): the resting ones are those the model keeps.
+  std::size_t rests = 0;
+  for (const LeftParticle& p : cost.left) rests += p.resting ? 1 : 0;
+  EXPECT_EQ(rests, model.resting(plant::CutterKind::kVezinRotary).size());
   // Its log and files are kept on request, beside each other.
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "liggghts.log"));
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "lip0.stl"));
 }
 
 TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
-  LiggghtsConfig c = TestConfig("fail");
-  // A stand-in for LIGGGHTS that fails the way it does: an ERROR line, then exit 1.
-  const auto fake = std::filesystem::path(c.work_dir) / "fake_liggghts.sh";
-  {
-    std::ofstream f(fake);
-    f << "#!/bin/sh\necho 'ERROR: Illegal something (./src/input.cpp:1)'\nexit 1\n";
-  }
-  std::filesystem::permissions(fake, std::filesystem::perms::owner_all);
-  c.liggghts_program = fake.string();
-  LiggghtsPassModel model(c);
-  try {
-    model.Pass(testing::MakePass({}));
-    FAIL() << "expected an error";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find("vezin cycle 1 pass 1"), std::string::npos) << what;
-    EXPECT_NE(what.find("exit code 1"), std::string::npos) << what;
-    EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
-    EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
-  }
+  // Fails the way LIGGGHTS does: an ERROR line, then exit 1.
+  const std::string what = ErrorOfFakeEngine(
+      TestConfig("fail"), "echo 'ERROR: Illegal something (./src/input.cpp:1)'\nexit 1\n");
+  EXPECT_NE(what.find("vezin cycle 1 pass 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("exit code 1"), std::string::npos) << what;
+  EXPECT_NE(what.find("ERROR: Illegal something"), std::string::npos) << what;
+  EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
 }
 
 }  // namespace
@@ -86,6 +96,18 @@ TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
 
 namespace sampleline::dem::liggghts {
 namespace {
+
+// The end of the script is known from the marker file LIGGGHTS' rank 0 writes itself
+// (pass_script.h), not from the log: on several ranks the log is mpirun's forwarding of the
+// ranks' output, which may miss its last lines. An engine that exits 0 with the marker in
+// its output but no marker file has not finished the script.
+TEST(LiggghtsPassTest, TheEndOfTheScriptIsItsMarkerFile) {
+  const std::string what = ErrorOfFakeEngine(TestConfig("no_end_file"),
+                                             "echo " + std::string(kEndMarker) + "\nexit 0\n");
+  EXPECT_NE(what.find("stopped before the end of its script (no pass.end)"), std::string::npos)
+      << what;
+  EXPECT_NE(what.find("liggghts.log"), std::string::npos) << what;
+}
 
 // The same pass on two MPI ranks (mpirun, started by the launcher with the variables Open
 // MPI wants as root): a domain split in two must still conserve every particle and take the
