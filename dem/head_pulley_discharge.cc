@@ -27,6 +27,24 @@ double BedSection::CentroidHeight() const {
          (rect + tri);
 }
 
+double BedSection::HeightBelowArea(double fraction) const {
+  const double u = std::clamp(fraction, 0.0, 1.0);
+  const double rect = 2.0 * half_width_m * edge_height_m;
+  if (u * area_m2 <= rect && edge_height_m > 0.0) return u * area_m2 / (2.0 * half_width_m);
+  // Above the edge height the section is a triangle whose area above z is
+  // w (h - z)^2 / (h - e).
+  const double rise = peak_height_m - edge_height_m;
+  if (!(half_width_m > 0.0 && rise > 0.0)) return 0.0;
+  const double z = peak_height_m - std::sqrt(std::max(0.0, (1.0 - u) * area_m2 * rise / half_width_m));
+  return std::clamp(z, 0.0, peak_height_m);  // round-off at the ends
+}
+
+double BedSection::HalfChord(double z_m) const {
+  if (z_m < 0.0 || z_m > peak_height_m) return 0.0;
+  if (z_m <= edge_height_m) return half_width_m;
+  return half_width_m * (peak_height_m - z_m) / (peak_height_m - edge_height_m);
+}
+
 HeadPulleyDischarge::HeadPulleyDischarge(const DischargeConfig& config,
                                          const plant::MaterialConfig& material,
                                          double drop_height_m)
@@ -108,6 +126,21 @@ DischargePoint HeadPulleyDischarge::Draw(double mass_flow_kg_per_s, double radiu
   }
   const double h = b.HeightAt(y);
   const double zeta = radius_m + unit(rng) * std::max(0.0, h - 2.0 * radius_m);
+  return Trajectory(zeta, y);
+}
+
+DischargePoint HeadPulleyDischarge::DrawInBand(double mass_flow_kg_per_s, double radius_m,
+                                               double below, double above,
+                                               std::mt19937_64& rng) const {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const BedSection b = Bed(mass_flow_kg_per_s);
+  // Uniform by area in the band: the area fraction below the point uniform in the band
+  // gives its height, then its place across the chord there.
+  const double z = b.HeightBelowArea(below + unit(rng) * (above - below));
+  const double y = (2.0 * unit(rng) - 1.0) * b.HalfChord(z);
+  const double h = b.HeightAt(y);
+  const double zeta = radius_m + (h > 0.0 ? std::min(1.0, z / h) : 0.0) *
+                                     std::max(0.0, h - 2.0 * radius_m);
   return Trajectory(zeta, y);
 }
 

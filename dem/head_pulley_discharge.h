@@ -8,9 +8,10 @@
 // material's angle of repose (the surcharge angle; CEMA takes it 5-15 deg under the repose
 // angle for a moving belt: assumed equal here, which makes the bed as thick as it can be):
 // a triangle of half-width w = sqrt(A / tan phi), clipped to a trapezoid at the belt's
-// width. The bed is taken as mixed (the class flows the request carries at this instant):
-// a particle's place in the cross-section is uniform by area, its centre at least its
-// radius above the belt.
+// width. A particle's place in the cross-section is uniform by area, its centre at least
+// its radius above the belt: over the whole section when the bed is mixed, within its
+// layer's band when the stream carries the bed's layering (issue 14 item 3: the pile's
+// segregated layers, coarse on top, from the segregation model).
 // Discharge: on the pulley (radius R, angular speed omega = v / R, the bed rotating rigidly
 // with it) a particle at radius rho = R + zeta from the axis, angle theta past the top,
 // needs the centripetal force m omega^2 rho; the normal force m (g cos theta - omega^2 rho)
@@ -42,6 +43,11 @@ struct BedSection {
   double HeightAt(double y_m) const;
   /// Height of the section's centroid above the belt (m).
   double CentroidHeight() const;
+  /// Height below which the section holds `fraction` (0..1) of its area (m): the bed's
+  /// layer boundaries (the segregation grid's layers hold equal areas of the section).
+  double HeightBelowArea(double fraction) const;
+  /// Half the section's width at height z above the belt (m).
+  double HalfChord(double z_m) const;
 };
 
 /// Where a particle crosses the knife-edge plane, in the belt frame.
@@ -72,6 +78,12 @@ class HeadPulleyDischarge {
   /// A particle of radius r drawn uniformly over the bed's cross-section, on its way to the
   /// knife plane. A bed thinner than the particle carries it with its centre r up.
   DischargePoint Draw(double mass_flow_kg_per_s, double radius_m, std::mt19937_64& rng) const;
+  /// The same, drawn uniformly by area within the band of the section between the area
+  /// fractions `below` and `above` (0 <= below < above <= 1, from the belt up): a particle
+  /// of a bed layer (issue 14 item 3). The height z so drawn is mapped as in Draw,
+  /// zeta = r + (z / h(y)) max(0, h(y) - 2 r), so the band [0, 1] is Draw's distribution.
+  DischargePoint DrawInBand(double mass_flow_kg_per_s, double radius_m, double below,
+                            double above, std::mt19937_64& rng) const;
   /// The footprint's centre along the belt (m): where the bed's centroid lands.
   double CentreX(double mass_flow_kg_per_s) const;
 

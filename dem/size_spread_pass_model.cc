@@ -54,16 +54,21 @@ plant::CutterPassResult SizeSpreadPassModel::Pass(const plant::CutterPassRequest
         request.material.classes[static_cast<std::size_t>(s.parent)].mass_fraction;
     inner.material.classes.push_back({s.diameter_m, parent_fraction * s.mass_share});
   }
-  for (auto& seg : inner.stream.segments) {
-    if (seg.flow_kg_per_s.size() != n) {
-      throw std::invalid_argument("stream segment has " + std::to_string(seg.flow_kg_per_s.size()) +
+  const auto split = [&](const plant::PerClass& flow) {
+    if (flow.size() != n) {
+      throw std::invalid_argument("stream segment has " + std::to_string(flow.size()) +
                                   " class flows, the material has " + std::to_string(n));
     }
-    plant::PerClass split;
+    plant::PerClass out;
     for (const auto& s : subs) {
-      split.push_back(seg.flow_kg_per_s[static_cast<std::size_t>(s.parent)] * s.mass_share);
+      out.push_back(flow[static_cast<std::size_t>(s.parent)] * s.mass_share);
     }
-    seg.flow_kg_per_s = std::move(split);
+    return out;
+  };
+  for (auto& seg : inner.stream.segments) seg.flow_kg_per_s = split(seg.flow_kg_per_s);
+  // A sub-class rides where its class rides in the bed.
+  for (auto& bed : inner.stream.bed_layers_kg_per_s) {
+    for (auto& layer : bed) layer = split(layer);
   }
   const plant::CutterPassResult r = inner_->Pass(inner);
   plant::CutterPassResult out;

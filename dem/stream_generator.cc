@@ -16,8 +16,7 @@ namespace sampleline::dem {
 std::vector<double> ParticleMasses(const plant::MaterialConfig& material) {
   std::vector<double> out;
   for (const auto& c : material.classes) {
-    const double r = 0.5 * c.diameter_m;
-    out.push_back(material.particle_density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r);
+    out.push_back(plant::SphereMassKg(c.diameter_m, material.particle_density_kg_per_m3));
   }
   return out;
 }
@@ -72,6 +71,25 @@ void FeedChute(const HeadPulleyDischarge& discharge, double flow, double r,
   d->x_m = std::clamp(d->x_m, -along, along);
 }
 
+// A particle of class j leaving the pulley: from its layer of the bed when the stream
+// carries the bed's layering (a layer drawn with the class's flow share in it, then a
+// place in that layer's band of the section), else from the mixed bed.
+DischargePoint DrawFromBed(const HeadPulleyDischarge& discharge,
+                           const std::vector<plant::PerClass>& layers, std::size_t j, double flow,
+                           double r, kernel::RandomEngine& rng) {
+  double class_flow = 0.0;
+  for (const plant::PerClass& layer : layers) class_flow += layer.at(j);
+  if (layers.empty() || !(class_flow > 0.0)) return discharge.Draw(flow, r, rng);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double u = unit(rng) * class_flow;
+  std::size_t k = 0;
+  double below = layers[0][j];
+  while (k + 1 < layers.size() && (below < u || layers[k][j] <= 0.0)) below += layers[++k][j];
+  const double n = static_cast<double>(layers.size());
+  return discharge.DrawInBand(flow, r, static_cast<double>(k) / n,
+                              static_cast<double>(k + 1) / n, rng);
+}
+
 }  // namespace
 
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
@@ -113,6 +131,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
   struct Piece {
     double t0, t1;
     const plant::StreamSegment* segment;
+    const std::vector<plant::PerClass>* bed;  // its layering (empty: mixed)
   };
   std::vector<Piece> pieces;
   for (std::size_t i = 0; i < stream.segments.size(); ++i) {
@@ -131,9 +150,21 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
                                     " has a negative or non-finite flow");
       }
     }
+    static const std::vector<plant::PerClass> kMixed;
+    const auto& bed = i < stream.bed_layers_kg_per_s.size() ? stream.bed_layers_kg_per_s[i] : kMixed;
+    for (const plant::PerClass& layer : bed) {
+      bool ok = layer.size() == n_classes;
+      for (double f : layer) ok = ok && f >= 0.0 && std::isfinite(f);
+      if (!ok) {
+        throw std::invalid_argument("stream segment " + std::to_string(i) +
+                                    ": a bed layer needs one flow >= 0 per class (" +
+                                    std::to_string(layer.size()) + " given, " +
+                                    std::to_string(n_classes) + " classes)");
+      }
+    }
     const double t0 = std::max(seg.t0_s, ws);
     const double t1 = std::min(seg.t1_s, we);
-    if (t1 > t0) pieces.push_back({t0, t1, &seg});
+    if (t1 > t0) pieces.push_back({t0, t1, &seg, &bed});
   }
   std::int64_t id = first_id;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -172,7 +203,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
         double flow = 0.0;
         for (double f : pieces[pi].segment->flow_kg_per_s) flow += f;
         const double r = 0.5 * diameters[j];
-        DischargePoint d = discharge->Draw(flow, r, rng);
+        DischargePoint d = DrawFromBed(*discharge, *pieces[pi].bed, j, flow, r, rng);
         FeedChute(*discharge, flow, r, stream, options, &d);
         const double c = std::cos(options.discharge.belt_heading_rad);
         const double sn = std::sin(options.discharge.belt_heading_rad);

@@ -18,7 +18,10 @@
 // Stream models (DemConfig::stream_model). Uniform footprint: positions as above, vertical
 // free fall from the drop height. Head pulley (issue 12 item 3, the vezin's stream): each
 // particle's crossing point and velocity come from its trajectory off belt 2's head pulley
-// (head_pulley_discharge.h), drawn in the bed the flow at its crossing time makes; the
+// (head_pulley_discharge.h), drawn in the bed the flow at its crossing time makes (in
+// its class's layer of the bed when the segment carries the bed's layering,
+// StreamDescription::bed_layers_kg_per_s: coarse riding on top leave earlier and land
+// farther; uniform over the section when it does not); the
 // distribution inside the feed chute's outlet (the plant's stream footprint) follows from
 // the belt speed, pulley radius, bed and drop height: along the belt the bed's thickness
 // thrown off the pulley (top layers farther), across it the bed funnelled into the outlet.

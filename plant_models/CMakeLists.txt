@@ -8,6 +8,8 @@ set(SAMPLELINE_PLANT_SOURCES
   primary_cutter.cc
   pile.cc
   pile_shape.cc
+  pile_realisation.cc
+  pile_overdispersion.cc
   belts.cc
   vezin_feed.cc
   vezin_pass.cc

@@ -39,6 +39,11 @@ Belts::Belts(const LineConfig& config, kernel::Simulator& simulator, CycleBook& 
     throw std::logic_error(
         "belts: transfer_time must be >= 0, segregation.grid_cells and pile_profile_cells > 0");
   }
+  const double phi = config.belts.segregation.pile_overdispersion;
+  if (!(phi >= 0.0 && std::isfinite(phi))) {
+    throw std::logic_error("belts: segregation.pile_overdispersion must be >= 0");
+  }
+  particle_mass_kg_ = ClassParticleMasses(config.material);
   if (segregate_) {
     belt_shear_rate_per_s_ =
         PileSegregation::ResolveParameters(config.belts.segregation, config.material)
@@ -150,7 +155,7 @@ void Belts::OnBelt2Arrival(int pile_id) {
   p.remaining_m = 0.0;
   PublishProfile(p);
   p.stage = PileStage::kDischarging;
-  p.columns = p.field->Columns();
+  SetDischargeColumns(p);
   if (p.columns.empty()) throw std::logic_error("belts: a burden without columns");
   p.column_m = p.field->Length() / static_cast<double>(p.columns.size());
   p.next_column = 0;
@@ -159,9 +164,37 @@ void Belts::OnBelt2Arrival(int pile_id) {
   StartNextColumn(p);
 }
 
+// The pile reaches the head pulley: this cycle's pile as whole particles around the
+// model's mean field (pile_realisation.h; its own stream per cycle, so a replicate's seed
+// fixes it and another seed draws another pile), read column by column with each column's
+// layering for the bed at the pulley. The draw is made here, on the field that discharges,
+// because the field's fluctuations are what the vezin sees and what the particle runs'
+// discharge bins measure (docs/segregation.md, "Randomness between replicates").
+void Belts::SetDischargeColumns(Pile& p) const {
+  PileCells cells = p.field->Cells();
+  const double phi = config_.belts.segregation.pile_overdispersion;
+  if (phi > 0.0) {
+    kernel::RandomEngine rng = sim_.random().Stream("belts.pile." + std::to_string(p.cycle));
+    cells = RealisePile(cells, particle_mass_kg_, phi, rng);
+  }
+  p.columns.assign(cells.size(), Zeros(classes_));
+  p.layer_share.assign(cells.size(), {});
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    for (const PerClass& cell : cells[i]) plant::AddTo(p.columns[i], cell);
+    for (const PerClass& cell : cells[i]) {
+      PerClass share = Zeros(classes_);
+      for (std::size_t j = 0; j < classes_; ++j) {
+        share[j] = p.columns[i][j] > 0.0 ? cell[j] / p.columns[i][j] : 0.0;
+      }
+      p.layer_share[i].push_back(std::move(share));
+    }
+  }
+}
+
 void Belts::StartNextColumn(Pile& p) {
   if (p.next_column < p.columns.size()) {
     p.column_left_kg = p.columns[p.next_column];
+    p.column_layer_share = p.layer_share[p.next_column];
     p.column_left_m = p.column_m;
     ++p.next_column;
     OpenColumnSegment(p);
@@ -184,7 +217,14 @@ void Belts::OpenColumnSegment(Pile& p) {
   p.segment_t0 = sim_.now();
   p.segment_t1 = sim_.now() + duration;
   p.segment_open = true;
-  feed_.Open(p.id, sim_.now(), p.cycle, p.segment_flow);
+  // The bed's layering at the pulley: each layer's share of each class's flow.
+  std::vector<PerClass> layers;
+  for (const PerClass& share : p.column_layer_share) {
+    PerClass flow = Zeros(classes_);
+    for (std::size_t j = 0; j < classes_; ++j) flow[j] = p.segment_flow[j] * share[j];
+    layers.push_back(std::move(flow));
+  }
+  feed_.Open(p.id, sim_.now(), p.cycle, p.segment_flow, std::move(layers));
   RecordFeedFlow(p, Sum(p.segment_flow));
   const int id = p.id;
   p.event = sim_.Schedule(p.segment_t1, ev_column_end_, [this, id] { OnColumnEnd(id); });

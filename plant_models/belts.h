@@ -12,6 +12,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "plant_models/config.h"
 #include "plant_models/mass_balance.h"
@@ -68,6 +69,7 @@ class Belts {
   void OnBelt1Arrival(int pile_id);
   void OnLanding(int pile_id);
   void OnBelt2Arrival(int pile_id);
+  void SetDischargeColumns(Pile& pile) const;
   void StartNextColumn(Pile& pile);
   void OpenColumnSegment(Pile& pile);
   void OnColumnEnd(int pile_id);
@@ -82,6 +84,7 @@ class Belts {
   std::size_t classes_ = 0;
   bool segregate_ = false;
   double belt_shear_rate_per_s_ = 0.0;  // shear rate in a burden riding a belt (1/s)
+  std::vector<double> particle_mass_kg_;  // one particle of each class (kg)
   kernel::EventTypeId ev_belt1_arrival_{}, ev_landing_{}, ev_belt2_arrival_{}, ev_column_end_{};
   std::array<BeltState, 2> belts_;
   std::map<int, std::unique_ptr<Pile>> piles_;

@@ -19,6 +19,12 @@ constexpr double TonnesPerHourToKgPerS(double t_per_h) { return t_per_h * 1000.0
 /// Masses, counts or flows indexed by size class (same order as MaterialConfig::classes).
 using PerClass = std::vector<double>;
 
+/// Mass of one sphere of `diameter_m` at `density_kg_per_m3` (kg): one particle of a class.
+inline double SphereMassKg(double diameter_m, double density_kg_per_m3) {
+  const double r = 0.5 * diameter_m;
+  return density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+}
+
 struct SizeClass {
   double diameter_m = 0.0;
   double mass_fraction = 0.0;  // of the feed, 0..1; the fractions sum to 1
@@ -102,6 +108,12 @@ struct SegregationConfig {
   double diffusion_scale = 0.0;  // 0: documented default
   int grid_cells = 40;           // along the pile
   int grid_layers = 10;          // through its depth
+  /// Each replicate's pile is a draw of whole particles around the model's mean field
+  /// (plant_models/pile_realisation.h): the variance of a cell's particle count over the
+  /// multinomial's. 1: independent particles (pure discreteness, the default until the
+  /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion); 0: no draw,
+  /// the mean field itself (every replicate's pile identical).
+  double pile_overdispersion = 1.0;
 };
 
 // Derivation of the belt lengths and of the burden length (docs/plant_model.md, section

@@ -88,6 +88,13 @@ struct StreamDescription {
   double depth_m = 0.0;
   double drop_height_m = 0.3;  // free fall from the feed chute to the cutter lip
   std::vector<StreamSegment> segments;
+  /// The bed's make-up as it leaves the belt (issue 14 item 3), per segment:
+  /// bed_layers_kg_per_s[i][k][j] is segment i's flow of class j from layer k of the pile's
+  /// section (layer 0 on the belt; the segregation grid's layers, of equal area: their
+  /// boundaries where the area below is k / layers of the section). Its sum over layers is
+  /// the segment's flow, which alone carries the mass; this says where in the bed each
+  /// class rides. Empty (or an empty entry): the bed is mixed.
+  std::vector<std::vector<PerClass>> bed_layers_kg_per_s;
 
   /// The depth across the path; a missing depth falls back to the width.
   double depth_or_width_m() const { return depth_m > 0.0 ? depth_m : width_m; }

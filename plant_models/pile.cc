@@ -37,4 +37,19 @@ std::vector<PerClass> PileField::Columns() const {
   return segregation_ ? segregation_->ColumnMass() : columns_;
 }
 
+PileCells PileField::Cells() const {
+  if (!segregation_) {
+    PileCells out;
+    for (const PerClass& column : columns_) out.push_back({column});
+    return out;
+  }
+  PileCells out(static_cast<std::size_t>(segregation_->columns()));
+  for (int i = 0; i < segregation_->columns(); ++i) {
+    for (int k = 0; k < segregation_->layers(); ++k) {
+      out[static_cast<std::size_t>(i)].push_back(segregation_->CellMass(i, k));
+    }
+  }
+  return out;
+}
+
 }  // namespace sampleline::plant

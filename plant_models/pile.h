@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "plant_models/config.h"
+#include "plant_models/pile_realisation.h"
 #include "plant_models/segregation.h"
 #include "twin/kernel/event_queue.h"
 #include "twin/kernel/sim_time.h"
@@ -23,6 +24,9 @@ class PileField {
   void Transfer(double stretch, double transfer_s);
   double Length() const;
   std::vector<PerClass> Columns() const;
+  /// Mass of each class in each cell, front column first, layer 0 on the belt (the
+  /// segregation grid's layers; without segregation one layer per column, as laid).
+  PileCells Cells() const;
 
  private:
   std::unique_ptr<PileSegregation> segregation_;
@@ -42,11 +46,15 @@ struct Pile {
   kernel::SimTime updated;
   double unevolved_s = 0.0;  // moving time on the current belt not yet given to Evolve
   kernel::EventId event;     // arrival, landing or column end
-  // Discharge at the head of belt 2, column by column (front first).
+  // Discharge at the head of belt 2, column by column (front first): this cycle's
+  // realisation of the field (pile_realisation.h), and the share of each column's class
+  // mass in each of its layers (layer 0 on the belt; the bed's make-up at the pulley).
   std::vector<PerClass> columns;
+  std::vector<std::vector<PerClass>> layer_share;
   double column_m = 0.0;
   std::size_t next_column = 0;
   PerClass column_left_kg;
+  std::vector<PerClass> column_layer_share;  // of the column discharging
   double column_left_m = 0.0;
   bool segment_open = false;
   kernel::SimTime segment_t0, segment_t1;

@@ -17,12 +17,32 @@ void Invariant(bool ok, const char* what) {
 
 }  // namespace
 
-void VezinFeed::Open(int source, kernel::SimTime t, int cycle, const PerClass& flow_kg_per_s) {
+void VezinFeed::Open(int source, kernel::SimTime t, int cycle, const PerClass& flow_kg_per_s,
+                     std::vector<PerClass> layer_flow_kg_per_s) {
   Invariant(!IsOpen(source), "source opened twice");
   Invariant(static_cast<int>(flow_kg_per_s.size()) == classes_, "flow has the wrong class count");
   Invariant(t >= cursor_, "flow opened before the resolved time");
+  for (const PerClass& layer : layer_flow_kg_per_s) {
+    Invariant(static_cast<int>(layer.size()) == classes_, "a layer has the wrong class count");
+  }
   open_[source] = segments_.size();
-  segments_.push_back({t, kernel::SimTime::Max(), cycle, flow_kg_per_s});
+  segments_.push_back(
+      {t, kernel::SimTime::Max(), cycle, flow_kg_per_s, std::move(layer_flow_kg_per_s)});
+}
+
+void VezinFeed::AddLayers(const Segment& s, std::vector<PerClass>& layers) const {
+  if (s.layer_flow.empty()) {
+    const double share = 1.0 / static_cast<double>(layers.size());
+    for (PerClass& layer : layers) {
+      for (int j = 0; j < classes_; ++j) layer[j] += s.flow[j] * share;
+    }
+    return;
+  }
+  Invariant(s.layer_flow.size() == layers.size(),
+            "concurrent sources with different numbers of layers");
+  for (std::size_t k = 0; k < layers.size(); ++k) {
+    for (int j = 0; j < classes_; ++j) layers[k][j] += s.layer_flow[k][j];
+  }
 }
 
 void VezinFeed::Close(int source, kernel::SimTime t) {
@@ -68,12 +88,21 @@ VezinFeed::Taken VezinFeed::TakeUntil(kernel::SimTime t1) {
     seg.t0_s = cuts[k - 1].seconds();
     seg.t1_s = cuts[k].seconds();
     seg.flow_kg_per_s.assign(classes_, 0.0);
+    // Layered when any source is (the segregation grid's layers; a mixed source spread
+    // evenly over them).
+    std::size_t layers = 0;
+    for (const Segment& s : segments_) {
+      if (s.t0 <= cuts[k - 1] && s.t1 >= cuts[k]) layers = std::max(layers, s.layer_flow.size());
+    }
+    std::vector<PerClass> bed(layers, PerClass(classes_, 0.0));
     for (const Segment& s : segments_) {
       if (s.t0 <= cuts[k - 1] && s.t1 >= cuts[k]) {
         for (int j = 0; j < classes_; ++j) seg.flow_kg_per_s[j] += s.flow[j];
+        if (layers > 0) AddLayers(s, bed);
       }
     }
     out.segments.push_back(std::move(seg));
+    out.bed_layers.push_back(std::move(bed));
   }
   cursor_ = t1;
   // Forget closed flows entirely behind the cursor (open ones stay; indices re-mapped).

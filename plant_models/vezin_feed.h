@@ -22,8 +22,11 @@ class VezinFeed {
  public:
   explicit VezinFeed(int classes) : classes_(classes) {}
 
-  /// Source `source` delivers `flow_kg_per_s` from `t` on. @pre it is not open.
-  void Open(int source, kernel::SimTime t, int cycle, const PerClass& flow_kg_per_s);
+  /// Source `source` delivers `flow_kg_per_s` from `t` on, its layers in the bed as
+  /// `layer_flow_kg_per_s`
+  /// (StreamDescription::bed_layers_kg_per_s; empty: mixed). @pre it is not open.
+  void Open(int source, kernel::SimTime t, int cycle, const PerClass& flow_kg_per_s,
+            std::vector<PerClass> layer_flow_kg_per_s = {});
   /// @pre `source` is open and t >= its opening time.
   void Close(int source, kernel::SimTime t);
   bool IsOpen(int source) const { return open_.count(source) > 0; }
@@ -35,6 +38,8 @@ class VezinFeed {
     /// The stream over [t0, t1] as consecutive piecewise-constant segments (flows of
     /// concurrent sources added).
     std::vector<StreamSegment> segments;
+    /// The bed's layering of each segment (StreamDescription::bed_layers_kg_per_s).
+    std::vector<std::vector<PerClass>> bed_layers;
   };
   /// Resolves the stream from the cursor up to `t1` and moves the cursor there.
   /// @pre t1 >= cursor().
@@ -50,7 +55,10 @@ class VezinFeed {
     kernel::SimTime t0, t1;  // t1 == SimTime::Max() while open
     int cycle = 0;
     PerClass flow;
+    std::vector<PerClass> layer_flow;  // empty: mixed
   };
+  /// Adds segment `s`'s layers to `layers` (a mixed one spread evenly over them).
+  void AddLayers(const Segment& s, std::vector<PerClass>& layers) const;
   int classes_;
   std::vector<Segment> segments_;
   std::map<int, std::size_t> open_;  // source -> index in segments_

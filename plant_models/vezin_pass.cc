@@ -89,6 +89,7 @@ CutterPassRequest VezinPasses::Request(int cycle, int increment,
   request.stream.depth_m = config_.vezin.stream_depth_m;
   request.stream.drop_height_m = config_.vezin.drop_height_m;
   request.stream.segments = taken.segments;
+  request.stream.bed_layers_kg_per_s = taken.bed_layers;
   request.material = config_.material;
   return request;
 }

@@ -87,8 +87,12 @@ plant::CutterPassRequest PrimaryRequest(const plant::LineConfig& line, std::uint
   r.geometry.blade_height_m = z.blade_height_m;
   r.geometry.lip_width_m = z.lip_width_m;
   const double w = line.feed.stream_width_m;
-  r.stream = {
-      .start_m = 0.0, .width_m = w, .depth_m = w, .drop_height_m = z.drop_height_m, .segments = {}};
+  r.stream = {.start_m = 0.0,
+              .width_m = w,
+              .depth_m = w,
+              .drop_height_m = z.drop_height_m,
+              .segments = {},
+              .bed_layers_kg_per_s = {}};
   const double v = p.speed_m_per_s, t_in = 1.0;
   r.window_start_s = t_in - z.lip_width_m / v;
   r.window_end_s = t_in + (p.aperture_m + w + z.lip_width_m) / v;
@@ -159,7 +163,8 @@ plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const Pas
               .width_m = z.stream_width_m,
               .depth_m = z.stream_depth_m,
               .drop_height_m = z.drop_height_m,
-              .segments = {}};
+              .segments = {},
+              .bed_layers_kg_per_s = {}};  // a mixed bed
   const double t_enter = 1.0;
   r.window_start_s = t_enter;
   r.window_end_s = t_enter + (g.leave_angle_rad() - g.enter_angle_rad()) / omega;

@@ -12,7 +12,7 @@ sampleline_test(plant_collector_test SOURCES collector_test.cc LIBS sampleline_p
 # Whole-line runs: the mass balance at every event over ten cycles, and each fault
 # (about 2 s together on one core).
 sampleline_test(plant_line_runs_test
-  SOURCES line_balance_test.cc line_faults_test.cc
+  SOURCES line_balance_test.cc line_faults_test.cc line_replicates_test.cc
   LIBS sampleline_plant_models)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_test.cc)
@@ -23,3 +23,6 @@ sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_bench.cc)
   sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
 endif()
+# Each replicate's pile as whole particles, and the overdispersion estimator (issue 14 item 4).
+sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc
+  LIBS sampleline_plant_models)

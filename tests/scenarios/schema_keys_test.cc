@@ -69,6 +69,7 @@ Fields Consumed(const Scenario& s) {
   f["segregation.diffusion"] = g.diffusion_scale;                   // segregation.cc
   f["segregation.cells"] = g.grid_cells;                            // segregation.cc
   f["segregation.layers"] = g.grid_layers;                          // segregation.cc
+  f["segregation.overdispersion"] = g.pile_overdispersion;          // belts.cc
   const auto& v = l.vezin;
   f["vezin.aperture"] = v.aperture_m;                          // vezin.cc, pass models
   f["vezin.edge_angle"] = v.edge_angle_rad;                    // dem/cutter.cc, checks.cc
