@@ -80,6 +80,10 @@ TEST(Scenario, OutOfRangeValues) {
   EXPECT_EQ(ErrorOf("name: t\nvezin: {aperture_mm: 0}\n"),
             "test.yaml:2:22: vezin.aperture_mm: out of range (value 0; allowed: a number >= 1 "
             "and <= 1000 (mm))");
+  // The pile's overdispersion factor (issue 14 item 4): 0 is allowed (no draw), not below.
+  EXPECT_EQ(ErrorOf("name: t\nbelts: {segregation: {pile_overdispersion: -1}}\n"),
+            "test.yaml:2:44: belts.segregation.pile_overdispersion: out of range (value -1; "
+            "allowed: a number >= 0 and <= 1000000)");
   EXPECT_EQ(ErrorOf("name: t\ncycles: 2.5\n"),
             "test.yaml:2:9: cycles: expected a whole number (decimal digits only) (value 2.5; "
             "allowed: a whole number >= 1 and <= 100000)");
