@@ -36,11 +36,14 @@ std::string IdenticalReplicatesReason(const RunResults& r) {
   std::string why = "the " + std::to_string(r.replicates.size()) +
                     " replicates gave identical extractions, so the 95 % half-width of 0 "
                     "says nothing about the spread";
-  if (r.pass_model == "geometric" && steady) {
+  // Each replicate draws its own pile unless the key is 0 (plant_models/pile_realisation.h).
+  const bool mean_pile = Param(r, "belts.segregation.pile_overdispersion") == "0";
+  if (r.pass_model == "geometric" && steady && mean_pile) {
     why +=
-        ": the geometric pass model is deterministic and the feed is steady "
-        "(feed.rate_fluctuation_pct and feed.composition_drift_pct are 0); run the particle "
-        "stage (--pass-model dem) or give the feed a fluctuation";
+        ": the geometric pass model is deterministic, the feed is steady "
+        "(feed.rate_fluctuation_pct and feed.composition_drift_pct are 0) and every replicate "
+        "discharges the mean pile (belts.segregation.pile_overdispersion is 0); run the "
+        "particle stage (--pass-model dem), give the feed a fluctuation or draw the pile";
   }
   return why;
 }

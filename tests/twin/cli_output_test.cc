@@ -69,9 +69,12 @@ TEST(CliOutput, BeltStopAndMissedParkExit1WithTheirTimes) {
 
 TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   const fs::path dir = cli::TempDir("clean");
+  // The mean pile (no particle draw: issue 14 item 4), so that the geometric replicates are
+  // identical and the run says so.
   const cli::Outcome o =
       cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
-                          "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                          "' --pass-model geometric --replicates 2 --cycles 2 --out out"
+                          " --set belts.segregation.pile_overdispersion=0",
                       dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   EXPECT_EQ(LastLine(o.out).rfind("Overall: pass", 0), 0u) << o.out;
@@ -92,6 +95,14 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   EXPECT_NE(LastLine(o.out).find("(1 warning)"), std::string::npos) << o.out;
   // Quiet on stderr when it is not a terminal (here a file).
   EXPECT_EQ(o.err, "");
+  // By default each replicate draws its own pile: the replicates differ, no such warning.
+  const cli::Outcome drawn =
+      cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+                          "' --pass-model geometric --replicates 2 --cycles 1 --out drawn",
+                      dir);
+  ASSERT_EQ(drawn.status, 0) << drawn.out << drawn.err;
+  EXPECT_EQ(drawn.out.find("replicates gave identical extractions"), std::string::npos)
+      << drawn.out;
 }
 
 TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
