@@ -12,7 +12,7 @@ sampleline_test(plant_collector_test SOURCES collector_test.cc LIBS sampleline_p
 # Whole-line runs: the mass balance at every event over ten cycles, and each fault
 # (about 2 s together on one core).
 sampleline_test(plant_line_runs_test
-  SOURCES line_balance_test.cc line_faults_test.cc line_replicates_test.cc
+  SOURCES line_balance_test.cc line_faults_test.cc line_replicates_test.cc line_bed_layers_test.cc
   LIBS sampleline_plant_models)
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_test.cc)
