@@ -35,7 +35,8 @@ double BedSection::HeightBelowArea(double fraction) const {
   // w (h - z)^2 / (h - e).
   const double rise = peak_height_m - edge_height_m;
   if (!(half_width_m > 0.0 && rise > 0.0)) return 0.0;
-  const double z = peak_height_m - std::sqrt(std::max(0.0, (1.0 - u) * area_m2 * rise / half_width_m));
+  const double z =
+      peak_height_m - std::sqrt(std::max(0.0, (1.0 - u) * area_m2 * rise / half_width_m));
   return std::clamp(z, 0.0, peak_height_m);  // round-off at the ends
 }
 
@@ -139,8 +140,8 @@ DischargePoint HeadPulleyDischarge::DrawInBand(double mass_flow_kg_per_s, double
   const double z = b.HeightBelowArea(below + unit(rng) * (above - below));
   const double y = (2.0 * unit(rng) - 1.0) * b.HalfChord(z);
   const double h = b.HeightAt(y);
-  const double zeta = radius_m + (h > 0.0 ? std::min(1.0, z / h) : 0.0) *
-                                     std::max(0.0, h - 2.0 * radius_m);
+  const double zeta =
+      radius_m + (h > 0.0 ? std::min(1.0, z / h) : 0.0) * std::max(0.0, h - 2.0 * radius_m);
   return Trajectory(zeta, y);
 }
 

@@ -82,8 +82,8 @@ class HeadPulleyDischarge {
   /// fractions `below` and `above` (0 <= below < above <= 1, from the belt up): a particle
   /// of a bed layer (issue 14 item 3). The height z so drawn is mapped as in Draw,
   /// zeta = r + (z / h(y)) max(0, h(y) - 2 r), so the band [0, 1] is Draw's distribution.
-  DischargePoint DrawInBand(double mass_flow_kg_per_s, double radius_m, double below,
-                            double above, std::mt19937_64& rng) const;
+  DischargePoint DrawInBand(double mass_flow_kg_per_s, double radius_m, double below, double above,
+                            std::mt19937_64& rng) const;
   /// The footprint's centre along the belt (m): where the bed's centroid lands.
   double CentreX(double mass_flow_kg_per_s) const;
 

@@ -86,8 +86,8 @@ DischargePoint DrawFromBed(const HeadPulleyDischarge& discharge,
   double below = layers[0][j];
   while (k + 1 < layers.size() && (below < u || layers[k][j] <= 0.0)) below += layers[++k][j];
   const double n = static_cast<double>(layers.size());
-  return discharge.DrawInBand(flow, r, static_cast<double>(k) / n,
-                              static_cast<double>(k + 1) / n, rng);
+  return discharge.DrawInBand(flow, r, static_cast<double>(k) / n, static_cast<double>(k + 1) / n,
+                              rng);
 }
 
 }  // namespace
@@ -151,7 +151,8 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
       }
     }
     static const std::vector<plant::PerClass> kMixed;
-    const auto& bed = i < stream.bed_layers_kg_per_s.size() ? stream.bed_layers_kg_per_s[i] : kMixed;
+    const auto& bed =
+        i < stream.bed_layers_kg_per_s.size() ? stream.bed_layers_kg_per_s[i] : kMixed;
     for (const plant::PerClass& layer : bed) {
       bool ok = layer.size() == n_classes;
       for (double f : layer) ok = ok && f >= 0.0 && std::isfinite(f);

@@ -83,7 +83,7 @@ class Belts {
   TailPort tail_;
   std::size_t classes_ = 0;
   bool segregate_ = false;
-  double belt_shear_rate_per_s_ = 0.0;  // shear rate in a burden riding a belt (1/s)
+  double belt_shear_rate_per_s_ = 0.0;    // shear rate in a burden riding a belt (1/s)
   std::vector<double> particle_mass_kg_;  // one particle of each class (kg)
   kernel::EventTypeId ev_belt1_arrival_{}, ev_landing_{}, ev_belt2_arrival_{}, ev_column_end_{};
   std::array<BeltState, 2> belts_;

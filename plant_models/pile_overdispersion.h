@@ -20,8 +20,8 @@ struct OverdispersionEstimate {
   long degrees_of_freedom = 0;
   int seeds = 0;
   int bins = 0;
-  int classes_used = 0;      // classes with particles in at least two bins
-  long sparse_cells = 0;     // (seed, bin, class) cells expecting fewer than 5 particles
+  int classes_used = 0;   // classes with particles in at least two bins
+  long sparse_cells = 0;  // (seed, bin, class) cells expecting fewer than 5 particles
 };
 
 /// phi from per-seed, per-bin class masses: mass_kg[s][b][j] is class j's mass in bin b

@@ -43,7 +43,8 @@ std::vector<std::int64_t> DrawCounts(std::int64_t particles, const std::vector<d
                                      double phi, kernel::RandomEngine& rng) {
   if (phi == 1.0 || particles < 2) return Multinomial(particles, p, rng);
   if (phi < 1.0) {
-    const auto drawn = static_cast<std::int64_t>(std::llround(phi * static_cast<double>(particles)));
+    const auto drawn =
+        static_cast<std::int64_t>(std::llround(phi * static_cast<double>(particles)));
     return Multinomial(drawn, p, rng);
   }
   const double n = static_cast<double>(particles);
@@ -93,9 +94,7 @@ PileCells RealisePile(const PileCells& mean, const std::vector<double>& particle
   if (phi == 0.0) return mean;
   PileCells out = mean;
   const std::size_t cells = mean.size() * layers;
-  auto cell = [&](PileCells& f, std::size_t c) -> PerClass& {
-    return f[c / layers][c % layers];
-  };
+  auto cell = [&](PileCells& f, std::size_t c) -> PerClass& { return f[c / layers][c % layers]; };
   auto mean_cell = [&](std::size_t c) -> const PerClass& { return mean[c / layers][c % layers]; };
   for (std::size_t j = 0; j < classes; ++j) {
     double total = 0.0;

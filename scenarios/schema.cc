@@ -251,12 +251,12 @@ void AddPlantParams(std::vector<Param>& s) {
   s.push_back(Integer("belts.segregation.grid_layers", 1, 20,
                       "Grid layers through the pile's depth",
                       [](Scenario& c) -> int& { return c.line.belts.segregation.grid_layers; }));
-  s.push_back(Number(
-      "belts.segregation.pile_overdispersion", "", 1.0, 0, 1e6,
-      "Spread of each replicate's pile of whole particles around the model's mean: a cell's "
-      "count variance over the multinomial's (1: independent particles, until particle runs "
-      "measure it; 0: no draw, every replicate's pile the mean)",
-      [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
+  s.push_back(
+      Number("belts.segregation.pile_overdispersion", "", 1.0, 0, 1e6,
+             "Spread of each replicate's pile of whole particles around the model's mean: a cell's "
+             "count variance over the multinomial's (1: independent particles, until particle runs "
+             "measure it; 0: no draw, every replicate's pile the mean)",
+             [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
 
   // Vezin.
   s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,

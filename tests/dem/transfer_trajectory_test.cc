@@ -18,9 +18,9 @@ namespace sampleline::dem {
 namespace {
 
 struct TransferSpread {
-  std::vector<double> landing_m;  // per class: mass-mean landing x past the pulley axis
-  double pile_on_belt_2_m = 0.0;  // the pile's length once stretched onto belt 2
-  double peak_m = 0.0;            // the highest column's section at belt 1's head
+  std::vector<double> landing_m;        // per class: mass-mean landing x past the pulley axis
+  double pile_on_belt_2_m = 0.0;        // the pile's length once stretched onto belt 2
+  double peak_m = 0.0;                  // the highest column's section at belt 1's head
   std::vector<double> mean_position_m;  // per class, in the pile on belt 2 (segregation)
 };
 
@@ -35,9 +35,9 @@ TransferSpread Spread(double increment_kg, double v1) {
   plant::PerClass kg;
   for (const plant::SizeClass& c : mat.classes) kg.push_back(increment_kg * c.mass_fraction);
   const double width = line.belts.belt_1.width_m;
-  const plant::BurdenShape shape =
-      plant::ShapeBurden(increment_kg / mat.bulk_density_kg_per_m3, mat.repose_angle_rad, v1,
-                         line.primary.discharge_duration_s, width, line.belts.segregation.grid_cells);
+  const plant::BurdenShape shape = plant::ShapeBurden(
+      increment_kg / mat.bulk_density_kg_per_m3, mat.repose_angle_rad, v1,
+      line.primary.discharge_duration_s, width, line.belts.segregation.grid_cells);
   plant::PileSegregation pile(line.belts.segregation, mat);
   pile.Lay(shape.length_m, width, plant::DistributeColumns(shape, kg));
   pile.FormHeap(line.primary.discharge_duration_s);
@@ -100,10 +100,10 @@ TEST(TransferTrajectoryTest, LandingSpreadBySizeIsSmallAgainstThePileOnBelt2) {
     const double separation = std::fabs(s.mean_position_m.back() - s.mean_position_m.front());
     std::printf("v1 %.3f m/s: landing x per class (mm):", v1);
     for (double x : s.landing_m) std::printf(" %.2f", 1e3 * x);
-    std::printf("; spread %.2f mm, peak %.1f mm, pile on belt 2 %.3f m (%.2f %%), class mean "
-                "positions there (mm):",
-                1e3 * spread, 1e3 * s.peak_m, s.pile_on_belt_2_m,
-                100.0 * spread / s.pile_on_belt_2_m);
+    std::printf(
+        "; spread %.2f mm, peak %.1f mm, pile on belt 2 %.3f m (%.2f %%), class mean "
+        "positions there (mm):",
+        1e3 * spread, 1e3 * s.peak_m, s.pile_on_belt_2_m, 100.0 * spread / s.pile_on_belt_2_m);
     for (double x : s.mean_position_m) std::printf(" %.1f", 1e3 * x);
     std::printf(" (fine-coarse %.1f mm: the spread is %.1f %% of it)\n", 1e3 * separation,
                 100.0 * spread / separation);

@@ -225,7 +225,8 @@ TEST(PileOverdispersionTest, RecoversTheFactorItWasDrawnWith) {
   int held = 0;
   for (double phi : {1.0, 1.5, 3.0, 0.6}) {
     for (std::uint64_t seed : {31, 32, 33}) {
-      const OverdispersionEstimate e = EstimateOverdispersion(SyntheticRuns(phi, 6, seed), Masses());
+      const OverdispersionEstimate e =
+          EstimateOverdispersion(SyntheticRuns(phi, 6, seed), Masses());
       EXPECT_EQ(e.degrees_of_freedom, 175);
       EXPECT_EQ(e.classes_used, 5);
       EXPECT_EQ(e.sparse_cells, 0);
