@@ -20,6 +20,7 @@ add_library(sampleline_dem
   heap_surface.cc
   draw_down_test.cc
   lab_tools.cc
+  pour_inlet.cc
   svg_plot.cc
   size_spread_pass_model.cc
   belt_transfer_belt.cc

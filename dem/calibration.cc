@@ -1,16 +1,18 @@
 #include "dem/calibration.h"
 
 #include <algorithm>
-#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numbers>
+#include <optional>
 #include <random>
+#include <stdexcept>
+#include <string>
 
 #include "dem/contact_laws.h"
 #include "dem/lab_tools.h"
 #include "dem/lab_world.h"
+#include "dem/pour_inlet.h"
 
 namespace sampleline::dem {
 
@@ -57,39 +59,48 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
   world.AddWall(Box(-0.5, 0.5, -0.5, 0.5, -0.02, 0.0), SurfaceKind::kBelt, IdentityPose(), false);
   const std::vector<int> sequence = PouredClassSequence(material, count, seed);
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double d_max = *std::max_element(diameters.begin(), diameters.end());
   const double dt = config.time_step_s;
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
   const auto settle_steps = static_cast<std::int64_t>(std::ceil(options.settle_max_s / dt));
+  const auto max_wait_steps =
+      static_cast<std::int64_t>(std::ceil(options.max_inlet_wait_s / dt));
+  HeapTestResult out;
   double top = 0.0;
-  int overlapping = 0;
-  double deepest = 0.0;
   std::size_t poured = 0;
   std::int64_t step = 0;
+  std::int64_t next_entry = 0;  // the step the next particle is due at the inlet
   std::int64_t settle_left = settle_steps;
   while (settle_left > 0) {
-    if (poured < sequence.size() && step % interval == 0) {
-      const double rho = 0.75 * d_max * std::sqrt(unit(rng));
-      const double phi = 2.0 * std::numbers::pi * unit(rng);
-      const btVector3 at(static_cast<btScalar>(rho * std::cos(phi)),
-                         static_cast<btScalar>(rho * std::sin(phi)),
-                         static_cast<btScalar>(top + 3.0 * d_max));
-      // Counted, not prevented: does the new particle enter inside one poured before it?
-      const double r_new = 0.5 * diameters[static_cast<std::size_t>(sequence[poured])];
-      double overlap = 0.0;
-      for (int s : world.active()) {
-        const double gap = static_cast<double>((world.Position(s) - at).length()) - r_new -
-                           world.particle(s).radius_m;
-        overlap = std::max(overlap, -gap);
+    if (poured < sequence.size() && step >= next_entry) {
+      // The inlet: a disk 1.5 top sizes across, 3 top sizes above the heap's resting top.
+      // The particle enters where it overlaps nothing (pour_inlet.h), else it waits.
+      const int c = sequence[poured];
+      const double r_new = 0.5 * diameters[static_cast<std::size_t>(c)];
+      InletShape inlet;
+      inlet.radius_m = 0.75 * d_max;
+      inlet.z = top + 3.0 * d_max;
+      const std::optional<btVector3> at = FirstFreePoint(
+          world, InletCandidates(inlet, r_new, kInletTriesPerStep, rng), r_new, kInletClearanceM);
+      if (at) {
+        // Counted independently of the inlet's check, over every particle in the world.
+        const double overlap = DeepestOverlap(world, *at, r_new);
+        if (overlap > 0.0) ++out.overlapping_pours;
+        out.deepest_pour_overlap_m = std::max(out.deepest_pour_overlap_m, overlap);
+        out.pour_wait_steps += step - next_entry;
+        PourParticle(world, c, static_cast<std::int64_t>(poured), static_cast<double>(at->x()),
+                     static_cast<double>(at->y()), static_cast<double>(at->z()));
+        out.poured_mass_kg += world.particle(world.active().back()).mass_kg;
+        ++poured;
+        next_entry = step + interval;
+        out.pour_s = static_cast<double>(step) * dt;
+      } else if (step - next_entry > max_wait_steps) {
+        throw std::runtime_error("heap test: the inlet stayed blocked for " +
+                                 std::to_string(options.max_inlet_wait_s) + " s (particle " +
+                                 std::to_string(poured) + " of " +
+                                 std::to_string(sequence.size()) + ")");
       }
-      if (overlap > 0.0) ++overlapping;
-      deepest = std::max(deepest, overlap);
-      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured),
-                   static_cast<double>(at.x()), static_cast<double>(at.y()),
-                   static_cast<double>(at.z()));
-      ++poured;
     }
     world.Step();
     ++step;
@@ -99,9 +110,6 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
       if (step % 25 == 0 && MaxSpeed(world) < options.rest_speed_m_per_s) break;
     }
   }
-  HeapTestResult out;
-  out.overlapping_pours = overlapping;
-  out.deepest_pour_overlap_m = deepest;
   for (int s : world.active()) {
     const btVector3 x = world.Position(s);
     out.grains.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()),

@@ -35,6 +35,9 @@ struct HeapOptions {
   /// most this long.
   double settle_max_s = 0.3;
   double rest_speed_m_per_s = 0.01;
+  /// A particle that finds no room at the inlet waits (pour_inlet.h); waiting longer than
+  /// this means the inlet is buried, an error.
+  double max_inlet_wait_s = 1.0;
 };
 
 struct HeapTestResult {
@@ -44,10 +47,16 @@ struct HeapTestResult {
   double radius_m = 0.0;             // the foot's
   HeapSurface surface;               // the profile, per-sector angles and the heap's error bar
   std::vector<SettledGrain> grains;  // the settled heap (for the report's dumps)
-  /// Particles that entered overlapping one poured before them, and the deepest overlap (m):
-  /// the inlet's particles are not yet spread (docs/calibration.md, "The soft law").
+  /// Particles that entered overlapping one already in the world, and the deepest overlap
+  /// (m), counted over every particle at each entry: 0 with the inlet of pour_inlet.h (the
+  /// inlet before it put 177 of 300 inside others, docs/calibration.md).
   int overlapping_pours = 0;
   double deepest_pour_overlap_m = 0.0;
+  /// Mass that entered (kg, the sum of the poured particles' masses), the steps particles
+  /// spent waiting at the inlet for room (summed), and when the last one entered (s).
+  double poured_mass_kg = 0.0;
+  std::int64_t pour_wait_steps = 0;
+  double pour_s = 0.0;
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;

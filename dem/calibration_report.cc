@@ -116,7 +116,8 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
     << "Virtual lab (dem/calibration.h, dem/draw_down_test.h): drop test ("
     << Fmt(o.drop_diameter_m * 1e3) << " mm sphere, " << Fmt(o.drop_height_m * 1e3)
     << " mm onto the sampler plate); poured heap of " << o.heap_particles
-    << " particles of the plant's size distribution on the belt surface; draw-down test of "
+    << " particles of the plant's size distribution on the belt surface, each entering the "
+       "inlet only where it overlaps nothing (dem/pour_inlet.h); draw-down test of "
     << o.draw_down_particles << " particles (box " << Fmt(o.draw_down.box_length_m * 1e3) << " x "
     << Fmt(o.draw_down.box_depth_m * 1e3) << " mm, slot " << Fmt(o.draw_down.slot_width_m * 1e3)
     << " mm). Size distribution (by mass):";
@@ -214,7 +215,7 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
   c << "run,role,seed";
   for (const auto& f : r.design.factors) c << "," << f.name;
   c << ",restitution,repose_deg,repose_se_deg,ring_max_deg,height_mm,foot_radius_mm,draw_down_deg,"
-       "heap_particles,drained,particle_steps,wall_s\n";
+       "heap_particles,drained,particle_steps,wall_s,overlapping_pours,pour_s\n";
   for (std::size_t i = 0; i < r.design.runs.size(); ++i) {
     const auto& run = r.design.runs[i];
     c << i + 1 << "," << run.role << "," << run.seed;
@@ -226,7 +227,8 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
       << "," << Fmt(run.heap.radius_m * 1e3, 5) << "," << Fmt(run.draw_down.angle_rad * deg, 6)
       << "," << run.heap.particles << "," << run.draw_down.drained << ","
       << run.heap.particle_steps + run.draw_down.particle_steps << ","
-      << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "\n";
+      << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "," << run.heap.overlapping_pours << ","
+      << Fmt(run.heap.pour_s, 4) << "\n";
   }
   return c.str();
 }

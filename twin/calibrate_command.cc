@@ -114,7 +114,9 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
             << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
             << heap.surface.fitted_rings.size() << " rings fitted, " << heap.overlapping_pours
             << " particles poured overlapping an earlier one (deepest "
-            << heap.deepest_pour_overlap_m * 1e3 << " mm), " << heap.wall_s << " s\n";
+            << heap.deepest_pour_overlap_m * 1e3 << " mm), poured " << heap.poured_mass_kg * 1e3
+            << " g in " << heap.pour_s << " s (" << heap.pour_wait_steps
+            << " steps waiting at the inlet), " << heap.wall_s << " s\n";
   const std::string stem = "heap_" + law_ + "_seed" + std::to_string(seed_);
   for (const auto& path : dem::WriteHeapDump(out_dir_, stem, heap)) {
     std::cout << "wrote " << path.string() << "\n";

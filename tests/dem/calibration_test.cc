@@ -12,6 +12,7 @@
 #include "dem/calibration_design.h"
 #include "dem/calibration_jobs.h"
 #include "dem/calibration_report.h"
+#include "dem/lab_tools.h"
 
 namespace sampleline::dem {
 namespace {
@@ -50,6 +51,31 @@ TEST(CalibrationTest, SoftDampingIsCalibratedToTheStudysRestitution) {
   for (const auto& [d, r] : c.check) {
     EXPECT_NEAR(r.restitution, 0.30, d == 0.010 ? 0.002 : 0.03) << d;
   }
+}
+
+// The pour's inlet (dem/pour_inlet.h): with the inlet before it, 177 of this heap's 300
+// particles (seed 7) entered inside one poured before them, by up to 6.2 mm
+// (docs/calibration.md). Now none may, counted over every particle at each entry, and every
+// requested particle enters with its own mass: the sum of the classes' counts times their
+// sphere masses (the plant's 2830 kg/m3).
+TEST(CalibrationTest, PouredHeapEntersEveryParticleAndNoneInsideAnother) {
+  DemConfig config;
+  const plant::MaterialConfig material;
+  config.time_step_s = LabTimeStep(config, material);
+  const int count = 300;
+  const HeapTestResult heap = RunHeapTest(config, material, count, 7);
+  EXPECT_EQ(heap.overlapping_pours, 0);
+  EXPECT_EQ(heap.deepest_pour_overlap_m, 0.0);
+  EXPECT_EQ(heap.particles, count);  // none lost off the floor either
+  double mass = 0.0;
+  for (int c : PouredClassSequence(material, count, 7)) {
+    const double r = 0.5 * material.classes[static_cast<std::size_t>(c)].diameter_m;
+    mass += material.particle_density_kg_per_m3 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  }
+  EXPECT_NEAR(heap.poured_mass_kg, mass, 1e-12 * mass);  // summation order only
+  std::printf("300-particle heap, seed 7: %.2f deg, poured in %.3f s, %lld steps waiting\n",
+              heap.angle_rad * 180.0 / std::numbers::pi, heap.pour_s,
+              static_cast<long long>(heap.pour_wait_steps));
 }
 
 TEST(CalibrationTest, FTailMatchesTables) {
