@@ -4,29 +4,47 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <optional>
 #include <random>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "dem/lab_tools.h"
 #include "dem/lab_world.h"
+#include "dem/pour_inlet.h"
 
 namespace sampleline::dem {
 namespace {
 
-// Flank angle on one side: the surface (highest particle top per bin) against the distance
-// from the slot edge, fitted where the surface is between 15 % and 85 % of the fill height.
-double FlankAngle(const std::vector<double>& surface, double bin, double fill_height) {
+// Flank on one side: the surface (highest particle top per bin) against the distance from
+// the slot edge, fitted where the surface is between 15 % and 85 % of the fill height.
+// Returns the angle and the number of bins fitted (under 2: no flank, angle 0).
+std::pair<double, int> FlankAngle(const std::vector<double>& surface, double bin,
+                                  double fill_height) {
   std::vector<std::array<double, 2>> pts;
   for (std::size_t b = 0; b < surface.size(); ++b) {
     const double z = surface[b];
     if (z < 0.15 * fill_height || z > 0.85 * fill_height) continue;
     pts.push_back({(static_cast<double>(b) + 0.5) * bin, z});
   }
-  return pts.size() >= 2 ? std::atan(FitSlope(pts)) : 0.5 * 3.14159265358979323846;
+  const int n = static_cast<int>(pts.size());
+  return {n >= 2 ? std::atan(FitSlope(pts)) : 0.0, n};
 }
 
 }  // namespace
+
+DrawDownOptions DrawDownBoxFor(const plant::MaterialConfig& material) {
+  const std::vector<double> diameters = ClassDiameters(material);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  DrawDownOptions o;
+  o.slot_width_m = 6.0 * d_max;
+  o.box_length_m = o.slot_width_m + 2.0 * 3.0 * d_max;
+  o.box_depth_m = 2.0 * d_max;
+  return o;
+}
 
 DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialConfig& material,
                                int count, std::uint64_t seed, const DrawDownOptions& o) {
@@ -67,23 +85,43 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
   world.AddWall(Box(-hx, hx, hy, hy + t, -t, wall_height), SurfaceKind::kSampler, IdentityPose(),
                 false);
   std::mt19937_64 rng(seed ^ 0xd1b54a32d192ed03ULL);
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double dt = config.time_step_s;
-  const auto interval =
-      std::max<std::int64_t>(1, static_cast<std::int64_t>(std::llround(o.fill_interval_s / dt)));
   // Fill: particles rain in over the whole box from above the growing bed, so the bed is
   // level (as a lab box filled by a spreading pour) and the pour adds no heap of its own.
+  // Each enters only where it overlaps nothing (pour_inlet.h); several per step when due.
+  DrawDownResult out;
+  const auto max_wait_steps = static_cast<std::int64_t>(std::ceil(o.max_fill_wait_s / dt));
+  const double per_step = dt / o.fill_interval_s;
   std::int64_t step = 0;
+  std::int64_t waiting_since = 0;
   std::size_t poured = 0;
   double top = 0.0;
   while (poured < sequence.size()) {
-    if (step % interval == 0) {
+    const auto due = std::min(
+        sequence.size(), static_cast<std::size_t>(std::floor(static_cast<double>(step) * per_step)) + 1);
+    while (poured < due) {
       const int c = sequence[poured];
       const double r = 0.5 * diameters[static_cast<std::size_t>(c)];
-      const double x = -hx + r + unit(rng) * (o.box_length_m - 2.0 * r);
-      const double y = -hy + r + unit(rng) * (o.box_depth_m - 2.0 * r);
-      PourParticle(world, c, static_cast<std::int64_t>(poured), x, y, top + 2.0 * d_max);
+      InletShape rain;
+      rain.kind = InletShape::Kind::kRectangle;
+      rain.half_x_m = hx;
+      rain.half_y_m = hy;
+      rain.z = top + 2.0 * d_max;
+      const std::optional<btVector3> at =
+          FirstFreePoint(world, InletCandidates(rain, r, kInletTriesPerStep, rng), r,
+                         kInletClearanceM);
+      if (!at) break;  // no room this step: the rest of the due particles wait
+      if (DeepestOverlap(world, *at, r) > 0.0) ++out.overlapping_fills;
+      PourParticle(world, c, static_cast<std::int64_t>(poured), static_cast<double>(at->x()),
+                   static_cast<double>(at->y()), static_cast<double>(at->z()));
+      out.filled_mass_kg += world.particle(world.active().back()).mass_kg;
       ++poured;
+      waiting_since = step;
+    }
+    if (step - waiting_since > max_wait_steps) {
+      throw std::invalid_argument("draw-down test: the rain found no room for " +
+                                  std::to_string(o.max_fill_wait_s) + " s (particle " +
+                                  std::to_string(poured) + ")");
     }
     world.Step();
     ++step;
@@ -98,7 +136,6 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
     world.Step();
     ++step;
   }
-  DrawDownResult out;
   out.particles = static_cast<int>(world.active().size());
   double fill = 0.0;
   for (int s : world.active()) {
@@ -139,8 +176,8 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
       if (b < bins) right[b] = std::max(right[b], z);
     }
   }
-  out.left_angle_rad = FlankAngle(left, bin, fill);
-  out.right_angle_rad = FlankAngle(right, bin, fill);
+  std::tie(out.left_angle_rad, out.left_bins) = FlankAngle(left, bin, fill);
+  std::tie(out.right_angle_rad, out.right_bins) = FlankAngle(right, bin, fill);
   out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;

@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "dem/calibration_report.h"
+#include "dem/draw_down_test.h"
 #include "scenarios/scenario.h"
 #include "twin/dem_factory.h"
 
@@ -87,6 +88,9 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_flag("--heap-only", heap_only_,
                      "Pour one heap at FILE's knobs and write its particles and profile (no "
                      "design)");
+  command_->add_flag("--draw-down-only", draw_down_only_,
+                     "Run one draw-down test (--draw-down-particles, default 5000) at FILE's "
+                     "knobs and print its flanks (no design)");
   command_
       ->add_option("--jobs", jobs_,
                    "Lab runs at a time, each in its own process (the design's runs are "
@@ -124,6 +128,29 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
   return 0;
 }
 
+int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
+                                      const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const int count = draw_down_particles_ > 0 ? draw_down_particles_ : 5000;
+  const dem::DrawDownOptions box = dem::DrawDownBoxFor(material);
+  const dem::DrawDownResult r = dem::RunDrawDownTest(config, material, count, seed_, box);
+  const double deg = 180.0 / std::numbers::pi;
+  std::cout << "draw-down (" << law_ << ", rolling_scale " << config.knobs.rolling_scale
+            << ", friction_scale " << config.knobs.friction_scale << ", box "
+            << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, slot "
+            << box.slot_width_m * 1e3 << " mm, " << r.particles << " particles ("
+            << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step " << config.time_step_s
+            << " s): fill height " << r.fill_height_m * 1e3 << " mm, drained " << r.drained
+            << ", flanks " << r.left_angle_rad * deg << " deg (" << r.left_bins << " bins) and "
+            << r.right_angle_rad * deg << " deg (" << r.right_bins << " bins), angle "
+            << r.angle_rad * deg << " deg, " << r.overlapping_fills
+            << " particles entered overlapping another, " << r.simulated_s << " s simulated, "
+            << r.wall_s << " s\n";
+  if (!r.HasCrater()) std::cout << "no crater: a side has no flank in the fitted band\n";
+  return r.HasCrater() ? 0 : 1;
+}
+
 int CalibrateCommand::Run() const {
   if (segregation_->parsed()) return segregation_->Run();
   const scenarios::Scenario scenario =
@@ -138,6 +165,7 @@ int CalibrateCommand::Run() const {
   o.material = scenario.line.material;
   o.heap_particles = heap_particles_;
   o.draw_down_particles = draw_down_particles_;
+  o.draw_down = dem::DrawDownBoxFor(o.material);  // the arching rule for its top size
   o.replicates = replicates_;
   o.centre_points = centre_points_;
   o.verify_seeds = verify_seeds_;
@@ -152,6 +180,7 @@ int CalibrateCommand::Run() const {
   }
   std::filesystem::create_directories(out_dir_);
   if (heap_only_) return RunHeapOnly(record.base, o.material);
+  if (draw_down_only_) return RunDrawDownOnly(record.base, o.material);
 
   // The soft law's dashpot first: a handful of single-sphere drop tests.
   dem::DemConfig soft = record.base;

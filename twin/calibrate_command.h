@@ -9,6 +9,9 @@
 //   sampleline calibrate [FILE] --heap-only [--law L] [--heap-particles N] [--seed S]
 //       pours one heap at FILE's knobs, prints its angle and writes its particles and
 //       surface profile into --out (no design; exit 0).
+//   sampleline calibrate [FILE] --draw-down-only [--law L] [--draw-down-particles N] [--seed S]
+//       runs one draw-down test at FILE's knobs and prints its flanks (no design; exit 0,
+//       1 when no crater formed).
 // FILE (optional) gives the material and the `dem:` settings the design starts from.
 // Exit status: 0 the chosen knobs meet every target within its tolerance (angle of repose
 // 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
@@ -53,7 +56,9 @@ class CalibrateCommand {
   int threads_ = 1;
   int jobs_ = 1;
   bool heap_only_ = false;
+  bool draw_down_only_ = false;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
+  int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;
 };
 

@@ -78,6 +78,37 @@ TEST(CalibrationTest, PouredHeapEntersEveryParticleAndNoneInsideAnother) {
               static_cast<long long>(heap.pour_wait_steps));
 }
 
+// The draw-down box of the arching rule (dem/draw_down_test.h: slot 6 d_max, shoulders
+// 3 d_max): the plant's ore gets the 180 x 30 mm box with a 90 mm slot, and a bed of 100
+// spheres of 5 mm in the box the rule gives them (60 x 10 mm, slot 30 mm, about 3 diameters
+// deep at the bulk density) drains without an arch and leaves a flank on both sides. With
+// no arch the whole column over the slot leaves, half the bed (the slot is half the floor),
+// plus the wedges under the flanks; 0.4 of it allows the bed's uneven top.
+TEST(CalibrationTest, DrawDownBoxOfTheArchingRuleDrainsAndLeavesTwoFlanks) {
+  const DrawDownOptions plant_box = DrawDownBoxFor(plant::MaterialConfig{});
+  EXPECT_DOUBLE_EQ(plant_box.slot_width_m, 0.09);  // 6 x 15 mm
+  EXPECT_DOUBLE_EQ(plant_box.box_length_m, DrawDownOptions{}.box_length_m);
+  EXPECT_DOUBLE_EQ(plant_box.box_depth_m, DrawDownOptions{}.box_depth_m);
+  EXPECT_DOUBLE_EQ(plant_box.slot_width_m, DrawDownOptions{}.slot_width_m);
+  plant::MaterialConfig spheres;
+  spheres.classes = {{0.005, 1.0}};
+  DemConfig config;
+  config.time_step_s = LabTimeStep(config, spheres);
+  const DrawDownOptions box = DrawDownBoxFor(spheres);
+  EXPECT_DOUBLE_EQ(box.box_length_m, 0.06);
+  const int count = 100;
+  const DrawDownResult r = RunDrawDownTest(config, spheres, count, 3, box);
+  std::printf("5 mm draw-down: drained %d of %d, flanks %.1f (%d bins) and %.1f deg (%d bins)\n",
+              r.drained, r.particles, r.left_angle_rad * 180.0 / std::numbers::pi, r.left_bins,
+              r.right_angle_rad * 180.0 / std::numbers::pi, r.right_bins);
+  EXPECT_EQ(r.particles, count);
+  EXPECT_EQ(r.overlapping_fills, 0);
+  const double m = spheres.particle_density_kg_per_m3 * std::numbers::pi / 6.0 * 1.25e-7;
+  EXPECT_NEAR(r.filled_mass_kg, count * m, 1e-12);
+  EXPECT_GE(r.drained, static_cast<int>(0.4 * count));
+  EXPECT_TRUE(r.HasCrater());
+}
+
 TEST(CalibrationTest, FTailMatchesTables) {
   // F tables: F(1, 2) = 18.51 and F(1, 4) = 7.709 at alpha 0.05; F(1, 1) = 161.4.
   EXPECT_NEAR(FTailProbability(18.51, 1, 2), 0.05, 1e-3);
@@ -122,9 +153,9 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     (run.coded[0] < 0 ? low : high) += 0.5 * run.heap.angle_rad * 180.0 / std::numbers::pi;
   }
   std::printf("heap angle: rolling 0.05 %.2f deg, rolling 1.0 %.2f deg\n", low, high);
-  // Measured (seeds 29-32, the ring-median cone estimator of heap_surface.h): -0.15 deg (the
-  // spheres spread nearly flat: no flank or the fit's noise) and 34.1 deg (the estimator of
-  // 2026-12-15: -1.2 and 35.6 deg); 5 deg is far inside that gap.
+  // Measured (seeds 29-32, the ring-median cone estimator of heap_surface.h, the overlap-free
+  // inlet of pour_inlet.h): 6.4 and 17.5 deg (with the inlet before it, which put most
+  // particles inside others: -0.15 and 34.1 deg); 5 deg is inside that gap by 6 deg.
   EXPECT_GT(high, low + 5.0) << "low " << low << " high " << high;
   for (const auto& a : d.analyses) {
     ASSERT_EQ(a.effects.size(), 1u);
