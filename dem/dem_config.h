@@ -25,7 +25,8 @@ struct DemMaterial {
 /// Bullet-side scale factors of the mapping, from the designed experiment of
 /// `sampleline calibrate` (docs/calibration.md, run of 2026-12-18: rolling 0.14, restitution
 /// 1.0 from the drop test, friction 0.75, the point of the rolling x friction design that
-/// reaches the 29 deg heap; its verification over 6 seeds is in docs/calibration.md):
+/// reaches the 29 deg heap; its verification over 6 seeds is in docs/calibration.md, and
+/// again with the overlap-free pour of 2026-12-22: 26.7 deg, sd 5.9, inside 29 +- 3):
 /// Bullet restitution = restitution * restitution_scale; Bullet rolling friction (a
 /// length) = rolling_friction * R* * rolling_scale.
 struct ContactKnobs {
