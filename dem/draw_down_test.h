@@ -17,13 +17,14 @@ namespace sampleline::dem {
 
 /// The box, sized for the plant's ore (top size d_max = 15 mm). The slot: a bed arches
 /// (bridges) over an opening narrower than about 5-6 particle diameters (Beverloo's law's
-/// empty annulus k d, k = 1.4-2.9, on both sides, and the 5-6 d of the arching rule for
+/// empty annulus k d, k about 1.5 (1-3), on both sides, and the 5-6 d of the arching rule for
 /// coarse free-flowing material), so the slot is 6 d_max = 90 mm: no arch of the coarse
 /// spheres can span it, and the fines (2.5 mm) see 36 diameters. The box of the first design
 /// (70 x 30 mm, a 25 mm slot, 1.7 d_max) bridged (docs/calibration.md). Shoulders of 3 d_max
 /// (45 mm) on each side: a flank at the ore's 67 deg rising a fill height of 3 d_max from the
-/// slot edge covers 0.42 of that, one at 45 deg all of it, so the flank stands on the floor,
-/// not on the end walls. Depth 2 d_max (quasi-2D, as before).
+/// slot edge covers 0.42 of that, one at 45 deg all of it, so a flank of 45 deg or steeper
+/// stands on the floor, not on the end walls (the shipped knobs' 22 deg does not:
+/// docs/calibration.md). Depth 2 d_max (quasi-2D, as before).
 struct DrawDownOptions {
   double box_length_m = 0.18;       // x: the slot plus two shoulders of 45 mm
   double box_depth_m = 0.03;        // y: 2 top sizes
