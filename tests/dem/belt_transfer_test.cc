@@ -17,8 +17,8 @@ namespace sampleline::dem {
 namespace {
 
 // A 10 mm sphere set down on belt 2 (0.10 m/s, plant.md) from rest: friction (particle-
-// belt 0.70 * the calibrated friction_scale 0.91, dem_config.h) accelerates it at mu g =
-// 6.2 m/s2 until it rolls without slipping, within v / (mu g) = 16 ms of sliding (a sliding
+// belt 0.70 * the calibrated friction_scale 0.75, dem_config.h) accelerates it at mu g =
+// 5.2 m/s2 until it rolls without slipping, within v / (mu g) = 19 ms of sliding (a sliding
 // sphere reaches rolling at 2/7 of that for the spin, so sooner); then the rolling
 // resistance brings it to rest on the belt, carried at the belt's speed. After 0.5 s its
 // speed must be the belt's within 2 % and it must have stayed on the belt's surface (its
