@@ -24,6 +24,8 @@ class DischargeCounter {
   void Observe(const ParticleWorld& world, double t_s);
   /// Counts one particle of `mass_kg` at time `t_s` (what Observe does for each crossing).
   void Count(std::int64_t id, int class_index, double mass_kg, double t_s);
+  /// Whether particle `id` has been counted.
+  bool Counted(std::int64_t id) const { return counted_.count(id) > 0; }
   /// Mass per bin and class (kg), bin 0 starting at the first crossing.
   std::vector<std::vector<double>> BinnedMass() const;
   /// Total mass counted per class (kg).

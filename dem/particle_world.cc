@@ -260,6 +260,15 @@ void ParticleWorld::PreTick(btDynamicsWorld* world, btScalar /*time_step*/) {
   }
 }
 
+void ParticleWorld::Translate(int slot, const btVector3& delta_m) {
+  btRigidBody& body = *particle(slot).body;
+  btTransform t = body.getWorldTransform();
+  t.setOrigin(t.getOrigin() + ToB(delta_m));
+  body.setWorldTransform(t);
+  body.setInterpolationWorldTransform(t);
+  world_->updateSingleAabb(&body);
+}
+
 btVector3 ParticleWorld::Position(int slot) const {
   return ToSi(particle(slot).body->getWorldTransform().getOrigin());
 }

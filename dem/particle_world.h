@@ -109,6 +109,10 @@ class ParticleWorld {
   /// where the nearest feature is a face, a lower bound near edges and corners.
   double WallDistance(int wall, const btVector3& point) const;
 
+  /// Moves a particle rigidly by `delta_m` (m), its velocity and spin kept: a rigid belt
+  /// carrying its pile without relative motion (the belt-transfer experiment's kinematic ride).
+  void Translate(int slot, const btVector3& delta_m);
+
   /// State of a particle and pose of a wall, in SI units.
   btVector3 Position(int slot) const;
   btVector3 Velocity(int slot) const;

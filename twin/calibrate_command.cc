@@ -97,6 +97,7 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::Range(1, 64));
   segregation_.emplace(*command_);
+  experiment_.emplace(*command_);
 }
 
 int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
@@ -124,6 +125,7 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
 
 int CalibrateCommand::Run() const {
   if (segregation_->parsed()) return segregation_->Run();
+  if (experiment_->parsed()) return experiment_->Run();
   const scenarios::Scenario scenario =
       file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
                     : scenarios::LoadScenario(file_, {});

@@ -14,7 +14,8 @@
 // 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
 // input, 3 internal error.
 // `sampleline calibrate segregation ...` fits the belt segregation model instead
-// (twin/calibrate_segregation.h).
+// (twin/calibrate_segregation.h); `sampleline calibrate segregation-experiment ...` runs the
+// particle runs it fits (twin/calibrate_segregation_experiment.h).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -25,6 +26,7 @@
 #include "dem/dem_config.h"
 #include "plant_models/config.h"
 #include "twin/calibrate_segregation.h"
+#include "twin/calibrate_segregation_experiment.h"
 
 namespace sampleline::twin {
 
@@ -55,6 +57,7 @@ class CalibrateCommand {
   bool heap_only_ = false;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;
+  std::optional<CalibrateSegregationExperimentCommand> experiment_;
 };
 
 }  // namespace sampleline::twin

@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "scenarios/scenario.h"
+#include "twin/segregation_fit_plot.h"
 
 namespace sampleline::twin {
 namespace {
@@ -210,6 +211,23 @@ int CalibrateSegregationCommand::Run() const {
        << Fixed(f.lower_95, 6) << " .. " << Fixed(f.upper_95, 6) << " | " << Fixed(f.log_sd, 3)
        << " |\n";
   }
+  md << "\nMisfit against the runs' seed-to-seed spread (per bin and class; sd over runs, "
+        "se = sd / sqrt(runs)):\n\n| data | runs | cells | rms(mean - model) (g) | rms sd (g) | "
+        "cells within 1 sd | within 2 se |\n|---|---|---|---|---|---|---|\n";
+  std::string plots;
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const SpreadComparison s = CompareWithSpread(experiments[e].data, fit.fitted[e]);
+    md << "| " << experiments[e].name << " | " << s.runs << " | " << s.cells << " | "
+       << Fixed(s.rms_misfit_kg * 1e3, 4) << " | " << Fixed(s.rms_sd_kg * 1e3, 4) << " | "
+       << Fixed(100.0 * s.share_within_sd, 3) << " % | " << Fixed(100.0 * s.share_within_2se, 3)
+       << " % |\n";
+    const std::filesystem::path svg =
+        std::filesystem::path(out_dir_) /
+        ("segregation_fit_" + std::filesystem::path(experiments[e].name).stem().string() + ".svg");
+    std::ofstream(svg) << SegregationFitSvg(experiments[e], fit.fitted[e]);
+    plots += (plots.empty() ? "\nPlots: " : ", ") + svg.filename().string();
+  }
+  md << plots << "\n";
   md << "\nCorrelation of the ln parameters:\n\n";
   const std::size_t p = fit.parameters.size();
   for (std::size_t a = 0; a < p; ++a) {

@@ -1,0 +1,99 @@
+// The virtual segregation experiment's driver (dem/belt_transfer_experiment.h) on a tiny
+// case: every particle counted once (per-class mass poured = discharged, exactly), the
+// same seed gives the same run bit for bit, and its discharge CSV is what
+// `sampleline calibrate segregation` reads (twin/calibrate_segregation.h).
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "dem/belt_transfer_experiment.h"
+#include "dem/lab_tools.h"
+#include "twin/calibrate_segregation.h"
+
+namespace sampleline::twin {
+namespace {
+
+// Tiny: 60 particles of the plant's distribution (about 55 fines, a few 6.3-10 mm and
+// maybe one coarser: PouredClassSequence), a 0.3 s pour onto belt 1 at 5 cm/s, a 0.1 m
+// drop onto belt 2 at 15 cm/s. About 4 s simulated, ~1e4 steps (seconds of CPU).
+dem::BeltTransferSetup Tiny() {
+  dem::BeltTransferSetup s;
+  s.particles = 60;
+  s.line.primary.discharge_duration_s = 0.3;
+  s.line.belts.belt_1.speed_m_per_s = 0.05;
+  s.line.belts.belt_2.speed_m_per_s = 0.15;
+  s.drop_height_m = 0.1;
+  s.settle_max_s = 0.5;
+  s.bin_s = 0.1;
+  s.profile_bins = 5;
+  return s;
+}
+
+TEST(BeltTransferExperimentTest, CountsEveryParticleOnceDeterministicallyAndWritesTheCsv) {
+  const dem::BeltTransferSetup setup = Tiny();
+  const dem::BeltTransferRun a = dem::RunBeltTransfer(setup, 7);
+  const std::vector<double> total = a.discharge.Total();
+  int poured = 0;
+  for (std::size_t c = 0; c < a.poured_count.size(); ++c) {
+    poured += a.poured_count[c];
+    // Every poured particle left over belt 2's head (skirts keep bouncing grains on the
+    // belts): nothing spilled, and the counted mass is the poured mass exactly (equal
+    // masses within a class, so the sums agree to the bit whatever their order).
+    EXPECT_EQ(a.spilled_count[c], 0) << "class " << c;
+    EXPECT_EQ(a.discharged_count[c], a.poured_count[c]) << "class " << c;
+    EXPECT_EQ(total[c], a.poured_kg[c]) << "class " << c;
+  }
+  EXPECT_EQ(poured, setup.particles);
+  ASSERT_EQ(a.stages.size(), 2u);
+  // Both stage profiles hold the whole increment (to round-off of the column sums).
+  for (const dem::StageProfile& stage : a.stages) {
+    double kg = 0.0, want = 0.0;
+    for (const dem::PileColumn& col : stage.columns)
+      for (double m : col.mass_kg) kg += m;
+    for (double m : a.poured_kg) want += m;
+    EXPECT_NEAR(kg, want, 1e-12) << stage.stage;
+  }
+
+  // Determinism: the same seed, the same bins and profiles bit for bit.
+  const dem::BeltTransferRun b = dem::RunBeltTransfer(setup, 7);
+  EXPECT_EQ(a.discharge.BinnedMass(), b.discharge.BinnedMass());
+  EXPECT_EQ(a.steps, b.steps);
+  ASSERT_EQ(a.stages.size(), b.stages.size());
+  for (std::size_t s = 0; s < a.stages.size(); ++s) {
+    for (std::size_t i = 0; i < a.stages[s].columns.size(); ++i) {
+      EXPECT_EQ(a.stages[s].columns[i].mass_kg, b.stages[s].columns[i].mass_kg);
+      EXPECT_EQ(a.stages[s].columns[i].top_m, b.stages[s].columns[i].top_m);
+    }
+  }
+
+  // The CSV read back: one run, the same per-class totals (12 significant digits written).
+  const auto path = std::filesystem::temp_directory_path() / "belt_transfer_experiment_test.csv";
+  {
+    std::ofstream out(path);
+    dem::WriteDischargeHeader(out);
+    a.discharge.WriteRows(out, 7, dem::ClassDiameters(setup.line.material));
+  }
+  const plant::DischargeRuns runs = ReadDischargeCsv(path, setup.line.material);
+  std::filesystem::remove(path);
+  ASSERT_EQ(runs.runs.size(), 1u);
+  EXPECT_EQ(runs.seeds.front(), 7);
+  const plant::PerClass read = runs.runs.front().Total();
+  for (std::size_t c = 0; c < read.size(); ++c) EXPECT_NEAR(read[c], total[c], 1e-12) << c;
+}
+
+TEST(BeltTransferExperimentTest, RejectsBadSetup) {
+  dem::BeltTransferSetup s = Tiny();
+  s.particles = 0;
+  EXPECT_THROW(dem::RunBeltTransfer(s, 1), std::invalid_argument);
+  s = Tiny();
+  s.line.belts.belt_1.speed_m_per_s = 0.0;
+  EXPECT_THROW(dem::RunBeltTransfer(s, 1), std::invalid_argument);
+  s = Tiny();
+  s.drop_height_m = -1.0;
+  EXPECT_THROW(dem::RunBeltTransfer(s, 1), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace sampleline::twin
