@@ -27,6 +27,9 @@ constexpr double kBelt2TailM = -0.3;
 constexpr double kSplashM = 2.5;
 // A particle this far below belt 2's top has left the belts.
 constexpr double kSinkBelowM = 0.05;
+// Two grains belong to one heap when their surfaces are closer than this (the adhesive
+// distance of physics.md's DEM parameters, 1.25 mm, rounded down).
+constexpr double kContactGapM = 0.001;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("belt transfer experiment: " + what);
@@ -71,6 +74,38 @@ double Front(const ParticleWorld& world) {
 
 void TranslateAll(ParticleWorld& world, double dx) {
   for (int s : world.active()) world.Translate(s, btVector3(static_cast<btScalar>(dx), 0, 0));
+}
+
+// Slots of the particles outside the heaviest cluster of grains connected through gaps
+// under kContactGapM (union-find over all pairs: N^2 / 2 distance tests, 0.5e6 for 1000).
+std::vector<int> ApartFromTheHeap(const ParticleWorld& world) {
+  const std::vector<int>& slots = world.active();
+  const std::size_t n = slots.size();
+  std::vector<std::size_t> parent(n);
+  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
+  auto root = [&](std::size_t i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const btVector3 a = world.Position(slots[i]);
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const double reach =
+          world.particle(slots[i]).radius_m + world.particle(slots[j]).radius_m + kContactGapM;
+      if (static_cast<double>((world.Position(slots[j]) - a).length2()) < reach * reach) {
+        parent[root(i)] = root(j);
+      }
+    }
+  }
+  std::vector<double> mass(n, 0.0);
+  for (std::size_t i = 0; i < n; ++i) mass[root(i)] += world.particle(slots[i]).mass_kg;
+  const std::size_t heap =
+      static_cast<std::size_t>(std::max_element(mass.begin(), mass.end()) - mass.begin());
+  std::vector<int> apart;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (root(i) != heap) apart.push_back(slots[i]);
+  }
+  return apart;
 }
 
 StageProfile Profile(const ParticleWorld& world, const std::string& stage, double belt_top_z,
@@ -155,8 +190,13 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   run.seed = seed;
   run.drop_height_m = h;
   run.poured_count.assign(classes, 0);
+  for (std::size_t c = 0; c < classes; ++c) {
+    run.particle_kg.push_back(lab.table.side(static_cast<int>(c)).mass_kg);
+  }
   run.poured_kg.assign(classes, 0.0);
   run.discharged_count.assign(classes, 0);
+  run.splashed_count.assign(classes, 0);
+  run.splashed_kg.assign(classes, 0.0);
   run.spilled_count.assign(classes, 0);
   run.spilled_kg.assign(classes, 0.0);
   const std::vector<int> sequence = PouredClassSequence(material, setup.particles, seed);
@@ -288,6 +328,12 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   }
   settle(v2, setup.settle_max_s);
   run.transfer_s = t - t_transfer;
+  for (int s : ApartFromTheHeap(world)) {
+    const Particle& p = world.particle(s);
+    ++run.splashed_count[static_cast<std::size_t>(p.class_index)];
+    run.splashed_kg[static_cast<std::size_t>(p.class_index)] += p.mass_kg;
+    world.RemoveParticle(s);
+  }
   run.stages.push_back(Profile(world, "belt_2", -h, setup.profile_bins, classes));
 
   // Ride 2 and the discharge over belt 2's head.

@@ -18,12 +18,18 @@
 //             drop_height_m below, running at its speed; skirt plates (steel) along both
 //             sides and behind the landing zone keep bouncing grains on the belt. Then
 //             the pile settles on belt 2.
+//             Grains that landed apart from the pile (the drop's splash: not connected to
+//             the heap through gaps under kContactGapM) are taken off belt 2 and counted
+//             per class as splashed: the continuum model has no splash (a missing term,
+//             docs/segregation.md), so the discharge data hold the pile's body only and
+//             time zero is the body's front.
 //   ride 2    rigid translation again, the front to belt 2's head edge.
 //   discharge the pile leaves over belt 2's head; DischargeCounter counts each particle's
 //             mass once when its centre passes the edge's vertical plane, in bins from
 //             the first crossing: the CSV `sampleline calibrate segregation` reads.
 // A particle that leaves the belts anywhere else (below belt 2 without crossing the head
-// plane) is counted as spilled: poured = discharged + spilled, particle by particle.
+// plane) is counted as spilled: poured = discharged + splashed + spilled, particle by
+// particle.
 // Frame: x along the travel, belt 1's head edge at x = 0, its top at z = 0; belt 2's top at
 // z = -drop_height_m. SI units.
 
@@ -85,9 +91,12 @@ struct RideCheck {
 
 struct BeltTransferRun {
   std::uint64_t seed = 0;
+  std::vector<double> particle_kg;  // per class: one particle's mass
   std::vector<int> poured_count;  // per class
   std::vector<double> poured_kg;  // per class
   std::vector<int> discharged_count;
+  std::vector<int> splashed_count;
+  std::vector<double> splashed_kg;
   std::vector<int> spilled_count;
   std::vector<double> spilled_kg;
   std::vector<std::array<double, 3>> spills;  // x, y (m) and time (s) of each spilled particle

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 #include <cmath>
 
 #include "dem/belt_transfer_experiment.h"
@@ -86,7 +87,8 @@ int CalibrateSegregationExperimentCommand::Run() const {
   std::ofstream runs(dir / "runs.csv");
   dem::WriteDischargeHeader(discharge);
   dem::WriteProfileHeader(profiles);
-  runs << "seed,particles,poured_count,poured_kg,discharged_kg,spilled_count,spilled_kg,"
+  runs << "seed,particles,poured_count,poured_kg,discharged_kg,splashed_count,splashed_kg,"
+          "spilled_count,spilled_kg,"
           "drop_height_m,pour_s,transfer_s,discharge_s,ride_1_translation_m,"
           "ride_2_translation_m,ride_check_s,ride_rms_displacement_m,ride_max_displacement_m,"
           "steps,particle_steps,max_wall_penetration,cpu_s\n";
@@ -99,7 +101,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
     });
     double poured = 0.0, discharged = 0.0, spill = 0.0;
     int spill_count = 0;
-    std::string counts;
+    std::string counts, splash_counts, splash_kg;
     const std::vector<double> total = run.discharge.Total();
     for (std::size_t c = 0; c < run.poured_kg.size(); ++c) {
       poured += run.poured_kg[c];
@@ -107,6 +109,10 @@ int CalibrateSegregationExperimentCommand::Run() const {
       spill += run.spilled_kg[c];
       spill_count += run.spilled_count[c];
       counts += (c ? " " : "") + std::to_string(run.poured_count[c]);
+      splash_counts += (c ? " " : "") + std::to_string(run.splashed_count[c]);
+      std::ostringstream kg;
+      kg << std::setprecision(6) << run.splashed_kg[c];
+      splash_kg += (c ? " " : "") + kg.str();
     }
     spilled = spilled || spill_count > 0;
     for (const auto& x : run.spills) {
@@ -116,7 +122,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
     run.discharge.WriteRows(discharge, static_cast<std::int64_t>(seed), diameters);
     dem::WriteProfileRows(profiles, run);
     runs << seed << "," << particles << "," << counts << "," << poured << "," << discharged << ","
-         << spill_count << "," << spill << "," << run.drop_height_m << "," << run.pour_s << ","
+         << splash_counts << "," << splash_kg << "," << spill_count << "," << spill << "," << run.drop_height_m << "," << run.pour_s << ","
          << run.transfer_s << "," << run.discharge_s << "," << run.ride_1_translation_m << ","
          << run.ride_2_translation_m << "," << run.ride.simulated_s << ","
          << run.ride.rms_displacement_m << "," << run.ride.max_displacement_m << "," << run.steps

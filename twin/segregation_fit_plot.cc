@@ -30,6 +30,7 @@ SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
       double var = 0.0;
       for (const auto& run : data.runs) var += std::pow(Cell(run, b, c) - mean, 2);
       const double sd = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+      if (mean <= 0.0 && model.mass_kg[b][c] <= 0.0) continue;  // nothing there in either
       const double miss = std::fabs(mean - model.mass_kg[b][c]);
       misfit2 += miss * miss;
       sd2 += sd * sd;
@@ -38,6 +39,7 @@ SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
       ++out.cells;
     }
   }
+  if (out.cells == 0) return out;
   out.rms_misfit_kg = std::sqrt(misfit2 / out.cells);
   out.rms_sd_kg = std::sqrt(sd2 / out.cells);
   out.share_within_sd = static_cast<double>(within_sd) / out.cells;

@@ -16,7 +16,7 @@ namespace sampleline::twin {
 /// is sd / sqrt(n).
 struct SpreadComparison {
   int runs = 0;
-  int cells = 0;                  // bins x classes
+  int cells = 0;                  // bins x classes with mass in the runs' mean or the model
   double rms_misfit_kg = 0.0;     // rms of (mean - model)
   double rms_sd_kg = 0.0;         // rms of the seed-to-seed sd
   double share_within_sd = 0.0;   // cells with |mean - model| <= sd

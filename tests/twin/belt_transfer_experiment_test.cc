@@ -38,21 +38,32 @@ TEST(BeltTransferExperimentTest, CountsEveryParticleOnceDeterministicallyAndWrit
   int poured = 0;
   for (std::size_t c = 0; c < a.poured_count.size(); ++c) {
     poured += a.poured_count[c];
-    // Every poured particle left over belt 2's head (skirts keep bouncing grains on the
-    // belts): nothing spilled, and the counted mass is the poured mass exactly (equal
-    // masses within a class, so the sums agree to the bit whatever their order).
+    // Every poured particle left over belt 2's head or was taken off as splash (skirts
+    // keep bouncing grains on the belts: nothing spilled), and the counted mass is the
+    // poured mass less the splash exactly (equal masses within a class, so the sums agree
+    // to the bit whatever their order).
     EXPECT_EQ(a.spilled_count[c], 0) << "class " << c;
-    EXPECT_EQ(a.discharged_count[c], a.poured_count[c]) << "class " << c;
-    EXPECT_EQ(total[c], a.poured_kg[c]) << "class " << c;
+    EXPECT_EQ(a.discharged_count[c] + a.splashed_count[c], a.poured_count[c]) << "class " << c;
+    const double m = a.particle_kg[c];
+    double poured_kg = 0.0, counted = 0.0, splashed = 0.0;
+    for (int i = 0; i < a.poured_count[c]; ++i) poured_kg += m;
+    EXPECT_EQ(a.poured_kg[c], poured_kg) << "class " << c;
+    for (int i = 0; i < a.discharged_count[c]; ++i) counted += m;
+    for (int i = 0; i < a.splashed_count[c]; ++i) splashed += m;
+    EXPECT_EQ(total[c], counted) << "class " << c;
+    EXPECT_EQ(a.splashed_kg[c], splashed) << "class " << c;
   }
   EXPECT_EQ(poured, setup.particles);
   ASSERT_EQ(a.stages.size(), 2u);
-  // Both stage profiles hold the whole increment (to round-off of the column sums).
+  // The belt-1 profile holds the whole increment, belt 2's the heap without its splash
+  // (to round-off of the column sums).
   for (const dem::StageProfile& stage : a.stages) {
     double kg = 0.0, want = 0.0;
     for (const dem::PileColumn& col : stage.columns)
       for (double m : col.mass_kg) kg += m;
-    for (double m : a.poured_kg) want += m;
+    for (std::size_t c = 0; c < a.poured_kg.size(); ++c) {
+      want += a.poured_kg[c] - (stage.stage == "belt_2" ? a.splashed_kg[c] : 0.0);
+    }
     EXPECT_NEAR(kg, want, 1e-12) << stage.stage;
   }
 
