@@ -18,18 +18,18 @@ namespace sampleline::dem {
 namespace {
 
 constexpr double kGravity = 9.81;
-// Skirt plates along belt 2's sides up to its head, and behind its landing zone (assumed:
-// plant.md gives no transfer geometry): 0.15 m high; belt 2 starts 0.3 m behind belt 1's
-// head. (With skirts only 0.6 m long, 7 of 300 fines bounced off belt 2 after a 1.23 m
-// drop; fines splash up to ~2 m ahead, so belt 2's head is placed well beyond that.)
-constexpr double kSkirtHeightM = 0.15;
+// Skirt plates along both belts' sides up to their heads, and behind belt 2's landing zone
+// (assumed: plant.md gives no transfer geometry): 0.4 m high; belt 2 starts 0.3 m behind
+// belt 1's head. (With skirts 0.15 m high and on belt 2 only, 1-4 of 396 fines bounced off
+// the belts; fines splash up to ~4 m ahead, so belt 2's head is placed beyond that.)
+constexpr double kSkirtHeightM = 0.4;
 constexpr double kBelt2TailM = -0.3;
-constexpr double kSplashM = 2.5;
+constexpr double kSplashM = 4.0;
 // A particle this far below belt 2's top has left the belts.
 constexpr double kSinkBelowM = 0.05;
-// Two grains belong to one heap when their surfaces are closer than this (the adhesive
-// distance of physics.md's DEM parameters, 1.25 mm, rounded down).
-constexpr double kContactGapM = 0.001;
+// A stretch of belt this long with no grain centre on it separates the splash from the heap:
+// two of the largest grains (2 x 15 mm), 0.3 s of belt 2's travel at 10 cm/s.
+constexpr double kSplashGapM = 0.03;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("belt transfer experiment: " + what);
@@ -76,34 +76,33 @@ void TranslateAll(ParticleWorld& world, double dx) {
   for (int s : world.active()) world.Translate(s, btVector3(static_cast<btScalar>(dx), 0, 0));
 }
 
-// Slots of the particles outside the heaviest cluster of grains connected through gaps
-// under kContactGapM (union-find over all pairs: N^2 / 2 distance tests, 0.5e6 for 1000).
+// Slots of the particles apart from the heap along the belt: sorted by x, the heap is the
+// heaviest run of particles whose neighbours along x are closer than kSplashGapM; the rest
+// (grains that bounced ahead or behind over a gap with no grain) are the splash. (A first
+// version asked for grain contacts, gaps under 1 mm, in 3-D: after the 1.23 m drop the pile
+// on belt 2 is a scattered layer, not a heap of touching grains, and 361 of 396 grains
+// came out as "splash".)
 std::vector<int> ApartFromTheHeap(const ParticleWorld& world) {
-  const std::vector<int>& slots = world.active();
-  const std::size_t n = slots.size();
-  std::vector<std::size_t> parent(n);
-  for (std::size_t i = 0; i < n; ++i) parent[i] = i;
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const btVector3 a = world.Position(slots[i]);
-    for (std::size_t j = i + 1; j < n; ++j) {
-      const double reach =
-          world.particle(slots[i]).radius_m + world.particle(slots[j]).radius_m + kContactGapM;
-      if (static_cast<double>((world.Position(slots[j]) - a).length2()) < reach * reach) {
-        parent[root(i)] = root(j);
-      }
+  std::vector<std::pair<double, int>> along;
+  for (int s : world.active()) along.emplace_back(static_cast<double>(world.Position(s).x()), s);
+  std::sort(along.begin(), along.end());
+  std::size_t best_first = 0, best_last = 0, first = 0;
+  double best_mass = -1.0, mass = 0.0;
+  for (std::size_t i = 0; i < along.size(); ++i) {
+    if (i > 0 && along[i].first - along[i - 1].first >= kSplashGapM) {
+      first = i;
+      mass = 0.0;
+    }
+    mass += world.particle(along[i].second).mass_kg;
+    if (mass > best_mass) {
+      best_mass = mass;
+      best_first = first;
+      best_last = i;
     }
   }
-  std::vector<double> mass(n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) mass[root(i)] += world.particle(slots[i]).mass_kg;
-  const std::size_t heap =
-      static_cast<std::size_t>(std::max_element(mass.begin(), mass.end()) - mass.begin());
   std::vector<int> apart;
-  for (std::size_t i = 0; i < n; ++i) {
-    if (root(i) != heap) apart.push_back(slots[i]);
+  for (std::size_t i = 0; i < along.size(); ++i) {
+    if (i < best_first || i > best_last) apart.push_back(along[i].second);
   }
   return apart;
 }
@@ -213,7 +212,13 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   const double r_cone =
       std::cbrt(3.0 * volume / (std::numbers::pi * std::tan(material.repose_angle_rad)));
   const double x_inlet = -(v1 * pour_s + r_cone + 2.0 * d_max);
-  RunningBelt belt_1(world, x_inlet - 2.0 * r_cone - 0.05, 0.0, b1.width_m, 0.0, v1);
+  const double tail_1 = x_inlet - 2.0 * r_cone - 0.05;
+  RunningBelt belt_1(world, tail_1, 0.0, b1.width_m, 0.0, v1);
+  for (double side : {-1.0, 1.0}) {
+    const double y0 = side < 0 ? -0.5 * b1.width_m - 0.01 : 0.5 * b1.width_m;
+    world.AddWall(Box(tail_1, 0.0, y0, y0 + 0.01, 0.0, kSkirtHeightM), SurfaceKind::kSampler,
+                  IdentityPose(), false);
+  }
   // Belt 2's head, beyond the settled pile: drawn out v2 / v1 times, plus settling travel
   // and the splash of the drop.
   const double length_1 = v1 * pour_s + 2.0 * r_cone;
@@ -289,15 +294,17 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   // Ride 1: the dynamic part (the check), then the rigid translation to the head.
   if (setup.dynamic_ride_s > 0.0) {
     say("dynamic ride");
-    std::vector<btVector3> start;
+    std::vector<std::pair<int, btVector3>> start;
     const double t0 = t;
-    for (int s : world.active()) start.push_back(world.Position(s));
+    for (int s : world.active()) start.emplace_back(s, world.Position(s));
     const auto n = static_cast<std::int64_t>(std::llround(setup.dynamic_ride_s / dt));
     for (std::int64_t i = 0; i < n; ++i) step();
     double sum = 0.0;
     std::size_t j = 0;
-    for (int s : world.active()) {
-      btVector3 d = world.Position(s) - start[j++];
+    for (const auto& [s, x0] : start) {
+      if (!std::binary_search(world.active().begin(), world.active().end(), s)) continue;
+      ++j;
+      btVector3 d = world.Position(s) - x0;
       d.setX(d.x() - static_cast<btScalar>(v1 * (t - t0)));
       const double moved = static_cast<double>(d.length());
       sum += moved * moved;

@@ -16,10 +16,10 @@
 //   transfer  the pile falls over belt 1's head (a square edge: at 1.5-3 cm/s the
 //             centripetal term v^2 / (g R) of any pulley radius is negligible) onto belt 2,
 //             drop_height_m below, running at its speed; skirt plates (steel) along both
-//             sides and behind the landing zone keep bouncing grains on the belt. Then
+//             belts' sides and behind the landing zone keep bouncing grains on the belts. Then
 //             the pile settles on belt 2.
-//             Grains that landed apart from the pile (the drop's splash: not connected to
-//             the heap through gaps under kContactGapM) are taken off belt 2 and counted
+//             Grains that landed apart from the pile (the drop's splash: beyond a 3 cm
+//             stretch of belt with no grain, kSplashGapM) are taken off belt 2 and counted
 //             per class as splashed: the continuum model has no splash (a missing term,
 //             docs/segregation.md), so the discharge data hold the pile's body only and
 //             time zero is the body's front.
