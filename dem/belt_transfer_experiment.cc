@@ -212,7 +212,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   const double r_cone =
       std::cbrt(3.0 * volume / (std::numbers::pi * std::tan(material.repose_angle_rad)));
   const double x_inlet = -(v1 * pour_s + r_cone + 2.0 * d_max);
-  const double tail_1 = x_inlet - 2.0 * r_cone - 0.05;
+  // (Room behind for the dynamic ride's check: the pile is first moved back by its travel.)
+  const double tail_1 = x_inlet - 2.0 * r_cone - 0.05 - v1 * setup.dynamic_ride_s;
   RunningBelt belt_1(world, tail_1, 0.0, b1.width_m, 0.0, v1);
   for (double side : {-1.0, 1.0}) {
     const double y0 = side < 0 ? -0.5 * b1.width_m - 0.01 : 0.5 * b1.width_m;
@@ -294,6 +295,9 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   // Ride 1: the dynamic part (the check), then the rigid translation to the head.
   if (setup.dynamic_ride_s > 0.0) {
     say("dynamic ride");
+    // Back by the ride's travel first, so that the whole ride happens on belt 1 (a
+    // uniform endless belt: where its resting pile sits on it changes nothing).
+    TranslateAll(world, -v1 * setup.dynamic_ride_s);
     std::vector<std::pair<int, btVector3>> start;
     const double t0 = t;
     for (int s : world.active()) start.emplace_back(s, world.Position(s));
