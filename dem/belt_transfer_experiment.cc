@@ -67,7 +67,8 @@ double RestingTopNear(const ParticleWorld& world, double x, double reach, double
 double Front(const ParticleWorld& world) {
   double front = -1e300;
   for (int s : world.active()) {
-    front = std::max(front, static_cast<double>(world.Position(s).x()) + world.particle(s).radius_m);
+    front =
+        std::max(front, static_cast<double>(world.Position(s).x()) + world.particle(s).radius_m);
   }
   return front;
 }
@@ -133,7 +134,8 @@ StageProfile Profile(const ParticleWorld& world, const std::string& stage, doubl
   for (int s : world.active()) {
     const Particle& p = world.particle(s);
     const btVector3 x = world.Position(s);
-    const int i = std::clamp(static_cast<int>((front - static_cast<double>(x.x())) / dx), 0, bins - 1);
+    const int i =
+        std::clamp(static_cast<int>((front - static_cast<double>(x.x())) / dx), 0, bins - 1);
     const auto ci = static_cast<std::size_t>(p.class_index);
     PileColumn& c = out.columns[static_cast<std::size_t>(i)];
     const double z = static_cast<double>(x.z()) - belt_top_z;
@@ -182,7 +184,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   const double v1 = b1.speed_m_per_s;
   const double v2 = b2.speed_m_per_s;
   const double t_drop = setup.line.belts.transfer_time_s;
-  const double h = setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
+  const double h =
+      setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
   Require(h > 0.0, "no drop height: set drop_height_m or belts.transfer_time_s > 0");
 
   BeltTransferRun run;
@@ -232,8 +235,9 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
     world.AddWall(Box(kBelt2TailM, x_head_2, y0, y0 + 0.01, -h, -h + kSkirtHeightM),
                   SurfaceKind::kSampler, IdentityPose(), false);
   }
-  world.AddWall(Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
-                SurfaceKind::kSampler, IdentityPose(), false);
+  world.AddWall(
+      Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
+      SurfaceKind::kSampler, IdentityPose(), false);
   DischargeCounter counter(static_cast<int>(classes), x_head_2, setup.bin_s);
 
   double t = 0.0;
@@ -357,9 +361,10 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   while (!world.active().empty()) {
     step();
     if (t - t_discharge > discharge_cap_s) {
-      throw std::runtime_error("belt transfer experiment: " + std::to_string(world.active().size()) +
-                               " particles still on belt 2 after " +
-                               std::to_string(t - t_discharge) + " s of discharge");
+      throw std::runtime_error(
+          "belt transfer experiment: " + std::to_string(world.active().size()) +
+          " particles still on belt 2 after " + std::to_string(t - t_discharge) +
+          " s of discharge");
     }
   }
   run.discharge_s = t - t_discharge;

@@ -71,9 +71,9 @@ struct BeltTransferSetup {
 struct PileColumn {
   double x_from_front_m = 0.0;  // start of the column behind the pile's front
   double length_m = 0.0;
-  double top_m = 0.0;  // highest particle top above the belt
-  std::vector<double> mass_kg;          // per class
-  std::vector<double> mean_height_m;    // per class, centre above the belt (0: none there)
+  double top_m = 0.0;                 // highest particle top above the belt
+  std::vector<double> mass_kg;        // per class
+  std::vector<double> mean_height_m;  // per class, centre above the belt (0: none there)
 };
 
 struct StageProfile {
@@ -92,8 +92,8 @@ struct RideCheck {
 struct BeltTransferRun {
   std::uint64_t seed = 0;
   std::vector<double> particle_kg;  // per class: one particle's mass
-  std::vector<int> poured_count;  // per class
-  std::vector<double> poured_kg;  // per class
+  std::vector<int> poured_count;    // per class
+  std::vector<double> poured_kg;    // per class
   std::vector<int> discharged_count;
   std::vector<int> splashed_count;
   std::vector<double> splashed_kg;

@@ -1,12 +1,12 @@
 #include "twin/calibrate_segregation_experiment.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <numbers>
 #include <sstream>
-#include <cmath>
 
 #include "dem/belt_transfer_experiment.h"
 #include "dem/lab_tools.h"
@@ -55,9 +55,9 @@ CalibrateSegregationExperimentCommand::CalibrateSegregationExperimentCommand(CLI
 
 int CalibrateSegregationExperimentCommand::Run() const {
   const scenarios::Scenario scenario =
-      scenario_.empty() ? scenarios::LoadScenarioText("name: segregation-experiment\n",
-                                                      "<calibrate>", {})
-                        : scenarios::LoadScenario(scenario_, {});
+      scenario_.empty()
+          ? scenarios::LoadScenarioText("name: segregation-experiment\n", "<calibrate>", {})
+          : scenarios::LoadScenario(scenario_, {});
   dem::BeltTransferSetup setup;
   setup.line = scenario.line;
   setup.dem = MakeDemConfig(scenario.dem);
@@ -122,16 +122,15 @@ int CalibrateSegregationExperimentCommand::Run() const {
     run.discharge.WriteRows(discharge, static_cast<std::int64_t>(seed), diameters);
     dem::WriteProfileRows(profiles, run);
     runs << seed << "," << particles << "," << counts << "," << poured << "," << discharged << ","
-         << splash_counts << "," << splash_kg << "," << spill_count << "," << spill << "," << run.drop_height_m << "," << run.pour_s << ","
-         << run.transfer_s << "," << run.discharge_s << "," << run.ride_1_translation_m << ","
-         << run.ride_2_translation_m << "," << run.ride.simulated_s << ","
-         << run.ride.rms_displacement_m << "," << run.ride.max_displacement_m << "," << run.steps
-         << "," << run.particle_steps << "," << run.max_wall_penetration_fraction << ","
-         << run.cpu_s << std::endl;
-    std::cout << "seed " << seed << ": " << particles << " particles, " << poured
-              << " kg poured, " << discharged << " kg discharged, " << spill_count
-              << " spilled, " << run.particle_steps << " particle-steps, " << run.cpu_s
-              << " s CPU" << std::endl;
+         << splash_counts << "," << splash_kg << "," << spill_count << "," << spill << ","
+         << run.drop_height_m << "," << run.pour_s << "," << run.transfer_s << ","
+         << run.discharge_s << "," << run.ride_1_translation_m << "," << run.ride_2_translation_m
+         << "," << run.ride.simulated_s << "," << run.ride.rms_displacement_m << ","
+         << run.ride.max_displacement_m << "," << run.steps << "," << run.particle_steps << ","
+         << run.max_wall_penetration_fraction << "," << run.cpu_s << std::endl;
+    std::cout << "seed " << seed << ": " << particles << " particles, " << poured << " kg poured, "
+              << discharged << " kg discharged, " << spill_count << " spilled, "
+              << run.particle_steps << " particle-steps, " << run.cpu_s << " s CPU" << std::endl;
   }
   std::cout << "wrote " << (dir / "discharge.csv").string() << ", profiles.csv, runs.csv\n";
   return spilled ? 1 : 0;

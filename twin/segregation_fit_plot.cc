@@ -73,7 +73,8 @@ std::string SegregationFitSvg(const plant::SegregationExperiment& experiment,
     dem::PlotSeries fit{"model", "#d62728", {}, {}, true};
     for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
       double m = 0.0;
-      for (const auto& run : data.runs) m += Cell(run, b, c) / static_cast<double>(data.runs.size());
+      for (const auto& run : data.runs)
+        m += Cell(run, b, c) / static_cast<double>(data.runs.size());
       const double t = (static_cast<double>(b) + 0.5) * bin;
       mean.x.push_back(t);
       mean.y.push_back(m / bin * 1e3);

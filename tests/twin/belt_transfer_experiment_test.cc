@@ -3,12 +3,13 @@
 // same seed gives the same run bit for bit, and its discharge CSV is what
 // `sampleline calibrate segregation` reads (twin/calibrate_segregation.h).
 
+#include "dem/belt_transfer_experiment.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-#include "dem/belt_transfer_experiment.h"
 #include "dem/lab_tools.h"
 #include "twin/calibrate_segregation.h"
 
