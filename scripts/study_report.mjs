@@ -85,7 +85,9 @@ for (const name of sweepNames(sweepFile)) {
     (biased.length ? biased.length + ' of ' + points.length * sizes.length + ' class-levels are significantly biased: ' +
       biased.join(', ') + '.' : 'No class is significantly biased at any level.'), '');
   const walls = timing.points.flatMap(p => p.replicate_wall_s);
-  md.push('Wall time: ' + timing.wall_s.toFixed(0) + ' s for the sweep (' + walls.length + ' runs, ' +
+  // The runs' own wall times: timing.wall_s is the last invocation's, 0 s after a resumed
+  // sweep whose points were all done.
+  md.push('Wall time: ' + walls.reduce((a, b) => a + b, 0).toFixed(0) + ' s of runs for the sweep (' + walls.length + ' runs, ' +
     (walls.reduce((a, b) => a + b, 0) / walls.length).toFixed(1) + ' s per run on average, ' +
     Math.min(...walls).toFixed(1) + '-' + Math.max(...walls).toFixed(1) + ' s).', '');
   const img = join(imgDir, 'sweep_' + name + '.png');
