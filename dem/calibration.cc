@@ -64,8 +64,7 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
   const auto interval = std::max<std::int64_t>(
       1, static_cast<std::int64_t>(std::llround(options.pour_interval_s / dt)));
   const auto settle_steps = static_cast<std::int64_t>(std::ceil(options.settle_max_s / dt));
-  const auto max_wait_steps =
-      static_cast<std::int64_t>(std::ceil(options.max_inlet_wait_s / dt));
+  const auto max_wait_steps = static_cast<std::int64_t>(std::ceil(options.max_inlet_wait_s / dt));
   HeapTestResult out;
   double top = 0.0;
   std::size_t poured = 0;
@@ -98,8 +97,8 @@ HeapTestResult RunHeapTest(const DemConfig& config, const plant::MaterialConfig&
       } else if (step - next_entry > max_wait_steps) {
         throw std::runtime_error("heap test: the inlet stayed blocked for " +
                                  std::to_string(options.max_inlet_wait_s) + " s (particle " +
-                                 std::to_string(poured) + " of " +
-                                 std::to_string(sequence.size()) + ")");
+                                 std::to_string(poured) + " of " + std::to_string(sequence.size()) +
+                                 ")");
       }
     }
     world.Step();

@@ -97,8 +97,9 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
   std::size_t poured = 0;
   double top = 0.0;
   while (poured < sequence.size()) {
-    const auto due = std::min(
-        sequence.size(), static_cast<std::size_t>(std::floor(static_cast<double>(step) * per_step)) + 1);
+    const auto due =
+        std::min(sequence.size(),
+                 static_cast<std::size_t>(std::floor(static_cast<double>(step) * per_step)) + 1);
     while (poured < due) {
       const int c = sequence[poured];
       const double r = 0.5 * diameters[static_cast<std::size_t>(c)];
@@ -107,9 +108,8 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
       rain.half_x_m = hx;
       rain.half_y_m = hy;
       rain.z = top + 2.0 * d_max;
-      const std::optional<btVector3> at =
-          FirstFreePoint(world, InletCandidates(rain, r, kInletTriesPerStep, rng), r,
-                         kInletClearanceM);
+      const std::optional<btVector3> at = FirstFreePoint(
+          world, InletCandidates(rain, r, kInletTriesPerStep, rng), r, kInletClearanceM);
       if (!at) break;  // no room this step: the rest of the due particles wait
       if (DeepestOverlap(world, *at, r) > 0.0) ++out.overlapping_fills;
       PourParticle(world, c, static_cast<std::int64_t>(poured), static_cast<double>(at->x()),

@@ -26,14 +26,14 @@ namespace sampleline::dem {
 /// stands on the floor, not on the end walls (the shipped knobs' 22 deg does not:
 /// docs/calibration.md). Depth 2 d_max (quasi-2D, as before).
 struct DrawDownOptions {
-  double box_length_m = 0.18;       // x: the slot plus two shoulders of 45 mm
-  double box_depth_m = 0.03;        // y: 2 top sizes
-  double slot_width_m = 0.09;       // 6 top sizes: no arch spans it
+  double box_length_m = 0.18;  // x: the slot plus two shoulders of 45 mm
+  double box_depth_m = 0.03;   // y: 2 top sizes
+  double slot_width_m = 0.09;  // 6 top sizes: no arch spans it
   /// Particles enter the rain over the whole box at this mean rate, several per step where
   /// there is room (pour_inlet.h), from 2 top sizes above the bed.
   double fill_interval_s = 2.5e-5;
-  double settle_s = 0.1;            // after filling, before the slot opens
-  double drain_max_s = 0.5;         // drain until at rest, at most this long
+  double settle_s = 0.1;     // after filling, before the slot opens
+  double drain_max_s = 0.5;  // drain until at rest, at most this long
   double rest_speed_m_per_s = 0.01;
   /// A particle that finds no room in the rain waits; longer than this is an error.
   double max_fill_wait_s = 1.0;

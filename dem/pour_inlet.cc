@@ -42,8 +42,8 @@ std::vector<btVector3> InletCandidates(const InletShape& shape, double radius_m,
 }
 
 std::optional<btVector3> FirstFreePoint(const ParticleWorld& world,
-                                        const std::vector<btVector3>& candidates,
-                                        double radius_m, double clearance_m) {
+                                        const std::vector<btVector3>& candidates, double radius_m,
+                                        double clearance_m) {
   if (candidates.empty()) return std::nullopt;
   // Only particles within reach of the entry plane can be in the way: gather them once.
   double r_max = 0.0;

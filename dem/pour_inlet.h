@@ -26,10 +26,10 @@ struct InletShape {
   enum class Kind { kDisk, kRectangle } kind = Kind::kDisk;
   double x = 0.0;  // centre (m)
   double y = 0.0;
-  double z = 0.0;            // height of the entry plane (m)
-  double radius_m = 0.0;     // kDisk
-  double half_x_m = 0.0;     // kRectangle
-  double half_y_m = 0.0;     // kRectangle
+  double z = 0.0;         // height of the entry plane (m)
+  double radius_m = 0.0;  // kDisk
+  double half_x_m = 0.0;  // kRectangle
+  double half_y_m = 0.0;  // kRectangle
 };
 
 /// `tries` uniform points of `shape` for a sphere of `radius_m` (a rectangle is shrunk by
@@ -40,8 +40,8 @@ std::vector<btVector3> InletCandidates(const InletShape& shape, double radius_m,
 /// The first of `candidates` where a sphere of `radius_m` keeps at least `clearance_m` from
 /// every particle of `world`; nullopt when none does (the pour waits for room).
 std::optional<btVector3> FirstFreePoint(const ParticleWorld& world,
-                                        const std::vector<btVector3>& candidates,
-                                        double radius_m, double clearance_m);
+                                        const std::vector<btVector3>& candidates, double radius_m,
+                                        double clearance_m);
 
 /// Candidates tried per step while a particle waits at an inlet.
 constexpr int kInletTriesPerStep = 16;
