@@ -97,7 +97,7 @@ plant::CutterPassResult BulletPassModel::Pass(const plant::CutterPassRequest& re
     // in spheres.
     const double multiplicity =
         request.stream.depth_or_width_m() / SliceDepth(request.stream, slice_cfg);
-    plant::PerClass unit_kg = ParticleMasses(material);
+    plant::PerClass unit_kg = plant::ClassParticleMasses(material);
     for (double& u : unit_kg) u *= multiplicity;
     if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
       throw std::invalid_argument(

@@ -13,14 +13,6 @@
 
 namespace sampleline::dem {
 
-std::vector<double> ParticleMasses(const plant::MaterialConfig& material) {
-  std::vector<double> out;
-  for (const auto& c : material.classes) {
-    out.push_back(plant::SphereMassKg(c.diameter_m, material.particle_density_kg_per_m3));
-  }
-  return out;
-}
-
 double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m) {
   const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
   return std::min(slice_depth_m > 0.0 ? slice_depth_m : depth, depth);
@@ -101,7 +93,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
   const double we = request.window_end_s;
   const double depth = stream.depth_m > 0.0 ? stream.depth_m : stream.width_m;
   const double slice = SliceDepth(stream, slice_depth_m);
-  const std::vector<double> masses = ParticleMasses(request.material);
+  const std::vector<double> masses = plant::ClassParticleMasses(request.material);
   std::vector<double> diameters;
   for (const auto& c : request.material.classes) diameters.push_back(c.diameter_m);
   GeneratedStream out;

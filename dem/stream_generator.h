@@ -77,8 +77,6 @@ struct GeneratedStream {
   double multiplicity = 1.0;  // k: plant spheres per simulated sphere
 };
 
-/// Mass of one sphere of each class (kg).
-std::vector<double> ParticleMasses(const plant::MaterialConfig& material);
 
 /// Slice actually simulated (m): slice_depth_m clamped to the stream depth, 0 = all of it.
 double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m);

@@ -45,6 +45,15 @@ struct MaterialConfig {
   double top_size_m = 0.015;
 };
 
+/// Mass of one particle of each class (kg): spheres of the class diameter.
+inline PerClass ClassParticleMasses(const MaterialConfig& material) {
+  PerClass out;
+  for (const SizeClass& c : material.classes) {
+    out.push_back(SphereMassKg(c.diameter_m, material.particle_density_kg_per_m3));
+  }
+  return out;
+}
+
 /// One feeder. Both discharge at one common point, so one cut crosses both streams.
 struct FeederConfig {
   std::string name;

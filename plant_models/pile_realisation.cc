@@ -69,14 +69,6 @@ std::vector<std::int64_t> DrawCounts(std::int64_t particles, const std::vector<d
 
 }  // namespace
 
-std::vector<double> ClassParticleMasses(const MaterialConfig& material) {
-  std::vector<double> out;
-  for (const SizeClass& c : material.classes) {
-    out.push_back(SphereMassKg(c.diameter_m, material.particle_density_kg_per_m3));
-  }
-  return out;
-}
-
 PileCells RealisePile(const PileCells& mean, const std::vector<double>& particle_mass_kg,
                       double phi, kernel::RandomEngine& rng) {
   Require(phi >= 0.0 && std::isfinite(phi),

@@ -37,9 +37,6 @@ namespace sampleline::plant {
 /// layer k (0 on the belt).
 using PileCells = std::vector<std::vector<PerClass>>;
 
-/// Mass of one particle of each class (kg): spheres of the class diameter.
-std::vector<double> ClassParticleMasses(const MaterialConfig& material);
-
 /// A realisation of `mean` (see above), drawn from `rng`.
 /// @throws std::invalid_argument on a negative or non-finite phi, a ragged field, a
 ///         negative cell mass or a non-positive particle mass.

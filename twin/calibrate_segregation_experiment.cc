@@ -5,7 +5,6 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
-#include <numbers>
 #include <sstream>
 
 #include "dem/belt_transfer_experiment.h"
@@ -66,10 +65,9 @@ int CalibrateSegregationExperimentCommand::Run() const {
     const plant::SegregationTrip nominal = plant::SegregationTrip::Nominal(setup.line);
     double kg = 0.0, per_kg = 0.0;
     for (double m : nominal.increment_kg) kg += m;
-    for (const plant::SizeClass& c : setup.line.material.classes) {
-      const double m = setup.line.material.particle_density_kg_per_m3 * std::numbers::pi / 6.0 *
-                       c.diameter_m * c.diameter_m * c.diameter_m;
-      per_kg += c.mass_fraction / m;
+    const plant::PerClass particle_kg = plant::ClassParticleMasses(setup.line.material);
+    for (std::size_t c = 0; c < particle_kg.size(); ++c) {
+      per_kg += setup.line.material.classes[c].mass_fraction / particle_kg[c];
     }
     particles = static_cast<int>(std::lround(fraction_ * kg * per_kg));
     std::cout << "nominal increment " << kg << " kg = " << std::lround(kg * per_kg)

@@ -146,7 +146,7 @@ plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& 
   // One simulated sphere stands for (stream depth / simulated slice) plant spheres.
   const double depth =
       request.stream.depth_m > 0.0 ? request.stream.depth_m : request.stream.width_m;
-  plant::PerClass unit_kg = ParticleMasses(material);
+  plant::PerClass unit_kg = plant::ClassParticleMasses(material);
   for (double& u : unit_kg) u *= depth / SliceDepth(request.stream, slice_cfg);
   if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
     throw std::invalid_argument(what +

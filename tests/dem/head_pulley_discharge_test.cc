@@ -147,7 +147,7 @@ TEST(HeadPulleyDischargeTest, StreamGeneratorThrowsTheVezinStreamOffThePulley) {
   const GeneratedStream g = GenerateStream(r, 0.0, {}, 0, rng, o);
   const HeadPulleyDischarge d(o.discharge, r.material, r.stream.drop_height_m);
   const BedSection b = d.Bed(spec.flow_kg_per_s);
-  const std::vector<double> m = ParticleMasses(r.material);
+  const std::vector<double> m = plant::ClassParticleMasses(r.material);
   for (std::size_t j = 0; j < m.size(); ++j) {
     // Still whole particles of their own mass plus the remainder (issue 12 item 2).
     EXPECT_NEAR(static_cast<double>(g.count[j]) * m[j] + g.remainder_kg[j], g.fed_kg[j], 1e-15);

@@ -54,14 +54,14 @@ TEST(BulletPassModelTest, MassAccountingIsExactAndBladeTopsHoldFines) {
     }
     // Real particles (issue 12 item 2): the sample is a sum of sphere masses, no weights.
     for (std::size_t c = 0; c < r.fed_kg.size(); ++c) {
-      EXPECT_EQ(r.sample_kg[c],
-                static_cast<double>(r.sample_count[c]) * ParticleMasses(spec.material)[c]);
+      EXPECT_EQ(r.sample_kg[c], static_cast<double>(r.sample_count[c]) *
+                                    plant::ClassParticleMasses(spec.material)[c]);
     }
     resting = r.resting_kg;
     flying = r.in_flight_kg;
     max_resting = std::max(max_resting, Sum(r.resting_kg));
     // Real particles: what rests is a sum of sphere masses.
-    const std::vector<double> m = ParticleMasses(spec.material);
+    const std::vector<double> m = plant::ClassParticleMasses(spec.material);
     double held = 0.0;
     for (const auto& p : model.resting(plant::CutterKind::kVezinRotary)) {
       held += m[static_cast<std::size_t>(p.class_index)];
@@ -97,7 +97,8 @@ TEST(BulletPassModelTest, SteepEdgesHoldNothing) {
     // The settle phase lets (nearly) everything land: at most a particle or two may still
     // be bouncing in a corner after settle_max_s. In flight also counts the stream's
     // remainder, less than one sphere of each class.
-    EXPECT_LT(Sum(r.in_flight_kg), 1e-3 * Sum(r.fed_kg) + Sum(ParticleMasses(spec.material)));
+    EXPECT_LT(Sum(r.in_flight_kg),
+              1e-3 * Sum(r.fed_kg) + Sum(plant::ClassParticleMasses(spec.material)));
   }
 }
 
@@ -240,7 +241,7 @@ TEST(BulletPassModelTest, EndCycleDrainsWhatFliesAndCarriesWhatRests) {
   const plant::CutterPassResult r = model.Pass(MakePass(spec));
   const std::size_t n = r.fed_kg.size();
   const plant::CycleEndResult end = model.EndCycle(plant::CutterKind::kVezinRotary, n);
-  const std::vector<double> m = ParticleMasses(spec.material);
+  const std::vector<double> m = plant::ClassParticleMasses(spec.material);
   for (std::size_t c = 0; c < n; ++c) {
     const double held = r.resting_kg[c] + r.in_flight_kg[c];
     EXPECT_NEAR(end.sample_kg[c] + end.reject_kg[c] + end.carried_kg[c], held, 1e-15);

@@ -13,7 +13,7 @@ namespace {
 TEST(StreamGeneratorTest, WholeParticlesAndTheRemainderCarryTheWindowsMassPerClass) {
   testing::PassSpec spec;
   const plant::CutterPassRequest r = testing::MakePass(spec);
-  const std::vector<double> m = ParticleMasses(r.material);
+  const std::vector<double> m = plant::ClassParticleMasses(r.material);
   kernel::RandomEngine rng(7);
   const GeneratedStream g = GenerateStream(r, 0.0, {}, 100, rng);
   EXPECT_EQ(g.multiplicity, 1.0);  // the whole stream depth: every particle simulated
@@ -61,7 +61,7 @@ TEST(StreamGeneratorTest, ACoarseClassMayHaveNoParticleAndTheRemainderKeepsMassE
   spec.flow_kg_per_s = 0.02;
   const plant::CutterPassRequest r = testing::MakePass(spec);
   const std::size_t coarse = r.material.classes.size() - 1;
-  const double m = ParticleMasses(r.material)[coarse];
+  const double m = plant::ClassParticleMasses(r.material)[coarse];
   kernel::RandomEngine rng(5);
   plant::PerClass carried;
   double fed = 0.0;
@@ -91,7 +91,7 @@ TEST(StreamGeneratorTest, ASliceSimulatesOneSphereForEveryDepthOverSlice) {
   EXPECT_DOUBLE_EQ(g.slice_depth_m, 0.03);
   EXPECT_DOUBLE_EQ(g.multiplicity, 10.0);  // 0.3 m / 0.03 m
   // A 1/10 slice: floor(M / (10 m)) fines, each standing for 10 of the stream's.
-  const double unit = 10.0 * ParticleMasses(r.material)[0];
+  const double unit = 10.0 * plant::ClassParticleMasses(r.material).at(0);
   EXPECT_EQ(g.count[0], static_cast<std::int64_t>(std::floor(g.fed_kg[0] / unit)));
   EXPECT_NEAR(static_cast<double>(g.count[0]) * unit + g.remainder_kg[0], g.fed_kg[0], 1e-12);
 }
@@ -111,7 +111,7 @@ TEST(StreamGeneratorTest, RejectsInconsistentStreams) {
   plant::PerClass carried(n, 0.0);
   carried[0] = -1e-6;  // a negative remainder
   EXPECT_THROW(GenerateStream(r, 0.0, carried, 0, rng), std::invalid_argument);
-  carried[0] = ParticleMasses(r.material)[0];  // a whole particle is not a remainder
+  carried[0] = plant::ClassParticleMasses(r.material).at(0);  // a whole particle is not a remainder
   EXPECT_THROW(GenerateStream(r, 0.0, carried, 0, rng), std::invalid_argument);
 }
 
