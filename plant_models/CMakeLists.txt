@@ -17,6 +17,7 @@ set(SAMPLELINE_PLANT_SOURCES
   collector.cc
   reject_return.cc
   geometric_pass.cc
+  edge_rebound_fit.cc
   extraction.cc
   statistics.cc
   checks.cc

@@ -102,6 +102,7 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
       ->check(CLI::Range(1, 64));
   segregation_.emplace(*command_);
   experiment_.emplace(*command_);
+  edge_rebound_.emplace(*command_);
 }
 
 int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
@@ -155,6 +156,7 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
 int CalibrateCommand::Run() const {
   if (segregation_->parsed()) return segregation_->Run();
   if (experiment_->parsed()) return experiment_->Run();
+  if (edge_rebound_->parsed()) return edge_rebound_->Run();
   const scenarios::Scenario scenario =
       file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
                     : scenarios::LoadScenario(file_, {});

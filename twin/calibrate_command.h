@@ -18,7 +18,9 @@
 // input, 3 internal error.
 // `sampleline calibrate segregation ...` fits the belt segregation model instead
 // (twin/calibrate_segregation.h); `sampleline calibrate segregation-experiment ...` runs the
-// particle runs it fits (twin/calibrate_segregation_experiment.h).
+// particle runs it fits (twin/calibrate_segregation_experiment.h); `sampleline calibrate
+// edge-rebound ...` measures the geometric model's edge rebound on the particle stage
+// (twin/calibrate_edge_rebound.h).
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -28,6 +30,7 @@
 
 #include "dem/dem_config.h"
 #include "plant_models/config.h"
+#include "twin/calibrate_edge_rebound.h"
 #include "twin/calibrate_segregation.h"
 #include "twin/calibrate_segregation_experiment.h"
 
@@ -63,6 +66,7 @@ class CalibrateCommand {
   int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;
   std::optional<CalibrateSegregationExperimentCommand> experiment_;
+  std::optional<CalibrateEdgeReboundCommand> edge_rebound_;
 };
 
 }  // namespace sampleline::twin

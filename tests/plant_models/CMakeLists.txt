@@ -26,3 +26,5 @@ endif()
 # Each replicate's pile as whole particles, and the overdispersion estimator (issue 14 item 4).
 sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc
   LIBS sampleline_plant_models)
+# The geometric model's edge rebound fitted to particle passes (issue 12; synthetic data).
+sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS sampleline_plant_models)

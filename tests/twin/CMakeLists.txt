@@ -15,6 +15,8 @@ sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(calibrate_segregation_test sampleline)
 sampleline_test(belt_transfer_experiment_test SOURCES belt_transfer_experiment_test.cc LIBS sampleline_twin)
+# The geometric model's edge rebound measured on the particle stage (issue 12).
+sampleline_test(calibrate_edge_rebound_test SOURCES calibrate_edge_rebound_test.cc LIBS sampleline_twin)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)
