@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <stdexcept>
 
@@ -179,6 +180,39 @@ EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
   ChiSquare(fit.cells, geometric, runs.size(), fit.f, &at_fit);
   for (std::size_t k = 0; k < fit.cells.size(); ++k) fit.cells[k].geometric_at_fit_pct = at_fit[k];
   return fit;
+}
+
+EdgeReboundBlocks FitEdgeReboundBlocks(const std::vector<ApertureRuns>& runs,
+                                       const GeometricExtraction& geometric, int blocks) {
+  const std::size_t draws = runs.empty() ? 0 : runs.front().fed_kg.size();
+  if (blocks < 2 || draws < 2 * static_cast<std::size_t>(blocks)) {
+    throw std::invalid_argument("FitEdgeReboundBlocks: " + std::to_string(blocks) + " blocks of " +
+                                std::to_string(draws) +
+                                " draws (at least 2 blocks of at least 2 draws each)");
+  }
+  EdgeReboundBlocks out;
+  const auto b_count = static_cast<std::size_t>(blocks);
+  for (std::size_t b = 0; b < b_count; ++b) {
+    const std::size_t from = b * draws / b_count, to = (b + 1) * draws / b_count;
+    const auto slice = [&](const std::vector<PerClass>& v) {
+      return std::vector<PerClass>(v.begin() + static_cast<std::ptrdiff_t>(from),
+                                   v.begin() + static_cast<std::ptrdiff_t>(to));
+    };
+    std::vector<ApertureRuns> block;
+    for (const ApertureRuns& a : runs) {
+      block.push_back({a.aperture_m, slice(a.fed_kg), slice(a.sample_kg)});
+    }
+    out.f.push_back(FitEdgeRebound(block, geometric).f);
+    out.mean += out.f.back() / static_cast<double>(b_count);
+  }
+  double ss = 0.0;
+  for (double f : out.f) ss += (f - out.mean) * (f - out.mean);
+  out.se = std::sqrt(ss / static_cast<double>(b_count - 1) / static_cast<double>(b_count));
+  const double t =
+      boost::math::quantile(boost::math::students_t(static_cast<double>(b_count - 1)), 0.975);
+  out.low = std::max(0.0, out.mean - t * out.se);
+  out.high = std::min(1.0, out.mean + t * out.se);
+  return out;
 }
 
 }  // namespace sampleline::plant

@@ -83,4 +83,19 @@ struct EdgeReboundFit {
 EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
                               const GeometricExtraction& geometric, int grid = 200);
 
+/// Batch means: f fitted on each of `blocks` consecutive blocks of the draws alone. Their
+/// spread is an error of f that needs no assumption about correlations between cells (the
+/// classes of one aperture share its sample) or between draws (one cutter carries its
+/// remainder from draw to draw), which the profile interval above ignores.
+struct EdgeReboundBlocks {
+  std::vector<double> f;  // per block
+  double mean = 0.0;
+  double se = 0.0;               // sd(f) / sqrt(blocks)
+  double low = 0.0, high = 0.0;  // mean -+ t(0.975, blocks - 1) se, clipped to [0, 1]
+};
+
+/// @throws std::invalid_argument with fewer than 2 blocks or fewer than 2 draws per block.
+EdgeReboundBlocks FitEdgeReboundBlocks(const std::vector<ApertureRuns>& runs,
+                                       const GeometricExtraction& geometric, int blocks);
+
 }  // namespace sampleline::plant

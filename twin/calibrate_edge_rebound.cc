@@ -45,6 +45,12 @@ EdgeReboundCalibration RunEdgeReboundCalibration(
     throw std::invalid_argument("calibrate edge-rebound: --draws must be at least 2 (got " +
                                 std::to_string(options.draws) + "): the errors come from draws");
   }
+  if (options.blocks > 1 && options.draws < 2 * options.blocks) {
+    throw std::invalid_argument("calibrate edge-rebound: --blocks " +
+                                std::to_string(options.blocks) + " needs at least " +
+                                std::to_string(2 * options.blocks) + " draws (got " +
+                                std::to_string(options.draws) + "): 2 per block");
+  }
   const plant::LineConfig& line = scenario.line;
   std::vector<double> apertures = options.apertures_m;
   if (apertures.empty()) {
@@ -96,6 +102,8 @@ EdgeReboundCalibration RunEdgeReboundCalibration(
     return plant::ComputeExtraction(r.sample_kg, r.fed_kg);
   };
   out.fit = plant::FitEdgeRebound(out.runs, geometric);
+  if (options.blocks > 1)
+    out.blocks = plant::FitEdgeReboundBlocks(out.runs, geometric, options.blocks);
   return out;
 }
 
@@ -114,8 +122,18 @@ std::string EdgeReboundMarkdown(const EdgeReboundCalibration& c, const std::stri
      << (fit.p_value >= 0.05 ? " (one f describes every cell)"
                              : " (no single f describes every cell)")
      << ".\nClasses within an aperture share the sample mass: their errors are correlated, "
-        "and chi2 treats them as independent.\n\n"
-     << "| aperture (mm) | class (mm) | particles E (%) | se (%) | geometric f = 0 (%) | "
+        "and chi2 treats them as independent.\n\n";
+  if (c.blocks) {
+    md << "Batch means over " << c.blocks->f.size() << " consecutive blocks of draws, each fitted "
+       << "alone: f =";
+    for (std::size_t b = 0; b < c.blocks->f.size(); ++b) {
+      md << (b == 0 ? " " : ", ") << Fixed(c.blocks->f[b], 3);
+    }
+    md << "; mean " << Fixed(c.blocks->mean, 3) << ", standard error " << Fixed(c.blocks->se, 3)
+       << ", 95 % interval " << Fixed(c.blocks->low, 3) << " to " << Fixed(c.blocks->high, 3)
+       << " (Student t): the error that holds whatever the correlations.\n\n";
+  }
+  md << "| aperture (mm) | class (mm) | particles E (%) | se (%) | geometric f = 0 (%) | "
         "geometric f = fit (%) | residual / se |\n|---|---|---|---|---|---|---|\n";
   for (const plant::EdgeReboundCell& cell : fit.cells) {
     md << "| " << Fixed(cell.aperture_m * 1e3, 1) << " | " << Fixed(c.class_sizes_mm[cell.cls], 1)
@@ -159,6 +177,11 @@ CalibrateEdgeReboundCommand::CalibrateEdgeReboundCommand(CLI::App& calibrate) {
   command_->add_option("--flow-kg-per-s", options_.flow_kg_per_s, "Mass flow of the stream")
       ->capture_default_str()
       ->check(CLI::Range(1e-4, 100.0));
+  command_
+      ->add_option("--blocks", options_.blocks,
+                   "Consecutive blocks of draws fitted alone, for the batch-means error (1: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100));
   command_->add_option("--out", out_dir_, "Output folder")->capture_default_str();
 }
 
@@ -193,8 +216,12 @@ int CalibrateEdgeReboundCommand::Run() const {
   WriteFileAtomically(dir / "profile.csv", profile.str());
   std::cout << "edge rebound f = " << Fixed(c.fit.f, 3) << " (95 %: " << Fixed(c.fit.low, 3)
             << " to " << Fixed(c.fit.high, 3) << "), chi2 " << Fixed(c.fit.chi2, 2) << " at "
-            << c.fit.dof << " dof, p = " << Fixed(c.fit.p_value, 4) << "; " << Fixed(c.cpu_s, 1)
-            << " s CPU\nwrote " << (dir / "edge_rebound.md").string()
+            << c.fit.dof << " dof, p = " << Fixed(c.fit.p_value, 4);
+  if (c.blocks) {
+    std::cout << "; blocks: mean " << Fixed(c.blocks->mean, 3)
+              << " (95 %: " << Fixed(c.blocks->low, 3) << " to " << Fixed(c.blocks->high, 3) << ")";
+  }
+  std::cout << "; " << Fixed(c.cpu_s, 1) << " s CPU\nwrote " << (dir / "edge_rebound.md").string()
             << ", runs.csv, profile.csv\n";
   return c.fit.p_value >= 0.05 ? 0 : 1;
 }

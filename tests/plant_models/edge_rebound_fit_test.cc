@@ -109,6 +109,27 @@ TEST(EdgeReboundFit, AModelThatCannotDescribeTheDataIsRejected) {
   EXPECT_LT(fit.p_value, 1e-6);
 }
 
+TEST(EdgeReboundFit, BlocksFitEachPartAloneAndTheirSpreadBracketsTheTruth) {
+  // 4 blocks of 25 draws from f = 0.4: each block's fit is the full fit's on its own draws,
+  // so the blocks' f scatter around 0.4 by about the one-block profile error (~0.07, twice
+  // the 100-draw fit's); the t interval (3 dof, t = 3.18) then holds 0.4.
+  const std::vector<ApertureRuns> runs = SyntheticRuns(0.4, 100, 0.10, 15);
+  const EdgeReboundBlocks b = FitEdgeReboundBlocks(runs, kModel, 4);
+  ASSERT_EQ(b.f.size(), 4u);
+  std::vector<ApertureRuns> first;
+  for (const auto& a : runs) {
+    first.push_back({a.aperture_m,
+                     {a.fed_kg.begin(), a.fed_kg.begin() + 25},
+                     {a.sample_kg.begin(), a.sample_kg.begin() + 25}});
+  }
+  EXPECT_EQ(b.f[0], FitEdgeRebound(first, kModel).f);
+  EXPECT_LE(b.low, 0.4);
+  EXPECT_GE(b.high, 0.4);
+  EXPECT_GT(b.se, 0.0);
+  EXPECT_THROW(FitEdgeReboundBlocks(runs, kModel, 1), std::invalid_argument);
+  EXPECT_THROW(FitEdgeReboundBlocks(runs, kModel, 60), std::invalid_argument);
+}
+
 TEST(EdgeReboundFit, CellsWithoutSpreadOrExtractionAreExcludedAndTooFewThrow) {
   std::vector<ApertureRuns> runs = SyntheticRuns(0.4, 10, 0.10, 14);
   for (auto& r : runs)

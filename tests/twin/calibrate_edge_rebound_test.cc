@@ -21,7 +21,8 @@ scenarios::Scenario BuiltInPlant() {
 
 EdgeReboundOptions Small() {
   EdgeReboundOptions o;
-  o.draws = 3;
+  o.draws = 4;
+  o.blocks = 2;
   o.apertures_m = {0.030, 0.060};
   return o;
 }
@@ -33,9 +34,9 @@ TEST(CalibrateEdgeReboundTest, RunsRealParticlesDeterministicallyAndFitsBothMode
   ASSERT_EQ(a.runs.size(), 2u);
   const plant::PerClass particle_kg = plant::ClassParticleMasses(scenario.line.material);
   for (const plant::ApertureRuns& r : a.runs) {
-    ASSERT_EQ(r.fed_kg.size(), 3u);
+    ASSERT_EQ(r.fed_kg.size(), 4u);
     plant::PerClass fed(classes, 0.0), sample(classes, 0.0);
-    for (std::size_t i = 0; i < 3; ++i) {
+    for (std::size_t i = 0; i < 4; ++i) {
       ASSERT_EQ(r.sample_kg[i].size(), classes);
       for (std::size_t c = 0; c < classes; ++c) {
         fed[c] += r.fed_kg[i][c];
@@ -60,6 +61,8 @@ TEST(CalibrateEdgeReboundTest, RunsRealParticlesDeterministicallyAndFitsBothMode
   EXPECT_LE(a.fit.f, 1.0);
   EXPECT_LE(a.fit.low, a.fit.f);
   EXPECT_GE(a.fit.high, a.fit.f);
+  ASSERT_TRUE(a.blocks.has_value());
+  EXPECT_EQ(a.blocks->f.size(), 2u);
   const EdgeReboundCalibration b = RunEdgeReboundCalibration(scenario, Small());
   for (std::size_t k = 0; k < a.runs.size(); ++k) {
     EXPECT_EQ(a.runs[k].sample_kg, b.runs[k].sample_kg);
@@ -68,13 +71,16 @@ TEST(CalibrateEdgeReboundTest, RunsRealParticlesDeterministicallyAndFitsBothMode
   EXPECT_NE(EdgeReboundMarkdown(a, "t").find("| 60.0 | 15.0 |"), std::string::npos);
 }
 
-TEST(CalibrateEdgeReboundTest, RefusesOneDrawAndANonPositiveAperture) {
+TEST(CalibrateEdgeReboundTest, RefusesOneDrawANonPositiveApertureAndBlocksTooSmall) {
   const scenarios::Scenario scenario = BuiltInPlant();
   EdgeReboundOptions o = Small();
   o.draws = 1;
   EXPECT_THROW(RunEdgeReboundCalibration(scenario, o), std::invalid_argument);
   o = Small();
   o.apertures_m = {0.0};
+  EXPECT_THROW(RunEdgeReboundCalibration(scenario, o), std::invalid_argument);
+  o = Small();
+  o.blocks = 3;  // 4 draws cannot make 3 blocks of 2
   EXPECT_THROW(RunEdgeReboundCalibration(scenario, o), std::invalid_argument);
 }
 
