@@ -35,6 +35,13 @@
 
 namespace sampleline::plant {
 
+/// The edge rebound fraction measured on the particle stage (`sampleline calibrate
+/// edge-rebound --scenario scenarios/cds_original.yaml --draws 600 --blocks 3 --seed 1`,
+/// 2026-12-22: f = 0.436, profile interval 0.389-0.481, batch means 0.438 +- 0.041 over three
+/// blocks of 200 draws; docs/plant_model.md, "Edge rebound"). The scenario's default
+/// (`geometric.edge_rebound_fraction`); the model's own default stays the pure rule.
+inline constexpr double kMeasuredEdgeReboundFraction = 0.44;
+
 struct GeometricPassOptions {
   double edge_rebound_fraction = 0.0;  // 0: pure centre-of-gravity rule
 };

@@ -56,8 +56,10 @@ struct Scenario {
   int replicates = 1;
   /// The particle stage's settings (`dem:`), mapped onto dem::DemConfig by twin/.
   DemSettings dem;
-  /// The geometric pass model's settings (`geometric:`).
-  plant::GeometricPassOptions geometric;
+  /// The geometric pass model's settings (`geometric:`): the edge rebound as measured on
+  /// the particle stage unless the scenario says otherwise.
+  plant::GeometricPassOptions geometric{.edge_rebound_fraction =
+                                            plant::kMeasuredEdgeReboundFraction};
   /// Where each key that was given came from (schema key, or list key such as
   /// "faults[0].time_s"): the cross-field checks blame a key at its own position.
   std::map<std::string, Location> where;

@@ -10,7 +10,8 @@ void AddStageParams(std::vector<Param>& s) {
   using S = Scenario;
   s.push_back(Number("geometric.edge_rebound_fraction", "", 1.0, 0, 1,
                      "Fraction of the particles striking a blade edge that bounce away (0: pure "
-                     "centre-of-gravity rule; docs/plant_model.md)",
+                     "centre-of-gravity rule; the default is measured on the particle stage by "
+                     "`calibrate edge-rebound`, docs/plant_model.md)",
                      [](S& c) -> double& { return c.geometric.edge_rebound_fraction; }));
 
   // Numerics of the stage. The time-step bound keeps Bullet's fixed step under the
