@@ -25,6 +25,7 @@ add_library(sampleline_dem
   pour_inlet.cc
   svg_plot.cc
   size_spread_pass_model.cc
+  belt_transfer_active_zone.cc
   belt_transfer_belt.cc
   belt_transfer_discharge.cc
   belt_transfer_experiment.cc

@@ -5,6 +5,7 @@
 #include <ctime>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <ostream>
 #include <random>
 #include <stdexcept>
@@ -30,6 +31,29 @@ constexpr double kSinkBelowM = 0.05;
 // A stretch of belt this long with no grain centre on it separates the splash from the heap:
 // two of the largest grains (2 x 15 mm), 0.3 s of belt 2's travel at 10 cm/s.
 constexpr double kSplashGapM = 0.03;
+
+// The active zone's regions (belt_transfer_active_zone.h) reach this many of the largest
+// grains beyond the place where something happens: a woken grain forms its contacts
+// (Bullet builds them afresh) and the contact network carries an impact's or an edge's
+// disturbance a few grains into a pile before it dies out.
+constexpr double kZoneGrains = 3.0;
+
+// Distance (m) behind a head edge, or beyond the landing point, over which particles stay
+// dynamic: kZoneGrains d_max; plus h / tan(repose) on a pile `h` high at a head edge (the
+// pile's front fails along its repose slope as the grains under it leave over the edge,
+// so the grains within that run of the edge move); plus the belt's travel in the settle
+// time, v t_s (a grain leaving the landing zone has been at rest for t_s only once it is
+// that far from the impacts; a grain arriving at an edge has been dynamic for t_s before
+// the edge disturbs it).
+double ZoneReach(double d_max, double pile_height_m, double repose_rad, double v, double settle_s) {
+  return kZoneGrains * d_max + pile_height_m / std::tan(repose_rad) + v * settle_s;
+}
+
+double PileTop(const StageProfile& stage) {
+  double top = 0.0;
+  for (const PileColumn& c : stage.columns) top = std::max(top, c.top_m);
+  return top;
+}
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("belt transfer experiment: " + what);
@@ -239,6 +263,7 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
       Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
       SurfaceKind::kSampler, IdentityPose(), false);
   DischargeCounter counter(static_cast<int>(classes), x_head_2, setup.bin_s);
+  std::optional<ActiveZone> zone;  // during the transfer and the discharge, when on
 
   double t = 0.0;
   bool counting = false;
@@ -264,6 +289,7 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
       }
       world.RemoveParticle(s);
     }
+    if (zone) zone->AfterStep();
   };
   auto settle = [&](double speed_v1, double cap_s) {
     const auto cap = static_cast<std::int64_t>(std::ceil(cap_s / dt));
@@ -326,6 +352,19 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
 
   // Transfer: until belt 1 is empty and the pile has settled on belt 2.
   say("transfer");
+  const ActiveZoneOptions& zone_options = setup.zone;
+  if (setup.active_zone) {
+    zone.emplace(world, v1, v2, -h, 0.5 * d_max, zone_options);
+    const double repose = material.repose_angle_rad;
+    // Belt 1's pile fails at its head edge; the stream leaving the edge (at v1) lands
+    // v1 sqrt(2 h / g) beyond it, where the impacts stir belt 2's layer.
+    run.zone_head_1_m =
+        ZoneReach(d_max, PileTop(run.stages.front()), repose, v1, zone_options.settle_s);
+    run.landing_x_m = v1 * std::sqrt(2.0 * h / kGravity);
+    run.zone_landing_m = ZoneReach(d_max, 0.0, repose, v2, zone_options.settle_s);
+    zone->SetRegions({{0, -run.zone_head_1_m, 1e300},
+                      {1, -1e300, run.landing_x_m + run.zone_landing_m}});
+  }
   const double t_transfer = t;
   const double cap_s = (length_1 + 0.2) / v1 + 10.0;
   auto on_belt_1 = [&] {
@@ -355,6 +394,12 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   say("discharge");
   run.ride_2_translation_m = std::max(0.0, x_head_2 - 0.002 - Front(world));
   TranslateAll(world, run.ride_2_translation_m);
+  if (zone) {
+    zone->Rekey();
+    run.zone_head_2_m = ZoneReach(d_max, PileTop(run.stages.back()), material.repose_angle_rad,
+                                  v2, zone_options.settle_s);
+    zone->SetRegions({{1, x_head_2 - run.zone_head_2_m, 1e300}});
+  }
   counting = true;
   const double t_discharge = t;
   const double discharge_cap_s = (run.stages.back().length_m + 0.2) / v2 + 10.0;
@@ -371,6 +416,11 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   run.discharge = counter;
   run.steps = world.stats().steps;
   run.particle_steps = world.stats().particle_steps;
+  run.carried_particle_steps = world.stats().carried_particle_steps;
+  if (zone) {
+    run.zone_carries = zone->carries();
+    run.zone_releases = zone->releases();
+  }
   run.max_wall_penetration_fraction = world.stats().max_wall_penetration_fraction;
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   return run;

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "dem/belt_transfer_active_zone.h"
 #include "dem/belt_transfer_discharge.h"
 #include "dem/dem_config.h"
 #include "plant_models/config.h"
@@ -65,6 +66,11 @@ struct BeltTransferSetup {
   double settle_max_s = 1.5;
   /// Columns of the stage profiles along the pile.
   int profile_bins = 20;
+  /// The active zone (belt_transfer_active_zone.h) during the transfer and the discharge;
+  /// false: every particle simulated throughout (the shortcut's check).
+  bool active_zone = true;
+  /// Its rest criterion.
+  ActiveZoneOptions zone;
 };
 
 /// One column of a pile's profile, front first, in the belt's frame.
@@ -108,7 +114,12 @@ struct BeltTransferRun {
   double ride_2_translation_m = 0.0;
   double pour_s = 0.0, transfer_s = 0.0, discharge_s = 0.0;  // simulated, per phase
   std::int64_t steps = 0;
-  std::int64_t particle_steps = 0;
+  std::int64_t particle_steps = 0;          // integrated by the solver
+  std::int64_t carried_particle_steps = 0;  // carried by the active zone
+  std::int64_t zone_carries = 0, zone_releases = 0;
+  /// The active zone's regions: belt 1 behind its head edge, belt 2 beyond the landing
+  /// point (the landing point itself) and behind its head edge (m); 0 when off.
+  double zone_head_1_m = 0.0, zone_landing_m = 0.0, landing_x_m = 0.0, zone_head_2_m = 0.0;
   double max_wall_penetration_fraction = 0.0;
   double cpu_s = 0.0;  // process CPU time spent in the run
 };

@@ -168,6 +168,7 @@ void ParticleWorld::RemoveParticle(int slot) {
     throw std::logic_error("RemoveParticle: slot " + std::to_string(slot) + " is not active");
   }
   active_.erase(it);
+  ForgetCarried(particle(slot));
   world_->removeRigidBody(particle(slot).body.get());
   particles_[static_cast<std::size_t>(slot)]->body.reset();
 }
@@ -258,15 +259,97 @@ void ParticleWorld::PreTick(btDynamicsWorld* world, btScalar /*time_step*/) {
     w->body->setLinearVelocity(w->linear_velocity);
     w->body->setAngularVelocity(w->angular_velocity);
   }
+  for (int slot : self->carried_) {
+    Particle& p = self->particle(slot);
+    p.body->setLinearVelocity(p.carry_velocity);
+    p.body->setAngularVelocity(btVector3(0, 0, 0));
+  }
 }
 
 void ParticleWorld::Translate(int slot, const btVector3& delta_m) {
-  btRigidBody& body = *particle(slot).body;
+  Particle& p = particle(slot);
+  btRigidBody& body = *p.body;
   btTransform t = body.getWorldTransform();
   t.setOrigin(t.getOrigin() + ToB(delta_m));
   body.setWorldTransform(t);
   body.setInterpolationWorldTransform(t);
   world_->updateSingleAabb(&body);
+  if (p.carried) {
+    for (int i = 0; i < 3; ++i) p.carry_anchor[i] += static_cast<double>(delta_m[i]) * kS;
+  }
+}
+
+void ParticleWorld::ForgetCarried(Particle& p) {
+  if (!p.carried) return;
+  const int last = carried_.back();
+  carried_[static_cast<std::size_t>(p.carried_index)] = last;
+  particle(last).carried_index = p.carried_index;
+  carried_.pop_back();
+  p.carried = false;
+  p.carried_index = -1;
+}
+
+// A carried particle is a kinematic body of zero mass (a kinematic body with mass would
+// yield to the solver's impulses), in the broadphase's static group: Bullet makes no pairs
+// between two static-group bodies, so carried particles have no pairs with each other or
+// with the walls (all walls are static or kinematic), only with dynamic particles. Bullet
+// reads a body's group when it is added: hence out and in again.
+void ParticleWorld::Carry(int slot, const btVector3& velocity_m_per_s) {
+  Particle& p = particle(slot);
+  if (p.carried) return;
+  btRigidBody& body = *p.body;
+  world_->removeRigidBody(&body);
+  body.setMassProps(0, btVector3(0, 0, 0));  // sets CF_STATIC_OBJECT: kinematic instead
+  body.setCollisionFlags((body.getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
+                         btCollisionObject::CF_KINEMATIC_OBJECT);
+  body.setActivationState(DISABLE_DEACTIVATION);
+  p.carry_velocity = ToB(velocity_m_per_s);
+  body.setLinearVelocity(p.carry_velocity);
+  body.setAngularVelocity(btVector3(0, 0, 0));
+  body.clearForces();
+  const btVector3 x = body.getWorldTransform().getOrigin();
+  for (int i = 0; i < 3; ++i) p.carry_anchor[i] = static_cast<double>(x[i]);
+  p.carry_step = stats_.steps;
+  p.carried = true;
+  p.carried_index = static_cast<int>(carried_.size());
+  carried_.push_back(slot);
+  world_->addRigidBody(&body, btBroadphaseProxy::StaticFilter,
+                       btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
+}
+
+void ParticleWorld::Release(int slot) {
+  Particle& p = particle(slot);
+  if (!p.carried) return;
+  btRigidBody& body = *p.body;
+  world_->removeRigidBody(&body);
+  ForgetCarried(p);
+  btVector3 inertia(0, 0, 0);
+  body.getCollisionShape()->calculateLocalInertia(static_cast<btScalar>(p.mass_kg), inertia);
+  body.setCollisionFlags(body.getCollisionFlags() & ~btCollisionObject::CF_KINEMATIC_OBJECT);
+  body.setMassProps(static_cast<btScalar>(p.mass_kg), inertia);
+  body.updateInertiaTensor();
+  body.setLinearVelocity(p.carry_velocity);
+  body.setAngularVelocity(btVector3(0, 0, 0));
+  body.clearForces();
+  body.setInterpolationWorldTransform(body.getWorldTransform());
+  body.setInterpolationLinearVelocity(p.carry_velocity);
+  body.setInterpolationAngularVelocity(btVector3(0, 0, 0));
+  body.setActivationState(DISABLE_DEACTIVATION);
+  world_->addRigidBody(&body);  // dynamic again: default group, gravity set by the world
+}
+
+void ParticleWorld::MoveCarried() {
+  const double dt = config_.time_step_s;
+  for (int slot : carried_) {
+    Particle& p = particle(slot);
+    const double t = static_cast<double>(stats_.steps - p.carry_step) * dt;
+    btTransform pose = p.body->getWorldTransform();
+    pose.setOrigin(btVector3(
+        static_cast<btScalar>(p.carry_anchor[0] + static_cast<double>(p.carry_velocity.x()) * t),
+        static_cast<btScalar>(p.carry_anchor[1] + static_cast<double>(p.carry_velocity.y()) * t),
+        static_cast<btScalar>(p.carry_anchor[2] + static_cast<double>(p.carry_velocity.z()) * t)));
+    p.body->setWorldTransform(pose);
+  }
 }
 
 btVector3 ParticleWorld::Position(int slot) const {
@@ -385,7 +468,12 @@ void ParticleWorld::Step() {
                            " substeps instead of 1");
   }
   ++stats_.steps;
-  stats_.particle_steps += static_cast<std::int64_t>(active_.size());
+  const auto carried = static_cast<std::int64_t>(carried_.size());
+  stats_.particle_steps += static_cast<std::int64_t>(active_.size()) - carried;
+  stats_.carried_particle_steps += carried;
+  // The carried particles' poses at the end of this step, where the next step's collision
+  // detection finds them beside the dynamic particles' integrated poses.
+  MoveCarried();
 }
 
 int ParticleWorld::BroadphasePairCount() const {

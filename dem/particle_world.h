@@ -48,6 +48,13 @@ struct Particle {
   double mass_kg = 0.0;
   int slow_steps = 0;     // consecutive steps slower than the rest speed relative to the cutter
   bool in_chute = false;  // has passed below the lips inside the throat
+  /// Carried kinematically (ParticleWorld::Carry): at carry_velocity (Bullet units) from
+  /// carry_anchor (Bullet units, double: no rounding accumulates) at step carry_step.
+  bool carried = false;
+  int carried_index = -1;  // its place in ParticleWorld's list of carried slots
+  btVector3 carry_velocity{0, 0, 0};
+  double carry_anchor[3] = {0.0, 0.0, 0.0};
+  std::int64_t carry_step = 0;
   BodyTag tag;
   std::unique_ptr<btRigidBody> body;
 };
@@ -69,7 +76,10 @@ struct Wall {
 /// Counters the tests and the benchmark read.
 struct WorldStats {
   std::int64_t steps = 0;
+  /// Particle-steps the solver integrated (carried particles are not counted).
   std::int64_t particle_steps = 0;
+  /// Particle-steps of carried particles (moved rigidly, not integrated).
+  std::int64_t carried_particle_steps = 0;
   /// Largest overlap of a particle into a wall, as a fraction of its radius (1 or more
   /// means the centre was inside the wall: the particle tunnelled).
   double max_wall_penetration_fraction = 0.0;
@@ -111,7 +121,20 @@ class ParticleWorld {
 
   /// Moves a particle rigidly by `delta_m` (m), its velocity and spin kept: a rigid belt
   /// carrying its pile without relative motion (the belt-transfer experiment's kinematic ride).
+  /// A carried particle stays carried, from the moved anchor.
   void Translate(int slot, const btVector3& delta_m);
+
+  /// Carries a particle kinematically at `velocity_m_per_s` from where it is (a belt
+  /// carrying it without relative motion, docs/segregation.md "Shortcuts"): it leaves the
+  /// solver (not integrated; infinite mass in its contacts, which see it move at that
+  /// velocity; no pairs with walls or other carried particles) and every Step moves it
+  /// rigidly to anchor + velocity * elapsed time. No-op when already carried.
+  void Carry(int slot, const btVector3& velocity_m_per_s);
+  /// Makes a carried particle dynamic again at its carry velocity, without spin. No-op when
+  /// it is not carried.
+  void Release(int slot);
+  bool carried(int slot) const { return particle(slot).carried; }
+  int carried_count() const { return static_cast<int>(carried_.size()); }
 
   /// State of a particle and pose of a wall, in SI units.
   btVector3 Position(int slot) const;
@@ -156,6 +179,11 @@ class ParticleWorld {
   std::vector<std::unique_ptr<Wall>> walls_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
   std::vector<int> active_;  // slots of particles in the world, ascending
+  std::vector<int> carried_;  // slots of carried particles, in no particular order
+  /// Rigid motion of the carried particles to their pose at the end of the step just taken.
+  void MoveCarried();
+  /// Takes a particle off the carried list (its body is left as it is).
+  void ForgetCarried(Particle& p);
   std::vector<PairForce> pair_forces_;
   std::vector<double> chunk_penetration_;
   WorldStats stats_;

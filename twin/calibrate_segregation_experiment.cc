@@ -49,6 +49,21 @@ CalibrateSegregationExperimentCommand::CalibrateSegregationExperimentCommand(CLI
                    "(the kinematic ride's check)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 600.0));
+  command_
+      ->add_option("--active-zone", active_zone_,
+                   "Carry the particles at rest on a belt away from the head edges and the "
+                   "landing zone kinematically (on), or simulate every particle (off)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"on", "off"}));
+  command_
+      ->add_option("--zone-rest-speed", zone_rest_speed_,
+                   "Active zone: a grain slower than this relative to its belt (m/s) is at rest "
+                   "(0: the default)")
+      ->check(CLI::Range(0.0, 1.0));
+  command_
+      ->add_option("--zone-settle", zone_settle_s_,
+                   "Active zone: seconds at rest before a grain is carried (0: the default)")
+      ->check(CLI::Range(0.0, 60.0));
   command_->add_option("--out", out_dir_, "Output folder")->capture_default_str();
 }
 
@@ -77,6 +92,9 @@ int CalibrateSegregationExperimentCommand::Run() const {
   setup.bin_s = bin_s_;
   setup.drop_height_m = drop_height_m_;
   setup.dynamic_ride_s = dynamic_ride_s_;
+  setup.active_zone = active_zone_ == "on";
+  if (zone_rest_speed_ > 0.0) setup.zone.rest_speed_m_per_s = zone_rest_speed_;
+  if (zone_settle_s_ > 0.0) setup.zone.settle_s = zone_settle_s_;
   const std::vector<double> diameters = dem::ClassDiameters(setup.line.material);
   std::filesystem::create_directories(out_dir_);
   const std::filesystem::path dir(out_dir_);
@@ -89,7 +107,8 @@ int CalibrateSegregationExperimentCommand::Run() const {
           "spilled_count,spilled_kg,"
           "drop_height_m,pour_s,transfer_s,discharge_s,ride_1_translation_m,"
           "ride_2_translation_m,ride_check_s,ride_rms_displacement_m,ride_max_displacement_m,"
-          "steps,particle_steps,max_wall_penetration,cpu_s\n";
+          "steps,particle_steps,carried_particle_steps,active_zone,zone_head_1_m,landing_x_m,"
+          "zone_landing_m,zone_head_2_m,zone_carries,zone_releases,max_wall_penetration,cpu_s\n";
   runs << std::setprecision(9);
   bool spilled = false;
   for (int i = 0; i < seeds_; ++i) {
@@ -125,10 +144,14 @@ int CalibrateSegregationExperimentCommand::Run() const {
          << run.discharge_s << "," << run.ride_1_translation_m << "," << run.ride_2_translation_m
          << "," << run.ride.simulated_s << "," << run.ride.rms_displacement_m << ","
          << run.ride.max_displacement_m << "," << run.steps << "," << run.particle_steps << ","
+         << run.carried_particle_steps << "," << active_zone_ << "," << run.zone_head_1_m << ","
+         << run.landing_x_m << "," << run.zone_landing_m << "," << run.zone_head_2_m << ","
+         << run.zone_carries << "," << run.zone_releases << ","
          << run.max_wall_penetration_fraction << "," << run.cpu_s << std::endl;
     std::cout << "seed " << seed << ": " << particles << " particles, " << poured << " kg poured, "
               << discharged << " kg discharged, " << spill_count << " spilled, "
-              << run.particle_steps << " particle-steps, " << run.cpu_s << " s CPU" << std::endl;
+              << run.particle_steps << " particle-steps (" << run.carried_particle_steps
+              << " carried), " << run.cpu_s << " s CPU" << std::endl;
   }
   std::cout << "wrote " << (dir / "discharge.csv").string() << ", profiles.csv, runs.csv\n";
   return spilled ? 1 : 0;

@@ -6,7 +6,10 @@
 // `sampleline calibrate segregation` fits.
 //   sampleline calibrate segregation-experiment [--scenario FILE] [--particles N | --fraction F]
 //       [--seed S]
-//       [--seeds N] [--bin S] [--drop-height M] [--dynamic-ride S] [--out DIR]
+//       [--seeds N] [--bin S] [--drop-height M] [--dynamic-ride S] [--active-zone on|off]
+//       [--out DIR]
+// --active-zone off: every particle simulated throughout the transfer and the discharge
+// (the full simulation the active zone, dem/belt_transfer_active_zone.h, is checked against).
 // --fraction F: the particles of F times the configuration's nominal primary increment
 // (Q A_p / V, plant.md), n = F M sum_j f_j / m_j (mass fractions f_j, particle masses m_j),
 // so that the original and the improved plant are reduced alike.
@@ -40,6 +43,9 @@ class CalibrateSegregationExperimentCommand {
   double bin_s_ = 0.25;
   double drop_height_m_ = 0.0;
   double dynamic_ride_s_ = 0.0;
+  std::string active_zone_ = "on";
+  double zone_rest_speed_ = 0.0;  // 0: ActiveZoneOptions' default
+  double zone_settle_s_ = 0.0;
   std::string out_dir_ = "results/segregation_experiment";
 };
 

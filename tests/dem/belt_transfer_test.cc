@@ -90,5 +90,62 @@ TEST(BeltTransferTest, ObserveCountsACarriedParticleWhenItCrosses) {
   EXPECT_DOUBLE_EQ(counter.Total()[0], world.particle(world.active().front()).mass_kg);
 }
 
+// The active zone's kinematic carriage (ParticleWorld::Carry / Release,
+// belt_transfer_active_zone.h). A 10 mm sphere comes to rest on the belt (0.5 s, the
+// first test); carried, it moves exactly at the belt's speed (its pose is anchor + v t in
+// double, rounded to float once: within a float ulp at 0.1 m, ~1e-8 m) and leaves the
+// solver's count; a second sphere dropped onto it from 5 mm above comes to rest on top of
+// it (centres 10 mm apart within 0.1 mm, the wall margin's scale) without pushing it (a
+// zero-mass kinematic body: its pose stays anchor + v t); the carried sphere has no pair
+// with the belt (both in Bullet's static group), so the pair count is that of the dynamic
+// sphere alone; released in mid-air (the belt taken away from under it by moving it
+// 1 m on, past the belt's end), it falls freely: g t^2 / 2 = 12.3 mm in 0.05 s, within
+// 2 % (the step's first-order integration: g dt t / 2 = 0.1 mm).
+TEST(BeltTransferTest, CarriedParticleMovesWithItsBeltAndWakesDynamic) {
+  const DemConfig config;
+  LabWorld lab(config, {0.010}, 2830.0, 1);
+  ParticleWorld& world = lab.world;
+  RunningBelt belt(world, -0.5, 0.5, 0.3, 0.0, 0.10);
+  const int a = world.AddParticle(0, 1, btVector3(-0.3f, 0, 0.0051f), btVector3(0, 0, 0));
+  const double dt = config.time_step_s;
+  auto run = [&](double seconds) {
+    const auto n = static_cast<int>(std::lround(seconds / dt));
+    for (int i = 0; i < n; ++i) {
+      belt.Hold();
+      world.Step();
+    }
+    return n;
+  };
+  run(0.5);
+  const btVector3 x0 = world.Position(a);
+  world.Carry(a, btVector3(0.10f, 0, 0));
+  EXPECT_TRUE(world.carried(a));
+  EXPECT_EQ(world.carried_count(), 1);
+  const std::int64_t before = world.stats().particle_steps;
+  const int b = world.AddParticle(0, 2, x0 + btVector3(0, 0, 0.015f), btVector3(0.10f, 0, 0));
+  const int n = run(0.5);
+  EXPECT_NEAR(static_cast<double>(world.Position(a).x()),
+              static_cast<double>(x0.x()) + 0.10 * n * dt, 1e-7);
+  EXPECT_EQ(world.Position(a).z(), x0.z());
+  EXPECT_EQ(world.stats().particle_steps - before, n);  // b alone
+  const btVector3 ab = world.Position(b) - world.Position(a);
+  EXPECT_NEAR(static_cast<double>(ab.length()), 0.010, 1e-4);
+  EXPECT_GT(static_cast<double>(ab.z()), 0.009);
+  EXPECT_NEAR(static_cast<double>(world.Velocity(b).x()), 0.10, 0.002);
+  world.RemoveParticle(b);
+  world.Step();
+  EXPECT_EQ(world.BroadphasePairCount(), 0);
+  // Past the belt's end (it spans x <= 0.5 m), then released.
+  world.Translate(a, btVector3(1.0f, 0, 0));
+  const btVector3 x1 = world.Position(a);
+  world.Release(a);
+  EXPECT_FALSE(world.carried(a));
+  EXPECT_EQ(world.carried_count(), 0);
+  const int m = run(0.05);
+  const double fall = static_cast<double>(x1.z() - world.Position(a).z());
+  EXPECT_NEAR(fall, 0.5 * kGravityMPerS2 * (m * dt) * (m * dt), 0.02 * fall);
+  EXPECT_NEAR(static_cast<double>(world.Position(a).x() - x1.x()), 0.10 * m * dt, 1e-5);
+}
+
 }  // namespace
 }  // namespace sampleline::dem
