@@ -72,6 +72,10 @@ TEST(BeltTransferExperimentTest, CountsEveryParticleOnceDeterministicallyAndWrit
   const dem::BeltTransferRun b = dem::RunBeltTransfer(setup, 7);
   EXPECT_EQ(a.discharge.BinnedMass(), b.discharge.BinnedMass());
   EXPECT_EQ(a.steps, b.steps);
+  // The active zone (on by default) acted in this run, so this checks its determinism too.
+  EXPECT_GT(a.carried_particle_steps, 0);
+  EXPECT_EQ(a.carried_particle_steps, b.carried_particle_steps);
+  EXPECT_EQ(a.zone_releases, b.zone_releases);
   ASSERT_EQ(a.stages.size(), b.stages.size());
   for (std::size_t s = 0; s < a.stages.size(); ++s) {
     for (std::size_t i = 0; i < a.stages[s].columns.size(); ++i) {
@@ -109,44 +113,50 @@ double MassTime(const dem::BeltTransferRun& run, double share, double bin_s) {
   return static_cast<double>(bins.size()) * bin_s;
 }
 
-// The active zone against the full simulation on a small case where it acts: 200
-// particles poured for 1 s onto belt 1 at 3 cm/s (a pile ~0.1 m long, longer than the
-// head zone), a 0.3 m drop onto belt 2 at 10 cm/s (a layer ~0.4 m long). Accounting is
-// exact in both (every particle discharged, splashed or spilled, once), the zone carried
-// a good share of the particle-steps, and the discharge's 5/50/95 % mass times agree
-// within the tolerance below.
+// The active zone against the full simulation on a small case where it acts: 120
+// particles poured for 0.6 s onto belt 1 at 3 cm/s, a 0.3 m drop onto belt 2 at 10 cm/s
+// (a layer ~0.2 m long, longer than the head zone). Both runs account for every particle
+// exactly (discharged, splashed or spilled, once), the zone carried a share of the
+// particle-steps (measured 13 %, seed 1), and the discharge's 50 and 95 % mass times agree
+// within 0.5 s. Why 0.5 s: a run with the shortcut is another realisation of a chaotic
+// flow, so it cannot be held closer to the same seed's full run than two seeds of the full
+// simulation are to each other; over seeds 1-3 of this case the full runs' 95 % time
+// ranged over 0.5 s (2.3-2.8 s; 50 %: 1.3-1.4 s), and the zone's runs differed from the
+// full ones by at most 0.1 s at 50 and 95 % (measured, all three seeds). The 5 % time is not
+// asserted: it is the first 6 g, one or two leading grains (seed 2: 0.8 s full, 0.1 s zone).
 TEST(BeltTransferExperimentTest, ActiveZoneKeepsTheAccountingAndTheTiming) {
   dem::BeltTransferSetup setup = Tiny();
-  setup.particles = 200;
-  setup.line.primary.discharge_duration_s = 1.0;
+  setup.particles = 120;
+  setup.line.primary.discharge_duration_s = 0.6;
   setup.line.belts.belt_1.speed_m_per_s = 0.03;
   setup.line.belts.belt_2.speed_m_per_s = 0.10;
   setup.drop_height_m = 0.3;
-  for (std::uint64_t seed : {1u, 2u, 3u}) {
-    dem::BeltTransferRun runs[2];
-    for (int zone = 0; zone < 2; ++zone) {
-      setup.active_zone = zone == 1;
-      runs[zone] = dem::RunBeltTransfer(setup, seed);
-      const dem::BeltTransferRun& r = runs[zone];
-      int poured = 0;
-      for (std::size_t c = 0; c < r.poured_count.size(); ++c) {
-        EXPECT_EQ(r.discharged_count[c] + r.splashed_count[c] + r.spilled_count[c],
-                  r.poured_count[c])
-            << "seed " << seed << " zone " << zone << " class " << c;
-        poured += r.poured_count[c];
-      }
-      EXPECT_EQ(poured, setup.particles);
+  dem::BeltTransferRun runs[2];
+  for (int zone = 0; zone < 2; ++zone) {
+    setup.active_zone = zone == 1;
+    runs[zone] = dem::RunBeltTransfer(setup, 1);
+    const dem::BeltTransferRun& r = runs[zone];
+    int poured = 0;
+    const std::vector<double> total = r.discharge.Total();
+    for (std::size_t c = 0; c < r.poured_count.size(); ++c) {
+      EXPECT_EQ(r.discharged_count[c] + r.splashed_count[c] + r.spilled_count[c],
+                r.poured_count[c])
+          << "zone " << zone << " class " << c;
+      double counted = 0.0;
+      for (int i = 0; i < r.discharged_count[c]; ++i) counted += r.particle_kg[c];
+      EXPECT_EQ(total[c], counted) << "zone " << zone << " class " << c;
+      poured += r.poured_count[c];
     }
-    EXPECT_EQ(runs[0].poured_count, runs[1].poured_count);
-    EXPECT_EQ(runs[0].carried_particle_steps, 0);
-    std::cerr << "seed " << seed << " carried " << runs[1].carried_particle_steps << " of "
-              << runs[1].carried_particle_steps + runs[1].particle_steps << "; times";
-    for (double share : {0.05, 0.5, 0.95}) {
-      std::cerr << " " << MassTime(runs[0], share, setup.bin_s) << "/"
-                << MassTime(runs[1], share, setup.bin_s);
-    }
-    std::cerr << "; splash " << runs[0].splashed_count[0] << "/" << runs[1].splashed_count[0]
-              << "\n";
+    EXPECT_EQ(poured, setup.particles);
+  }
+  EXPECT_EQ(runs[0].poured_count, runs[1].poured_count);
+  EXPECT_EQ(runs[0].carried_particle_steps, 0);
+  EXPECT_GT(runs[1].carried_particle_steps,
+            (runs[1].carried_particle_steps + runs[1].particle_steps) / 20);
+  EXPECT_GT(runs[1].zone_carries, 0);
+  for (double share : {0.5, 0.95}) {
+    EXPECT_NEAR(MassTime(runs[1], share, setup.bin_s), MassTime(runs[0], share, setup.bin_s), 0.5)
+        << share;
   }
 }
 
