@@ -66,9 +66,11 @@ struct BeltTransferSetup {
   double settle_max_s = 1.5;
   /// Columns of the stage profiles along the pile.
   int profile_bins = 20;
-  /// The active zone (belt_transfer_active_zone.h) during the transfer and the discharge;
-  /// false: every particle simulated throughout (the shortcut's check).
-  bool active_zone = true;
+  /// The active zone (belt_transfer_active_zone.h) during the transfer and the discharge.
+  /// Off by default: measured against the full simulation it saves 1.3 x of CPU and moves
+  /// the original plant's discharge later in every pair run (0.25-1.6 s at the 50 % mass
+  /// time; docs/segregation.md, "Shortcuts"), so it is not yet a substitute for it.
+  bool active_zone = false;
   /// Its rest criterion.
   ActiveZoneOptions zone;
 };

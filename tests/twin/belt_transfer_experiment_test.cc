@@ -29,6 +29,7 @@ dem::BeltTransferSetup Tiny() {
   s.settle_max_s = 0.5;
   s.bin_s = 0.1;
   s.profile_bins = 5;
+  s.active_zone = true;  // off by default; on here so the tests cover it
   return s;
 }
 
@@ -72,7 +73,7 @@ TEST(BeltTransferExperimentTest, CountsEveryParticleOnceDeterministicallyAndWrit
   const dem::BeltTransferRun b = dem::RunBeltTransfer(setup, 7);
   EXPECT_EQ(a.discharge.BinnedMass(), b.discharge.BinnedMass());
   EXPECT_EQ(a.steps, b.steps);
-  // The active zone (on by default) acted in this run, so this checks its determinism too.
+  // The active zone (Tiny turns it on) acted in this run, so this checks its determinism too.
   EXPECT_GT(a.carried_particle_steps, 0);
   EXPECT_EQ(a.carried_particle_steps, b.carried_particle_steps);
   EXPECT_EQ(a.zone_releases, b.zone_releases);
