@@ -18,6 +18,7 @@ add_library(sampleline_dem
   calibration.cc
   calibration_design.cc
   calibration_jobs.cc
+  calibration_journal.cc
   calibration_report.cc
   heap_surface.cc
   draw_down_test.cc

@@ -4,13 +4,16 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "dem/calibration_jobs.h"
+#include "dem/calibration_journal.h"
 
 namespace sampleline::dem {
 namespace {
@@ -79,10 +82,17 @@ double TermValue(const std::vector<int>& term, const std::vector<double>& coded)
   return v;
 }
 
+double ProcessCpuSeconds() {
+  timespec t{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 }  // namespace
 
 LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs,
                    std::vector<double> coded, std::uint64_t seed, std::string role) {
+  const double cpu_start = ProcessCpuSeconds();
   DemConfig config = base;
   config.knobs = knobs;
   config.time_step_s = LabTimeStep(config, o.material);
@@ -99,6 +109,7 @@ LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactK
   if (o.draw_down_particles > 0) {
     run.draw_down = RunDrawDownTest(config, o.material, o.draw_down_particles, seed, o.draw_down);
   }
+  run.cpu_s = ProcessCpuSeconds() - cpu_start;
   return run;
 }
 
@@ -207,9 +218,15 @@ double& KnobByName(ContactKnobs& knobs, const std::string& name) {
   if (name == "restitution_scale") return knobs.restitution_scale;
   if (name == "friction_scale") return knobs.friction_scale;
   if (name == "soft_restitution_scale") return knobs.soft_restitution_scale;
-  throw std::invalid_argument("calibration factor '" + name +
-                              "' is not rolling_scale, restitution_scale, friction_scale or "
-                              "soft_restitution_scale");
+  if (name == "soft_rolling_scale") return knobs.soft_rolling_scale;
+  if (name == "soft_friction_scale") return knobs.soft_friction_scale;
+  throw std::invalid_argument("calibration factor '" + name + "' is not one of " +
+                              std::string(kKnobNames));
+}
+
+bool KnobBelongsToLaw(const std::string& name, ContactLawKind law) {
+  const bool soft = name.rfind("soft_", 0) == 0;
+  return soft == (law == ContactLawKind::kHertzMindlin);
 }
 
 std::string ResponseName(Response r) {
@@ -256,7 +273,7 @@ double FTailProbability(double f, int d1, int d2) {
 }
 
 DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
-                       const DesignProgress& progress) {
+                       const DesignProgress& progress, LabJournal* journal) {
   const auto wall_start = std::chrono::steady_clock::now();
   const int k = static_cast<int>(o.factors.size());
   if (k < 1 || k > 6) throw std::invalid_argument("calibration design: 1 to 6 factors");
@@ -264,6 +281,12 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
   for (const auto& f : o.factors) {
     ContactKnobs probe;
     KnobByName(probe, f.name);
+    if (!KnobBelongsToLaw(f.name, base.contact_law)) {
+      throw std::invalid_argument(
+          "calibration design: factor '" + f.name + "' is not read by the " +
+          (base.contact_law == ContactLawKind::kImpulse ? "impulse" : "hertz_mindlin") +
+          " law (the soft_* knobs are hertz_mindlin's, the others the impulse law's)");
+    }
     if (!names.insert(f.name).second) {
       throw std::invalid_argument("calibration design: factor '" + f.name + "' twice");
     }
@@ -289,6 +312,37 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     ++done;
     if (progress) progress(d.runs.back(), done, total);
   };
+  // Runs a batch of plans: the journal's runs reused, the others run (and journaled as each
+  // ends); recorded in the batch's order as soon as every earlier one is in.
+  const auto run_plans = [&](const std::vector<LabPlan>& batch) {
+    std::vector<std::optional<LabRun>> slots(batch.size());
+    std::vector<LabPlan> missing;
+    std::vector<std::size_t> where;
+    for (std::size_t i = 0; i < batch.size(); ++i) {
+      const LabRun* hit = journal != nullptr ? journal->Find(batch[i]) : nullptr;
+      if (hit == nullptr) {
+        missing.push_back(batch[i]);
+        where.push_back(i);
+        continue;
+      }
+      LabRun run = *hit;
+      run.coded = batch[i].coded;
+      run.role = batch[i].role;
+      run.resumed = true;
+      slots[i] = std::move(run);
+    }
+    std::size_t next = 0;
+    std::size_t got = 0;
+    const auto flush = [&] {
+      while (next < slots.size() && slots[next]) record(*slots[next++]);
+    };
+    flush();
+    RunLabs(base, o, missing, o.jobs, [&](const LabRun& run) {
+      if (journal != nullptr) journal->Append(run);
+      slots[where[got++]] = run;
+      flush();
+    });
+  };
   std::uint64_t seed = o.seed;
   std::vector<LabPlan> plans;
   for (int rep = 0; rep < o.replicates; ++rep) {
@@ -302,7 +356,7 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     const std::vector<double> x(static_cast<std::size_t>(k), 0.0);
     plans.push_back({KnobsAt(base.knobs, o.factors, x), x, seed++, "centre"});
   }
-  RunLabs(base, o, plans, o.jobs, record);
+  run_plans(plans);
   const double deg = std::numbers::pi / 180.0;
   const double targets[kResponseCount] = {
       (o.repose_target_rad > 0.0 ? o.repose_target_rad : o.material.repose_angle_rad) / deg,
@@ -345,7 +399,7 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
   for (int s = 0; s < o.verify_seeds; ++s) {
     plans.push_back({d.chosen, d.chosen_coded, seed++, "verify"});
   }
-  RunLabs(base, o, plans, o.jobs, record);
+  run_plans(plans);
   for (const auto& a : d.analyses) {
     VerifiedResponse v;
     v.response = a.response;

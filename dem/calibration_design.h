@@ -32,9 +32,17 @@ struct DesignFactor {
   double high = 0.0;
 };
 
-/// Reads and writes a knob by its name ("rolling_scale", "restitution_scale",
-/// "friction_scale", "soft_restitution_scale"). @throws std::invalid_argument otherwise.
+/// Reads and writes a knob by its name (one of kKnobNames). @throws std::invalid_argument
+/// otherwise.
 double& KnobByName(ContactKnobs& knobs, const std::string& name);
+inline constexpr const char* kKnobNames =
+    "rolling_scale, restitution_scale, friction_scale (the impulse law's), "
+    "soft_restitution_scale, soft_rolling_scale, soft_friction_scale (hertz_mindlin's)";
+
+/// True when `name` (a knob of kKnobNames) is read by the law `law`: the soft_* knobs by
+/// hertz_mindlin, the others by impulse. A design that varies a knob its law does not read
+/// measures nothing.
+bool KnobBelongsToLaw(const std::string& name, ContactLawKind law);
 
 enum class Response { kReposeAngle, kDrawDownAngle, kRestitution };
 constexpr int kResponseCount = 3;
@@ -73,6 +81,10 @@ struct LabRun {
   DropTestResult drop;
   HeapTestResult heap;
   DrawDownResult draw_down;
+  /// CPU time of the run (s, user + system of the process that ran it).
+  double cpu_s = 0.0;
+  /// Read from the design's journal (calibration_journal.h) instead of run: no grains.
+  bool resumed = false;
   double Value(Response r) const;
 };
 
@@ -126,10 +138,16 @@ LabRun RunLabTests(const DemConfig& base, const DesignOptions& options, const Co
 
 using DesignProgress = std::function<void(const LabRun& run, int done, int total)>;
 
-/// Runs the whole design from `base` (its law, material, time step as LabTimeStep).
-/// @throws std::invalid_argument on an empty design, a factor twice, or bad levels.
+class LabJournal;
+
+/// Runs the whole design from `base` (its law, material, time step as LabTimeStep). With a
+/// journal, every run it holds (by its key: calibration_journal.h) is reused, not run again,
+/// and every run made is appended to it as soon as it finishes; `progress` sees the runs in
+/// the design's order either way.
+/// @throws std::invalid_argument on an empty design, a factor twice, bad levels, or a factor
+/// the law does not read (KnobBelongsToLaw).
 DesignResult RunDesign(const DemConfig& base, const DesignOptions& options,
-                       const DesignProgress& progress = {});
+                       const DesignProgress& progress = {}, LabJournal* journal = nullptr);
 
 /// The soft law's dashpot: the soft_restitution_scale at which the drop test of `config`'s
 /// law rebounds at the material's restitution (bisection over [0.05, 1.5], 1e-4).

@@ -51,6 +51,7 @@ struct HeapScalars {
   double poured_mass_kg = 0.0;
   std::int64_t pour_wait_steps = 0;
   double pour_s = 0.0;
+  double cpu_s = 0.0;
   std::uint64_t grains = 0;
 };
 
@@ -61,7 +62,7 @@ void Send(int fd, const LabRun& run) {
       run.heap.particles,      run.heap.simulated_s,       run.heap.particle_steps,
       run.heap.wall_s,         run.heap.overlapping_pours, run.heap.deepest_pour_overlap_m,
       run.heap.poured_mass_kg, run.heap.pour_wait_steps,   run.heap.pour_s,
-      run.heap.grains.size()};
+      run.cpu_s,               run.heap.grains.size()};
   WriteAll(fd, &h, sizeof h);
   WriteAll(fd, run.heap.grains.data(), run.heap.grains.size() * sizeof(SettledGrain));
 }
@@ -91,6 +92,7 @@ LabRun Receive(int fd, const LabPlan& plan, const DesignOptions& o) {
   run.heap.poured_mass_kg = h.poured_mass_kg;
   run.heap.pour_wait_steps = h.pour_wait_steps;
   run.heap.pour_s = h.pour_s;
+  run.cpu_s = h.cpu_s;
   if (o.heap_particles > 0) {
     MeasureHeap(run.heap, HeapSurfaceOptionsFor(o.material, o.heap_particles));
   }

@@ -31,12 +31,12 @@ double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind 
   return 1.0 / ((1.0 - nu2) / young(a) + (1.0 - nu2) / young(b));
 }
 
-BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
-                                         const ContactSide& a, const ContactSide& b) {
+BulletContactParams TangentialAndRolling(const DemMaterial& material, double rolling_scale,
+                                         double friction_scale, const ContactSide& a,
+                                         const ContactSide& b) {
   BulletContactParams p;
-  p.friction = PairFriction(material, a.kind, b.kind) * knobs.friction_scale;
-  p.rolling_friction_m =
-      material.rolling_friction * Reduced(a.radius_m, b.radius_m) * knobs.rolling_scale;
+  p.friction = PairFriction(material, a.kind, b.kind) * friction_scale;
+  p.rolling_friction_m = material.rolling_friction * Reduced(a.radius_m, b.radius_m) * rolling_scale;
   return p;
 }
 

@@ -77,10 +77,13 @@ double Reduced(double x_a, double x_b);
 /// particles' modulus for a particle, the boundaries' for a wall.
 double EffectiveModulus(const DemMaterial& material, SurfaceKind a, SurfaceKind b);
 
-/// What every law of the stage shares: the pair's Coulomb cap (tangential) and the rolling
-/// lever arm mu_r R* rolling_scale; the normal part left for the law.
-BulletContactParams TangentialAndRolling(const DemMaterial& material, const ContactKnobs& knobs,
-                                         const ContactSide& a, const ContactSide& b);
+/// What every law of the stage shares: the pair's Coulomb cap mu friction_scale (tangential)
+/// and the rolling lever arm mu_r R* rolling_scale, each law with its own two scales
+/// (ContactKnobs: rolling_scale and friction_scale for the impulse law, soft_rolling_scale and
+/// soft_friction_scale for Hertz-Mindlin); the normal part left for the law.
+BulletContactParams TangentialAndRolling(const DemMaterial& material, double rolling_scale,
+                                         double friction_scale, const ContactSide& a,
+                                         const ContactSide& b);
 
 /// Damping ratio of a spring-dashpot whose rebound is e: -ln e / sqrt(pi^2 + ln^2 e) (e is
 /// floored at 1e-6). Hertz-Mindlin's beta is its negative.

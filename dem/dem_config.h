@@ -39,6 +39,13 @@ struct ContactKnobs {
   /// contact that cannot pull rebounds faster than the dashpot's nominal e (0.39 at the
   /// nominal 0.30, docs/dem.md), so the drop test calibrates this factor (docs/calibration.md).
   double soft_restitution_scale = 0.574;
+  /// The soft law's own rolling and friction scales (same meaning as rolling_scale and
+  /// friction_scale, read only by HertzMindlinContactLaw). Not calibrated yet, the impulse
+  /// law's values: the soft law's heap design (docs/calibration.md, "The soft law") has not
+  /// chosen a set, so the defaults keep the soft law where it was when it shared the impulse
+  /// law's knobs.
+  double soft_rolling_scale = 0.14;
+  double soft_friction_scale = 0.75;
   /// Soft contacts: Bullet's per-contact stiffness and damping (from Hertz and e).
   bool soft_contacts = false;
   /// Impact speed at which the Hertz stiffness is linearised (the stream's speed at the

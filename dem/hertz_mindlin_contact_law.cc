@@ -11,7 +11,8 @@ BulletContactParams HertzMindlinContactLaw::SolverParams(const ContactRecord& co
   const double overlap = std::max(0.0, -contact.gap_m);
   const double e_star = EffectiveModulus(material_, contact.a.kind, contact.b.kind);
   const double root = std::sqrt(Reduced(contact.a.radius_m, contact.b.radius_m) * overlap);
-  BulletContactParams p = TangentialAndRolling(material_, knobs_, contact.a, contact.b);
+  BulletContactParams p = TangentialAndRolling(material_, knobs_.soft_rolling_scale,
+                                               knobs_.soft_friction_scale, contact.a, contact.b);
   p.soft = true;
   p.restitution = 0.0;  // the dashpot dissipates; no impulse on top
   p.stiffness_n_per_m = 4.0 / 3.0 * e_star * root;

@@ -9,9 +9,10 @@
 //   c = 2 sqrt(5/6) |beta| sqrt(S_n m*)  with S_n = 2 E* sqrt(R* delta) and
 //       beta = ln e / sqrt(ln^2 e + pi^2),
 // so the normal force follows Hertz through the contact instead of one impulse per impact.
-// Tangential: the Coulomb cap mu of the pair (Bullet's friction impulse; Mindlin's
-// tangential spring is not modelled: the friction is rigid-plastic). Rolling: the lever
-// arm mu_r R* rolling_scale, as the impulse law. The time step must resolve the contact:
+// Tangential: the Coulomb cap mu soft_friction_scale of the pair (Bullet's friction
+// impulse; Mindlin's tangential spring is not modelled: the friction is rigid-plastic).
+// Rolling: the lever arm mu_r R* soft_rolling_scale, as the impulse law's with the soft
+// law's own scale (ContactKnobs: not calibrated yet, the impulse law's values). The time step must resolve the contact:
 // MaxTimeStep gives the Hertz contact time at the reference impact speed over
 // kStepsPerContact.
 

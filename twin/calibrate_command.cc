@@ -4,8 +4,10 @@
 #include <cstdlib>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 
+#include "dem/calibration_journal.h"
 #include "dem/calibration_report.h"
 #include "dem/draw_down_test.h"
 #include "scenarios/scenario.h"
@@ -20,8 +22,7 @@ dem::DesignFactor ParseFactor(const std::string& text) {
   const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
   const std::string allowed =
       "--factor " + text +
-      ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of rolling_scale, "
-      "restitution_scale, friction_scale, soft_restitution_scale";
+      ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of " + std::string(dem::kKnobNames);
   if (eq == std::string::npos || colon == std::string::npos) throw std::invalid_argument(allowed);
   dem::DesignFactor f;
   f.name = text.substr(0, eq);
@@ -41,6 +42,20 @@ dem::DesignFactor ParseFactor(const std::string& text) {
     throw std::invalid_argument(allowed);
   }
   return f;
+}
+
+// The knobs `config`'s law reads, "name value, ...".
+std::string LawKnobs(const dem::DemConfig& config) {
+  const dem::ContactKnobs& k = config.knobs;
+  std::ostringstream s;
+  if (config.contact_law == dem::ContactLawKind::kImpulse) {
+    s << "rolling_scale " << k.rolling_scale << ", friction_scale " << k.friction_scale
+      << ", restitution_scale " << k.restitution_scale;
+  } else {
+    s << "soft_rolling_scale " << k.soft_rolling_scale << ", soft_friction_scale "
+      << k.soft_friction_scale << ", soft_restitution_scale " << k.soft_restitution_scale;
+  }
+  return s.str();
 }
 
 }  // namespace
@@ -76,8 +91,9 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_option("--seed", seed_, "First seed")->capture_default_str();
   command_
       ->add_option("--factor", factors_,
-                   "A knob and its two levels, NAME=LOW:HIGH (repeatable; default "
-                   "rolling_scale=0.1:0.9 restitution_scale=0.8:1.2 friction_scale=0.7:1.1)")
+                   "A knob and its two levels, NAME=LOW:HIGH (repeatable; default, impulse: "
+                   "rolling_scale=0.1:0.9 restitution_scale=0.8:1.2 friction_scale=0.7:1.1; "
+                   "hertz_mindlin: soft_rolling_scale=0.1:0.9 soft_friction_scale=0.7:1.1)")
       ->type_name("NAME=LOW:HIGH");
   command_
       ->add_option("--soft-heap-particles", soft_heap_particles_,
@@ -85,6 +101,9 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
                    "(0: none; its step is ~30 x shorter)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  command_->add_flag("--resume", resume_,
+                     "Reuse the completed lab runs of --out's journal (lab_runs.csv, written as "
+                     "each run ends) and run only the missing ones");
   command_->add_flag("--heap-only", heap_only_,
                      "Pour one heap at FILE's knobs and write its particles and profile (no "
                      "design)");
@@ -110,9 +129,8 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
   config.time_step_s = dem::LabTimeStep(config, material);
   const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
   const double deg = 180.0 / std::numbers::pi;
-  std::cout << "heap (" << law_ << ", rolling_scale " << config.knobs.rolling_scale
-            << ", friction_scale " << config.knobs.friction_scale << ", restitution_scale "
-            << config.knobs.restitution_scale << ", " << heap.particles << " particles, seed "
+  std::cout << "heap (" << law_ << ", " << LawKnobs(config) << ", " << heap.particles
+            << " particles, seed "
             << seed_ << ", step " << config.time_step_s << " s): angle " << heap.angle_rad * deg
             << " +- " << heap.surface.standard_error_rad * deg << " deg (ring max "
             << heap.surface.ring_max_angle_rad * deg << "), height " << heap.height_m * 1e3
@@ -137,8 +155,7 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
   const dem::DrawDownOptions box = dem::DrawDownBoxFor(material);
   const dem::DrawDownResult r = dem::RunDrawDownTest(config, material, count, seed_, box);
   const double deg = 180.0 / std::numbers::pi;
-  std::cout << "draw-down (" << law_ << ", rolling_scale " << config.knobs.rolling_scale
-            << ", friction_scale " << config.knobs.friction_scale << ", box "
+  std::cout << "draw-down (" << law_ << ", " << LawKnobs(config) << ", box "
             << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, slot "
             << box.slot_width_m * 1e3 << " mm, " << r.particles << " particles ("
             << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step " << config.time_step_s
@@ -177,12 +194,28 @@ int CalibrateCommand::Run() const {
     o.factors.clear();
     for (const auto& f : factors_) o.factors.push_back(ParseFactor(f));
   } else if (law_ == "hertz_mindlin") {
-    // The soft law's restitution knob is its dashpot's; start from the drop test's value.
-    o.factors = {{"rolling_scale", 0.1, 0.9}, {"friction_scale", 0.7, 1.1}};
+    // The soft law's restitution knob is its dashpot's, the drop test's; the heap's knobs
+    // over the impulse design's ranges (docs/calibration.md).
+    o.factors = {{"soft_rolling_scale", 0.1, 0.9}, {"soft_friction_scale", 0.7, 1.1}};
+  }
+  for (const auto& f : o.factors) {
+    if (!dem::KnobBelongsToLaw(f.name, record.base.contact_law)) {
+      throw std::invalid_argument("--factor " + f.name + ": not read by --law " + law_ +
+                                  " (the soft_* knobs are hertz_mindlin's, rolling_scale, "
+                                  "restitution_scale and friction_scale the impulse law's)");
+    }
   }
   std::filesystem::create_directories(out_dir_);
   if (heap_only_) return RunHeapOnly(record.base, o.material);
   if (draw_down_only_) return RunDrawDownOnly(record.base, o.material);
+  const std::filesystem::path journal_path =
+      std::filesystem::path(out_dir_) / dem::LabJournal::kFileName;
+  if (!resume_ && std::filesystem::exists(journal_path) &&
+      std::filesystem::file_size(journal_path) > 0) {
+    throw std::invalid_argument(journal_path.string() +
+                                " holds an earlier design's lab runs: pass --resume to reuse "
+                                "them (only the missing runs are made), or choose another --out");
+  }
 
   // The soft law's dashpot first: a handful of single-sphere drop tests.
   dem::DemConfig soft = record.base;
@@ -201,23 +234,42 @@ int CalibrateCommand::Run() const {
   // Every heap's particles and profile as it settles (heaps/), so that a long design leaves
   // its data behind even when it is stopped, and the estimator can be checked on them.
   const std::filesystem::path heaps = std::filesystem::path(out_dir_) / "heaps";
-  record.design = dem::RunDesign(record.base, o, [&](const dem::LabRun& run, int done, int total) {
-    std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
-              << "): restitution " << run.drop.restitution << ", repose "
-              << run.heap.angle_rad * deg << " +- " << run.heap.surface.standard_error_rad * deg
-              << " deg (ring max " << run.heap.surface.ring_max_angle_rad * deg << "), draw-down "
-              << run.draw_down.angle_rad * deg << " deg, " << run.heap.wall_s + run.draw_down.wall_s
-              << " s" << std::endl;
-    if (o.heap_particles > 0) {
-      dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
-    }
-  });
+  // Every run is journaled as it ends (lab_runs.csv), so a stopped design resumes.
+  dem::LabJournal journal(journal_path, record.base, o);
+  if (resume_) {
+    std::cout << "resume: " << journal.path().string() << " holds " << journal.reusable()
+              << " run(s) of this set-up (" << journal.other_setup() << " of another set-up, "
+              << journal.unreadable() << " unreadable row(s) skipped)" << std::endl;
+  }
+  record.design = dem::RunDesign(
+      record.base, o,
+      [&](const dem::LabRun& run, int done, int total) {
+        std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
+                  << (run.resumed ? ", from the journal" : "") << "): restitution "
+                  << run.drop.restitution << ", repose " << run.heap.angle_rad * deg << " +- "
+                  << run.heap.surface.standard_error_rad * deg << " deg (ring max "
+                  << run.heap.surface.ring_max_angle_rad * deg << "), height "
+                  << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
+                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
+                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s
+                  << " s CPU" << std::endl;
+        // A run from the journal has no grains: its dumps are the session's that made it.
+        if (o.heap_particles > 0 && !run.resumed) {
+          dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
+        }
+      },
+      &journal);
   dem::DemConfig chosen = record.base;
   chosen.knobs = record.design.chosen;
   record.pairs = dem::MappedPairs(chosen, o.material);
   if (soft_heap_particles_ > 0) {
     record.soft_knobs = record.design.chosen;
     record.soft_knobs.soft_restitution_scale = record.soft_damping->scale;
+    if (record.base.contact_law == dem::ContactLawKind::kImpulse) {
+      // The soft law at the impulse design's chosen rolling and friction (its own keys).
+      record.soft_knobs.soft_rolling_scale = record.design.chosen.rolling_scale;
+      record.soft_knobs.soft_friction_scale = record.design.chosen.friction_scale;
+    }
     dem::DemConfig c = soft;
     c.knobs = record.soft_knobs;
     c.time_step_s = record.soft_time_step_s;

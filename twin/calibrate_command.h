@@ -5,14 +5,17 @@
 //   sampleline calibrate [FILE] [--law impulse|hertz_mindlin] [--out DIR]
 //       [--heap-particles N] [--draw-down-particles N] [--replicates N] [--centre-points N]
 //       [--verify-seeds N] [--seed S] [--factor NAME=LOW:HIGH]... [--soft-heap-particles N]
-//       [--jobs N]
+//       [--jobs N] [--resume]
 //   sampleline calibrate [FILE] --heap-only [--law L] [--heap-particles N] [--seed S]
 //       pours one heap at FILE's knobs, prints its angle and writes its particles and
 //       surface profile into --out (no design; exit 0).
 //   sampleline calibrate [FILE] --draw-down-only [--law L] [--draw-down-particles N] [--seed S]
 //       runs one draw-down test at FILE's knobs and prints its flanks (no design; exit 0,
 //       1 when no crater formed).
-// FILE (optional) gives the material and the `dem:` settings the design starts from.
+// FILE (optional) gives the material and the `dem:` settings the design starts from. Every
+// lab run is appended to DIR/lab_runs.csv as it ends (dem/calibration_journal.h); --resume
+// reuses the runs it holds and makes only the missing ones (without --resume a DIR that
+// holds runs is refused: exit 2).
 // Exit status: 0 the chosen knobs meet every target within its tolerance (angle of repose
 // 29 +- 3 deg, ...), 1 the design ran but a verified response misses its target, 2 bad
 // input, 3 internal error.
@@ -59,6 +62,7 @@ class CalibrateCommand {
   int jobs_ = 1;
   bool heap_only_ = false;
   bool draw_down_only_ = false;
+  bool resume_ = false;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;

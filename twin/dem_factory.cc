@@ -58,6 +58,8 @@ dem::DemConfig MakeDemConfig(const scenarios::DemSettings& s) {
   c.knobs.rolling_scale = s.contact.rolling_scale;
   c.knobs.friction_scale = s.contact.friction_scale;
   c.knobs.soft_restitution_scale = s.contact.soft_restitution_scale;
+  c.knobs.soft_rolling_scale = s.contact.soft_rolling_scale;
+  c.knobs.soft_friction_scale = s.contact.soft_friction_scale;
   c.knobs.soft_contacts = s.contact.soft_contacts;
   c.knobs.reference_impact_speed_m_per_s = s.contact.reference_impact_speed_m_per_s;
   return c;

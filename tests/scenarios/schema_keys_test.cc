@@ -126,6 +126,8 @@ Fields Consumed(const Scenario& s) {
   f["dem.rolling_scale"] = d.knobs.rolling_scale;              // dem contact law
   f["dem.friction_scale"] = d.knobs.friction_scale;            // dem contact law
   f["dem.soft_restitution_scale"] = d.knobs.soft_restitution_scale;  // hertz_mindlin law
+  f["dem.soft_rolling_scale"] = d.knobs.soft_rolling_scale;          // hertz_mindlin law
+  f["dem.soft_friction_scale"] = d.knobs.soft_friction_scale;        // hertz_mindlin law
   f["dem.contact_law"] = static_cast<double>(d.contact_law);         // contact_laws.cc
   f["dem.stream_model"] = static_cast<double>(d.stream_model);       // stream_generator.cc
   f["dem.pulley_radius"] = d.discharge.pulley_radius_m;              // head_pulley_discharge.cc
@@ -290,6 +292,8 @@ TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
   EXPECT_EQ(from_scenario.knobs.rolling_scale, defaults.knobs.rolling_scale);
   EXPECT_EQ(from_scenario.knobs.friction_scale, defaults.knobs.friction_scale);
   EXPECT_EQ(from_scenario.knobs.soft_restitution_scale, defaults.knobs.soft_restitution_scale);
+  EXPECT_EQ(from_scenario.knobs.soft_rolling_scale, defaults.knobs.soft_rolling_scale);
+  EXPECT_EQ(from_scenario.knobs.soft_friction_scale, defaults.knobs.soft_friction_scale);
   EXPECT_EQ(from_scenario.contact_law, defaults.contact_law);
   EXPECT_EQ(from_scenario.stream_model, defaults.stream_model);
   EXPECT_EQ(from_scenario.discharge.pulley_radius_m, defaults.discharge.pulley_radius_m);
