@@ -215,7 +215,7 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
   c << "run,role,seed";
   for (const auto& f : r.design.factors) c << "," << f.name;
   c << ",restitution,repose_deg,repose_se_deg,ring_max_deg,height_mm,foot_radius_mm,draw_down_deg,"
-       "heap_particles,drained,particle_steps,wall_s,overlapping_pours,pour_s\n";
+       "heap_particles,drained,particle_steps,wall_s,overlapping_pours,pour_s,cpu_s\n";
   for (std::size_t i = 0; i < r.design.runs.size(); ++i) {
     const auto& run = r.design.runs[i];
     c << i + 1 << "," << run.role << "," << run.seed;
@@ -228,9 +228,32 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
       << "," << run.heap.particles << "," << run.draw_down.drained << ","
       << run.heap.particle_steps + run.draw_down.particle_steps << ","
       << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "," << run.heap.overlapping_pours << ","
-      << Fmt(run.heap.pour_s, 4) << "\n";
+      << Fmt(run.heap.pour_s, 4) << "," << Fmt(run.cpu_s, 4) << "\n";
   }
   return c.str();
+}
+
+std::string ChosenKnobsYaml(const CalibrationRecord& r) {
+  std::ostringstream y;
+  const bool soft = r.design.law == "hertz_mindlin";
+  y << "# The chosen knobs of a designed experiment (sampleline calibrate, law " << r.design.law
+    << "; calibration.md beside this file has the design, its analysis and the verification).\n"
+    << "# Load it as a scenario (sampleline calibrate chosen.yaml --heap-only ...), or copy the\n"
+    << "# dem.contact keys into the defaults to ship them (docs/calibration.md).\n"
+    << "name: chosen_knobs\ndem:\n";
+  if (soft) y << "  contact_law: hertz_mindlin\n";
+  y << "  contact:\n";
+  ContactKnobs k = r.design.chosen;
+  for (const auto& f : r.design.factors) {
+    y << "    " << f.name << ": " << Fmt(KnobByName(k, f.name), 6) << "\n";
+  }
+  if (soft) {
+    // The dashpot the design ran with (the drop test's, when calibrate calibrated it).
+    bool varied = false;
+    for (const auto& f : r.design.factors) varied = varied || f.name == "soft_restitution_scale";
+    if (!varied) y << "    soft_restitution_scale: " << Fmt(k.soft_restitution_scale, 6) << "\n";
+  }
+  return y.str();
 }
 
 std::string HeapGrainsCsv(const HeapTestResult& heap) {
@@ -284,6 +307,7 @@ std::vector<std::filesystem::path> WriteCalibrationReport(const std::filesystem:
   const std::vector<std::pair<std::string, std::string>> files = {
       {"calibration.md", CalibrationMarkdown(r)},
       {"runs.csv", CalibrationCsv(r)},
+      {"chosen.yaml", ChosenKnobsYaml(r)},
       {"main_effects.svg", SvgPanels(effects)},
       {"responses.svg", SvgPanels(responses)}};
   std::vector<std::filesystem::path> out;

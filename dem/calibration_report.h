@@ -3,7 +3,8 @@
 // The report of `sampleline calibrate` (docs/calibration.md shows one): calibration.md with
 // the design, every run, the analysis of variance and response surface of each response,
 // the chosen knobs with their verification and residuals, the soft law's damping and heap;
-// runs.csv (one row per lab run); main_effects.svg and responses.svg (the plots).
+// runs.csv (one row per lab run); chosen.yaml (the chosen knobs as scenario keys);
+// main_effects.svg and responses.svg (the plots).
 
 #include <filesystem>
 #include <optional>
@@ -32,6 +33,10 @@ std::string CalibrationMarkdown(const CalibrationRecord& record);
 /// One header line and one row per lab run.
 std::string CalibrationCsv(const CalibrationRecord& record);
 
+/// The chosen knobs as a scenario (`name:` and the design's factors under `dem.contact`, with
+/// `dem.contact_law: hertz_mindlin` and its dashpot for the soft law): what ships them.
+std::string ChosenKnobsYaml(const CalibrationRecord& record);
+
 /// A settled heap's particles, one row each: x, y, z (centre), radius (mm, the heap's axis
 /// not subtracted).
 std::string HeapGrainsCsv(const HeapTestResult& heap);
@@ -45,7 +50,8 @@ std::vector<std::filesystem::path> WriteHeapDump(const std::filesystem::path& di
                                                  const std::string& stem,
                                                  const HeapTestResult& heap);
 
-/// Writes calibration.md, runs.csv, main_effects.svg and responses.svg into `dir` (created).
+/// Writes calibration.md, runs.csv, chosen.yaml, main_effects.svg and responses.svg into
+/// `dir` (created).
 /// Returns the files written. @throws std::runtime_error when a file cannot be written.
 std::vector<std::filesystem::path> WriteCalibrationReport(const std::filesystem::path& dir,
                                                           const CalibrationRecord& record);

@@ -3,7 +3,7 @@ sampleline_test(dem_test
           stream_generator_test.cc hertz_mindlin_test.cc head_pulley_discharge_test.cc
           size_spread_test.cc cutter_test.cc pass_leftovers_test.cc homogeneity_test.cc
           pass_test.cc heap_surface_test.cc bed_layers_test.cc transfer_trajectory_test.cc
-          pour_inlet_test.cc
+          pour_inlet_test.cc calibration_journal_test.cc
   LIBS sampleline_dem sampleline_plant_models)
 # The virtual lab and a reduced designed experiment: their own binary and label.
 sampleline_test(dem_calibration_test

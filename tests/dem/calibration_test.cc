@@ -171,7 +171,7 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
       std::filesystem::temp_directory_path() / "sampleline_calibration_test";
   std::filesystem::remove_all(dir);
   const auto files = WriteCalibrationReport(dir, record);
-  ASSERT_EQ(files.size(), 4u);
+  ASSERT_EQ(files.size(), 5u);
   const std::string md = ReadFile(dir / "calibration.md");
   for (const char* heading : {"## Design", "## Runs", "## Analysis of variance",
                               "### angle of repose", "## Chosen knobs", "## Plots"}) {

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "dem/hertz_mindlin_contact_law.h"
+#include "dem/impulse_contact_law.h"
 #include "dem/lab_world.h"
 
 namespace sampleline::dem {
@@ -21,7 +22,7 @@ TEST(HertzMindlinContactLawTest, StiffnessGivesTheHertzForceAtTheOverlap) {
   const DemMaterial m;
   ContactKnobs nominal;
   nominal.soft_restitution_scale = 1.0;  // the dashpot for e = 0.30 itself
-  nominal.friction_scale = 1.0;          // the study's coefficient itself
+  nominal.soft_friction_scale = 1.0;     // the study's coefficient itself
   const HertzMindlinContactLaw law(m, nominal);
   const ContactSide a = Sphere(0.010);
   // Two 10 mm spheres: E* = 1e7 / (2 x (1 - 0.25^2)) = 5.3333e6 Pa, R* = 2.5 mm; at 10 um
@@ -37,6 +38,32 @@ TEST(HertzMindlinContactLawTest, StiffnessGivesTheHertzForceAtTheOverlap) {
   EXPECT_NEAR(p.damping_n_s_per_m, 0.73034, 1e-4);
   EXPECT_EQ(law.SolverParams({a, a, 1e-4}).stiffness_n_per_m, 0.0);  // apart: no spring
   EXPECT_EQ(p.friction, 0.90);
+}
+
+// Each law reads its own rolling and friction scales (dem_config.h): the soft law
+// soft_rolling_scale and soft_friction_scale, the impulse law rolling_scale and
+// friction_scale. Expected values: the pair's sliding friction 0.90 (particle-particle,
+// physics.md) times the law's scale, and the lever arm mu_r R* = 0.69 x 2.5 mm = 1.725 mm
+// (two 10 mm spheres) times the law's scale.
+TEST(HertzMindlinContactLawTest, ReadsItsOwnRollingAndFrictionScales) {
+  const DemMaterial m;
+  ContactKnobs k;
+  k.rolling_scale = 0.2;
+  k.friction_scale = 0.6;
+  k.soft_rolling_scale = 0.5;
+  k.soft_friction_scale = 1.1;
+  const ContactSide a = Sphere(0.010);
+  const BulletContactParams soft = HertzMindlinContactLaw(m, k).SolverParams({a, a, -1e-5});
+  EXPECT_NEAR(soft.friction, 0.90 * 1.1, 1e-12);
+  EXPECT_NEAR(soft.rolling_friction_m, 0.69 * 2.5e-3 * 0.5, 1e-15);
+  const BulletContactParams hard = ImpulseContactLaw(m, k).SolverParams({a, a, -1e-5});
+  EXPECT_NEAR(hard.friction, 0.90 * 0.6, 1e-12);
+  EXPECT_NEAR(hard.rolling_friction_m, 0.69 * 2.5e-3 * 0.2, 1e-15);
+  // Not calibrated yet: the soft law's defaults are the impulse law's values, so a scenario
+  // that sets neither law's keys gets the soft contacts it got when both shared one set.
+  const ContactKnobs defaults;
+  EXPECT_EQ(defaults.soft_rolling_scale, defaults.rolling_scale);
+  EXPECT_EQ(defaults.soft_friction_scale, defaults.friction_scale);
 }
 
 struct Collision {

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <map>
 
+#include "dem/calibration_report.h"
 #include "dem/dem_config.h"
 #include "scenarios/scenario.h"
 #include "twin/dem_factory.h"
@@ -303,6 +304,43 @@ TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
   EXPECT_EQ(from_scenario.knobs.soft_contacts, defaults.knobs.soft_contacts);
   EXPECT_EQ(from_scenario.knobs.reference_impact_speed_m_per_s,
             defaults.knobs.reference_impact_speed_m_per_s);
+}
+
+// The soft law's own heap knobs (dem.contact.soft_rolling_scale, soft_friction_scale): read
+// from a scenario, refused out of range with the file, line, key, value and what is allowed,
+// and what `sampleline calibrate --law hertz_mindlin` writes as its chosen knobs loads back.
+TEST(SchemaKeys, SoftLawKnobsLoadAndAreRangeChecked) {
+  const Scenario s = LoadScenarioText(
+      "name: t\ndem:\n  contact_law: hertz_mindlin\n  contact:\n    soft_rolling_scale: 0.5\n"
+      "    soft_friction_scale: 1.05\n",
+      "test.yaml");
+  const dem::DemConfig c = twin::MakeDemConfig(s.dem);
+  EXPECT_EQ(c.knobs.soft_rolling_scale, 0.5);
+  EXPECT_EQ(c.knobs.soft_friction_scale, 1.05);
+  EXPECT_EQ(c.knobs.rolling_scale, dem::ContactKnobs{}.rolling_scale);  // the impulse law's
+  try {
+    LoadScenarioText("name: t\ndem: {contact: {soft_friction_scale: -0.1}}\n", "test.yaml");
+    ADD_FAILURE() << "a negative soft_friction_scale was accepted";
+  } catch (const ScenarioError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("test.yaml:2:", 0), 0u) << what;
+    EXPECT_NE(what.find("soft_friction_scale: out of range (value -0.1; allowed: a number >= 0 "
+                        "and <= 10"),
+              std::string::npos)
+        << what;
+  }
+  dem::CalibrationRecord record;
+  record.design.law = "hertz_mindlin";
+  record.design.factors = {{"soft_rolling_scale", 0.1, 0.9}, {"soft_friction_scale", 0.7, 1.1}};
+  record.design.chosen.soft_rolling_scale = 0.26;
+  record.design.chosen.soft_friction_scale = 0.88;
+  record.design.chosen.soft_restitution_scale = 0.574236;
+  const dem::DemConfig chosen =
+      twin::MakeDemConfig(LoadScenarioText(dem::ChosenKnobsYaml(record), "chosen.yaml").dem);
+  EXPECT_EQ(chosen.contact_law, dem::ContactLawKind::kHertzMindlin);
+  EXPECT_EQ(chosen.knobs.soft_rolling_scale, 0.26);
+  EXPECT_EQ(chosen.knobs.soft_friction_scale, 0.88);
+  EXPECT_EQ(chosen.knobs.soft_restitution_scale, 0.574236);
 }
 
 // Every particle-stage key at each end of its range builds the stage: the schema's

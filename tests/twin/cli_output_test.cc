@@ -304,6 +304,45 @@ TEST(CliOutput, CalibrateHelpAndBadArguments) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find("expected NAME=LOW:HIGH with 0 < LOW < HIGH"), std::string::npos)
       << bad.err;
+  // The soft law's heap knobs are its own keys: a design of the impulse law's on it is refused.
+  const cli::Outcome other_law = cli::RunProgram(
+      "calibrate --law hertz_mindlin --factor rolling_scale=0.1:0.9 --out " + dir.string(), dir,
+      bin);
+  EXPECT_EQ(other_law.status, 2);
+  EXPECT_NE(other_law.err.find("--factor rolling_scale: not read by --law hertz_mindlin"),
+            std::string::npos)
+      << other_law.err;
+}
+
+// A tiny design (heaps of 60 particles, about 1 s): its chosen knobs load as a scenario, a
+// second start into the same folder is refused without --resume, and with --resume every run
+// comes from the journal.
+TEST(CliOutput, CalibrateWritesChosenKnobsAndResumesFromItsJournal) {
+  const fs::path dir = cli::TempDir("calibrate_resume");
+  const std::string bin = (cli::BuildDir() / "sampleline").string();
+  const std::string design =
+      "calibrate --heap-particles 60 --factor rolling_scale=0.1:0.9 --replicates 1 "
+      "--centre-points 1 --verify-seeds 1 --seed 5 --out " +
+      (dir / "out").string();
+  const cli::Outcome first = cli::RunProgram(design, dir, bin);
+  // Exit 1: 60-particle heaps cannot reach the 29 deg target (they have no flank); the run
+  // is about the files, not the knobs.
+  ASSERT_EQ(first.status, 1) << first.err;
+  const cli::Outcome chosen =
+      cli::RunProgram("validate " + (dir / "out" / "chosen.yaml").string(), dir, bin);
+  EXPECT_EQ(chosen.status, 0) << chosen.out << chosen.err;
+  const cli::Outcome again = cli::RunProgram(design, dir, bin);
+  EXPECT_EQ(again.status, 2);
+  EXPECT_NE(again.err.find("pass --resume"), std::string::npos) << again.err;
+  const cli::Outcome resumed = cli::RunProgram(design + " --resume", dir, bin);
+  EXPECT_EQ(resumed.status, 1) << resumed.err;
+  EXPECT_NE(resumed.out.find("holds 4 run(s) of this set-up"), std::string::npos) << resumed.out;
+  std::size_t from_journal = 0;
+  for (std::size_t at = resumed.out.find("from the journal"); at != std::string::npos;
+       at = resumed.out.find("from the journal", at + 1)) {
+    ++from_journal;
+  }
+  EXPECT_EQ(from_journal, 4u) << resumed.out;
 }
 
 }  // namespace
