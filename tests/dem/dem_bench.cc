@@ -157,8 +157,9 @@ void EdgeAngleSweep(benchmark::State& state) {
     const ContactKnobs k = DemConfig{}.knobs;
     std::printf(
         "knobs: rolling_scale %.3g, restitution_scale %.3g, friction_scale %.3g, "
-        "soft_restitution_scale %.3g\n",
-        k.rolling_scale, k.restitution_scale, k.friction_scale, k.soft_restitution_scale);
+        "soft_restitution_scale %.3g, soft_rolling_scale %.3g, soft_friction_scale %.3g\n",
+        k.rolling_scale, k.restitution_scale, k.friction_scale, k.soft_restitution_scale,
+        k.soft_rolling_scale, k.soft_friction_scale);
     std::printf(
         "| law | edge angle | held after pass 1 .. %d (g) | sample per pass (g) | extraction 2.5 / "
         "6.3 / 10 / 13.3 / 15 mm (%%) | CPU (s) |\n",
