@@ -19,16 +19,15 @@ constexpr std::int64_t kAxis = 1 << 24;
 }  // namespace
 
 ActiveZone::ActiveZone(ParticleWorld& world, double v1_m_per_s, double v2_m_per_s,
-                       double belt_2_top_z_m, double max_radius_m,
-                       const ActiveZoneOptions& options)
+                       double belt_2_top_z_m, double max_radius_m, const ActiveZoneOptions& options)
     : world_(world),
       belt_2_top_z_m_(belt_2_top_z_m),
       max_radius_m_(max_radius_m),
       cell_m_(4.0 * max_radius_m),
       options_(options) {
   if (!(v1_m_per_s > 0.0) || !(v2_m_per_s > 0.0) || !(max_radius_m > 0.0) ||
-      !(options.settle_s > 0.0) || !(options.rest_speed_m_per_s > 0.0) ||
-      options.check_steps < 1 || !(belt_2_top_z_m < 0.0)) {
+      !(options.settle_s > 0.0) || !(options.rest_speed_m_per_s > 0.0) || options.check_steps < 1 ||
+      !(belt_2_top_z_m < 0.0)) {
     throw std::invalid_argument(
         "ActiveZone: need belt speeds, the largest radius, the rest speed and the settle time "
         "> 0, check_steps >= 1 and belt 2 below belt 1");
@@ -43,8 +42,7 @@ double ActiveZone::Now() const {
 
 bool ActiveZone::InRegion(int belt, double x, double radius) const {
   // What the belt carries in before the next check, plus the grain's own extent.
-  const double reach =
-      radius + speed_[belt] * (options_.check_steps + 1) * world_.time_step_s();
+  const double reach = radius + speed_[belt] * (options_.check_steps + 1) * world_.time_step_s();
   for (const ActiveRegion& r : regions_) {
     if (r.belt == belt && x + reach > r.x_min_m && x - reach < r.x_max_m) return true;
   }
@@ -167,10 +165,10 @@ void ActiveZone::AfterStep() {
     v.setX(v.x() - static_cast<btScalar>(speed_[belt]));
     const double w = static_cast<double>(p.body->getAngularVelocity().length());
     int& rest = rest_checks_[static_cast<std::size_t>(slot)];
-    rest = static_cast<double>(v.length()) + w * p.radius_m < options_.rest_speed_m_per_s
-               ? rest + 1
-               : 0;
-    if (rest * check_s < options_.settle_s || InRegion(belt, static_cast<double>(x.x()), p.radius_m)) {
+    rest = static_cast<double>(v.length()) + w * p.radius_m < options_.rest_speed_m_per_s ? rest + 1
+                                                                                          : 0;
+    if (rest * check_s < options_.settle_s ||
+        InRegion(belt, static_cast<double>(x.x()), p.radius_m)) {
       continue;
     }
     world_.Carry(slot, btVector3(static_cast<btScalar>(speed_[belt]), 0, 0));

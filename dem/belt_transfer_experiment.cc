@@ -362,8 +362,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
         ZoneReach(d_max, PileTop(run.stages.front()), repose, v1, zone_options.settle_s);
     run.landing_x_m = v1 * std::sqrt(2.0 * h / kGravity);
     run.zone_landing_m = ZoneReach(d_max, 0.0, repose, v2, zone_options.settle_s);
-    zone->SetRegions({{0, -run.zone_head_1_m, 1e300},
-                      {1, -1e300, run.landing_x_m + run.zone_landing_m}});
+    zone->SetRegions(
+        {{0, -run.zone_head_1_m, 1e300}, {1, -1e300, run.landing_x_m + run.zone_landing_m}});
   }
   const double t_transfer = t;
   const double cap_s = (length_1 + 0.2) / v1 + 10.0;
@@ -396,8 +396,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   TranslateAll(world, run.ride_2_translation_m);
   if (zone) {
     zone->Rekey();
-    run.zone_head_2_m = ZoneReach(d_max, PileTop(run.stages.back()), material.repose_angle_rad,
-                                  v2, zone_options.settle_s);
+    run.zone_head_2_m = ZoneReach(d_max, PileTop(run.stages.back()), material.repose_angle_rad, v2,
+                                  zone_options.settle_s);
     zone->SetRegions({{1, x_head_2 - run.zone_head_2_m, 1e300}});
   }
   counting = true;

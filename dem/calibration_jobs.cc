@@ -58,11 +58,17 @@ struct HeapScalars {
 void Send(int fd, const LabRun& run) {
   WriteAll(fd, &run.drop, sizeof run.drop);
   WriteAll(fd, &run.draw_down, sizeof run.draw_down);
-  const HeapScalars h{
-      run.heap.particles,      run.heap.simulated_s,       run.heap.particle_steps,
-      run.heap.wall_s,         run.heap.overlapping_pours, run.heap.deepest_pour_overlap_m,
-      run.heap.poured_mass_kg, run.heap.pour_wait_steps,   run.heap.pour_s,
-      run.cpu_s,               run.heap.grains.size()};
+  const HeapScalars h{run.heap.particles,
+                      run.heap.simulated_s,
+                      run.heap.particle_steps,
+                      run.heap.wall_s,
+                      run.heap.overlapping_pours,
+                      run.heap.deepest_pour_overlap_m,
+                      run.heap.poured_mass_kg,
+                      run.heap.pour_wait_steps,
+                      run.heap.pour_s,
+                      run.cpu_s,
+                      run.heap.grains.size()};
   WriteAll(fd, &h, sizeof h);
   WriteAll(fd, run.heap.grains.data(), run.heap.grains.size() * sizeof(SettledGrain));
 }

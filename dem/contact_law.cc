@@ -36,7 +36,8 @@ BulletContactParams TangentialAndRolling(const DemMaterial& material, double rol
                                          const ContactSide& b) {
   BulletContactParams p;
   p.friction = PairFriction(material, a.kind, b.kind) * friction_scale;
-  p.rolling_friction_m = material.rolling_friction * Reduced(a.radius_m, b.radius_m) * rolling_scale;
+  p.rolling_friction_m =
+      material.rolling_friction * Reduced(a.radius_m, b.radius_m) * rolling_scale;
   return p;
 }
 

@@ -12,8 +12,8 @@
 // Tangential: the Coulomb cap mu soft_friction_scale of the pair (Bullet's friction
 // impulse; Mindlin's tangential spring is not modelled: the friction is rigid-plastic).
 // Rolling: the lever arm mu_r R* soft_rolling_scale, as the impulse law's with the soft
-// law's own scale (ContactKnobs: not calibrated yet, the impulse law's values). The time step must resolve the contact:
-// MaxTimeStep gives the Hertz contact time at the reference impact speed over
+// law's own scale (ContactKnobs: not calibrated yet, the impulse law's values). The time step must
+// resolve the contact: MaxTimeStep gives the Hertz contact time at the reference impact speed over
 // kStepsPerContact.
 
 #include <string>

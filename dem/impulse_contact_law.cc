@@ -8,7 +8,8 @@ namespace sampleline::dem {
 BulletContactParams ImpulseContactLaw::SolverParams(const ContactRecord& contact) const {
   const ContactSide& a = contact.a;
   const ContactSide& b = contact.b;
-  BulletContactParams p = TangentialAndRolling(material_, knobs_.rolling_scale, knobs_.friction_scale, a, b);
+  BulletContactParams p =
+      TangentialAndRolling(material_, knobs_.rolling_scale, knobs_.friction_scale, a, b);
   const double r_eff = Reduced(a.radius_m, b.radius_m);
   const double m_eff = Reduced(a.mass_kg, b.mass_kg);
   p.restitution = std::clamp(material_.restitution * knobs_.restitution_scale, 0.0, 1.0);

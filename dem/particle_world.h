@@ -178,7 +178,7 @@ class ParticleWorld {
   std::vector<std::unique_ptr<Particle>> particles_;
   std::vector<std::unique_ptr<Wall>> walls_;
   std::unique_ptr<btDiscreteDynamicsWorld> world_;
-  std::vector<int> active_;  // slots of particles in the world, ascending
+  std::vector<int> active_;   // slots of particles in the world, ascending
   std::vector<int> carried_;  // slots of carried particles, in no particular order
   /// Rigid motion of the carried particles to their pose at the end of the step just taken.
   void MoveCarried();

@@ -20,9 +20,9 @@ namespace {
 dem::DesignFactor ParseFactor(const std::string& text) {
   const auto eq = text.find('=');
   const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
-  const std::string allowed =
-      "--factor " + text +
-      ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of " + std::string(dem::kKnobNames);
+  const std::string allowed = "--factor " + text +
+                              ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of " +
+                              std::string(dem::kKnobNames);
   if (eq == std::string::npos || colon == std::string::npos) throw std::invalid_argument(allowed);
   dem::DesignFactor f;
   f.name = text.substr(0, eq);
@@ -131,11 +131,10 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
   const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
   const double deg = 180.0 / std::numbers::pi;
   std::cout << "heap (" << law_ << ", " << LawKnobs(config) << ", " << heap.particles
-            << " particles, seed "
-            << seed_ << ", step " << config.time_step_s << " s): angle " << heap.angle_rad * deg
-            << " +- " << heap.surface.standard_error_rad * deg << " deg (ring max "
-            << heap.surface.ring_max_angle_rad * deg << "), height " << heap.height_m * 1e3
-            << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
+            << " particles, seed " << seed_ << ", step " << config.time_step_s << " s): angle "
+            << heap.angle_rad * deg << " +- " << heap.surface.standard_error_rad * deg
+            << " deg (ring max " << heap.surface.ring_max_angle_rad * deg << "), height "
+            << heap.height_m * 1e3 << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
             << heap.surface.fitted_rings.size() << " rings fitted, " << heap.overlapping_pours
             << " particles poured overlapping an earlier one (deepest "
             << heap.deepest_pour_overlap_m * 1e3 << " mm), poured " << heap.poured_mass_kg * 1e3
@@ -253,8 +252,8 @@ int CalibrateCommand::Run() const {
                   << run.heap.surface.ring_max_angle_rad * deg << "), height "
                   << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
                   << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
-                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s
-                  << " s CPU" << std::endl;
+                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s << " s CPU"
+                  << std::endl;
         // A run from the journal has no grains: its dumps are the session's that made it.
         if (o.heap_particles > 0 && !run.resumed) {
           dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);

@@ -146,8 +146,8 @@ int CalibrateSegregationExperimentCommand::Run() const {
          << run.ride.max_displacement_m << "," << run.steps << "," << run.particle_steps << ","
          << run.carried_particle_steps << "," << active_zone_ << "," << run.zone_head_1_m << ","
          << run.landing_x_m << "," << run.zone_landing_m << "," << run.zone_head_2_m << ","
-         << run.zone_carries << "," << run.zone_releases << ","
-         << run.max_wall_penetration_fraction << "," << run.cpu_s << std::endl;
+         << run.zone_carries << "," << run.zone_releases << "," << run.max_wall_penetration_fraction
+         << "," << run.cpu_s << std::endl;
     std::cout << "seed " << seed << ": " << particles << " particles, " << poured << " kg poured, "
               << discharged << " kg discharged, " << spill_count << " spilled, "
               << run.particle_steps << " particle-steps (" << run.carried_particle_steps

@@ -44,7 +44,7 @@ class CalibrateSegregationExperimentCommand {
   double drop_height_m_ = 0.0;
   double dynamic_ride_s_ = 0.0;
   std::string active_zone_ = "off";  // see BeltTransferSetup::active_zone
-  double zone_rest_speed_ = 0.0;  // 0: ActiveZoneOptions' default
+  double zone_rest_speed_ = 0.0;     // 0: ActiveZoneOptions' default
   double zone_settle_s_ = 0.0;
   std::string out_dir_ = "results/segregation_experiment";
 };

@@ -140,8 +140,7 @@ TEST(BeltTransferExperimentTest, ActiveZoneKeepsTheAccountingAndTheTiming) {
     int poured = 0;
     const std::vector<double> total = r.discharge.Total();
     for (std::size_t c = 0; c < r.poured_count.size(); ++c) {
-      EXPECT_EQ(r.discharged_count[c] + r.splashed_count[c] + r.spilled_count[c],
-                r.poured_count[c])
+      EXPECT_EQ(r.discharged_count[c] + r.splashed_count[c] + r.spilled_count[c], r.poured_count[c])
           << "zone " << zone << " class " << c;
       double counted = 0.0;
       for (int i = 0; i < r.discharged_count[c]; ++i) counted += r.particle_kg[c];
