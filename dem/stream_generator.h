@@ -77,7 +77,6 @@ struct GeneratedStream {
   double multiplicity = 1.0;  // k: plant spheres per simulated sphere
 };
 
-
 /// Slice actually simulated (m): slice_depth_m clamped to the stream depth, 0 = all of it.
 double SliceDepth(const plant::StreamDescription& stream, double slice_depth_m);
 

@@ -110,18 +110,18 @@ EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
       cell.geometric_at_zero_pct = at_zero[c].value_or(0.0);
       if (!pooled[c]) {
         cell.excluded = "no extraction in the particle runs";
-      } else if (pooled[c]->se_pct <= 0.0) {
-        cell.particles_pct = pooled[c]->value_pct;
-        cell.excluded = "no spread between draws (a standard error of 0)";
-      } else if (!at_zero[c]) {
-        cell.particles_pct = pooled[c]->value_pct;
-        cell.se_pct = pooled[c]->se_pct;
-        cell.excluded = "no extraction in the geometric model";
       } else {
+        cell.measured = true;
         cell.particles_pct = pooled[c]->value_pct;
         cell.se_pct = pooled[c]->se_pct;
-        cell.used = true;
-        ++used;
+        if (cell.se_pct <= 0.0) {
+          cell.excluded = "no spread between draws (a standard error of 0)";
+        } else if (!at_zero[c]) {
+          cell.excluded = "no extraction in the geometric model";
+        } else {
+          cell.used = true;
+          ++used;
+        }
       }
       fit.cells.push_back(cell);
     }

@@ -62,8 +62,9 @@ struct EdgeReboundCell {
   std::size_t cls = 0;
   double particles_pct = 0.0, se_pct = 0.0;
   double geometric_at_zero_pct = 0.0, geometric_at_fit_pct = 0.0;
-  bool used = false;     // in chi2
-  std::string excluded;  // why not, when !used
+  bool measured = false;  // the particle runs give the class an extraction here
+  bool used = false;      // in chi2
+  std::string excluded;   // why not, when !used
 };
 
 struct EdgeReboundFit {

@@ -138,8 +138,7 @@ std::string EdgeReboundMarkdown(const EdgeReboundCalibration& c, const std::stri
   for (const plant::EdgeReboundCell& cell : fit.cells) {
     md << "| " << Fixed(cell.aperture_m * 1e3, 1) << " | " << Fixed(c.class_sizes_mm[cell.cls], 1)
        << " | ";
-    if (!cell.used && cell.se_pct == 0.0 && cell.particles_pct == 0.0 &&
-        cell.excluded == "no extraction in the particle runs") {
+    if (!cell.measured) {
       md << "none | | " << Fixed(cell.geometric_at_zero_pct, 1) << " | "
          << Fixed(cell.geometric_at_fit_pct, 1) << " | " << cell.excluded << " |\n";
       continue;

@@ -136,7 +136,10 @@ TEST(EdgeReboundFit, CellsWithoutSpreadOrExtractionAreExcludedAndTooFewThrow) {
     for (auto& s : r.sample_kg) s[3] = 0.0;  // the coarse class never sampled: se 0
   const EdgeReboundFit fit = FitEdgeRebound(runs, kModel);
   EXPECT_EQ(fit.dof, 14);  // 5 x 3 usable cells - 1
-  for (const auto& cell : fit.cells) EXPECT_EQ(cell.used, cell.cls != 3);
+  for (const auto& cell : fit.cells) {
+    EXPECT_EQ(cell.used, cell.cls != 3);
+    EXPECT_TRUE(cell.measured);  // 0 % is an extraction: sampled never, fed always
+  }
   std::vector<ApertureRuns> one = {runs.front()};
   for (auto& s : one.front().sample_kg) s = {0.0, 0.0, 0.0, 1.0};
   EXPECT_THROW(FitEdgeRebound(one, kModel), std::invalid_argument);
