@@ -30,6 +30,7 @@ add_library(sampleline_dem
   belt_transfer_belt.cc
   belt_transfer_discharge.cc
   belt_transfer_experiment.cc
+  belt_transfer_landing.cc
 )
 target_include_directories(sampleline_dem PUBLIC ${PROJECT_SOURCE_DIR})
 # Of the plant only its boundary headers (cutter_pass.h, config.h), not its stations.

@@ -352,6 +352,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
 
   // Transfer: until belt 1 is empty and the pile has settled on belt 2.
   say("transfer");
+  TransferLandingRecorder landing(v1, v2, h);
+  landing.Start(world, t);
   const ActiveZoneOptions& zone_options = setup.zone;
   if (setup.active_zone) {
     zone.emplace(world, v1, v2, -h, 0.5 * d_max, zone_options);
@@ -382,7 +384,11 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   }
   settle(v2, setup.settle_max_s);
   run.transfer_s = t - t_transfer;
-  for (int s : ApartFromTheHeap(world)) {
+  const std::vector<int> splashed = ApartFromTheHeap(world);  // taken off in this order
+  std::vector<int> splashed_sorted = splashed;
+  std::sort(splashed_sorted.begin(), splashed_sorted.end());
+  run.landings = landing.Finish(world, t, -h, splashed_sorted);
+  for (int s : splashed) {
     const Particle& p = world.particle(s);
     ++run.splashed_count[static_cast<std::size_t>(p.class_index)];
     run.splashed_kg[static_cast<std::size_t>(p.class_index)] += p.mass_kg;

@@ -41,6 +41,7 @@
 
 #include "dem/belt_transfer_active_zone.h"
 #include "dem/belt_transfer_discharge.h"
+#include "dem/belt_transfer_landing.h"
 #include "dem/dem_config.h"
 #include "plant_models/config.h"
 
@@ -110,6 +111,8 @@ struct BeltTransferRun {
   std::vector<std::array<double, 3>> spills;  // x, y (m) and time (s) of each spilled particle
   DischargeCounter discharge{1, 0.0, 1.0};
   std::vector<StageProfile> stages;
+  /// Every particle's landing on belt 2 against the rigid stream's (belt_transfer_landing.h).
+  std::vector<TransferLanding> landings;
   RideCheck ride;
   double drop_height_m = 0.0;
   double ride_1_translation_m = 0.0;  // the kinematic rides' rigid translations

@@ -101,7 +101,9 @@ int CalibrateSegregationExperimentCommand::Run() const {
   std::ofstream discharge(dir / "discharge.csv");
   std::ofstream profiles(dir / "profiles.csv");
   std::ofstream runs(dir / "runs.csv");
+  std::ofstream landings(dir / "landings.csv");
   dem::WriteDischargeHeader(discharge);
+  dem::WriteLandingHeader(landings);
   dem::WriteProfileHeader(profiles);
   runs << "seed,particles,poured_count,poured_kg,discharged_kg,splashed_count,splashed_kg,"
           "spilled_count,spilled_kg,"
@@ -138,6 +140,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
     }
     run.discharge.WriteRows(discharge, static_cast<std::int64_t>(seed), diameters);
     dem::WriteProfileRows(profiles, run);
+    dem::WriteLandingRows(landings, seed, run.landings, diameters);
     runs << seed << "," << particles << "," << counts << "," << poured << "," << discharged << ","
          << splash_counts << "," << splash_kg << "," << spill_count << "," << spill << ","
          << run.drop_height_m << "," << run.pour_s << "," << run.transfer_s << ","
@@ -153,7 +156,8 @@ int CalibrateSegregationExperimentCommand::Run() const {
               << run.particle_steps << " particle-steps (" << run.carried_particle_steps
               << " carried), " << run.cpu_s << " s CPU" << std::endl;
   }
-  std::cout << "wrote " << (dir / "discharge.csv").string() << ", profiles.csv, runs.csv\n";
+  std::cout << "wrote " << (dir / "discharge.csv").string()
+            << ", profiles.csv, runs.csv, landings.csv\n";
   return spilled ? 1 : 0;
 }
 

@@ -7,8 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
+#include <vector>
 
 #include "dem/lab_tools.h"
 #include "twin/calibrate_segregation.h"
@@ -19,6 +22,18 @@ namespace {
 // Tiny: 60 particles of the plant's distribution (about 55 fines, a few 6.3-10 mm and
 // maybe one coarser: PouredClassSequence), a 0.3 s pour onto belt 1 at 5 cm/s, a 0.1 m
 // drop onto belt 2 at 15 cm/s. About 4 s simulated, ~1e4 steps (seconds of CPU).
+// The rigid stream's place (dem/belt_transfer_landing.h): a grain 0.1 m behind belt 1's
+// head edge (3 cm/s) reaches it after 3.33 s, falls sqrt(2 x 1.226 / 9.81) = 0.49995 s,
+// landing 0.03 x 0.49995 = 15.0 mm beyond the edge, and rides belt 2 (10 cm/s) for the rest
+// of the 5 s: 15.0 mm + 0.1 x (5 - 3.333 - 0.49995) m = 131.7 mm.
+TEST(BeltTransferLandingTest, TheRigidStreamStretchesThePileFromItsLanding) {
+  const dem::TransferLandingRecorder r(0.03, 0.10, 1.226);
+  const double fall = std::sqrt(2.0 * 1.226 / 9.81);
+  EXPECT_NEAR(r.RigidLanding(-0.1, 5.0), 0.03 * fall + 0.1 * (5.0 - 0.1 / 0.03 - fall), 1e-12);
+  EXPECT_NEAR(r.RigidLanding(-0.1, 5.0), 0.13167, 1e-4);
+  EXPECT_THROW(dem::TransferLandingRecorder(0.0, 0.1, 1.0), std::invalid_argument);
+}
+
 dem::BeltTransferSetup Tiny() {
   dem::BeltTransferSetup s;
   s.particles = 60;
@@ -69,10 +84,30 @@ TEST(BeltTransferExperimentTest, CountsEveryParticleOnceDeterministicallyAndWrit
     EXPECT_NEAR(kg, want, 1e-12) << stage.stage;
   }
 
+  // Every particle on the belts when the transfer started has its landing, with the fate
+  // the run counted: in the pile (discharged later) or splashed (nothing spilled here).
+  ASSERT_EQ(a.landings.size(), static_cast<std::size_t>(setup.particles));
+  std::vector<int> on_belt_2(a.poured_count.size(), 0), splash(a.poured_count.size(), 0);
+  for (const dem::TransferLanding& l : a.landings) {
+    const auto c = static_cast<std::size_t>(l.class_index);
+    if (l.fate == dem::TransferLanding::Fate::kOnBelt2) ++on_belt_2[c];
+    if (l.fate == dem::TransferLanding::Fate::kSplashed) ++splash[c];
+    EXPECT_NE(l.fate, dem::TransferLanding::Fate::kSpilled);
+    EXPECT_TRUE(std::isfinite(l.displacement_m));
+  }
+  for (std::size_t c = 0; c < a.poured_count.size(); ++c) {
+    EXPECT_EQ(on_belt_2[c], a.discharged_count[c]) << "class " << c;
+    EXPECT_EQ(splash[c], a.splashed_count[c]) << "class " << c;
+  }
+
   // Determinism: the same seed, the same bins and profiles bit for bit.
   const dem::BeltTransferRun b = dem::RunBeltTransfer(setup, 7);
   EXPECT_EQ(a.discharge.BinnedMass(), b.discharge.BinnedMass());
   EXPECT_EQ(a.steps, b.steps);
+  ASSERT_EQ(a.landings.size(), b.landings.size());
+  for (std::size_t i = 0; i < a.landings.size(); ++i) {
+    EXPECT_EQ(a.landings[i].displacement_m, b.landings[i].displacement_m);
+  }
   // The active zone (Tiny turns it on) acted in this run, so this checks its determinism too.
   EXPECT_GT(a.carried_particle_steps, 0);
   EXPECT_EQ(a.carried_particle_steps, b.carried_particle_steps);
