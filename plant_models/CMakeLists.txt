@@ -10,6 +10,7 @@ set(SAMPLELINE_PLANT_SOURCES
   pile_shape.cc
   pile_realisation.cc
   pile_overdispersion.cc
+  segregation_landing.cc
   belts.cc
   vezin_feed.cc
   vezin_pass.cc
@@ -48,6 +49,6 @@ target_link_libraries(sampleline_plant_models PUBLIC sampleline_plant_boundary)
 # Fitting the segregation model to discharge curves (docs/segregation.md, "Fitting the
 # model"): its own library, as it needs Eigen, which the stations do not.
 add_library(sampleline_segregation_fit
-  segregation_trip.cc segregation_least_squares.cc segregation_fit.cc)
+  segregation_trip.cc segregation_least_squares.cc segregation_fit.cc landing_kernel_fit.cc)
 target_link_libraries(sampleline_segregation_fit PUBLIC sampleline_plant_models Eigen3::Eigen)
 sampleline_warnings(sampleline_segregation_fit)

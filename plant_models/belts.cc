@@ -131,7 +131,7 @@ void Belts::OnBelt1Arrival(int pile_id) {
   // Belt 2 runs stretch times faster and draws the burden out; onto a stopped belt 2 the
   // burden lands in place (no stretch).
   const double stretch = Speed(2) > 0.0 ? Speed(2) / Speed(1) : 1.0;
-  p.field->Transfer(stretch, config_.belts.transfer_time_s);
+  p.landing_advance_m = p.field->Transfer(stretch, config_.belts.transfer_time_s);
   p.stage = PileStage::kTransfer;
   p.event = sim_.ScheduleAfter(SimTime::FromSecondsRounded(config_.belts.transfer_time_s),
                                ev_landing_, [this, pile_id] { OnLanding(pile_id); });
@@ -140,7 +140,9 @@ void Belts::OnBelt1Arrival(int pile_id) {
 void Belts::OnLanding(int pile_id) {
   Pile& p = *piles_.at(pile_id);
   p.stage = PileStage::kBelt2;
-  p.remaining_m = config_.belts.belt_2.length_m;
+  // The front lands at belt 2's tail, or ahead of it by what the landing spread threw the
+  // first grains forward (segregation_landing.h).
+  p.remaining_m = std::max(0.0, config_.belts.belt_2.length_m - p.landing_advance_m);
   p.updated = sim_.now();
   p.unevolved_s = 0.0;
   ScheduleArrival(p);

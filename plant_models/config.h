@@ -123,6 +123,20 @@ struct SegregationConfig {
   /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion); 0: no draw,
   /// the mean field itself (every replicate's pile identical).
   double pile_overdispersion = 1.0;
+  /// The transfer's landing kernel (segregation_landing.h; docs/segregation.md, "The
+  /// transfer's landing spread"): the displacement along belt 2 of a class-c grain from the
+  /// rigid stream's place, Laplace or normal, mean shift + shift_per_ln_d ln(d_c / d_ref), sd
+  /// spread (d_c / d_ref)^spread_exponent (m; + towards the head; d_ref the feed's mass-mean
+  /// diameter). All 0 (here): the rigid stream, re-poured (the Transfer of the model before
+  /// it was measured). A scenario's defaults are the values the particle runs measured.
+  double landing_spread_m = 0.0;
+  double landing_spread_exponent = 0.0;
+  double landing_shift_m = 0.0;
+  double landing_shift_per_ln_d_m = 0.0;
+  /// The kernel's family: asymmetric Laplace (true) or normal (false), and the Laplace
+  /// kernel's tail scale behind over ahead (1: symmetric).
+  bool landing_laplace = true;
+  double landing_asymmetry = 1.0;
 };
 
 // Derivation of the belt lengths and of the burden length (docs/plant_model.md, section

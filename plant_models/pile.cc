@@ -23,12 +23,10 @@ void PileField::Evolve(double duration_s, double shear_rate_per_s) {
   if (segregation_ && duration_s > 0.0) segregation_->Evolve(duration_s, shear_rate_per_s);
 }
 
-void PileField::Transfer(double stretch, double transfer_s) {
-  if (segregation_) {
-    segregation_->Transfer(stretch, transfer_s);
-  } else {
-    length_m_ *= stretch;
-  }
+double PileField::Transfer(double stretch, double transfer_s) {
+  if (segregation_) return segregation_->Transfer(stretch, transfer_s);
+  length_m_ *= stretch;
+  return 0.0;
 }
 
 double PileField::Length() const { return segregation_ ? segregation_->length_m() : length_m_; }

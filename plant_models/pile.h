@@ -21,7 +21,8 @@ class PileField {
   PileField(const LineConfig& config, bool segregate);
   void Lay(double length_m, double width_m, const std::vector<PerClass>& columns, double heap_s);
   void Evolve(double duration_s, double shear_rate_per_s);
-  void Transfer(double stretch, double transfer_s);
+  /// Returns how far the pile's front landed ahead of the stretched pile's (m).
+  double Transfer(double stretch, double transfer_s);
   double Length() const;
   std::vector<PerClass> Columns() const;
   /// Mass of each class in each cell, front column first, layer 0 on the belt (the
@@ -42,7 +43,8 @@ struct Pile {
   PileStage stage = PileStage::kBelt1;
   std::unique_ptr<PileField> field;
   PerClass total_kg;
-  double remaining_m = 0.0;  // front to the head pulley of its belt, at `updated`
+  double remaining_m = 0.0;        // front to the head pulley of its belt, at `updated`
+  double landing_advance_m = 0.0;  // how far ahead of the stretched pile its front landed
   kernel::SimTime updated;
   double unevolved_s = 0.0;  // moving time on the current belt not yet given to Evolve
   kernel::EventId event;     // arrival, landing or column end

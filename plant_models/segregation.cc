@@ -9,6 +9,7 @@
 #include <string>
 #include <utility>
 
+#include "plant_models/segregation_landing.h"
 #include "plant_models/segregation_ode.h"
 #include "twin/kernel/cvode_integrator.h"
 
@@ -67,6 +68,18 @@ struct PileSegregation::Impl {
       z[0] = 0.0;
       z[nz] = sections[i].Height();
     }
+  }
+
+  // A pile of `columns` (one per grid column) over `length`, each column's make-up uniform
+  // in depth. The geometry depends only on column totals: each column's mass goes in layer
+  // 0 first.
+  void Relay(double length, const std::vector<PerClass>& columns) {
+    length_m = length;
+    std::fill(mass_kg.begin(), mass_kg.end(), 0.0);
+    for (int i = 0; i < nx; ++i)
+      for (int c = 0; c < nc; ++c) mass_kg[Index(i, 0, c)] = columns[i][c];
+    BuildGeometry();
+    FillColumnsUniform(columns);
   }
 
   // Spreads each column's mass equally over its (equal-volume) layers.
@@ -357,14 +370,8 @@ void PileSegregation::Lay(double length_m, double width_m,
   for (int i = 0; i < m.nx; ++i)
     for (int c = 0; c < m.nc; ++c) columns[i][c] = out[i * m.nc + c];
 
-  m.length_m = length_m;
   m.width_m = width_m;
-  // Geometry depends only on column totals: put each column's mass in layer 0 first.
-  std::fill(m.mass_kg.begin(), m.mass_kg.end(), 0.0);
-  for (int i = 0; i < m.nx; ++i)
-    for (int c = 0; c < m.nc; ++c) m.mass_kg[m.Index(i, 0, c)] = columns[i][c];
-  m.BuildGeometry();
-  m.FillColumnsUniform(columns);
+  m.Relay(length_m, columns);
   m.laid = true;
 }
 
@@ -379,7 +386,7 @@ void PileSegregation::Evolve(double duration_s, double shear_rate_1_per_s) {
   m.Integrate(duration_s, shear_rate_1_per_s, m.options.belt_surface_speed_ratio);
 }
 
-void PileSegregation::Transfer(double stretch, double transfer_time_s) {
+double PileSegregation::Transfer(double stretch, double transfer_time_s) {
   Impl& m = *impl_;
   m.RequireLaid("Transfer");
   Require(std::isfinite(stretch) && stretch > 0.0,
@@ -389,8 +396,18 @@ void PileSegregation::Transfer(double stretch, double transfer_time_s) {
   // New length; the cross-sections shrink by the stretch. Every cell keeps its mass: the
   // layers hold equal volumes of their column before and after.
   m.length_m *= stretch;
-  m.BuildGeometry();
-  m.Pour(transfer_time_s);
+  const LandingKernel kernel = LandingKernel::FromConfig(m.config);
+  if (!m.config.enabled || !kernel.Active()) {
+    m.BuildGeometry();
+    m.Pour(transfer_time_s);
+    return 0.0;
+  }
+  std::vector<double> diameters_m;
+  for (const SizeClass& c : m.material.classes) diameters_m.push_back(c.diameter_m);
+  const LandedPile landed =
+      LandColumns(ColumnMass(), m.length_m, diameters_m, m.params.mean_diameter_m, kernel);
+  m.Relay(landed.length_m, landed.columns);
+  return landed.front_advance_m;
 }
 
 void PileSegregation::FormHeap(double duration_s) {

@@ -115,11 +115,16 @@ class PileSegregation {
   void Evolve(double duration_s, double shear_rate_1_per_s);
 
   /// The pile drops from one belt onto the next, which runs `stretch` times faster
-  /// (speed_2 / speed_1): the pile lengthens by `stretch` and is sheared at the transfer
-  /// shear rate while it re-forms under the pour (percolation, diffusion and the
-  /// surface-flow circulation at SegregationOptions::pour_surface_speed_ratio) for
-  /// `transfer_time_s` or PourRunTime(), whichever is shorter.
-  void Transfer(double stretch, double transfer_time_s);
+  /// (speed_2 / speed_1): the pile lengthens by `stretch`. Then, with a landing kernel in
+  /// the configuration (landing_*, segregation_landing.h), every class lands spread by its
+  /// kernel and each column's make-up is uniform in depth (the particle runs: the drop
+  /// leaves a layer with no vertical order; the kernel is what the transfer does, so there
+  /// is no pour). Without one it is sheared at the transfer shear rate while it re-forms
+  /// under the pour (percolation, diffusion and the surface-flow circulation at
+  /// SegregationOptions::pour_surface_speed_ratio) for `transfer_time_s` or PourRunTime(),
+  /// whichever is shorter. Returns how far the pile's front landed ahead of the stretched
+  /// pile's (m; 0 without a kernel or when disabled).
+  double Transfer(double stretch, double transfer_time_s);
 
   /// Heap formation without a length change (e.g. right after Lay, for the pile formed
   /// under the primary cutter's discharge chute): the Transfer physics over `duration_s`.

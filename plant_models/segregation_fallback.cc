@@ -66,9 +66,10 @@ void PileSegregation::Lay(double length_m, double /*width_m*/,
 
 void PileSegregation::Evolve(double /*duration_s*/, double /*shear_rate_1_per_s*/) {}
 
-void PileSegregation::Transfer(double stretch, double /*transfer_time_s*/) {
+double PileSegregation::Transfer(double stretch, double /*transfer_time_s*/) {
   if (!(stretch > 0.0)) throw std::invalid_argument("PileSegregation::Transfer: stretch <= 0");
   impl_->length_m *= stretch;
+  return 0.0;
 }
 
 double PileSegregation::length_m() const { return impl_->length_m; }

@@ -123,14 +123,34 @@ SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
       SetSegregationParameter(config, options, setup.parameters[k], std::exp(log_values[k]));
     }
   };
+  // The residual count must not change with the parameters, but the model's discharge time
+  // does (its time zero is its expected first particle, segregation_trip.h, and the landing
+  // spread lengthens the pile). So each experiment's bins are fixed at the start: the data's
+  // or the model's at the start values, whichever is more, and two more (so few that the
+  // residual variance, which counts them, is not deflated by empty bins); a tail beyond
+  // them is folded into the last bin, so that mass is still kept. Bins past the data's last
+  // count against the model as observed zeros.
   auto model = [&](const SegregationConfig& config, const SegregationOptions& options,
                    std::size_t e) {
-    return SimulateDischarge(experiments[e].trip, config, options, bin_s[e],
-                             static_cast<int>(bins[e]));
+    DischargeCurves curve = SimulateDischarge(experiments[e].trip, config, options, bin_s[e],
+                                              static_cast<int>(bins[e]));
+    while (curve.mass_kg.size() > bins[e]) {
+      const PerClass tail = curve.mass_kg.back();
+      curve.mass_kg.pop_back();
+      for (std::size_t c = 0; c < tail.size(); ++c) curve.mass_kg.back()[c] += tail[c];
+    }
+    return curve;
   };
-  // The residual count is fixed: a pile's length (so its discharge's bins) depends on the
-  // trip's geometry only, not on the parameters being fitted. The model's tail may reach
-  // past the data's last bin: those bins count against the model as observed zeros.
+  {
+    SegregationConfig config;
+    SegregationOptions options;
+    configure(log_start, config, options);
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+      const std::size_t at_start =
+          SimulateDischarge(experiments[e].trip, config, options, bin_s[e]).mass_kg.size();
+      bins[e] = std::max(bins[e], at_start) + 2;
+    }
+  }
   auto residuals = [&](const std::vector<double>& log_values) {
     SegregationConfig config;
     SegregationOptions options;

@@ -43,30 +43,66 @@ PerClass DischargeCurves::Total() const {
   return total;
 }
 
+double ExpectedBodyFront(const std::vector<PerClass>& columns, double column_m,
+                         const PerClass& particle_kg, double gap_m) {
+  Require(column_m > 0.0 && gap_m > 0.0, "column length and gap must be > 0");
+  std::vector<double> count(columns.size(), 0.0);
+  double total = 0.0;
+  for (std::size_t i = 0; i < columns.size(); ++i) {
+    for (std::size_t c = 0; c < columns[i].size() && c < particle_kg.size(); ++c) {
+      count[i] += columns[i][c] / particle_kg[c];
+    }
+    total += count[i];
+  }
+  if (total <= 0.0) return 0.0;
+  // The median particle: column m, at `median_x`.
+  std::size_t m = 0;
+  double below = 0.0;
+  while (m + 1 < count.size() && below + count[m] < 0.5 * total) below += count[m++];
+  const double in_m = count[m] > 0.0 ? (0.5 * total - below) / count[m] : 0.0;
+  // Gaps from the median towards the front, column by column, until ln 2 are expected.
+  const double want = std::log(2.0);
+  double gaps = 0.0;
+  for (std::size_t k = m + 1; k-- > 0;) {
+    const double lambda = count[k] / column_m;  // particles per m
+    const double rate = lambda * std::exp(-lambda * gap_m);
+    const double stretch = (k == m ? in_m : 1.0) * column_m;  // of column k towards the front
+    const double end = column_m * static_cast<double>(k) + (k == m ? in_m * column_m : column_m);
+    if (gaps + rate * stretch >= want) return end - (want - gaps) / rate;
+    gaps += rate * stretch;
+  }
+  return 0.0;
+}
+
 DischargeCurves BinDischarge(const std::vector<PerClass>& columns, double column_m,
-                             double speed_m_per_s, double bin_s, int min_bins) {
+                             double speed_m_per_s, double bin_s, int min_bins, double zero_s) {
   Require(bin_s > 0.0 && std::isfinite(bin_s), "bin must be > 0 s, got " + std::to_string(bin_s));
   Require(speed_m_per_s > 0.0, "belt 2 speed must be > 0");
   Require(column_m > 0.0, "column length must be > 0");
   Require(!columns.empty(), "no columns to discharge");
   const std::size_t classes = columns.front().size();
+  Require(zero_s >= 0.0 && std::isfinite(zero_s), "time zero must be >= 0");
   const double column_s = column_m / speed_m_per_s;
-  const double tail_s = column_s * static_cast<double>(columns.size());
+  const double tail_s = column_s * static_cast<double>(columns.size()) - zero_s;
   // Bins up to the tail (a bin ending within 1e-9 of it is the last).
-  const int bins = std::max(min_bins, static_cast<int>(std::ceil(tail_s / bin_s * (1.0 - 1e-12))));
+  const int bins =
+      std::max({min_bins, 1, static_cast<int>(std::ceil(tail_s / bin_s * (1.0 - 1e-12)))});
   DischargeCurves out;
   out.bin_s = bin_s;
   out.mass_kg.assign(static_cast<std::size_t>(bins), PerClass(classes, 0.0));
   for (std::size_t i = 0; i < columns.size(); ++i) {
-    const double t0 = column_s * static_cast<double>(i);
+    // The column crosses over [t0, t1] from time zero; bin 0 also takes what crosses
+    // before zero (t < 0).
+    const double t0 = column_s * static_cast<double>(i) - zero_s;
     const double t1 = t0 + column_s;
-    const int first = static_cast<int>(std::floor(t0 / bin_s));
-    const int last = std::min(bins - 1, static_cast<int>(std::floor(t1 / bin_s)));
+    const int first = t0 <= 0.0 ? 0 : static_cast<int>(std::floor(t0 / bin_s));
+    const int last = std::clamp(static_cast<int>(std::floor(t1 / bin_s)), 0, bins - 1);
     // Shares of the column in each bin it overlaps; the last overlapped bin takes the
     // remainder so that the column's mass is kept exactly.
     double given = 0.0;
     for (int b = first; b <= last; ++b) {
-      double share = (std::min(t1, bin_s * (b + 1)) - std::max(t0, bin_s * b)) / column_s;
+      const double from = b == 0 ? t0 : std::max(t0, bin_s * b);
+      double share = (std::min(t1, bin_s * (b + 1)) - from) / column_s;
       share = std::clamp(share, 0.0, 1.0 - given);
       if (b == last) share = 1.0 - given;
       given += share;
@@ -96,8 +132,12 @@ DischargeCurves SimulateDischarge(const SegregationTrip& trip, const Segregation
   pile.Evolve(std::max(0.0, b1.length_m - shape.front_offset_m) / b1.speed_m_per_s, shear);
   pile.Transfer(b2.speed_m_per_s / b1.speed_m_per_s, trip.belts.transfer_time_s);
   pile.Evolve(b2.length_m / b2.speed_m_per_s, shear);
-  return BinDischarge(pile.ColumnMass(), pile.length_m() / pile.columns(), b2.speed_m_per_s, bin_s,
-                      min_bins);
+  const std::vector<PerClass> columns = pile.ColumnMass();
+  const double column_m = pile.length_m() / pile.columns();
+  const double first_m =
+      ExpectedBodyFront(columns, column_m, ClassParticleMasses(trip.material), trip.body_gap_m);
+  return BinDischarge(columns, column_m, b2.speed_m_per_s, bin_s, min_bins,
+                      first_m / b2.speed_m_per_s);
 }
 
 }  // namespace sampleline::plant

@@ -257,6 +257,36 @@ void AddPlantParams(std::vector<Param>& s) {
              "count variance over the multinomial's (1: independent particles, until particle runs "
              "measure it; 0: no draw, every replicate's pile the mean)",
              [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
+  // The transfer's landing kernel (plant_models/segregation_landing.h): the defaults are
+  // the particle runs' measurement (kMeasuredLandingKernel).
+  s.push_back(
+      Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
+             "Sd of a grain's landing displacement along belt 2 from the rigid stream's "
+             "place, at the feed's mean diameter (0 with every landing key 0: the rigid "
+             "stream, re-poured)",
+             [](Scenario& c) -> double& { return c.line.belts.segregation.landing_spread_m; }));
+  s.push_back(Number(
+      "belts.segregation.landing_spread_exponent", "", 1.0, -5, 5,
+      "The landing sd's power of the class diameter over the feed's mean diameter",
+      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_spread_exponent; }));
+  s.push_back(
+      Number("belts.segregation.landing_shift_mm", "mm", kMm, -2000, 2000,
+             "Mean landing displacement along belt 2 at the feed's mean diameter "
+             "(+ towards the head)",
+             [](Scenario& c) -> double& { return c.line.belts.segregation.landing_shift_m; }));
+  s.push_back(Number(
+      "belts.segregation.landing_shift_per_ln_d_mm", "mm", kMm, -2000, 2000,
+      "The mean landing displacement's change per unit ln(class diameter / feed mean diameter)",
+      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_shift_per_ln_d_m; }));
+  s.push_back(
+      Boolean("belts.segregation.landing_laplace",
+              "The landing kernel is Laplace (true, as the particle runs' grains are) or "
+              "normal (false)",
+              [](Scenario& c) -> bool& { return c.line.belts.segregation.landing_laplace; }));
+  s.push_back(Number(
+      "belts.segregation.landing_asymmetry", "", 1.0, 0.05, 20,
+      "The Laplace landing kernel's tail scale towards belt 2's tail over that towards its head",
+      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_asymmetry; }));
 
   // Vezin.
   s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,

@@ -29,7 +29,7 @@ add_custom_target(sampleline_version_source
 add_library(sampleline_twin
   twin.cc results.cc cycle_digest.cc cycle_spool.cc report.cc sweep.cc sweep_shards.cc
   compare_pass_command.cc compare_pass_report.cc calibrate_command.cc calibrate_edge_rebound.cc calibrate_segregation.cc
-  calibrate_segregation_experiment.cc segregation_fit_plot.cc
+  csv_fields.cc landing_csv.cc landing_kernel_report.cc calibrate_segregation_experiment.cc segregation_fit_plot.cc
   timeline.cc dem_factory.cc dashboard_command.cc
   labels.cc verdict.cc run_summary.cc progress.cc json_parts.cc run_budget.cc json_stream.cc
   ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc

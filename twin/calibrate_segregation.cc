@@ -11,28 +11,15 @@
 #include <stdexcept>
 
 #include "scenarios/scenario.h"
+#include "twin/csv_fields.h"
+#include "twin/landing_csv.h"
+#include "twin/landing_kernel_report.h"
 #include "twin/segregation_fit_plot.h"
 
 namespace sampleline::twin {
 namespace {
 
 constexpr const char* kHeader = "seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg";
-
-[[noreturn]] void Bad(const std::filesystem::path& path, int line, const std::string& column,
-                      const std::string& value, const std::string& allowed) {
-  throw std::invalid_argument(path.string() + ":" + std::to_string(line) + ": " + column + " '" +
-                              value + "': " + allowed);
-}
-
-double Number(const std::filesystem::path& path, int line, const std::string& column,
-              const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v)) {
-    Bad(path, line, column, text, "expected a finite number");
-  }
-  return v;
-}
 
 std::string Fixed(double v, int digits) {
   std::ostringstream s;
@@ -49,7 +36,7 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
   std::string text;
   int line = 0;
   if (!std::getline(in, text) || (++line, text != kHeader)) {
-    Bad(path, 1, "header", text, std::string("expected '") + kHeader + "'");
+    BadCsvField(path, 1, "header", text, std::string("expected '") + kHeader + "'");
   }
   const std::size_t classes = material.classes.size();
   double bin_s = 0.0;
@@ -58,42 +45,40 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
   while (std::getline(in, text)) {
     ++line;
     if (text.empty()) continue;
-    std::vector<std::string> f;
-    std::stringstream row(text);
-    for (std::string cell; std::getline(row, cell, ',');) f.push_back(cell);
-    if (f.size() != 6) Bad(path, line, "row", text, "expected 6 comma-separated columns");
-    char* end = nullptr;
-    const long long seed = std::strtoll(f[0].c_str(), &end, 10);
-    if (f[0].empty() || *end != '\0') Bad(path, line, "seed", f[0], "expected an integer");
-    const double t0 = Number(path, line, "bin_start_s", f[1]);
-    const double t1 = Number(path, line, "bin_end_s", f[2]);
+    const std::vector<std::string> f = SplitCsvRow(text);
+    if (f.size() != 6) BadCsvField(path, line, "row", text, "expected 6 comma-separated columns");
+    const long long seed = CsvInteger(path, line, "seed", f[0]);
+    const double t0 = CsvNumber(path, line, "bin_start_s", f[1]);
+    const double t1 = CsvNumber(path, line, "bin_end_s", f[2]);
     if (!(t1 > t0 && t0 >= 0.0)) {
-      Bad(path, line, "bin_end_s", f[2], "expected bin_end_s > bin_start_s >= 0");
+      BadCsvField(path, line, "bin_end_s", f[2], "expected bin_end_s > bin_start_s >= 0");
     }
     if (bin_s == 0.0) bin_s = t1 - t0;
     if (std::fabs((t1 - t0) - bin_s) > 1e-9 * bin_s) {
-      Bad(path, line, "bin_end_s", f[2], "every bin must be " + Fixed(bin_s, 9) + " s wide");
+      BadCsvField(path, line, "bin_end_s", f[2],
+                  "every bin must be " + Fixed(bin_s, 9) + " s wide");
     }
     const double index = t0 / bin_s;
     const long bin = std::lround(index);
     if (std::fabs(index - static_cast<double>(bin)) > 1e-6) {
-      Bad(path, line, "bin_start_s", f[1],
-          "bins must start at multiples of " + Fixed(bin_s, 9) + " s");
+      BadCsvField(path, line, "bin_start_s", f[1],
+                  "bins must start at multiples of " + Fixed(bin_s, 9) + " s");
     }
+    char* end = nullptr;
     const long c = std::strtol(f[3].c_str(), &end, 10);
     if (f[3].empty() || *end != '\0' || c < 0 || c >= static_cast<long>(classes)) {
-      Bad(path, line, "class", f[3],
-          "expected a class index 0.." + std::to_string(classes - 1) +
-              " of the scenario's material");
+      BadCsvField(path, line, "class", f[3],
+                  "expected a class index 0.." + std::to_string(classes - 1) +
+                      " of the scenario's material");
     }
-    const double d = Number(path, line, "diameter_m", f[4]);
+    const double d = CsvNumber(path, line, "diameter_m", f[4]);
     const double want = material.classes[static_cast<std::size_t>(c)].diameter_m;
     if (std::fabs(d - want) > 1e-6 * want) {
-      Bad(path, line, "diameter_m", f[4],
-          "class " + f[3] + " of the scenario's material is " + Fixed(want, 9) + " m");
+      BadCsvField(path, line, "diameter_m", f[4],
+                  "class " + f[3] + " of the scenario's material is " + Fixed(want, 9) + " m");
     }
-    const double kg = Number(path, line, "mass_kg", f[5]);
-    if (kg < 0.0) Bad(path, line, "mass_kg", f[5], "expected a mass >= 0");
+    const double kg = CsvNumber(path, line, "mass_kg", f[5]);
+    if (kg < 0.0) BadCsvField(path, line, "mass_kg", f[5], "expected a mass >= 0");
     auto& curve = runs[seed];
     auto& marks = seen[seed];
     if (curve.size() <= static_cast<std::size_t>(bin)) {
@@ -101,7 +86,8 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
       marks.resize(static_cast<std::size_t>(bin) + 1, std::vector<bool>(classes, false));
     }
     if (marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)]) {
-      Bad(path, line, "class", f[3], "a second row for seed " + f[0] + ", bin " + f[1] + " s");
+      BadCsvField(path, line, "class", f[3],
+                  "a second row for seed " + f[0] + ", bin " + f[1] + " s");
     }
     marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = true;
     curve[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = kg;
@@ -134,6 +120,15 @@ CalibrateSegregationCommand::CalibrateSegregationCommand(CLI::App& calibrate) {
   command_->add_option("--fit", fit_, "Parameters to fit (repeatable)")
       ->capture_default_str()
       ->check(CLI::IsMember(plant::FittableSegregationParameters()));
+  command_
+      ->add_option("--landings", landings_,
+                   "The runs' landings.csv (repeatable): measure the transfer's landing kernel "
+                   "on them and fit with it")
+      ->check(CLI::ExistingFile);
+  command_->add_flag("--evaluate", evaluate_,
+                     "Do not fit: compare the model at the scenario's values (and the measured "
+                     "landing kernel) with the runs; exit 0 when it lies within their "
+                     "seed-to-seed spread in every data file, 1 when not");
   command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
 }
 
@@ -166,7 +161,37 @@ int CalibrateSegregationCommand::Run() const {
                                         : std::filesystem::path(scenarios_[i]).filename().string());
     experiments.push_back(std::move(e));
   }
+  // The landing kernel, measured on the runs' grains (all files pooled, and each alone
+  // for the report).
+  std::vector<std::pair<std::string, plant::LandingKernelFit>> kernels;
+  if (!landings_.empty()) {
+    const plant::MaterialConfig& material = experiments.front().trip.material;
+    const double t = experiments.front().trip.belts.transfer_time_s;
+    const double drop_m = 0.5 * 9.81 * t * t;  // the experiment's default drop (g t^2 / 2)
+    std::vector<double> diameters;
+    for (const plant::SizeClass& c : material.classes) diameters.push_back(c.diameter_m);
+    const double reference =
+        plant::PileSegregation::ResolveParameters(setup.config, material).mean_diameter_m;
+    std::vector<plant::LandingSample> pooled;
+    for (std::size_t i = 0; i < landings_.size(); ++i) {
+      const std::vector<plant::LandingSample> one =
+          ReadLandingCsv(landings_[i], material, drop_m, static_cast<long long>(i) * 1000000000LL);
+      pooled.insert(pooled.end(), one.begin(), one.end());
+      kernels.emplace_back(std::filesystem::path(landings_[i]).filename().string(),
+                           plant::FitLandingKernel(one, diameters, reference));
+    }
+    kernels.insert(kernels.begin(),
+                   {"all files", plant::FitLandingKernel(pooled, diameters, reference)});
+    const plant::LandingKernel& k = kernels.front().second.kernel;
+    setup.config.landing_spread_m = k.spread_m;
+    setup.config.landing_spread_exponent = k.spread_exponent;
+    setup.config.landing_shift_m = k.shift_m;
+    setup.config.landing_shift_per_ln_d_m = k.shift_per_ln_d_m;
+    setup.config.landing_laplace = k.family == plant::LandingFamily::kLaplace;
+    setup.config.landing_asymmetry = k.asymmetry;
+  }
   setup.parameters = fit_;
+  if (evaluate_) setup.solver.max_iterations = 0;
   const auto started = std::chrono::steady_clock::now();
   const plant::SegregationFitResult fit = plant::FitSegregation(setup, experiments);
   const double wall_s =
@@ -205,6 +230,11 @@ int CalibrateSegregationCommand::Run() const {
     for (std::size_t r = 0; r < data.seeds.size(); ++r) md << (r ? " " : "") << data.seeds[r];
     md << ") | " << data.runs.front().bin_s << " |\n";
   }
+  md << LandingKernelReport(kernels, setup.config);
+  if (evaluate_) {
+    md << "\n**Evaluated, not fitted:** the model at the start values below (the intervals are "
+          "the local ones there).\n";
+  }
   md << "\n| parameter | start | estimate | 95 % interval | sd of ln |\n|---|---|---|---|---|\n";
   for (const plant::FittedParameter& f : fit.parameters) {
     md << "| `" << f.name << "` | " << Fixed(f.start, 6) << " | " << Fixed(f.estimate, 6) << " | "
@@ -212,15 +242,26 @@ int CalibrateSegregationCommand::Run() const {
        << " |\n";
   }
   md << "\nMisfit against the runs' seed-to-seed spread (per bin and class; sd over runs, "
-        "se = sd / sqrt(runs)):\n\n| data | runs | cells | rms(mean - model) (g) | rms sd (g) | "
-        "cells within 1 sd | within 2 se |\n|---|---|---|---|---|---|---|\n";
+        "se = sd / sqrt(runs); the variance ratio mean((mean - model)^2) / mean(sd^2 / runs) is 1 "
+        "for a model that is the runs' true mean, and its p-value from F(cells, cells (runs - "
+        "1)); per class 2.5 ... 15 mm, with p; within the spread: pooled p >= 0.05 and every "
+        "class's p >= 0.01):\n\n| data | runs | cells | rms(mean - model) (g) | rms sd "
+        "(g) | cells within 1 sd | within 2 se | variance ratio | p | per class |\n"
+        "|---|---|---|---|---|---|---|---|---|---|\n";
   std::string plots;
+  bool within = true;
   for (std::size_t e = 0; e < experiments.size(); ++e) {
     const SpreadComparison s = CompareWithSpread(experiments[e].data, fit.fitted[e]);
     md << "| " << experiments[e].name << " | " << s.runs << " | " << s.cells << " | "
        << Fixed(s.rms_misfit_kg * 1e3, 4) << " | " << Fixed(s.rms_sd_kg * 1e3, 4) << " | "
        << Fixed(100.0 * s.share_within_sd, 3) << " % | " << Fixed(100.0 * s.share_within_2se, 3)
-       << " % |\n";
+       << " % | " << Fixed(s.variance_ratio, 3) << " | " << Fixed(s.p_value, 2) << " |";
+    for (std::size_t c = 0; c < s.class_variance_ratio.size(); ++c) {
+      md << (c ? "; " : " ") << Fixed(s.class_variance_ratio[c], 3) << " (p "
+         << Fixed(s.class_p_value[c], 2) << ")";
+    }
+    md << " |\n";
+    within = within && s.WithinSpread();
     const std::filesystem::path svg =
         std::filesystem::path(out_dir_) /
         ("segregation_fit_" + std::filesystem::path(experiments[e].name).stem().string() + ".svg");
@@ -246,6 +287,10 @@ int CalibrateSegregationCommand::Run() const {
   }
   std::cout << "residual sd " << fit.residual_sd_kg << " kg, " << fit.model_runs << " model runs, "
             << wall_s << " s\nwrote " << report.string() << "\nwrote " << curves.string() << "\n";
+  std::cout << (within ? "the model lies within the runs' seed-to-seed spread in every file\n"
+                       : "the model does NOT lie within the runs' seed-to-seed spread in every "
+                         "file (variance ratio p < 0.05, or a file with one run)\n");
+  if (evaluate_) return within ? 0 : 1;
   return fit.converged ? 0 : 1;
 }
 

@@ -1,5 +1,6 @@
 #include "twin/segregation_fit_plot.h"
 
+#include <boost/math/distributions/fisher_f.hpp>
 #include <cmath>
 #include <cstdio>
 
@@ -23,6 +24,9 @@ SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
   const double n = static_cast<double>(data.runs.size());
   double misfit2 = 0.0, sd2 = 0.0;
   int within_sd = 0, within_se = 0;
+  const std::size_t classes = model.mass_kg.front().size();
+  std::vector<double> class_misfit2(classes, 0.0), class_sd2(classes, 0.0);
+  std::vector<int> class_cells(classes, 0);
   for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
     for (std::size_t c = 0; c < model.mass_kg[b].size(); ++c) {
       double mean = 0.0;
@@ -34,6 +38,9 @@ SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
       const double miss = std::fabs(mean - model.mass_kg[b][c]);
       misfit2 += miss * miss;
       sd2 += sd * sd;
+      class_misfit2[c] += miss * miss;
+      class_sd2[c] += sd * sd;
+      ++class_cells[c];
       within_sd += miss <= sd ? 1 : 0;
       within_se += miss <= 2.0 * sd / std::sqrt(n) ? 1 : 0;
       ++out.cells;
@@ -44,7 +51,31 @@ SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
   out.rms_sd_kg = std::sqrt(sd2 / out.cells);
   out.share_within_sd = static_cast<double>(within_sd) / out.cells;
   out.share_within_2se = static_cast<double>(within_se) / out.cells;
+  for (std::size_t c = 0; c < classes; ++c) {
+    const bool spread = n > 1 && class_sd2[c] > 0.0;
+    const double ratio = spread ? class_misfit2[c] / (class_sd2[c] / n) : std::nan("");
+    out.class_variance_ratio.push_back(ratio);
+    double p = std::nan("");
+    if (spread) {
+      const boost::math::fisher_f f(class_cells[c], class_cells[c] * (n - 1.0));
+      p = boost::math::cdf(boost::math::complement(f, ratio));
+    }
+    out.class_p_value.push_back(p);
+  }
+  if (n > 1 && sd2 > 0.0) {
+    out.variance_ratio = misfit2 / (sd2 / n);
+    const boost::math::fisher_f f(out.cells, out.cells * (n - 1.0));
+    out.p_value = boost::math::cdf(boost::math::complement(f, out.variance_ratio));
+  }
   return out;
+}
+
+bool SpreadComparison::WithinSpread() const {
+  if (runs < 2 || !(p_value >= 0.05)) return false;
+  for (double p : class_p_value) {
+    if (!std::isnan(p) && p < 0.01) return false;
+  }
+  return true;
 }
 
 std::string SegregationFitSvg(const plant::SegregationExperiment& experiment,

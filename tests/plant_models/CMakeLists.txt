@@ -28,3 +28,6 @@ sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc
   LIBS sampleline_plant_models)
 # The geometric model's edge rebound fitted to particle passes (issue 12; synthetic data).
 sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS sampleline_plant_models)
+# The transfer's landing spread and its measurement on particle runs (issue 14).
+sampleline_test(segregation_landing_test SOURCES segregation_landing_test.cc
+  LIBS sampleline_segregation_fit)

@@ -57,6 +57,29 @@ TEST(SegregationTripTest, BinsTheDischargeConservatively) {
   EXPECT_THROW(BinDischarge(columns, 0.03, 0.1, 0.0), std::invalid_argument);
 }
 
+// Time zero is the expected front of the body (segregation_trip.h). A uniform pile of one
+// particle per 0.03 m column (lambda = 33.3 per m) and a 0.03 m gap: gaps at the rate
+// lambda exp(-lambda g) = 33.3 / e = 12.26 per m, so ln 2 of them lie within
+// 0.693 / 12.26 = 0.0565 m ahead of the median (0.15 m from the front): zero at 0.0935 m.
+// A dense pile (1000 particles per column) expects no gap at all: zero at its front.
+// What crosses before zero is in bin 0.
+TEST(SegregationTripTest, TimeZeroIsTheExpectedFrontOfTheBody) {
+  const std::vector<PerClass> columns(10, PerClass{0.1});
+  const double sparse = ExpectedBodyFront(columns, 0.03, {0.1}, 0.03);
+  EXPECT_NEAR(sparse, 0.15 - std::log(2.0) / (100.0 / 3.0 * std::exp(-1.0)), 1e-12);
+  EXPECT_EQ(ExpectedBodyFront(columns, 0.03, {0.0001}, 0.03), 0.0);
+  EXPECT_EQ(ExpectedBodyFront({{0.0}}, 0.03, {0.001}, 0.03), 0.0);
+  // Zero 0.5 s after the front at 0.1 m/s: the first 0.05 m (1/6 of the mass) and the
+  // first bin's 0.25 s make bin 0 hold 0.5 / 3 + 0.25 / 3 of the mass; the other bins
+  // 1/12 each; 10 bins in all (2.5 s); the total kept.
+  const DischargeCurves d = BinDischarge(columns, 0.03, 0.1, 0.25, 0, 0.5);
+  ASSERT_EQ(d.mass_kg.size(), 10u);
+  EXPECT_NEAR(d.mass_kg[0][0], 0.75 / 3.0, 1e-14);
+  for (std::size_t b = 1; b < 10; ++b) EXPECT_NEAR(d.mass_kg[b][0], 1.0 / 12.0, 1e-14) << b;
+  EXPECT_NEAR(d.Total()[0], 1.0, 1e-14);
+  EXPECT_THROW(BinDischarge(columns, 0.03, 0.1, 0.25, 0, -1.0), std::invalid_argument);
+}
+
 // The trip conserves every class (the model does, to 1e-12: segregation_test) and the
 // discharge lasts the pile's length on belt 2 over v2: 0.316 m laid on belt 1 (config.h's
 // derivation), x3.33 on belt 2 at 0.10 m/s = 10.53 s, i.e. 43 bins of 0.25 s (42.1). Coarse leave
@@ -203,11 +226,12 @@ TEST(SegregationFitTest, RecoversKnownParametersFromSyntheticDischarge) {
     const SegregationFitResult fit = FitSegregation(setup, experiments);
     EXPECT_TRUE(fit.converged) << fit.stop_reason;
     // 3 runs of each: 43 bins of the original pile (above) and the improved one's 0.294 m
-    // x (0.10 / 0.015) = 1.96 m at 0.10 m/s = 19.6 s, 79 bins (config.h's derivation), 5
-    // classes.
-    EXPECT_EQ(fit.residual_count, 3 * (43 + 79) * 5);
+    // x (0.10 / 0.015) = 1.96 m at 0.10 m/s = 19.6 s, 79 bins (config.h's derivation), and
+    // the fit's two bins of margin (segregation_fit.cc), 5 classes.
+    EXPECT_EQ(fit.residual_count, 3 * (43 + 2 + 79 + 2) * 5);
     // The residual sd estimates the noise's: within 10 % (its relative sd is
-    // 1 / sqrt(2 * 1827) = 1.7 %: 6 sd).
+    // 1 / sqrt(2 * 1827) = 1.7 %: 6 sd; the 60 residuals of the margin's empty bins lower it
+    // by 1.6 %).
     EXPECT_NEAR(fit.residual_sd_kg, 0.0015, 0.1 * 0.0015);
     for (std::size_t k = 0; k < true_values.size(); ++k) {
       const FittedParameter& f = fit.parameters[k];

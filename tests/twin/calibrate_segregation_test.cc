@@ -14,6 +14,7 @@
 #include <string>
 
 #include "tests/twin/cli_util.h"
+#include "twin/landing_csv.h"
 
 namespace sampleline::twin {
 namespace {
@@ -124,6 +125,87 @@ TEST(CalibrateSegregationTest, CommandFitsADataFile) {
   EXPECT_EQ(mismatch.status, 2);
   EXPECT_NE(mismatch.err.find("1 --scenario files for 2 data files"), std::string::npos)
       << mismatch.err;
+}
+
+// --evaluate compares the model at the given values with the runs and exits 0 only when it
+// lies within their seed-to-seed spread (twin/segregation_fit_plot.h). Synthetic runs of the
+// model at the defaults, each bin and class a Poisson count of whole particles around it
+// (3 runs, the counting noise of a particle run; the draw is fixed, rng seed 5). At the
+// defaults the variance ratio scatters about 1 (200 simulated draws of these Poisson cells:
+// mean 1.03, 5-95 % 0.62-1.53); this draw reads 0.55, p 1.0: exit 0. The model at a belt
+// shear rate of 1 / s instead of 0.05 reads 2.02 (p 6e-6; the fines 219): exit 1.
+TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSpread) {
+  const auto dir = TempDir("seg_eval");
+  const plant::LineConfig line;
+  const plant::SegregationTrip trip = plant::SegregationTrip::Nominal(line);
+  const plant::DischargeCurves clean =
+      plant::SimulateDischarge(trip, line.belts.segregation, {}, 0.5);
+  const plant::PerClass particle_kg = plant::ClassParticleMasses(line.material);
+  std::mt19937_64 rng(5);
+  {
+    std::ofstream csv(dir / "runs.csv");
+    csv << kHeader << std::setprecision(12);
+    for (int seed : {1, 2, 3}) {
+      for (std::size_t b = 0; b < clean.mass_kg.size(); ++b) {
+        for (std::size_t c = 0; c < trip.increment_kg.size(); ++c) {
+          std::poisson_distribution<long> count(clean.mass_kg[b][c] / particle_kg[c]);
+          csv << seed << "," << b * 0.5 << "," << (b + 1) * 0.5 << "," << c << ","
+              << line.material.classes[c].diameter_m << ","
+              << static_cast<double>(count(rng)) * particle_kg[c] << "\n";
+        }
+      }
+    }
+  }
+  const auto good = RunProgram(
+      "calibrate segregation runs.csv --fit belt_surface_speed_ratio --evaluate --out ev", dir);
+  EXPECT_EQ(good.status, 0) << good.out << good.err;
+  EXPECT_NE(Slurp(dir / "ev" / "segregation_fit.md").find("Evaluated, not fitted"),
+            std::string::npos);
+  // A wrong model: the belt shear rate 20 x its default (the pile segregates through on
+  // the belt).
+  std::ofstream(dir / "wrong.yaml")
+      << "name: wrong\nbelts: {segregation: {belt_shear_rate_1_per_s: 1}}\n";
+  const auto bad = RunProgram(
+      "calibrate segregation runs.csv --scenario wrong.yaml --fit diffusion_scale --evaluate "
+      "--out ev2",
+      dir);
+  EXPECT_EQ(bad.status, 1) << bad.out << bad.err;
+  EXPECT_NE(bad.out.find("does NOT lie within"), std::string::npos) << bad.out;
+}
+
+// The landings CSV (twin/landing_csv.h): the grains in the pile that were on belt 1 when
+// the transfer started; every bad field named with file and line.
+TEST(CalibrateSegregationTest, ReadsTheLandingsAndRejectsBadRows) {
+  const auto dir = TempDir("seg_land");
+  const auto file = dir / "landings.csv";
+  const std::string header = std::string(kLandingHeader) + "\n";
+  std::ofstream(file) << header << "3,0,0,0.0025,-0.1,0.00125,0.5,0.00125,-0.02,on_belt_2\n"
+                      << "3,1,1,0.0063,-0.1,0.003,0.5,0.003,0.04,splashed\n"
+                      << "3,2,0,0.0025,-0.1,0.00125,nan,nan,nan,spilled\n"
+                      << "3,3,0,0.0025,0.1,-1.225,0.5,0.00125,0.3,on_belt_2\n";
+  const auto samples = ReadLandingCsv(file, plant::MaterialConfig{}, 1.226, 100);
+  ASSERT_EQ(samples.size(), 1u);  // splashed, spilled and the grain already on belt 2 left out
+  EXPECT_EQ(samples[0].run, 103);
+  EXPECT_DOUBLE_EQ(samples[0].displacement_m, -0.02);
+  auto error = [&](const std::string& rows) {
+    std::ofstream(file) << header << rows;
+    try {
+      ReadLandingCsv(file, plant::MaterialConfig{}, 1.226, 0);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(error("3,0,0,0.0025,-0.1,0.00125,0.5,0.00125,-0.02,landed\n")
+                .find("landings.csv:2: fate 'landed': expected on_belt_2, splashed or spilled"),
+            std::string::npos);
+  EXPECT_NE(error("3,0,9,0.0025,-0.1,0.00125,0.5,0.00125,-0.02,on_belt_2\n")
+                .find("landings.csv:2: class '9'"),
+            std::string::npos);
+  EXPECT_NE(error("3,0,0,0.0025,-0.1,0.00125,0.5,0.00125,nan,on_belt_2\n")
+                .find("landings.csv:2: displacement_m 'nan': expected a finite number"),
+            std::string::npos);
+  EXPECT_NE(error("3,0,0\n").find("landings.csv:2: row"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,57 @@
+#include "twin/landing_csv.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+#include "twin/csv_fields.h"
+
+namespace sampleline::twin {
+
+std::vector<plant::LandingSample> ReadLandingCsv(const std::filesystem::path& path,
+                                                 const plant::MaterialConfig& material,
+                                                 double drop_height_m, long long run_offset) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path.string() + ": cannot open the landings");
+  std::string text;
+  int line = 0;
+  if (!std::getline(in, text) || (++line, text != kLandingHeader)) {
+    BadCsvField(path, 1, "header", text, std::string("expected '") + kLandingHeader + "'");
+  }
+  const auto classes = static_cast<long long>(material.classes.size());
+  std::vector<plant::LandingSample> out;
+  while (std::getline(in, text)) {
+    ++line;
+    if (text.empty()) continue;
+    const std::vector<std::string> f = SplitCsvRow(text);
+    if (f.size() != 10) BadCsvField(path, line, "row", text, "expected 10 comma-separated columns");
+    const long long seed = CsvInteger(path, line, "seed", f[0]);
+    CsvInteger(path, line, "id", f[1]);
+    const long long c = CsvInteger(path, line, "class", f[2]);
+    if (c < 0 || c >= classes) {
+      BadCsvField(path, line, "class", f[2],
+                  "expected a class index 0.." + std::to_string(classes - 1) +
+                      " of the scenario's material");
+    }
+    const double d = CsvNumber(path, line, "diameter_m", f[3]);
+    const double want = material.classes[static_cast<std::size_t>(c)].diameter_m;
+    if (std::fabs(d - want) > 1e-6 * want) {
+      BadCsvField(
+          path, line, "diameter_m", f[3],
+          "class " + f[2] + " of the scenario's material is " + std::to_string(want) + " m");
+    }
+    const std::string& fate = f[9];
+    if (fate != "on_belt_2" && fate != "splashed" && fate != "spilled") {
+      BadCsvField(path, line, "fate", fate, "expected on_belt_2, splashed or spilled");
+    }
+    if (fate != "on_belt_2") continue;
+    const double z1 = CsvNumber(path, line, "z1_m", f[5]);
+    const double displacement = CsvNumber(path, line, "displacement_m", f[8]);
+    if (z1 < -0.5 * drop_height_m) continue;
+    out.push_back({run_offset + seed, static_cast<int>(c), displacement});
+  }
+  return out;
+}
+
+}  // namespace sampleline::twin
