@@ -64,19 +64,7 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
       BadCsvField(path, line, "bin_start_s", f[1],
                   "bins must start at multiples of " + Fixed(bin_s, 9) + " s");
     }
-    char* end = nullptr;
-    const long c = std::strtol(f[3].c_str(), &end, 10);
-    if (f[3].empty() || *end != '\0' || c < 0 || c >= static_cast<long>(classes)) {
-      BadCsvField(path, line, "class", f[3],
-                  "expected a class index 0.." + std::to_string(classes - 1) +
-                      " of the scenario's material");
-    }
-    const double d = CsvNumber(path, line, "diameter_m", f[4]);
-    const double want = material.classes[static_cast<std::size_t>(c)].diameter_m;
-    if (std::fabs(d - want) > 1e-6 * want) {
-      BadCsvField(path, line, "diameter_m", f[4],
-                  "class " + f[3] + " of the scenario's material is " + Fixed(want, 9) + " m");
-    }
+    const std::size_t c = CsvSizeClass(path, line, f[3], f[4], material);
     const double kg = CsvNumber(path, line, "mass_kg", f[5]);
     if (kg < 0.0) BadCsvField(path, line, "mass_kg", f[5], "expected a mass >= 0");
     auto& curve = runs[seed];
@@ -85,12 +73,12 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
       curve.resize(static_cast<std::size_t>(bin) + 1, plant::PerClass(classes, 0.0));
       marks.resize(static_cast<std::size_t>(bin) + 1, std::vector<bool>(classes, false));
     }
-    if (marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)]) {
+    if (marks[static_cast<std::size_t>(bin)][c]) {
       BadCsvField(path, line, "class", f[3],
                   "a second row for seed " + f[0] + ", bin " + f[1] + " s");
     }
-    marks[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = true;
-    curve[static_cast<std::size_t>(bin)][static_cast<std::size_t>(c)] = kg;
+    marks[static_cast<std::size_t>(bin)][c] = true;
+    curve[static_cast<std::size_t>(bin)][c] = kg;
   }
   if (runs.empty()) throw std::invalid_argument(path.string() + ": no data rows after the header");
   plant::DischargeRuns data;

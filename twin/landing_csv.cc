@@ -19,7 +19,6 @@ std::vector<plant::LandingSample> ReadLandingCsv(const std::filesystem::path& pa
   if (!std::getline(in, text) || (++line, text != kLandingHeader)) {
     BadCsvField(path, 1, "header", text, std::string("expected '") + kLandingHeader + "'");
   }
-  const auto classes = static_cast<long long>(material.classes.size());
   std::vector<plant::LandingSample> out;
   while (std::getline(in, text)) {
     ++line;
@@ -28,19 +27,7 @@ std::vector<plant::LandingSample> ReadLandingCsv(const std::filesystem::path& pa
     if (f.size() != 10) BadCsvField(path, line, "row", text, "expected 10 comma-separated columns");
     const long long seed = CsvInteger(path, line, "seed", f[0]);
     CsvInteger(path, line, "id", f[1]);
-    const long long c = CsvInteger(path, line, "class", f[2]);
-    if (c < 0 || c >= classes) {
-      BadCsvField(path, line, "class", f[2],
-                  "expected a class index 0.." + std::to_string(classes - 1) +
-                      " of the scenario's material");
-    }
-    const double d = CsvNumber(path, line, "diameter_m", f[3]);
-    const double want = material.classes[static_cast<std::size_t>(c)].diameter_m;
-    if (std::fabs(d - want) > 1e-6 * want) {
-      BadCsvField(
-          path, line, "diameter_m", f[3],
-          "class " + f[2] + " of the scenario's material is " + std::to_string(want) + " m");
-    }
+    const std::size_t c = CsvSizeClass(path, line, f[2], f[3], material);
     const std::string& fate = f[9];
     if (fate != "on_belt_2" && fate != "splashed" && fate != "spilled") {
       BadCsvField(path, line, "fate", fate, "expected on_belt_2, splashed or spilled");
