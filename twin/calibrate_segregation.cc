@@ -231,15 +231,18 @@ int CalibrateSegregationCommand::Run() const {
   }
   md << "\nMisfit against the runs' seed-to-seed spread (per bin and class; sd over runs, "
         "se = sd / sqrt(runs); the variance ratio mean((mean - model)^2) / mean(sd^2 / runs) is 1 "
-        "for a model that is the runs' true mean, and its p-value from F(cells, cells (runs - "
-        "1)); per class 2.5 ... 15 mm, with p; within the spread: pooled p >= 0.05 and every "
-        "class's p >= 0.01):\n\n| data | runs | cells | rms(mean - model) (g) | rms sd "
+        "for a model that is the runs' true mean, and its p-value against 2000 null data sets of "
+        "Poisson particle counts around the model (twin/segregation_fit_plot.h); per class 2.5 "
+        "... 15 mm, with p; within the spread: pooled p >= 0.05 and every class's p >= 0.01):\n\n| "
+        "data | runs | cells | rms(mean - model) (g) | rms sd "
         "(g) | cells within 1 sd | within 2 se | variance ratio | p | per class |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   std::string plots;
   bool within = true;
   for (std::size_t e = 0; e < experiments.size(); ++e) {
-    const SpreadComparison s = CompareWithSpread(experiments[e].data, fit.fitted[e]);
+    const SpreadComparison s =
+        CompareWithSpread(experiments[e].data, fit.fitted[e],
+                          plant::ClassParticleMasses(experiments[e].trip.material));
     md << "| " << experiments[e].name << " | " << s.runs << " | " << s.cells << " | "
        << Fixed(s.rms_misfit_kg * 1e3, 4) << " | " << Fixed(s.rms_sd_kg * 1e3, 4) << " | "
        << Fixed(100.0 * s.share_within_sd, 3) << " % | " << Fixed(100.0 * s.share_within_2se, 3)

@@ -1,8 +1,8 @@
 #include "twin/segregation_fit_plot.h"
 
-#include <boost/math/distributions/fisher_f.hpp>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "dem/svg_plot.h"
 
@@ -16,56 +16,113 @@ double Cell(const plant::DischargeCurves& run, std::size_t b, std::size_t c) {
 
 }  // namespace
 
-SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
-                                   const plant::DischargeCurves& model) {
-  SpreadComparison out;
-  out.runs = static_cast<int>(data.runs.size());
-  if (data.runs.empty() || model.mass_kg.empty()) return out;
-  const double n = static_cast<double>(data.runs.size());
+namespace {
+
+// Sums over the cells (bins x classes with mass in the runs' mean or the model) of one set of
+// runs against the model: cell(r, b, c) is run r's mass in bin b, class c.
+struct SpreadSums {
   double misfit2 = 0.0, sd2 = 0.0;
-  int within_sd = 0, within_se = 0;
+  int cells = 0, within_sd = 0, within_se = 0;
+  std::vector<double> class_misfit2, class_sd2;
+  std::vector<int> class_cells;
+};
+
+template <typename CellOf>
+SpreadSums Sum(const plant::DischargeCurves& model, std::size_t runs, const CellOf& cell) {
+  SpreadSums out;
   const std::size_t classes = model.mass_kg.front().size();
-  std::vector<double> class_misfit2(classes, 0.0), class_sd2(classes, 0.0);
-  std::vector<int> class_cells(classes, 0);
+  out.class_misfit2.assign(classes, 0.0);
+  out.class_sd2.assign(classes, 0.0);
+  out.class_cells.assign(classes, 0);
+  const double n = static_cast<double>(runs);
   for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
-    for (std::size_t c = 0; c < model.mass_kg[b].size(); ++c) {
+    for (std::size_t c = 0; c < classes; ++c) {
       double mean = 0.0;
-      for (const auto& run : data.runs) mean += Cell(run, b, c) / n;
+      for (std::size_t r = 0; r < runs; ++r) mean += cell(r, b, c) / n;
       double var = 0.0;
-      for (const auto& run : data.runs) var += std::pow(Cell(run, b, c) - mean, 2);
-      const double sd = n > 1 ? std::sqrt(var / (n - 1)) : 0.0;
+      for (std::size_t r = 0; r < runs; ++r) var += std::pow(cell(r, b, c) - mean, 2);
+      const double sd = runs > 1 ? std::sqrt(var / (n - 1)) : 0.0;
       if (mean <= 0.0 && model.mass_kg[b][c] <= 0.0) continue;  // nothing there in either
       const double miss = std::fabs(mean - model.mass_kg[b][c]);
-      misfit2 += miss * miss;
-      sd2 += sd * sd;
-      class_misfit2[c] += miss * miss;
-      class_sd2[c] += sd * sd;
-      ++class_cells[c];
-      within_sd += miss <= sd ? 1 : 0;
-      within_se += miss <= 2.0 * sd / std::sqrt(n) ? 1 : 0;
+      out.misfit2 += miss * miss;
+      out.sd2 += sd * sd;
+      out.class_misfit2[c] += miss * miss;
+      out.class_sd2[c] += sd * sd;
+      ++out.class_cells[c];
+      out.within_sd += miss <= sd ? 1 : 0;
+      out.within_se += miss <= 2.0 * sd / std::sqrt(n) ? 1 : 0;
       ++out.cells;
     }
   }
-  if (out.cells == 0) return out;
-  out.rms_misfit_kg = std::sqrt(misfit2 / out.cells);
-  out.rms_sd_kg = std::sqrt(sd2 / out.cells);
-  out.share_within_sd = static_cast<double>(within_sd) / out.cells;
-  out.share_within_2se = static_cast<double>(within_se) / out.cells;
+  return out;
+}
+
+double Ratio(double misfit2, double sd2, double runs) {
+  return sd2 > 0.0 ? misfit2 / (sd2 / runs) : HUGE_VAL;
+}
+
+}  // namespace
+
+SpreadComparison CompareWithSpread(const plant::DischargeRuns& data,
+                                   const plant::DischargeCurves& model,
+                                   const plant::PerClass& particle_kg, int draws,
+                                   std::uint64_t seed) {
+  SpreadComparison out;
+  out.runs = static_cast<int>(data.runs.size());
+  if (data.runs.empty() || model.mass_kg.empty()) return out;
+  const std::size_t runs = data.runs.size();
+  const double n = static_cast<double>(runs);
+  const std::size_t classes = model.mass_kg.front().size();
+  const SpreadSums obs = Sum(model, runs, [&](std::size_t r, std::size_t b, std::size_t c) {
+    return Cell(data.runs[r], b, c);
+  });
+  if (obs.cells == 0) return out;
+  out.cells = obs.cells;
+  out.rms_misfit_kg = std::sqrt(obs.misfit2 / obs.cells);
+  out.rms_sd_kg = std::sqrt(obs.sd2 / obs.cells);
+  out.share_within_sd = static_cast<double>(obs.within_sd) / obs.cells;
+  out.share_within_2se = static_cast<double>(obs.within_se) / obs.cells;
+  out.variance_ratio = Ratio(obs.misfit2, obs.sd2, n);
   for (std::size_t c = 0; c < classes; ++c) {
-    const bool spread = n > 1 && class_sd2[c] > 0.0;
-    const double ratio = spread ? class_misfit2[c] / (class_sd2[c] / n) : std::nan("");
-    out.class_variance_ratio.push_back(ratio);
-    double p = std::nan("");
-    if (spread) {
-      const boost::math::fisher_f f(class_cells[c], class_cells[c] * (n - 1.0));
-      p = boost::math::cdf(boost::math::complement(f, ratio));
-    }
-    out.class_p_value.push_back(p);
+    out.class_variance_ratio.push_back(
+        obs.class_sd2[c] > 0.0 ? Ratio(obs.class_misfit2[c], obs.class_sd2[c], n) : std::nan(""));
   }
-  if (n > 1 && sd2 > 0.0) {
-    out.variance_ratio = misfit2 / (sd2 / n);
-    const boost::math::fisher_f f(out.cells, out.cells * (n - 1.0));
-    out.p_value = boost::math::cdf(boost::math::complement(f, out.variance_ratio));
+  out.class_p_value.assign(classes, std::nan(""));
+  if (runs < 2 || draws <= 0 || particle_kg.size() != classes) return out;
+  // The null: runs of whole particles, Poisson around the model in every cell.
+  std::mt19937_64 rng(seed);
+  const std::size_t bins = model.mass_kg.size();
+  std::vector<double> synthetic(runs * bins * classes);
+  int pooled_beyond = 0;
+  std::vector<int> class_beyond(classes, 0);
+  for (int k = 0; k < draws; ++k) {
+    for (std::size_t r = 0; r < runs; ++r) {
+      for (std::size_t b = 0; b < bins; ++b) {
+        for (std::size_t c = 0; c < classes; ++c) {
+          const double mean = model.mass_kg[b][c] / particle_kg[c];
+          double count = 0.0;
+          if (mean > 0.0) count = static_cast<double>(std::poisson_distribution<long>(mean)(rng));
+          synthetic[(r * bins + b) * classes + c] = count * particle_kg[c];
+        }
+      }
+    }
+    const SpreadSums null = Sum(model, runs, [&](std::size_t r, std::size_t b, std::size_t c) {
+      return synthetic[(r * bins + b) * classes + c];
+    });
+    pooled_beyond += Ratio(null.misfit2, null.sd2, n) >= out.variance_ratio ? 1 : 0;
+    for (std::size_t c = 0; c < classes; ++c) {
+      if (!std::isnan(out.class_variance_ratio[c])) {
+        class_beyond[c] +=
+            Ratio(null.class_misfit2[c], null.class_sd2[c], n) >= out.class_variance_ratio[c] ? 1
+                                                                                              : 0;
+      }
+    }
+  }
+  out.p_value = (1.0 + pooled_beyond) / (1.0 + draws);
+  for (std::size_t c = 0; c < classes; ++c) {
+    if (!std::isnan(out.class_variance_ratio[c])) {
+      out.class_p_value[c] = (1.0 + class_beyond[c]) / (1.0 + draws);
+    }
   }
   return out;
 }

@@ -132,8 +132,9 @@ TEST(CalibrateSegregationTest, CommandFitsADataFile) {
 // model at the defaults, each bin and class a Poisson count of whole particles around it
 // (3 runs, the counting noise of a particle run; the draw is fixed, rng seed 5). At the
 // defaults the variance ratio scatters about 1 (200 simulated draws of these Poisson cells:
-// mean 1.03, 5-95 % 0.62-1.53); this draw reads 0.55, p 1.0: exit 0. The model at a belt
-// shear rate of 1 / s instead of 0.05 reads 2.02 (p 6e-6; the fines 219): exit 1.
+// mean 1.03, 5-95 % 0.62-1.53); this draw reads 0.55, p 0.99: exit 0. The model at a belt
+// shear rate of 1 / s instead of 0.05 reads 2.02 (p 0.0025; the fines 219, p 0.0005, the
+// least the 2000 null draws can give): exit 1.
 TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSpread) {
   const auto dir = TempDir("seg_eval");
   const plant::LineConfig line;
