@@ -124,7 +124,7 @@ SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
     }
   };
   // The residual count must not change with the parameters, but the model's discharge time
-  // does (its time zero is its expected first particle, segregation_trip.h, and the landing
+  // does (its time zero is the expected front of its body, segregation_trip.h, and the landing
   // spread lengthens the pile). So each experiment's bins are fixed at the start: the data's
   // or the model's at the start values, whichever is more, and two more (so few that the
   // residual variance, which counts them, is not deflated by empty bins); a tail beyond
