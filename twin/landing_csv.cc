@@ -8,6 +8,12 @@
 #include "twin/csv_fields.h"
 
 namespace sampleline::twin {
+namespace {
+
+// No grain lands farther than this from the rigid stream's place: the belts are metres long.
+constexpr double kMaxDisplacementM = 100.0;
+
+}  // namespace
 
 std::vector<plant::LandingSample> ReadLandingCsv(const std::filesystem::path& path,
                                                  const plant::MaterialConfig& material,
@@ -35,6 +41,10 @@ std::vector<plant::LandingSample> ReadLandingCsv(const std::filesystem::path& pa
     if (fate != "on_belt_2") continue;
     const double z1 = CsvNumber(path, line, "z1_m", f[5]);
     const double displacement = CsvNumber(path, line, "displacement_m", f[8]);
+    if (std::fabs(displacement) > kMaxDisplacementM) {
+      BadCsvField(path, line, "displacement_m", f[8],
+                  "expected a displacement within +-100 m (the belts are metres long)");
+    }
     if (z1 < -0.5 * drop_height_m) continue;
     out.push_back({run_offset + seed, static_cast<int>(c), displacement});
   }

@@ -207,6 +207,9 @@ TEST(CalibrateSegregationTest, ReadsTheLandingsAndRejectsBadRows) {
                 .find("landings.csv:2: displacement_m 'nan': expected a finite number"),
             std::string::npos);
   EXPECT_NE(error("3,0,0\n").find("landings.csv:2: row"), std::string::npos);
+  EXPECT_NE(error("3,0,0,0.0025,-0.1,0.00125,0.5,0.00125,1e300,on_belt_2\n")
+                .find("landings.csv:2: displacement_m '1e300': expected a displacement within"),
+            std::string::npos);
 }
 
 }  // namespace
