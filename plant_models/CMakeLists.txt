@@ -10,6 +10,7 @@ set(SAMPLELINE_PLANT_SOURCES
   pile_shape.cc
   pile_realisation.cc
   pile_overdispersion.cc
+  pile_body_front.cc
   segregation_landing.cc
   belts.cc
   vezin_feed.cc

@@ -8,6 +8,7 @@
 #include "plant_models/extraction.h"
 #include "plant_models/per_class.h"
 #include "plant_models/pile_shape.h"
+#include "plant_models/segregation_trip.h"
 
 namespace sampleline::plant {
 namespace {
@@ -160,9 +161,8 @@ void Belts::OnBelt2Arrival(int pile_id) {
   SetDischargeColumns(p);
   if (p.columns.empty()) throw std::logic_error("belts: a burden without columns");
   p.column_m = p.field->Length() / static_cast<double>(p.columns.size());
+  p.body_front_m = ExpectedBodyFront(p.columns, p.column_m, particle_mass_kg_, kBodyGapM);
   p.next_column = 0;
-  CycleRecord& rec = book_.at(p.cycle);
-  if (!rec.pile_head_s) rec.pile_head_s = sim_.now().seconds();
   StartNextColumn(p);
 }
 
@@ -228,8 +228,22 @@ void Belts::OpenColumnSegment(Pile& p) {
   }
   feed_.Open(p.id, sim_.now(), p.cycle, p.segment_flow, std::move(layers));
   RecordFeedFlow(p, Sum(p.segment_flow));
+  RecordHead(p);
   const int id = p.id;
   p.event = sim_.Schedule(p.segment_t1, ev_column_end_, [this, id] { OnColumnEnd(id); });
+}
+
+// The increment's head is its body's front (the grains thrown ahead of it by the landing
+// spread are not the head the vezin's timing is made for; what reaches a stopped vezin is
+// counted as lost all the same). With a rigid transfer it is the first column's front.
+void Belts::RecordHead(const Pile& p) {
+  CycleRecord& rec = book_.at(p.cycle);
+  if (rec.pile_head_s) return;
+  const double segment_end_m = p.column_m * static_cast<double>(p.next_column);
+  if (p.body_front_m >= segment_end_m) return;
+  const double segment_start_m = segment_end_m - p.column_left_m;
+  const double ahead_m = std::max(0.0, p.body_front_m - segment_start_m);
+  rec.pile_head_s = sim_.now().seconds() + ahead_m / Speed(2);
 }
 
 void Belts::RecordFeedFlow(Pile& p, double total_kg_per_s) {
@@ -268,6 +282,9 @@ void Belts::Stop(int belt) {
       }
       p.column_left_m = Speed(2) * (p.segment_t1 - sim_.now()).seconds();
       p.segment_open = false;
+      // A head still ahead in this segment arrives after the restart (RecordHead again).
+      CycleRecord& rec = book_.at(p.cycle);
+      if (rec.pile_head_s && *rec.pile_head_s > sim_.now().seconds()) rec.pile_head_s.reset();
       sim_.Cancel(p.event);
       RecordFeedFlow(p, 0.0);
     }

@@ -74,6 +74,7 @@ class Belts {
   void OpenColumnSegment(Pile& pile);
   void OnColumnEnd(int pile_id);
   void RecordFeedFlow(Pile& pile, double total_kg_per_s);
+  void RecordHead(const Pile& pile);
   void PublishProfile(const Pile& pile) const;
 
   const LineConfig& config_;

@@ -33,7 +33,7 @@ struct VezinIncrementEvent {
   PerClass fed_kg;             // stream mass that fell during the pass
   PerClass sample_kg;
   PerClass reject_kg;
-  PerClass extraction_pct;  // per class; NaN where the class is absent (no extraction)
+  PerClass extraction_pct;      // per class; NaN where the class is absent (no extraction)
   bool has_extraction = false;  // false for an empty increment
 };
 
@@ -42,7 +42,7 @@ const char* ToString(StationMode mode);
 
 struct StationStateEvent {
   kernel::SimTime time;
-  std::string station;  // "primary_cutter", "vezin", "sample_belt_1", ...
+  std::string station;    // "primary_cutter", "vezin", "sample_belt_1", ...
   double position = 0.0;  // m (linear) or rad (rotor, 0..2 pi)
   double speed = 0.0;     // m/s or rad/s
   StationMode mode = StationMode::kIdle;
@@ -86,12 +86,13 @@ struct CycleSummaryEvent {
   double primary_cut_s = 0.0;
   double vezin_start_s = 0.0, vezin_stop_s = 0.0, vezin_park_s = 0.0;
   double park_angle_rad = 0.0;
-  double pile_head_s = 0.0, pile_tail_s = 0.0;  // first/last material into the vezin feed
+  double pile_head_s = 0.0;  // head of the increment's body into the vezin feed (belts.cc)
+  double pile_tail_s = 0.0;  // last material into the vezin feed
   int increments = 0;
   PerClass lot_kg;     // the primary increment fed to the line
   PerClass sample_kg;  // composite of the cycle
   PerClass reject_kg;
-  PerClass lost_kg;    // reached the vezin while stopped (part of reject)
+  PerClass lost_kg;  // reached the vezin while stopped (part of reject)
   PerClass extraction_pct;
   bool has_extraction = false;
   std::vector<CheckResult> checks;

@@ -54,6 +54,10 @@ struct Pile {
   std::vector<PerClass> columns;
   std::vector<std::vector<PerClass>> layer_share;
   double column_m = 0.0;
+  // The expected front of the body behind the front of the columns (ExpectedBodyFront,
+  // segregation_trip.h): the increment's head; what lies ahead of it is the grains the
+  // transfer's landing spread threw forward.
+  double body_front_m = 0.0;
   std::size_t next_column = 0;
   PerClass column_left_kg;
   std::vector<PerClass> column_layer_share;  // of the column discharging

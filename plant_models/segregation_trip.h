@@ -15,20 +15,12 @@
 // then the pile discharges column by column at v2: column i (length dx, front first)
 // crosses the pulley over [i dx / v2, (i + 1) dx / v2], at a uniform rate within it.
 // Time zero of the discharge is the expected front of the pile's body, as in the particle
-// runs: their bins start at the first grain of the body, the grains ahead of the last
-// stretch of `body_gap_m` (3 cm) with no grain being the splash they take off
-// (dem/belt_transfer_experiment.h). With the grains placed independently at the model's
-// linear density lambda(x) (particles per m: mass over the class's particle mass), a grain
-// is followed by such a gap with probability exp(-lambda g), so gaps occur at the rate
-// r(x) = lambda exp(-lambda g) per m, and the probability that no gap lies between x and the
-// pile's middle (its median particle) is exp(-N_g(x)), N_g the integral of r over that
-// stretch. The body's front (the last gap) then lies ahead of x with probability
-// exp(-N_g(x)); its median, N_g = ln 2, is time zero. The model's mass ahead of it is binned
-// with bin 0.
+// runs (pile_body_front.h); the model's mass ahead of it is binned with bin 0.
 
 #include <vector>
 
 #include "plant_models/config.h"
+#include "plant_models/pile_body_front.h"
 #include "plant_models/segregation.h"
 
 namespace sampleline::plant {
@@ -39,9 +31,8 @@ struct SegregationTrip {
   PrimaryCutterConfig primary;
   SampleBeltsConfig belts;
   PerClass increment_kg;  // the primary increment laid on belt 1, per class
-  /// The particle runs' splash gap (dem/belt_transfer_experiment.cc, kSplashGapM): where
-  /// the discharge's time zero lies (above).
-  double body_gap_m = 0.03;
+  /// Where the discharge's time zero lies (above).
+  double body_gap_m = kBodyGapM;
 
   /// The trip of `line`'s configuration for an increment of `increment_kg`.
   static SegregationTrip FromLine(const LineConfig& line, const PerClass& increment_kg);
@@ -75,12 +66,5 @@ DischargeCurves SimulateDischarge(const SegregationTrip& trip, const Segregation
 DischargeCurves BinDischarge(const std::vector<PerClass>& columns, double column_m,
                              double speed_m_per_s, double bin_s, int min_bins = 0,
                              double zero_s = 0.0);
-
-/// The expected front of a pile's body (above) behind the front of equal columns of
-/// `column_m`: where N_g, the expected number of gaps of `gap_m` or more between there and
-/// the median particle, is ln 2 (0 when fewer are expected ahead of the median, or the pile
-/// holds no particle). Particles are mass / particle_kg per class.
-double ExpectedBodyFront(const std::vector<PerClass>& columns, double column_m,
-                         const PerClass& particle_kg, double gap_m);
 
 }  // namespace sampleline::plant

@@ -257,8 +257,8 @@ void AddPlantParams(std::vector<Param>& s) {
              "count variance over the multinomial's (1: independent particles, until particle runs "
              "measure it; 0: no draw, every replicate's pile the mean)",
              [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
-  // The transfer's landing kernel (plant_models/segregation_landing.h): the defaults are
-  // the particle runs' measurement (kMeasuredLandingKernel).
+  // The transfer's landing kernel (plant_models/segregation_landing.h): the defaults are the
+  // rigid stream; the particle runs' measurement is in scenarios/segregation_experiment/.
   s.push_back(
       Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
              "Sd of a grain's landing displacement along belt 2 from the rigid stream's "

@@ -156,6 +156,43 @@ TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
   EXPECT_LT(r.balance.MaxRelativeResidual(), 1e-12);
 }
 
+// With the transfer's measured landing kernel (docs/segregation.md, "The transfer's landing
+// spread"), the landed pile's front lies 7 tail scales ahead of its body: its first grains
+// reach the vezin feed before the vezin starts (120 s after the cut), as the particle
+// runs' splash does. The increment's head is the body's front (pile_body_front.h), the
+// place the runs' discharge starts from: the timing check judges it, not the first grain.
+// Bounds: the head lies within 3 fines sd of the rigid stream's (the 2.5 mm sd is
+// 125.2 mm (2.5 / 7.9)^-0.248 = 166 mm, 1.66 s at belt 2's 0.10 m/s: 5 s), and what
+// reached the stopped vezin is a splash, under 1 % of the lot.
+TEST(SamplingLine, TheIncrementsHeadIsItsBodysFrontNotTheFirstThrownGrain) {
+  LineConfig rigid;
+  rigid.belts.segregation.pile_overdispersion = 0.0;
+  LineConfig thrown = rigid;
+  SegregationConfig& s = thrown.belts.segregation;
+  s.landing_spread_m = 0.1252;
+  s.landing_spread_exponent = -0.248;
+  s.landing_shift_m = -0.0394;
+  s.landing_shift_per_ln_d_m = 0.00536;
+  s.landing_asymmetry = 1.34;
+  const LineResults a = RunCycles(rigid, 2);
+  const LineResults b = RunCycles(thrown, 2);
+  ASSERT_EQ(a.cycles.size(), 2u);
+  ASSERT_EQ(b.cycles.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const CycleRecord& r = a.cycles[k];
+    const CycleRecord& t = b.cycles[k];
+    EXPECT_EQ(Sum(r.lost_kg), 0.0);
+    EXPECT_GT(Sum(t.lost_kg), 0.0);
+    EXPECT_LT(Sum(t.lost_kg), 0.01 * Sum(t.lot_kg));
+    EXPECT_NEAR(*t.pile_head_s - t.primary.start_s, *r.pile_head_s - r.primary.start_s, 5.0);
+    for (std::size_t j = 0; j < t.lot_kg.size(); ++j) {
+      EXPECT_NEAR(t.sample_kg[j] + t.reject_kg[j], t.lot_kg[j], 1e-12 * Sum(t.lot_kg));
+    }
+  }
+  EXPECT_EQ(VerdictOf(b.timing_checks, "increment_head_after_vezin_start"), Verdict::kPass);
+  EXPECT_LT(b.balance.MaxRelativeResidual(), 1e-12);
+}
+
 TEST(SamplingLine, ImprovedSettingsTakeMoreIncrementsInsideTheWindow) {
   // config.h derivation: the 0.294 m burden on belt 1 at 1.5 cm/s discharges over 19.6 s:
   // 14.9 passes, head 141.2 s and tail 160.8 s after the cut, inside [120, 240] s.
