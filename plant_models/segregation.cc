@@ -247,6 +247,27 @@ struct PileSegregation::Impl {
     }
     Invariant(lowest >= -1e3 * options.absolute_tolerance,
               "a cell mass went negative beyond the integration tolerance");
+    if (lowest < 0.0) ClearNegativeCells();
+  }
+
+  // A negative cell within the tolerance is set to 0 and its class's largest cell gives
+  // up the same mass: every class keeps its total, and every cell holds a mass >= 0 for
+  // what reads the field (RealisePile draws particles from it).
+  void ClearNegativeCells() {
+    const std::size_t classes = static_cast<std::size_t>(nc);
+    for (std::size_t c = 0; c < classes; ++c) {
+      double debt = 0.0;
+      std::size_t largest = c;
+      for (std::size_t j = c; j < mass_kg.size(); j += classes) {
+        if (mass_kg[j] > mass_kg[largest]) largest = j;
+        if (mass_kg[j] < 0.0) debt -= mass_kg[j];
+      }
+      // A class with (almost) no mass has nowhere to take the debt from; it stays as is.
+      if (debt == 0.0 || mass_kg[largest] < debt) continue;
+      for (std::size_t j = c; j < mass_kg.size(); j += classes)
+        mass_kg[j] = std::max(mass_kg[j], 0.0);
+      mass_kg[largest] -= debt;
+    }
   }
 
   double PileVolume() const {

@@ -151,8 +151,16 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
     Invariant(sample_kg[j] >= 0.0, "pass model '" + model + "' returned a negative sample");
     // The reject closes the balance exactly: fed = sample + reject + retained change.
     reject_kg[j] = taken.total_kg[j] - sample_kg[j] - (retained[j] - model_retained_kg_[j]);
-    Invariant(reject_kg[j] >= -1e-9 * std::max(taken.total_kg[j], 1e-12),
-              "pass model '" + model + "' sampled more than it was fed");
+    // Round-off scales with the largest term: a landing kernel's tail feeds 1e-15 kg to a
+    // pass while the model holds a remainder of 1e-3 kg (an ulp of it is 2e-19 kg).
+    const double scale_kg =
+        std::max({taken.total_kg[j], retained[j], model_retained_kg_[j], 1e-12});
+    Invariant(reject_kg[j] >= -1e-9 * scale_kg,
+              "pass model '" + model + "' sampled more than it was fed: class " +
+                  std::to_string(j) + ", fed " + std::to_string(taken.total_kg[j]) +
+                  " kg, sampled " + std::to_string(sample_kg[j]) + " kg, held " +
+                  std::to_string(model_retained_kg_[j]) + " kg before and " +
+                  std::to_string(retained[j]) + " kg after");
   }
   model_retained_kg_ = retained;
   retained_cycle_ = cycle;

@@ -12,7 +12,9 @@
 #include <vector>
 
 #include "plant_models/landing_kernel_fit.h"
+#include "plant_models/pile_shape.h"
 #include "plant_models/segregation.h"
+#include "plant_models/segregation_trip.h"
 
 namespace sampleline::plant {
 namespace {
@@ -164,6 +166,52 @@ TEST(LandingSpreadTest, TransferWithAKernelLandsEveryClassAndMixesTheDepth) {
     }
   }
   EXPECT_EQ(pile.cvode_steps() > 0, true);  // the heap's pour ran; the landing needs none
+}
+
+// The original plant's trip (segregation_trip.h) with a kernel whose size law throws the
+// classes metres apart (shift per ln d 2 m, the schema's bound): the landed pile is mostly
+// near-empty cells, where CVODE's round-off on belt 2 left masses of -1e-20 kg that the
+// pile's particle draw refused (RealisePile: "cell masses must be >= 0"; found by
+// Extremes.EveryBoundIsRejectedWithALocationOrRuns with the measured kernel on). Every
+// cell is a mass after the belt, and every class keeps its total.
+TEST(LandingSpreadTest, AFarThrownPileKeepsEveryCellAMassOnTheBelt) {
+  LineConfig line;
+  SegregationConfig& config = line.belts.segregation;
+  config.landing_spread_m = 0.1252;  // the measured kernel (docs/segregation.md)
+  config.landing_spread_exponent = -0.248;
+  config.landing_shift_m = -0.0394;
+  config.landing_asymmetry = 1.34;
+  for (double per_ln_d : {-2.0, 2.0}) {
+    config.landing_shift_per_ln_d_m = per_ln_d;
+    const SegregationTrip trip = SegregationTrip::Nominal(line);
+    const BeltConfig& b1 = trip.belts.belt_1;
+    const BeltConfig& b2 = trip.belts.belt_2;
+    double mass = 0.0;
+    for (double m : trip.increment_kg) mass += m;
+    const BurdenShape shape = ShapeBurden(
+        mass / trip.material.bulk_density_kg_per_m3, trip.material.repose_angle_rad,
+        b1.speed_m_per_s, trip.primary.discharge_duration_s, b1.width_m, config.grid_cells);
+    PileSegregation pile(config, trip.material);
+    pile.Lay(shape.length_m, b1.width_m, DistributeColumns(shape, trip.increment_kg));
+    pile.FormHeap(trip.primary.discharge_duration_s);
+    const double shear = pile.parameters().belt_shear_rate_1_per_s;
+    pile.Evolve((b1.length_m - shape.front_offset_m) / b1.speed_m_per_s, shear);
+    pile.Transfer(b2.speed_m_per_s / b1.speed_m_per_s, trip.belts.transfer_time_s);
+    pile.Evolve(b2.length_m / b2.speed_m_per_s, shear);
+    PerClass total(trip.increment_kg.size(), 0.0);
+    for (int i = 0; i < pile.columns(); ++i) {
+      for (int k = 0; k < pile.layers(); ++k) {
+        const PerClass cell = pile.CellMass(i, k);
+        for (std::size_t c = 0; c < cell.size(); ++c) {
+          EXPECT_GE(cell[c], 0.0) << "column " << i << " layer " << k << " class " << c;
+          total[c] += cell[c];
+        }
+      }
+    }
+    for (std::size_t c = 0; c < total.size(); ++c) {
+      EXPECT_NEAR(total[c], trip.increment_kg[c], 1e-12 * trip.increment_kg[c]) << c;
+    }
+  }
 }
 
 TEST(LandingKernelFitTest, RecoversTheLawsItWasDrawnWith) {
