@@ -40,12 +40,12 @@ struct ContactKnobs {
   /// nominal 0.30, docs/dem.md), so the drop test calibrates this factor (docs/calibration.md).
   double soft_restitution_scale = 0.574;
   /// The soft law's own rolling and friction scales (same meaning as rolling_scale and
-  /// friction_scale, read only by HertzMindlinContactLaw): the set the soft law's heap design
-  /// chose (docs/calibration.md, "The soft law's heap design": 2000-particle heaps, a 2 x 2
-  /// factorial over rolling 0.1-0.9 and friction 0.7-1.1 with a centre point, the response
-  /// surface's set nearest 29 deg, checked on 6 further seeds).
-  double soft_rolling_scale = 0.44;
-  double soft_friction_scale = 0.70;
+  /// friction_scale, read only by HertzMindlinContactLaw). Not calibrated yet, the impulse
+  /// law's values: the soft law's heap design (docs/calibration.md, "The soft law") has not
+  /// chosen a set, so the defaults keep the soft law where it was when it shared the impulse
+  /// law's knobs.
+  double soft_rolling_scale = 0.14;
+  double soft_friction_scale = 0.75;
   /// Soft contacts: Bullet's per-contact stiffness and damping (from Hertz and e).
   bool soft_contacts = false;
   /// Impact speed at which the Hertz stiffness is linearised (the stream's speed at the

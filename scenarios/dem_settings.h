@@ -27,8 +27,8 @@ struct DemContactSettings {
   double rolling_scale = 0.14;
   double friction_scale = 0.75;
   double soft_restitution_scale = 0.574;
-  double soft_rolling_scale = 0.44;   // the soft heap design's choice (dem/dem_config.h)
-  double soft_friction_scale = 0.70;  // the soft heap design's choice (dem/dem_config.h)
+  double soft_rolling_scale = 0.14;   // not calibrated yet, the impulse law's value
+  double soft_friction_scale = 0.75;  // not calibrated yet, the impulse law's value
   bool soft_contacts = false;
   double reference_impact_speed_m_per_s = 2.4;
 };

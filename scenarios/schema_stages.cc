@@ -133,12 +133,12 @@ void AddStageParams(std::vector<Param>& s) {
                      "drop test, docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.soft_restitution_scale; }));
   s.push_back(Number(k + "soft_rolling_scale", "", 1.0, 0, 10,
-                     "Hertz-Mindlin rolling lever arm = rolling_friction x R* x this (0.44, "
-                     "chosen by the soft law's heap design, docs/calibration.md)",
+                     "Hertz-Mindlin rolling lever arm = rolling_friction x R* x this (not "
+                     "calibrated yet, the impulse law's value 0.14, docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.soft_rolling_scale; }));
   s.push_back(Number(k + "soft_friction_scale", "", 1.0, 0, 10,
-                     "Hertz-Mindlin Coulomb cap = sliding friction x this (0.70, chosen by the "
-                     "soft law's heap design, docs/calibration.md)",
+                     "Hertz-Mindlin Coulomb cap = sliding friction x this (not calibrated yet, "
+                     "the impulse law's value 0.75, docs/calibration.md)",
                      [](S& c) -> double& { return c.dem.contact.soft_friction_scale; }));
   s.push_back(Boolean(k + "soft_contacts",
                       "Per-contact stiffness and damping from Hertz and the restitution",

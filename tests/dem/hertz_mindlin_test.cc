@@ -59,13 +59,11 @@ TEST(HertzMindlinContactLawTest, ReadsItsOwnRollingAndFrictionScales) {
   const BulletContactParams hard = ImpulseContactLaw(m, k).SolverParams({a, a, -1e-5});
   EXPECT_NEAR(hard.friction, 0.90 * 0.6, 1e-12);
   EXPECT_NEAR(hard.rolling_friction_m, 0.69 * 2.5e-3 * 0.2, 1e-15);
-  // The soft law's defaults are its own heap design's choice (docs/calibration.md, "The soft
-  // law's heap design": the response surface's set nearest 29 deg on the design's cube,
-  // soft_design_lab_runs.csv runs 6-11), not the impulse law's 0.14 and 0.75.
+  // Not calibrated yet: the soft law's defaults are the impulse law's values, so a scenario
+  // that sets neither law's keys gets the soft contacts it got when both shared one set.
   const ContactKnobs defaults;
-  EXPECT_DOUBLE_EQ(defaults.soft_rolling_scale, 0.44);
-  EXPECT_DOUBLE_EQ(defaults.soft_friction_scale, 0.70);
-  EXPECT_NE(defaults.soft_rolling_scale, defaults.rolling_scale);
+  EXPECT_EQ(defaults.soft_rolling_scale, defaults.rolling_scale);
+  EXPECT_EQ(defaults.soft_friction_scale, defaults.friction_scale);
 }
 
 struct Collision {
