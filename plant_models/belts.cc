@@ -7,8 +7,8 @@
 #include "plant_models/cycle_book.h"
 #include "plant_models/extraction.h"
 #include "plant_models/per_class.h"
+#include "plant_models/pile_body_front.h"
 #include "plant_models/pile_shape.h"
-#include "plant_models/segregation_trip.h"
 
 namespace sampleline::plant {
 namespace {

@@ -55,7 +55,7 @@ struct Pile {
   std::vector<std::vector<PerClass>> layer_share;
   double column_m = 0.0;
   // The expected front of the body behind the front of the columns (ExpectedBodyFront,
-  // segregation_trip.h): the increment's head; what lies ahead of it is the grains the
+  // pile_body_front.h): the increment's head; what lies ahead of it is the grains the
   // transfer's landing spread threw forward.
   double body_front_m = 0.0;
   std::size_t next_column = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -24,6 +25,13 @@ SimTime Duration(double seconds) {
 
 void Invariant(bool ok, const std::string& what) {
   if (!ok) throw std::logic_error("vezin pass: " + what);
+}
+
+/// A mass for a message, in significant digits (std::to_string prints 1e-15 kg as 0.000000).
+std::string Kg(double kg) {
+  std::ostringstream s;
+  s << kg << " kg";
+  return s.str();
 }
 
 }  // namespace
@@ -157,10 +165,9 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
         std::max({taken.total_kg[j], retained[j], model_retained_kg_[j], 1e-12});
     Invariant(reject_kg[j] >= -1e-9 * scale_kg,
               "pass model '" + model + "' sampled more than it was fed: class " +
-                  std::to_string(j) + ", fed " + std::to_string(taken.total_kg[j]) +
-                  " kg, sampled " + std::to_string(sample_kg[j]) + " kg, held " +
-                  std::to_string(model_retained_kg_[j]) + " kg before and " +
-                  std::to_string(retained[j]) + " kg after");
+                  std::to_string(j) + ", fed " + Kg(taken.total_kg[j]) + ", sampled " +
+                  Kg(sample_kg[j]) + ", held " + Kg(model_retained_kg_[j]) + " before and " +
+                  Kg(retained[j]) + " after");
   }
   model_retained_kg_ = retained;
   retained_cycle_ = cycle;
