@@ -11,6 +11,7 @@ set(SAMPLELINE_PLANT_SOURCES
   pile_realisation.cc
   pile_overdispersion.cc
   pile_body_front.cc
+  belt_2_burden.cc
   segregation_landing.cc
   belts.cc
   vezin_feed.cc

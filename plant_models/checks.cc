@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant_models/belt_2_burden.h"
 #include "plant_models/pile_shape.h"
 #include "plant_models/primary_cutter.h"
 
@@ -254,7 +255,10 @@ CyclePrediction PredictCycle(const LineConfig& config) {
                   config.material.repose_angle_rad, b1.speed_m_per_s, pc.discharge_duration_s,
                   b1.width_m, std::max(config.belts.segregation.grid_cells, 1));
   p.burden_length_belt_1_m = shape.length_m;
-  p.burden_discharge_s = shape.length_m / b1.speed_m_per_s;
+  // The body's discharge at belt 2's head: the rigid stream's length / v1, or the landed
+  // body's (belt_2_burden.h).
+  const Belt2Burden on_belt_2 = PredictBelt2Burden(config, shape, p.increment_kg);
+  p.burden_discharge_s = on_belt_2.body_length_m / b2.speed_m_per_s;
   const auto& v = config.vezin;
   // The pass window (vezin.h): the sector's arc, the stream and both lips' tops.
   const VezinGeometry vg = VezinGeometry::FromConfig(v);
@@ -263,10 +267,15 @@ CyclePrediction PredictCycle(const LineConfig& config) {
   p.turn_s = 2.0 * std::numbers::pi * v.cutting_radius_m / v.cutter_speed_m_per_s;
   p.expected_increments = (p.burden_discharge_s + p.pass_duration_s) / p.turn_s;
   const double lay_end_s = leave_s + pc.discharge_delay_s + pc.discharge_duration_s;
-  p.head_after_cut_s = lay_end_s + (b1.length_m - shape.front_offset_m) / b1.speed_m_per_s +
-                       config.belts.transfer_time_s + b2.length_m / b2.speed_m_per_s;
-  p.tail_after_cut_s = p.head_after_cut_s + p.burden_discharge_s;
-  const double column_s = p.burden_discharge_s / static_cast<double>(shape.column_fraction.size());
+  const double rigid_head_s = lay_end_s + (b1.length_m - shape.front_offset_m) / b1.speed_m_per_s +
+                              config.belts.transfer_time_s + b2.length_m / b2.speed_m_per_s;
+  p.head_after_cut_s = rigid_head_s + on_belt_2.body_front_behind_rigid_m / b2.speed_m_per_s;
+  p.material_discharge_s = on_belt_2.landed_length_m / b2.speed_m_per_s;
+  p.tail_after_cut_s = rigid_head_s + on_belt_2.landed_front_behind_rigid_m / b2.speed_m_per_s +
+                       p.material_discharge_s;
+  // The peak at the rigid stream's column time: the landing spread only lowers it.
+  const double column_s =
+      shape.length_m / b1.speed_m_per_s / static_cast<double>(shape.column_fraction.size());
   const double peak_fraction =
       *std::max_element(shape.column_fraction.begin(), shape.column_fraction.end());
   p.peak_vezin_increment_kg = peak_fraction * p.increment_kg / column_s * v.cutting_radius_m *

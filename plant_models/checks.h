@@ -112,12 +112,15 @@ Verdict WorstVerdict(const std::vector<CheckResult>& checks);
 struct CyclePrediction {
   double increment_kg = 0.0;  // Q A_p / V
   double burden_length_belt_1_m = 0.0;
-  double burden_discharge_s = 0.0;   // burden length / belt-1 speed
+  double burden_discharge_s = 0.0;   // the body's discharge at belt 2's head (belt_2_burden.h)
   double pass_duration_s = 0.0;      // (A + w) / V of the vezin
   double turn_s = 0.0;               // 2 pi r / V
   double expected_increments = 0.0;  // (discharge + pass) / turn
   double head_after_cut_s = 0.0;     // pile head into the vezin feed, from the cut command
-  double tail_after_cut_s = 0.0;
+  /// From the first mass into the vezin feed to the last: the body and the landing
+  /// kernel's thin tails (belt_2_burden.h; the rigid stream: burden_discharge_s).
+  double material_discharge_s = 0.0;
+  double tail_after_cut_s = 0.0;  // the last mass into the vezin feed, from the cut command
   double peak_vezin_increment_kg = 0.0;
 };
 

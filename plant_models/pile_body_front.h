@@ -9,7 +9,8 @@
 // so gaps occur at the rate r(x) = lambda exp(-lambda g) per m, and the probability that no
 // gap lies between x and the pile's middle (its median particle) is exp(-N_g(x)), N_g the
 // integral of r over that stretch. The body's front (the last gap) then lies ahead of x with
-// probability exp(-N_g(x)); its median is where N_g = ln 2.
+// probability exp(-N_g(x)); its median is where N_g = ln 2. A run of columns with no
+// particle at all, `gap_m` or longer, is a gap for certain: the front is where it starts.
 
 #include <vector>
 

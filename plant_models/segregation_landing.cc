@@ -74,6 +74,18 @@ double LandingKernel::IntegratedCdf(double u, double mu, double sigma) const {
   return bm * bm / sum + v - bp * bp / sum * (1.0 - std::exp(-v / bp));
 }
 
+LineConfig WithMeasuredLanding(LineConfig config) {
+  SegregationConfig& s = config.belts.segregation;
+  // 0.05 of the increment, seeds 1-3 of the original and the improved plant, 7929 grains.
+  s.landing_laplace = true;
+  s.landing_asymmetry = 1.34;
+  s.landing_spread_m = 0.1252;
+  s.landing_spread_exponent = -0.248;
+  s.landing_shift_m = -0.0394;
+  s.landing_shift_per_ln_d_m = 0.00536;
+  return config;
+}
+
 LandedPile LandColumns(const std::vector<PerClass>& columns, double length_m,
                        const std::vector<double>& diameters_m, double reference_m,
                        const LandingKernel& kernel) {

@@ -79,6 +79,13 @@ struct LandedPile {
   std::vector<PerClass> columns;  // as many as given, of length_m / their count, front first
 };
 
+/// `config` with the transfer's landing kernel as the particle runs measured it
+/// (docs/segregation.md, "The transfer's landing spread": calibrate segregation --landings,
+/// both plants pooled): the plant a scenario describes by default. LineConfig's own defaults
+/// stay the rigid stream, the model without the measured term, which the unit tests'
+/// analytic timings are made for.
+LineConfig WithMeasuredLanding(LineConfig config);
+
 /// Lands `columns` (front first, equal columns over `length_m`, already stretched onto
 /// belt 2) with `kernel`, class c of diameter diameters_m[c].
 /// @throws std::invalid_argument on a bad kernel (negative or non-finite spread, non-finite

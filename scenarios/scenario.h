@@ -15,6 +15,7 @@
 
 #include "plant_models/config.h"
 #include "plant_models/geometric_pass.h"
+#include "plant_models/segregation_landing.h"
 #include "scenarios/dem_settings.h"
 
 namespace sampleline::scenarios {
@@ -48,7 +49,9 @@ struct Location {
 struct Scenario {
   std::string source;       // file it came from ("<string>" for text)
   std::string description;  // free text from the file
-  plant::LineConfig line;
+  /// The line: LineConfig's defaults with the transfer's landing kernel as measured
+  /// (plant_models/segregation_landing.h).
+  plant::LineConfig line = plant::WithMeasuredLanding(plant::LineConfig{});
   std::string pass_model = "geometric";  // "geometric" or "dem"
   /// Station-state samples and the 1 s twin status: "auto" (on for a live run, off for a
   /// run that is only logged), "on" or "off" (twin/twin.h, StateSamplesOn).

@@ -258,7 +258,7 @@ void AddPlantParams(std::vector<Param>& s) {
              "measure it; 0: no draw, every replicate's pile the mean)",
              [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
   // The transfer's landing kernel (plant_models/segregation_landing.h): the defaults are the
-  // rigid stream; the particle runs' measurement is in scenarios/segregation_experiment/.
+  // particle runs' measurement (WithMeasuredLanding); every landing key 0 is the rigid stream.
   s.push_back(
       Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
              "Sd of a grain's landing displacement along belt 2 from the rigid stream's "

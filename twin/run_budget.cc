@@ -118,7 +118,7 @@ double PileStepsPerCycle(const plant::LineConfig& c, const plant::CyclePredictio
     double length_m, height_m, shear, ratio, duration_s;
     bool pour;  // a pour runs at most once down the slope (PourRunTime)
   };
-  const double ride_1 = c.belts.belt_1.length_m / v1 + p.burden_discharge_s;
+  const double ride_1 = (c.belts.belt_1.length_m + p.burden_length_belt_1_m) / v1;
   const double ride_2 = (c.belts.belt_2.length_m + length_1 * stretch) / v2;
   const Phase phases[] = {
       {length_1, height_1, params.transfer_shear_rate_1_per_s, options.pour_surface_speed_ratio,
@@ -227,7 +227,9 @@ RunEstimate EstimateRun(const scenarios::Scenario& scenario_as_given, const RunC
       state_bytes += StateMessageBytes(channels, s);
     }
     const double class_scale = std::max(1.0, static_cast<double>(c.material.classes.size()) / 5.0);
-    const double increments = std::min(turns, predicted ? p.expected_increments + 2.0 : turns);
+    // Every pass that meets mass is logged, the landing kernel's thin tails included.
+    const double increments = std::min(
+        turns, predicted ? (p.material_discharge_s + p.pass_duration_s) / p.turn_s + 2.0 : turns);
     const double state_total = samples * state_bytes;
     const double status_s = StatusPeriodS(scenario, caps.live);
     // One status per period, the first one and the last (at the run's end).

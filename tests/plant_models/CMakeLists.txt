@@ -31,3 +31,4 @@ sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS samp
 # The transfer's landing spread and its measurement on particle runs (issue 14).
 sampleline_test(segregation_landing_test SOURCES segregation_landing_test.cc
   LIBS sampleline_segregation_fit)
+sampleline_test(belt_2_burden_test SOURCES belt_2_burden_test.cc LIBS sampleline_plant_models)

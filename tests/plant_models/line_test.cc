@@ -8,6 +8,7 @@
 #include <string>
 
 #include "plant_models/geometric_pass.h"
+#include "plant_models/segregation_landing.h"
 #include "plant_models/vezin.h"
 
 namespace sampleline::plant {
@@ -167,13 +168,7 @@ TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
 TEST(SamplingLine, TheIncrementsHeadIsItsBodysFrontNotTheFirstThrownGrain) {
   LineConfig rigid;
   rigid.belts.segregation.pile_overdispersion = 0.0;
-  LineConfig thrown = rigid;
-  SegregationConfig& s = thrown.belts.segregation;
-  s.landing_spread_m = 0.1252;
-  s.landing_spread_exponent = -0.248;
-  s.landing_shift_m = -0.0394;
-  s.landing_shift_per_ln_d_m = 0.00536;
-  s.landing_asymmetry = 1.34;
+  const LineConfig thrown = WithMeasuredLanding(rigid);
   const LineResults a = RunCycles(rigid, 2);
   const LineResults b = RunCycles(thrown, 2);
   ASSERT_EQ(a.cycles.size(), 2u);
@@ -191,6 +186,44 @@ TEST(SamplingLine, TheIncrementsHeadIsItsBodysFrontNotTheFirstThrownGrain) {
   }
   EXPECT_EQ(VerdictOf(b.timing_checks, "increment_head_after_vezin_start"), Verdict::kPass);
   EXPECT_LT(b.balance.MaxRelativeResidual(), 1e-12);
+}
+
+// The timing geometry's landed body (belt_2_burden.h) is the line's: its head where the line
+// records it, its last mass where the line's pile leaves belt 2, and as many increments in
+// the body as the prediction's (discharge + pass) / turn, within one. The prediction lays the
+// feed's make-up in every column, the line a pile segregated on belt 1 (its front holds
+// another make-up, which the kernel spreads otherwise): the head may differ by a column's
+// time (the grid's 40 columns over the landed pile: 0.67 s for the original plant, 0.90 s
+// for the improved one; measured 0.34 and 0.48 s). The last mass is the landed pile's end,
+// the same in both (the kernel's reach does not depend on the make-up).
+TEST(SamplingLine, ThePredictedLandedBodyIsTheLinesBody) {
+  for (const LineConfig& plant : {LineConfig{}, Improved()}) {
+    LineConfig config = WithMeasuredLanding(plant);
+    config.belts.segregation.pile_overdispersion = 0.0;  // the mean pile
+    const CyclePrediction p = PredictCycle(config);
+    const LineResults run = RunCycles(config, 1);
+    ASSERT_EQ(run.cycles.size(), 1u);
+    const CycleRecord& c = run.cycles[0];
+    const double cut_s = c.primary.start_s;
+    const double column_s =
+        p.material_discharge_s / static_cast<double>(config.belts.segregation.grid_cells);
+    EXPECT_NEAR(*c.pile_head_s - cut_s, p.head_after_cut_s, column_s);
+    EXPECT_NEAR(*c.pile_tail_s - cut_s, p.tail_after_cut_s, 1e-3);
+    // The body is longer than the rigid stream's (10.52 s, config.h) and shorter than the
+    // landed pile.
+    EXPECT_GT(p.burden_discharge_s, p.burden_length_belt_1_m / config.belts.belt_1.speed_m_per_s);
+    EXPECT_LT(p.burden_discharge_s, p.material_discharge_s);
+    int in_body = 0;
+    for (const IncrementRecord& inc : c.increments) {
+      if (inc.event.leave_s > *c.pile_head_s &&
+          inc.event.enter_s < *c.pile_head_s + p.burden_discharge_s) {
+        ++in_body;
+      }
+    }
+    EXPECT_NEAR(in_body, p.expected_increments, 1.0);
+    // The kernel's thin tails feed more passes than the body's.
+    EXPECT_GT(static_cast<int>(c.increments.size()), in_body);
+  }
 }
 
 TEST(SamplingLine, ImprovedSettingsTakeMoreIncrementsInsideTheWindow) {

@@ -69,6 +69,18 @@ TEST(SegregationTripTest, TimeZeroIsTheExpectedFrontOfTheBody) {
   EXPECT_NEAR(sparse, 0.15 - std::log(2.0) / (100.0 / 3.0 * std::exp(-1.0)), 1e-12);
   EXPECT_EQ(ExpectedBodyFront(columns, 0.03, {0.0001}, 0.03), 0.0);
   EXPECT_EQ(ExpectedBodyFront({{0.0}}, 0.03, {0.001}, 0.03), 0.0);
+  // Empty columns ahead of a dense pile (1000 particles a column: no gap expected in it):
+  // two of 2 cm are a 4 cm stretch with no particle, a gap for certain, so the body starts
+  // behind them (at 0.04 m), and a single empty column (2 cm, shorter than the 3 cm gap) is
+  // no gap: the body starts at the first particle all the same.
+  std::vector<PerClass> shifted(8, PerClass{1.0});
+  shifted[0] = shifted[1] = PerClass{0.0};
+  EXPECT_NEAR(ExpectedBodyFront(shifted, 0.02, {0.001}, 0.03), 0.04, 1e-12);
+  shifted[0] = PerClass{1.0};
+  EXPECT_NEAR(ExpectedBodyFront(shifted, 0.02, {0.001}, 0.03), 0.0, 1e-12);
+  shifted[0] = PerClass{0.0};
+  shifted[2] = PerClass{0.0};  // 0 0 0: 6 cm, the body behind all three
+  EXPECT_NEAR(ExpectedBodyFront(shifted, 0.02, {0.001}, 0.03), 0.06, 1e-12);
   // Zero 0.5 s after the front at 0.1 m/s: the first 0.05 m (1/6 of the mass) and the
   // first bin's 0.25 s make bin 0 hold 0.5 / 3 + 0.25 / 3 of the mass; the other bins
   // 1/12 each; 10 bins in all (2.5 s); the total kept.

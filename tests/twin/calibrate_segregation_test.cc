@@ -13,6 +13,7 @@
 #include <random>
 #include <string>
 
+#include "plant_models/segregation_landing.h"
 #include "tests/twin/cli_util.h"
 #include "twin/landing_csv.h"
 
@@ -137,7 +138,9 @@ TEST(CalibrateSegregationTest, CommandFitsADataFile) {
 // least the 2000 null draws can give): exit 1.
 TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSpread) {
   const auto dir = TempDir("seg_eval");
-  const plant::LineConfig line;
+  // The runs are drawn around the model `calibrate segregation` evaluates without a
+  // --scenario: the default scenario's line, with the measured landing kernel.
+  const plant::LineConfig line = plant::WithMeasuredLanding(plant::LineConfig{});
   const plant::SegregationTrip trip = plant::SegregationTrip::Nominal(line);
   const plant::DischargeCurves clean =
       plant::SimulateDischarge(trip, line.belts.segregation, {}, 0.5);

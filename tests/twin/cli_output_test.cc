@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -36,15 +37,19 @@ std::string LastLine(const std::string& text) {
 }
 
 TEST(CliOutput, LateVezinExits1AndSaysWhy) {
-  // The vezin starts 140 s after the primary cut; the burden reaches it 135.4 s after the
-  // cut (plant.md timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s) and is gone 10.5 s
-  // later, before the vezin turns: no increment, and the run must fail (it exited 0).
+  // The vezin starts 150 s after the primary cut. The burden would reach it 135.4 s after
+  // the cut as a rigid stream (plant.md timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s)
+  // and be gone 10.5 s later. The measured landing kernel (segregation_landing.h) spreads
+  // it: its reach behind the fines' mean, 7 tail scales (b- = 1.34 b+, sd 0.167 m at
+  // 2.5 mm: b- = 0.134 m, 0.90 m with the mode's offset), and the fines' mean shift
+  // (0.046 m behind) end it 9.5 s later, at 155.5 s: gone before the vezin turns (at 140 s
+  // it met grains thrown back). No increment, and the run must fail (it exited 0).
   const fs::path dir = cli::TempDir("late");
-  Write(dir / "late.yaml", "name: late\nvezin: {delay_s: 140}\n");
+  Write(dir / "late.yaml", "name: late\nvezin: {delay_s: 150}\n");
   const cli::Outcome o = cli::RunProgram("run late.yaml --out out", dir);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("took no increment"), std::string::npos) << o.out;
-  EXPECT_NE(o.out.find("vezin start at 150.000 s"), std::string::npos) << o.out;
+  EXPECT_NE(o.out.find("vezin start at 160.000 s"), std::string::npos) << o.out;
   EXPECT_EQ(LastLine(o.out).rfind("Overall: FAIL", 0), 0u) << o.out;
   EXPECT_NE(LastLine(o.out).find("1 cycle took no increment"), std::string::npos) << o.out;
   const auto j = Json(dir / "out/late/results.json");
@@ -92,7 +97,10 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   // The geometric model with a steady feed gives identical replicates: say so.
   EXPECT_NE(o.out.find("replicates gave identical extractions"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("--pass-model dem"), std::string::npos) << o.out;
-  EXPECT_NE(LastLine(o.out).find("(1 warning)"), std::string::npos) << o.out;
+  // The identical replicates, and in each of the 4 replicate-cycles the two warnings of the
+  // landed body's front (the measured landing kernel puts it 1.48 s after the vezin's start,
+  // the rotor needs 4.6 s): vezin_at_speed_at_head and vezin_constant_speed.
+  EXPECT_NE(LastLine(o.out).find("(9 warnings)"), std::string::npos) << o.out;
   // Quiet on stderr when it is not a terminal (here a file).
   EXPECT_EQ(o.err, "");
   // By default each replicate draws its own pile: the replicates differ, no such warning.
@@ -248,9 +256,13 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
     frames.push_back(e.path());
   ASSERT_FALSE(frames.empty());
   std::sort(frames.begin(), frames.end());
-  // Cycles and passes numbered from 1 in the names.
-  EXPECT_EQ(frames.front().filename().string().rfind("dem_vezin_cycle1_pass1_", 0), 0u)
-      << frames.front();
+  // Cycles and passes numbered from 1 in the names: one cycle, cycle1; no pass0 (a pass
+  // whose stream held no whole particle, as the landing kernel's first often does, has no
+  // frame, so pass1 may be missing).
+  for (const fs::path& f : frames) {
+    EXPECT_EQ(f.filename().string().rfind("dem_vezin_cycle1_pass", 0), 0u) << f;
+    EXPECT_EQ(f.filename().string().rfind("dem_vezin_cycle1_pass0_", 0), std::string::npos) << f;
+  }
   const fs::path frame = frames[frames.size() / 2];
   std::istringstream text(cli::Slurp(frame));
   long points = -1, polygons = -1, size = -1;

@@ -116,9 +116,12 @@ test('report of a clean run: banner pass, every cycle, the scenario as run', asy
     results.replicates.forEach((rep, i) => rep.composite_extraction_pct.forEach((e, j) =>
       assert.equal(summary[1 + i][1 + j], e === null ? '\u2013' : e.toFixed(2))));
     assert.equal(await page.textContent('#alarms'), 'No alarm or event in any replicate.');
-    // The per-increment chart holds one point per class and increment of the chosen cycle.
-    const incs = results.replicates[0].cycles[0].vezin_increments.length;
-    assert.equal((await charts(page)).find(c => c.id === 'chart-increments').points, 5 * incs);
+    // The per-increment chart holds one point per class and increment of the chosen cycle
+    // where the class was fed (the landing kernel's thin tails feed some passes fines only).
+    const incs = results.replicates[0].cycles[0].vezin_increments;
+    const fed = incs.reduce((n, inc) => n + inc.extraction_pct.filter(e => e !== null).length, 0);
+    assert.ok(fed > 0);
+    assert.equal((await charts(page)).find(c => c.id === 'chart-increments').points, fed);
     return true;
   });
   assert.deepEqual(errors, []);
@@ -129,10 +132,11 @@ test('report of a clean run: banner pass, every cycle, the scenario as run', asy
 
 test('report of a failing run: why it failed first, alarms with times, any replicate and cycle', async () => {
   const dir = mkdtempSync(join(tmpdir(), 'sampleline-report-fail-'));
-  // The vezin started 140 s after the cut (20 s late: the burden has passed when it starts),
+  // The vezin started 150 s after the cut (30 s late: the burden, and the grains the landing
+  // kernel throws back behind it, have passed when it starts; tests/twin/cli_output_test.cc),
   // a belt stop and a missed park flag: the run must fail, say why and list the alarms.
   const scenario = join(dir, 'late_vezin.yaml');
-  writeFileSync(scenario, 'name: late_vezin\nvezin: {delay_s: 140}\ncycles: 2\nreplicates: 2\n' +
+  writeFileSync(scenario, 'name: late_vezin\nvezin: {delay_s: 150}\ncycles: 2\nreplicates: 2\n' +
     'faults:\n  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n' +
     '  - {kind: sensor_miss, time_s: 850, count: 1}\n');
   const run = spawnSync(bin, ['run', 'late_vezin.yaml', '--out', dir], { encoding: 'utf8', cwd: dir });
@@ -153,7 +157,7 @@ test('report of a failing run: why it failed first, alarms with times, any repli
     expected.forEach((e, k) => assert.deepEqual(alarms[1 + k].slice(0, 4), e));
     // The changed parameters are marked.
     const params = await tableRows(page, 'parameters-table');
-    assert.deepEqual(params.find(r => r[0] === 'vezin.delay_s').slice(1, 2).concat(params.find(r => r[0] === 'vezin.delay_s')[4]), ['140', 'changed']);
+    assert.deepEqual(params.find(r => r[0] === 'vezin.delay_s').slice(1, 2).concat(params.find(r => r[0] === 'vezin.delay_s')[4]), ['150', 'changed']);
     // Choose replicate 2, cycle 2: the timing table and the charts follow.
     await page.selectOption('#replicate-select', '1');
     await page.selectOption('#cycle-select', '1');
