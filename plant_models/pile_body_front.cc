@@ -45,7 +45,7 @@ double ExpectedBodyFront(const std::vector<PerClass>& columns, double column_m,
     if (gaps + rate * stretch >= want) return end - (want - gaps) / rate;
     gaps += rate * stretch;
   }
-  return empty_m > 0.0 ? empty_m : 0.0;
+  return empty_m;  // the front of the columns, or the first particle behind empty ones
 }
 
 }  // namespace sampleline::plant
