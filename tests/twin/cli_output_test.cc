@@ -258,11 +258,24 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   std::sort(frames.begin(), frames.end());
   // Cycles and passes numbered from 1 in the names: one cycle, cycle1; no pass0 (a pass
   // whose stream held no whole particle, as the landing kernel's first often does, has no
-  // frame, so pass1 may be missing).
+  // frame, so pass1 may be missing). Every increment that kept a sample had particles, so
+  // its pass (0-based index k in results.json) has frames named pass{k + 1}.
   for (const fs::path& f : frames) {
     EXPECT_EQ(f.filename().string().rfind("dem_vezin_cycle1_pass", 0), 0u) << f;
     EXPECT_EQ(f.filename().string().rfind("dem_vezin_cycle1_pass0_", 0), std::string::npos) << f;
   }
+  const auto results = Json(dir / "out/cds_original/results.json");
+  int sampled = 0;
+  for (const auto& inc : results["replicates"][0]["cycles"][0]["vezin_increments"]) {
+    if (!(inc["sample_kg"].get<double>() > 0.0)) continue;
+    ++sampled;
+    const std::string name =
+        "dem_vezin_cycle1_pass" + std::to_string(inc["index"].get<int>() + 1) + "_";
+    EXPECT_TRUE(std::any_of(frames.begin(), frames.end(), [&](const fs::path& f) {
+      return f.filename().string().rfind(name, 0) == 0;
+    })) << name;
+  }
+  EXPECT_GT(sampled, 0);
   const fs::path frame = frames[frames.size() / 2];
   std::istringstream text(cli::Slurp(frame));
   long points = -1, polygons = -1, size = -1;
