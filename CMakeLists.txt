@@ -72,28 +72,22 @@ add_library(lcm::lcm UNKNOWN IMPORTED)
 set_target_properties(lcm::lcm PROPERTIES IMPORTED_LOCATION "${LCM_LIBRARY}"
                                           INTERFACE_INCLUDE_DIRECTORIES "${LCM_INCLUDE_DIR}")
 
-# Developers may configure a subset (e.g. -DSAMPLELINE_COMPONENTS="kernel;plant_models")
-# to build one folder while another is mid-change; the default builds everything.
-set(SAMPLELINE_COMPONENTS "kernel;plant_models;dem;messaging;scenarios;twin"
-    CACHE STRING "Folders to build")
-add_subdirectory(twin/kernel)
-foreach(component plant_models dem messaging scenarios twin)
-  if(component IN_LIST SAMPLELINE_COMPONENTS)
-    add_subdirectory(${component})
-  endif()
-endforeach()
-# The live dashboard is a monitoring tool of messaging/, with its own target.
-if("messaging" IN_LIST SAMPLELINE_COMPONENTS AND EXISTS ${PROJECT_SOURCE_DIR}/messaging/dashboard/CMakeLists.txt)
-  add_subdirectory(messaging/dashboard)
-endif()
+# The layers, bottom up (docs/architecture.md): each folder's CMakeLists.txt defines its
+# targets, and a target links only the layers below it.
+add_subdirectory(kernel)
+add_subdirectory(plant_models)
+add_subdirectory(dem)
+add_subdirectory(messaging)
+add_subdirectory(messaging/dashboard)
+add_subdirectory(scenarios)
+add_subdirectory(twin)
 
 if(SAMPLELINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
 # The fuzz targets and their regression runners (ctest tests in every build).
-if((SAMPLELINE_BUILD_TESTS OR SAMPLELINE_FUZZ) AND "scenarios" IN_LIST SAMPLELINE_COMPONENTS
-   AND "messaging" IN_LIST SAMPLELINE_COMPONENTS)
+if(SAMPLELINE_BUILD_TESTS OR SAMPLELINE_FUZZ)
   enable_testing()
   add_subdirectory(tests/fuzz)
 endif()

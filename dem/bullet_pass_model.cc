@@ -14,7 +14,7 @@
 #include "dem/particle_world.h"
 #include "dem/stream_generator.h"
 #include "dem/vtk_writer.h"
-#include "twin/kernel/random.h"
+#include "kernel/random.h"
 
 namespace sampleline::dem {
 namespace {

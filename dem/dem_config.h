@@ -2,7 +2,7 @@
 
 // Configuration of the Bullet particle stage (dem/). SI units. The DEM parameters are
 // the study's calibrated set (../shared/spec/physics.md); the "knob" values are the
-// Bullet-side mapping found by the virtual calibration (dem/calibration.h, docs/dem.md).
+// Bullet-side mapping found by the virtual calibration (dem/lab/calibration.h, docs/dem.md).
 
 #include <string>
 
@@ -33,7 +33,7 @@ struct ContactKnobs {
   double restitution_scale = 1.0;
   double rolling_scale = 0.14;
   /// Bullet Coulomb cap = the pair's sliding friction * friction_scale (the third knob of
-  /// the designed experiment, dem/calibration_design.h).
+  /// the designed experiment, dem/lab/calibration_design.h).
   double friction_scale = 0.75;
   /// The soft law (Hertz-Mindlin) sizes its dashpot for e * soft_restitution_scale: a
   /// contact that cannot pull rebounds faster than the dashpot's nominal e (0.39 at the

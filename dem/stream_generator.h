@@ -31,8 +31,8 @@
 #include <vector>
 
 #include "dem/dem_config.h"
+#include "kernel/random.h"
 #include "plant_models/cutter_pass.h"
-#include "twin/kernel/random.h"
 
 namespace sampleline::dem {
 

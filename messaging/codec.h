@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "kernel/sim_time.h"
 #include "messaging/wire_check.h"
 #include "plant_models/line_events.h"
 #include "sampleline_lcm/alarm_t.hpp"
@@ -24,7 +25,6 @@
 #include "sampleline_lcm/twin_status_t.hpp"
 #include "sampleline_lcm/vezin_cut_t.hpp"
 #include "sampleline_lcm/vezin_phase_t.hpp"
-#include "twin/kernel/sim_time.h"
 
 namespace sampleline::messaging {
 

@@ -12,13 +12,13 @@
 #include <unordered_map>
 #include <vector>
 
+#include "kernel/simulator.h"
 #include "messaging/bus.h"
 #include "messaging/channels.h"
 #include "messaging/codec.h"
 #include "messaging/log_file.h"
 #include "messaging/pile_tracker.h"
 #include "plant_models/line_events.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::messaging {
 

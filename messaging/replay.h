@@ -12,7 +12,7 @@
 #include "messaging/channels.h"
 #include "messaging/decoder.h"
 #include "messaging/log_file.h"
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 #include "plant_models/line_events.h"
 
 namespace sampleline::messaging {

@@ -1,7 +1,7 @@
 #pragma once
 
 // Recorded messages -> the per-cycle timelines the plant's timing checks take
-// (plant_models/checks.h), for `sampleline check-timing --log LOG`:
+// (plant_models/checks/checks.h), for `sampleline check-timing --log LOG`:
 //
 //   const RecordedLog log = ReadRecordedLog(path);
 //   const auto verdicts = plant::CheckTiming(TimelinesFromMessages(log.messages),
@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "messaging/decoder.h"
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 
 namespace sampleline::messaging {
 

@@ -1,40 +1,41 @@
-# The stations of the sampling line (plant.md). Depends on the kernel and Boost.Math only:
-# nothing here may use Bullet or LCM.
-set(SAMPLELINE_PLANT_SOURCES
+# The plant (plant.md), in four layers over its vocabulary (docs/architecture.md):
+#   plant_models/            configuration, the pass boundary, events, the mass ledger,
+#                            the cutters' geometry, extraction and statistics
+#   plant_models/pile/       the increment as a pile on the belts and its segregation
+#   plant_models/checks/     timing checks, sampling rules and the cycle's prediction
+#   plant_models/stations/   the stations, the cycle book and the line that wires them
+#   plant_models/fits/       fits of the plant's models to measured curves (Eigen)
+# Depends on the kernel and Boost.Math only: nothing here may use Bullet or LCM.
+add_library(sampleline_plant_models
   line_events.cc
   mass_balance.cc
-  cycle_book.cc
-  feeders.cc
-  primary_cutter.cc
-  pile.cc
-  pile_shape.cc
-  pile_realisation.cc
-  pile_overdispersion.cc
-  pile_body_front.cc
-  belt_2_burden.cc
-  segregation_landing.cc
-  belts.cc
-  vezin_feed.cc
-  vezin_pass.cc
-  vezin.cc
-  collector.cc
-  reject_return.cc
-  geometric_pass.cc
-  edge_rebound_fit.cc
   extraction.cc
   statistics.cc
-  checks.cc
-  line.cc
+  vezin_geometry.cc
+  primary_kinematics.cc
+  pile/pile.cc
+  pile/pile_shape.cc
+  pile/pile_realisation.cc
+  pile/pile_overdispersion.cc
+  pile/pile_body_front.cc
+  pile/belt_2_burden.cc
+  pile/segregation.cc
+  pile/segregation_ode.cc
+  pile/segregation_parameters.cc
+  pile/segregation_landing.cc
+  checks/checks.cc
+  stations/cycle_book.cc
+  stations/feeders.cc
+  stations/primary_cutter.cc
+  stations/belts.cc
+  stations/vezin_feed.cc
+  stations/vezin_pass.cc
+  stations/vezin.cc
+  stations/collector.cc
+  stations/reject_return.cc
+  stations/geometric_pass.cc
+  stations/line.cc
 )
-# The pile segregation field is written separately; until segregation.cc exists, a
-# non-segregating implementation of the same class keeps the line buildable.
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation.cc)
-  list(APPEND SAMPLELINE_PLANT_SOURCES segregation.cc segregation_ode.cc segregation_parameters.cc)
-else()
-  list(APPEND SAMPLELINE_PLANT_SOURCES segregation_fallback.cc)
-endif()
-
-add_library(sampleline_plant_models ${SAMPLELINE_PLANT_SOURCES})
 target_include_directories(sampleline_plant_models PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_plant_models PUBLIC sampleline_kernel Boost::boost)
 sampleline_warnings(sampleline_plant_models)
@@ -48,9 +49,11 @@ target_sources(sampleline_plant_boundary INTERFACE
   FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES config.h cutter_pass.h)
 target_link_libraries(sampleline_plant_models PUBLIC sampleline_plant_boundary)
 
-# Fitting the segregation model to discharge curves (docs/segregation.md, "Fitting the
-# model"): its own library, as it needs Eigen, which the stations do not.
-add_library(sampleline_segregation_fit
-  segregation_trip.cc segregation_least_squares.cc segregation_fit.cc landing_kernel_fit.cc)
-target_link_libraries(sampleline_segregation_fit PUBLIC sampleline_plant_models Eigen3::Eigen)
-sampleline_warnings(sampleline_segregation_fit)
+# Fitting the plant's models to measured curves (docs/segregation.md, "Fitting the model";
+# the geometric model's edge rebound): its own library, as it needs Eigen, which the
+# stations do not.
+add_library(sampleline_plant_fits
+  fits/segregation_trip.cc fits/segregation_least_squares.cc fits/segregation_fit.cc
+  fits/landing_kernel_fit.cc fits/edge_rebound_fit.cc)
+target_link_libraries(sampleline_plant_fits PUBLIC sampleline_plant_models Eigen3::Eigen)
+sampleline_warnings(sampleline_plant_fits)

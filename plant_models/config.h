@@ -118,7 +118,7 @@ struct SegregationConfig {
   int grid_cells = 40;           // along the pile
   int grid_layers = 10;          // through its depth
   /// Each replicate's pile is a draw of whole particles around the model's mean field
-  /// (plant_models/pile_realisation.h): the variance of a cell's particle count over the
+  /// (plant_models/pile/pile_realisation.h): the variance of a cell's particle count over the
   /// multinomial's. 1: independent particles (pure discreteness, the default until the
   /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion); 0: no draw,
   /// the mean field itself (every replicate's pile identical).

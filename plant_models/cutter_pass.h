@@ -1,7 +1,7 @@
 #pragma once
 
 // The boundary between the plant model and whatever resolves a cutter crossing the
-// stream: the geometric model here (plant_models/geometric_pass.h) or the Bullet particle
+// stream: the geometric model here (plant_models/stations/geometric_pass.h) or the Bullet particle
 // stage (dem/). The plant describes the pass; the model says where the material went.
 
 #include <cmath>

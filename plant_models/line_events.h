@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "kernel/sim_time.h"
 #include "plant_models/config.h"
-#include "twin/kernel/sim_time.h"
 
 namespace sampleline::plant {
 

@@ -4,8 +4,8 @@
 // Every station adds its own holdings (Station::AddTo(MassBalance&) const); line.cc sums
 // them. The residual is round-off only (line.h explains why).
 
+#include "kernel/sim_time.h"
 #include "plant_models/config.h"
-#include "twin/kernel/sim_time.h"
 
 namespace sampleline::plant {
 

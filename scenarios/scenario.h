@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "plant_models/config.h"
-#include "plant_models/geometric_pass.h"
-#include "plant_models/segregation_landing.h"
+#include "plant_models/pile/segregation_landing.h"
+#include "plant_models/stations/geometric_pass.h"
 #include "scenarios/dem_settings.h"
 
 namespace sampleline::scenarios {
@@ -50,7 +50,7 @@ struct Scenario {
   std::string source;       // file it came from ("<string>" for text)
   std::string description;  // free text from the file
   /// The line: LineConfig's defaults with the transfer's landing kernel as measured
-  /// (plant_models/segregation_landing.h).
+  /// (plant_models/pile/segregation_landing.h).
   plant::LineConfig line = plant::WithMeasuredLanding(plant::LineConfig{});
   std::string pass_model = "geometric";  // "geometric" or "dem"
   /// Station-state samples and the 1 s twin status: "auto" (on for a live run, off for a

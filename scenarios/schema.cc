@@ -257,7 +257,7 @@ void AddPlantParams(std::vector<Param>& s) {
              "count variance over the multinomial's (1: independent particles, until particle runs "
              "measure it; 0: no draw, every replicate's pile the mean)",
              [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
-  // The transfer's landing kernel (plant_models/segregation_landing.h): the defaults are the
+  // The transfer's landing kernel (plant_models/pile/segregation_landing.h): the defaults are the
   // particle runs' measurement (WithMeasuredLanding); every landing key 0 is the rigid stream.
   s.push_back(
       Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant_models/vezin.h"
+#include "plant_models/vezin_geometry.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {
@@ -109,7 +109,7 @@ void CheckGeometry(const Scenario& sc, const Checker& check) {
   // The vezin cutter is a sector of the rotor whose narrowest opening, at the stream's inner
   // edge (the effective cutting radius r_e), is the aperture (plant_models/cutter_pass.h):
   // beta = 2 asin(A / (2 r_e)) exists only for A < 2 r_e. The geometry is the station's
-  // (plant_models/vezin.h): the stream's width is measured at its centre r_e + depth / 2.
+  // (plant_models/stations/vezin.h): the stream's width is measured at its centre r_e + depth / 2.
   const plant::VezinGeometry vg = plant::VezinGeometry::FromConfig(l.vezin);
   const double r_e = vg.inner_radius_m();
   if (!std::isfinite(vg.sector_rad())) {

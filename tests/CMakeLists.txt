@@ -31,13 +31,6 @@ function(sampleline_benchmark name)
   sampleline_warnings(${name})
 endfunction()
 
-foreach(dir kernel plant_models dem messaging scenarios twin web)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt AND
-     (dir STREQUAL "web" OR dir IN_LIST SAMPLELINE_COMPONENTS))
-    add_subdirectory(${dir})
-  endif()
+foreach(dir kernel plant_models dem liggghts messaging scenarios twin web)
+  add_subdirectory(${dir})
 endforeach()
-# The LIGGGHTS reference engine lives in dem/liggghts/ (issue 13).
-if("dem" IN_LIST SAMPLELINE_COMPONENTS)
-  add_subdirectory(liggghts)
-endif()

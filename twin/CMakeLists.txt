@@ -28,17 +28,15 @@ add_custom_target(sampleline_version_source
 
 add_library(sampleline_twin
   twin.cc results.cc cycle_digest.cc cycle_spool.cc report.cc sweep.cc sweep_shards.cc
-  compare_pass_command.cc compare_pass_report.cc calibrate_command.cc calibrate_edge_rebound.cc calibrate_segregation.cc
-  csv_fields.cc landing_csv.cc landing_kernel_report.cc calibrate_segregation_experiment.cc segregation_fit_plot.cc
-  timeline.cc dem_factory.cc dashboard_command.cc
+  timeline.cc dem_factory.cc
   labels.cc verdict.cc run_summary.cc progress.cc json_parts.cc run_budget.cc json_stream.cc
   ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models sampleline_segregation_fit
+target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_plant_models
                       sampleline_dem sampleline_dem_liggghts sampleline_messaging sampleline_dashboard
-                      nlohmann_json::nlohmann_json CLI11::CLI11 Threads::Threads)
+                      nlohmann_json::nlohmann_json Threads::Threads)
 sampleline_warnings(sampleline_twin)
 # The embedded texts are single literals longer than the 65 536 characters the standard
 # guarantees; gcc and clang take them, but clang's -Wpedantic says so (-Woverlength-strings).
@@ -46,8 +44,24 @@ set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc
                             ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
                             PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
-add_executable(sampleline main.cc)
-target_link_libraries(sampleline PRIVATE sampleline_twin yaml-cpp CLI11::CLI11)
+# The calibration analyses (twin/analysis/): fits of the plant's models to the lab's and the
+# particle runs' data, with their CSV readers, tables and plots.
+add_library(sampleline_analysis
+  analysis/csv_fields.cc analysis/landing_csv.cc analysis/landing_kernel_report.cc
+  analysis/segregation_fit_plot.cc)
+target_link_libraries(sampleline_analysis PUBLIC sampleline_twin sampleline_plant_fits sampleline_dem_lab)
+sampleline_warnings(sampleline_analysis)
+
+# The command line (twin/cli/): one file per subcommand; CLI11 lives here only.
+add_library(sampleline_cli
+  cli/calibrate_command.cc cli/calibrate_edge_rebound.cc cli/calibrate_segregation.cc
+  cli/calibrate_segregation_experiment.cc cli/compare_pass_command.cc cli/compare_pass_report.cc
+  cli/dashboard_command.cc)
+target_link_libraries(sampleline_cli PUBLIC sampleline_analysis CLI11::CLI11)
+sampleline_warnings(sampleline_cli)
+
+add_executable(sampleline cli/main.cc)
+target_link_libraries(sampleline PRIVATE sampleline_cli yaml-cpp)
 sampleline_warnings(sampleline)
 # The program sits at the top of the build tree: ./build/sampleline.
 set_target_properties(sampleline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,7 +1,7 @@
 #pragma once
 
 // What the verdict, the terminal summary and the composite need of a replicate's cycles,
-// gathered a cycle at a time as the cycles retire (plant_models/cycle_book.h): running
+// gathered a cycle at a time as the cycles retire (plant_models/stations/cycle_book.h): running
 // sums, per-rule tallies, the findings of the cycles that did not pass, and the rows of a
 // short run. Its size does not grow with the cycles that pass, so a month's run keeps no
 // per-cycle record to the end; the per-cycle detail goes to disk (twin/cycle_spool.h).
@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "plant_models/checks.h"
-#include "plant_models/cycle_book.h"
+#include "plant_models/checks/checks.h"
 #include "plant_models/per_class.h"
+#include "plant_models/stations/cycle_book.h"
 
 namespace sampleline::twin {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "plant_models/checks.h"
-#include "plant_models/cycle_book.h"
+#include "plant_models/checks/checks.h"
+#include "plant_models/stations/cycle_book.h"
 #include "twin/cycle_digest.h"
 
 namespace sampleline::twin {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "plant_models/line.h"
+#include "plant_models/stations/line.h"
 #include "plant_models/statistics.h"
 #include "scenarios/scenario.h"
 #include "twin/cycle_digest.h"

@@ -10,8 +10,8 @@
 #include <filesystem>
 #include <string>
 
+#include "kernel/simulator.h"
 #include "scenarios/scenario.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::twin {
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "messaging/replay.h"
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 
 namespace sampleline::twin {
 

@@ -5,15 +5,15 @@
 #include <memory>
 #include <optional>
 
+#include "kernel/simulator.h"
 #include "messaging/lcm_bus.h"
 #include "messaging/log_file.h"
 #include "messaging/publisher.h"
 #include "messaging/rate_limited_bus.h"
-#include "plant_models/checks.h"
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/checks/checks.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 #include "twin/dem_factory.h"
-#include "twin/kernel/simulator.h"
 #include "twin/labels.h"
 #include "twin/run_budget.h"
 #include "twin/state_sampling.h"

@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "plant_models/cutter_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/stations/line.h"
 #include "scenarios/scenario.h"
 #include "twin/results.h"
 

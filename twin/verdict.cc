@@ -36,7 +36,7 @@ std::string IdenticalReplicatesReason(const RunResults& r) {
   std::string why = "the " + std::to_string(r.replicates.size()) +
                     " replicates gave identical extractions, so the 95 % half-width of 0 "
                     "says nothing about the spread";
-  // Each replicate draws its own pile unless the key is 0 (plant_models/pile_realisation.h).
+  // Each replicate draws its own pile unless the key is 0 (plant_models/pile/pile_realisation.h).
   const bool mean_pile = Param(r, "belts.segregation.pile_overdispersion") == "0";
   if (r.pass_model == "geometric" && steady && mean_pile) {
     why +=

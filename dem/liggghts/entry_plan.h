@@ -19,7 +19,7 @@
 #include "dem/cutter.h"
 #include "dem/liggghts/pass_script.h"
 #include "dem/stream_generator.h"
-#include "twin/kernel/random.h"
+#include "kernel/random.h"
 
 namespace sampleline::dem::liggghts {
 

@@ -1,6 +1,6 @@
 # The virtual segregation experiment's plant, original settings (cds_original.yaml's belts,
 # cutter and feed are the built-in defaults). The particle runs' belts carry the pile
-# rigidly (no idler vibration, dem/belt_transfer_experiment.h), so the continuum model that
+# rigidly (no idler vibration, dem/lab/belt_transfer_experiment.h), so the continuum model that
 # is fitted to them rides at the schema's least belt shear rate, 0.001 1/s: the rides then
 # add a strain of 0.001 x 126 s = 0.13 against the two pours' ~5 (docs/segregation.md,
 # "The particle runs").

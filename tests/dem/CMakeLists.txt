@@ -4,15 +4,15 @@ sampleline_test(dem_test
           size_spread_test.cc cutter_test.cc pass_leftovers_test.cc homogeneity_test.cc
           pass_test.cc heap_surface_test.cc bed_layers_test.cc transfer_trajectory_test.cc
           pour_inlet_test.cc calibration_journal_test.cc
-  LIBS sampleline_dem sampleline_plant_models)
+  LIBS sampleline_dem_lab sampleline_plant_models)
 # The virtual lab and a reduced designed experiment: their own binary and label.
 sampleline_test(dem_calibration_test
   SOURCES calibration_test.cc
-  LIBS sampleline_dem
+  LIBS sampleline_dem_lab
   LABELS slow)
 # The belt-transfer experiment's parts (issue 14).
-sampleline_test(dem_belt_transfer_test SOURCES belt_transfer_test.cc LIBS sampleline_dem)
-sampleline_benchmark(dem_bench SOURCES dem_bench.cc LIBS sampleline_dem)
+sampleline_test(dem_belt_transfer_test SOURCES belt_transfer_test.cc LIBS sampleline_dem_lab)
+sampleline_benchmark(dem_bench SOURCES dem_bench.cc LIBS sampleline_dem_lab)
 # The particle stage in the whole line: three cycles of the original settings at a 1 deg
 # edge angle (~18 s of CPU on this machine): its own binary and label.
 sampleline_test(dem_line_test SOURCES line_cycles_test.cc LIBS sampleline_dem sampleline_plant_models

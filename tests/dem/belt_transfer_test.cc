@@ -1,5 +1,5 @@
-// The belt-transfer experiment's parts (dem/belt_transfer_belt.h,
-// dem/belt_transfer_discharge.h): a running belt carries what lands on it at its speed,
+// The belt-transfer experiment's parts (dem/lab/belt_transfer_belt.h,
+// dem/lab/belt_transfer_discharge.h): a running belt carries what lands on it at its speed,
 // and the discharge counter bins per-class mass as `sampleline calibrate segregation`
 // reads it. Every expected number says where it comes from.
 
@@ -8,10 +8,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "dem/belt_transfer_belt.h"
-#include "dem/belt_transfer_discharge.h"
-#include "dem/lab_tools.h"
-#include "dem/lab_world.h"
+#include "dem/lab/belt_transfer_belt.h"
+#include "dem/lab/belt_transfer_discharge.h"
+#include "dem/lab/lab_tools.h"
+#include "dem/lab/lab_world.h"
 
 namespace sampleline::dem {
 namespace {

@@ -1,8 +1,8 @@
-// The designed experiment's journal (dem/calibration_journal.h): a row reads back to the
+// The designed experiment's journal (dem/lab/calibration_journal.h): a row reads back to the
 // same run, the key holds what determines a run, and a design stopped part-way (some runs
 // journaled, the last row cut) resumes to the report of a design that never stopped.
 
-#include "dem/calibration_journal.h"
+#include "dem/lab/calibration_journal.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "dem/calibration_report.h"
+#include "dem/lab/calibration_report.h"
 
 namespace sampleline::dem {
 namespace {

@@ -1,4 +1,4 @@
-#include "dem/calibration.h"
+#include "dem/lab/calibration.h"
 
 #include <gtest/gtest.h>
 
@@ -9,10 +9,10 @@
 #include <numbers>
 #include <sstream>
 
-#include "dem/calibration_design.h"
-#include "dem/calibration_jobs.h"
-#include "dem/calibration_report.h"
-#include "dem/lab_tools.h"
+#include "dem/lab/calibration_design.h"
+#include "dem/lab/calibration_jobs.h"
+#include "dem/lab/calibration_report.h"
+#include "dem/lab/lab_tools.h"
 
 namespace sampleline::dem {
 namespace {
@@ -53,7 +53,7 @@ TEST(CalibrationTest, SoftDampingIsCalibratedToTheStudysRestitution) {
   }
 }
 
-// The pour's inlet (dem/pour_inlet.h): with the inlet before it, 177 of this heap's 300
+// The pour's inlet (dem/lab/pour_inlet.h): with the inlet before it, 177 of this heap's 300
 // particles (seed 7) entered inside one poured before them, by up to 6.2 mm
 // (docs/calibration.md). Now none may, counted over every particle at each entry, and every
 // requested particle enters with its own mass: the sum of the classes' counts times their
@@ -78,7 +78,7 @@ TEST(CalibrationTest, PouredHeapEntersEveryParticleAndNoneInsideAnother) {
               static_cast<long long>(heap.pour_wait_steps));
 }
 
-// The draw-down box of the arching rule (dem/draw_down_test.h: slot 6 d_max, shoulders
+// The draw-down box of the arching rule (dem/lab/draw_down.h: slot 6 d_max, shoulders
 // 3 d_max): the plant's ore gets the 180 x 30 mm box with a 90 mm slot, and a bed of 100
 // spheres of 5 mm in the box the rule gives them (60 x 10 mm, slot 30 mm, about 3 diameters
 // deep at the bulk density) drains without an arch and leaves a flank on both sides. With

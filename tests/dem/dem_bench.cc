@@ -11,10 +11,10 @@
 #include <vector>
 
 #include "dem/bullet_pass_model.h"
-#include "dem/calibration.h"
 #include "dem/contact_laws.h"
 #include "dem/contact_table.h"
-#include "dem/draw_down_test.h"
+#include "dem/lab/calibration.h"
+#include "dem/lab/draw_down.h"
 #include "plant_models/config.h"
 #include "tests/dem/pass_fixtures.h"
 

@@ -1,4 +1,4 @@
-#include "dem/heap_surface.h"
+#include "dem/lab/heap_surface.h"
 
 #include <gtest/gtest.h>
 

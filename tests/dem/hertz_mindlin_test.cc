@@ -10,7 +10,7 @@
 
 #include "dem/hertz_mindlin_contact_law.h"
 #include "dem/impulse_contact_law.h"
-#include "dem/lab_world.h"
+#include "dem/lab/lab_world.h"
 
 namespace sampleline::dem {
 namespace {

@@ -10,8 +10,8 @@
 #include <cstdio>
 
 #include "dem/bullet_pass_model.h"
-#include "plant_models/line.h"
 #include "plant_models/per_class.h"
+#include "plant_models/stations/line.h"
 
 namespace sampleline::plant {
 namespace {

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/rest_angle.h"
+#include "dem/lab/rest_angle.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {

@@ -12,7 +12,7 @@
 
 #include "dem/bullet_pass_model.h"
 #include "dem/stream_generator.h"
-#include "plant_models/vezin.h"
+#include "plant_models/stations/vezin.h"
 #include "tests/dem/homogeneity.h"
 #include "tests/dem/pass_fixtures.h"
 
@@ -198,7 +198,7 @@ TEST(BulletPassModelTest, TheChuteInclinationChangesWhatTheChuteReturns) {
   std::vector<int> in_chute, on_edges;
   for (double alpha : {70.0, 5.0}) {
     BulletPassModel model;
-    // The geometry as the line builds it (plant_models/vezin.cc) from the field
+    // The geometry as the line builds it (plant_models/stations/vezin.cc) from the field
     // `vezin.inclination_deg` sets (schema_keys_test.cc): the key reaches the chute.
     plant::VezinConfig vezin;
     vezin.inclination_rad = plant::DegToRad(alpha);

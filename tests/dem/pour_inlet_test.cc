@@ -1,4 +1,4 @@
-#include "dem/pour_inlet.h"
+#include "dem/lab/pour_inlet.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <numbers>
 #include <random>
 
-#include "dem/lab_world.h"
+#include "dem/lab/lab_world.h"
 
 namespace sampleline::dem {
 namespace {

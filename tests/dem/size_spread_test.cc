@@ -5,7 +5,7 @@
 #include <stdexcept>
 
 #include "dem/size_spread_pass_model.h"
-#include "plant_models/geometric_pass.h"
+#include "plant_models/stations/geometric_pass.h"
 #include "tests/dem/pass_fixtures.h"
 
 namespace sampleline::dem {

@@ -11,8 +11,8 @@
 #include <cstdio>
 
 #include "dem/head_pulley_discharge.h"
-#include "plant_models/pile_shape.h"
-#include "plant_models/segregation.h"
+#include "plant_models/pile/pile_shape.h"
+#include "plant_models/pile/segregation.h"
 
 namespace sampleline::dem {
 namespace {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/lab_world.h"
-#include "dem/rest_angle.h"
+#include "dem/lab/lab_world.h"
+#include "dem/lab/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {

@@ -1,4 +1,4 @@
-#include "twin/kernel/cvode_integrator.h"
+#include "kernel/cvode_integrator.h"
 
 #include <gtest/gtest.h>
 

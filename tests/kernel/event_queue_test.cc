@@ -1,4 +1,4 @@
-#include "twin/kernel/event_queue.h"
+#include "kernel/event_queue.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 
 #include <random>
 
+#include "kernel/simulator.h"
 #include "tests/kernel/test_systems.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::kernel {
 namespace {

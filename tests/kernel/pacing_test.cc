@@ -6,7 +6,7 @@
 #include <chrono>
 #include <thread>
 
-#include "twin/kernel/simulator.h"
+#include "kernel/simulator.h"
 
 namespace sampleline::kernel {
 namespace {

@@ -1,4 +1,4 @@
-#include "twin/kernel/random.h"
+#include "kernel/random.h"
 
 #include <gtest/gtest.h>
 

@@ -11,8 +11,8 @@
 #include <numbers>
 #include <vector>
 
+#include "kernel/simulator.h"
 #include "tests/kernel/test_systems.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::kernel {
 namespace {

@@ -1,8 +1,8 @@
-// The compiled vector operations (twin/kernel/serial_vector_ops.h) against SUNDIALS' own
+// The compiled vector operations (kernel/serial_vector_ops.h) against SUNDIALS' own
 // serial ones: the same bits for every operation CVODE calls, every special case of the
 // linear-sum coefficients and every aliasing of the output with an input.
 
-#include "twin/kernel/serial_vector_ops.h"
+#include "kernel/serial_vector_ops.h"
 
 #include <gtest/gtest.h>
 #include <nvector/nvector_serial.h>

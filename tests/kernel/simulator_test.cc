@@ -1,4 +1,4 @@
-#include "twin/kernel/simulator.h"
+#include "kernel/simulator.h"
 
 #include <gtest/gtest.h>
 

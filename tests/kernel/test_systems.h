@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "twin/kernel/continuous.h"
+#include "kernel/continuous.h"
 
 namespace sampleline::kernel::testing {
 

@@ -7,7 +7,7 @@ sampleline_test(liggghts_unit_test
 sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc liggghts_entry_test.cc
           liggghts_incline_test.cc
-  LIBS sampleline_dem_liggghts
+  LIBS sampleline_dem_liggghts sampleline_dem_lab
   LABELS liggghts)
 # Sweeps over threads, processes and MPI ranks (twin/sweep_shards.h): needs mpirun.
 sampleline_test(sweep_parallel_test
@@ -15,8 +15,8 @@ sampleline_test(sweep_parallel_test
   LABELS mpi)
 target_include_directories(sweep_parallel_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(sweep_parallel_test sampleline)
-# compare-pass's requests (twin/compare_pass_command.h), answered by the geometric model.
+# compare-pass's requests (twin/cli/compare_pass_command.h), answered by the geometric model.
 sampleline_test(compare_pass_request_test
   SOURCES compare_pass_request_test.cc
-  LIBS sampleline_twin)
+  LIBS sampleline_cli)
 target_include_directories(compare_pass_request_test PRIVATE ${PROJECT_SOURCE_DIR})

@@ -1,12 +1,12 @@
-// compare-pass's study-scale pass (twin/compare_pass_command.h, PrimaryRequest): the
+// compare-pass's study-scale pass (twin/cli/compare_pass_command.h, PrimaryRequest): the
 // primary cutter crossing the whole feed stream, timed as the vezin's passes are. No
 // particle engine: the geometric model answers it.
 
 #include <gtest/gtest.h>
 
 #include "plant_models/config.h"
-#include "plant_models/geometric_pass.h"
-#include "twin/compare_pass_command.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "twin/cli/compare_pass_command.h"
 
 namespace sampleline::twin {
 namespace {

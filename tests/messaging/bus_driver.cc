@@ -26,13 +26,13 @@
 #include <string>
 #include <thread>
 
+#include "kernel/simulator.h"
 #include "messaging/decoder.h"
 #include "messaging/lcm_bus.h"
 #include "messaging/log_file.h"
 #include "messaging/publisher.h"
 #include "messaging/rate_limited_bus.h"
 #include "tests/messaging/test_utilities/fake_run.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::messaging {
 namespace {

@@ -13,8 +13,8 @@
 #include "messaging/publisher.h"
 #include "messaging/replay.h"
 #include "messaging/timeline.h"
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 #include "tests/messaging/test_utilities/temp_path.h"
 
 namespace sampleline::messaging {

@@ -15,8 +15,8 @@
 #include "messaging/lcm_bus.h"
 #include "messaging/log_file.h"
 #include "messaging/publisher.h"
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 #include "tests/messaging/test_utilities/fake_run.h"
 #include "tests/messaging/test_utilities/temp_path.h"
 

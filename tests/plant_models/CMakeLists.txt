@@ -15,20 +15,16 @@ sampleline_test(plant_line_runs_test
   SOURCES line_balance_test.cc line_faults_test.cc line_replicates_test.cc line_bed_layers_test.cc
   LIBS sampleline_plant_models)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_test.cc)
-  sampleline_test(segregation_test SOURCES segregation_test.cc LIBS sampleline_plant_models)
-endif()
-sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_segregation_fit)
-sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_segregation_fit)
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/segregation_bench.cc)
-  sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
-endif()
+sampleline_test(segregation_test SOURCES segregation_test.cc LIBS sampleline_plant_models)
+sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_plant_fits)
+sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_plant_fits)
+sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
 # Each replicate's pile as whole particles, and the overdispersion estimator (issue 14 item 4).
 sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc
   LIBS sampleline_plant_models)
 # The geometric model's edge rebound fitted to particle passes (issue 12; synthetic data).
-sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS sampleline_plant_models)
+sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS sampleline_plant_fits)
 # The transfer's landing spread and its measurement on particle runs (issue 14).
 sampleline_test(segregation_landing_test SOURCES segregation_landing_test.cc
-  LIBS sampleline_segregation_fit)
+  LIBS sampleline_plant_fits)
 sampleline_test(belt_2_burden_test SOURCES belt_2_burden_test.cc LIBS sampleline_plant_models)

@@ -1,13 +1,14 @@
-// The burden's body on belt 2 as the timing geometry predicts it (plant_models/belt_2_burden.h).
+// The burden's body on belt 2 as the timing geometry predicts it
+// (plant_models/pile/belt_2_burden.h).
 
-#include "plant_models/belt_2_burden.h"
+#include "plant_models/pile/belt_2_burden.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-#include "plant_models/pile_shape.h"
+#include "plant_models/pile/pile_shape.h"
 
 namespace sampleline::plant {
 namespace {

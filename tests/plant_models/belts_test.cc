@@ -1,14 +1,14 @@
 // The belts station alone (no line): a burden laid on belt 1 travels, transfers,
 // travels on belt 2 and discharges into the vezin feed; stops delay it exactly.
 
-#include "plant_models/belts.h"
+#include "plant_models/stations/belts.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 #include "plant_models/extraction.h"
-#include "plant_models/pile_shape.h"
+#include "plant_models/pile/pile_shape.h"
 #include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {

@@ -1,4 +1,4 @@
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // The collector and the reject return alone (no line).
 
-#include "plant_models/collector.h"
+#include "plant_models/stations/collector.h"
 
 #include <gtest/gtest.h>
 
 #include "plant_models/extraction.h"
-#include "plant_models/reject_return.h"
+#include "plant_models/stations/reject_return.h"
 #include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {

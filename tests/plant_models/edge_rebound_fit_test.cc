@@ -1,4 +1,4 @@
-#include "plant_models/edge_rebound_fit.h"
+#include "plant_models/fits/edge_rebound_fit.h"
 
 #include <gtest/gtest.h>
 

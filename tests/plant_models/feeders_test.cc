@@ -1,7 +1,7 @@
 // The feed station alone (no line): what it feeds, what the cutter in the stream takes,
 // and a feeder trip.
 
-#include "plant_models/feeders.h"
+#include "plant_models/stations/feeders.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "plant_models/geometric_pass.h"
+#include "plant_models/stations/geometric_pass.h"
 
 #include <gtest/gtest.h>
 

@@ -5,8 +5,8 @@
 #include <sstream>
 #include <string>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 
 namespace sampleline::plant {
 namespace {

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
 #include "plant_models/per_class.h"
-#include "plant_models/vezin_feed.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
+#include "plant_models/stations/vezin_feed.h"
 
 namespace sampleline::plant {
 namespace {

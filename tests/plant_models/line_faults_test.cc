@@ -4,9 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
-#include "plant_models/vezin.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
+#include "plant_models/stations/vezin.h"
 
 namespace sampleline::plant {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
 #include "plant_models/per_class.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 
 namespace sampleline::plant {
 namespace {

@@ -1,4 +1,4 @@
-#include "plant_models/line.h"
+#include "plant_models/stations/line.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 #include <numbers>
 #include <string>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/segregation_landing.h"
-#include "plant_models/vezin.h"
+#include "plant_models/pile/segregation_landing.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/vezin.h"
 
 namespace sampleline::plant {
 namespace {

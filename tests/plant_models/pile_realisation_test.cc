@@ -2,7 +2,7 @@
 // determinism per seed, exact class totals, the multinomial's variance at phi = 1 (a test
 // with its power stated), and the overdispersion estimator recovering known factors.
 
-#include "plant_models/pile_realisation.h"
+#include "plant_models/pile/pile_realisation.h"
 
 #include <gtest/gtest.h>
 
@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "plant_models/pile_overdispersion.h"
-#include "plant_models/pile_shape.h"
-#include "plant_models/segregation.h"
+#include "plant_models/pile/pile_overdispersion.h"
+#include "plant_models/pile/pile_shape.h"
+#include "plant_models/pile/segregation.h"
 
 namespace sampleline::plant {
 namespace {

@@ -1,4 +1,4 @@
-#include "plant_models/pile_shape.h"
+#include "plant_models/pile/pile_shape.h"
 
 #include <gtest/gtest.h>
 

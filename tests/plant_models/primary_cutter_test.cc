@@ -1,7 +1,7 @@
 // The primary cutter station alone (with the feed station it cuts into; no line): the
 // increment, the crossing times, the discharge, a stall and an overflow.
 
-#include "plant_models/primary_cutter.h"
+#include "plant_models/stations/primary_cutter.h"
 
 #include <gtest/gtest.h>
 
@@ -10,8 +10,8 @@
 #include <optional>
 
 #include "plant_models/extraction.h"
-#include "plant_models/feeders.h"
 #include "plant_models/per_class.h"
+#include "plant_models/stations/feeders.h"
 #include "tests/plant_models/station_fixture.h"
 
 namespace sampleline::plant {

@@ -1,12 +1,12 @@
 // Cost of one pile's segregation over a full trip (docs/segregation.md, "Performance").
-// The pile is laid as the line lays it (plant_models/pile_shape.h) and goes through the
+// The pile is laid as the line lays it (plant_models/pile/pile_shape.h) and goes through the
 // line's sequence: heap formation under the discharge chute, belt 1, transfer, belt 2.
 
 #include <benchmark/benchmark.h>
 
 #include "plant_models/config.h"
-#include "plant_models/pile_shape.h"
-#include "plant_models/segregation.h"
+#include "plant_models/pile/pile_shape.h"
+#include "plant_models/pile/segregation.h"
 
 namespace sampleline::plant {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <random>
 
-#include "plant_models/segregation_fit.h"
+#include "plant_models/fits/segregation_fit.h"
 #include "tests/plant_models/segregation_plants.h"
 
 namespace sampleline::plant {

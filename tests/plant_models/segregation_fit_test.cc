@@ -1,9 +1,9 @@
-// Tests of the segregation fit (plant_models/segregation_fit.h, segregation_trip.h,
+// Tests of the segregation fit (plant_models/fits/segregation_fit.h, segregation_trip.h,
 // segregation_least_squares.h; docs/segregation.md, "Fitting the model"). This is the CI's
 // reduced version of the calibration: it checks that the fit procedure recovers known
 // parameters from synthetic discharge curves. Every expected number says where it comes from.
 
-#include "plant_models/segregation_fit.h"
+#include "plant_models/fits/segregation_fit.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
-// The transfer's landing spread (plant_models/segregation_landing.h) and its measurement
-// (plant_models/landing_kernel_fit.h): docs/segregation.md, "The transfer's landing spread".
+// The transfer's landing spread (plant_models/pile/segregation_landing.h) and its measurement
+// (plant_models/fits/landing_kernel_fit.h): docs/segregation.md, "The transfer's landing spread".
 
-#include "plant_models/segregation_landing.h"
+#include "plant_models/pile/segregation_landing.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 #include <utility>
 #include <vector>
 
-#include "plant_models/landing_kernel_fit.h"
-#include "plant_models/pile_shape.h"
-#include "plant_models/segregation.h"
-#include "plant_models/segregation_trip.h"
+#include "plant_models/fits/landing_kernel_fit.h"
+#include "plant_models/fits/segregation_trip.h"
+#include "plant_models/pile/pile_shape.h"
+#include "plant_models/pile/segregation.h"
 
 namespace sampleline::plant {
 namespace {

@@ -5,7 +5,7 @@
 // 73 t/h * 0.05 m / 0.45 m/s = 2.253 kg; the improved one, 60 t/h, primary cutter
 // 0.34 m/s, belt 1 at 0.015 m/s: 2.451 kg.
 
-#include "plant_models/segregation_trip.h"
+#include "plant_models/fits/segregation_trip.h"
 
 namespace sampleline::plant {
 

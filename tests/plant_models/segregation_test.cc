@@ -1,7 +1,7 @@
-// Tests of the pile segregation model (plant_models/segregation.h, docs/segregation.md).
+// Tests of the pile segregation model (plant_models/pile/segregation.h, docs/segregation.md).
 // Every expected number says where it comes from.
 
-#include "plant_models/segregation.h"
+#include "plant_models/pile/segregation.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "plant_models/pile_shape.h"
+#include "plant_models/pile/pile_shape.h"
 
 namespace sampleline::plant {
 namespace {

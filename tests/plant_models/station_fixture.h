@@ -5,11 +5,11 @@
 
 #include <cstddef>
 
+#include "kernel/simulator.h"
 #include "plant_models/config.h"
-#include "plant_models/cycle_book.h"
 #include "plant_models/mass_balance.h"
-#include "plant_models/vezin_feed.h"
-#include "twin/kernel/simulator.h"
+#include "plant_models/stations/cycle_book.h"
+#include "plant_models/stations/vezin_feed.h"
 
 namespace sampleline::plant {
 

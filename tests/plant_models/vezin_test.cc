@@ -1,4 +1,4 @@
-#include "plant_models/vezin.h"
+#include "plant_models/stations/vezin.h"
 
 #include <gtest/gtest.h>
 
@@ -6,11 +6,11 @@
 #include <numbers>
 #include <vector>
 
-#include "plant_models/collector.h"
+#include "kernel/simulator.h"
 #include "plant_models/extraction.h"
-#include "plant_models/reject_return.h"
+#include "plant_models/stations/collector.h"
+#include "plant_models/stations/reject_return.h"
 #include "tests/plant_models/station_fixture.h"
-#include "twin/kernel/simulator.h"
 
 namespace sampleline::plant {
 namespace {

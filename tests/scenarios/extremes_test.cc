@@ -11,8 +11,8 @@
 #include <cstdio>
 #include <random>
 
-#include "plant_models/geometric_pass.h"
-#include "plant_models/line.h"
+#include "plant_models/stations/geometric_pass.h"
+#include "plant_models/stations/line.h"
 #include "scenarios/scenario.h"
 #include "twin/run_budget.h"
 

@@ -10,8 +10,8 @@
 #include <cstdio>
 #include <map>
 
-#include "dem/calibration_report.h"
 #include "dem/dem_config.h"
+#include "dem/lab/calibration_report.h"
 #include "scenarios/scenario.h"
 #include "twin/dem_factory.h"
 

@@ -11,12 +11,12 @@ sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin)
 add_dependencies(run_budget_test sampleline)
-sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_twin)
+sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(calibrate_segregation_test sampleline)
-sampleline_test(belt_transfer_experiment_test SOURCES belt_transfer_experiment_test.cc LIBS sampleline_twin)
+sampleline_test(belt_transfer_experiment_test SOURCES belt_transfer_experiment_test.cc LIBS sampleline_cli)
 # The geometric model's edge rebound measured on the particle stage (issue 12).
-sampleline_test(calibrate_edge_rebound_test SOURCES calibrate_edge_rebound_test.cc LIBS sampleline_twin)
+sampleline_test(calibrate_edge_rebound_test SOURCES calibrate_edge_rebound_test.cc LIBS sampleline_cli)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)
@@ -71,4 +71,4 @@ sampleline_warnings(sampleline_soak)
 add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 8
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
-sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_twin)
+sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_cli)

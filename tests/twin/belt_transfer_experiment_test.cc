@@ -1,9 +1,9 @@
-// The virtual segregation experiment's driver (dem/belt_transfer_experiment.h) on a tiny
+// The virtual segregation experiment's driver (dem/lab/belt_transfer_experiment.h) on a tiny
 // case: every particle counted once (per-class mass poured = discharged, exactly), the
 // same seed gives the same run bit for bit, and its discharge CSV is what
-// `sampleline calibrate segregation` reads (twin/calibrate_segregation.h).
+// `sampleline calibrate segregation` reads (twin/cli/calibrate_segregation.h).
 
-#include "dem/belt_transfer_experiment.h"
+#include "dem/lab/belt_transfer_experiment.h"
 
 #include <gtest/gtest.h>
 
@@ -13,8 +13,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "dem/lab_tools.h"
-#include "twin/calibrate_segregation.h"
+#include "dem/lab/lab_tools.h"
+#include "twin/cli/calibrate_segregation.h"
 
 namespace sampleline::twin {
 namespace {
@@ -22,7 +22,7 @@ namespace {
 // Tiny: 60 particles of the plant's distribution (about 55 fines, a few 6.3-10 mm and
 // maybe one coarser: PouredClassSequence), a 0.3 s pour onto belt 1 at 5 cm/s, a 0.1 m
 // drop onto belt 2 at 15 cm/s. About 4 s simulated, ~1e4 steps (seconds of CPU).
-// The rigid stream's place (dem/belt_transfer_landing.h): a grain 0.1 m behind belt 1's
+// The rigid stream's place (dem/lab/belt_transfer_landing.h): a grain 0.1 m behind belt 1's
 // head edge (3 cm/s) reaches it after 3.33 s, falls sqrt(2 x 1.226 / 9.81) = 0.49995 s,
 // landing 0.03 x 0.49995 = 15.0 mm beyond the edge, and rides belt 2 (10 cm/s) for the rest
 // of the 5 s: 15.0 mm + 0.1 x (5 - 3.333 - 0.49995) m = 131.7 mm.

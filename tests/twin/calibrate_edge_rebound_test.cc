@@ -1,8 +1,8 @@
-// `sampleline calibrate edge-rebound` on a small case (twin/calibrate_edge_rebound.h): the
+// `sampleline calibrate edge-rebound` on a small case (twin/cli/calibrate_edge_rebound.h): the
 // particle passes are real particles, a seed gives the same runs bit for bit, and the
 // geometric model's side of the fit is the centre-of-gravity rule at f = 0.
 
-#include "twin/calibrate_edge_rebound.h"
+#include "twin/cli/calibrate_edge_rebound.h"
 
 #include <gtest/gtest.h>
 

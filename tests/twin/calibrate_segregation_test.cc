@@ -1,8 +1,8 @@
-// `sampleline calibrate segregation` (twin/calibrate_segregation.h): the discharge CSV's
+// `sampleline calibrate segregation` (twin/cli/calibrate_segregation.h): the discharge CSV's
 // reader and its errors, and the command end to end on synthetic runs written as a user's
 // data file. The fit procedure itself is tested in tests/plant_models/segregation_fit_test.cc.
 
-#include "twin/calibrate_segregation.h"
+#include "twin/cli/calibrate_segregation.h"
 
 #include <gtest/gtest.h>
 
@@ -13,9 +13,9 @@
 #include <random>
 #include <string>
 
-#include "plant_models/segregation_landing.h"
+#include "plant_models/pile/segregation_landing.h"
 #include "tests/twin/cli_util.h"
-#include "twin/landing_csv.h"
+#include "twin/analysis/landing_csv.h"
 
 namespace sampleline::twin {
 namespace {
@@ -129,13 +129,13 @@ TEST(CalibrateSegregationTest, CommandFitsADataFile) {
 }
 
 // --evaluate compares the model at the given values with the runs and exits 0 only when it
-// lies within their seed-to-seed spread (twin/segregation_fit_plot.h). Synthetic runs of the
-// model at the defaults, each bin and class a Poisson count of whole particles around it
-// (3 runs, the counting noise of a particle run; the draw is fixed, rng seed 5). At the
-// defaults the variance ratio scatters about 1 (200 simulated draws of these Poisson cells:
-// mean 1.03, 5-95 % 0.62-1.53); this draw reads 0.55, p 0.99: exit 0. The model at a belt
-// shear rate of 1 / s instead of 0.05 reads 2.02 (p 0.0025; the fines 219, p 0.0005, the
-// least the 2000 null draws can give): exit 1.
+// lies within their seed-to-seed spread (twin/analysis/segregation_fit_plot.h). Synthetic runs of
+// the model at the defaults, each bin and class a Poisson count of whole particles around it (3
+// runs, the counting noise of a particle run; the draw is fixed, rng seed 5). At the defaults the
+// variance ratio scatters about 1 (200 simulated draws of these Poisson cells: mean 1.03, 5-95 %
+// 0.62-1.53); this draw reads 0.55, p 0.99: exit 0. The model at a belt shear rate of 1 / s instead
+// of 0.05 reads 2.02 (p 0.0025; the fines 219, p 0.0005, the least the 2000 null draws can give):
+// exit 1.
 TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSpread) {
   const auto dir = TempDir("seg_eval");
   // The runs are drawn around the model `calibrate segregation` evaluates without a
@@ -177,7 +177,7 @@ TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSprea
   EXPECT_NE(bad.out.find("does NOT lie within"), std::string::npos) << bad.out;
 }
 
-// The landings CSV (twin/landing_csv.h): the grains in the pile that were on belt 1 when
+// The landings CSV (twin/analysis/landing_csv.h): the grains in the pile that were on belt 1 when
 // the transfer started; every bad field named with file and line.
 TEST(CalibrateSegregationTest, ReadsTheLandingsAndRejectsBadRows) {
   const auto dir = TempDir("seg_land");

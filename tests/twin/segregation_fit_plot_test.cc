@@ -1,8 +1,8 @@
-// The spread test of `calibrate segregation` (twin/segregation_fit_plot.h, CompareWithSpread):
-// its p-values are calibrated under its null (runs of Poisson particle counts around the
-// model) for a dense and a sparse class, and it rejects a model that is off.
+// The spread test of `calibrate segregation` (twin/analysis/segregation_fit_plot.h,
+// CompareWithSpread): its p-values are calibrated under its null (runs of Poisson particle counts
+// around the model) for a dense and a sparse class, and it rejects a model that is off.
 
-#include "twin/segregation_fit_plot.h"
+#include "twin/analysis/segregation_fit_plot.h"
 
 #include <gtest/gtest.h>
 

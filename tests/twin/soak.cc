@@ -2,7 +2,7 @@
 // publisher, LCM log, results.json, increments.csv, report), geometric pass model, with
 // a fault set and a fluctuating, drifting feed. It checks
 //   - the mass balance of the whole line after every cycle (relative residual <= 1e-9:
-//     every transfer debits and credits the same number, plant_models/line.h);
+//     every transfer debits and credits the same number, plant_models/stations/line.h);
 //   - that nothing is lost: every cycle is summarised, every vezin increment recorded
 //     reaches increments.csv, and per cycle lot = sample + reject + still in the line;
 //   - memory: the resident set at checkpoints; --max-growth-kb sets how much it may grow

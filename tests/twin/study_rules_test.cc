@@ -9,7 +9,7 @@
 #include <map>
 #include <set>
 
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 #include "scenarios/scenario.h"
 
 namespace sampleline {

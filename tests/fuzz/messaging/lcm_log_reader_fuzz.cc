@@ -11,7 +11,7 @@
 #include <string>
 
 #include "messaging/replay.h"
-#include "plant_models/checks.h"
+#include "plant_models/checks/checks.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   // LogReader reads files (it bounds lengths by the file's size): one per process, in RAM.

@@ -11,8 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "kernel/sim_time.h"
 #include "plant_models/line_events.h"
-#include "twin/kernel/sim_time.h"
 
 namespace sampleline::messaging::testing {
 

@@ -1,0 +1,453 @@
+#include "dem/lab/belt_transfer_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+#include <iomanip>
+#include <numbers>
+#include <optional>
+#include <ostream>
+#include <random>
+#include <stdexcept>
+
+#include "dem/lab/belt_transfer_belt.h"
+#include "dem/lab/calibration.h"
+#include "dem/lab/lab_tools.h"
+#include "dem/lab/lab_world.h"
+
+namespace sampleline::dem {
+namespace {
+
+constexpr double kGravity = 9.81;
+// Skirt plates along both belts' sides up to their heads, and behind belt 2's landing zone
+// (assumed: plant.md gives no transfer geometry): 0.4 m high; belt 2 starts 0.3 m behind
+// belt 1's head. (With skirts 0.15 m high and on belt 2 only, 1-4 of 396 fines bounced off
+// the belts; fines splash up to ~4 m ahead, so belt 2's head is placed beyond that.)
+constexpr double kSkirtHeightM = 0.4;
+constexpr double kBelt2TailM = -0.3;
+constexpr double kSplashM = 4.0;
+// A particle this far below belt 2's top has left the belts.
+constexpr double kSinkBelowM = 0.05;
+// A stretch of belt this long with no grain centre on it separates the splash from the heap:
+// two of the largest grains (2 x 15 mm), 0.3 s of belt 2's travel at 10 cm/s.
+constexpr double kSplashGapM = 0.03;
+
+// The active zone's regions (belt_transfer_active_zone.h) reach this many of the largest
+// grains beyond the place where something happens: a woken grain forms its contacts
+// (Bullet builds them afresh) and the contact network carries an impact's or an edge's
+// disturbance a few grains into a pile before it dies out.
+constexpr double kZoneGrains = 3.0;
+
+// Distance (m) behind a head edge, or beyond the landing point, over which particles stay
+// dynamic: kZoneGrains d_max; plus h / tan(repose) on a pile `h` high at a head edge (the
+// pile's front fails along its repose slope as the grains under it leave over the edge,
+// so the grains within that run of the edge move); plus the belt's travel in the settle
+// time, v t_s (a grain leaving the landing zone has been at rest for t_s only once it is
+// that far from the impacts; a grain arriving at an edge has been dynamic for t_s before
+// the edge disturbs it).
+double ZoneReach(double d_max, double pile_height_m, double repose_rad, double v, double settle_s) {
+  return kZoneGrains * d_max + pile_height_m / std::tan(repose_rad) + v * settle_s;
+}
+
+double PileTop(const StageProfile& stage) {
+  double top = 0.0;
+  for (const PileColumn& c : stage.columns) top = std::max(top, c.top_m);
+  return top;
+}
+
+void Require(bool ok, const std::string& what) {
+  if (!ok) throw std::invalid_argument("belt transfer experiment: " + what);
+}
+
+// The speed of the belt a particle at height z rides (belt 1 above half the drop).
+double BeltSpeedAt(double z, double v1, double v2, double h) { return z > -0.5 * h ? v1 : v2; }
+
+double MaxSpeedOnBelts(const ParticleWorld& world, double v1, double v2, double h) {
+  double top = 0.0;
+  for (int s : world.active()) {
+    btVector3 v = world.Velocity(s);
+    const double belt = BeltSpeedAt(static_cast<double>(world.Position(s).z()), v1, v2, h);
+    v.setX(v.x() - static_cast<btScalar>(belt));
+    top = std::max(top, static_cast<double>(v.length()));
+  }
+  return top;
+}
+
+// Height of the highest particle centre near the inlet that rests on the pile (slower than
+// 5 cm/s relative to belt 1, RestingTop's threshold): where the next particle enters above.
+double RestingTopNear(const ParticleWorld& world, double x, double reach, double v1) {
+  double top = 0.0;
+  for (int s : world.active()) {
+    const btVector3 p = world.Position(s);
+    btVector3 v = world.Velocity(s);
+    v.setX(v.x() - static_cast<btScalar>(v1));
+    if (std::fabs(static_cast<double>(p.x()) - x) < reach && v.length() < 0.05f) {
+      top = std::max(top, static_cast<double>(p.z()));
+    }
+  }
+  return top;
+}
+
+double Front(const ParticleWorld& world) {
+  double front = -1e300;
+  for (int s : world.active()) {
+    front =
+        std::max(front, static_cast<double>(world.Position(s).x()) + world.particle(s).radius_m);
+  }
+  return front;
+}
+
+void TranslateAll(ParticleWorld& world, double dx) {
+  for (int s : world.active()) world.Translate(s, btVector3(static_cast<btScalar>(dx), 0, 0));
+}
+
+// Slots of the particles apart from the heap along the belt: sorted by x, the heap is the
+// heaviest run of particles whose neighbours along x are closer than kSplashGapM; the rest
+// (grains that bounced ahead or behind over a gap with no grain) are the splash. (A first
+// version asked for grain contacts, gaps under 1 mm, in 3-D: after the 1.23 m drop the pile
+// on belt 2 is a scattered layer, not a heap of touching grains, and 361 of 396 grains
+// came out as "splash".)
+std::vector<int> ApartFromTheHeap(const ParticleWorld& world) {
+  std::vector<std::pair<double, int>> along;
+  for (int s : world.active()) along.emplace_back(static_cast<double>(world.Position(s).x()), s);
+  std::sort(along.begin(), along.end());
+  std::size_t best_first = 0, best_last = 0, first = 0;
+  double best_mass = -1.0, mass = 0.0;
+  for (std::size_t i = 0; i < along.size(); ++i) {
+    if (i > 0 && along[i].first - along[i - 1].first >= kSplashGapM) {
+      first = i;
+      mass = 0.0;
+    }
+    mass += world.particle(along[i].second).mass_kg;
+    if (mass > best_mass) {
+      best_mass = mass;
+      best_first = first;
+      best_last = i;
+    }
+  }
+  std::vector<int> apart;
+  for (std::size_t i = 0; i < along.size(); ++i) {
+    if (i < best_first || i > best_last) apart.push_back(along[i].second);
+  }
+  return apart;
+}
+
+StageProfile Profile(const ParticleWorld& world, const std::string& stage, double belt_top_z,
+                     int bins, std::size_t classes) {
+  StageProfile out;
+  out.stage = stage;
+  double back = 1e300;
+  const double front = Front(world);
+  for (int s : world.active()) {
+    back = std::min(back, static_cast<double>(world.Position(s).x()) - world.particle(s).radius_m);
+  }
+  if (world.active().empty()) return out;
+  out.length_m = front - back;
+  const double dx = out.length_m / bins;
+  out.columns.resize(static_cast<std::size_t>(bins));
+  std::vector<std::vector<double>> height_sum(static_cast<std::size_t>(bins),
+                                              std::vector<double>(classes, 0.0));
+  std::vector<std::vector<int>> count(static_cast<std::size_t>(bins), std::vector<int>(classes, 0));
+  for (int i = 0; i < bins; ++i) {
+    PileColumn& c = out.columns[static_cast<std::size_t>(i)];
+    c.x_from_front_m = i * dx;
+    c.length_m = dx;
+    c.mass_kg.assign(classes, 0.0);
+    c.mean_height_m.assign(classes, 0.0);
+  }
+  for (int s : world.active()) {
+    const Particle& p = world.particle(s);
+    const btVector3 x = world.Position(s);
+    const int i =
+        std::clamp(static_cast<int>((front - static_cast<double>(x.x())) / dx), 0, bins - 1);
+    const auto ci = static_cast<std::size_t>(p.class_index);
+    PileColumn& c = out.columns[static_cast<std::size_t>(i)];
+    const double z = static_cast<double>(x.z()) - belt_top_z;
+    c.mass_kg[ci] += p.mass_kg;
+    c.top_m = std::max(c.top_m, z + p.radius_m);
+    height_sum[static_cast<std::size_t>(i)][ci] += z;
+    ++count[static_cast<std::size_t>(i)][ci];
+  }
+  for (std::size_t i = 0; i < out.columns.size(); ++i) {
+    for (std::size_t c = 0; c < classes; ++c) {
+      if (count[i][c] > 0) out.columns[i].mean_height_m[c] = height_sum[i][c] / count[i][c];
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t seed,
+                                const std::function<void(const std::string&)>& progress) {
+  const plant::MaterialConfig& material = setup.line.material;
+  const plant::BeltConfig& b1 = setup.line.belts.belt_1;
+  const plant::BeltConfig& b2 = setup.line.belts.belt_2;
+  const double pour_s = setup.line.primary.discharge_duration_s;
+  Require(setup.particles > 0, "need particles > 0");
+  Require(setup.bin_s > 0.0, "need bin_s > 0");
+  Require(b1.speed_m_per_s > 0.0 && b2.speed_m_per_s > 0.0, "belt speeds must be > 0");
+  Require(b1.width_m > 0.0 && b2.width_m > 0.0, "belt widths must be > 0");
+  Require(pour_s > 0.0, "the primary's discharge_duration_s must be > 0");
+  Require(setup.drop_height_m >= 0.0 && setup.dynamic_ride_s >= 0.0,
+          "drop height and dynamic ride must be >= 0");
+  Require(setup.profile_bins > 0 && setup.settle_max_s > 0.0 && setup.rest_speed_m_per_s > 0.0,
+          "need profile_bins, settle_max_s and rest_speed > 0");
+  const std::clock_t cpu_start = std::clock();
+  auto say = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
+
+  DemConfig config = setup.dem;
+  config.time_step_s = LabTimeStep(config, material);
+  const std::vector<double> diameters = ClassDiameters(material);
+  const std::size_t classes = diameters.size();
+  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
+  ParticleWorld& world = lab.world;
+  const double dt = config.time_step_s;
+  const double v1 = b1.speed_m_per_s;
+  const double v2 = b2.speed_m_per_s;
+  const double t_drop = setup.line.belts.transfer_time_s;
+  const double h =
+      setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
+  Require(h > 0.0, "no drop height: set drop_height_m or belts.transfer_time_s > 0");
+
+  BeltTransferRun run;
+  run.seed = seed;
+  run.drop_height_m = h;
+  run.poured_count.assign(classes, 0);
+  for (std::size_t c = 0; c < classes; ++c) {
+    run.particle_kg.push_back(lab.table.side(static_cast<int>(c)).mass_kg);
+  }
+  run.poured_kg.assign(classes, 0.0);
+  run.discharged_count.assign(classes, 0);
+  run.splashed_count.assign(classes, 0);
+  run.splashed_kg.assign(classes, 0.0);
+  run.spilled_count.assign(classes, 0);
+  run.spilled_kg.assign(classes, 0.0);
+  const std::vector<int> sequence = PouredClassSequence(material, setup.particles, seed);
+  double volume = 0.0;
+  for (int c : sequence) {
+    const double m = lab.table.side(c).mass_kg;
+    ++run.poured_count[static_cast<std::size_t>(c)];
+    run.poured_kg[static_cast<std::size_t>(c)] += m;
+    volume += m / material.bulk_density_kg_per_m3;
+  }
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  // The inlet: far enough behind belt 1's head that the pile (a cone at the angle of
+  // repose at most, drawn out by v1 T, pile_shape.h) stays on the belt while it forms.
+  const double r_cone =
+      std::cbrt(3.0 * volume / (std::numbers::pi * std::tan(material.repose_angle_rad)));
+  const double x_inlet = -(v1 * pour_s + r_cone + 2.0 * d_max);
+  // (Room behind for the dynamic ride's check: the pile is first moved back by its travel.)
+  const double tail_1 = x_inlet - 2.0 * r_cone - 0.05 - v1 * setup.dynamic_ride_s;
+  RunningBelt belt_1(world, tail_1, 0.0, b1.width_m, 0.0, v1);
+  for (double side : {-1.0, 1.0}) {
+    const double y0 = side < 0 ? -0.5 * b1.width_m - 0.01 : 0.5 * b1.width_m;
+    world.AddWall(Box(tail_1, 0.0, y0, y0 + 0.01, 0.0, kSkirtHeightM), SurfaceKind::kSampler,
+                  IdentityPose(), false);
+  }
+  // Belt 2's head, beyond the settled pile: drawn out v2 / v1 times, plus settling travel
+  // and the splash of the drop.
+  const double length_1 = v1 * pour_s + 2.0 * r_cone;
+  const double x_head_2 =
+      kSplashM + 1.5 * (v2 / v1) * length_1 + v2 * (2.0 * setup.settle_max_s + 1.0);
+  RunningBelt belt_2(world, kBelt2TailM, x_head_2, b2.width_m, -h, v2);
+  const double half = 0.5 * b2.width_m;
+  for (double side : {-1.0, 1.0}) {
+    const double y0 = side < 0 ? -half - 0.01 : half;
+    world.AddWall(Box(kBelt2TailM, x_head_2, y0, y0 + 0.01, -h, -h + kSkirtHeightM),
+                  SurfaceKind::kSampler, IdentityPose(), false);
+  }
+  world.AddWall(
+      Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
+      SurfaceKind::kSampler, IdentityPose(), false);
+  DischargeCounter counter(static_cast<int>(classes), x_head_2, setup.bin_s);
+  std::optional<ActiveZone> zone;  // during the transfer and the discharge, when on
+
+  double t = 0.0;
+  bool counting = false;
+  std::vector<int> slots;
+  auto step = [&] {
+    belt_1.Hold();
+    belt_2.Hold();
+    world.Step();
+    t += dt;
+    if (counting) counter.Observe(world, t);
+    slots = world.active();
+    for (int s : slots) {
+      if (static_cast<double>(world.Position(s).z()) > -h - kSinkBelowM) continue;
+      const Particle& p = world.particle(s);
+      const auto c = static_cast<std::size_t>(p.class_index);
+      if (counter.Counted(p.id)) {
+        ++run.discharged_count[c];
+      } else {
+        ++run.spilled_count[c];
+        run.spilled_kg[c] += p.mass_kg;
+        const btVector3 x = world.Position(s);
+        run.spills.push_back({static_cast<double>(x.x()), static_cast<double>(x.y()), t});
+      }
+      world.RemoveParticle(s);
+    }
+    if (zone) zone->AfterStep();
+  };
+  auto settle = [&](double speed_v1, double cap_s) {
+    const auto cap = static_cast<std::int64_t>(std::ceil(cap_s / dt));
+    for (std::int64_t i = 0; i < cap; ++i) {
+      step();
+      if (i % 25 == 24 && MaxSpeedOnBelts(world, speed_v1, v2, h) < setup.rest_speed_m_per_s) break;
+    }
+  };
+
+  // Pour: one particle every pour_s / N, at the inlet's small disk (the lab heap's inlet).
+  say("pour");
+  std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double interval = pour_s / static_cast<double>(sequence.size());
+  std::size_t poured = 0;
+  double top = 0.0;
+  std::int64_t k = 0;
+  while (poured < sequence.size()) {
+    while (poured < sequence.size() && static_cast<double>(poured) * interval <= t + 1e-12) {
+      const double rho = 0.75 * d_max * std::sqrt(unit(rng));
+      const double phi = 2.0 * std::numbers::pi * unit(rng);
+      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured),
+                   x_inlet + rho * std::cos(phi), rho * std::sin(phi), top + 3.0 * d_max);
+      ++poured;
+    }
+    step();
+    if (++k % 50 == 0) top = RestingTopNear(world, x_inlet, 3.0 * d_max, v1);
+  }
+  settle(v1, setup.settle_max_s);
+  run.pour_s = t;
+  run.stages.push_back(Profile(world, "belt_1", 0.0, setup.profile_bins, classes));
+
+  // Ride 1: the dynamic part (the check), then the rigid translation to the head.
+  if (setup.dynamic_ride_s > 0.0) {
+    say("dynamic ride");
+    // Back by the ride's travel first, so that the whole ride happens on belt 1 (a
+    // uniform endless belt: where its resting pile sits on it changes nothing).
+    TranslateAll(world, -v1 * setup.dynamic_ride_s);
+    std::vector<std::pair<int, btVector3>> start;
+    const double t0 = t;
+    for (int s : world.active()) start.emplace_back(s, world.Position(s));
+    const auto n = static_cast<std::int64_t>(std::llround(setup.dynamic_ride_s / dt));
+    for (std::int64_t i = 0; i < n; ++i) step();
+    double sum = 0.0;
+    std::size_t j = 0;
+    for (const auto& [s, x0] : start) {
+      if (!std::binary_search(world.active().begin(), world.active().end(), s)) continue;
+      ++j;
+      btVector3 d = world.Position(s) - x0;
+      d.setX(d.x() - static_cast<btScalar>(v1 * (t - t0)));
+      const double moved = static_cast<double>(d.length());
+      sum += moved * moved;
+      run.ride.max_displacement_m = std::max(run.ride.max_displacement_m, moved);
+    }
+    run.ride.simulated_s = t - t0;
+    run.ride.rms_displacement_m = j ? std::sqrt(sum / static_cast<double>(j)) : 0.0;
+  }
+  run.ride_1_translation_m = std::max(0.0, -0.002 - Front(world));
+  TranslateAll(world, run.ride_1_translation_m);
+
+  // Transfer: until belt 1 is empty and the pile has settled on belt 2.
+  say("transfer");
+  TransferLandingRecorder landing(v1, v2, h);
+  landing.Start(world, t);
+  const ActiveZoneOptions& zone_options = setup.zone;
+  if (setup.active_zone) {
+    zone.emplace(world, v1, v2, -h, 0.5 * d_max, zone_options);
+    const double repose = material.repose_angle_rad;
+    // Belt 1's pile fails at its head edge; the stream leaving the edge (at v1) lands
+    // v1 sqrt(2 h / g) beyond it, where the impacts stir belt 2's layer.
+    run.zone_head_1_m =
+        ZoneReach(d_max, PileTop(run.stages.front()), repose, v1, zone_options.settle_s);
+    run.landing_x_m = v1 * std::sqrt(2.0 * h / kGravity);
+    run.zone_landing_m = ZoneReach(d_max, 0.0, repose, v2, zone_options.settle_s);
+    zone->SetRegions(
+        {{0, -run.zone_head_1_m, 1e300}, {1, -1e300, run.landing_x_m + run.zone_landing_m}});
+  }
+  const double t_transfer = t;
+  const double cap_s = (length_1 + 0.2) / v1 + 10.0;
+  auto on_belt_1 = [&] {
+    for (int s : world.active()) {
+      if (static_cast<double>(world.Position(s).z()) > -0.5 * h) return true;
+    }
+    return false;
+  };
+  while (on_belt_1()) {
+    for (int i = 0; i < 25; ++i) step();
+    if (t - t_transfer > cap_s) {
+      throw std::runtime_error("belt transfer experiment: particles still on belt 1 after " +
+                               std::to_string(t - t_transfer) + " s of transfer");
+    }
+  }
+  settle(v2, setup.settle_max_s);
+  run.transfer_s = t - t_transfer;
+  const std::vector<int> splashed = ApartFromTheHeap(world);  // taken off in this order
+  std::vector<int> splashed_sorted = splashed;
+  std::sort(splashed_sorted.begin(), splashed_sorted.end());
+  run.landings = landing.Finish(world, t, -h, splashed_sorted);
+  for (int s : splashed) {
+    const Particle& p = world.particle(s);
+    ++run.splashed_count[static_cast<std::size_t>(p.class_index)];
+    run.splashed_kg[static_cast<std::size_t>(p.class_index)] += p.mass_kg;
+    world.RemoveParticle(s);
+  }
+  run.stages.push_back(Profile(world, "belt_2", -h, setup.profile_bins, classes));
+
+  // Ride 2 and the discharge over belt 2's head.
+  say("discharge");
+  run.ride_2_translation_m = std::max(0.0, x_head_2 - 0.002 - Front(world));
+  TranslateAll(world, run.ride_2_translation_m);
+  if (zone) {
+    zone->Rekey();
+    run.zone_head_2_m = ZoneReach(d_max, PileTop(run.stages.back()), material.repose_angle_rad, v2,
+                                  zone_options.settle_s);
+    zone->SetRegions({{1, x_head_2 - run.zone_head_2_m, 1e300}});
+  }
+  counting = true;
+  const double t_discharge = t;
+  const double discharge_cap_s = (run.stages.back().length_m + 0.2) / v2 + 10.0;
+  while (!world.active().empty()) {
+    step();
+    if (t - t_discharge > discharge_cap_s) {
+      throw std::runtime_error(
+          "belt transfer experiment: " + std::to_string(world.active().size()) +
+          " particles still on belt 2 after " + std::to_string(t - t_discharge) +
+          " s of discharge");
+    }
+  }
+  run.discharge_s = t - t_discharge;
+  run.discharge = counter;
+  run.steps = world.stats().steps;
+  run.particle_steps = world.stats().particle_steps;
+  run.carried_particle_steps = world.stats().carried_particle_steps;
+  if (zone) {
+    run.zone_carries = zone->carries();
+    run.zone_releases = zone->releases();
+  }
+  run.max_wall_penetration_fraction = world.stats().max_wall_penetration_fraction;
+  run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
+  return run;
+}
+
+void WriteProfileHeader(std::ostream& out) {
+  out << "seed,stage,column,x_from_front_m,length_m,top_m,class,mass_kg,mean_height_m\n";
+}
+
+void WriteProfileRows(std::ostream& out, const BeltTransferRun& run) {
+  out << std::setprecision(9);
+  for (const StageProfile& stage : run.stages) {
+    for (std::size_t i = 0; i < stage.columns.size(); ++i) {
+      const PileColumn& c = stage.columns[i];
+      for (std::size_t k = 0; k < c.mass_kg.size(); ++k) {
+        out << run.seed << "," << stage.stage << "," << i << "," << c.x_from_front_m << ","
+            << c.length_m << "," << c.top_m << "," << k << "," << c.mass_kg[k] << ","
+            << c.mean_height_m[k] << "\n";
+      }
+    }
+  }
+}
+
+}  // namespace sampleline::dem

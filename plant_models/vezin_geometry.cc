@@ -1,0 +1,58 @@
+#include "plant_models/vezin_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace sampleline::plant {
+
+double WrapAngle(double rad) {
+  const double two_pi = 2.0 * std::numbers::pi;
+  double w = std::fmod(rad, two_pi);
+  if (w < 0.0) w += two_pi;
+  return w;
+}
+
+VezinGeometry VezinGeometry::FromConfig(const VezinConfig& config) {
+  VezinGeometry g;
+  g.cutting_radius_m = config.cutting_radius_m;
+  g.aperture_m = config.aperture_m;
+  g.stream_angle_rad = config.stream_angle_rad;
+  g.stream_width_m = config.stream_width_m;
+  g.stream_depth_m = config.stream_depth_m;
+  g.lip_width_m = config.lip_width_m;
+  g.park_angle_rad = config.park_angle_rad;
+  return g;
+}
+
+CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
+  const VezinGeometry v = VezinGeometry::FromConfig(config);
+  CutterGeometry g;
+  g.kind = CutterKind::kVezinRotary;
+  g.aperture_m = config.aperture_m;
+  g.edge_angle_rad = config.edge_angle_rad;
+  g.inclination_rad = config.inclination_rad;
+  g.blade_height_m = config.blade_height_m;
+  g.centre_radius_m = v.centre_radius_m();
+  g.inner_radius_m = v.inner_radius_m();
+  g.lip_width_m = config.lip_width_m;
+  g.edges_correct = config.radial_edges;
+  return g;
+}
+
+double VezinGeometry::StreamCoverage(double theta_rad) const {
+  const double two_pi = 2.0 * std::numbers::pi;
+  const double s0 = stream_angle_rad - stream_half_rad();
+  const double s1 = stream_angle_rad + stream_half_rad();
+  // Sector [theta - phi, theta], compared with the stream at every relevant turn.
+  const double lead = s0 + WrapAngle(theta_rad - s0);
+  double overlap = 0.0;
+  for (int k = -1; k <= 1; ++k) {
+    const double a1 = lead + k * two_pi;
+    const double a0 = a1 - sector_rad();
+    overlap += std::max(0.0, std::min(a1, s1) - std::max(a0, s0));
+  }
+  return std::min(1.0, overlap / (s1 - s0));
+}
+
+}  // namespace sampleline::plant

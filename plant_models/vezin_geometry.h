@@ -1,0 +1,59 @@
+#pragma once
+
+// The vezin cutter's geometry as the configuration gives it (plant.md, station 5): the
+// sector, the stream it crosses and the angles at which a pass opens and closes. The rotor
+// (stations/vezin.h), the timing checks and the pass models all read it from here.
+//
+// The cutter is a radial sector of angle beta = 2 asin(A / (2 r_e)) (SectorAngleRad: the
+// aperture A is the narrowest opening the stream meets, at its inner edge, which lies at
+// the effective cutting radius r_e, config.h) whose leading edge is at the rotor angle
+// theta; it turns in +theta. The stream spans r_e .. r_e + depth radially; it falls at the
+// stream angle with a footprint of width w along the cutter path at its centre
+// r_c = r_e + depth / 2, i.e. the angles [theta_s - w / 2r_c, theta_s + w / 2r_c]. Each
+// lip's top reaches atan(l / r_e) beyond its knife edge (l the lip width).
+
+#include <cmath>
+
+#include "plant_models/config.h"
+#include "plant_models/cutter_pass.h"
+
+namespace sampleline::plant {
+
+struct VezinGeometry {
+  double cutting_radius_m = 0.0971;  // effective: the stream's inner edge (config.h)
+  double aperture_m = 0.06;
+  double stream_angle_rad = 0.0;
+  double stream_width_m = 0.04;
+  double stream_depth_m = 0.04;
+  double lip_width_m = 0.008;
+  double park_angle_rad = 3.14159;
+
+  static VezinGeometry FromConfig(const VezinConfig& config);
+  /// The stream's inner edge, where the opening is the aperture (cutter_pass.h): the
+  /// effective cutting radius itself.
+  double inner_radius_m() const { return cutting_radius_m; }
+  /// The stream's centre, where its width along the path is measured.
+  double centre_radius_m() const { return cutting_radius_m + 0.5 * stream_depth_m; }
+  double sector_rad() const { return SectorAngleRad(aperture_m, inner_radius_m()); }
+  double stream_half_rad() const { return 0.5 * stream_width_m / centre_radius_m(); }
+  /// Angle by which a lip's top reaches beyond its knife edge where the stream meets it
+  /// first: the lip is w wide, so widest in angle at the stream's inner edge.
+  double lip_rad() const { return std::atan2(lip_width_m, inner_radius_m()); }
+  /// Leading-edge angle at which the leading lip's outer edge meets the stream (the pass
+  /// window opens: the lips are loaded whenever they are under the stream).
+  double enter_angle_rad() const { return stream_angle_rad - stream_half_rad() - lip_rad(); }
+  /// Leading-edge angle at which the trailing lip's outer edge leaves the stream.
+  double leave_angle_rad() const {
+    return stream_angle_rad + stream_half_rad() + sector_rad() + lip_rad();
+  }
+  /// Fraction of the stream width the sector covers with its leading edge at `theta`.
+  double StreamCoverage(double theta_rad) const;
+};
+
+/// The vezin's cutter as the pass models see it (one builder for both).
+CutterGeometry VezinCutterGeometry(const VezinConfig& config);
+
+/// Wraps an angle into [0, 2 pi).
+double WrapAngle(double rad);
+
+}  // namespace sampleline::plant

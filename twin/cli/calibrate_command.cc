@@ -1,0 +1,298 @@
+#include "twin/cli/calibrate_command.h"
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "dem/lab/calibration_journal.h"
+#include "dem/lab/calibration_report.h"
+#include "dem/lab/draw_down.h"
+#include "scenarios/scenario.h"
+#include "twin/dem_factory.h"
+
+namespace sampleline::twin {
+namespace {
+
+// "NAME=LOW:HIGH" -> a factor. @throws std::invalid_argument saying what is allowed.
+dem::DesignFactor ParseFactor(const std::string& text) {
+  const auto eq = text.find('=');
+  const auto colon = text.find(':', eq == std::string::npos ? 0 : eq);
+  const std::string allowed = "--factor " + text +
+                              ": expected NAME=LOW:HIGH with 0 < LOW < HIGH, NAME one of " +
+                              std::string(dem::kKnobNames);
+  if (eq == std::string::npos || colon == std::string::npos) throw std::invalid_argument(allowed);
+  dem::DesignFactor f;
+  f.name = text.substr(0, eq);
+  char* end = nullptr;
+  const std::string lo = text.substr(eq + 1, colon - eq - 1);
+  const std::string hi = text.substr(colon + 1);
+  f.low = std::strtod(lo.c_str(), &end);
+  if (lo.empty() || *end != '\0') throw std::invalid_argument(allowed);
+  f.high = std::strtod(hi.c_str(), &end);
+  if (hi.empty() || *end != '\0' || !(f.low > 0.0 && f.high > f.low && f.high < 100.0)) {
+    throw std::invalid_argument(allowed);
+  }
+  dem::ContactKnobs probe;
+  try {
+    dem::KnobByName(probe, f.name);
+  } catch (const std::invalid_argument&) {
+    throw std::invalid_argument(allowed);
+  }
+  return f;
+}
+
+// The knobs `config`'s law reads, "name value, ...".
+std::string LawKnobs(const dem::DemConfig& config) {
+  const dem::ContactKnobs& k = config.knobs;
+  std::ostringstream s;
+  if (config.contact_law == dem::ContactLawKind::kImpulse) {
+    s << "rolling_scale " << k.rolling_scale << ", friction_scale " << k.friction_scale
+      << ", restitution_scale " << k.restitution_scale;
+  } else {
+    s << "soft_rolling_scale " << k.soft_rolling_scale << ", soft_friction_scale "
+      << k.soft_friction_scale << ", soft_restitution_scale " << k.soft_restitution_scale;
+  }
+  return s.str();
+}
+
+}  // namespace
+
+CalibrateCommand::CalibrateCommand(CLI::App& app) {
+  command_ = app.add_subcommand(
+      "calibrate",
+      "Calibrate the particle stage's contact knobs by a designed experiment (virtual lab: "
+      "drop test, poured heap, draw-down test) and write the report");
+  command_->add_option("FILE", file_, "Scenario whose material and dem: settings to start from")
+      ->check(CLI::ExistingFile);
+  command_->add_option("--law", law_, "Contact law whose knobs the design varies")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"impulse", "hertz_mindlin"}));
+  command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
+  command_->add_option("--heap-particles", heap_particles_, "Particles in each poured heap")
+      ->capture_default_str()
+      ->check(CLI::Range(50, 100000));
+  command_
+      ->add_option("--draw-down-particles", draw_down_particles_,
+                   "Particles in each draw-down test (0: no draw-down test)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_->add_option("--replicates", replicates_, "Seeds per factorial corner")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  command_->add_option("--centre-points", centre_points_, "Seeds at the design's centre")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 50));
+  command_->add_option("--verify-seeds", verify_seeds_, "Seeds at the chosen knobs")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 50));
+  command_->add_option("--seed", seed_, "First seed")->capture_default_str();
+  command_
+      ->add_option("--factor", factors_,
+                   "A knob and its two levels, NAME=LOW:HIGH (repeatable; default, impulse: "
+                   "rolling_scale=0.1:0.9 restitution_scale=0.8:1.2 friction_scale=0.7:1.1; "
+                   "hertz_mindlin: soft_rolling_scale=0.1:0.9 soft_friction_scale=0.7:1.1)")
+      ->type_name("NAME=LOW:HIGH");
+  command_
+      ->add_option("--soft-heap-particles", soft_heap_particles_,
+                   "Also pour one heap this size with the soft law at the chosen knobs "
+                   "(0: none; its step is ~30 x shorter)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_->add_flag("--resume", resume_,
+                     "Reuse the completed lab runs of --out's journal (lab_runs.csv, written as "
+                     "each run ends) and run only the missing ones");
+  command_->add_flag("--heap-only", heap_only_,
+                     "Pour one heap at FILE's knobs and write its particles and profile (no "
+                     "design)");
+  command_->add_flag("--draw-down-only", draw_down_only_,
+                     "Run one draw-down test (--draw-down-particles, default 5000) at FILE's "
+                     "knobs and print its flanks (no design)");
+  command_
+      ->add_option("--jobs", jobs_,
+                   "Lab runs at a time, each in its own process (the design's runs are "
+                   "independent)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 16));
+  command_->add_option("--threads", threads_, "Worker threads of the particle stage")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  segregation_.emplace(*command_);
+  experiment_.emplace(*command_);
+  edge_rebound_.emplace(*command_);
+}
+
+int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
+                                  const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
+  const double deg = 180.0 / std::numbers::pi;
+  std::cout << "heap (" << law_ << ", " << LawKnobs(config) << ", " << heap.particles
+            << " particles, seed " << seed_ << ", step " << config.time_step_s << " s): angle "
+            << heap.angle_rad * deg << " +- " << heap.surface.standard_error_rad * deg
+            << " deg (ring max " << heap.surface.ring_max_angle_rad * deg << "), height "
+            << heap.height_m * 1e3 << " mm, foot radius " << heap.radius_m * 1e3 << " mm, "
+            << heap.surface.fitted_rings.size() << " rings fitted, " << heap.overlapping_pours
+            << " particles poured overlapping an earlier one (deepest "
+            << heap.deepest_pour_overlap_m * 1e3 << " mm), poured " << heap.poured_mass_kg * 1e3
+            << " g in " << heap.pour_s << " s (" << heap.pour_wait_steps
+            << " steps waiting at the inlet), " << heap.wall_s << " s\n";
+  const std::string stem = "heap_" + law_ + "_seed" + std::to_string(seed_);
+  for (const auto& path : dem::WriteHeapDump(out_dir_, stem, heap)) {
+    std::cout << "wrote " << path.string() << "\n";
+  }
+  return 0;
+}
+
+int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
+                                      const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const int count = draw_down_particles_ > 0 ? draw_down_particles_ : 5000;
+  const dem::DrawDownOptions box = dem::DrawDownBoxFor(material);
+  const dem::DrawDownResult r = dem::RunDrawDownTest(config, material, count, seed_, box);
+  const double deg = 180.0 / std::numbers::pi;
+  std::cout << "draw-down (" << law_ << ", " << LawKnobs(config) << ", box "
+            << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, slot "
+            << box.slot_width_m * 1e3 << " mm, " << r.particles << " particles ("
+            << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step " << config.time_step_s
+            << " s): fill height " << r.fill_height_m * 1e3 << " mm, drained " << r.drained
+            << ", flanks " << r.left_angle_rad * deg << " deg (" << r.left_bins << " bins) and "
+            << r.right_angle_rad * deg << " deg (" << r.right_bins << " bins), angle "
+            << r.angle_rad * deg << " deg, " << r.overlapping_fills
+            << " particles entered overlapping another, " << r.simulated_s << " s simulated, "
+            << r.wall_s << " s\n";
+  if (!r.HasCrater()) std::cout << "no crater: a side has no flank in the fitted band\n";
+  return r.HasCrater() ? 0 : 1;
+}
+
+int CalibrateCommand::Run() const {
+  if (segregation_->parsed()) return segregation_->Run();
+  if (experiment_->parsed()) return experiment_->Run();
+  if (edge_rebound_->parsed()) return edge_rebound_->Run();
+  const scenarios::Scenario scenario =
+      file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
+                    : scenarios::LoadScenario(file_, {});
+  dem::CalibrationRecord record;
+  record.base = MakeDemConfig(scenario.dem);
+  record.base.threads = threads_;
+  record.base.contact_law =
+      law_ == "impulse" ? dem::ContactLawKind::kImpulse : dem::ContactLawKind::kHertzMindlin;
+  dem::DesignOptions& o = record.options;
+  o.material = scenario.line.material;
+  o.heap_particles = heap_particles_;
+  o.draw_down_particles = draw_down_particles_;
+  o.draw_down = dem::DrawDownBoxFor(o.material);  // the arching rule for its top size
+  o.replicates = replicates_;
+  o.centre_points = centre_points_;
+  o.verify_seeds = verify_seeds_;
+  o.seed = seed_;
+  o.jobs = jobs_;
+  if (!factors_.empty()) {
+    o.factors.clear();
+    for (const auto& f : factors_) o.factors.push_back(ParseFactor(f));
+  } else if (law_ == "hertz_mindlin") {
+    // The soft law's restitution knob is its dashpot's, the drop test's; the heap's knobs
+    // over the impulse design's ranges (docs/calibration.md).
+    o.factors = {{"soft_rolling_scale", 0.1, 0.9}, {"soft_friction_scale", 0.7, 1.1}};
+  }
+  for (const auto& f : o.factors) {
+    if (!dem::KnobBelongsToLaw(f.name, record.base.contact_law)) {
+      throw std::invalid_argument("--factor " + f.name + ": not read by --law " + law_ +
+                                  " (the soft_* knobs are hertz_mindlin's, rolling_scale, "
+                                  "restitution_scale and friction_scale the impulse law's)");
+    }
+  }
+  std::filesystem::create_directories(out_dir_);
+  if (heap_only_) return RunHeapOnly(record.base, o.material);
+  if (draw_down_only_) return RunDrawDownOnly(record.base, o.material);
+  const std::filesystem::path journal_path =
+      std::filesystem::path(out_dir_) / dem::LabJournal::kFileName;
+  if (!resume_ && std::filesystem::exists(journal_path) &&
+      std::filesystem::file_size(journal_path) > 0) {
+    throw std::invalid_argument(journal_path.string() +
+                                " holds an earlier design's lab runs: pass --resume to reuse "
+                                "them (only the missing runs are made), or choose another --out");
+  }
+
+  // The soft law's dashpot first: a handful of single-sphere drop tests.
+  dem::DemConfig soft = record.base;
+  soft.contact_law = dem::ContactLawKind::kHertzMindlin;
+  record.soft_damping =
+      dem::CalibrateSoftDamping(soft, o.material, o.drop_diameter_m, o.drop_height_m);
+  record.soft_time_step_s = dem::LabTimeStep(soft, o.material);
+  std::cout << "soft law: soft_restitution_scale " << record.soft_damping->scale
+            << " gives the drop test's restitution " << record.base.material.restitution
+            << std::endl;
+  if (record.base.contact_law == dem::ContactLawKind::kHertzMindlin) {
+    record.base.knobs.soft_restitution_scale = record.soft_damping->scale;
+  }
+
+  const double deg = 180.0 / std::numbers::pi;
+  // Every heap's particles and profile as it settles (heaps/), so that a long design leaves
+  // its data behind even when it is stopped, and the estimator can be checked on them.
+  const std::filesystem::path heaps = std::filesystem::path(out_dir_) / "heaps";
+  // Every run is journaled as it ends (lab_runs.csv), so a stopped design resumes.
+  dem::LabJournal journal(journal_path, record.base, o);
+  if (resume_) {
+    std::cout << "resume: " << journal.path().string() << " holds " << journal.reusable()
+              << " run(s) of this set-up (" << journal.other_setup() << " of another set-up, "
+              << journal.unreadable() << " unreadable row(s) skipped)" << std::endl;
+  }
+  record.design = dem::RunDesign(
+      record.base, o,
+      [&](const dem::LabRun& run, int done, int total) {
+        std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
+                  << (run.resumed ? ", from the journal" : "") << "): restitution "
+                  << run.drop.restitution << ", repose " << run.heap.angle_rad * deg << " +- "
+                  << run.heap.surface.standard_error_rad * deg << " deg (ring max "
+                  << run.heap.surface.ring_max_angle_rad * deg << "), height "
+                  << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
+                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
+                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s << " s CPU"
+                  << std::endl;
+        // A run from the journal has no grains: its dumps are the session's that made it.
+        if (o.heap_particles > 0 && !run.resumed) {
+          dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
+        }
+      },
+      &journal);
+  dem::DemConfig chosen = record.base;
+  chosen.knobs = record.design.chosen;
+  record.pairs = dem::MappedPairs(chosen, o.material);
+  if (soft_heap_particles_ > 0) {
+    record.soft_knobs = record.design.chosen;
+    record.soft_knobs.soft_restitution_scale = record.soft_damping->scale;
+    if (record.base.contact_law == dem::ContactLawKind::kImpulse) {
+      // The soft law at the impulse design's chosen rolling and friction (its own keys).
+      record.soft_knobs.soft_rolling_scale = record.design.chosen.rolling_scale;
+      record.soft_knobs.soft_friction_scale = record.design.chosen.friction_scale;
+    }
+    dem::DemConfig c = soft;
+    c.knobs = record.soft_knobs;
+    c.time_step_s = record.soft_time_step_s;
+    record.soft_heap = dem::RunHeapTest(c, o.material, soft_heap_particles_, seed_, o.heap);
+    dem::WriteHeapDump(heaps, "soft", *record.soft_heap);
+  }
+  for (const auto& path : dem::WriteCalibrationReport(out_dir_, record)) {
+    std::cout << "wrote " << path.string() << "\n";
+  }
+  bool ok = true;
+  for (const auto& v : record.design.verified) {
+    double tolerance = 0.0;
+    for (const auto& a : record.design.analyses) {
+      if (a.response == v.response) tolerance = a.tolerance;
+    }
+    const bool met = std::fabs(v.residual) <= tolerance;
+    std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
+              << " (seed-to-seed sd) against " << v.target << " +- " << tolerance << ": "
+              << (met ? "met" : "MISSED") << "\n";
+    ok = ok && met;
+  }
+  return ok ? 0 : 1;
+}
+
+}  // namespace sampleline::twin
