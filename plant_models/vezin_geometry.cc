@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
+#include <string>
 
 namespace sampleline::plant {
 
@@ -53,6 +55,31 @@ double VezinGeometry::StreamCoverage(double theta_rad) const {
     overlap += std::max(0.0, std::min(a1, s1) - std::max(a0, s0));
   }
   return std::min(1.0, overlap / (s1 - s0));
+}
+
+RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
+  auto require = [](bool ok, const std::string& what) {
+    if (!ok) throw std::invalid_argument("vezin: " + what);
+  };
+  require(config.cutting_radius_m > 0.0, "cutting_radius must be > 0");
+  require(config.cutter_speed_m_per_s > 0.0, "cutter_speed must be > 0");
+  require(config.rotor_inertia_kg_m2 > 0.0, "rotor_inertia must be > 0");
+  require(config.rotor_drag_n_m_s > 0.0, "rotor_drag must be > 0");
+  require(config.drive_torque_n_m >= 0.0, "drive_torque must be >= 0");
+  require(config.creep_speed_fraction > 0.0 && config.creep_speed_fraction <= 1.0,
+          "creep_speed_fraction must be in (0, 1]");
+  require(config.brake_torque_n_m > 0.0, "brake_torque must be > 0");
+  RotorDynamics d;
+  d.inertia_kg_m2 = config.rotor_inertia_kg_m2;
+  d.drag_n_m_s = config.rotor_drag_n_m_s;
+  // The cutter speed Vmax is quoted at the effective cutting radius (plant.md: 45 cm/s at
+  // 0.097 m is 0.74 turns/s).
+  d.target_rad_per_s = config.cutter_speed_m_per_s / config.cutting_radius_m;
+  d.full_drive_n_m =
+      config.drive_torque_n_m > 0.0 ? config.drive_torque_n_m : d.drag_n_m_s * d.target_rad_per_s;
+  d.creep_drive_n_m = config.creep_speed_fraction * d.drag_n_m_s * d.target_rad_per_s;
+  d.brake_n_m = config.brake_torque_n_m;
+  return d;
 }
 
 }  // namespace sampleline::plant

@@ -2,7 +2,8 @@
 
 // The vezin cutter's geometry as the configuration gives it (plant.md, station 5): the
 // sector, the stream it crosses and the angles at which a pass opens and closes. The rotor
-// (stations/vezin.h), the timing checks and the pass models all read it from here.
+// (stations/vezin.h), the timing checks and the pass models all read it from here, with the
+// rotor's dynamics (RotorDynamics: its inertia, drag, drive and brake).
 //
 // The cutter is a radial sector of angle beta = 2 asin(A / (2 r_e)) (SectorAngleRad: the
 // aperture A is the narrowest opening the stream meets, at its inner edge, which lies at
@@ -55,5 +56,18 @@ CutterGeometry VezinCutterGeometry(const VezinConfig& config);
 
 /// Wraps an angle into [0, 2 pi).
 double WrapAngle(double rad);
+
+struct RotorDynamics {
+  double inertia_kg_m2 = 0.5;
+  double drag_n_m_s = 0.5;
+  double full_drive_n_m = 0.0;   // steady speed = full_drive / drag = target speed
+  double creep_drive_n_m = 0.0;  // after the stop command
+  double brake_n_m = 20.0;
+  double target_rad_per_s = 0.0;
+
+  /// @throws std::invalid_argument on a non-positive inertia, drag, radius or speed.
+  static RotorDynamics FromConfig(const VezinConfig& config);
+  double time_constant_s() const { return inertia_kg_m2 / drag_n_m_s; }
+};
 
 }  // namespace sampleline::plant

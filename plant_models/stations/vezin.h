@@ -43,19 +43,6 @@
 
 namespace sampleline::plant {
 
-struct RotorDynamics {
-  double inertia_kg_m2 = 0.5;
-  double drag_n_m_s = 0.5;
-  double full_drive_n_m = 0.0;   // steady speed = full_drive / drag = target speed
-  double creep_drive_n_m = 0.0;  // after the stop command
-  double brake_n_m = 20.0;
-  double target_rad_per_s = 0.0;
-
-  /// @throws std::invalid_argument on a non-positive inertia, drag, radius or speed.
-  static RotorDynamics FromConfig(const VezinConfig& config);
-  double time_constant_s() const { return inertia_kg_m2 / drag_n_m_s; }
-};
-
 class VezinRotorSystem final : public kernel::ContinuousSystem {
  public:
   enum WitnessIndex { kEnters = 0, kLeaves = 1, kSensorSeesFlag = 2, kStopped = 3 };
