@@ -3,12 +3,12 @@
 # increments.csv must not change when code only moves. Both presets x both pass models x
 # seeds 1 and 2, three replicates each, plus a five-cycle run of each preset and model.
 # results.json is written without its wall times and version (they differ run to run), so
-# two baselines compare with `diff -r`.
+# two baselines compare with `diff -r` (the logs' paths are written relative to OUT_DIR).
 #
 #   scripts/results_baseline.sh BUILD_DIR OUT_DIR
 set -euo pipefail
-build=${1:?usage: results_baseline.sh BUILD_DIR OUT_DIR}
-out=${2:?usage: results_baseline.sh BUILD_DIR OUT_DIR}
+build=$(realpath "${1:?usage: results_baseline.sh BUILD_DIR OUT_DIR}")
+out=$(realpath -m "${2:?usage: results_baseline.sh BUILD_DIR OUT_DIR}")
 top=$(cd "$(dirname "$0")/.." && pwd)
 rm -rf "$out"
 mkdir -p "$out"
@@ -17,15 +17,18 @@ run() {  # NAME PRESET ARGS...
   shift 2
   local dir="$out/raw/$name"
   # Exit 1 is a verdict (a failed check), not an error: the files are what is compared.
-  "$build/sampleline" run "$top/scenarios/$preset.yaml" --out "$dir" "$@" >"$out/$name.txt" 2>&1 ||
+  (cd "$top" && "$build/sampleline" run "scenarios/$preset.yaml" --out "$dir" "$@" >"$out/$name.txt" 2>&1) ||
     [[ $? == 1 ]]
-  python3 - "$dir/$preset/results.json" "$out/$name.results.json" <<'PY'
+  python3 - "$dir/$preset/results.json" "$out/$name.results.json" "$out" <<'PY'
 import json, sys
+# Wall times and the version differ run to run; the log's path names the output folder.
 def strip(node):
     if isinstance(node, dict):
         return {k: strip(v) for k, v in node.items() if k not in ("wall_s", "version", "wall_seconds")}
     if isinstance(node, list):
         return [strip(v) for v in node]
+    if isinstance(node, str):
+        return node.replace(sys.argv[3], "OUT")
     return node
 with open(sys.argv[1]) as f:
     doc = json.load(f)

@@ -34,3 +34,13 @@ endfunction()
 foreach(dir kernel plant_models dem liggghts messaging scenarios twin web)
   add_subdirectory(${dir})
 endforeach()
+
+# The layering rule (docs/architecture.md, tests/layering/layers.txt): every include points
+# down, CLI11 only in the command line; and the checker's own test, which plants an upward
+# include in a scratch tree and expects it reported.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
+         --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+set_tests_properties(layering layering_self_test PROPERTIES LABELS fast TIMEOUT 60)

@@ -65,3 +65,8 @@ target_link_libraries(sampleline PRIVATE sampleline_cli yaml-cpp)
 sampleline_warnings(sampleline)
 # The program sits at the top of the build tree: ./build/sampleline.
 set_target_properties(sampleline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The dashboard on its own (the same as `sampleline dashboard`; tests/web drive it).
+add_executable(sampleline-dashboard cli/dashboard_main.cc)
+target_link_libraries(sampleline-dashboard PRIVATE sampleline_dashboard CLI11::CLI11)
+sampleline_warnings(sampleline-dashboard)

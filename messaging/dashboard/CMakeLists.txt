@@ -41,11 +41,3 @@ target_include_directories(sampleline_dashboard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_dashboard PUBLIC sampleline_messaging nlohmann_json::nlohmann_json
                                            PRIVATE PkgConfig::HTTPLIB Threads::Threads)
 sampleline_warnings(sampleline_dashboard)
-
-# The dashboard on its own, until (and besides) `sampleline dashboard`.
-add_executable(sampleline-dashboard main.cc)
-target_link_libraries(sampleline-dashboard PRIVATE sampleline_dashboard)
-if(TARGET CLI11::CLI11)
-  target_link_libraries(sampleline-dashboard PRIVATE CLI11::CLI11)
-endif()
-sampleline_warnings(sampleline-dashboard)

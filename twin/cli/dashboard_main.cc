@@ -1,4 +1,5 @@
-// sampleline-dashboard: the dashboard on its own (the same as `sampleline dashboard`).
+// sampleline-dashboard: the dashboard on its own (the same as `sampleline dashboard`), a
+// program of the command line (twin/cli) so that CLI11 stays there.
 
 #include <CLI/CLI.hpp>
 

@@ -1,0 +1,177 @@
+#!/usr/bin/env python3
+"""The layering rule (docs/architecture.md): every #include points down.
+
+Reads the allowed folder dependencies from layers.txt beside this file and checks every
+.h and .cc under the listed folders of the source tree:
+  - an #include "path" names a file of the tree whose folder the including folder may
+    include (its own folder, or one listed for it);
+  - an #include <name> does not start with a prefix forbidden for the folder (by its own
+    `!` line or the nearest one above it in the tree);
+  - every folder that holds sources is listed (a new folder states its layer);
+  - CLI11 is linked (CMake: CLI11::CLI11) only in twin/ and tests/.
+Exit 0 and one line when the tree keeps the rule; 1 with one line per breach (file, line,
+the include, what the folder may include) otherwise.
+
+  check_layers.py [--root DIR] [--self-test]
+--self-test plants an upward include (and a CLI11 include outside the command line) in a
+copy of a minimal tree and checks that both are reported; it is a ctest test of its own.
+"""
+import argparse
+import os
+import re
+import shutil
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+QUOTE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
+ANGLE = re.compile(r'^\s*#\s*include\s*<([^>]+)>')
+SKIP_DIRS = {"tests", "build", "web", "docs", "scripts", "python", ".git", "node_modules"}
+
+
+def read_layers(path):
+    allowed, forbidden = {}, {}
+    for number, raw in enumerate(open(path), 1):
+        line = raw.split("#", 1)[0].strip()
+        if not line:
+            continue
+        if ":" not in line:
+            sys.exit(f"{path}:{number}: expected 'FOLDER: FOLDERS', got {raw.strip()!r}")
+        folder, rest = line.split(":", 1)
+        folder = folder.strip()
+        names = rest.split()
+        if folder.startswith("!"):
+            forbidden[folder[1:]] = names
+        else:
+            if folder in allowed:
+                sys.exit(f"{path}:{number}: folder {folder} listed twice")
+            allowed[folder] = set(names)
+    for folder, deps in allowed.items():
+        for dep in deps:
+            if dep not in allowed:
+                sys.exit(f"{path}: {folder} may include {dep}, which is not a listed folder")
+    return allowed, forbidden
+
+
+def sources(root):
+    for top, dirs, files in os.walk(root):
+        rel_top = os.path.relpath(top, root)
+        if rel_top == ".":
+            dirs[:] = [d for d in dirs if d not in SKIP_DIRS and not d.startswith("build")]
+        for name in sorted(files):
+            if name.endswith((".h", ".cc")):
+                yield os.path.normpath(os.path.join(rel_top, name))
+
+
+def forbidden_for(folder, forbidden):
+    """The nearest rule up the tree: `!twin` covers twin/analysis, and `!twin/cli:` (empty)
+    lifts it for the command line."""
+    probe = folder
+    while probe:
+        if probe in forbidden:
+            return forbidden[probe]
+        probe = os.path.dirname(probe)
+    return []
+
+
+def check(root, layers_path):
+    allowed, forbidden = read_layers(layers_path)
+    breaches = []
+    checked = 0
+    for path in sources(root):
+        folder = os.path.dirname(path)
+        if folder not in allowed:
+            breaches.append(f"{path}: folder {folder or '.'} is not in {layers_path}: "
+                            "state its layer there")
+            continue
+        checked += 1
+        bad_prefixes = forbidden_for(folder, forbidden)
+        with open(os.path.join(root, path), errors="replace") as f:
+            for number, line in enumerate(f, 1):
+                m = QUOTE.match(line)
+                if m:
+                    target = m.group(1)
+                    if not os.path.isfile(os.path.join(root, target)):
+                        continue  # generated (lcm-gen) or a system header in quotes
+                    dep = os.path.dirname(target)
+                    if dep != folder and dep not in allowed[folder]:
+                        may = " ".join(sorted(allowed[folder])) or "nothing"
+                        breaches.append(f"{path}:{number}: includes \"{target}\": {folder} "
+                                        f"may include only {may}")
+                    continue
+                m = ANGLE.match(line)
+                if m:
+                    name = m.group(1)
+                    for prefix in bad_prefixes:
+                        if name.startswith(prefix):
+                            breaches.append(f"{path}:{number}: includes <{name}>, forbidden "
+                                            f"in {folder} (layers.txt)")
+    for top, dirs, files in os.walk(root):
+        rel_top = os.path.relpath(top, root)
+        if rel_top == ".":
+            dirs[:] = [d for d in dirs if d not in {"build", ".git", "node_modules", "web"}
+                       and not d.startswith("build")]
+        if "CMakeLists.txt" not in files:
+            continue
+        rel = os.path.normpath(os.path.join(rel_top, "CMakeLists.txt"))
+        if rel.startswith(("twin/", "tests/")):
+            continue
+        with open(os.path.join(top, "CMakeLists.txt")) as f:
+            for number, line in enumerate(f, 1):
+                if "CLI11::CLI11" in line.split("#", 1)[0]:
+                    breaches.append(f"{rel}:{number}: links CLI11 outside the command line "
+                                    "(twin/cli)")
+    return checked, breaches
+
+
+def self_test():
+    """A minimal tree that keeps the rule, then one upward include and one CLI11 include."""
+    tmp = tempfile.mkdtemp(prefix="layering_")
+    try:
+        os.makedirs(os.path.join(tmp, "low"))
+        os.makedirs(os.path.join(tmp, "high"))
+        layers = os.path.join(tmp, "layers.txt")
+        with open(layers, "w") as f:
+            f.write("low:\nhigh: low\n!low: CLI/\n")
+        with open(os.path.join(tmp, "low", "a.h"), "w") as f:
+            f.write("#pragma once\n#include <vector>\n")
+        with open(os.path.join(tmp, "high", "b.h"), "w") as f:
+            f.write('#pragma once\n#include "low/a.h"\n')
+        _, clean = check(tmp, layers)
+        if clean:
+            print("layering self-test: a clean tree reported", clean)
+            return 1
+        with open(os.path.join(tmp, "low", "a.h"), "a") as f:
+            f.write('#include "high/b.h"\n#include <CLI/CLI.hpp>\n')
+        _, planted = check(tmp, layers)
+        upward = [b for b in planted if 'includes "high/b.h"' in b]
+        cli = [b for b in planted if "<CLI/CLI.hpp>" in b]
+        if len(upward) != 1 or len(cli) != 1:
+            print("layering self-test: the planted breaches were not both reported:", planted)
+            return 1
+        print("layering self-test: pass (" + "; ".join(planted) + ")")
+        return 0
+    finally:
+        shutil.rmtree(tmp)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--root", default=os.path.normpath(os.path.join(HERE, "..", "..")))
+    parser.add_argument("--layers", default=os.path.join(HERE, "layers.txt"))
+    parser.add_argument("--self-test", action="store_true")
+    args = parser.parse_args()
+    if args.self_test:
+        return self_test()
+    checked, breaches = check(args.root, args.layers)
+    for b in breaches:
+        print(b)
+    if breaches:
+        print(f"layering: {len(breaches)} breach(es) in {checked} files")
+        return 1
+    print(f"layering: pass ({checked} files, every include points down)")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
