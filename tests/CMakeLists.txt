@@ -11,8 +11,14 @@ target_compile_definitions(sampleline_test_main PRIVATE
   SAMPLELINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMPLELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # PREFIX P: test names "P<Suite>.<Test>" (tests/web uses "web.").
+# FAST: the binary's cases carry the label `fast`, the developer's loop
+# (`ctest --test-dir build -L fast -j2`, under 90 s on a 2-core machine: docs/performance.md).
+# A binary is fast when all of it runs in a few seconds and it asserts no wall-clock bound.
 function(sampleline_test name)
-  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "FAST" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(ARG_FAST)
+    list(APPEND ARG_LABELS fast)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
   sampleline_warnings(${name})

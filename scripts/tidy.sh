@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# clang-tidy on the C++ files a day of work changed (issue 26): the checks of
+# scripts/tidy-checks.yaml (a small set the whole tree passes), over the .cc files changed
+# since BASE and the .cc files that include a changed header. BASE defaults to the newest
+# commit at least a day older than HEAD (a session's work); `all` checks every file.
+#
+#   scripts/tidy.sh BUILD_DIR [BASE|all]
+# BUILD_DIR must hold compile_commands.json and the generated headers (a built tree).
+# Exit 0 when every file passes, 1 on any finding.
+set -euo pipefail
+top=$(cd "$(dirname "$0")/.." && pwd)
+cd "$top"
+build=$(realpath "${1:?usage: tidy.sh BUILD_DIR [BASE|all]}")
+base=${2:-}
+[[ -f $build/compile_commands.json ]] || { echo "tidy: no $build/compile_commands.json" >&2; exit 2; }
+if [[ -z $base ]]; then
+  head_time=$(git log -1 --format=%ct HEAD)
+  base=$(git rev-list -1 --before="$((head_time - 86400))" HEAD || true)
+  [[ -n $base ]] || base=all
+fi
+mapfile -t all_sources < <(git ls-files '*.cc' | grep -v '^tests/fuzz/' || true)
+if [[ $base == all ]]; then
+  files=("${all_sources[@]}")
+else
+  mapfile -t changed < <(git diff --name-only --diff-filter=AMR "$base" HEAD -- '*.cc' '*.h')
+  declare -A pick=()
+  for f in "${changed[@]}"; do
+    [[ $f == *.cc && $f != tests/fuzz/* ]] && pick[$f]=1
+    if [[ $f == *.h ]]; then
+      for s in $(git grep -l -F "#include \"$f\"" -- '*.cc' | grep -v '^tests/fuzz/' || true); do pick[$s]=1; done
+    fi
+  done
+  files=("${!pick[@]}")
+fi
+if ((${#files[@]} == 0)); then
+  echo "tidy: no C++ file changed since $base"
+  exit 0
+fi
+echo "tidy: ${#files[@]} files (changed since $base)"
+config=$(cat "$top/scripts/tidy-checks.yaml")
+printf '%s\n' "${files[@]}" | sort | xargs -P "$(nproc)" -n 4 \
+  clang-tidy -p "$build" --quiet --config="$config" 2>/dev/null >"$build/tidy.log" || status=$?
+if [[ -s $build/tidy.log ]] && grep -q 'warning:\|error:' "$build/tidy.log"; then
+  grep -A3 'warning:\|error:' "$build/tidy.log" | head -200
+  echo "tidy: findings (full list: $build/tidy.log)"
+  exit 1
+fi
+echo "tidy: pass"
