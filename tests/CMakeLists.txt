@@ -13,20 +13,37 @@ target_compile_definitions(sampleline_test_main PRIVATE
 # PREFIX P: test names "P<Suite>.<Test>" (tests/web uses "web.").
 # FAST: the binary's cases carry the label `fast`, the developer's loop
 # (`ctest --test-dir build -L fast -j2`, under 90 s on a 2-core machine: docs/performance.md).
-# A binary is fast when all of it runs in a few seconds and it asserts no wall-clock bound.
+# A binary is fast when all of it runs in a few seconds.
+# TIMING "Suite.Case:Suite2.*": the cases that assert a wall-clock bound (pacing, rate
+# limits, a stalled client). They are discovered apart with the label `timing` and never
+# `fast`: a loaded machine may break them, so they are not the developer's loop (CI runs
+# every label).
 function(sampleline_test name)
-  cmake_parse_arguments(ARG "FAST" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
-  if(ARG_FAST)
-    list(APPEND ARG_LABELS fast)
-  endif()
+  cmake_parse_arguments(ARG "FAST" "PREFIX;TIMING" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
   sampleline_warnings(${name})
+  set(labels ${ARG_LABELS})
+  if(ARG_FAST)
+    list(APPEND labels fast)
+  endif()
+  set(filter "")
+  if(ARG_TIMING)
+    set(filter TEST_FILTER "-${ARG_TIMING}")
+    gtest_discover_tests(${name}
+      DISCOVERY_MODE PRE_TEST
+      TEST_PREFIX "${ARG_PREFIX}"
+      TEST_FILTER "${ARG_TIMING}"
+      TEST_LIST ${name}_TIMING_TESTS
+      WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+      PROPERTIES LABELS "${ARG_LABELS};timing")
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     TEST_PREFIX "${ARG_PREFIX}"
+    ${filter}
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    PROPERTIES LABELS "${ARG_LABELS}")
+    PROPERTIES LABELS "${labels}")
 endfunction()
 
 # sampleline_benchmark(NAME SOURCES ... LIBS ...): a Google Benchmark binary (not a test).

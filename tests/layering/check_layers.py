@@ -6,7 +6,8 @@ Reads the allowed folder dependencies from layers.txt beside this file and check
   - an #include "path" names a file of the tree whose folder the including folder may
     include (its own folder, or one listed for it);
   - an #include <name> does not start with a prefix forbidden for the folder (by its own
-    `!` line or the nearest one above it in the tree);
+    `!` line or the nearest one above it in the tree), and where the folder has an `=`
+    line, is a standard header or starts with one of its prefixes;
   - every folder that holds sources is listed (a new folder states its layer);
   - CLI11 is linked (CMake: CLI11::CLI11) only in twin/ and tests/.
 Exit 0 and one line when the tree keeps the rule; 1 with one line per breach (file, line,
@@ -30,7 +31,7 @@ SKIP_DIRS = {"tests", "build", "web", "docs", "scripts", "python", ".git", "node
 
 
 def read_layers(path):
-    allowed, forbidden = {}, {}
+    allowed, forbidden, only = {}, {}, {}
     for number, raw in enumerate(open(path), 1):
         line = raw.split("#", 1)[0].strip()
         if not line:
@@ -42,6 +43,8 @@ def read_layers(path):
         names = rest.split()
         if folder.startswith("!"):
             forbidden[folder[1:]] = names
+        elif folder.startswith("="):
+            only[folder[1:]] = names
         else:
             if folder in allowed:
                 sys.exit(f"{path}:{number}: folder {folder} listed twice")
@@ -50,7 +53,12 @@ def read_layers(path):
         for dep in deps:
             if dep not in allowed:
                 sys.exit(f"{path}: {folder} may include {dep}, which is not a listed folder")
-    return allowed, forbidden
+    return allowed, forbidden, only
+
+
+def standard_header(name):
+    """<vector>, <cmath>: the C++ standard library's headers have no '/' and no suffix."""
+    return "/" not in name and "." not in name
 
 
 def sources(root):
@@ -75,7 +83,7 @@ def forbidden_for(folder, forbidden):
 
 
 def check(root, layers_path):
-    allowed, forbidden = read_layers(layers_path)
+    allowed, forbidden, only = read_layers(layers_path)
     breaches = []
     checked = 0
     for path in sources(root):
@@ -102,6 +110,11 @@ def check(root, layers_path):
                 m = ANGLE.match(line)
                 if m:
                     name = m.group(1)
+                    if folder in only and not standard_header(name) and not any(
+                            name.startswith(p) for p in only[folder]):
+                        breaches.append(f"{path}:{number}: includes <{name}>: {folder} may "
+                                        "include only the standard library and "
+                                        + " ".join(only[folder]) + " (layers.txt)")
                     for prefix in bad_prefixes:
                         if name.startswith(prefix):
                             breaches.append(f"{path}:{number}: includes <{name}>, forbidden "
@@ -132,7 +145,7 @@ def self_test():
         os.makedirs(os.path.join(tmp, "high"))
         layers = os.path.join(tmp, "layers.txt")
         with open(layers, "w") as f:
-            f.write("low:\nhigh: low\n!low: CLI/\n")
+            f.write("low:\nhigh: low\n!low: CLI/\n=low: sundials/\n")
         with open(os.path.join(tmp, "low", "a.h"), "w") as f:
             f.write("#pragma once\n#include <vector>\n")
         with open(os.path.join(tmp, "high", "b.h"), "w") as f:
@@ -142,11 +155,12 @@ def self_test():
             print("layering self-test: a clean tree reported", clean)
             return 1
         with open(os.path.join(tmp, "low", "a.h"), "a") as f:
-            f.write('#include "high/b.h"\n#include <CLI/CLI.hpp>\n')
+            f.write('#include "high/b.h"\n#include <CLI/CLI.hpp>\n#include <yaml-cpp/yaml.h>\n')
         _, planted = check(tmp, layers)
         upward = [b for b in planted if 'includes "high/b.h"' in b]
-        cli = [b for b in planted if "<CLI/CLI.hpp>" in b]
-        if len(upward) != 1 or len(cli) != 1:
+        cli = [b for b in planted if "<CLI/CLI.hpp>" in b and "forbidden" in b]
+        yaml = [b for b in planted if "<yaml-cpp/yaml.h>" in b]
+        if len(upward) != 1 or len(cli) != 1 or len(yaml) != 1:
             print("layering self-test: the planted breaches were not both reported:", planted)
             return 1
         print("layering self-test: pass (" + "; ".join(planted) + ")")

@@ -2,7 +2,8 @@
 sampleline_test(messaging_test
   SOURCES codec_test.cc decoder_test.cc lcm_bus_test.cc publisher_test.cc replay_test.cc
           log_reader_test.cc wire_check_test.cc udpm_parser_test.cc
-  LIBS sampleline_messaging)
+  LIBS sampleline_messaging
+  TIMING "RateLimitedBusTest.*:ReplayTest.SpeedScalesTheRecordedSpacing")
 
 # The publishing side and subscriber of the namespace tests, a command of its own so that a
 # real twin run can take its place (netns_bus_test.sh).

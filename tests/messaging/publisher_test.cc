@@ -238,7 +238,9 @@ TEST(PublisherTest, ChannelPrefixSeparatesTwoTwins) {
   const auto steps = testing::MakeFakeRun({});
   for (const auto& s : steps) s.deliver(&publisher_a);
   Drain(&bus);
-  EXPECT_EQ(a.counters().decoded, 73u);  // ExpectedCounts(FakeRunOptions{}).total()
+  // Every message of the fake run, each once, on A's prefix (status messages are off).
+  const auto expected = testing::ExpectedCounts(testing::FakeRunOptions{}).total();
+  EXPECT_EQ(a.counters().decoded, static_cast<decltype(a.counters().decoded)>(expected));
   EXPECT_EQ(b.counters().received, 0u);  // the other twin hears nothing
   BusPublisherOptions bad;
   bad.channel_prefix = "BAD PREFIX";

@@ -13,7 +13,8 @@ pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 # of the dashboard.
 sampleline_test(dashboard_hub_test PREFIX "web." SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
 sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
-                LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST)
+                LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST
+                TIMING "DashboardHttp.StalledBrowserSlowsNeitherTheHubNorTheOthers")
 sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging)
 sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
