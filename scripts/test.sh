@@ -6,16 +6,18 @@
 #   2. sanitize: the unit tests built with ASan + UBSan (the browser, netns, study, slow,
 #      liggghts and mpi labels left out: those drive other programs, and run in stage 1),
 #      any sanitizer report fatal;
-#   3. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
+#   3. tidy: clang-tidy (scripts/tidy-checks.yaml) on the C++ files a day of work changed,
+#      with the clang tree's compile commands (scripts/tidy.sh);
+#   4. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
 #      20000) or SAMPLELINE_FUZZ_SECONDS (default 30), whichever ends first, from its seeds
 #      and reproducers.
-# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize fuzz"); each stage prints
+# SAMPLELINE_TEST_STAGES selects stages (default "release sanitize tidy fuzz"); each stage prints
 # its wall time. SAMPLELINE_SKIP_SETUP=1 skips scripts/setup.sh (a machine that has
 # everything, offline).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
-stages=${SAMPLELINE_TEST_STAGES:-release sanitize fuzz}
+stages=${SAMPLELINE_TEST_STAGES:-release sanitize tidy fuzz}
 jobs=$(nproc)
 
 stage_start=0
@@ -58,6 +60,15 @@ if [[ " $stages " == *" sanitize "* ]]; then
     ctest --test-dir build-clang -j"$jobs" --output-on-failure --timeout 1800 \
     -LE 'browser|netns|study|slow|liggghts|mpi'
   end sanitize
+fi
+
+if [[ " $stages " == *" tidy "* ]]; then
+  begin "clang-tidy on the changed files"
+  [[ -f build-clang/compile_commands.json ]] || configure_clang_tree OFF
+  # The generated LCM headers must exist for the files that include them.
+  cmake --build build-clang -j"$jobs" --target sampleline_lcm_cpp
+  ./scripts/tidy.sh build-clang
+  end tidy
 fi
 
 if [[ " $stages " == *" fuzz "* ]]; then

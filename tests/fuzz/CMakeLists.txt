@@ -23,7 +23,7 @@ function(sampleline_add_fuzzer target)
   target_compile_definitions(${target}_regressions PRIVATE ${defs})
   sampleline_warnings(${target}_regressions)
   add_test(NAME fuzz.${target} COMMAND ${target}_regressions ${corpus} ${regressions})
-  set_tests_properties(fuzz.${target} PROPERTIES LABELS "fuzz" TIMEOUT 600
+  set_tests_properties(fuzz.${target} PROPERTIES LABELS "fuzz;fast" TIMEOUT 600
                        ENVIRONMENT "LCM_DEFAULT_URL=memq://")
 
   if(SAMPLELINE_FUZZ)

@@ -3,7 +3,7 @@ sampleline_test(messaging_test
   SOURCES codec_test.cc decoder_test.cc lcm_bus_test.cc publisher_test.cc replay_test.cc
           log_reader_test.cc wire_check_test.cc udpm_parser_test.cc
   LIBS sampleline_messaging
-  TIMING "RateLimitedBusTest.*:ReplayTest.SpeedScalesTheRecordedSpacing")
+  TIMING "RateLimitedBusTest.*:ReplayTest.SpeedScalesTheRecordedSpacing" FAST)
 
 # The publishing side and subscriber of the namespace tests, a command of its own so that a
 # real twin run can take its place (netns_bus_test.sh).
@@ -40,7 +40,7 @@ endif()
 
 # With the real plant model: needs the plant library (messaging itself uses its headers).
 sampleline_test(messaging_line_test SOURCES line_bus_test.cc
-                LIBS sampleline_messaging sampleline_plant_models)
+                LIBS sampleline_messaging sampleline_plant_models FAST)
 
 # The program's log commands on damaged and foreign logs (runs build/sampleline).
 if(TARGET sampleline)

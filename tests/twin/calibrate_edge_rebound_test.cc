@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <boost/math/distributions/chi_squared.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -61,6 +64,38 @@ TEST(CalibrateEdgeReboundTest, RunsRealParticlesDeterministicallyAndFitsBothMode
   EXPECT_LE(a.fit.f, 1.0);
   EXPECT_LE(a.fit.low, a.fit.f);
   EXPECT_GE(a.fit.high, a.fit.f);
+  // The fit is what its definition says (plant_models/fits/edge_rebound_fit.h): chi2 is the
+  // sum over the used cells of ((E_particles - E_geometric(f)) / se)^2 at the fitted f, with
+  // cells - 1 degrees of freedom and chi2's upper tail as the p-value; no point of the
+  // profile lies below it; the profile is inside the 95 % interval exactly where it is
+  // within chi2 + 3.841 (the 95 % quantile of chi-square with one degree of freedom).
+  double chi2 = 0.0;
+  int used = 0;
+  for (const plant::EdgeReboundCell& cell : a.fit.cells) {
+    if (!cell.used) continue;
+    ++used;
+    const double r = (cell.particles_pct - cell.geometric_at_fit_pct) / cell.se_pct;
+    chi2 += r * r;
+  }
+  ASSERT_GE(used, 2);
+  EXPECT_NEAR(a.fit.chi2, chi2, 1e-9 * std::max(1.0, chi2));
+  EXPECT_EQ(a.fit.dof, used - 1);
+  const double p = boost::math::cdf(
+      boost::math::complement(boost::math::chi_squared(a.fit.dof), a.fit.chi2));
+  EXPECT_NEAR(a.fit.p_value, p, 1e-12);
+  ASSERT_EQ(a.fit.profile_f.size(), a.fit.profile_chi2.size());
+  ASSERT_GT(a.fit.profile_f.size(), 10u);
+  const double level = a.fit.chi2 + 3.841458820694124;
+  for (std::size_t k = 0; k < a.fit.profile_f.size(); ++k) {
+    const double f = a.fit.profile_f[k], c2 = a.fit.profile_chi2[k];
+    EXPECT_GE(c2, a.fit.chi2 - 1e-9) << "f " << f;
+    // The ends are found by bisection to a small tolerance: test points clear of them.
+    if (f < a.fit.low - 1e-3 || f > a.fit.high + 1e-3) {
+      EXPECT_GT(c2, level) << "f " << f << " is outside the interval";
+    } else if (f > a.fit.low + 1e-3 && f < a.fit.high - 1e-3) {
+      EXPECT_LE(c2, level) << "f " << f << " is inside the interval";
+    }
+  }
   ASSERT_TRUE(a.blocks.has_value());
   EXPECT_EQ(a.blocks->f.size(), 2u);
   const EdgeReboundCalibration b = RunEdgeReboundCalibration(scenario, Small());

@@ -11,12 +11,12 @@ pkg_check_modules(HTTPLIB_TEST REQUIRED IMPORTED_TARGET cpp-httplib)
 
 # Test names are prefixed "web." so that `ctest -R 'dashboard|web'` selects every test
 # of the dashboard.
-sampleline_test(dashboard_hub_test PREFIX "web." SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard)
+sampleline_test(dashboard_hub_test PREFIX "web." SOURCES dashboard_hub_test.cc LIBS sampleline_dashboard FAST)
 sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
                 LIBS sampleline_dashboard PkgConfig::HTTPLIB_TEST
-                TIMING "DashboardHttp.StalledBrowserSlowsNeitherTheHubNorTheOthers")
-sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging)
-sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard)
+                TIMING "DashboardHttp.StalledBrowserSlowsNeitherTheHubNorTheOthers" FAST)
+sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging FAST)
+sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard FAST)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
 sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
                 LABELS "load")
