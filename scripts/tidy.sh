@@ -6,7 +6,8 @@
 #
 #   scripts/tidy.sh BUILD_DIR [BASE|all]
 # BUILD_DIR must hold compile_commands.json and the generated headers (a built tree).
-# Exit 0 when every file passes, 1 on any finding.
+# Exit 0 when every file passes, 1 on any finding or any file clang-tidy could not read
+# (a missing compile command is an error too).
 set -euo pipefail
 top=$(cd "$(dirname "$0")/.." && pwd)
 cd "$top"
@@ -37,10 +38,15 @@ if ((${#files[@]} == 0)); then
   exit 0
 fi
 echo "tidy: ${#files[@]} files (changed since $base)"
+# The size rule is for the code; a test's body may be a long table of cases.
 config=$(cat "$top/scripts/tidy-checks.yaml")
-printf '%s\n' "${files[@]}" | sort | xargs -P "$(nproc)" -n 4 \
-  clang-tidy -p "$build" --quiet --config="$config" 2>/dev/null >"$build/tidy.log" || status=$?
-if [[ -s $build/tidy.log ]] && grep -q 'warning:\|error:' "$build/tidy.log"; then
+test_config=$(sed 's/^  readability-function-size$/  -readability-function-size/' "$top/scripts/tidy-checks.yaml")
+: >"$build/tidy.log"
+printf '%s\n' "${files[@]}" | grep -v '^tests/' | sort | xargs -r -P "$(nproc)" -n 4 \
+  clang-tidy -p "$build" --quiet --config="$config" >>"$build/tidy.log" 2>&1 || true
+printf '%s\n' "${files[@]}" | grep '^tests/' | sort | xargs -r -P "$(nproc)" -n 4 \
+  clang-tidy -p "$build" --quiet --config="$test_config" >>"$build/tidy.log" 2>&1 || true
+if grep -q 'warning:\|error:\|Error while processing\|Skipping' "$build/tidy.log"; then
   grep -A3 'warning:\|error:' "$build/tidy.log" | head -200
   echo "tidy: findings (full list: $build/tidy.log)"
   exit 1
