@@ -11,6 +11,7 @@ add_library(sampleline_dem
   particle_world.cc
   cutter.cc
   pass_leftovers.cc
+  pass_ledger.cc
   stream_generator.cc
   head_pulley_discharge.cc
   vtk_writer.cc

@@ -18,10 +18,8 @@
 //      every particle left is at rest relative to the cutter (or settle_max_s has passed);
 //      those at rest are resting on the lips and kept for the next pass, the others are in
 //      flight.
-// Invariant, per class (checked every pass, always on): fed + resting_before +
-// in_flight_before = sample + reject + resting_after + in_flight_after, where in_flight
-// includes the stream's remainder (less than one particle per class). Masses are counts
-// times one sphere's mass (times the slice multiplicity, 1 for a whole stream).
+// Steps 1 and 2's stream, the counts and the conservation checks are the pass ledger's
+// (pass_ledger.h), shared with the LIGGGHTS engine; this stage moves the particles.
 
 #include <chrono>
 #include <cstdint>
@@ -34,6 +32,7 @@
 #include "dem/bullet_globals.h"
 #include "dem/contact_law.h"
 #include "dem/dem_config.h"
+#include "dem/pass_ledger.h"
 #include "dem/pass_leftovers.h"
 #include "dem/task_scheduler.h"
 #include "plant_models/cutter_pass.h"
@@ -82,20 +81,12 @@ class BulletPassModel : public plant::CutterPassModel {
   const std::vector<RestingParticle>& resting(plant::CutterKind kind) const;
 
  private:
-  struct CutterState {
-    std::vector<RestingParticle> resting;
-    std::vector<std::int64_t> in_flight_count;  // per class
-    plant::PerClass remainder_kg;  // of the stream, not yet a whole particle (per class)
-    plant::PerClass unit_kg;       // plant mass of one simulated sphere (per class)
-    std::size_t class_count = 0;
-  };
-
   DemConfig config_;
   std::unique_ptr<const ContactLaw> law_;
   std::unique_ptr<DemTaskScheduler> scheduler_;
-  BulletGlobals globals_;  // after the scheduler it installs: ends before it
-  std::map<plant::CutterKind, CutterState> states_;
-  std::int64_t next_id_ = 0;
+  BulletGlobals globals_;     // after the scheduler it installs: ends before it
+  PassLedger ledger_{"dem"};  // the passes' books: counts, remainders, checks (pass_ledger.h)
+  std::map<plant::CutterKind, std::vector<RestingParticle>> resting_;
   PassDiagnostics diagnostics_;
 };
 

@@ -9,17 +9,6 @@
 
 namespace sampleline::dem::liggghts {
 
-EntryKinematics EntryFor(double drop_height_m, double injection_height_m, double r_max_m) {
-  const double g = kGravityMPerS2;
-  EntryKinematics e;
-  e.v_knife_m_per_s = std::sqrt(2.0 * g * drop_height_m);
-  e.z_entry_m = std::min(injection_height_m + r_max_m, drop_height_m);
-  const double v2 = e.v_knife_m_per_s * e.v_knife_m_per_s - 2.0 * g * e.z_entry_m;
-  e.v_entry_m_per_s = std::sqrt(std::max(0.0, v2));
-  e.entry_to_knife_s = (e.v_knife_m_per_s - e.v_entry_m_per_s) / g;
-  return e;
-}
-
 EntryState StreamEntry(const CutterModel& cutter, const StreamParticle& particle,
                        double z_entry_m) {
   // The Bullet stage's entry (bullet_pass_model.cc): StateAbove gives the trajectory's

@@ -18,20 +18,14 @@
 
 #include "dem/cutter.h"
 #include "dem/liggghts/pass_script.h"
+#include "dem/pass_ledger.h"
 #include "dem/stream_generator.h"
 #include "kernel/random.h"
 
 namespace sampleline::dem::liggghts {
 
-/// Free fall from the chute to the entry plane and the knife plane (as the Bullet stage).
-struct EntryKinematics {
-  double z_entry_m = 0.0;         // height of the entry plane above the knife edges
-  double v_entry_m_per_s = 0.0;   // downward speed there
-  double v_knife_m_per_s = 0.0;   // downward speed at the knife plane
-  double entry_to_knife_s = 0.0;  // from the entry plane to the knife plane
-};
-
-EntryKinematics EntryFor(double drop_height_m, double injection_height_m, double r_max_m);
+// EntryKinematics and EntryFor, the free fall to the entry plane: pass_ledger.h (both
+// engines).
 
 /// A stream particle's entry: time, world position and velocity, its radius, and the time
 /// from there to its crossing of the knife plane.

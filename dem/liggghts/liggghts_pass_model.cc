@@ -13,29 +13,11 @@
 #include "dem/liggghts/launcher.h"
 #include "dem/liggghts/pass_outcome.h"
 #include "dem/liggghts/pass_script.h"
+#include "dem/pass_ledger.h"
 #include "dem/stream_generator.h"
 
 namespace sampleline::dem::liggghts {
 namespace {
-
-std::string PassName(const plant::CutterPassRequest& r) {
-  // Cycle and pass numbered from 1, as people read them (docs/outputs.md).
-  return std::string(r.geometry.kind == plant::CutterKind::kVezinRotary ? "vezin" : "primary") +
-         " cycle " + std::to_string(r.cycle + 1) + " pass " + std::to_string(r.increment + 1);
-}
-
-void Check(const plant::CutterPassRequest& r) {
-  auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("liggghts pass (" + PassName(r) + "): " + what);
-  };
-  if (r.material.classes.empty()) fail("material has no size classes");
-  if (!(r.window_end_s > r.window_start_s)) fail("window must end after it starts");
-  if (!(r.stream.width_m > 0.0)) fail("stream width must be > 0");
-  if (r.stream.depth_m < 0.0) fail("stream depth must be >= 0");
-  if (!(r.stream.drop_height_m > 0.0)) fail("drop height must be > 0");
-  if (!(r.material.particle_density_kg_per_m3 > 0.0)) fail("particle density must be > 0");
-  if (r.motion.empty()) fail("no cutter motion samples");
-}
 
 // The cutter's walls, as the Bullet stage builds them: the two lips and the sample chute.
 std::array<const std::vector<btVector3>*, 3> Walls(const CutterModel& cutter) {
@@ -77,6 +59,194 @@ std::array<double, 6> Domain(const CutterModel& cutter, const std::vector<double
   b[2] -= margin;
   b[3] += margin;
   return b;
+}
+
+// Steps 3 to 5 of a pass (liggghts_pass_model.h) as one LIGGGHTS process: its input (the
+// script and the walls' meshes), its run, and its dump classified into the pass's books
+// (pass_ledger.h).
+class ScriptedPass {
+ public:
+  ScriptedPass(const LiggghtsConfig& config, const plant::CutterPassRequest& request,
+               PassBooks& books, LiggghtsPassCost& cost);
+  /// In `dir`; the particles resting at the end replace `resting`.
+  void Run(const std::filesystem::path& dir, std::vector<HeldParticle>* resting);
+
+ private:
+  /// The script's slices, timing and rest criterion, and the entries (`resting` put back).
+  void Plan(std::vector<HeldParticle>* resting);
+  void WriteInput(const std::filesystem::path& dir);
+  void RunEngine(const std::filesystem::path& dir);
+  void Classify(const std::filesystem::path& dir, std::vector<HeldParticle>* resting);
+
+  const LiggghtsConfig& config_;
+  const DemConfig& dem_;
+  const plant::CutterPassRequest& request_;
+  PassBooks& books_;
+  LiggghtsPassCost& cost_;
+  const GeneratedStream& gen_;
+  const PassFrame frame_;  // timing, cutter, path
+  const double t0_;
+  PassScript script_;
+  double slice_s_ = 0.0;
+  int slices_ = 0;
+  std::vector<double> positions_;  // the cutter's at every slice boundary
+  EntryPlan plan_;
+  std::vector<int> entry_slice_;  // pid - 1 -> the slice it enters before
+};
+
+// From the first entry (or the window start): each particle enters the entry plane on its
+// own trajectory.
+double FirstEntry(const GeneratedStream& gen, double z_entry_m, double window_start_s) {
+  double t0 = window_start_s;
+  for (const StreamParticle& sp : gen.particles) {
+    t0 = std::min(t0, sp.cross_time_s - StateAbove(sp, z_entry_m).lead_s);
+  }
+  return t0;
+}
+
+ScriptedPass::ScriptedPass(const LiggghtsConfig& config, const plant::CutterPassRequest& request,
+                           PassBooks& books, LiggghtsPassCost& cost)
+    : config_(config),
+      dem_(config.dem),
+      request_(request),
+      books_(books),
+      cost_(cost),
+      gen_(books.stream),
+      frame_(request, books.stream, config.dem),
+      t0_(FirstEntry(gen_, frame_.timing.entry.z_entry_m, request.window_start_s)) {}
+
+void ScriptedPass::Run(const std::filesystem::path& dir, std::vector<HeldParticle>* resting) {
+  Plan(resting);
+  WriteInput(dir);
+  RunEngine(dir);
+  Classify(dir, resting);
+}
+
+void ScriptedPass::Plan(std::vector<HeldParticle>* resting) {
+  const std::vector<double>& diameters = frame_.timing.diameters_m;
+  const double h = request_.geometry.blade_height_m;
+  script_.rotary = books_.kind == plant::CutterKind::kVezinRotary;
+  script_.density_kg_per_m3 = request_.material.particle_density_kg_per_m3;
+  script_.table = MakePairTable(dem_.material, diameters, script_.density_kg_per_m3);
+  script_.time_step_s = config_.time_step_s > 0.0
+                            ? config_.time_step_s
+                            : DefaultTimeStep(dem_, diameters, script_.density_kg_per_m3);
+  script_.steps_per_slice =
+      std::max(1, static_cast<int>(std::lround(config_.slice_s / script_.time_step_s)));
+  slice_s_ = script_.steps_per_slice * script_.time_step_s;
+  // Until the last particle has had time to fall through the lips; then settling, at most
+  // settle_max_s.
+  script_.first_settle = static_cast<int>(std::ceil((frame_.timing.min_end_s - t0_) / slice_s_));
+  slices_ = script_.first_settle + static_cast<int>(std::ceil(dem_.settle_max_s / slice_s_));
+  // The Bullet stage's rest criterion is rest_steps of its own step: the same duration.
+  script_.rest_slices =
+      std::max(1, static_cast<int>(std::ceil(dem_.rest_steps * dem_.time_step_s / slice_s_)));
+  script_.rest_speed_m_per_s = dem_.rest_speed_m_per_s;
+  // Particles in the chute may come to rest there: the rest check reaches its exit.
+  script_.rest_floor_z_m = std::min(-h, frame_.chute_exit_z_m);
+
+  for (int k = 0; k <= slices_; ++k) positions_.push_back(frame_.path.Position(t0_ + k * slice_s_));
+  const double to_rate = script_.rotary ? 1.0 / request_.geometry.centre_radius_m : 1.0;
+  EntryPlanInput in{&gen_,
+                    resting,
+                    &frame_.cutter,
+                    &frame_.path,
+                    &request_.stream,
+                    diameters,
+                    frame_.timing.entry,
+                    t0_,
+                    slice_s_,
+                    slices_};
+  plan_ = PlanEntries(in, books_.redraw_rng);
+  resting->clear();
+  script_.slices.resize(static_cast<std::size_t>(slices_));
+  for (int k = 0; k < slices_; ++k) {
+    auto& sl = script_.slices[static_cast<std::size_t>(k)];
+    sl.cutter_rate = (positions_[k + 1] - positions_[k]) / slice_s_ * to_rate;
+    sl.enter = plan_.per_slice[static_cast<std::size_t>(k)];
+    for (const auto& p : sl.enter) {
+      entry_slice_.resize(static_cast<std::size_t>(p.pid), k);
+    }
+  }
+  script_.box =
+      Domain(frame_.cutter, positions_, plan_, frame_.timing.entry.z_entry_m + 0.05, slice_s_);
+}
+
+void ScriptedPass::WriteInput(const std::filesystem::path& dir) {
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const btTransform pose0 = frame_.cutter.Pose(positions_.front());
+  const auto walls = Walls(frame_.cutter);
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    std::vector<Point3> corners;
+    for (const auto& p : *walls[w]) corners.push_back(ToPoint(pose0 * p));
+    const std::string name = w < 2 ? "lip" + std::to_string(w) : "chute";
+    WriteAsciiStl(ConvexHullSurface(corners), name, dir / (name + ".stl"));
+    script_.mesh_files.push_back(name + ".stl");
+  }
+  std::ofstream out(dir / "pass.in");
+  out << PassScriptText(script_);
+  if (!out) throw std::runtime_error(books_.what + ": cannot write " + (dir / "pass.in").string());
+}
+
+void ScriptedPass::RunEngine(const std::filesystem::path& dir) {
+  const auto run_start = std::chrono::steady_clock::now();
+  RunLiggghts(config_, dir / "pass.in", dir, books_.what);
+  cost_.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
+  // The marker file, not the log: on several ranks the log is mpirun's forwarding of
+  // the ranks' output, which may lose its last lines (pass_script.h).
+  if (!LogHasLine(dir / script_.end_file, kEndMarker)) {
+    throw std::runtime_error(books_.what + ": LIGGGHTS stopped before the end of its script (no " +
+                             script_.end_file + "); log: " + (dir / "liggghts.log").string());
+  }
+}
+
+void ScriptedPass::Classify(const std::filesystem::path& dir, std::vector<HeldParticle>* resting) {
+  OutcomeInput oi;
+  oi.dump = dir / script_.dump_file;
+  oi.cutter = &frame_.cutter;
+  oi.slice_position_m = positions_;
+  oi.class_of_pid = plan_.class_of_pid;
+  oi.entry_slice_of_pid = entry_slice_;
+  // pid 1..held are the held particles, then the stream's in its order (entry_plan.h).
+  oi.id_of_pid.assign(plan_.class_of_pid.size(), -1);
+  const std::size_t held = plan_.class_of_pid.size() - gen_.particles.size();
+  for (std::size_t k = 0; k < gen_.particles.size(); ++k) {
+    oi.id_of_pid[held + k] = gen_.particles[k].id;
+  }
+  oi.classes = books_.sample.size();
+  oi.steps_per_slice = script_.steps_per_slice;
+  oi.t0_s = t0_;
+  oi.slice_s = slice_s_;
+  oi.lip_bottom_z_m = -request_.geometry.blade_height_m;
+  oi.chute_exit_z_m = frame_.chute_exit_z_m;
+  oi.rest_speed_m_per_s = dem_.rest_speed_m_per_s;
+  oi.rest_slices = script_.rest_slices;
+  PassOutcome po;
+  try {
+    po = ClassifyPass(oi);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(books_.what + ": " + e.what());
+  }
+  for (std::size_t c = 0; c < oi.classes; ++c) {
+    books_.sample[c] += po.sample_count[c];
+    books_.reject[c] += po.reject_count[c];
+    books_.flying[c] += po.flying_count[c];
+  }
+  for (const auto& r : po.resting) ++books_.resting[static_cast<std::size_t>(r.class_index)];
+  *resting = po.resting;
+  cost_.particles = static_cast<std::int64_t>(plan_.class_of_pid.size());
+  cost_.redraws = plan_.redraws;
+  cost_.time_step_s = script_.time_step_s;
+  cost_.steps = (po.frames - 1) * script_.steps_per_slice;
+  cost_.particle_steps = po.particle_steps;
+  cost_.simulated_s = po.end_s - t0_;
+  cost_.dir = dir;
+  cost_.left = std::move(po.left);
+  std::vector<double> radii;
+  for (double d : frame_.timing.diameters_m) radii.push_back(0.5 * d);
+  PlaceLeftovers(frame_.cutter, radii, &cost_.left);
 }
 
 }  // namespace
@@ -121,8 +291,8 @@ LiggghtsPassModel::~LiggghtsPassModel() {
 
 const std::vector<HeldParticle>& LiggghtsPassModel::resting(plant::CutterKind kind) const {
   static const std::vector<HeldParticle> kNone;
-  const auto it = states_.find(kind);
-  return it == states_.end() ? kNone : it->second.resting;
+  const auto it = resting_.find(kind);
+  return it == resting_.end() ? kNone : it->second;
 }
 
 std::filesystem::path LiggghtsPassModel::PassDir(const plant::CutterPassRequest& r) const {
@@ -131,213 +301,28 @@ std::filesystem::path LiggghtsPassModel::PassDir(const plant::CutterPassRequest&
   return work_root_ / name;
 }
 
+plant::CycleEndResult LiggghtsPassModel::EndCycle(plant::CutterKind kind, std::size_t class_count) {
+  // What rests stays on the parked cutter: only the books change.
+  return ledger_.EndCycle(kind, class_count);
+}
+
 plant::CutterPassResult LiggghtsPassModel::Pass(const plant::CutterPassRequest& request) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  Check(request);
-  const std::string what = "liggghts pass (" + PassName(request) + ")";
-  cost_ = LiggghtsPassCost{};
-  const plant::MaterialConfig& material = request.material;
-  const std::size_t n = material.classes.size();
-  CutterState& state = states_[request.geometry.kind];
-  const bool rotary = request.geometry.kind == plant::CutterKind::kVezinRotary;
-  const DemConfig& dem = config_.dem;
-  const double slice_cfg = rotary ? dem.vezin_slice_depth_m : dem.primary_slice_depth_m;
-
-  // One simulated sphere stands for (stream depth / simulated slice) plant spheres.
-  const double depth =
-      request.stream.depth_m > 0.0 ? request.stream.depth_m : request.stream.width_m;
-  plant::PerClass unit_kg = plant::ClassParticleMasses(material);
-  for (double& u : unit_kg) u *= depth / SliceDepth(request.stream, slice_cfg);
-  if (!state.unit_kg.empty() && state.unit_kg != unit_kg) {
-    throw std::invalid_argument(what +
-                                ": the classes, masses or simulated slice changed between passes");
+  if (!(request.stream.drop_height_m > 0.0)) {
+    // Stricter than the ledger's >= 0, as this engine has always been.
+    throw std::invalid_argument("liggghts pass (" + PassName(request) +
+                                "): drop height must be > 0");
   }
-  state.unit_kg = unit_kg;
-  if (state.in_flight_count.empty()) state.in_flight_count.assign(n, 0);
-  if (state.remainder_kg.empty()) state.remainder_kg.assign(n, 0.0);
-
-  // What this cutter held before the pass, and what was in flight goes to reject now.
-  std::vector<std::int64_t> held_before = state.in_flight_count;
-  for (const auto& r : state.resting) ++held_before[static_cast<std::size_t>(r.class_index)];
-  const plant::PerClass remainder_before = state.remainder_kg;
-  std::vector<std::int64_t> sample(n, 0), reject = state.in_flight_count, flying(n, 0),
-                                          resting_n(n, 0);
-  state.in_flight_count.assign(n, 0);
-
-  const kernel::RandomStreams streams(request.seed);
-  kernel::RandomEngine rng = streams.Stream("dem.stream");
-  kernel::RandomEngine redraw_rng = streams.Stream("dem.stream.redraw");
-  // The Bullet stage's stream (bullet_pass_model.cc): same generator, options and seed.
-  const GeneratedStream gen =
-      GenerateStream(request, slice_cfg, state.remainder_kg, next_id_, rng,
-                     {dem.stream_model, dem.discharge, dem.material.restitution});
-  state.remainder_kg = gen.remainder_kg;
-  next_id_ += static_cast<std::int64_t>(gen.particles.size());
-
-  if (gen.particles.empty()) {
-    // Nothing falls: nothing disturbs the material on the lips (as in the Bullet stage).
-    for (const auto& r : state.resting) ++resting_n[static_cast<std::size_t>(r.class_index)];
+  cost_ = LiggghtsPassCost{};
+  PassBooks books = ledger_.Open(request, config_.dem);
+  std::vector<HeldParticle>& resting = resting_[request.geometry.kind];
+  if (books.stream.particles.empty()) {
+    books.KeepResting();  // nothing falls: nothing disturbs the material on the lips
   } else {
-    std::vector<double> diameters;
-    for (const auto& c : material.classes) diameters.push_back(c.diameter_m);
-    const double r_max = 0.5 * *std::max_element(diameters.begin(), diameters.end());
-    const CutterModel cutter(request.geometry, 0.5 * gen.slice_depth_m + dem.lip_margin_m);
-    const MotionPath path(request.motion);
-    const EntryKinematics entry =
-        EntryFor(request.stream.drop_height_m, dem.injection_height_m, r_max);
-    const double g = kGravityMPerS2;
-    const double h = request.geometry.blade_height_m;
-    // From the first entry (or the window start) until the last particle has had time to
-    // fall through the lips; then settling, at most settle_max_s.
-    double t0 = request.window_start_s;
-    for (const StreamParticle& sp : gen.particles) {
-      t0 = std::min(t0, sp.cross_time_s - StateAbove(sp, entry.z_entry_m).lead_s);
-    }
-    const double v = entry.v_knife_m_per_s;
-    const double t_clear = (std::sqrt(v * v + 2.0 * g * (h + 2.0 * r_max)) - v) / g;
-    const double t_min_end =
-        std::max(gen.particles.back().cross_time_s, request.window_end_s) + t_clear + 0.005;
-
-    PassScript script;
-    script.rotary = rotary;
-    script.density_kg_per_m3 = material.particle_density_kg_per_m3;
-    script.table = MakePairTable(dem.material, diameters, script.density_kg_per_m3);
-    script.time_step_s = config_.time_step_s > 0.0
-                             ? config_.time_step_s
-                             : DefaultTimeStep(dem, diameters, script.density_kg_per_m3);
-    script.steps_per_slice =
-        std::max(1, static_cast<int>(std::lround(config_.slice_s / script.time_step_s)));
-    const double slice_s = script.steps_per_slice * script.time_step_s;
-    script.first_settle = static_cast<int>(std::ceil((t_min_end - t0) / slice_s));
-    const int slices =
-        script.first_settle + static_cast<int>(std::ceil(dem.settle_max_s / slice_s));
-    // The Bullet stage's rest criterion is rest_steps of its own step: the same duration.
-    script.rest_slices =
-        std::max(1, static_cast<int>(std::ceil(dem.rest_steps * dem.time_step_s / slice_s)));
-    script.rest_speed_m_per_s = dem.rest_speed_m_per_s;
-    // Particles in the chute may come to rest there: the rest check reaches its exit.
-    const double z_exit = cutter.chute_exit_z_m() - r_max;
-    script.rest_floor_z_m = std::min(-h, z_exit);
-
-    std::vector<double> positions;
-    for (int k = 0; k <= slices; ++k) positions.push_back(path.Position(t0 + k * slice_s));
-    const double to_rate = rotary ? 1.0 / request.geometry.centre_radius_m : 1.0;
-    EntryPlanInput in{&gen,      &state.resting, &cutter, &path,   &request.stream,
-                      diameters, entry,          t0,      slice_s, slices};
-    const EntryPlan plan = PlanEntries(in, redraw_rng);
-    state.resting.clear();
-    script.slices.resize(static_cast<std::size_t>(slices));
-    std::vector<int> entry_slice;
-    for (int k = 0; k < slices; ++k) {
-      auto& sl = script.slices[static_cast<std::size_t>(k)];
-      sl.cutter_rate = (positions[k + 1] - positions[k]) / slice_s * to_rate;
-      sl.enter = plan.per_slice[static_cast<std::size_t>(k)];
-      for (const auto& p : sl.enter) {
-        entry_slice.resize(static_cast<std::size_t>(p.pid), k);
-      }
-    }
-    script.box = Domain(cutter, positions, plan, entry.z_entry_m + 0.05, slice_s);
-
     const std::filesystem::path dir = PassDir(request);
-    std::filesystem::remove_all(dir);
-    std::filesystem::create_directories(dir);
-    const btTransform pose0 = cutter.Pose(positions.front());
-    const auto walls = Walls(cutter);
-    for (std::size_t w = 0; w < walls.size(); ++w) {
-      std::vector<Point3> corners;
-      for (const auto& p : *walls[w]) corners.push_back(ToPoint(pose0 * p));
-      const std::string name = w < 2 ? "lip" + std::to_string(w) : "chute";
-      WriteAsciiStl(ConvexHullSurface(corners), name, dir / (name + ".stl"));
-      script.mesh_files.push_back(name + ".stl");
-    }
-    {
-      std::ofstream out(dir / "pass.in");
-      out << PassScriptText(script);
-      if (!out) throw std::runtime_error(what + ": cannot write " + (dir / "pass.in").string());
-    }
-    const auto run_start = std::chrono::steady_clock::now();
-    RunLiggghts(config_, dir / "pass.in", dir, what);
-    cost_.wall_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - run_start).count();
-    // The marker file, not the log: on several ranks the log is mpirun's forwarding of
-    // the ranks' output, which may lose its last lines (pass_script.h).
-    if (!LogHasLine(dir / script.end_file, kEndMarker)) {
-      throw std::runtime_error(what + ": LIGGGHTS stopped before the end of its script (no " +
-                               script.end_file + "); log: " + (dir / "liggghts.log").string());
-    }
-    OutcomeInput oi;
-    oi.dump = dir / script.dump_file;
-    oi.cutter = &cutter;
-    oi.slice_position_m = positions;
-    oi.class_of_pid = plan.class_of_pid;
-    oi.entry_slice_of_pid = entry_slice;
-    // pid 1..held are the held particles, then the stream's in its order (entry_plan.h).
-    oi.id_of_pid.assign(plan.class_of_pid.size(), -1);
-    const std::size_t held = plan.class_of_pid.size() - gen.particles.size();
-    for (std::size_t k = 0; k < gen.particles.size(); ++k) {
-      oi.id_of_pid[held + k] = gen.particles[k].id;
-    }
-    oi.classes = n;
-    oi.steps_per_slice = script.steps_per_slice;
-    oi.t0_s = t0;
-    oi.slice_s = slice_s;
-    oi.lip_bottom_z_m = -h;
-    oi.chute_exit_z_m = z_exit;
-    oi.rest_speed_m_per_s = dem.rest_speed_m_per_s;
-    oi.rest_slices = script.rest_slices;
-    PassOutcome po;
-    try {
-      po = ClassifyPass(oi);
-    } catch (const std::runtime_error& e) {
-      throw std::runtime_error(what + ": " + e.what());
-    }
-    for (std::size_t c = 0; c < n; ++c) {
-      sample[c] += po.sample_count[c];
-      reject[c] += po.reject_count[c];
-      flying[c] += po.flying_count[c];
-    }
-    for (const auto& r : po.resting) ++resting_n[static_cast<std::size_t>(r.class_index)];
-    state.resting = po.resting;
-    cost_.particles = static_cast<std::int64_t>(plan.class_of_pid.size());
-    cost_.redraws = plan.redraws;
-    cost_.time_step_s = script.time_step_s;
-    cost_.steps = (po.frames - 1) * script.steps_per_slice;
-    cost_.particle_steps = po.particle_steps;
-    cost_.simulated_s = po.end_s - t0;
-    cost_.dir = dir;
-    cost_.left = std::move(po.left);
-    std::vector<double> radii;
-    for (double d : diameters) radii.push_back(0.5 * d);
-    PlaceLeftovers(cutter, radii, &cost_.left);
+    ScriptedPass(config_, request, books, cost_).Run(dir, &resting);
     if (!config_.keep_files) std::filesystem::remove_all(dir);
   }
-  state.in_flight_count = flying;
-
-  plant::CutterPassResult result;
-  result.model = "liggghts";
-  result.fed_kg = gen.fed_kg;
-  result.sample_count = sample;
-  result.reject_count = reject;
-  for (std::size_t c = 0; c < n; ++c) {
-    // Conservation (always on): every particle held or fed is somewhere now, exactly.
-    if (held_before[c] + gen.count[c] != sample[c] + reject[c] + resting_n[c] + flying[c]) {
-      throw std::logic_error(what + ": particles not conserved for class " + std::to_string(c));
-    }
-    const double u = state.unit_kg[c];
-    result.sample_kg.push_back(static_cast<double>(sample[c]) * u);
-    result.reject_kg.push_back(static_cast<double>(reject[c]) * u);
-    result.resting_kg.push_back(static_cast<double>(resting_n[c]) * u);
-    result.in_flight_kg.push_back(static_cast<double>(flying[c]) * u + state.remainder_kg[c]);
-    const double in = gen.fed_kg[c] + static_cast<double>(held_before[c]) * u + remainder_before[c];
-    const double out =
-        result.sample_kg[c] + result.reject_kg[c] + result.resting_kg[c] + result.in_flight_kg[c];
-    if (std::fabs(in - out) > 1e-9 * std::max(1e-3, in)) {
-      throw std::logic_error(what + ": mass not conserved for class " + std::to_string(c));
-    }
-  }
-  result.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  return result;
+  return ledger_.Close(books);
 }
 
 }  // namespace sampleline::dem::liggghts

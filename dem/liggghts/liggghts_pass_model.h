@@ -17,9 +17,8 @@
 //      left the domain is reject; one still on the lips or in the chute at the end is
 //      resting if it has been slower than the rest speed relative to the cutter for the
 //      rest duration, else in flight.
-// Invariant, per class, checked every pass (always on): fed + held before = sample + reject
-// + held after, in particles and in mass (held: resting + in flight + the stream's
-// remainder).
+// Step 1, the stream of step 2, the counts and the conservation checks are the pass
+// ledger's (pass_ledger.h), the Bullet stage's too; this engine moves the particles.
 
 #include <cstdint>
 #include <filesystem>
@@ -29,6 +28,7 @@
 
 #include "dem/liggghts/entry_plan.h"
 #include "dem/liggghts/liggghts_config.h"
+#include "dem/pass_ledger.h"
 #include "dem/pass_leftovers.h"
 #include "plant_models/cutter_pass.h"
 
@@ -61,25 +61,21 @@ class LiggghtsPassModel : public plant::CutterPassModel {
   /// @throws std::invalid_argument on a bad request, std::runtime_error when LIGGGHTS
   ///         fails (naming the pass and its log) or its output is malformed.
   plant::CutterPassResult Pass(const plant::CutterPassRequest& request) override;
+  /// The cycle of `kind`'s cutter ends: the particles in flight fall to reject, those
+  /// resting and the stream's remainders are carried into the next cycle (pass_ledger.h).
+  plant::CycleEndResult EndCycle(plant::CutterKind kind, std::size_t class_count) override;
 
   const LiggghtsConfig& config() const { return config_; }
   const LiggghtsPassCost& last_cost() const { return cost_; }
   const std::vector<HeldParticle>& resting(plant::CutterKind kind) const;
 
  private:
-  struct CutterState {
-    std::vector<HeldParticle> resting;
-    std::vector<std::int64_t> in_flight_count;
-    plant::PerClass remainder_kg;
-    plant::PerClass unit_kg;
-  };
-
   std::filesystem::path PassDir(const plant::CutterPassRequest& request) const;
 
   LiggghtsConfig config_;
   std::filesystem::path work_root_;
-  std::map<plant::CutterKind, CutterState> states_;
-  std::int64_t next_id_ = 0;
+  PassLedger ledger_{"liggghts"};  // the passes' books, as the Bullet stage's (pass_ledger.h)
+  std::map<plant::CutterKind, std::vector<HeldParticle>> resting_;
   LiggghtsPassCost cost_;
 };
 

@@ -2,7 +2,8 @@ sampleline_test(dem_test
   SOURCES contact_law_test.cc bullet_globals_test.cc task_scheduler_test.cc world_test.cc
           stream_generator_test.cc hertz_mindlin_test.cc head_pulley_discharge_test.cc
           size_spread_test.cc cutter_test.cc pass_leftovers_test.cc homogeneity_test.cc
-          pass_test.cc heap_surface_test.cc bed_layers_test.cc transfer_trajectory_test.cc
+          pass_test.cc pass_ledger_test.cc heap_surface_test.cc bed_layers_test.cc
+          transfer_trajectory_test.cc
           pour_inlet_test.cc calibration_journal_test.cc
   LIBS sampleline_dem_lab sampleline_plant_models)
 # The virtual lab and a reduced designed experiment: their own binary and label.

@@ -3,6 +3,7 @@
 # `liggghts` and `openmpi-bin` packages (scripts/setup.sh).
 sampleline_test(liggghts_unit_test
   SOURCES convex_mesh_test.cc contact_mapping_test.cc dump_reader_test.cc
+          liggghts_ledger_test.cc
   LIBS sampleline_dem_liggghts)
 sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc liggghts_entry_test.cc

@@ -79,6 +79,13 @@ TEST(LiggghtsPassTest, ConservesParticlesAndTakesTheApertureShare) {
   // Its log and files are kept on request, beside each other.
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "liggghts.log"));
   EXPECT_TRUE(std::filesystem::exists(cost.dir / "lip0.stl"));
+  // The cycle's end (pass_ledger.h) drains what flies and carries the rest: what the model
+  // held after the pass, to round-off (1e-15 kg: sums of grams).
+  const plant::CycleEndResult end =
+      model.EndCycle(plant::CutterKind::kVezinRotary, r.fed_kg.size());
+  EXPECT_NEAR(Sum(end.reject_kg) + Sum(end.carried_kg), Sum(r.resting_kg) + Sum(r.in_flight_kg),
+              1e-15);
+  EXPECT_EQ(Sum(end.sample_kg), 0.0);
 }
 
 TEST(LiggghtsPassTest, AFailingEngineIsAnErrorNamingThePassAndItsLog) {
