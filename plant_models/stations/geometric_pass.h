@@ -59,6 +59,9 @@ class GeometricPassModel final : public CutterPassModel {
   double EffectiveOpening(double aperture_m, double d_m) const;
 
  private:
+  /// The sample of class j the geometry admits (before it is capped at what fell).
+  double ClassSample(const CutterPassRequest& request, std::size_t j) const;
+
   GeometricPassOptions options_;
 };
 
