@@ -81,24 +81,32 @@ void VezinPasses::SampleMotion() {
                                      ev_motion_sample_, [this] { SampleMotion(); });
 }
 
+CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfig& material,
+                                   double window_start_s, double window_end_s,
+                                   std::vector<MotionSample> motion) {
+  CutterPassRequest request;
+  request.window_start_s = window_start_s;
+  request.window_end_s = window_end_s;
+  request.geometry = VezinCutterGeometry(vezin);
+  request.motion = std::move(motion);
+  request.stream.start_m = 0.0;
+  request.stream.width_m = vezin.stream_width_m;
+  request.stream.depth_m = vezin.stream_depth_m;
+  request.stream.drop_height_m = vezin.drop_height_m;
+  request.material = material;
+  return request;
+}
+
 CutterPassRequest VezinPasses::Request(int cycle, int increment,
                                        const VezinFeed::Taken& taken) const {
-  CutterPassRequest request;
+  CutterPassRequest request = VezinPassRequest(config_.vezin, config_.material, enter_.seconds(),
+                                               sim_.now().seconds(), motion_);
   request.cycle = cycle;
   request.increment = increment;
   request.seed = sim_.random().StreamSeed("vezin.pass." + std::to_string(cycle) + "." +
                                           std::to_string(increment));
-  request.window_start_s = enter_.seconds();
-  request.window_end_s = sim_.now().seconds();
-  request.geometry = VezinCutterGeometry(config_.vezin);
-  request.motion = motion_;
-  request.stream.start_m = 0.0;
-  request.stream.width_m = config_.vezin.stream_width_m;
-  request.stream.depth_m = config_.vezin.stream_depth_m;
-  request.stream.drop_height_m = config_.vezin.drop_height_m;
   request.stream.segments = taken.segments;
   request.stream.bed_layers_kg_per_s = taken.bed_layers;
-  request.material = config_.material;
   return request;
 }
 
@@ -119,6 +127,27 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
     return;
   }
 
+  const int cycle = MainCycle(taken);
+  CycleRecord& rec = book_.at(cycle);
+  const CutterPassRequest request = Request(cycle, static_cast<int>(rec.increments.size()), taken);
+  // What an ended cycle left in the model is released into this pass: an input of its cycle.
+  plant::AddTo(rec.carried_in_kg, carried_kg_);
+  carried_kg_ = Zeros(classes_);
+
+  const CutterPassResult result = pass_model_.Pass(request);
+  CheckModelFed(result, request, fed_total, t_end);
+  PerClass retained;
+  const PerClass reject_kg = RejectOf(result, taken, &retained);
+  model_retained_kg_ = retained;
+  retained_cycle_ = cycle;
+  Deliver(result.sample_kg, reject_kg, taken, cycle);
+
+  const VezinGeometry vg = VezinGeometry::FromConfig(config_.vezin);
+  RecordIncrement(request, taken, result.sample_kg, reject_kg, vg, rec);
+  for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
+}
+
+int VezinPasses::MainCycle(const VezinFeed::Taken& taken) {
   // The increment belongs to the cycle that fed most of it.
   int cycle = taken.by_cycle_kg.begin()->first;
   double most = -1.0;
@@ -128,13 +157,11 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
       cycle = c;
     }
   }
-  CycleRecord& rec = book_.at(cycle);
-  const CutterPassRequest request = Request(cycle, static_cast<int>(rec.increments.size()), taken);
-  // What an ended cycle left in the model is released into this pass: an input of its cycle.
-  plant::AddTo(rec.carried_in_kg, carried_kg_);
-  carried_kg_ = Zeros(classes_);
+  return cycle;
+}
 
-  const CutterPassResult result = pass_model_.Pass(request);
+void VezinPasses::CheckModelFed(const CutterPassResult& result, const CutterPassRequest& request,
+                                double fed_total, double t_end) const {
   const std::string model = pass_model_.name();
   Invariant(result.sample_kg.size() == classes_ && result.fed_kg.size() == classes_,
             "pass model '" + model + "' returned the wrong number of classes");
@@ -150,42 +177,48 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
       std::abs(model_fed - fed_total) <= 1e-9 * fed_total + 1e-15 + 4.0 * time_ulp_s * stream_flow,
       "pass model '" + model + "' reports " + std::to_string(model_fed) +
           " kg fed, the stream carried " + std::to_string(fed_total) + " kg");
-  PerClass retained = Zeros(classes_);
-  if (result.resting_kg.size() == classes_) plant::AddTo(retained, result.resting_kg);
-  if (result.in_flight_kg.size() == classes_) plant::AddTo(retained, result.in_flight_kg);
-  PerClass sample_kg = result.sample_kg;
+}
+
+PerClass VezinPasses::RejectOf(const CutterPassResult& result, const VezinFeed::Taken& taken,
+                               PerClass* retained) const {
+  const std::string model = pass_model_.name();
+  *retained = Zeros(classes_);
+  if (result.resting_kg.size() == classes_) plant::AddTo(*retained, result.resting_kg);
+  if (result.in_flight_kg.size() == classes_) plant::AddTo(*retained, result.in_flight_kg);
+  const PerClass& sample_kg = result.sample_kg;
   PerClass reject_kg = Zeros(classes_);
   for (std::size_t j = 0; j < classes_; ++j) {
     Invariant(sample_kg[j] >= 0.0, "pass model '" + model + "' returned a negative sample");
     // The reject closes the balance exactly: fed = sample + reject + retained change.
-    reject_kg[j] = taken.total_kg[j] - sample_kg[j] - (retained[j] - model_retained_kg_[j]);
+    reject_kg[j] = taken.total_kg[j] - sample_kg[j] - ((*retained)[j] - model_retained_kg_[j]);
     // Round-off scales with the largest term: a landing kernel's tail feeds 1e-15 kg to a
     // pass while the model holds a remainder of 1e-3 kg (an ulp of it is 2e-19 kg).
     const double scale_kg =
-        std::max({taken.total_kg[j], retained[j], model_retained_kg_[j], 1e-12});
+        std::max({taken.total_kg[j], (*retained)[j], model_retained_kg_[j], 1e-12});
     Invariant(reject_kg[j] >= -1e-9 * scale_kg,
               "pass model '" + model + "' sampled more than it was fed: class " +
                   std::to_string(j) + ", fed " + Kg(taken.total_kg[j]) + ", sampled " +
                   Kg(sample_kg[j]) + ", held " + Kg(model_retained_kg_[j]) + " before and " +
-                  Kg(retained[j]) + " after");
+                  Kg((*retained)[j]) + " after");
   }
-  model_retained_kg_ = retained;
-  retained_cycle_ = cycle;
-  Deliver(sample_kg, reject_kg, taken, cycle);
+  return reject_kg;
+}
 
+void VezinPasses::RecordIncrement(const CutterPassRequest& request, const VezinFeed::Taken& taken,
+                                  const PerClass& sample_kg, const PerClass& reject_kg,
+                                  const VezinGeometry& vg, CycleRecord& rec) {
   IncrementRecord inc;
-  inc.model = model;
+  inc.model = pass_model_.name();
   VezinIncrementEvent& e = inc.event;
   e.time = sim_.now();
-  e.cycle = cycle;
+  e.cycle = request.cycle;
   e.index = request.increment;
   e.enter_s = request.window_start_s;
-  e.leave_s = t_end;
+  e.leave_s = request.window_end_s;
   const auto& m0 = motion_.front();
   const auto& m1 = motion_.back();
   // The path coordinate is arc length at the stream centre; the cutter's speed is quoted at
   // the effective cutting radius (config.h, as vezin.cutter_speed_cm_per_s).
-  const VezinGeometry vg = VezinGeometry::FromConfig(config_.vezin);
   e.speed_m_per_s =
       (m1.t_s > m0.t_s ? (m1.position_m - m0.position_m) / (m1.t_s - m0.t_s) : m0.speed_m_per_s) *
       vg.inner_radius_m() / vg.centre_radius_m();
@@ -198,7 +231,6 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
   e.has_extraction = HasExtraction(inc.extraction);
   rec.increments.push_back(inc);
   book_.Notify([&](LineObserver& o) { o.OnVezinIncrement(e); });
-  for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
 }
 
 void VezinPasses::Deliver(const PerClass& sample_kg, const PerClass& reject_kg,

@@ -21,7 +21,16 @@
 namespace sampleline::plant {
 
 class CycleBook;
+struct CycleRecord;
 struct VezinGeometry;
+
+/// The request for one vezin pass, its one builder (the line's passes; compare-pass's
+/// variants, twin/cli/compare_pass_command.h): the cutter and the stream's footprint and
+/// drop from `vezin`, the material, the window and the cutter's motion. The caller sets
+/// the stream's segments (and bed layers), the cycle, the increment and the seed.
+CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfig& material,
+                                   double window_start_s, double window_end_s,
+                                   std::vector<MotionSample> motion);
 
 class VezinPasses {
  public:
@@ -54,6 +63,19 @@ class VezinPasses {
   CutterPassRequest Request(int cycle, int increment, const VezinFeed::Taken& taken) const;
   void Deliver(const PerClass& sample_kg, const PerClass& reject_kg, const VezinFeed::Taken& taken,
                int main_cycle);
+  /// The cycle that fed most of `taken`: the increment is its.
+  static int MainCycle(const VezinFeed::Taken& taken);
+  /// The model's result has one entry a class, and its fed mass is the stream's.
+  void CheckModelFed(const CutterPassResult& result, const CutterPassRequest& request,
+                     double fed_total_kg, double t_end_s) const;
+  /// The reject that closes the pass's balance (fed = sample + reject + the change of what
+  /// the model holds, `retained` after the pass).
+  PerClass RejectOf(const CutterPassResult& result, const VezinFeed::Taken& taken,
+                    PerClass* retained) const;
+  /// The increment's record in `rec`, and the observers told.
+  void RecordIncrement(const CutterPassRequest& request, const VezinFeed::Taken& taken,
+                       const PerClass& sample_kg, const PerClass& reject_kg,
+                       const VezinGeometry& geometry, CycleRecord& rec);
 
   const LineConfig& config_;
   kernel::Simulator& sim_;

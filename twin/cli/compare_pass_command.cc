@@ -13,6 +13,7 @@
 #include "dem/liggghts/liggghts_pass_model.h"
 #include "kernel/random.h"
 #include "plant_models/extraction.h"
+#include "plant_models/stations/vezin_pass.h"
 #include "plant_models/vezin_geometry.h"
 #include "twin/cli/compare_pass_report.h"
 #include "twin/dem_factory.h"
@@ -155,26 +156,20 @@ plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const Pas
   const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(z);
   const double omega = v.speed_m_per_s / g.inner_radius_m();
   const double r_c = g.centre_radius_m();
-  plant::CutterPassRequest r;
-  r.seed = seed;
-  r.material = line.material;
-  r.geometry = plant::VezinCutterGeometry(z);
-  r.stream = {.start_m = 0.0,
-              .width_m = z.stream_width_m,
-              .depth_m = z.stream_depth_m,
-              .drop_height_m = z.drop_height_m,
-              .segments = {},
-              .bed_layers_kg_per_s = {}};  // a mixed bed
   const double t_enter = 1.0;
-  r.window_start_s = t_enter;
-  r.window_end_s = t_enter + (g.leave_angle_rad() - g.enter_angle_rad()) / omega;
+  const double t_leave = t_enter + (g.leave_angle_rad() - g.enter_angle_rad()) / omega;
   // Constant speed, sampled as the plant samples it, from well before to well after.
   const double period = z.pass_motion_sample_period_s;
-  const int samples = static_cast<int>(std::ceil((r.window_end_s - t_enter + 0.4) / period)) + 1;
+  const int samples = static_cast<int>(std::ceil((t_leave - t_enter + 0.4) / period)) + 1;
+  std::vector<plant::MotionSample> motion;
   for (int i = 0; i < samples; ++i) {
     const double t = t_enter - 0.2 + i * period;
-    r.motion.push_back({t, r_c * (omega * (t - t_enter) - g.lip_rad()), r_c * omega});
+    motion.push_back({t, r_c * (omega * (t - t_enter) - g.lip_rad()), r_c * omega});
   }
+  plant::CutterPassRequest r =
+      plant::VezinPassRequest(z, line.material, t_enter, t_leave, std::move(motion));
+  r.seed = seed;
+  // A mixed bed (no layers), steady.
   plant::StreamSegment steady{0.0, r.window_end_s + 1.0, {}};
   for (const auto& c : line.material.classes)
     steady.flow_kg_per_s.push_back(flow_kg_per_s * c.mass_fraction);
