@@ -11,8 +11,14 @@ target_compile_definitions(sampleline_test_main PRIVATE
   SAMPLELINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" SAMPLELINE_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # PREFIX P: test names "P<Suite>.<Test>" (tests/web uses "web.").
+# FAST: the binary's cases carry the label `fast`, the developer's loop
+# (`ctest --test-dir build -L fast -j2`, under 90 s on a 2-core machine: docs/performance.md).
+# A binary is fast when all of it runs in a few seconds and it asserts no wall-clock bound.
 function(sampleline_test name)
-  cmake_parse_arguments(ARG "" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "FAST" "PREFIX" "SOURCES;LIBS;LABELS" ${ARGN})
+  if(ARG_FAST)
+    list(APPEND ARG_LABELS fast)
+  endif()
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} sampleline_test_main)
   sampleline_warnings(${name})
@@ -34,3 +40,13 @@ endfunction()
 foreach(dir kernel plant_models dem liggghts messaging scenarios twin web)
   add_subdirectory(${dir})
 endforeach()
+
+# The layering rule (docs/architecture.md, tests/layering/layers.txt): every include points
+# down, CLI11 only in the command line; and the checker's own test, which plants an upward
+# include in a scratch tree and expects it reported.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
+         --root ${PROJECT_SOURCE_DIR})
+add_test(NAME layering_self_test
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py --self-test)
+set_tests_properties(layering layering_self_test PROPERTIES LABELS fast TIMEOUT 60)
