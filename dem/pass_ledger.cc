@@ -180,7 +180,8 @@ plant::CycleEndResult PassLedger::EndCycle(plant::CutterKind kind, std::size_t c
     end.reject_kg[c] = static_cast<double>(book.in_flight_count[c]) * book.unit_kg[c];
     book.in_flight_count[c] = 0;
     end.carried_kg[c] = book.remainder_kg[c];
-    // One sphere at a time, as the plant's books add them (bit for bit the same sum).
+    // A sphere at a time, not count times mass: the sum the Bullet stage made over its
+    // resting particles before the ledger, so the carried mass stays the same bit for bit.
     for (std::int64_t k = 0; k < book.resting_count[c]; ++k) end.carried_kg[c] += book.unit_kg[c];
   }
   return end;
