@@ -4,10 +4,9 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "twin/cycle_pieces.h"
 #include "twin/json_stream.h"
 #include "twin/labels.h"
-#include "twin/report.h"
-#include "twin/results.h"
 
 namespace sampleline::twin {
 namespace {

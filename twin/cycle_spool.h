@@ -3,8 +3,8 @@
 // A replicate's per-cycle detail on disk, written as each cycle retires: the pieces of
 // results.json (its "cycles" and "timing_checks" arrays), of report.html (the same for
 // the page) and the rows of increments.csv, each already in its final bytes. The writers
-// (results.h, report.h) copy them into place, so a long run's outputs are byte for byte
-// what a run that kept every record in memory writes, without keeping them.
+// (results_json.h, report.h, increments_csv.h) copy them into place, so a long run's outputs are
+// byte for byte what a run that kept every record in memory writes, without keeping them.
 
 #include <array>
 #include <filesystem>

@@ -95,25 +95,10 @@ void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object
   WriteCompactObjectWithMembers(out, object, {{streamed_key, array}}, filter);
 }
 
-AtomicFile::AtomicFile(std::filesystem::path path)
-    : path_(std::move(path)), tmp_(path_.string() + ".tmp") {
-  out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw std::runtime_error("cannot write " + tmp_.string());
-}
-
-AtomicFile::~AtomicFile() {
-  if (committed_) return;
-  out_.close();
-  std::error_code ec;
-  std::filesystem::remove(tmp_, ec);
-}
-
-void AtomicFile::Commit() {
-  out_.flush();
-  if (!out_) throw std::runtime_error("failed writing " + tmp_.string());
-  out_.close();
-  std::filesystem::rename(tmp_, path_);
-  committed_ = true;
+std::string ScriptSafe(std::string text) {
+  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
+    text.replace(at, 2, "<\\/");
+  return text;
 }
 
 }  // namespace sampleline::twin

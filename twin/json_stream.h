@@ -47,23 +47,8 @@ void WriteCompactObjectStreaming(std::ostream& out, const nlohmann::json& object
                                  const std::function<void(std::ostream&, std::size_t)>& element,
                                  const std::function<std::string(std::string)>& filter = {});
 
-/// A file written through a temporary and renamed into place when committed (a killed
-/// run never leaves a half-written file that a resumed sweep would take as finished).
-class AtomicFile {
- public:
-  /// @throws std::runtime_error when the temporary cannot be created.
-  explicit AtomicFile(std::filesystem::path path);
-  ~AtomicFile();  // removes the temporary unless committed
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  std::ostream& stream() { return out_; }
-  /// Flushes and renames into place. @throws std::runtime_error on a write failure.
-  void Commit();
-
- private:
-  std::filesystem::path path_, tmp_;
-  std::ofstream out_;
-  bool committed_ = false;
-};
+/// "</" inside a script tag would end it early: written "<\/" (JSON allows it). The filter
+/// of the compact writers above when the JSON goes into the page's script.
+std::string ScriptSafe(std::string text);
 
 }  // namespace sampleline::twin

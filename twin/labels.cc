@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
+#include <sstream>
 
 namespace sampleline::twin {
 
@@ -14,6 +16,12 @@ std::string ClassLabel(double size_mm) {
   if (!s.empty() && s.back() == '.') s.pop_back();
   if (s == "-0") s = "0";
   return s + " mm";
+}
+
+std::string Fixed(double value, int decimals) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(decimals) << value;
+  return os.str();
 }
 
 std::string ReplicateLogName(int index) {

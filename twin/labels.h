@@ -15,6 +15,10 @@ namespace sampleline::twin {
 /// size that went through metres (0.0063 m * 1e3 = 6.300000000000001) reads as written.
 std::string ClassLabel(double size_mm);
 
+/// `value` with `decimals` digits after the point, as the tables print figures:
+/// Fixed(12.5, 2) -> "12.50" (iostream's std::fixed).
+std::string Fixed(double value, int decimals);
+
 /// The number a person reads for a 0-based index (cycle, replicate, increment).
 inline int HumanNumber(int index) { return index + 1; }
 

@@ -16,17 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "twin/results.h"
+#include "twin/run_results.h"
 
 namespace sampleline::twin {
 
 void WriteReport(const RunResults& results, const std::filesystem::path& path);
-
-/// One cycle of the page's data; one check of its check lists.
-nlohmann::json ReportCycleJson(const plant::CycleRecord& cycle);
-nlohmann::json ReportCheckJson(const plant::CheckResult& check);
-/// "</" inside a script tag would end it early: written "<\/" (JSON allows it).
-std::string ScriptSafe(std::string text);
 
 /// A sweep: one RunResults per point, in the order of the sweep's values.
 void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,

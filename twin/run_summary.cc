@@ -7,15 +7,10 @@
 
 #include "plant_models/extraction.h"
 #include "twin/labels.h"
+#include "twin/summary_table.h"
 
 namespace sampleline::twin {
 namespace {
-
-std::string Fixed(double v, int decimals) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(decimals) << v;
-  return os.str();
-}
 
 // "replicate 2, cycle 3: " (parts left out where they do not apply).
 std::string Where(int replicate, int cycle) {

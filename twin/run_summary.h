@@ -7,7 +7,7 @@
 
 #include <ostream>
 
-#include "twin/results.h"
+#include "twin/run_results.h"
 #include "twin/verdict.h"
 
 namespace sampleline::twin {

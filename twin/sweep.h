@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "scenarios/scenario.h"
-#include "twin/results.h"
+#include "twin/run_results.h"
 #include "twin/twin.h"
 
 namespace sampleline::twin {

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "dem/liggghts/child_process.h"
-#include "twin/results.h"
+#include "twin/atomic_file.h"
 
 namespace sampleline::twin {
 namespace {

@@ -14,7 +14,7 @@
 #include "plant_models/cutter_pass.h"
 #include "plant_models/stations/line.h"
 #include "scenarios/scenario.h"
-#include "twin/results.h"
+#include "twin/run_results.h"
 
 namespace sampleline::twin {
 

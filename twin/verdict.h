@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "twin/results.h"
+#include "twin/run_results.h"
 
 namespace sampleline::twin {
 

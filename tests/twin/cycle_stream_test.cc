@@ -11,8 +11,9 @@
 #include <string>
 
 #include "scenarios/scenario.h"
+#include "twin/increments_csv.h"
 #include "twin/report.h"
-#include "twin/results.h"
+#include "twin/results_json.h"
 #include "twin/run_summary.h"
 #include "twin/twin.h"
 #include "twin/verdict.h"

@@ -29,8 +29,9 @@
 #include "plant_models/extraction.h"
 #include "scenarios/scenario.h"
 #include "tests/address_sanitizer.h"
+#include "twin/increments_csv.h"
 #include "twin/report.h"
-#include "twin/results.h"
+#include "twin/results_json.h"
 #include "twin/twin.h"
 
 namespace sampleline::twin {

@@ -1,16 +1,13 @@
 #pragma once
 
-// What a run leaves behind: per replicate and cycle, the primary increment, each vezin
-// increment, the composite and the mass balance; replicate statistics; rule and timing
-// verdicts. Collected from line events by ResultsRecorder, written as results.json,
-// increments.csv and a summary table in the study's layout.
+// What a run leaves behind, as records: per replicate the plant model's results, the
+// digest of its cycles (and, when they were streamed, the spool that holds their detail),
+// its composite extraction; over the replicates, the statistics per size class. The
+// writers are results_json.h, increments_csv.h, summary_table.h and report.h.
 
 #include <cstdint>
-#include <filesystem>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <optional>
-#include <ostream>
 #include <string>
 #include <vector>
 
@@ -66,26 +63,7 @@ struct RunResults {
 ReplicateRecord MakeReplicate(int index, plant::LineResults line, CycleDigest digest = {},
                               std::shared_ptr<CycleSpool> spool = nullptr);
 
-/// One cycle of results.json's "cycles" array; one check of its check arrays.
-nlohmann::json ResultsCycleJson(const plant::CycleRecord& cycle);
-nlohmann::json ResultsCheckJson(const plant::CheckResult& check);
-/// The increments.csv rows of one cycle.
-void WriteIncrementRows(std::ostream& out, int replicate, const plant::CycleRecord& cycle);
-
 /// Fills class_stats from the replicates' composites.
 void ComputeStatistics(RunResults* results);
-
-/// The study's table: one row per replicate, then target, mean, 95 % half-width, limits,
-/// standard deviation and variance; one column per size class.
-void PrintSummaryTable(const RunResults& results, std::ostream& out);
-
-void WriteResultsJson(const RunResults& results, const std::filesystem::path& path);
-void WriteIncrementsCsv(const RunResults& results, const std::filesystem::path& path);
-/// Reads back a results.json (for sweeps that resume). @throws std::runtime_error.
-RunResults ReadResultsJson(const std::filesystem::path& path);
-
-/// Writes `text` to `path` atomically (temporary file + rename): a killed run never
-/// leaves a half-written file that a resumed sweep would take as finished.
-void WriteFileAtomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace sampleline::twin
