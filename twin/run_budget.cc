@@ -4,7 +4,9 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <string>
 #include <system_error>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -160,6 +162,129 @@ double RotorStepsPerCycle(const plant::LineConfig& c, double turn_s) {
   return rate * active_s * kRotorStepWork;
 }
 
+// What every estimate below starts from: the line's horizon, its cycles and turns, the
+// predicted cycle (a whole turn in the stream when it cannot be predicted) and the text
+// that names what sets the horizon.
+struct EstimateBasis {
+  double reps = 1.0;
+  double t = 0.0;  // s simulated per replicate
+  double cycles = 0.0;
+  double turn_s = 0.0;
+  plant::CyclePrediction p;
+  bool predicted = true;
+  std::string time_text, time_keys, sim_text;
+  double samples = 0.0;  // state samples per station and replicate
+  double turns = 0.0;    // vezin turns per cycle, at most
+};
+
+EstimateBasis Basis(const plant::LineConfig& c, double simulated_s, int replicates) {
+  EstimateBasis b;
+  b.reps = replicates;
+  b.t = simulated_s;
+  b.cycles = c.cycles;
+  b.turn_s = 2.0 * std::numbers::pi * c.vezin.cutting_radius_m / c.vezin.cutter_speed_m_per_s;
+  try {
+    b.p = plant::PredictCycle(c);
+  } catch (const std::invalid_argument&) {
+    b.predicted = false;
+    b.p.pass_duration_s = b.turn_s;  // at most a whole turn in the stream
+  }
+  const double tail_s = b.predicted ? b.p.tail_after_cut_s : 0.0;
+  std::tie(b.time_text, b.time_keys) = TimeCause(c, tail_s);
+  b.sim_text = Sci(b.t) + " s simulated (set mainly by " + b.time_text + ")";
+  b.samples = c.state_sample_period_s > 0.0 ? b.t / std::max(c.state_sample_period_s, kTickS) : 0.0;
+  b.turns = (c.vezin.run_duration_s + c.vezin.sensor_timeout_s) / b.turn_s + 1.0;
+  return b;
+}
+
+// Events (per replicate, then all replicates).
+void EstimateEvents(const plant::LineConfig& c, const EstimateBasis& b, RunEstimate* est) {
+  const double feed = b.t / std::max(c.feed.feed_update_period_s, kTickS);
+  const double motion_period = std::max(c.vezin.pass_motion_sample_period_s, kTickS);
+  const double motion = b.cycles * b.turns * (b.p.pass_duration_s / motion_period + 2.0);
+  const double fixed = b.cycles * kEventsPerCycle;
+  est->state_samples = b.samples * kStations * b.reps;
+  est->events.value = (feed + b.samples + motion + fixed) * b.reps;
+  if (b.samples >= feed && b.samples >= motion) {
+    est->events.dominant = "state samples: " + b.sim_text +
+                           " / state_sample_period_s = " + Sci(c.state_sample_period_s) + " s";
+    est->events.keys = "state_sample_period_s, " + b.time_keys;
+  } else if (motion >= feed) {
+    est->events.dominant = "vezin pass samples: cycles " + Sci(b.cycles) + " x " + Sci(b.turns) +
+                           " turns (vezin.run_s / turn time) x " +
+                           Sci(b.p.pass_duration_s / motion_period) + " samples per pass";
+    est->events.keys = "cycles, vezin.run_s, vezin.cutter_speed_cm_per_s";
+  } else {
+    est->events.dominant =
+        "feed steps: " + b.sim_text + " / " + Sci(c.feed.feed_update_period_s) + " s";
+    est->events.keys = b.time_keys;
+  }
+  if (b.reps > 1) est->events.keys += ", replicates";
+}
+
+// Log bytes (upper bound of what the publisher writes).
+void EstimateLogBytes(const scenarios::Scenario& scenario, const EstimateBasis& b, bool live,
+                      RunEstimate* est) {
+  const plant::LineConfig& c = scenario.line;
+  const messaging::Channels channels;
+  double state_bytes = 0.0;
+  for (const std::string& s : {std::string("primary_cutter"), std::string("vezin"),
+                               c.belts.belt_1.name, c.belts.belt_2.name}) {
+    state_bytes += StateMessageBytes(channels, s);
+  }
+  const double class_scale = std::max(1.0, static_cast<double>(c.material.classes.size()) / 5.0);
+  // Every pass that meets mass is logged, the landing kernel's thin tails included.
+  const double increments = std::min(
+      b.turns,
+      b.predicted ? (b.p.material_discharge_s + b.p.pass_duration_s) / b.p.turn_s + 2.0 : b.turns);
+  const double state_total = b.samples * state_bytes;
+  const double status_s = StatusPeriodS(scenario, live);
+  // One status per period, the first one and the last (at the run's end).
+  const double status_total = (b.t / status_s + 2.0) * StatusMessageBytes(channels);
+  const double cycle_total =
+      b.cycles * class_scale * (kCycleBytes5 + increments * kIncrementBytes5);
+  est->log_bytes.value = (state_total + status_total + cycle_total) * b.reps;
+  if (state_total >= status_total && state_total >= cycle_total) {
+    est->log_bytes.dominant = "station-state messages: " + Sci(b.samples) + " samples x " +
+                              std::to_string(kStations) + " stations (" + b.sim_text +
+                              " / state_sample_period_s)";
+    est->log_bytes.keys = "state_sample_period_s, " + b.time_keys;
+  } else if (status_total >= cycle_total) {
+    est->log_bytes.dominant = "status messages: " + b.sim_text + " / " + Sci(status_s) + " s";
+    est->log_bytes.keys = b.time_keys;
+  } else {
+    est->log_bytes.dominant = "per-cycle messages: " + Sci(b.cycles) + " cycles";
+    est->log_bytes.keys = "cycles";
+  }
+  if (b.reps > 1) est->log_bytes.keys += ", replicates";
+}
+
+// ODE work, in default-pile steps.
+void EstimateOdeWork(const plant::LineConfig& c, const EstimateBasis& b, RunEstimate* est) {
+  const double rotor = RotorStepsPerCycle(c, b.turn_s) * b.cycles;
+  const double pile = b.predicted ? PileStepsPerCycle(c, b.p) * b.cycles : 0.0;
+  est->ode_work.value = (rotor + pile) * b.reps;
+  if (rotor >= pile) {
+    est->ode_work.dominant =
+        "vezin rotor: time constant vezin.rotor.inertia_kg_m2 / "
+        "vezin.rotor.drag_n_m_s = " +
+        Sci(c.vezin.rotor_inertia_kg_m2 / c.vezin.rotor_drag_n_m_s) + " s over " +
+        Sci(c.vezin.run_duration_s) + " s of vezin.run_s";
+    est->ode_work.keys = "vezin.rotor.drag_n_m_s, vezin.rotor.inertia_kg_m2, vezin.run_s, cycles";
+  } else {
+    est->ode_work.dominant = "pile segregation: grid " +
+                             std::to_string(c.belts.segregation.grid_cells) + " x " +
+                             std::to_string(c.belts.segregation.grid_layers) +
+                             ", shear rates and the ride time on "
+                             "the belts";
+    est->ode_work.keys =
+        "belts.segregation.grid_cells, belts.segregation.grid_layers, "
+        "belts.segregation.belt_shear_rate_1_per_s, belts.belt_1.speed_cm_per_s, "
+        "belts.belt_2.speed_cm_per_s, cycles";
+  }
+  if (b.reps > 1) est->ode_work.keys += ", replicates";
+}
+
 }  // namespace
 
 RunEstimate EstimateRun(const scenarios::Scenario& scenario_as_given, const RunCaps& caps) {
@@ -168,7 +293,6 @@ RunEstimate EstimateRun(const scenarios::Scenario& scenario_as_given, const RunC
   const plant::LineConfig& c = scenario.line;
   RunEstimate est;
   est.replicates = std::max(1, scenario.replicates);
-  const double reps = est.replicates;
   {
     // The line's own horizon (its constructor validates the configuration).
     kernel::Simulator sim(c.seed);
@@ -176,105 +300,10 @@ RunEstimate EstimateRun(const scenarios::Scenario& scenario_as_given, const RunC
     const plant::SamplingLine line(c, sim, pass);
     est.simulated_s = line.Horizon().seconds();
   }
-  const double t = est.simulated_s;
-  const double cycles = c.cycles;
-  const double turn_s =
-      2.0 * std::numbers::pi * c.vezin.cutting_radius_m / c.vezin.cutter_speed_m_per_s;
-  plant::CyclePrediction p;
-  bool predicted = true;
-  try {
-    p = plant::PredictCycle(c);
-  } catch (const std::invalid_argument&) {
-    predicted = false;
-    p.pass_duration_s = turn_s;  // at most a whole turn in the stream
-  }
-  const double tail_s = predicted ? p.tail_after_cut_s : 0.0;
-  const auto [time_text, time_keys] = TimeCause(c, tail_s);
-
-  // Events (per replicate, then all replicates).
-  const double feed = t / std::max(c.feed.feed_update_period_s, kTickS);
-  const double samples =
-      c.state_sample_period_s > 0.0 ? t / std::max(c.state_sample_period_s, kTickS) : 0.0;
-  const double motion_period = std::max(c.vezin.pass_motion_sample_period_s, kTickS);
-  const double turns = (c.vezin.run_duration_s + c.vezin.sensor_timeout_s) / turn_s + 1.0;
-  const double motion = cycles * turns * (p.pass_duration_s / motion_period + 2.0);
-  const double fixed = cycles * kEventsPerCycle;
-  est.state_samples = samples * kStations * reps;
-  est.events.value = (feed + samples + motion + fixed) * reps;
-  const std::string sim_text = Sci(t) + " s simulated (set mainly by " + time_text + ")";
-  if (samples >= feed && samples >= motion) {
-    est.events.dominant = "state samples: " + sim_text +
-                          " / state_sample_period_s = " + Sci(c.state_sample_period_s) + " s";
-    est.events.keys = "state_sample_period_s, " + time_keys;
-  } else if (motion >= feed) {
-    est.events.dominant = "vezin pass samples: cycles " + Sci(cycles) + " x " + Sci(turns) +
-                          " turns (vezin.run_s / turn time) x " +
-                          Sci(p.pass_duration_s / motion_period) + " samples per pass";
-    est.events.keys = "cycles, vezin.run_s, vezin.cutter_speed_cm_per_s";
-  } else {
-    est.events.dominant =
-        "feed steps: " + sim_text + " / " + Sci(c.feed.feed_update_period_s) + " s";
-    est.events.keys = time_keys;
-  }
-  if (reps > 1) est.events.keys += ", replicates";
-
-  // Log bytes (upper bound of what the publisher writes).
-  if (caps.logging) {
-    const messaging::Channels channels;
-    double state_bytes = 0.0;
-    for (const std::string& s : {std::string("primary_cutter"), std::string("vezin"),
-                                 c.belts.belt_1.name, c.belts.belt_2.name}) {
-      state_bytes += StateMessageBytes(channels, s);
-    }
-    const double class_scale = std::max(1.0, static_cast<double>(c.material.classes.size()) / 5.0);
-    // Every pass that meets mass is logged, the landing kernel's thin tails included.
-    const double increments = std::min(
-        turns, predicted ? (p.material_discharge_s + p.pass_duration_s) / p.turn_s + 2.0 : turns);
-    const double state_total = samples * state_bytes;
-    const double status_s = StatusPeriodS(scenario, caps.live);
-    // One status per period, the first one and the last (at the run's end).
-    const double status_total = (t / status_s + 2.0) * StatusMessageBytes(channels);
-    const double cycle_total =
-        cycles * class_scale * (kCycleBytes5 + increments * kIncrementBytes5);
-    est.log_bytes.value = (state_total + status_total + cycle_total) * reps;
-    if (state_total >= status_total && state_total >= cycle_total) {
-      est.log_bytes.dominant = "station-state messages: " + Sci(samples) + " samples x " +
-                               std::to_string(kStations) + " stations (" + sim_text +
-                               " / state_sample_period_s)";
-      est.log_bytes.keys = "state_sample_period_s, " + time_keys;
-    } else if (status_total >= cycle_total) {
-      est.log_bytes.dominant = "status messages: " + sim_text + " / " + Sci(status_s) + " s";
-      est.log_bytes.keys = time_keys;
-    } else {
-      est.log_bytes.dominant = "per-cycle messages: " + Sci(cycles) + " cycles";
-      est.log_bytes.keys = "cycles";
-    }
-    if (reps > 1) est.log_bytes.keys += ", replicates";
-  }
-
-  // ODE work, in default-pile steps.
-  const double rotor = RotorStepsPerCycle(c, turn_s) * cycles;
-  const double pile = predicted ? PileStepsPerCycle(c, p) * cycles : 0.0;
-  est.ode_work.value = (rotor + pile) * reps;
-  if (rotor >= pile) {
-    est.ode_work.dominant =
-        "vezin rotor: time constant vezin.rotor.inertia_kg_m2 / "
-        "vezin.rotor.drag_n_m_s = " +
-        Sci(c.vezin.rotor_inertia_kg_m2 / c.vezin.rotor_drag_n_m_s) + " s over " +
-        Sci(c.vezin.run_duration_s) + " s of vezin.run_s";
-    est.ode_work.keys = "vezin.rotor.drag_n_m_s, vezin.rotor.inertia_kg_m2, vezin.run_s, cycles";
-  } else {
-    est.ode_work.dominant = "pile segregation: grid " +
-                            std::to_string(c.belts.segregation.grid_cells) + " x " +
-                            std::to_string(c.belts.segregation.grid_layers) +
-                            ", shear rates and the ride time on "
-                            "the belts";
-    est.ode_work.keys =
-        "belts.segregation.grid_cells, belts.segregation.grid_layers, "
-        "belts.segregation.belt_shear_rate_1_per_s, belts.belt_1.speed_cm_per_s, "
-        "belts.belt_2.speed_cm_per_s, cycles";
-  }
-  if (reps > 1) est.ode_work.keys += ", replicates";
+  const EstimateBasis basis = Basis(c, est.simulated_s, est.replicates);
+  EstimateEvents(c, basis, &est);
+  if (caps.logging) EstimateLogBytes(scenario, basis, caps.live, &est);
+  EstimateOdeWork(c, basis, &est);
   return est;
 }
 

@@ -9,9 +9,12 @@
 #include <sstream>
 #include <thread>
 
+#include "twin/atomic_file.h"
+#include "twin/increments_csv.h"
 #include "twin/labels.h"
 #include "twin/progress.h"
 #include "twin/report.h"
+#include "twin/results_json.h"
 #include "twin/sweep_shards.h"
 
 namespace sampleline::twin {
@@ -55,6 +58,37 @@ void GatherPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
   if (!missing.empty()) {
     throw std::runtime_error("sweep " + spec.name + ": no complete results for " + missing);
   }
+}
+
+// One point: the base with the swept value, run and written into its folder under
+// `sweep_dir`; results.json last, as its presence marks the point done.
+RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& options, std::size_t k,
+                    const std::filesystem::path& sweep_dir, Progress& progress,
+                    const std::string& resumed_note) {
+  scenarios::Scenario sc = spec.base;
+  scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
+  // One seed per sweep: every point sees the same replicate seeds, so the points
+  // differ only in the swept parameter (common random numbers).
+  TwinOptions to;
+  to.replicates = spec.replicates;
+  to.seed = spec.seed;
+  to.pass_model = options.pass_model;
+  // Inside a point, the cycle being run (a particle-stage point takes minutes).
+  const std::string point = PointDirName(spec.parameter, spec.values[k]);
+  to.on_cycle = [&progress, &spec, &resumed_note, point](int rep, int cycle, int cycles) {
+    progress.Note("sweep " + spec.name + resumed_note + ": " + point + ", replicate " +
+                  std::to_string(rep + 1) + "/" + std::to_string(spec.replicates) + ", cycle " +
+                  std::to_string(cycle + 1) + "/" + std::to_string(cycles));
+  };
+  const auto dir = sweep_dir / point;
+  std::filesystem::create_directories(dir);
+  RunResults r = RunScenario(sc, to);
+  r.sweep_parameter = spec.parameter;
+  r.sweep_value = spec.values[k];
+  WriteIncrementsCsv(r, dir / "increments.csv");
+  WriteReport(r, dir / "report.html");
+  WriteResultsJson(r, dir / "results.json");  // last: its presence marks the point done
+  return r;
 }
 
 }  // namespace
@@ -112,30 +146,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
       if (k >= n) return;
       if (done[k] || !shard.Mine(k)) continue;
       try {
-        scenarios::Scenario sc = spec.base;
-        scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
-        // One seed per sweep: every point sees the same replicate seeds, so the points
-        // differ only in the swept parameter (common random numbers).
-        TwinOptions to;
-        to.replicates = spec.replicates;
-        to.seed = spec.seed;
-        to.pass_model = options.pass_model;
-        // Inside a point, the cycle being run (a particle-stage point takes minutes).
-        const std::string point = PointDirName(spec.parameter, spec.values[k]);
-        to.on_cycle = [&progress, &spec, &resumed_note, point](int rep, int cycle, int cycles) {
-          progress.Note("sweep " + spec.name + resumed_note + ": " + point + ", replicate " +
-                        std::to_string(rep + 1) + "/" + std::to_string(spec.replicates) +
-                        ", cycle " + std::to_string(cycle + 1) + "/" + std::to_string(cycles));
-        };
-        const auto dir = outcome.dir / PointDirName(spec.parameter, spec.values[k]);
-        std::filesystem::create_directories(dir);
-        RunResults r = RunScenario(sc, to);
-        r.sweep_parameter = spec.parameter;
-        r.sweep_value = spec.values[k];
-        WriteIncrementsCsv(r, dir / "increments.csv");
-        WriteReport(r, dir / "report.html");
-        WriteResultsJson(r, dir / "results.json");  // last: its presence marks the point done
-        outcome.points[k] = std::move(r);
+        outcome.points[k] = RunPoint(spec, options, k, outcome.dir, progress, resumed_note);
         progress.Step("sweep " + spec.name + resumed_note + ": " +
                       PointDirName(spec.parameter, spec.values[k]));
       } catch (const std::exception& e) {

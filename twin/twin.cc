@@ -54,8 +54,12 @@ std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario&
                               "' (allowed: geometric, dem, liggghts)");
 }
 
-RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& options,
-                       const ReplicateCallback& on_replicate) {
+namespace {
+
+// The run's header: what ran (the scenario with the overrides applied), its classes and
+// its sampling rules; no replicate yet.
+RunResults ResultsHeader(const scenarios::Scenario& scenario, const TwinOptions& options,
+                         int replicates, std::uint64_t base_seed) {
   RunResults results;
   results.scenario = scenario.line.name;
   results.source = scenario.source;
@@ -65,125 +69,173 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     results.class_feed_pct.push_back(c.mass_fraction * 100.0);
   }
   results.rules = plant::CheckSamplingRules(scenario.line);
+  // What ran, for results.json and the report: the scenario with the overrides applied.
+  scenarios::Scenario ran = scenario;
+  ran.replicates = replicates;
+  ran.line.seed = base_seed;
+  ran.pass_model = results.pass_model;
+  if (options.cycles > 0) ran.line.cycles = options.cycles;
+  results.version = ProgramVersion();
+  results.base_seed = base_seed;
+  results.cycles = ran.line.cycles;
+  results.parameters = scenarios::ResolveParameters(ran);
+  return results;
+}
 
-  const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;
-  const std::uint64_t base_seed = options.seed.value_or(scenario.line.seed);
-  {
-    // What ran, for results.json and the report: the scenario with the overrides applied.
-    scenarios::Scenario ran = scenario;
-    ran.replicates = replicates;
-    ran.line.seed = base_seed;
-    ran.pass_model = results.pass_model;
-    if (options.cycles > 0) ran.line.cycles = options.cycles;
-    results.version = ProgramVersion();
-    results.base_seed = base_seed;
-    results.cycles = ran.line.cycles;
-    results.parameters = scenarios::ResolveParameters(ran);
-  }
+// The LCM bus the run publishes on (none without --lcm-url); on a network URL, rate
+// limited (listeners keep a 30-message queue).
+struct LiveBus {
   std::unique_ptr<messaging::LcmBus> lcm;
   std::unique_ptr<messaging::RateLimitedBus> limited;
   messaging::Bus* bus = nullptr;
-  if (!options.lcm_url.empty()) {
-    lcm = std::make_unique<messaging::LcmBus>(options.lcm_url);
-    bus = lcm.get();
-    const bool network =
-        options.lcm_url.rfind("udpm://", 0) == 0 || options.lcm_url.rfind("mpudpm://", 0) == 0;
-    if (network && options.network_rate_limit_hz > 0.0) {
-      limited =
-          std::make_unique<messaging::RateLimitedBus>(lcm.get(), options.network_rate_limit_hz, 10);
-      bus = limited.get();
-    }
-  }
+};
 
+void OpenBus(const TwinOptions& options, LiveBus* live) {
+  if (options.lcm_url.empty()) return;
+  live->lcm = std::make_unique<messaging::LcmBus>(options.lcm_url);
+  live->bus = live->lcm.get();
+  const bool network =
+      options.lcm_url.rfind("udpm://", 0) == 0 || options.lcm_url.rfind("mpudpm://", 0) == 0;
+  if (network && options.network_rate_limit_hz > 0.0) {
+    live->limited = std::make_unique<messaging::RateLimitedBus>(live->lcm.get(),
+                                                                options.network_rate_limit_hz, 10);
+    live->bus = live->limited.get();
+  }
+}
+
+// Where a replicate's pass model writes its files: LIGGGHTS's passes (kept when one
+// fails) beside the replicate's log, else the VTK frames; empty: none.
+std::filesystem::path PassFilesDir(const TwinOptions& options, const std::string& pass_model,
+                                   int replicate) {
+  const std::string replicate_dir = "replicate_" + std::to_string(HumanNumber(replicate));
+  if (pass_model == "liggghts") {
+    return options.log_dir.empty() ? options.log_dir
+                                   : options.log_dir / ("liggghts_" + replicate_dir);
+  }
+  return options.vtk_dir.empty() ? options.vtk_dir : options.vtk_dir / replicate_dir;
+}
+
+// The replicate's LCM log (null without a log folder), capped at what the earlier
+// replicates left of the cap; at least one byte, so that a spent cap stops this replicate
+// at its first event instead of lifting the cap.
+std::unique_ptr<messaging::LogWriter> OpenLog(const TwinOptions& options, int replicate,
+                                              double log_bytes_used, std::string* log_path) {
+  if (options.log_dir.empty()) return nullptr;
+  *log_path = (options.log_dir / ReplicateLogName(replicate)).string();
+  auto log = std::make_unique<messaging::LogWriter>(*log_path);
+  if (options.max_log_bytes > 0.0) {
+    log->set_max_bytes(static_cast<std::uint64_t>(
+        std::max(1.0, std::min(options.max_log_bytes - log_bytes_used, 1e18))));
+  }
+  return log;
+}
+
+messaging::BusPublisherOptions PublisherOptions(const scenarios::Scenario& scenario,
+                                                const TwinOptions& options,
+                                                const plant::LineConfig& config, bool live,
+                                                int replicate, int replicates,
+                                                const std::vector<double>& class_sizes_mm) {
+  messaging::BusPublisherOptions po;
+  po.channel_prefix = options.channel_prefix;
+  po.target_realtime_factor = options.realtime_factor;
+  po.status_period_s = StatusPeriodS(scenario, live);
+  po.replicate = replicate;
+  po.replicates = replicates;
+  po.class_sizes_mm = class_sizes_mm;
+  po.belts = {{config.belts.belt_1.name, config.belts.belt_1.length_m},
+              {config.belts.belt_2.name, config.belts.belt_2.length_m}};
+  return po;
+}
+
+// What the run spent of its caps so far, over the replicates.
+struct CapsUsed {
+  double events = 0.0;
+  double log_bytes = 0.0;
+};
+
+// One replicate: its pass model, log, publisher, spool and hooks, then the run.
+ReplicateRecord RunOneReplicate(const scenarios::Scenario& scenario, const TwinOptions& options,
+                                const plant::LineConfig& line_config, const RunResults& results,
+                                messaging::Bus* bus, bool live, int i, int replicates,
+                                const ReplicateCallback& on_replicate, CapsUsed* used) {
+  plant::LineConfig config = line_config;
+  config.seed = kernel::RandomStreams::ReplicateSeed(results.base_seed, i);
+  if (options.cycles > 0) config.cycles = options.cycles;
+  // A fresh pass model per replicate: the particle stage keeps material on the blades
+  // from pass to pass, which must not leak between replicates.
+  std::unique_ptr<plant::CutterPassModel> pass_model =
+      MakePassModel(scenario, results.pass_model, PassFilesDir(options, results.pass_model, i));
+  std::string log_path;
+  std::unique_ptr<messaging::LogWriter> log = OpenLog(options, i, used->log_bytes, &log_path);
+  std::optional<messaging::BusPublisher> publisher;
+  if (bus || log) {
+    publisher.emplace(
+        bus, log.get(),
+        PublisherOptions(scenario, options, config, live, i, replicates, results.class_sizes_mm));
+  }
+  plant::ReplicateHooks hooks;
+  hooks.probe = options.probe;
+  CycleDigest digest;
+  std::shared_ptr<CycleSpool> spool;
+  if (!options.spool_dir.empty()) spool = std::make_shared<CycleSpool>(options.spool_dir, i);
+  CycleStreamer streamer(digest, spool.get());
+  if (spool) hooks.cycle_sink = &streamer;
+  CycleProgress progress(options.on_cycle, i, config.cycles);
+  if (options.on_cycle) hooks.observers.push_back(&progress);
+  for (plant::LineObserver* o : options.observers) hooks.observers.push_back(o);
+  std::optional<EventCap> event_cap;
+  if (options.max_events > 0.0) {
+    event_cap.emplace(std::max(0.0, options.max_events - used->events));
+    hooks.kernel_observers.push_back(&*event_cap);
+  }
+  if (publisher) {
+    hooks.observers.push_back(&*publisher);
+    hooks.kernel_observers.push_back(&*publisher);
+    hooks.on_start = [&publisher](kernel::SimTime start) { publisher->Start(start); };
+  }
+  if (options.realtime_factor > 0.0) {
+    hooks.options.pacing = kernel::RunOptions::Pacing::kRealTime;
+    hooks.options.realtime_factor = options.realtime_factor;
+  }
+  const auto wall_start = std::chrono::steady_clock::now();
+  plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
+  if (spool) spool->Finish();
+  ReplicateRecord rep = MakeReplicate(i, std::move(run.results), std::move(digest), spool);
+  rep.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  rep.error = run.error;
+  if (log && log->events_dropped() > 0) {
+    rep.error +=
+        " (" + std::to_string(log->events_dropped()) + " message(s) not logged past the log's cap)";
+  }
+  rep.log_file = log_path;
+  if (publisher) rep.bus_messages = publisher->stats().messages;
+  if (log) {
+    log->Flush();
+    used->log_bytes += static_cast<double>(log->bytes_written());
+  }
+  if (event_cap) used->events += static_cast<double>(event_cap->events());
+  // Told while the replicate's log and publisher are still open.
+  if (on_replicate) on_replicate(i, replicates, rep);
+  return rep;
+}
+
+}  // namespace
+
+RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& options,
+                       const ReplicateCallback& on_replicate) {
+  const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;
+  const std::uint64_t base_seed = options.seed.value_or(scenario.line.seed);
+  RunResults results = ResultsHeader(scenario, options, replicates, base_seed);
+  LiveBus bus;
+  OpenBus(options, &bus);
   // Live: someone may watch (a bus, or paced); else the run is only logged.
   const bool live = !options.lcm_url.empty() || options.realtime_factor > 0.0;
   const plant::LineConfig line_config = WithStateSampling(scenario, live).line;
-  double events_used = 0.0, log_bytes_used = 0.0;
+  CapsUsed used;
   for (int i = 0; i < replicates; ++i) {
-    plant::LineConfig config = line_config;
-    config.seed = kernel::RandomStreams::ReplicateSeed(base_seed, i);
-    if (options.cycles > 0) config.cycles = options.cycles;
-
-    // A fresh pass model per replicate: the particle stage keeps material on the blades
-    // from pass to pass, which must not leak between replicates.
-    // LIGGGHTS: each pass's files (kept when it fails) beside the replicate's log.
-    const std::string replicate_dir = "replicate_" + std::to_string(HumanNumber(i));
-    const std::filesystem::path pass_files =
-        results.pass_model == "liggghts"
-            ? (options.log_dir.empty() ? options.log_dir
-                                       : options.log_dir / ("liggghts_" + replicate_dir))
-            : (options.vtk_dir.empty() ? options.vtk_dir : options.vtk_dir / replicate_dir);
-    std::unique_ptr<plant::CutterPassModel> pass_model =
-        MakePassModel(scenario, results.pass_model, pass_files);
-    std::unique_ptr<messaging::LogWriter> log;
-    std::string log_path;
-    if (!options.log_dir.empty()) {
-      log_path = (options.log_dir / ReplicateLogName(i)).string();
-      log = std::make_unique<messaging::LogWriter>(log_path);
-      // What the earlier replicates left of the cap; at least one byte, so that a spent
-      // cap stops this replicate at its first event instead of lifting the cap.
-      if (options.max_log_bytes > 0.0) {
-        log->set_max_bytes(static_cast<std::uint64_t>(
-            std::max(1.0, std::min(options.max_log_bytes - log_bytes_used, 1e18))));
-      }
-    }
-    std::optional<messaging::BusPublisher> publisher;
-    if (bus || log) {
-      messaging::BusPublisherOptions po;
-      po.channel_prefix = options.channel_prefix;
-      po.target_realtime_factor = options.realtime_factor;
-      po.status_period_s = StatusPeriodS(scenario, live);
-      po.replicate = i;
-      po.replicates = replicates;
-      po.class_sizes_mm = results.class_sizes_mm;
-      po.belts = {{config.belts.belt_1.name, config.belts.belt_1.length_m},
-                  {config.belts.belt_2.name, config.belts.belt_2.length_m}};
-      publisher.emplace(bus, log.get(), po);
-    }
-
-    plant::ReplicateHooks hooks;
-    hooks.probe = options.probe;
-    CycleDigest digest;
-    std::shared_ptr<CycleSpool> spool;
-    if (!options.spool_dir.empty()) spool = std::make_shared<CycleSpool>(options.spool_dir, i);
-    CycleStreamer streamer(digest, spool.get());
-    if (spool) hooks.cycle_sink = &streamer;
-    CycleProgress progress(options.on_cycle, i, config.cycles);
-    if (options.on_cycle) hooks.observers.push_back(&progress);
-    for (plant::LineObserver* o : options.observers) hooks.observers.push_back(o);
-    std::optional<EventCap> event_cap;
-    if (options.max_events > 0.0) {
-      event_cap.emplace(std::max(0.0, options.max_events - events_used));
-      hooks.kernel_observers.push_back(&*event_cap);
-    }
-    if (publisher) {
-      hooks.observers.push_back(&*publisher);
-      hooks.kernel_observers.push_back(&*publisher);
-      hooks.on_start = [&publisher](kernel::SimTime start) { publisher->Start(start); };
-    }
-    if (options.realtime_factor > 0.0) {
-      hooks.options.pacing = kernel::RunOptions::Pacing::kRealTime;
-      hooks.options.realtime_factor = options.realtime_factor;
-    }
-    const auto wall_start = std::chrono::steady_clock::now();
-    plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
-    if (spool) spool->Finish();
-    ReplicateRecord rep = MakeReplicate(i, std::move(run.results), std::move(digest), spool);
-    rep.wall_seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    rep.error = run.error;
-    if (log && log->events_dropped() > 0) {
-      rep.error += " (" + std::to_string(log->events_dropped()) +
-                   " message(s) not logged past the log's cap)";
-    }
-    rep.log_file = log_path;
-    if (publisher) rep.bus_messages = publisher->stats().messages;
-    if (log) {
-      log->Flush();
-      log_bytes_used += static_cast<double>(log->bytes_written());
-    }
-    if (event_cap) events_used += static_cast<double>(event_cap->events());
-    if (on_replicate) on_replicate(i, replicates, rep);
+    ReplicateRecord rep = RunOneReplicate(scenario, options, line_config, results, bus.bus, live, i,
+                                          replicates, on_replicate, &used);
     results.replicates.push_back(std::move(rep));
   }
   ComputeStatistics(&results);
