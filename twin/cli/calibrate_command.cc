@@ -1,8 +1,10 @@
 #include "twin/cli/calibrate_command.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <memory>
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
@@ -169,10 +171,100 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
   return r.HasCrater() ? 0 : 1;
 }
 
-int CalibrateCommand::Run() const {
-  if (segregation_->parsed()) return segregation_->Run();
-  if (experiment_->parsed()) return experiment_->Run();
-  if (edge_rebound_->parsed()) return edge_rebound_->Run();
+bool CalibrateCommand::parsed() const { return command_->parsed(); }
+
+namespace {
+
+// The soft law's config: the record's base with the Hertz-Mindlin law.
+dem::DemConfig SoftLawConfig(const dem::DemConfig& base) {
+  dem::DemConfig soft = base;
+  soft.contact_law = dem::ContactLawKind::kHertzMindlin;
+  return soft;
+}
+
+// The soft law's dashpot first: a handful of single-sphere drop tests.
+void CalibrateSoftDashpot(dem::CalibrationRecord* record) {
+  const dem::DesignOptions& o = record->options;
+  const dem::DemConfig soft = SoftLawConfig(record->base);
+  record->soft_damping =
+      dem::CalibrateSoftDamping(soft, o.material, o.drop_diameter_m, o.drop_height_m);
+  record->soft_time_step_s = dem::LabTimeStep(soft, o.material);
+  std::cout << "soft law: soft_restitution_scale " << record->soft_damping->scale
+            << " gives the drop test's restitution " << record->base.material.restitution
+            << std::endl;
+  if (record->base.contact_law == dem::ContactLawKind::kHertzMindlin) {
+    record->base.knobs.soft_restitution_scale = record->soft_damping->scale;
+  }
+}
+
+// The design's lab runs, each printed as it ends and journaled; every heap's particles and
+// profile go to `heaps` as it settles, so that a long design leaves its data behind even
+// when it is stopped, and the estimator can be checked on them.
+void RunLabDesign(dem::CalibrationRecord* record, const std::filesystem::path& heaps,
+                  dem::LabJournal* journal) {
+  const dem::DesignOptions& o = record->options;
+  const double deg = 180.0 / std::numbers::pi;
+  record->design = dem::RunDesign(
+      record->base, o,
+      [&](const dem::LabRun& run, int done, int total) {
+        std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
+                  << (run.resumed ? ", from the journal" : "") << "): restitution "
+                  << run.drop.restitution << ", repose " << run.heap.angle_rad * deg << " +- "
+                  << run.heap.surface.standard_error_rad * deg << " deg (ring max "
+                  << run.heap.surface.ring_max_angle_rad * deg << "), height "
+                  << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
+                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
+                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s << " s CPU"
+                  << std::endl;
+        // A run from the journal has no grains: its dumps are the session's that made it.
+        if (o.heap_particles > 0 && !run.resumed) {
+          dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
+        }
+      },
+      journal);
+  dem::DemConfig chosen = record->base;
+  chosen.knobs = record->design.chosen;
+  record->pairs = dem::MappedPairs(chosen, o.material);
+}
+
+// One heap poured with the soft law at the chosen knobs (its own keys for the impulse
+// design's rolling and friction).
+void PourSoftHeap(dem::CalibrationRecord* record, int particles, std::uint64_t seed,
+                  const std::filesystem::path& heaps) {
+  record->soft_knobs = record->design.chosen;
+  record->soft_knobs.soft_restitution_scale = record->soft_damping->scale;
+  if (record->base.contact_law == dem::ContactLawKind::kImpulse) {
+    record->soft_knobs.soft_rolling_scale = record->design.chosen.rolling_scale;
+    record->soft_knobs.soft_friction_scale = record->design.chosen.friction_scale;
+  }
+  dem::DemConfig c = SoftLawConfig(record->base);
+  c.knobs = record->soft_knobs;
+  c.time_step_s = record->soft_time_step_s;
+  const dem::DesignOptions& o = record->options;
+  record->soft_heap = dem::RunHeapTest(c, o.material, particles, seed, o.heap);
+  dem::WriteHeapDump(heaps, "soft", *record->soft_heap);
+}
+
+// Prints each verified response against its target; true when every one is met.
+bool ReportVerified(const dem::CalibrationRecord& record) {
+  bool ok = true;
+  for (const auto& v : record.design.verified) {
+    double tolerance = 0.0;
+    for (const auto& a : record.design.analyses) {
+      if (a.response == v.response) tolerance = a.tolerance;
+    }
+    const bool met = std::fabs(v.residual) <= tolerance;
+    std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
+              << " (seed-to-seed sd) against " << v.target << " +- " << tolerance << ": "
+              << (met ? "met" : "MISSED") << "\n";
+    ok = ok && met;
+  }
+  return ok;
+}
+
+}  // namespace
+
+dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
   const scenarios::Scenario scenario =
       file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
                     : scenarios::LoadScenario(file_, {});
@@ -206,9 +298,17 @@ int CalibrateCommand::Run() const {
                                   "restitution_scale and friction_scale the impulse law's)");
     }
   }
+  return record;
+}
+
+int CalibrateCommand::Run() const {
+  if (segregation_->parsed()) return segregation_->Run();
+  if (experiment_->parsed()) return experiment_->Run();
+  if (edge_rebound_->parsed()) return edge_rebound_->Run();
+  dem::CalibrationRecord record = MakeRecord();
   std::filesystem::create_directories(out_dir_);
-  if (heap_only_) return RunHeapOnly(record.base, o.material);
-  if (draw_down_only_) return RunDrawDownOnly(record.base, o.material);
+  if (heap_only_) return RunHeapOnly(record.base, record.options.material);
+  if (draw_down_only_) return RunDrawDownOnly(record.base, record.options.material);
   const std::filesystem::path journal_path =
       std::filesystem::path(out_dir_) / dem::LabJournal::kFileName;
   if (!resume_ && std::filesystem::exists(journal_path) &&
@@ -217,82 +317,26 @@ int CalibrateCommand::Run() const {
                                 " holds an earlier design's lab runs: pass --resume to reuse "
                                 "them (only the missing runs are made), or choose another --out");
   }
-
-  // The soft law's dashpot first: a handful of single-sphere drop tests.
-  dem::DemConfig soft = record.base;
-  soft.contact_law = dem::ContactLawKind::kHertzMindlin;
-  record.soft_damping =
-      dem::CalibrateSoftDamping(soft, o.material, o.drop_diameter_m, o.drop_height_m);
-  record.soft_time_step_s = dem::LabTimeStep(soft, o.material);
-  std::cout << "soft law: soft_restitution_scale " << record.soft_damping->scale
-            << " gives the drop test's restitution " << record.base.material.restitution
-            << std::endl;
-  if (record.base.contact_law == dem::ContactLawKind::kHertzMindlin) {
-    record.base.knobs.soft_restitution_scale = record.soft_damping->scale;
-  }
-
-  const double deg = 180.0 / std::numbers::pi;
-  // Every heap's particles and profile as it settles (heaps/), so that a long design leaves
-  // its data behind even when it is stopped, and the estimator can be checked on them.
+  CalibrateSoftDashpot(&record);
   const std::filesystem::path heaps = std::filesystem::path(out_dir_) / "heaps";
   // Every run is journaled as it ends (lab_runs.csv), so a stopped design resumes.
-  dem::LabJournal journal(journal_path, record.base, o);
+  dem::LabJournal journal(journal_path, record.base, record.options);
   if (resume_) {
     std::cout << "resume: " << journal.path().string() << " holds " << journal.reusable()
               << " run(s) of this set-up (" << journal.other_setup() << " of another set-up, "
               << journal.unreadable() << " unreadable row(s) skipped)" << std::endl;
   }
-  record.design = dem::RunDesign(
-      record.base, o,
-      [&](const dem::LabRun& run, int done, int total) {
-        std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
-                  << (run.resumed ? ", from the journal" : "") << "): restitution "
-                  << run.drop.restitution << ", repose " << run.heap.angle_rad * deg << " +- "
-                  << run.heap.surface.standard_error_rad * deg << " deg (ring max "
-                  << run.heap.surface.ring_max_angle_rad * deg << "), height "
-                  << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
-                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
-                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s << " s CPU"
-                  << std::endl;
-        // A run from the journal has no grains: its dumps are the session's that made it.
-        if (o.heap_particles > 0 && !run.resumed) {
-          dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
-        }
-      },
-      &journal);
-  dem::DemConfig chosen = record.base;
-  chosen.knobs = record.design.chosen;
-  record.pairs = dem::MappedPairs(chosen, o.material);
-  if (soft_heap_particles_ > 0) {
-    record.soft_knobs = record.design.chosen;
-    record.soft_knobs.soft_restitution_scale = record.soft_damping->scale;
-    if (record.base.contact_law == dem::ContactLawKind::kImpulse) {
-      // The soft law at the impulse design's chosen rolling and friction (its own keys).
-      record.soft_knobs.soft_rolling_scale = record.design.chosen.rolling_scale;
-      record.soft_knobs.soft_friction_scale = record.design.chosen.friction_scale;
-    }
-    dem::DemConfig c = soft;
-    c.knobs = record.soft_knobs;
-    c.time_step_s = record.soft_time_step_s;
-    record.soft_heap = dem::RunHeapTest(c, o.material, soft_heap_particles_, seed_, o.heap);
-    dem::WriteHeapDump(heaps, "soft", *record.soft_heap);
-  }
+  RunLabDesign(&record, heaps, &journal);
+  if (soft_heap_particles_ > 0) PourSoftHeap(&record, soft_heap_particles_, seed_, heaps);
   for (const auto& path : dem::WriteCalibrationReport(out_dir_, record)) {
     std::cout << "wrote " << path.string() << "\n";
   }
-  bool ok = true;
-  for (const auto& v : record.design.verified) {
-    double tolerance = 0.0;
-    for (const auto& a : record.design.analyses) {
-      if (a.response == v.response) tolerance = a.tolerance;
-    }
-    const bool met = std::fabs(v.residual) <= tolerance;
-    std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
-              << " (seed-to-seed sd) against " << v.target << " +- " << tolerance << ": "
-              << (met ? "met" : "MISSED") << "\n";
-    ok = ok && met;
-  }
-  return ok ? 0 : 1;
+  return ReportVerified(record) ? 0 : 1;
+}
+
+Command AddCalibrateCommand(CLI::App& app) {
+  auto command = std::make_shared<const CalibrateCommand>(app);
+  return {command->app(), [command] { return command->Run(); }};
 }
 
 }  // namespace sampleline::twin

@@ -25,17 +25,22 @@
 // edge-rebound ...` measures the geometric model's edge rebound on the particle stage
 // (twin/cli/calibrate_edge_rebound.h).
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "dem/dem_config.h"
+#include "dem/lab/calibration_report.h"
 #include "plant_models/config.h"
 #include "twin/cli/calibrate_edge_rebound.h"
 #include "twin/cli/calibrate_segregation.h"
 #include "twin/cli/calibrate_segregation_experiment.h"
+#include "twin/cli/command.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace sampleline::twin {
 
@@ -43,7 +48,11 @@ class CalibrateCommand {
  public:
   /// Adds the `calibrate` subcommand and its options to `app`.
   explicit CalibrateCommand(CLI::App& app);
-  bool parsed() const { return command_->parsed(); }
+  // The options are bound to the members: the command stays where it was made.
+  CalibrateCommand(const CalibrateCommand&) = delete;
+  CalibrateCommand& operator=(const CalibrateCommand&) = delete;
+  CLI::App* app() const { return command_; }
+  bool parsed() const;
   /// Runs the design and writes the report; returns the exit status.
   /// @throws std::invalid_argument on bad input (exit 2 in main).
   int Run() const;
@@ -66,11 +75,16 @@ class CalibrateCommand {
   bool heap_only_ = false;
   bool draw_down_only_ = false;
   bool resume_ = false;
+  /// The design's record before any lab run: the base config and the design's options.
+  dem::CalibrationRecord MakeRecord() const;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;
   std::optional<CalibrateSegregationExperimentCommand> experiment_;
   std::optional<CalibrateEdgeReboundCommand> edge_rebound_;
 };
+
+/// Adds `calibrate` and its subcommands to `app`.
+Command AddCalibrateCommand(CLI::App& app);
 
 }  // namespace sampleline::twin

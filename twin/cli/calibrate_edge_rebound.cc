@@ -1,5 +1,6 @@
 #include "twin/cli/calibrate_edge_rebound.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
@@ -12,9 +13,10 @@
 #include "kernel/random.h"
 #include "plant_models/extraction.h"
 #include "plant_models/stations/geometric_pass.h"
+#include "twin/atomic_file.h"
 #include "twin/cli/compare_pass_command.h"
 #include "twin/dem_factory.h"
-#include "twin/results.h"
+#include "twin/labels.h"
 
 namespace sampleline::twin {
 namespace {
@@ -28,12 +30,6 @@ PassVariant ApertureVariant(const plant::LineConfig& line, double aperture_m) {
   const plant::VezinConfig& v = line.vezin;
   return {"A = " + std::to_string(aperture_m * 1e3) + " mm", false, aperture_m, v.edge_angle_rad,
           v.cutter_speed_m_per_s};
-}
-
-std::string Fixed(double x, int digits) {
-  std::ostringstream s;
-  s << std::fixed << std::setprecision(digits) << x;
-  return s.str();
 }
 
 }  // namespace
@@ -183,6 +179,8 @@ CalibrateEdgeReboundCommand::CalibrateEdgeReboundCommand(CLI::App& calibrate) {
       ->check(CLI::Range(1, 100));
   command_->add_option("--out", out_dir_, "Output folder")->capture_default_str();
 }
+
+bool CalibrateEdgeReboundCommand::parsed() const { return command_->parsed(); }
 
 int CalibrateEdgeReboundCommand::Run() const {
   const scenarios::Scenario scenario =

@@ -20,7 +20,6 @@
 // Exit status: 0 the fitted f describes every aperture and class (the fit's p >= 0.05), 1 no f does
 // (p < 0.05: the report says where they differ), 2 bad input.
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <functional>
 #include <optional>
@@ -29,6 +28,10 @@
 
 #include "plant_models/fits/edge_rebound_fit.h"
 #include "scenarios/scenario.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace sampleline::twin {
 
@@ -64,7 +67,7 @@ class CalibrateEdgeReboundCommand {
  public:
   /// Adds the `edge-rebound` subcommand to `calibrate`.
   explicit CalibrateEdgeReboundCommand(CLI::App& calibrate);
-  bool parsed() const { return command_->parsed(); }
+  bool parsed() const;
   /// @throws std::invalid_argument on bad input (exit 2 in main).
   int Run() const;
 

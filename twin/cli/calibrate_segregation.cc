@@ -1,5 +1,6 @@
 #include "twin/cli/calibrate_segregation.h"
 
+#include <CLI/CLI.hpp>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
@@ -120,23 +121,25 @@ CalibrateSegregationCommand::CalibrateSegregationCommand(CLI::App& calibrate) {
   command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
 }
 
-int CalibrateSegregationCommand::Run() const {
-  if (!scenarios_.empty() && scenarios_.size() != data_.size()) {
-    throw std::invalid_argument("calibrate segregation: " + std::to_string(scenarios_.size()) +
-                                " --scenario files for " + std::to_string(data_.size()) +
-                                " data files (give none, or one per data file in order)");
-  }
+bool CalibrateSegregationCommand::parsed() const { return command_->parsed(); }
+
+namespace {
+
+// The data files with their plants: one experiment each, its increment the runs' mean mass
+// per class; `plants` hears each file's plant for the report.
+std::vector<plant::SegregationExperiment> LoadExperiments(
+    const std::vector<std::string>& data_files, const std::vector<std::string>& scenario_files,
+    plant::SegregationFitSetup* setup, std::vector<std::string>* plants) {
   std::vector<plant::SegregationExperiment> experiments;
-  std::vector<std::string> plants;
-  plant::SegregationFitSetup setup;
-  for (std::size_t i = 0; i < data_.size(); ++i) {
+  for (std::size_t i = 0; i < data_files.size(); ++i) {
     const scenarios::Scenario scenario =
-        scenarios_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
-                           : scenarios::LoadScenario(scenarios_[i], {});
+        scenario_files.empty()
+            ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
+            : scenarios::LoadScenario(scenario_files[i], {});
     const plant::LineConfig& line = scenario.line;
     plant::SegregationExperiment e;
-    e.name = std::filesystem::path(data_[i]).filename().string();
-    e.data = ReadDischargeCsv(data_[i], line.material);
+    e.name = std::filesystem::path(data_files[i]).filename().string();
+    e.data = ReadDischargeCsv(data_files[i], line.material);
     plant::PerClass increment(line.material.classes.size(), 0.0);
     for (const plant::DischargeCurves& run : e.data.runs) {
       const plant::PerClass total = run.Total();
@@ -144,73 +147,80 @@ int CalibrateSegregationCommand::Run() const {
     }
     e.trip = plant::SegregationTrip::FromLine(line, increment);
     // The parameters not fitted, and the grid, come from the first file's plant.
-    if (i == 0) setup.config = line.belts.segregation;
-    plants.push_back(scenarios_.empty() ? "the built-in plant"
-                                        : std::filesystem::path(scenarios_[i]).filename().string());
+    if (i == 0) setup->config = line.belts.segregation;
+    plants->push_back(scenario_files.empty()
+                          ? "the built-in plant"
+                          : std::filesystem::path(scenario_files[i]).filename().string());
     experiments.push_back(std::move(e));
   }
-  // The landing kernel, measured on the runs' grains (all files pooled, and each alone
-  // for the report).
-  std::vector<std::pair<std::string, plant::LandingKernelFit>> kernels;
-  if (!landings_.empty()) {
-    const plant::MaterialConfig& material = experiments.front().trip.material;
-    const double t = experiments.front().trip.belts.transfer_time_s;
-    const double drop_m = 0.5 * 9.81 * t * t;  // the experiment's default drop (g t^2 / 2)
-    std::vector<double> diameters;
-    for (const plant::SizeClass& c : material.classes) diameters.push_back(c.diameter_m);
-    const double reference =
-        plant::PileSegregation::ResolveParameters(setup.config, material).mean_diameter_m;
-    std::vector<plant::LandingSample> pooled;
-    for (std::size_t i = 0; i < landings_.size(); ++i) {
-      const std::vector<plant::LandingSample> one =
-          ReadLandingCsv(landings_[i], material, drop_m, static_cast<long long>(i) * 1000000000LL);
-      pooled.insert(pooled.end(), one.begin(), one.end());
-      kernels.emplace_back(std::filesystem::path(landings_[i]).filename().string(),
-                           plant::FitLandingKernel(one, diameters, reference));
-    }
-    kernels.insert(kernels.begin(),
-                   {"all files", plant::FitLandingKernel(pooled, diameters, reference)});
-    const plant::LandingKernel& k = kernels.front().second.kernel;
-    setup.config.landing_spread_m = k.spread_m;
-    setup.config.landing_spread_exponent = k.spread_exponent;
-    setup.config.landing_shift_m = k.shift_m;
-    setup.config.landing_shift_per_ln_d_m = k.shift_per_ln_d_m;
-    setup.config.landing_laplace = k.family == plant::LandingFamily::kLaplace;
-    setup.config.landing_asymmetry = k.asymmetry;
-  }
-  setup.parameters = fit_;
-  if (evaluate_) setup.solver.max_iterations = 0;
-  const auto started = std::chrono::steady_clock::now();
-  const plant::SegregationFitResult fit = plant::FitSegregation(setup, experiments);
-  const double wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return experiments;
+}
 
-  std::filesystem::create_directories(out_dir_);
-  const std::filesystem::path curves =
-      std::filesystem::path(out_dir_) / "segregation_fit_curves.csv";
-  {
-    std::ofstream out(curves);
-    out << "data,bin_start_s,bin_end_s,class,diameter_m,observed_mean_kg,fitted_kg\n";
-    out << std::setprecision(9);
-    for (std::size_t e = 0; e < experiments.size(); ++e) {
-      const plant::DischargeCurves& model = fit.fitted[e];
-      const plant::DischargeRuns& data = experiments[e].data;
-      const plant::MaterialConfig& material = experiments[e].trip.material;
-      for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
-        for (std::size_t c = 0; c < model.mass_kg[b].size(); ++c) {
-          double mean = 0.0;
-          for (const plant::DischargeCurves& run : data.runs) {
-            if (b < run.mass_kg.size()) mean += run.mass_kg[b][c] / data.runs.size();
-          }
-          out << experiments[e].name << "," << b * model.bin_s << "," << (b + 1) * model.bin_s
-              << "," << c << "," << material.classes[c].diameter_m << "," << mean << ","
-              << model.mass_kg[b][c] << "\n";
+using LandingKernels = std::vector<std::pair<std::string, plant::LandingKernelFit>>;
+
+// The landing kernel, measured on the runs' grains (all files pooled first, then each alone
+// for the report); the pooled one replaces the setup's landing_* values.
+LandingKernels MeasureLandingKernels(const std::vector<std::string>& landing_files,
+                                     const std::vector<plant::SegregationExperiment>& experiments,
+                                     plant::SegregationFitSetup* setup) {
+  LandingKernels kernels;
+  if (landing_files.empty()) return kernels;
+  const plant::SegregationExperiment& first = experiments.front();
+  const plant::MaterialConfig& material = first.trip.material;
+  const double t = first.trip.belts.transfer_time_s;
+  const double drop_m = 0.5 * 9.81 * t * t;  // the experiment's default drop (g t^2 / 2)
+  std::vector<double> diameters;
+  for (const plant::SizeClass& c : material.classes) diameters.push_back(c.diameter_m);
+  const double reference =
+      plant::PileSegregation::ResolveParameters(setup->config, material).mean_diameter_m;
+  std::vector<plant::LandingSample> pooled;
+  for (std::size_t i = 0; i < landing_files.size(); ++i) {
+    const std::vector<plant::LandingSample> one = ReadLandingCsv(
+        landing_files[i], material, drop_m, static_cast<long long>(i) * 1000000000LL);
+    pooled.insert(pooled.end(), one.begin(), one.end());
+    kernels.emplace_back(std::filesystem::path(landing_files[i]).filename().string(),
+                         plant::FitLandingKernel(one, diameters, reference));
+  }
+  kernels.insert(kernels.begin(),
+                 {"all files", plant::FitLandingKernel(pooled, diameters, reference)});
+  const plant::LandingKernel& k = kernels.front().second.kernel;
+  setup->config.landing_spread_m = k.spread_m;
+  setup->config.landing_spread_exponent = k.spread_exponent;
+  setup->config.landing_shift_m = k.shift_m;
+  setup->config.landing_shift_per_ln_d_m = k.shift_per_ln_d_m;
+  setup->config.landing_laplace = k.family == plant::LandingFamily::kLaplace;
+  setup->config.landing_asymmetry = k.asymmetry;
+  return kernels;
+}
+
+// segregation_fit_curves.csv: per file, bin and class, the runs' mean and the fitted mass.
+void WriteFitCurves(const std::filesystem::path& path,
+                    const std::vector<plant::SegregationExperiment>& experiments,
+                    const plant::SegregationFitResult& fit) {
+  std::ofstream out(path);
+  out << "data,bin_start_s,bin_end_s,class,diameter_m,observed_mean_kg,fitted_kg\n";
+  out << std::setprecision(9);
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const plant::DischargeCurves& model = fit.fitted[e];
+    const plant::DischargeRuns& data = experiments[e].data;
+    const plant::MaterialConfig& material = experiments[e].trip.material;
+    for (std::size_t b = 0; b < model.mass_kg.size(); ++b) {
+      for (std::size_t c = 0; c < model.mass_kg[b].size(); ++c) {
+        double mean = 0.0;
+        for (const plant::DischargeCurves& run : data.runs) {
+          if (b < run.mass_kg.size()) mean += run.mass_kg[b][c] / data.runs.size();
         }
+        out << experiments[e].name << "," << b * model.bin_s << "," << (b + 1) * model.bin_s << ","
+            << c << "," << material.classes[c].diameter_m << "," << mean << ","
+            << model.mass_kg[b][c] << "\n";
       }
     }
   }
-  const std::filesystem::path report = std::filesystem::path(out_dir_) / "segregation_fit.md";
-  std::ofstream md(report);
+}
+
+// The report's head: the data files, their plants, runs and bins.
+void WriteDataTable(std::ostream& md, const std::vector<plant::SegregationExperiment>& experiments,
+                    const std::vector<std::string>& plants) {
   md << "# Segregation fit\n\n| data | plant | runs (seeds) | bin (s) |\n|---|---|---|---|\n";
   for (std::size_t e = 0; e < experiments.size(); ++e) {
     const plant::DischargeRuns& data = experiments[e].data;
@@ -218,8 +228,10 @@ int CalibrateSegregationCommand::Run() const {
     for (std::size_t r = 0; r < data.seeds.size(); ++r) md << (r ? " " : "") << data.seeds[r];
     md << ") | " << data.runs.front().bin_s << " |\n";
   }
-  md << LandingKernelReport(kernels, setup.config);
-  if (evaluate_) {
+}
+
+void WriteParameterTable(std::ostream& md, const plant::SegregationFitResult& fit, bool evaluated) {
+  if (evaluated) {
     md << "\n**Evaluated, not fitted:** the model at the start values below (the intervals are "
           "the local ones there).\n";
   }
@@ -229,6 +241,14 @@ int CalibrateSegregationCommand::Run() const {
        << Fixed(f.lower_95, 6) << " .. " << Fixed(f.upper_95, 6) << " | " << Fixed(f.log_sd, 3)
        << " |\n";
   }
+}
+
+// The misfit against each file's seed-to-seed spread, with one plot per file written into
+// `out_dir`. Returns whether the model lies within the spread in every file.
+bool WriteSpreadTable(std::ostream& md,
+                      const std::vector<plant::SegregationExperiment>& experiments,
+                      const plant::SegregationFitResult& fit,
+                      const std::filesystem::path& out_dir) {
   md << "\nMisfit against the runs' seed-to-seed spread (per bin and class; sd over runs, "
         "se = sd / sqrt(runs); the variance ratio mean((mean - model)^2) / mean(sd^2 / runs) is 1 "
         "for a model that is the runs' true mean, and its p-value against 2000 null data sets of "
@@ -255,12 +275,18 @@ int CalibrateSegregationCommand::Run() const {
     md << " |\n";
     within = within && s.WithinSpread();
     const std::filesystem::path svg =
-        std::filesystem::path(out_dir_) /
+        out_dir /
         ("segregation_fit_" + std::filesystem::path(experiments[e].name).stem().string() + ".svg");
     std::ofstream(svg) << SegregationFitSvg(experiments[e], fit.fitted[e]);
     plots += (plots.empty() ? "\nPlots: " : ", ") + svg.filename().string();
   }
   md << plots << "\n";
+  return within;
+}
+
+// The report's tail: the parameters' correlation and how the fit went.
+void WriteFitDiagnostics(std::ostream& md, const plant::SegregationFitResult& fit, double wall_s,
+                         const std::filesystem::path& curves) {
   md << "\nCorrelation of the ln parameters:\n\n";
   const std::size_t p = fit.parameters.size();
   for (std::size_t a = 0; a < p; ++a) {
@@ -273,6 +299,10 @@ int CalibrateSegregationCommand::Run() const {
      << " model runs, " << (fit.converged ? "converged" : "NOT converged") << " ("
      << fit.stop_reason << "); wall time " << Fixed(wall_s, 3)
      << " s.\n\nCurves: " << curves.filename().string() << ".\n";
+}
+
+void PrintFitSummary(const plant::SegregationFitResult& fit, double wall_s, bool within,
+                     const std::filesystem::path& report, const std::filesystem::path& curves) {
   for (const plant::FittedParameter& f : fit.parameters) {
     std::cout << f.name << ": " << f.estimate << " (95 % " << f.lower_95 << " .. " << f.upper_95
               << ", start " << f.start << ")\n";
@@ -282,6 +312,40 @@ int CalibrateSegregationCommand::Run() const {
   std::cout << (within ? "the model lies within the runs' seed-to-seed spread in every file\n"
                        : "the model does NOT lie within the runs' seed-to-seed spread in every "
                          "file (variance ratio p < 0.05, or a file with one run)\n");
+}
+
+}  // namespace
+
+int CalibrateSegregationCommand::Run() const {
+  if (!scenarios_.empty() && scenarios_.size() != data_.size()) {
+    throw std::invalid_argument("calibrate segregation: " + std::to_string(scenarios_.size()) +
+                                " --scenario files for " + std::to_string(data_.size()) +
+                                " data files (give none, or one per data file in order)");
+  }
+  plant::SegregationFitSetup setup;
+  std::vector<std::string> plants;
+  const std::vector<plant::SegregationExperiment> experiments =
+      LoadExperiments(data_, scenarios_, &setup, &plants);
+  const LandingKernels kernels = MeasureLandingKernels(landings_, experiments, &setup);
+  setup.parameters = fit_;
+  if (evaluate_) setup.solver.max_iterations = 0;
+  const auto started = std::chrono::steady_clock::now();
+  const plant::SegregationFitResult fit = plant::FitSegregation(setup, experiments);
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+
+  const std::filesystem::path out_dir = out_dir_;
+  std::filesystem::create_directories(out_dir);
+  const std::filesystem::path curves = out_dir / "segregation_fit_curves.csv";
+  WriteFitCurves(curves, experiments, fit);
+  const std::filesystem::path report = out_dir / "segregation_fit.md";
+  std::ofstream md(report);
+  WriteDataTable(md, experiments, plants);
+  md << LandingKernelReport(kernels, setup.config);
+  WriteParameterTable(md, fit, evaluate_);
+  const bool within = WriteSpreadTable(md, experiments, fit, out_dir);
+  WriteFitDiagnostics(md, fit, wall_s, curves);
+  PrintFitSummary(fit, wall_s, within, report, curves);
   if (evaluate_) return within ? 0 : 1;
   return fit.converged ? 0 : 1;
 }

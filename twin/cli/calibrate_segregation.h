@@ -23,13 +23,16 @@
 // lies within their seed-to-seed spread in every file (twin/analysis/segregation_fit_plot.h,
 // SpreadComparison::WithinSpread), 1 when not, 2 bad input.
 
-#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "plant_models/config.h"
 #include "plant_models/fits/segregation_fit.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace sampleline::twin {
 
@@ -42,7 +45,7 @@ class CalibrateSegregationCommand {
  public:
   /// Adds the `segregation` subcommand to `calibrate`.
   explicit CalibrateSegregationCommand(CLI::App& calibrate);
-  bool parsed() const { return command_->parsed(); }
+  bool parsed() const;
   /// @throws std::invalid_argument on bad input (exit 2 in main).
   int Run() const;
 

@@ -1,5 +1,6 @@
 #include "twin/cli/calibrate_segregation_experiment.h"
 
+#include <CLI/CLI.hpp>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -67,6 +68,76 @@ CalibrateSegregationExperimentCommand::CalibrateSegregationExperimentCommand(CLI
   command_->add_option("--out", out_dir_, "Output folder")->capture_default_str();
 }
 
+bool CalibrateSegregationExperimentCommand::parsed() const { return command_->parsed(); }
+
+namespace {
+
+// --fraction F: the particles of F times the configuration's nominal primary increment
+// (see the header), printed; else `particles`.
+int ExperimentParticles(const plant::LineConfig& line, int particles, double fraction) {
+  if (fraction <= 0.0) return particles;
+  const plant::SegregationTrip nominal = plant::SegregationTrip::Nominal(line);
+  double kg = 0.0, per_kg = 0.0;
+  for (double m : nominal.increment_kg) kg += m;
+  const plant::PerClass particle_kg = plant::ClassParticleMasses(line.material);
+  for (std::size_t c = 0; c < particle_kg.size(); ++c) {
+    per_kg += line.material.classes[c].mass_fraction / particle_kg[c];
+  }
+  const int n = static_cast<int>(std::lround(fraction * kg * per_kg));
+  std::cout << "nominal increment " << kg << " kg = " << std::lround(kg * per_kg)
+            << " particles; fraction " << fraction << ": " << n << " particles\n";
+  return n;
+}
+
+constexpr const char* kRunsHeader =
+    "seed,particles,poured_count,poured_kg,discharged_kg,splashed_count,splashed_kg,"
+    "spilled_count,spilled_kg,"
+    "drop_height_m,pour_s,transfer_s,discharge_s,ride_1_translation_m,"
+    "ride_2_translation_m,ride_check_s,ride_rms_displacement_m,ride_max_displacement_m,"
+    "steps,particle_steps,carried_particle_steps,active_zone,zone_head_1_m,landing_x_m,"
+    "zone_landing_m,zone_head_2_m,zone_carries,zone_releases,max_wall_penetration,cpu_s\n";
+
+// A seed's masses over the classes, and its per-class counts as runs.csv lists them.
+struct SeedTotals {
+  double poured = 0.0, discharged = 0.0, spill = 0.0;
+  int spill_count = 0;
+  std::string counts, splash_counts, splash_kg;
+};
+
+SeedTotals Totals(const dem::BeltTransferRun& run) {
+  SeedTotals t;
+  const std::vector<double> total = run.discharge.Total();
+  for (std::size_t c = 0; c < run.poured_kg.size(); ++c) {
+    t.poured += run.poured_kg[c];
+    t.discharged += total[c];
+    t.spill += run.spilled_kg[c];
+    t.spill_count += run.spilled_count[c];
+    t.counts += (c ? " " : "") + std::to_string(run.poured_count[c]);
+    t.splash_counts += (c ? " " : "") + std::to_string(run.splashed_count[c]);
+    std::ostringstream kg;
+    kg << std::setprecision(6) << run.splashed_kg[c];
+    t.splash_kg += (c ? " " : "") + kg.str();
+  }
+  return t;
+}
+
+void WriteRunRow(std::ostream& runs, std::uint64_t seed, int particles,
+                 const std::string& active_zone, const dem::BeltTransferRun& run,
+                 const SeedTotals& t) {
+  runs << seed << "," << particles << "," << t.counts << "," << t.poured << "," << t.discharged
+       << "," << t.splash_counts << "," << t.splash_kg << "," << t.spill_count << "," << t.spill
+       << "," << run.drop_height_m << "," << run.pour_s << "," << run.transfer_s << ","
+       << run.discharge_s << "," << run.ride_1_translation_m << "," << run.ride_2_translation_m
+       << "," << run.ride.simulated_s << "," << run.ride.rms_displacement_m << ","
+       << run.ride.max_displacement_m << "," << run.steps << "," << run.particle_steps << ","
+       << run.carried_particle_steps << "," << active_zone << "," << run.zone_head_1_m << ","
+       << run.landing_x_m << "," << run.zone_landing_m << "," << run.zone_head_2_m << ","
+       << run.zone_carries << "," << run.zone_releases << "," << run.max_wall_penetration_fraction
+       << "," << run.cpu_s << std::endl;
+}
+
+}  // namespace
+
 int CalibrateSegregationExperimentCommand::Run() const {
   const scenarios::Scenario scenario =
       scenario_.empty()
@@ -75,19 +146,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
   dem::BeltTransferSetup setup;
   setup.line = scenario.line;
   setup.dem = MakeDemConfig(scenario.dem);
-  int particles = particles_;
-  if (fraction_ > 0.0) {
-    const plant::SegregationTrip nominal = plant::SegregationTrip::Nominal(setup.line);
-    double kg = 0.0, per_kg = 0.0;
-    for (double m : nominal.increment_kg) kg += m;
-    const plant::PerClass particle_kg = plant::ClassParticleMasses(setup.line.material);
-    for (std::size_t c = 0; c < particle_kg.size(); ++c) {
-      per_kg += setup.line.material.classes[c].mass_fraction / particle_kg[c];
-    }
-    particles = static_cast<int>(std::lround(fraction_ * kg * per_kg));
-    std::cout << "nominal increment " << kg << " kg = " << std::lround(kg * per_kg)
-              << " particles; fraction " << fraction_ << ": " << particles << " particles\n";
-  }
+  const int particles = ExperimentParticles(setup.line, particles_, fraction_);
   setup.particles = particles;
   setup.bin_s = bin_s_;
   setup.drop_height_m = drop_height_m_;
@@ -105,12 +164,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
   dem::WriteDischargeHeader(discharge);
   dem::WriteLandingHeader(landings);
   dem::WriteProfileHeader(profiles);
-  runs << "seed,particles,poured_count,poured_kg,discharged_kg,splashed_count,splashed_kg,"
-          "spilled_count,spilled_kg,"
-          "drop_height_m,pour_s,transfer_s,discharge_s,ride_1_translation_m,"
-          "ride_2_translation_m,ride_check_s,ride_rms_displacement_m,ride_max_displacement_m,"
-          "steps,particle_steps,carried_particle_steps,active_zone,zone_head_1_m,landing_x_m,"
-          "zone_landing_m,zone_head_2_m,zone_carries,zone_releases,max_wall_penetration,cpu_s\n";
+  runs << kRunsHeader;
   runs << std::setprecision(9);
   bool spilled = false;
   for (int i = 0; i < seeds_; ++i) {
@@ -118,22 +172,8 @@ int CalibrateSegregationExperimentCommand::Run() const {
     const dem::BeltTransferRun run = dem::RunBeltTransfer(setup, seed, [&](const std::string& p) {
       std::cout << "seed " << seed << ": " << p << std::endl;
     });
-    double poured = 0.0, discharged = 0.0, spill = 0.0;
-    int spill_count = 0;
-    std::string counts, splash_counts, splash_kg;
-    const std::vector<double> total = run.discharge.Total();
-    for (std::size_t c = 0; c < run.poured_kg.size(); ++c) {
-      poured += run.poured_kg[c];
-      discharged += total[c];
-      spill += run.spilled_kg[c];
-      spill_count += run.spilled_count[c];
-      counts += (c ? " " : "") + std::to_string(run.poured_count[c]);
-      splash_counts += (c ? " " : "") + std::to_string(run.splashed_count[c]);
-      std::ostringstream kg;
-      kg << std::setprecision(6) << run.splashed_kg[c];
-      splash_kg += (c ? " " : "") + kg.str();
-    }
-    spilled = spilled || spill_count > 0;
+    const SeedTotals t = Totals(run);
+    spilled = spilled || t.spill_count > 0;
     for (const auto& x : run.spills) {
       std::cerr << "seed " << seed << ": a particle spilled at x " << x[0] << " m, y " << x[1]
                 << " m, t " << x[2] << " s\n";
@@ -141,20 +181,11 @@ int CalibrateSegregationExperimentCommand::Run() const {
     run.discharge.WriteRows(discharge, static_cast<std::int64_t>(seed), diameters);
     dem::WriteProfileRows(profiles, run);
     dem::WriteLandingRows(landings, seed, run.landings, diameters);
-    runs << seed << "," << particles << "," << counts << "," << poured << "," << discharged << ","
-         << splash_counts << "," << splash_kg << "," << spill_count << "," << spill << ","
-         << run.drop_height_m << "," << run.pour_s << "," << run.transfer_s << ","
-         << run.discharge_s << "," << run.ride_1_translation_m << "," << run.ride_2_translation_m
-         << "," << run.ride.simulated_s << "," << run.ride.rms_displacement_m << ","
-         << run.ride.max_displacement_m << "," << run.steps << "," << run.particle_steps << ","
-         << run.carried_particle_steps << "," << active_zone_ << "," << run.zone_head_1_m << ","
-         << run.landing_x_m << "," << run.zone_landing_m << "," << run.zone_head_2_m << ","
-         << run.zone_carries << "," << run.zone_releases << "," << run.max_wall_penetration_fraction
-         << "," << run.cpu_s << std::endl;
-    std::cout << "seed " << seed << ": " << particles << " particles, " << poured << " kg poured, "
-              << discharged << " kg discharged, " << spill_count << " spilled, "
-              << run.particle_steps << " particle-steps (" << run.carried_particle_steps
-              << " carried), " << run.cpu_s << " s CPU" << std::endl;
+    WriteRunRow(runs, seed, particles, active_zone_, run, t);
+    std::cout << "seed " << seed << ": " << particles << " particles, " << t.poured
+              << " kg poured, " << t.discharged << " kg discharged, " << t.spill_count
+              << " spilled, " << run.particle_steps << " particle-steps ("
+              << run.carried_particle_steps << " carried), " << run.cpu_s << " s CPU" << std::endl;
   }
   std::cout << "wrote " << (dir / "discharge.csv").string()
             << ", profiles.csv, runs.csv, landings.csv\n";

@@ -19,9 +19,12 @@
 // Exit status: 0 every particle poured was discharged, 1 some spilled off the belts (the
 // discharge then lacks their mass: see runs.csv), 2 bad input.
 
-#include <CLI/CLI.hpp>
 #include <cstdint>
 #include <string>
+
+namespace CLI {
+class App;
+}  // namespace CLI
 
 namespace sampleline::twin {
 
@@ -29,7 +32,7 @@ class CalibrateSegregationExperimentCommand {
  public:
   /// Adds the `segregation-experiment` subcommand to `calibrate`.
   explicit CalibrateSegregationExperimentCommand(CLI::App& calibrate);
-  bool parsed() const { return command_->parsed(); }
+  bool parsed() const;
   /// @throws std::invalid_argument on bad input (exit 2 in main).
   int Run() const;
 

@@ -2,11 +2,13 @@
 
 #include <sys/resource.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <memory>
 #include <numeric>
 
 #include "dem/bullet_pass_model.h"
@@ -14,9 +16,9 @@
 #include "kernel/random.h"
 #include "plant_models/extraction.h"
 #include "plant_models/vezin_geometry.h"
+#include "twin/atomic_file.h"
 #include "twin/cli/compare_pass_report.h"
 #include "twin/dem_factory.h"
-#include "twin/results.h"
 
 namespace sampleline::twin {
 namespace {
@@ -302,6 +304,39 @@ int ComparePassCommand(const ComparePassOptions& options) {
             << (dir / "compare_pass.md").string() << "\n         "
             << (dir / "compare_pass.svg").string() << "\n";
   return 0;
+}
+
+Command AddComparePassCommand(CLI::App& app) {
+  auto o = std::make_shared<ComparePassOptions>();
+  auto* c = app.add_subcommand(
+      "compare-pass", "The same cutter passes in Bullet and in LIGGGHTS, compared per class");
+  c->add_option("FILE", o->scenario, "Scenario whose vezin, stream and material the passes use")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  c->add_option("--draws", o->draws,
+                "Draws of the stream per pass and engine (2+; 1 with --primary)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  c->add_option("--seed", o->seed, "Base seed (draw i: ReplicateSeed(seed, i))")
+      ->capture_default_str();
+  c->add_option("--flow-kg-per-s", o->flow_kg_per_s, "Mass flow of the falling stream")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-4, 100.0));
+  c->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  c->add_option("--liggghts-ranks", o->liggghts_ranks, "MPI ranks of LIGGGHTS (mpirun -np N)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 4096));
+  c->add_flag("--reference-only", o->reference_only, "Only the scenario's own pass");
+  c->add_flag("--primary", o->primary,
+              "The primary cutter's pass across the whole feed stream instead (study scale)");
+  c->add_option("--liggghts-slice-s", o->liggghts_slice_s,
+                "LIGGGHTS slice: particles enter and the state is written this often (s)")
+      ->capture_default_str()
+      ->check(CLI::Range(1e-5, 0.05));
+  c->add_flag("--keep-liggghts-files", o->keep_liggghts_files,
+              "Keep each LIGGGHTS pass's script, meshes, dump and log under OUT/liggghts");
+  c->add_option("--set", o->sets, "KEY=VALUE on the scenario")->type_name("KEY=VALUE");
+  return {c, [o] { return ComparePassCommand(*o); }};
 }
 
 }  // namespace sampleline::twin

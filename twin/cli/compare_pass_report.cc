@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "twin/atomic_file.h"
 #include "twin/labels.h"
-#include "twin/results.h"
 
 namespace sampleline::twin {
 namespace {

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "twin/cli/compare_pass_command.h"
+#include "twin/cli/compare_pass_result.h"
 
 namespace sampleline::twin {
 

@@ -1,11 +1,12 @@
 #pragma once
 
-#include <string>
+// `sampleline dashboard`: serves the live page (127.0.0.1 by default) until interrupted.
+
+#include "twin/cli/command.h"
 
 namespace sampleline::twin {
 
-/// `sampleline dashboard`: serves the live page until interrupted. Returns an exit status.
-int RunDashboardCommand(const std::string& lcm_url, const std::string& bind, int port,
-                        const std::string& channel_prefix);
+/// Adds `dashboard` to `app`.
+Command AddDashboardCommand(CLI::App& app);
 
 }  // namespace sampleline::twin

@@ -1,0 +1,149 @@
+#include "twin/cli/run_command.h"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+
+#include "scenarios/scenario.h"
+#include "twin/increments_csv.h"
+#include "twin/progress.h"
+#include "twin/report.h"
+#include "twin/results_json.h"
+#include "twin/run_summary.h"
+#include "twin/twin.h"
+#include "twin/verdict.h"
+
+namespace sampleline::twin {
+namespace {
+
+// The run's inputs before any work: its budget as it will run (command-line overrides
+// applied) and the folders it writes. @throws std::invalid_argument.
+void CheckRunInputs(const RunCommandOptions& o, const scenarios::Scenario& sc,
+                    const scenarios::Scenario& planned, const RunCaps& run_caps,
+                    const std::filesystem::path& dir) {
+  CheckRunBudget(planned, run_caps);
+  RequireWritableFolder(dir, "--out", o.out_dir);
+  if (o.vtk_dir.empty()) return;
+  if (sc.pass_model != "dem") {  // --pass-model is already applied as an override
+    throw std::invalid_argument("--vtk " + o.vtk_dir +
+                                ": the geometric pass model has no particles to write; add "
+                                "--pass-model dem");
+  }
+  RequireWritableFolder(o.vtk_dir, "--vtk", o.vtk_dir);
+}
+
+TwinOptions MakeTwinOptions(const RunCommandOptions& o, const std::filesystem::path& dir) {
+  TwinOptions options;
+  options.max_events = o.caps.max_events;
+  options.max_log_bytes = o.caps.max_log_bytes;
+  options.replicates = o.replicates;
+  // --seed is the scenario's seed (an override, checked strictly like the file's).
+  options.pass_model = o.pass_model;
+  options.realtime_factor = o.realtime;
+  options.cycles = o.cycles;
+  options.lcm_url = o.lcm_url;
+  options.channel_prefix = o.channel_prefix;
+  options.network_rate_limit_hz = o.lcm_rate_hz;
+  options.log_dir = dir;
+  options.spool_dir = dir;  // the cycles go to disk as they retire (flat memory)
+  options.vtk_dir = o.vtk_dir;
+  return options;
+}
+
+// Writes the run's files and prints its summary; returns the exit status.
+int Report(const RunResults& r, const std::filesystem::path& dir, const std::string& vtk_dir) {
+  WriteResultsJson(r, dir / "results.json");
+  WriteIncrementsCsv(r, dir / "increments.csv");
+  WriteReport(r, dir / "report.html");
+  const RunVerdict verdict = JudgeRun(r);
+  PrintRunSummary(r, verdict, std::cout);
+  std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
+            << (dir / "increments.csv").string() << "\n         " << (dir / "report.html").string()
+            << "\nLCM logs: " << dir.string() << "/replicate_*.lcmlog\n";
+  if (!vtk_dir.empty()) std::cout << "VTK frames: " << vtk_dir << "/replicate_*/\n";
+  std::cout << "\n";
+  PrintOverall(verdict, std::cout);
+  return verdict.failed() ? kExitFailed : kExitOk;
+}
+
+// Runs a scenario as `run` does; returns the exit status.
+// @throws std::invalid_argument, scenarios::ScenarioError on bad input.
+int RunScenarioCommand(const RunCommandOptions& o) {
+  const scenarios::Scenario sc =
+      scenarios::LoadScenario(o.file, Overrides(o.sets, o.cycles, o.pass_model, o.seed));
+  // The budget of the run as it will run (command-line overrides applied), before any work.
+  scenarios::Scenario planned = sc;
+  if (o.replicates > 0) planned.replicates = o.replicates;
+  RunCaps run_caps = o.caps;
+  run_caps.live = !o.lcm_url.empty() || o.realtime > 0.0;  // as RunScenario decides it
+  const std::filesystem::path dir = std::filesystem::path(o.out_dir) / sc.line.name;
+  CheckRunInputs(o, sc, planned, run_caps, dir);
+  try {
+    CheckFreeDisk(dir, EstimateRun(planned, run_caps), run_caps);
+  } catch (const std::runtime_error& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return kExitFailed;
+  }
+  TwinOptions options = MakeTwinOptions(o, dir);
+  // Progress per cycle on a terminal (quiet otherwise).
+  const int n_replicates = o.replicates > 0 ? o.replicates : sc.replicates;
+  const int n_cycles = sc.line.cycles;  // --cycles is already applied as an override
+  Progress progress(n_replicates * n_cycles);
+  options.on_cycle = [&](int replicate, int cycle, int of) {
+    progress.Step("replicate " + std::to_string(replicate + 1) + "/" +
+                  std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
+                  std::to_string(of));
+  };
+  const RunResults r = RunScenario(sc, options, [&](int i, int n, const ReplicateRecord& rep) {
+    if (rep.error.empty()) return;
+    progress.Finish();
+    std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
+                 static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
+  });
+  progress.Finish();
+  return Report(r, dir, o.vtk_dir);
+}
+
+}  // namespace
+
+Command AddRunCommand(CLI::App& app) {
+  auto o = std::make_shared<RunCommandOptions>();
+  auto seed_text = std::make_shared<std::string>();
+  auto* run = app.add_subcommand("run", "Run a configuration and print the per-class summary");
+  run->add_option("FILE", o->file, "Scenario file (YAML)")->required()->check(CLI::ExistingFile);
+  run->add_option("--replicates", o->replicates, "Replicates (default: the scenario's)")
+      ->check(CLI::Range(1, 1000));
+  auto* seed_opt = run->add_option("--seed", *seed_text, "Base seed (default: the scenario's)");
+  run->add_option("--out", o->out_dir, "Output folder (results/<name>/ below it)")
+      ->capture_default_str();
+  run->add_option("--pass-model", o->pass_model,
+                  "geometric, dem or liggghts (default: the scenario's)")
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
+  run->add_option("--realtime", o->realtime, "Pace at K x real time (default: as fast as possible)")
+      ->check(CLI::PositiveNumber);
+  run->add_option("--cycles", o->cycles, "Cycles (default: the scenario's)")
+      ->check(CLI::Range(1, 100000));
+  run->add_option("--lcm-url", o->lcm_url,
+                  "Publish live on this LCM URL (default: $LCM_DEFAULT_URL, else none)");
+  run->add_option("--channel-prefix", o->channel_prefix, "Prefix of every LCM channel")
+      ->capture_default_str();
+  run->add_option("--lcm-rate", o->lcm_rate_hz,
+                  "On udpm://, at most this many messages per second (listeners keep a "
+                  "30-message queue); 0: no limit")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--set", o->sets, kSetHelp)->type_name("KEY=VALUE");
+  run->add_option("--vtk", o->vtk_dir,
+                  "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
+                  "(ParaView; needs --pass-model dem)");
+  AddCapOptions(run, &o->caps);
+  return {run, [o, seed_text, seed_opt] {
+            if (*seed_opt) o->seed = *seed_text;
+            return RunScenarioCommand(*o);
+          }};
+}
+
+}  // namespace sampleline::twin

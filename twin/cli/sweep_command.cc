@@ -1,0 +1,64 @@
+#include "twin/cli/sweep_command.h"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "scenarios/scenario.h"
+#include "twin/cli/command_support.h"
+#include "twin/run_budget.h"
+#include "twin/sweep.h"
+
+namespace sampleline::twin {
+namespace {
+
+struct SweepCommandOptions {
+  std::string file;
+  std::string out_dir = "results";
+  int jobs = 1;
+  std::string pass_model;
+  std::vector<std::string> sets;
+  RunCaps caps;
+};
+
+int RunSweepCommand(const SweepCommandOptions& o) {
+  const auto specs = scenarios::LoadSweeps(o.file, Overrides(o.sets, 0, o.pass_model));
+  for (const auto& spec : specs) CheckSweepBudget(spec, o.caps);
+  RequireWritableFolder(o.out_dir, "--out", o.out_dir);
+  SweepOptions options;
+  options.out_dir = o.out_dir;
+  options.jobs = o.jobs;
+  options.pass_model = o.pass_model;
+  for (const auto& spec : specs) {
+    const SweepOutcome out = RunSweep(spec, options);
+    std::cout << "sweep " << out.name << ": " << out.points.size() << " points (" << out.ran
+              << " run, " << out.resumed << " resumed) in " << out.wall_seconds << " s\n  "
+              << (out.dir / "sweep.json").string() << "\n  " << (out.dir / "sweep.csv").string()
+              << "\n  " << (out.dir / "report.html").string() << "\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command AddSweepCommand(CLI::App& app) {
+  auto o = std::make_shared<SweepCommandOptions>();
+  auto* sweep = app.add_subcommand("sweep", "Run every point and replicate of a sweep (resumable)");
+  sweep->add_option("FILE", o->file, "Sweep or study file (YAML)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  sweep->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  sweep->add_option("--jobs", o->jobs, "Points run in parallel")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 64));
+  sweep->add_option("--pass-model", o->pass_model, "Override the sweep's pass model")
+      ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
+  sweep->add_option("--set", o->sets, std::string(kSetHelp) + " (on every sweep's base)")
+      ->type_name("KEY=VALUE");
+  AddCapOptions(sweep, &o->caps);
+  return {sweep, [o] { return RunSweepCommand(*o); }};
+}
+
+}  // namespace sampleline::twin
