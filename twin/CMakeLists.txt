@@ -1,22 +1,13 @@
-# Chart.js, from the npm package setup.sh installs, embedded into the report writer.
-set(SAMPLELINE_CHARTJS ${PROJECT_SOURCE_DIR}/web/node_modules/chart.js/dist/chart.umd.js)
-if(NOT EXISTS ${SAMPLELINE_CHARTJS})
-  message(FATAL_ERROR "Chart.js not found at web/node_modules: run ./scripts/setup.sh (npm ci in web/)")
-endif()
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${SAMPLELINE_CHARTJS} -DINPUT_NAME=chart.umd.js -DNAME=kChartJs
-          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  DEPENDS ${SAMPLELINE_CHARTJS} ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding Chart.js")
-# The report page (HTML, CSS and script in one file), embedded the same way.
-add_custom_command(
-  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${CMAKE_CURRENT_SOURCE_DIR}/report_page.html
-          -DINPUT_NAME=report_page.html -DNAME=kReportPage
-          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/report_page.cc -P ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/report_page.html ${CMAKE_CURRENT_SOURCE_DIR}/embed.cmake
-  COMMENT "Embedding the report page")
+# The report page (HTML, CSS and script in one file) and Chart.js, from the npm package
+# setup.sh installs, embedded into the report writer (twin/report_assets.h) by the
+# dashboard's embedder, so that reports open offline.
+include(${PROJECT_SOURCE_DIR}/messaging/dashboard/embed_assets.cmake)
+set(report_assets_cc ${CMAKE_CURRENT_BINARY_DIR}/report_assets_embedded.cc)
+sampleline_embed_assets(
+  OUTPUT ${report_assets_cc} NAMESPACE sampleline::twin FUNCTION ReportAssets
+  HEADER twin/report_assets.h
+  ASSETS report_page.html=${CMAKE_CURRENT_SOURCE_DIR}/report_page.html
+         chart.umd.js=${PROJECT_SOURCE_DIR}/web/node_modules/chart.js/dist/chart.umd.js)
 
 # The version, from git at build time (twin/version.h): a target that always runs and
 # rewrites version.cc only when the text changes.
@@ -27,10 +18,10 @@ add_custom_target(sampleline_version_source
   COMMENT "Program version from git")
 
 add_library(sampleline_twin
-  twin.cc results.cc cycle_digest.cc cycle_spool.cc report.cc sweep.cc sweep_shards.cc
-  timeline.cc dem_factory.cc
-  labels.cc verdict.cc run_summary.cc progress.cc json_parts.cc run_budget.cc json_stream.cc
-  ${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
+  twin.cc run_results.cc cycle_pieces.cc results_json.cc increments_csv.cc summary_table.cc
+  atomic_file.cc cycle_digest.cc cycle_spool.cc report.cc report_assets.cc sweep.cc
+  sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc run_summary.cc progress.cc
+  json_parts.cc run_budget.cc json_stream.cc ${report_assets_cc}
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_dependencies(sampleline_twin sampleline_version_source)
 target_include_directories(sampleline_twin PUBLIC ${PROJECT_SOURCE_DIR})
@@ -38,11 +29,6 @@ target_link_libraries(sampleline_twin PUBLIC sampleline_scenarios sampleline_pla
                       sampleline_dem sampleline_dem_liggghts sampleline_messaging sampleline_dashboard
                       nlohmann_json::nlohmann_json Threads::Threads)
 sampleline_warnings(sampleline_twin)
-# The embedded texts are single literals longer than the 65 536 characters the standard
-# guarantees; gcc and clang take them, but clang's -Wpedantic says so (-Woverlength-strings).
-set_source_files_properties(${CMAKE_CURRENT_BINARY_DIR}/chart_js.cc
-                            ${CMAKE_CURRENT_BINARY_DIR}/report_page.cc
-                            PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
 # The calibration analyses (twin/analysis/): fits of the plant's models to the lab's and the
 # particle runs' data, with their CSV readers, tables and plots.
@@ -53,15 +39,18 @@ target_link_libraries(sampleline_analysis PUBLIC sampleline_twin sampleline_plan
 sampleline_warnings(sampleline_analysis)
 
 # The command line (twin/cli/): one file per subcommand; CLI11 lives here only.
+# No header of it needs CLI11 (registrations take a forward-declared CLI::App).
 add_library(sampleline_cli
+  cli/command_support.cc cli/run_command.cc cli/sweep_command.cc cli/check_timing_command.cc
+  cli/validate_command.cc cli/describe_command.cc cli/replay_command.cc
   cli/calibrate_command.cc cli/calibrate_edge_rebound.cc cli/calibrate_segregation.cc
   cli/calibrate_segregation_experiment.cc cli/compare_pass_command.cc cli/compare_pass_report.cc
   cli/dashboard_command.cc)
-target_link_libraries(sampleline_cli PUBLIC sampleline_analysis CLI11::CLI11)
+target_link_libraries(sampleline_cli PUBLIC sampleline_analysis PRIVATE CLI11::CLI11)
 sampleline_warnings(sampleline_cli)
 
 add_executable(sampleline cli/main.cc)
-target_link_libraries(sampleline PRIVATE sampleline_cli yaml-cpp)
+target_link_libraries(sampleline PRIVATE sampleline_cli CLI11::CLI11 yaml-cpp)
 sampleline_warnings(sampleline)
 # The program sits at the top of the build tree: ./build/sampleline.
 set_target_properties(sampleline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -5,15 +5,15 @@
 #include <string>
 
 #include "plant_models/extraction.h"
+#include "twin/atomic_file.h"
+#include "twin/cycle_pieces.h"
 #include "twin/json_parts.h"
 #include "twin/json_stream.h"
 #include "twin/labels.h"
+#include "twin/report_assets.h"
 #include "twin/verdict.h"
 
 namespace sampleline::twin {
-
-extern const char* const kChartJs;     // Chart.js UMD build, embedded at build time
-extern const char* const kReportPage;  // twin/report_page.html, embedded at build time
 
 namespace {
 
@@ -21,14 +21,7 @@ using nlohmann::json;
 
 // The page numbers cycles, replicates and increments from 1 (labels.h): every index is
 // turned into a number here, so the script never adds 1 itself.
-json Opt(const std::optional<double>& v) { return v ? json(*v) : json(nullptr); }
 json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
-
-json ExtractionJson(const plant::Extraction& e) {
-  json a = json::array();
-  for (const auto& x : e) a.push_back(Opt(x));
-  return a;
-}
 
 json StatsJson(const RunResults& r) {
   json a = json::array();
@@ -40,12 +33,12 @@ json StatsJson(const RunResults& r) {
     const auto& s = *cs.stats;
     a.push_back({{"n", s.n},
                  {"mean", s.mean},
-                 {"half", Opt(s.half_width)},
-                 {"low", Opt(s.low())},
+                 {"half", OptionalJson(s.half_width)},
+                 {"low", OptionalJson(s.low())},
                  {"low_truncated", s.low_truncated()},
-                 {"high", Opt(s.high())},
-                 {"std", Opt(s.stddev)},
-                 {"variance", Opt(s.variance)}});
+                 {"high", OptionalJson(s.high())},
+                 {"std", OptionalJson(s.stddev)},
+                 {"variance", OptionalJson(s.variance)}});
   }
   return a;
 }
@@ -55,54 +48,6 @@ json ChecksJson(const std::vector<plant::CheckResult>& checks) {
   for (const auto& c : checks) a.push_back(ReportCheckJson(c));
   return a;
 }
-
-}  // namespace
-
-json ReportCheckJson(const plant::CheckResult& c) {
-  return {{"rule", c.rule},
-          {"verdict", plant::ToString(c.verdict)},
-          {"text", c.text},
-          {"cycle", c.cycle >= 0 ? json(HumanNumber(c.cycle)) : json(nullptr)}};
-}
-
-json ReportCycleJson(const plant::CycleRecord& c) {
-  json jc;
-  jc["number"] = HumanNumber(c.cycle);
-  jc["complete"] = c.complete && !c.cut_short;
-  jc["t0"] = c.cut ? json(c.primary.start_s) : json(nullptr);
-  jc["primary"] =
-      c.cut
-          ? json::array({c.primary.start_s, c.primary.enter_s, c.primary.leave_s, c.primary.end_s})
-          : json(nullptr);
-  jc["vezin_start"] = Opt(c.vezin_start_s);
-  jc["vezin_stop"] = Opt(c.vezin_stop_s);
-  jc["vezin_park"] = Opt(c.vezin_park_s);
-  jc["pile_head"] = Opt(c.pile_head_s);
-  jc["pile_tail"] = Opt(c.pile_tail_s);
-  jc["composite"] = ExtractionJson(c.extraction);
-  jc["lot_kg"] = c.lot_kg;
-  jc["sample_kg"] = c.sample_kg;
-  json incs = json::array();
-  for (const auto& inc : c.increments) {
-    incs.push_back({{"number", HumanNumber(inc.event.index)},
-                    {"start", inc.event.enter_s},
-                    {"end", inc.event.leave_s},
-                    {"speed", inc.event.speed_m_per_s},
-                    {"sample_kg", plant::Sum(inc.event.sample_kg)},
-                    {"extraction", ExtractionJson(inc.extraction)}});
-  }
-  jc["increments"] = incs;
-  return jc;
-}
-
-// "</" inside a script tag would end it early; JSON allows "<\/".
-std::string ScriptSafe(std::string text) {
-  for (std::size_t at = 0; (at = text.find("</", at)) != std::string::npos; at += 3)
-    text.replace(at, 2, "<\\/");
-  return text;
-}
-
-namespace {
 
 json RunJson(const RunResults& r) {
   json j;
@@ -150,7 +95,7 @@ struct PageParts {
   std::string before, after;
 };
 PageParts Page(const std::string& title) {
-  std::string page = kReportPage;
+  std::string page(ReportAsset("report_page.html"));
   auto replace = [&page](const std::string& key, const std::string& value) {
     const auto at = page.find(key);
     if (at != std::string::npos) page.replace(at, key.size(), value);
@@ -166,7 +111,7 @@ PageParts Page(const std::string& title) {
   parts.before = page.substr(0, at);
   parts.after = at == std::string::npos ? "" : page.substr(at + 6);
   const std::size_t js = parts.after.find("%CHARTJS%");
-  if (js != std::string::npos) parts.after.replace(js, 9, kChartJs);
+  if (js != std::string::npos) parts.after.replace(js, 9, ReportAsset("chart.umd.js"));
   return parts;
 }
 
