@@ -15,12 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-std::string Fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
 std::string Sci(double v) {
   char buf[48];
   std::snprintf(buf, sizeof buf, "%.2g", v);
