@@ -7,19 +7,13 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "twin/atomic_file.h"
 #include "twin/labels.h"
-#include "twin/results.h"
 
 namespace sampleline::twin {
 namespace {
 
 using nlohmann::json;
-
-std::string Fixed(double v, int digits) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
 
 std::string Sci(double v) {
   char buf[48];
