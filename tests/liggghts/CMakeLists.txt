@@ -4,7 +4,7 @@
 sampleline_test(liggghts_unit_test
   SOURCES convex_mesh_test.cc contact_mapping_test.cc dump_reader_test.cc
           liggghts_ledger_test.cc
-  LIBS sampleline_dem_liggghts sampleline_dem_lab)
+  LIBS sampleline_dem_liggghts sampleline_dem_lab FAST)
 sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc liggghts_entry_test.cc
           liggghts_incline_test.cc
@@ -16,8 +16,3 @@ sampleline_test(sweep_parallel_test
   LABELS mpi)
 target_include_directories(sweep_parallel_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(sweep_parallel_test sampleline)
-# compare-pass's requests (twin/cli/compare_pass_command.h), answered by the geometric model.
-sampleline_test(compare_pass_request_test
-  SOURCES compare_pass_request_test.cc
-  LIBS sampleline_cli)
-target_include_directories(compare_pass_request_test PRIVATE ${PROJECT_SOURCE_DIR})

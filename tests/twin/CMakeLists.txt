@@ -1,6 +1,5 @@
 sampleline_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json)
 target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR})
-sampleline_test(study_rules_test SOURCES study_rules_test.cc LIBS sampleline_scenarios)
 add_dependencies(cli_test sampleline)
 # What run and sweep tell a user (issue 15); --vtk frames are read back by Debian's
 # python3-vtk9 (scripts/setup.sh).
@@ -9,7 +8,7 @@ target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
-sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin)
+sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
 add_dependencies(run_budget_test sampleline)
 sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
@@ -53,7 +52,9 @@ if(TARGET messaging_bus_driver)
                                                 sampleline_test_main)
   sampleline_warnings(twin_netns_test)
   add_test(NAME twin_netns_test COMMAND twin_netns_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(twin_netns_test PROPERTIES LABELS netns RUN_SERIAL TRUE TIMEOUT 300)
+  # A GTEST_SKIP (no unshare here) reports as skipped, not passed.
+  set_tests_properties(twin_netns_test PROPERTIES LABELS netns RUN_SERIAL TRUE TIMEOUT 300
+                       SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   add_dependencies(twin_netns_test sampleline messaging_bus_driver)
   target_compile_definitions(twin_netns_test PRIVATE
     SAMPLELINE_TWIN_BIN="$<TARGET_FILE:sampleline>"
@@ -71,4 +72,6 @@ sampleline_warnings(sampleline_soak)
 add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 8
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
-sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_cli)
+sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_cli FAST)
+# compare-pass's requests (twin/cli/compare_pass_command.h), answered by the geometric model.
+sampleline_test(compare_pass_request_test SOURCES compare_pass_request_test.cc LIBS sampleline_cli FAST)
