@@ -176,45 +176,25 @@ StageProfile Profile(const ParticleWorld& world, const std::string& stage, doubl
   return out;
 }
 
-}  // namespace
-
-BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t seed,
-                                const std::function<void(const std::string&)>& progress) {
-  const plant::MaterialConfig& material = setup.line.material;
+void RequireValid(const BeltTransferSetup& setup) {
   const plant::BeltConfig& b1 = setup.line.belts.belt_1;
   const plant::BeltConfig& b2 = setup.line.belts.belt_2;
-  const double pour_s = setup.line.primary.discharge_duration_s;
   Require(setup.particles > 0, "need particles > 0");
   Require(setup.bin_s > 0.0, "need bin_s > 0");
   Require(b1.speed_m_per_s > 0.0 && b2.speed_m_per_s > 0.0, "belt speeds must be > 0");
   Require(b1.width_m > 0.0 && b2.width_m > 0.0, "belt widths must be > 0");
-  Require(pour_s > 0.0, "the primary's discharge_duration_s must be > 0");
+  Require(setup.line.primary.discharge_duration_s > 0.0,
+          "the primary's discharge_duration_s must be > 0");
   Require(setup.drop_height_m >= 0.0 && setup.dynamic_ride_s >= 0.0,
           "drop height and dynamic ride must be >= 0");
   Require(setup.profile_bins > 0 && setup.settle_max_s > 0.0 && setup.rest_speed_m_per_s > 0.0,
           "need profile_bins, settle_max_s and rest_speed > 0");
-  const std::clock_t cpu_start = std::clock();
-  auto say = [&](const std::string& what) {
-    if (progress) progress(what);
-  };
+}
 
-  DemConfig config = setup.dem;
-  config.time_step_s = LabTimeStep(config, material);
-  const std::vector<double> diameters = ClassDiameters(material);
-  const std::size_t classes = diameters.size();
-  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
-  ParticleWorld& world = lab.world;
-  const double dt = config.time_step_s;
-  const double v1 = b1.speed_m_per_s;
-  const double v2 = b2.speed_m_per_s;
-  const double t_drop = setup.line.belts.transfer_time_s;
-  const double h =
-      setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
-  Require(h > 0.0, "no drop height: set drop_height_m or belts.transfer_time_s > 0");
-
-  BeltTransferRun run;
-  run.seed = seed;
-  run.drop_height_m = h;
+// The run's tallies sized for `classes`, and the poured sequence's counts and masses.
+// Returns the sequence's bulk volume (m^3).
+double StartTallies(BeltTransferRun& run, const LabWorld& lab, std::size_t classes,
+                    const std::vector<int>& sequence, double bulk_density_kg_per_m3) {
   run.poured_count.assign(classes, 0);
   for (std::size_t c = 0; c < classes; ++c) {
     run.particle_kg.push_back(lab.table.side(static_cast<int>(c)).mass_kg);
@@ -225,50 +205,75 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   run.splashed_kg.assign(classes, 0.0);
   run.spilled_count.assign(classes, 0);
   run.spilled_kg.assign(classes, 0.0);
-  const std::vector<int> sequence = PouredClassSequence(material, setup.particles, seed);
   double volume = 0.0;
   for (int c : sequence) {
     const double m = lab.table.side(c).mass_kg;
     ++run.poured_count[static_cast<std::size_t>(c)];
     run.poured_kg[static_cast<std::size_t>(c)] += m;
-    volume += m / material.bulk_density_kg_per_m3;
+    volume += m / bulk_density_kg_per_m3;
   }
-  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  return volume;
+}
+
+// Where the inlet and the belts' ends are along x (m; belt 1's head at 0).
+struct TransferLayout {
+  double x_inlet = 0.0;
+  double tail_1 = 0.0;
+  double length_1 = 0.0;  // the pile's length on belt 1, at most
+  double x_head_2 = 0.0;
+};
+
+TransferLayout Layout(const BeltTransferSetup& setup, double volume, double d_max) {
+  const plant::MaterialConfig& material = setup.line.material;
+  const double v1 = setup.line.belts.belt_1.speed_m_per_s;
+  const double v2 = setup.line.belts.belt_2.speed_m_per_s;
+  const double pour_s = setup.line.primary.discharge_duration_s;
+  TransferLayout layout;
   // The inlet: far enough behind belt 1's head that the pile (a cone at the angle of
   // repose at most, drawn out by v1 T, pile_shape.h) stays on the belt while it forms.
   const double r_cone =
       std::cbrt(3.0 * volume / (std::numbers::pi * std::tan(material.repose_angle_rad)));
-  const double x_inlet = -(v1 * pour_s + r_cone + 2.0 * d_max);
+  layout.x_inlet = -(v1 * pour_s + r_cone + 2.0 * d_max);
   // (Room behind for the dynamic ride's check: the pile is first moved back by its travel.)
-  const double tail_1 = x_inlet - 2.0 * r_cone - 0.05 - v1 * setup.dynamic_ride_s;
-  RunningBelt belt_1(world, tail_1, 0.0, b1.width_m, 0.0, v1);
-  for (double side : {-1.0, 1.0}) {
-    const double y0 = side < 0 ? -0.5 * b1.width_m - 0.01 : 0.5 * b1.width_m;
-    world.AddWall(Box(tail_1, 0.0, y0, y0 + 0.01, 0.0, kSkirtHeightM), SurfaceKind::kSampler,
-                  IdentityPose(), false);
-  }
+  layout.tail_1 = layout.x_inlet - 2.0 * r_cone - 0.05 - v1 * setup.dynamic_ride_s;
   // Belt 2's head, beyond the settled pile: drawn out v2 / v1 times, plus settling travel
   // and the splash of the drop.
-  const double length_1 = v1 * pour_s + 2.0 * r_cone;
-  const double x_head_2 =
-      kSplashM + 1.5 * (v2 / v1) * length_1 + v2 * (2.0 * setup.settle_max_s + 1.0);
-  RunningBelt belt_2(world, kBelt2TailM, x_head_2, b2.width_m, -h, v2);
-  const double half = 0.5 * b2.width_m;
+  layout.length_1 = v1 * pour_s + 2.0 * r_cone;
+  layout.x_head_2 =
+      kSplashM + 1.5 * (v2 / v1) * layout.length_1 + v2 * (2.0 * setup.settle_max_s + 1.0);
+  return layout;
+}
+
+// Skirt plates along both sides of a belt `width_m` wide from x0 to x1, from its top z0 up.
+void AddSideSkirts(ParticleWorld& world, double x0, double x1, double width_m, double z0) {
+  const double half = 0.5 * width_m;
   for (double side : {-1.0, 1.0}) {
     const double y0 = side < 0 ? -half - 0.01 : half;
-    world.AddWall(Box(kBelt2TailM, x_head_2, y0, y0 + 0.01, -h, -h + kSkirtHeightM),
-                  SurfaceKind::kSampler, IdentityPose(), false);
+    world.AddWall(Box(x0, x1, y0, y0 + 0.01, z0, z0 + kSkirtHeightM), SurfaceKind::kSampler,
+                  IdentityPose(), false);
   }
-  world.AddWall(
-      Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
-      SurfaceKind::kSampler, IdentityPose(), false);
-  DischargeCounter counter(static_cast<int>(classes), x_head_2, setup.bin_s);
-  std::optional<ActiveZone> zone;  // during the transfer and the discharge, when on
+}
 
+// The experiment's world while it runs: the particles, the two belts, the clock, the
+// discharge counter and the active zone; Step advances them all and takes off the
+// particles that left the belts.
+struct TransferRig {
+  const BeltTransferSetup& setup;
+  ParticleWorld& world;
+  RunningBelt& belt_1;
+  RunningBelt& belt_2;
+  DischargeCounter& counter;
+  std::optional<ActiveZone>& zone;  // during the transfer and the discharge, when on
+  BeltTransferRun& run;
+  double dt = 0.0;
+  double v1 = 0.0;
+  double v2 = 0.0;
+  double h = 0.0;
   double t = 0.0;
   bool counting = false;
-  std::vector<int> slots;
-  auto step = [&] {
+  std::vector<int> slots{};  // a copy of the active slots: Step removes particles from them
+
+  void Step() {
     belt_1.Hold();
     belt_2.Hold();
     world.Step();
@@ -290,17 +295,22 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
       world.RemoveParticle(s);
     }
     if (zone) zone->AfterStep();
-  };
-  auto settle = [&](double speed_v1, double cap_s) {
+  }
+
+  // Steps until every particle moves with its belt (belt 1 at speed_v1), or for cap_s.
+  void Settle(double speed_v1, double cap_s) {
     const auto cap = static_cast<std::int64_t>(std::ceil(cap_s / dt));
     for (std::int64_t i = 0; i < cap; ++i) {
-      step();
+      Step();
       if (i % 25 == 24 && MaxSpeedOnBelts(world, speed_v1, v2, h) < setup.rest_speed_m_per_s) break;
     }
-  };
+  }
+};
 
-  // Pour: one particle every pour_s / N, at the inlet's small disk (the lab heap's inlet).
-  say("pour");
+// Pour: one particle every pour_s / N, at the inlet's small disk (the lab heap's inlet).
+void Pour(TransferRig& rig, const std::vector<int>& sequence, std::uint64_t seed, double x_inlet,
+          double d_max) {
+  const double pour_s = rig.setup.line.primary.discharge_duration_s;
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const double interval = pour_s / static_cast<double>(sequence.size());
@@ -308,66 +318,69 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   double top = 0.0;
   std::int64_t k = 0;
   while (poured < sequence.size()) {
-    while (poured < sequence.size() && static_cast<double>(poured) * interval <= t + 1e-12) {
+    while (poured < sequence.size() && static_cast<double>(poured) * interval <= rig.t + 1e-12) {
       const double rho = 0.75 * d_max * std::sqrt(unit(rng));
       const double phi = 2.0 * std::numbers::pi * unit(rng);
-      PourParticle(world, sequence[poured], static_cast<std::int64_t>(poured),
+      PourParticle(rig.world, sequence[poured], static_cast<std::int64_t>(poured),
                    x_inlet + rho * std::cos(phi), rho * std::sin(phi), top + 3.0 * d_max);
       ++poured;
     }
-    step();
-    if (++k % 50 == 0) top = RestingTopNear(world, x_inlet, 3.0 * d_max, v1);
+    rig.Step();
+    if (++k % 50 == 0) top = RestingTopNear(rig.world, x_inlet, 3.0 * d_max, rig.v1);
   }
-  settle(v1, setup.settle_max_s);
-  run.pour_s = t;
-  run.stages.push_back(Profile(world, "belt_1", 0.0, setup.profile_bins, classes));
+}
 
-  // Ride 1: the dynamic part (the check), then the rigid translation to the head.
-  if (setup.dynamic_ride_s > 0.0) {
-    say("dynamic ride");
-    // Back by the ride's travel first, so that the whole ride happens on belt 1 (a
-    // uniform endless belt: where its resting pile sits on it changes nothing).
-    TranslateAll(world, -v1 * setup.dynamic_ride_s);
-    std::vector<std::pair<int, btVector3>> start;
-    const double t0 = t;
-    for (int s : world.active()) start.emplace_back(s, world.Position(s));
-    const auto n = static_cast<std::int64_t>(std::llround(setup.dynamic_ride_s / dt));
-    for (std::int64_t i = 0; i < n; ++i) step();
-    double sum = 0.0;
-    std::size_t j = 0;
-    for (const auto& [s, x0] : start) {
-      if (!std::binary_search(world.active().begin(), world.active().end(), s)) continue;
-      ++j;
-      btVector3 d = world.Position(s) - x0;
-      d.setX(d.x() - static_cast<btScalar>(v1 * (t - t0)));
-      const double moved = static_cast<double>(d.length());
-      sum += moved * moved;
-      run.ride.max_displacement_m = std::max(run.ride.max_displacement_m, moved);
-    }
-    run.ride.simulated_s = t - t0;
-    run.ride.rms_displacement_m = j ? std::sqrt(sum / static_cast<double>(j)) : 0.0;
+// Ride 1's dynamic part (the check): how far the particles move relative to belt 1.
+void DynamicRide(TransferRig& rig) {
+  ParticleWorld& world = rig.world;
+  const double v1 = rig.v1;
+  const double ride_s = rig.setup.dynamic_ride_s;
+  // Back by the ride's travel first, so that the whole ride happens on belt 1 (a
+  // uniform endless belt: where its resting pile sits on it changes nothing).
+  TranslateAll(world, -v1 * ride_s);
+  std::vector<std::pair<int, btVector3>> start;
+  const double t0 = rig.t;
+  for (int s : world.active()) start.emplace_back(s, world.Position(s));
+  const auto n = static_cast<std::int64_t>(std::llround(ride_s / rig.dt));
+  for (std::int64_t i = 0; i < n; ++i) rig.Step();
+  double sum = 0.0;
+  std::size_t j = 0;
+  for (const auto& [s, x0] : start) {
+    if (!std::binary_search(world.active().begin(), world.active().end(), s)) continue;
+    ++j;
+    btVector3 d = world.Position(s) - x0;
+    d.setX(d.x() - static_cast<btScalar>(v1 * (rig.t - t0)));
+    const double moved = static_cast<double>(d.length());
+    sum += moved * moved;
+    rig.run.ride.max_displacement_m = std::max(rig.run.ride.max_displacement_m, moved);
   }
-  run.ride_1_translation_m = std::max(0.0, -0.002 - Front(world));
-  TranslateAll(world, run.ride_1_translation_m);
+  rig.run.ride.simulated_s = rig.t - t0;
+  rig.run.ride.rms_displacement_m = j ? std::sqrt(sum / static_cast<double>(j)) : 0.0;
+}
 
-  // Transfer: until belt 1 is empty and the pile has settled on belt 2.
-  say("transfer");
-  TransferLandingRecorder landing(v1, v2, h);
-  landing.Start(world, t);
-  const ActiveZoneOptions& zone_options = setup.zone;
-  if (setup.active_zone) {
-    zone.emplace(world, v1, v2, -h, 0.5 * d_max, zone_options);
-    const double repose = material.repose_angle_rad;
+// Transfer: until belt 1 is empty and the pile has settled on belt 2; the splash is taken
+// off and the landings recorded.
+void Transfer(TransferRig& rig, double d_max, double length_1) {
+  ParticleWorld& world = rig.world;
+  BeltTransferRun& run = rig.run;
+  const double v1 = rig.v1;
+  const double h = rig.h;
+  const ActiveZoneOptions& zone_options = rig.setup.zone;
+  TransferLandingRecorder landing(v1, rig.v2, h);
+  landing.Start(world, rig.t);
+  if (rig.setup.active_zone) {
+    rig.zone.emplace(world, v1, rig.v2, -h, 0.5 * d_max, zone_options);
+    const double repose = rig.setup.line.material.repose_angle_rad;
     // Belt 1's pile fails at its head edge; the stream leaving the edge (at v1) lands
     // v1 sqrt(2 h / g) beyond it, where the impacts stir belt 2's layer.
     run.zone_head_1_m =
         ZoneReach(d_max, PileTop(run.stages.front()), repose, v1, zone_options.settle_s);
     run.landing_x_m = v1 * std::sqrt(2.0 * h / kGravity);
-    run.zone_landing_m = ZoneReach(d_max, 0.0, repose, v2, zone_options.settle_s);
-    zone->SetRegions(
+    run.zone_landing_m = ZoneReach(d_max, 0.0, repose, rig.v2, zone_options.settle_s);
+    rig.zone->SetRegions(
         {{0, -run.zone_head_1_m, 1e300}, {1, -1e300, run.landing_x_m + run.zone_landing_m}});
   }
-  const double t_transfer = t;
+  const double t_transfer = rig.t;
   const double cap_s = (length_1 + 0.2) / v1 + 10.0;
   auto on_belt_1 = [&] {
     for (int s : world.active()) {
@@ -376,49 +389,119 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
     return false;
   };
   while (on_belt_1()) {
-    for (int i = 0; i < 25; ++i) step();
-    if (t - t_transfer > cap_s) {
+    for (int i = 0; i < 25; ++i) rig.Step();
+    if (rig.t - t_transfer > cap_s) {
       throw std::runtime_error("belt transfer experiment: particles still on belt 1 after " +
-                               std::to_string(t - t_transfer) + " s of transfer");
+                               std::to_string(rig.t - t_transfer) + " s of transfer");
     }
   }
-  settle(v2, setup.settle_max_s);
-  run.transfer_s = t - t_transfer;
+  rig.Settle(rig.v2, rig.setup.settle_max_s);
+  run.transfer_s = rig.t - t_transfer;
   const std::vector<int> splashed = ApartFromTheHeap(world);  // taken off in this order
   std::vector<int> splashed_sorted = splashed;
   std::sort(splashed_sorted.begin(), splashed_sorted.end());
-  run.landings = landing.Finish(world, t, -h, splashed_sorted);
+  run.landings = landing.Finish(world, rig.t, -h, splashed_sorted);
   for (int s : splashed) {
     const Particle& p = world.particle(s);
     ++run.splashed_count[static_cast<std::size_t>(p.class_index)];
     run.splashed_kg[static_cast<std::size_t>(p.class_index)] += p.mass_kg;
     world.RemoveParticle(s);
   }
-  run.stages.push_back(Profile(world, "belt_2", -h, setup.profile_bins, classes));
+}
 
-  // Ride 2 and the discharge over belt 2's head.
-  say("discharge");
+// Ride 2 and the discharge over belt 2's head, until no particle is left.
+void Discharge(TransferRig& rig, double d_max, double x_head_2) {
+  ParticleWorld& world = rig.world;
+  BeltTransferRun& run = rig.run;
   run.ride_2_translation_m = std::max(0.0, x_head_2 - 0.002 - Front(world));
   TranslateAll(world, run.ride_2_translation_m);
-  if (zone) {
-    zone->Rekey();
-    run.zone_head_2_m = ZoneReach(d_max, PileTop(run.stages.back()), material.repose_angle_rad, v2,
-                                  zone_options.settle_s);
-    zone->SetRegions({{1, x_head_2 - run.zone_head_2_m, 1e300}});
+  if (rig.zone) {
+    rig.zone->Rekey();
+    run.zone_head_2_m =
+        ZoneReach(d_max, PileTop(run.stages.back()), rig.setup.line.material.repose_angle_rad,
+                  rig.v2, rig.setup.zone.settle_s);
+    rig.zone->SetRegions({{1, x_head_2 - run.zone_head_2_m, 1e300}});
   }
-  counting = true;
-  const double t_discharge = t;
-  const double discharge_cap_s = (run.stages.back().length_m + 0.2) / v2 + 10.0;
+  rig.counting = true;
+  const double t_discharge = rig.t;
+  const double discharge_cap_s = (run.stages.back().length_m + 0.2) / rig.v2 + 10.0;
   while (!world.active().empty()) {
-    step();
-    if (t - t_discharge > discharge_cap_s) {
+    rig.Step();
+    if (rig.t - t_discharge > discharge_cap_s) {
       throw std::runtime_error(
           "belt transfer experiment: " + std::to_string(world.active().size()) +
-          " particles still on belt 2 after " + std::to_string(t - t_discharge) +
+          " particles still on belt 2 after " + std::to_string(rig.t - t_discharge) +
           " s of discharge");
     }
   }
-  run.discharge_s = t - t_discharge;
+  run.discharge_s = rig.t - t_discharge;
+}
+
+}  // namespace
+
+BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t seed,
+                                const std::function<void(const std::string&)>& progress) {
+  const plant::MaterialConfig& material = setup.line.material;
+  const plant::BeltConfig& b1 = setup.line.belts.belt_1;
+  const plant::BeltConfig& b2 = setup.line.belts.belt_2;
+  RequireValid(setup);
+  const std::clock_t cpu_start = std::clock();
+  auto say = [&](const std::string& what) {
+    if (progress) progress(what);
+  };
+
+  DemConfig config = setup.dem;
+  config.time_step_s = LabTimeStep(config, material);
+  const std::vector<double> diameters = ClassDiameters(material);
+  const std::size_t classes = diameters.size();
+  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
+  ParticleWorld& world = lab.world;
+  const double v1 = b1.speed_m_per_s;
+  const double v2 = b2.speed_m_per_s;
+  const double t_drop = setup.line.belts.transfer_time_s;
+  const double h =
+      setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
+  Require(h > 0.0, "no drop height: set drop_height_m or belts.transfer_time_s > 0");
+
+  BeltTransferRun run;
+  run.seed = seed;
+  run.drop_height_m = h;
+  const std::vector<int> sequence = PouredClassSequence(material, setup.particles, seed);
+  const double volume = StartTallies(run, lab, classes, sequence, material.bulk_density_kg_per_m3);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const TransferLayout layout = Layout(setup, volume, d_max);
+  RunningBelt belt_1(world, layout.tail_1, 0.0, b1.width_m, 0.0, v1);
+  AddSideSkirts(world, layout.tail_1, 0.0, b1.width_m, 0.0);
+  RunningBelt belt_2(world, kBelt2TailM, layout.x_head_2, b2.width_m, -h, v2);
+  AddSideSkirts(world, kBelt2TailM, layout.x_head_2, b2.width_m, -h);
+  const double half = 0.5 * b2.width_m;
+  world.AddWall(
+      Box(kBelt2TailM - 0.01, kBelt2TailM, -half - 0.01, half + 0.01, -h, -h + kSkirtHeightM),
+      SurfaceKind::kSampler, IdentityPose(), false);
+  DischargeCounter counter(static_cast<int>(classes), layout.x_head_2, setup.bin_s);
+  std::optional<ActiveZone> zone;
+  TransferRig rig{setup, world, belt_1, belt_2, counter, zone, run, config.time_step_s, v1, v2, h};
+
+  say("pour");
+  Pour(rig, sequence, seed, layout.x_inlet, d_max);
+  rig.Settle(v1, setup.settle_max_s);
+  run.pour_s = rig.t;
+  run.stages.push_back(Profile(world, "belt_1", 0.0, setup.profile_bins, classes));
+
+  // Ride 1: the dynamic part (the check), then the rigid translation to the head.
+  if (setup.dynamic_ride_s > 0.0) {
+    say("dynamic ride");
+    DynamicRide(rig);
+  }
+  run.ride_1_translation_m = std::max(0.0, -0.002 - Front(world));
+  TranslateAll(world, run.ride_1_translation_m);
+
+  say("transfer");
+  Transfer(rig, d_max, layout.length_1);
+  run.stages.push_back(Profile(world, "belt_2", -h, setup.profile_bins, classes));
+
+  say("discharge");
+  Discharge(rig, d_max, layout.x_head_2);
   run.discharge = counter;
   run.steps = world.stats().steps;
   run.particle_steps = world.stats().particle_steps;
