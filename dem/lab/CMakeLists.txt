@@ -9,6 +9,7 @@ add_library(sampleline_dem_lab
   calibration.cc
   draw_down.cc
   rest_angle.cc
+  calibration_lab_run.cc
   calibration_design.cc
   calibration_jobs.cc
   calibration_journal.cc

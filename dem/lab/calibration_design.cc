@@ -4,7 +4,6 @@
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <ctime>
 #include <limits>
 #include <map>
 #include <numbers>
@@ -82,39 +81,6 @@ double TermValue(const std::vector<int>& term, const std::vector<double>& coded)
   return v;
 }
 
-double ProcessCpuSeconds() {
-  timespec t{};
-  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
-  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
-}
-
-}  // namespace
-
-LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs,
-                   std::vector<double> coded, std::uint64_t seed, std::string role) {
-  const double cpu_start = ProcessCpuSeconds();
-  DemConfig config = base;
-  config.knobs = knobs;
-  config.time_step_s = LabTimeStep(config, o.material);
-  LabRun run;
-  run.coded = std::move(coded);
-  run.knobs = knobs;
-  run.seed = seed;
-  run.role = std::move(role);
-  run.drop = RunDropTest(config, o.drop_diameter_m, o.material.particle_density_kg_per_m3,
-                         o.drop_height_m);
-  if (o.heap_particles > 0) {
-    run.heap = RunHeapTest(config, o.material, o.heap_particles, seed, o.heap);
-  }
-  if (o.draw_down_particles > 0) {
-    run.draw_down = RunDrawDownTest(config, o.material, o.draw_down_particles, seed, o.draw_down);
-  }
-  run.cpu_s = ProcessCpuSeconds() - cpu_start;
-  return run;
-}
-
-namespace {
-
 ContactKnobs KnobsAt(const ContactKnobs& base, const std::vector<DesignFactor>& factors,
                      const std::vector<double>& coded) {
   ContactKnobs k = base;
@@ -124,6 +90,23 @@ ContactKnobs KnobsAt(const ContactKnobs& base, const std::vector<DesignFactor>& 
     KnobByName(k, factors[i].name) = mid + coded[i] * half;
   }
   return k;
+}
+
+// The pure error of response r: the sum of squares about each design point's mean and its
+// degrees of freedom, over the points run more than once (factorial runs, then centre).
+void PureError(Response r, const std::vector<const LabRun*>& fact,
+               const std::vector<const LabRun*>& centre, double& ss_error, int& dof) {
+  std::map<std::vector<double>, std::vector<double>> groups;
+  for (const LabRun* run : fact) groups[run->coded].push_back(run->Value(r));
+  for (const LabRun* run : centre) groups[run->coded].push_back(run->Value(r));
+  for (const auto& [x, ys] : groups) {
+    if (ys.size() < 2) continue;
+    double mean = 0.0;
+    for (double y : ys) mean += y;
+    mean /= static_cast<double>(ys.size());
+    for (double y : ys) ss_error += (y - mean) * (y - mean);
+    dof += static_cast<int>(ys.size()) - 1;
+  }
 }
 
 ResponseAnalysis Analyse(Response r, const DesignResult& d, double target, double tolerance) {
@@ -151,17 +134,7 @@ ResponseAnalysis Analyse(Response r, const DesignResult& d, double target, doubl
   // interaction pooled (one dof; the study's unreplicated design had to do the same).
   double ss_error = 0.0;
   int dof = 0;
-  std::map<std::vector<double>, std::vector<double>> groups;
-  for (const LabRun* run : fact) groups[run->coded].push_back(run->Value(r));
-  for (const LabRun* run : centre) groups[run->coded].push_back(run->Value(r));
-  for (const auto& [x, ys] : groups) {
-    if (ys.size() < 2) continue;
-    double mean = 0.0;
-    for (double y : ys) mean += y;
-    mean /= static_cast<double>(ys.size());
-    for (double y : ys) ss_error += (y - mean) * (y - mean);
-    dof += static_cast<int>(ys.size()) - 1;
-  }
+  PureError(r, fact, centre, ss_error, dof);
   std::size_t pooled = d.terms.size();
   if (dof > 0) {
     a.error_source = "replicates (centre points" +
@@ -211,70 +184,8 @@ ResponseAnalysis Analyse(Response r, const DesignResult& d, double target, doubl
   return a;
 }
 
-}  // namespace
-
-double& KnobByName(ContactKnobs& knobs, const std::string& name) {
-  if (name == "rolling_scale") return knobs.rolling_scale;
-  if (name == "restitution_scale") return knobs.restitution_scale;
-  if (name == "friction_scale") return knobs.friction_scale;
-  if (name == "soft_restitution_scale") return knobs.soft_restitution_scale;
-  if (name == "soft_rolling_scale") return knobs.soft_rolling_scale;
-  if (name == "soft_friction_scale") return knobs.soft_friction_scale;
-  throw std::invalid_argument("calibration factor '" + name + "' is not one of " +
-                              std::string(kKnobNames));
-}
-
-bool KnobBelongsToLaw(const std::string& name, ContactLawKind law) {
-  const bool soft = name.rfind("soft_", 0) == 0;
-  return soft == (law == ContactLawKind::kHertzMindlin);
-}
-
-std::string ResponseName(Response r) {
-  switch (r) {
-    case Response::kReposeAngle:
-      return "angle of repose";
-    case Response::kDrawDownAngle:
-      return "draw-down angle";
-    case Response::kRestitution:
-      return "restitution";
-  }
-  return "?";
-}
-
-std::string ResponseUnit(Response r) { return r == Response::kRestitution ? "" : "deg"; }
-
-double LabRun::Value(Response r) const {
-  const double deg = 180.0 / std::numbers::pi;
-  switch (r) {
-    case Response::kReposeAngle:
-      return heap.angle_rad * deg;
-    case Response::kDrawDownAngle:
-      return draw_down.angle_rad * deg;
-    case Response::kRestitution:
-      return drop.restitution;
-  }
-  return 0.0;
-}
-
-double ResponseAnalysis::Predict(const std::vector<double>& coded) const {
-  double y = coefficients.empty() ? 0.0 : coefficients[0];
-  const auto terms = ModelTerms(static_cast<int>(coded.size()));
-  for (std::size_t t = 0; t < terms.size() && t + 1 < coefficients.size(); ++t) {
-    y += coefficients[t + 1] * TermValue(terms[t], coded);
-  }
-  return y;
-}
-
-double FTailProbability(double f, int d1, int d2) {
-  if (!(f > 0.0)) return 1.0;
-  if (std::isinf(f)) return 0.0;
-  const double x = d2 / (d2 + d1 * f);
-  return IncompleteBeta(0.5 * d2, 0.5 * d1, x);
-}
-
-DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
-                       const DesignProgress& progress, LabJournal* journal) {
-  const auto wall_start = std::chrono::steady_clock::now();
+// @throws std::invalid_argument on a design RunDesign cannot run (its header says which).
+void RequireValidDesign(const DemConfig& base, const DesignOptions& o) {
   const int k = static_cast<int>(o.factors.size());
   if (k < 1 || k > 6) throw std::invalid_argument("calibration design: 1 to 6 factors");
   std::set<std::string> names;
@@ -299,22 +210,28 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     throw std::invalid_argument(
         "calibration design: replicates >= 1, centre points >= 0, verify seeds >= 1");
   }
-  DesignResult d;
-  d.law = base.contact_law == ContactLawKind::kImpulse ? "impulse" : "hertz_mindlin";
-  d.factors = o.factors;
-  d.terms = ModelTerms(k);
-  const int corners = 1 << k;
-  const int total = corners * o.replicates + o.centre_points + o.verify_seeds;
+}
+
+// Runs batches of plans into the design's runs: the journal's runs reused, the others run
+// (and journaled as each ends); each recorded in the batch's order as soon as every
+// earlier one is in, so that `progress` sees the design's order.
+struct PlanRunner {
+  const DemConfig& base;
+  const DesignOptions& o;
+  const DesignProgress& progress;
+  LabJournal* journal;
+  DesignResult& d;
+  int total = 0;
   int done = 0;
-  const auto record = [&](const LabRun& run) {
+
+  void Record(const LabRun& run) {
     d.particle_steps += run.heap.particle_steps + run.draw_down.particle_steps;
     d.runs.push_back(run);
     ++done;
     if (progress) progress(d.runs.back(), done, total);
-  };
-  // Runs a batch of plans: the journal's runs reused, the others run (and journaled as each
-  // ends); recorded in the batch's order as soon as every earlier one is in.
-  const auto run_plans = [&](const std::vector<LabPlan>& batch) {
+  }
+
+  void Run(const std::vector<LabPlan>& batch) {
     std::vector<std::optional<LabRun>> slots(batch.size());
     std::vector<LabPlan> missing;
     std::vector<std::size_t> where;
@@ -334,7 +251,7 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     std::size_t next = 0;
     std::size_t got = 0;
     const auto flush = [&] {
-      while (next < slots.size() && slots[next]) record(*slots[next++]);
+      while (next < slots.size() && slots[next]) Record(*slots[next++]);
     };
     flush();
     RunLabs(base, o, missing, o.jobs, [&](const LabRun& run) {
@@ -342,8 +259,13 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
       slots[where[got++]] = run;
       flush();
     });
-  };
-  std::uint64_t seed = o.seed;
+  }
+};
+
+// The factorial corners (replicated) and the centre points, seeds from `seed` on.
+std::vector<LabPlan> FactorialPlans(const DemConfig& base, const DesignOptions& o, int k,
+                                    std::uint64_t& seed) {
+  const int corners = 1 << k;
   std::vector<LabPlan> plans;
   for (int rep = 0; rep < o.replicates; ++rep) {
     for (int c = 0; c < corners; ++c) {
@@ -356,7 +278,11 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     const std::vector<double> x(static_cast<std::size_t>(k), 0.0);
     plans.push_back({KnobsAt(base.knobs, o.factors, x), x, seed++, "centre"});
   }
-  run_plans(plans);
+  return plans;
+}
+
+// One analysis per response the lab measured, against its target and tolerance.
+void AnalyseResponses(const DemConfig& base, const DesignOptions& o, DesignResult& d) {
   const double deg = std::numbers::pi / 180.0;
   const double targets[kResponseCount] = {
       (o.repose_target_rad > 0.0 ? o.repose_target_rad : o.material.repose_angle_rad) / deg,
@@ -370,7 +296,10 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     if (resp == Response::kDrawDownAngle && o.draw_down_particles <= 0) continue;
     d.analyses.push_back(Analyse(resp, d, targets[r], tolerances[r]));
   }
-  // The chosen knobs: the response surface's best point in the design cube (grid 0.05).
+}
+
+// The chosen knobs: the response surface's best point in the design cube (grid 0.05).
+void ChooseCoded(DesignResult& d, int k) {
   const int steps = 40;
   const auto points = static_cast<long long>(std::pow(steps + 1, k));
   double best = std::numeric_limits<double>::infinity();
@@ -394,12 +323,10 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
       d.chosen_coded = x;
     }
   }
-  d.chosen = KnobsAt(base.knobs, o.factors, d.chosen_coded);
-  plans.clear();
-  for (int s = 0; s < o.verify_seeds; ++s) {
-    plans.push_back({d.chosen, d.chosen_coded, seed++, "verify"});
-  }
-  run_plans(plans);
+}
+
+// Each response's verification runs against its prediction and target.
+void Verify(DesignResult& d) {
   for (const auto& a : d.analyses) {
     VerifiedResponse v;
     v.response = a.response;
@@ -417,6 +344,65 @@ DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
     v.residual = v.mean - v.target;
     d.verified.push_back(v);
   }
+}
+
+}  // namespace
+
+double& KnobByName(ContactKnobs& knobs, const std::string& name) {
+  if (name == "rolling_scale") return knobs.rolling_scale;
+  if (name == "restitution_scale") return knobs.restitution_scale;
+  if (name == "friction_scale") return knobs.friction_scale;
+  if (name == "soft_restitution_scale") return knobs.soft_restitution_scale;
+  if (name == "soft_rolling_scale") return knobs.soft_rolling_scale;
+  if (name == "soft_friction_scale") return knobs.soft_friction_scale;
+  throw std::invalid_argument("calibration factor '" + name + "' is not one of " +
+                              std::string(kKnobNames));
+}
+
+bool KnobBelongsToLaw(const std::string& name, ContactLawKind law) {
+  const bool soft = name.rfind("soft_", 0) == 0;
+  return soft == (law == ContactLawKind::kHertzMindlin);
+}
+
+double ResponseAnalysis::Predict(const std::vector<double>& coded) const {
+  double y = coefficients.empty() ? 0.0 : coefficients[0];
+  const auto terms = ModelTerms(static_cast<int>(coded.size()));
+  for (std::size_t t = 0; t < terms.size() && t + 1 < coefficients.size(); ++t) {
+    y += coefficients[t + 1] * TermValue(terms[t], coded);
+  }
+  return y;
+}
+
+double FTailProbability(double f, int d1, int d2) {
+  if (!(f > 0.0)) return 1.0;
+  if (std::isinf(f)) return 0.0;
+  const double x = d2 / (d2 + d1 * f);
+  return IncompleteBeta(0.5 * d2, 0.5 * d1, x);
+}
+
+DesignResult RunDesign(const DemConfig& base, const DesignOptions& o,
+                       const DesignProgress& progress, LabJournal* journal) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RequireValidDesign(base, o);
+  const int k = static_cast<int>(o.factors.size());
+  DesignResult d;
+  d.law = base.contact_law == ContactLawKind::kImpulse ? "impulse" : "hertz_mindlin";
+  d.factors = o.factors;
+  d.terms = ModelTerms(k);
+  const int corners = 1 << k;
+  const int total = corners * o.replicates + o.centre_points + o.verify_seeds;
+  PlanRunner runner{base, o, progress, journal, d, total};
+  std::uint64_t seed = o.seed;
+  runner.Run(FactorialPlans(base, o, k, seed));
+  AnalyseResponses(base, o, d);
+  ChooseCoded(d, k);
+  d.chosen = KnobsAt(base.knobs, o.factors, d.chosen_coded);
+  std::vector<LabPlan> plans;
+  for (int s = 0; s < o.verify_seeds; ++s) {
+    plans.push_back({d.chosen, d.chosen_coded, seed++, "verify"});
+  }
+  runner.Run(plans);
+  Verify(d);
   d.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return d;
 }

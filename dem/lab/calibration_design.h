@@ -19,18 +19,10 @@
 #include <vector>
 
 #include "dem/dem_config.h"
-#include "dem/lab/calibration.h"
-#include "dem/lab/draw_down.h"
+#include "dem/lab/calibration_lab_run.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
-
-/// A knob of ContactKnobs varied by the design, at two levels.
-struct DesignFactor {
-  std::string name;  // "rolling_scale", "restitution_scale", "friction_scale", ...
-  double low = 0.0;
-  double high = 0.0;
-};
 
 /// Reads and writes a knob by its name (one of kKnobNames). @throws std::invalid_argument
 /// otherwise.
@@ -43,50 +35,6 @@ inline constexpr const char* kKnobNames =
 /// hertz_mindlin, the others by impulse. A design that varies a knob its law does not read
 /// measures nothing.
 bool KnobBelongsToLaw(const std::string& name, ContactLawKind law);
-
-enum class Response { kReposeAngle, kDrawDownAngle, kRestitution };
-constexpr int kResponseCount = 3;
-std::string ResponseName(Response r);
-std::string ResponseUnit(Response r);
-
-struct DesignOptions {
-  plant::MaterialConfig material;  // the plant's size distribution and densities
-  std::vector<DesignFactor> factors = {
-      {"rolling_scale", 0.1, 0.9}, {"restitution_scale", 0.8, 1.2}, {"friction_scale", 0.7, 1.1}};
-  int heap_particles = 2000;
-  int draw_down_particles = 0;  // 0: none (docs/calibration.md: not yet usable)
-  int replicates = 1;           // seeds per factorial corner (the study: one)
-  int centre_points = 2;        // seeds at the centre (pure error, curvature)
-  int verify_seeds = 3;         // seeds at the chosen knobs
-  int jobs = 1;                 // lab runs at a time, each in its own process (calibration_jobs.h)
-  std::uint64_t seed = 29;
-  double drop_diameter_m = 0.010;
-  double drop_height_m = 0.05;
-  /// Targets and the tolerance each residual is weighed with.
-  double repose_target_rad = 0.0;     // 0: material.repose_angle_rad
-  double draw_down_target_rad = 0.0;  // 0: material.drawdown_angle_rad
-  double restitution_target = 0.0;    // 0: the DEM material's restitution
-  double repose_tolerance_rad = 3.0 * 3.14159265358979323846 / 180.0;
-  double draw_down_tolerance_rad = 5.0 * 3.14159265358979323846 / 180.0;
-  double restitution_tolerance = 0.01;
-  HeapOptions heap;
-  DrawDownOptions draw_down;
-};
-
-struct LabRun {
-  std::vector<double> coded;  // per factor, -1, 0 or +1 (the chosen point: any)
-  ContactKnobs knobs;
-  std::uint64_t seed = 0;
-  std::string role;  // "factorial", "centre", "verify"
-  DropTestResult drop;
-  HeapTestResult heap;
-  DrawDownResult draw_down;
-  /// CPU time of the run (s, user + system of the process that ran it).
-  double cpu_s = 0.0;
-  /// Read from the design's journal (calibration_journal.h) instead of run: no grains.
-  bool resumed = false;
-  double Value(Response r) const;
-};
 
 struct EffectRow {
   std::string term;     // "rolling_scale", "rolling_scale x friction_scale", ...
@@ -130,11 +78,6 @@ struct DesignResult {
   double wall_s = 0.0;
   std::int64_t particle_steps = 0;
 };
-
-/// One lab run: the drop test, the heap and the draw-down test (as `options` asks) at `knobs`
-/// with `base`'s law and material, the lab's time step (LabTimeStep).
-LabRun RunLabTests(const DemConfig& base, const DesignOptions& options, const ContactKnobs& knobs,
-                   std::vector<double> coded, std::uint64_t seed, std::string role);
 
 using DesignProgress = std::function<void(const LabRun& run, int done, int total)>;
 

@@ -11,17 +11,9 @@
 #include <functional>
 #include <vector>
 
-#include "dem/lab/calibration_design.h"
+#include "dem/lab/calibration_lab_run.h"
 
 namespace sampleline::dem {
-
-/// What one lab run is: its knobs, coded point, seed and role.
-struct LabPlan {
-  ContactKnobs knobs;
-  std::vector<double> coded;
-  std::uint64_t seed = 0;
-  std::string role;
-};
 
 /// Runs `plans` with at most `jobs` children at a time (jobs <= 1: in this process, in order);
 /// returns the runs in the plans' order and calls `done` on each as it is collected (in order).

@@ -27,8 +27,7 @@
 #include <map>
 #include <string>
 
-#include "dem/lab/calibration_design.h"
-#include "dem/lab/calibration_jobs.h"
+#include "dem/lab/calibration_lab_run.h"
 
 namespace sampleline::dem {
 
