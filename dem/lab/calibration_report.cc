@@ -102,13 +102,10 @@ void Write(const std::filesystem::path& path, const std::string& text) {
   if (!out) throw std::runtime_error("cannot write " + path.string());
 }
 
-}  // namespace
-
-std::string CalibrationMarkdown(const CalibrationRecord& r) {
+// The title, the lab and the design's factors.
+void MarkdownDesign(std::ostringstream& m, const CalibrationRecord& r) {
   const auto& d = r.design;
   const auto& o = r.options;
-  const double deg = 180.0 / std::numbers::pi;
-  std::ostringstream m;
   m << "# Contact calibration by a designed experiment\n\n"
     << "Written by `sampleline calibrate`. Law: **" << d.law << "**; " << d.runs.size()
     << " lab runs, " << Fmt(d.wall_s, 3) << " s wall, "
@@ -130,6 +127,12 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
     << "| factor | low (-1) | high (+1) |\n|---|---|---|\n";
   for (const auto& f : d.factors)
     m << "| " << f.name << " | " << Fmt(f.low) << " | " << Fmt(f.high) << " |\n";
+}
+
+// Every lab run, one row each.
+void MarkdownRuns(std::ostringstream& m, const CalibrationRecord& r) {
+  const auto& d = r.design;
+  const double deg = 180.0 / std::numbers::pi;
   m << "\n## Runs\n\nrepose: the cone fit over the ring medians (dem/lab/heap_surface.h); +- its "
        "standard error over the sectors; ring max: the highest-particle-per-ring estimator of "
        "2026-12-15 on the same heap.\n\n"
@@ -150,6 +153,11 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
       << " | " << run.heap.particles << " | " << run.draw_down.drained << " | "
       << Fmt(run.heap.wall_s + run.draw_down.wall_s, 3) << " |\n";
   }
+}
+
+// Per response, the analysis of variance and the response surface.
+void MarkdownAnalyses(std::ostringstream& m, const CalibrationRecord& r) {
+  const auto& d = r.design;
   m << "\n## Analysis of variance\n\n";
   for (const auto& a : d.analyses) {
     m << "### " << ResponseName(a.response) << " (target " << Fmt(a.target) << " "
@@ -168,6 +176,12 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
     }
     m << "\n\n";
   }
+}
+
+// The chosen knobs and their verification.
+void MarkdownChosen(std::ostringstream& m, const CalibrationRecord& r) {
+  const auto& d = r.design;
+  const auto& o = r.options;
   m << "## Chosen knobs\n\nAt coded " << Coded(d.chosen_coded) << ": **" << Knobs(r, d.chosen)
     << "**.\n\n| response | target | surface predicts | verified mean | seed-to-seed sd | "
        "standard error of the mean | residual |\n|---|---|---|---|---|---|---|\n";
@@ -177,6 +191,12 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
       << Fmt(v.sd / std::sqrt(static_cast<double>(std::max(1, o.verify_seeds)))) << " | "
       << Fmt(v.residual) << " |\n";
   }
+}
+
+// The soft law's dashpot and heap, when calibrated.
+void MarkdownSoftLaw(std::ostringstream& m, const CalibrationRecord& r) {
+  const auto& o = r.options;
+  const double deg = 180.0 / std::numbers::pi;
   if (r.soft_damping) {
     const auto& s = *r.soft_damping;
     m << "\n## Soft law (Hertz-Mindlin)\n\nDashpot: soft_restitution_scale **" << Fmt(s.scale)
@@ -198,6 +218,10 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
       << " mm, foot radius " << Fmt(h.radius_m * 1e3, 3) << " mm, " << h.surface.fitted_rings.size()
       << " rings fitted), " << Fmt(h.wall_s, 3) << " s wall.\n";
   }
+}
+
+// The contact parameters the chosen knobs map to, per pair.
+void MarkdownPairs(std::ostringstream& m, const CalibrationRecord& r) {
   m << "\n## Mapped parameters at the chosen knobs\n\n| pair | friction | rolling arm (mm) | "
        "restitution |\n|---|---|---|---|\n";
   for (std::size_t i = 0; i < r.pairs.names.size(); ++i) {
@@ -205,6 +229,18 @@ std::string CalibrationMarkdown(const CalibrationRecord& r) {
     m << "| " << r.pairs.names[i] << " | " << Fmt(p.friction) << " | "
       << Fmt(p.rolling_friction_m * 1e3) << " | " << Fmt(p.restitution) << " |\n";
   }
+}
+
+}  // namespace
+
+std::string CalibrationMarkdown(const CalibrationRecord& r) {
+  std::ostringstream m;
+  MarkdownDesign(m, r);
+  MarkdownRuns(m, r);
+  MarkdownAnalyses(m, r);
+  MarkdownChosen(m, r);
+  MarkdownSoftLaw(m, r);
+  MarkdownPairs(m, r);
   m << "\n## Plots\n\n![main effects](main_effects.svg)\n\n![responses](responses.svg)\n";
   return m.str();
 }
