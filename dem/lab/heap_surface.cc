@@ -39,17 +39,10 @@ double RingMaxAngle(const std::vector<std::vector<double>>& cells, double width,
   return flank.size() >= 2 ? std::atan(-FitSlope(flank)) : 0.0;
 }
 
-}  // namespace
-
-HeapSurface MeasureHeapSurface(const std::vector<SettledGrain>& grains,
-                               const HeapSurfaceOptions& o) {
-  if (!(o.ring_width_m > 0.0) || o.sectors < 1 || !(o.band_low >= 0.0) ||
-      !(o.band_high > o.band_low) || o.band_high > 1.0) {
-    throw std::invalid_argument(
-        "heap surface: ring width > 0, sectors >= 1 and a band 0 <= low < high <= 1");
-  }
-  HeapSurface s;
-  if (grains.empty()) return s;
+// The grid of rings about the grains' centroid and sectors: each cell's highest grain top
+// (-1 where empty), into s.cell_z_m. Returns the rings.
+std::size_t FillCells(const std::vector<SettledGrain>& grains, const HeapSurfaceOptions& o,
+                      HeapSurface& s) {
   double cx = 0.0;
   double cy = 0.0;
   for (const auto& g : grains) {
@@ -73,6 +66,44 @@ HeapSurface MeasureHeapSurface(const std::vector<SettledGrain>& grains,
                                                                   static_cast<double>(sectors)));
     s.cell_z_m[b][k] = std::max(s.cell_z_m[b][k], g.z + g.radius);
   }
+  return rings;
+}
+
+// The flank fitted sector by sector over the fitted rings, and the spread of those angles.
+void SectorSpread(HeapSurface& s, std::size_t sectors) {
+  for (std::size_t k = 0; k < sectors; ++k) {
+    std::vector<std::array<double, 2>> pts;
+    for (int b : s.fitted_rings) {
+      const double z = s.cell_z_m[static_cast<std::size_t>(b)][k];
+      if (z >= 0.0) pts.push_back({s.ring_r_m[static_cast<std::size_t>(b)], z});
+    }
+    if (pts.size() >= 2) s.sector_angle_rad.push_back(std::atan(-FitSlope(pts)));
+  }
+  const auto m = static_cast<double>(s.sector_angle_rad.size());
+  if (m >= 2) {
+    double mean = 0.0;
+    for (double a : s.sector_angle_rad) mean += a;
+    mean /= m;
+    double ss = 0.0;
+    for (double a : s.sector_angle_rad) ss += (a - mean) * (a - mean);
+    s.sector_sd_rad = std::sqrt(ss / (m - 1.0));
+    s.standard_error_rad = s.sector_sd_rad / std::sqrt(m);
+  }
+}
+
+}  // namespace
+
+HeapSurface MeasureHeapSurface(const std::vector<SettledGrain>& grains,
+                               const HeapSurfaceOptions& o) {
+  if (!(o.ring_width_m > 0.0) || o.sectors < 1 || !(o.band_low >= 0.0) ||
+      !(o.band_high > o.band_low) || o.band_high > 1.0) {
+    throw std::invalid_argument(
+        "heap surface: ring width > 0, sectors >= 1 and a band 0 <= low < high <= 1");
+  }
+  HeapSurface s;
+  if (grains.empty()) return s;
+  const std::size_t rings = FillCells(grains, o, s);
+  const auto sectors = static_cast<std::size_t>(o.sectors);
   std::size_t peak = 0;
   for (std::size_t b = 0; b < rings; ++b) {
     s.ring_r_m.push_back((static_cast<double>(b) + 0.5) * o.ring_width_m);
@@ -107,24 +138,7 @@ HeapSurface MeasureHeapSurface(const std::vector<SettledGrain>& grains,
   }
   if (flank.size() < 2) return s;
   s.angle_rad = std::atan(-FitSlope(flank));
-  for (std::size_t k = 0; k < sectors; ++k) {
-    std::vector<std::array<double, 2>> pts;
-    for (int b : s.fitted_rings) {
-      const double z = s.cell_z_m[static_cast<std::size_t>(b)][k];
-      if (z >= 0.0) pts.push_back({s.ring_r_m[static_cast<std::size_t>(b)], z});
-    }
-    if (pts.size() >= 2) s.sector_angle_rad.push_back(std::atan(-FitSlope(pts)));
-  }
-  const auto m = static_cast<double>(s.sector_angle_rad.size());
-  if (m >= 2) {
-    double mean = 0.0;
-    for (double a : s.sector_angle_rad) mean += a;
-    mean /= m;
-    double ss = 0.0;
-    for (double a : s.sector_angle_rad) ss += (a - mean) * (a - mean);
-    s.sector_sd_rad = std::sqrt(ss / (m - 1.0));
-    s.standard_error_rad = s.sector_sd_rad / std::sqrt(m);
-  }
+  SectorSpread(s, sectors);
   return s;
 }
 
