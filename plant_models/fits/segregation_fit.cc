@@ -85,53 +85,43 @@ double CheckRuns(const SegregationExperiment& e) {
   return bin_s;
 }
 
-}  // namespace
-
-SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
-                                    const std::vector<SegregationExperiment>& experiments) {
-  Require(!experiments.empty(), "no experiments to fit");
-  Require(!setup.parameters.empty(), "no parameters to fit (allowed: " + AllowedNames() + ")");
+// The fit's model over log parameters: the configuration they make, each experiment's
+// discharge on its fixed bins, and the residuals against every run.
+struct SegregationProblem {
+  const SegregationFitSetup& setup;
+  const std::vector<SegregationExperiment>& experiments;
   std::vector<double> bin_s;
   std::vector<std::size_t> bins;
-  for (const SegregationExperiment& e : experiments) {
-    bin_s.push_back(CheckRuns(e));
-    bins.push_back(Bins(e.data));
-  }
-  const std::size_t p = setup.parameters.size();
-  const MaterialConfig& material = experiments.front().trip.material;
-  std::vector<double> start = setup.start;
-  if (start.empty()) {
-    for (const std::string& name : setup.parameters) {
-      start.push_back(SegregationParameterValue(setup.config, setup.options, material, name));
-    }
-  }
-  Require(start.size() == p, "start has " + std::to_string(start.size()) + " values for " +
-                                 std::to_string(p) + " parameters");
-  std::vector<double> log_start;
-  for (std::size_t k = 0; k < p; ++k) {
-    SegregationConfig probe_config = setup.config;
-    SegregationOptions probe_options = setup.options;
-    SetSegregationParameter(probe_config, probe_options, setup.parameters[k], start[k]);
-    log_start.push_back(std::log(start[k]));
-  }
 
-  auto configure = [&](const std::vector<double>& log_values, SegregationConfig& config,
-                       SegregationOptions& options) {
+  void Configure(const std::vector<double>& log_values, SegregationConfig& config,
+                 SegregationOptions& options) const {
     config = setup.config;
     options = setup.options;
-    for (std::size_t k = 0; k < p; ++k) {
+    for (std::size_t k = 0; k < setup.parameters.size(); ++k) {
       SetSegregationParameter(config, options, setup.parameters[k], std::exp(log_values[k]));
     }
-  };
+  }
+
   // The residual count must not change with the parameters, but the model's discharge time
-  // does (its time zero is the expected front of its body, segregation_trip.h, and the landing
-  // spread lengthens the pile). So each experiment's bins are fixed at the start: the data's
-  // or the model's at the start values, whichever is more, and two more (so few that the
-  // residual variance, which counts them, is not deflated by empty bins); a tail beyond
-  // them is folded into the last bin, so that mass is still kept. Bins past the data's last
-  // count against the model as observed zeros.
-  auto model = [&](const SegregationConfig& config, const SegregationOptions& options,
-                   std::size_t e) {
+  // does (its time zero is the expected front of its body, segregation_trip.h, and the
+  // landing spread lengthens the pile). So each experiment's bins are fixed at the start:
+  // the data's or the model's at the start values, whichever is more, and two more (so few
+  // that the residual variance, which counts them, is not deflated by empty bins); a tail
+  // beyond them is folded into the last bin, so that mass is still kept. Bins past the
+  // data's last count against the model as observed zeros.
+  void FixBins(const std::vector<double>& log_start) {
+    SegregationConfig config;
+    SegregationOptions options;
+    Configure(log_start, config, options);
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+      const std::size_t at_start =
+          SimulateDischarge(experiments[e].trip, config, options, bin_s[e]).mass_kg.size();
+      bins[e] = std::max(bins[e], at_start) + 2;
+    }
+  }
+
+  DischargeCurves Model(const SegregationConfig& config, const SegregationOptions& options,
+                        std::size_t e) const {
     DischargeCurves curve = SimulateDischarge(experiments[e].trip, config, options, bin_s[e],
                                               static_cast<int>(bins[e]));
     while (curve.mass_kg.size() > bins[e]) {
@@ -140,24 +130,15 @@ SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
       for (std::size_t c = 0; c < tail.size(); ++c) curve.mass_kg.back()[c] += tail[c];
     }
     return curve;
-  };
-  {
-    SegregationConfig config;
-    SegregationOptions options;
-    configure(log_start, config, options);
-    for (std::size_t e = 0; e < experiments.size(); ++e) {
-      const std::size_t at_start =
-          SimulateDischarge(experiments[e].trip, config, options, bin_s[e]).mass_kg.size();
-      bins[e] = std::max(bins[e], at_start) + 2;
-    }
   }
-  auto residuals = [&](const std::vector<double>& log_values) {
+
+  std::vector<double> Residuals(const std::vector<double>& log_values) const {
     SegregationConfig config;
     SegregationOptions options;
-    configure(log_values, config, options);
+    Configure(log_values, config, options);
     std::vector<double> r;
     for (std::size_t e = 0; e < experiments.size(); ++e) {
-      const DischargeCurves curve = model(config, options, e);
+      const DischargeCurves curve = Model(config, options, e);
       for (const DischargeCurves& run : experiments[e].data.runs) {
         for (std::size_t b = 0; b < curve.mass_kg.size(); ++b) {
           for (std::size_t c = 0; c < curve.mass_kg[b].size(); ++c) {
@@ -168,9 +149,32 @@ SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
       }
     }
     return r;
-  };
-  const LeastSquaresResult ls = LevenbergMarquardt(residuals, log_start, setup.solver);
+  }
+};
 
+// The start values (the setup's, else the configuration's), each checked by setting it.
+std::vector<double> StartValues(const SegregationFitSetup& setup, const MaterialConfig& material) {
+  const std::size_t p = setup.parameters.size();
+  std::vector<double> start = setup.start;
+  if (start.empty()) {
+    for (const std::string& name : setup.parameters) {
+      start.push_back(SegregationParameterValue(setup.config, setup.options, material, name));
+    }
+  }
+  Require(start.size() == p, "start has " + std::to_string(start.size()) + " values for " +
+                                 std::to_string(p) + " parameters");
+  for (std::size_t k = 0; k < p; ++k) {
+    SegregationConfig probe_config = setup.config;
+    SegregationOptions probe_options = setup.options;
+    SetSegregationParameter(probe_config, probe_options, setup.parameters[k], start[k]);
+  }
+  return start;
+}
+
+// The estimates with their 95 % intervals and correlations, and the solver's account.
+SegregationFitResult Summarise(const SegregationFitSetup& setup, const std::vector<double>& start,
+                               const LeastSquaresResult& ls, std::size_t experiments) {
+  const std::size_t p = setup.parameters.size();
   SegregationFitResult out;
   for (std::size_t k = 0; k < p; ++k) {
     FittedParameter f;
@@ -192,12 +196,35 @@ SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
   out.residual_sd_kg = std::sqrt(ls.residual_variance);
   out.residual_count = static_cast<int>(ls.residuals.size());
   out.iterations = ls.iterations;
-  out.model_runs = ls.evaluations * static_cast<int>(experiments.size());
+  out.model_runs = ls.evaluations * static_cast<int>(experiments);
   out.converged = ls.converged;
   out.stop_reason = ls.stop_reason;
-  configure(ls.u, out.config, out.options);
-  for (std::size_t e = 0; e < experiments.size(); ++e)
-    out.fitted.push_back(model(out.config, out.options, e));
+  return out;
+}
+
+}  // namespace
+
+SegregationFitResult FitSegregation(const SegregationFitSetup& setup,
+                                    const std::vector<SegregationExperiment>& experiments) {
+  Require(!experiments.empty(), "no experiments to fit");
+  Require(!setup.parameters.empty(), "no parameters to fit (allowed: " + AllowedNames() + ")");
+  SegregationProblem problem{setup, experiments, {}, {}};
+  for (const SegregationExperiment& e : experiments) {
+    problem.bin_s.push_back(CheckRuns(e));
+    problem.bins.push_back(Bins(e.data));
+  }
+  const std::vector<double> start = StartValues(setup, experiments.front().trip.material);
+  std::vector<double> log_start;
+  for (double s : start) log_start.push_back(std::log(s));
+  problem.FixBins(log_start);
+  const LeastSquaresResult ls = LevenbergMarquardt(
+      [&](const std::vector<double>& log_values) { return problem.Residuals(log_values); },
+      log_start, setup.solver);
+  SegregationFitResult out = Summarise(setup, start, ls, experiments.size());
+  problem.Configure(ls.u, out.config, out.options);
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    out.fitted.push_back(problem.Model(out.config, out.options, e));
+  }
   return out;
 }
 
