@@ -59,6 +59,88 @@ LandingLaw FitLine(const std::vector<Point>& points) {
   return law;
 }
 
+using RunSums = std::map<long long, std::pair<int, double>>;  // per run: n, sum
+
+// One class's moments from its displacements `d` (runs: their per-run sums): mean, sd,
+// kurtosis and their standard errors (the mean's: the larger of the grains' and the runs'
+// cluster error), and its normal log-likelihood added to `normal_log_likelihood`. False
+// when the class has no spread (no grains, one, or all in one place).
+bool DescribeClass(const std::vector<double>& d, const RunSums& runs_of, LandingClassStats& st,
+                   double& normal_log_likelihood) {
+  st.grains = static_cast<int>(d.size());
+  st.runs = static_cast<int>(runs_of.size());
+  if (d.empty()) return false;
+  const double n = static_cast<double>(d.size());
+  double mean = 0.0;
+  for (double v : d) mean += v / n;
+  double m2 = 0.0, m4 = 0.0;
+  for (double v : d) {
+    m2 += (v - mean) * (v - mean) / n;
+    m4 += std::pow(v - mean, 4) / n;
+  }
+  st.mean_m = mean;
+  if (d.size() < 2 || m2 <= 0.0) return false;
+  st.sd_m = std::sqrt(m2 * n / (n - 1.0));
+  st.kurtosis = m4 / (m2 * m2);
+  double cluster = 0.0;
+  for (const auto& [run, r] : runs_of) {
+    const double e = r.second - r.first * mean;  // n_s (mean_s - mean)
+    cluster += e * e;
+  }
+  const double runs = static_cast<double>(st.runs);
+  const double cluster_se = st.runs > 1 ? std::sqrt(runs / (runs - 1.0) * cluster) / n : 0.0;
+  st.mean_se_m = std::max(st.sd_m / std::sqrt(n), cluster_se);
+  st.sd_se_m = st.sd_m * std::sqrt(std::max(st.kurtosis - 1.0, 0.0) / (4.0 * n));
+  for (double v : d) {
+    const double z = (v - mean) / st.sd_m;
+    normal_log_likelihood += -0.5 * z * z - std::log(st.sd_m * std::sqrt(2.0 * std::numbers::pi));
+  }
+  return true;
+}
+
+// The asymmetric Laplace log-likelihood at `asymmetry`, every class at its moments.
+double LaplaceLogLikelihood(const std::vector<LandingClassStats>& classes,
+                            const std::vector<std::vector<double>>& by_class, double asymmetry) {
+  double ll = 0.0;
+  for (std::size_t c = 0; c < classes.size(); ++c) {
+    const LandingClassStats& st = classes[c];
+    if (st.sd_m <= 0.0) continue;
+    const double bp = st.sd_m / std::sqrt(1.0 + asymmetry * asymmetry);
+    const double bm = asymmetry * bp;
+    const double mode = st.mean_m - bp + bm;
+    for (double v : by_class[c]) {
+      const double u = v - mode;
+      ll += -std::log(bp + bm) + (u >= 0.0 ? -u / bp : u / bm);
+    }
+  }
+  return ll;
+}
+
+// The Laplace likelihood scanned over ln asymmetry: its best, and the interval where the
+// log-likelihood is within 1.92 of it (95 %).
+void ScanAsymmetry(LandingKernelFit& fit, const std::vector<std::vector<double>>& by_class) {
+  fit.symmetric_laplace_log_likelihood = LaplaceLogLikelihood(fit.classes, by_class, 1.0);
+  std::vector<double> scan;
+  constexpr int kSteps = 1000;  // ln asymmetry from -2.5 to 2.5
+  double best = -HUGE_VAL;
+  int at = 0;
+  for (int i = 0; i <= kSteps; ++i) {
+    scan.push_back(LaplaceLogLikelihood(fit.classes, by_class, std::exp(-2.5 + 5.0 * i / kSteps)));
+    if (scan.back() > best) {
+      best = scan.back();
+      at = i;
+    }
+  }
+  auto asymmetry_at = [&](int i) { return std::exp(-2.5 + 5.0 * i / kSteps); };
+  fit.kernel.asymmetry = asymmetry_at(at);
+  fit.laplace_log_likelihood = best;
+  int lo = at, hi = at;
+  while (lo > 0 && scan[static_cast<std::size_t>(lo)] > best - 1.92) --lo;
+  while (hi < kSteps && scan[static_cast<std::size_t>(hi)] > best - 1.92) ++hi;
+  fit.asymmetry_lo = asymmetry_at(lo);
+  fit.asymmetry_hi = asymmetry_at(hi);
+}
+
 }  // namespace
 
 LandingKernelFit FitLandingKernel(const std::vector<LandingSample>& samples,
@@ -66,7 +148,7 @@ LandingKernelFit FitLandingKernel(const std::vector<LandingSample>& samples,
   Require(reference_m > 0.0, "the reference diameter must be > 0");
   const std::size_t nc = diameters_m.size();
   std::vector<std::vector<double>> by_class(nc);
-  std::vector<std::map<long long, std::pair<int, double>>> by_run(nc);  // n, sum
+  std::vector<RunSums> by_run(nc);
   for (const LandingSample& s : samples) {
     Require(s.class_index >= 0 && static_cast<std::size_t>(s.class_index) < nc,
             "class " + std::to_string(s.class_index) + " out of range");
@@ -81,37 +163,8 @@ LandingKernelFit FitLandingKernel(const std::vector<LandingSample>& samples,
   fit.classes.resize(nc);
   std::vector<Point> shift, spread;
   for (std::size_t c = 0; c < nc; ++c) {
-    const std::vector<double>& d = by_class[c];
     LandingClassStats& st = fit.classes[c];
-    st.grains = static_cast<int>(d.size());
-    st.runs = static_cast<int>(by_run[c].size());
-    if (d.empty()) continue;
-    const double n = static_cast<double>(d.size());
-    double mean = 0.0;
-    for (double v : d) mean += v / n;
-    double m2 = 0.0, m4 = 0.0;
-    for (double v : d) {
-      m2 += (v - mean) * (v - mean) / n;
-      m4 += std::pow(v - mean, 4) / n;
-    }
-    st.mean_m = mean;
-    if (d.size() < 2 || m2 <= 0.0) continue;
-    st.sd_m = std::sqrt(m2 * n / (n - 1.0));
-    st.kurtosis = m4 / (m2 * m2);
-    double cluster = 0.0;
-    for (const auto& [run, r] : by_run[c]) {
-      const double e = r.second - r.first * mean;  // n_s (mean_s - mean)
-      cluster += e * e;
-    }
-    const double runs = static_cast<double>(st.runs);
-    const double cluster_se = st.runs > 1 ? std::sqrt(runs / (runs - 1.0) * cluster) / n : 0.0;
-    st.mean_se_m = std::max(st.sd_m / std::sqrt(n), cluster_se);
-    st.sd_se_m = st.sd_m * std::sqrt(std::max(st.kurtosis - 1.0, 0.0) / (4.0 * n));
-    for (double v : d) {
-      const double z = (v - mean) / st.sd_m;
-      fit.normal_log_likelihood +=
-          -0.5 * z * z - std::log(st.sd_m * std::sqrt(2.0 * std::numbers::pi));
-    }
+    if (!DescribeClass(by_class[c], by_run[c], st, fit.normal_log_likelihood)) continue;
     const double x = std::log(diameters_m[c] / reference_m);
     shift.push_back({x, st.mean_m, st.mean_se_m});
     if (st.sd_se_m > 0.0) spread.push_back({x, std::log(st.sd_m), st.sd_se_m / st.sd_m});
@@ -119,42 +172,7 @@ LandingKernelFit FitLandingKernel(const std::vector<LandingSample>& samples,
   Require(!shift.empty() && !spread.empty(), "no class has two grains with distinct places");
   fit.shift = FitLine(shift);
   fit.spread = FitLine(spread);
-  // The asymmetric Laplace log-likelihood against ln asymmetry, every class at its moments.
-  auto laplace = [&](double asymmetry) {
-    double ll = 0.0;
-    for (std::size_t c = 0; c < nc; ++c) {
-      const LandingClassStats& st = fit.classes[c];
-      if (st.sd_m <= 0.0) continue;
-      const double bp = st.sd_m / std::sqrt(1.0 + asymmetry * asymmetry);
-      const double bm = asymmetry * bp;
-      const double mode = st.mean_m - bp + bm;
-      for (double v : by_class[c]) {
-        const double u = v - mode;
-        ll += -std::log(bp + bm) + (u >= 0.0 ? -u / bp : u / bm);
-      }
-    }
-    return ll;
-  };
-  fit.symmetric_laplace_log_likelihood = laplace(1.0);
-  std::vector<double> scan;
-  constexpr int kSteps = 1000;  // ln asymmetry from -2.5 to 2.5
-  double best = -HUGE_VAL;
-  int at = 0;
-  for (int i = 0; i <= kSteps; ++i) {
-    scan.push_back(laplace(std::exp(-2.5 + 5.0 * i / kSteps)));
-    if (scan.back() > best) {
-      best = scan.back();
-      at = i;
-    }
-  }
-  auto asymmetry_at = [&](int i) { return std::exp(-2.5 + 5.0 * i / kSteps); };
-  fit.kernel.asymmetry = asymmetry_at(at);
-  fit.laplace_log_likelihood = best;
-  int lo = at, hi = at;
-  while (lo > 0 && scan[static_cast<std::size_t>(lo)] > best - 1.92) --lo;
-  while (hi < kSteps && scan[static_cast<std::size_t>(hi)] > best - 1.92) ++hi;
-  fit.asymmetry_lo = asymmetry_at(lo);
-  fit.asymmetry_hi = asymmetry_at(hi);
+  ScanAsymmetry(fit, by_class);
   fit.kernel.family = fit.laplace_log_likelihood > fit.normal_log_likelihood
                           ? LandingFamily::kLaplace
                           : LandingFamily::kNormal;
