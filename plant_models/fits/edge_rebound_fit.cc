@@ -4,6 +4,7 @@
 #include <boost/math/distributions/chi_squared.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 
 #include "plant_models/extraction.h"
@@ -90,10 +91,13 @@ std::vector<std::optional<PooledEstimate>> PooledExtraction(
   return out;
 }
 
-EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
-                              const GeometricExtraction& geometric, int grid) {
-  if (grid < 10) throw std::invalid_argument("FitEdgeRebound: grid must be at least 10 steps");
-  EdgeReboundFit fit;
+namespace {
+
+// One cell per aperture and class: the particle runs' pooled extraction against the
+// geometric model's; a cell is used when both exist and the runs' standard error is > 0.
+// Returns the used cells.
+int BuildCells(const std::vector<ApertureRuns>& runs, const GeometricExtraction& geometric,
+               std::vector<EdgeReboundCell>& cells) {
   int used = 0;
   for (std::size_t a = 0; a < runs.size(); ++a) {
     const auto pooled = PooledExtraction(runs[a].fed_kg, runs[a].sample_kg);
@@ -123,17 +127,17 @@ EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
           ++used;
         }
       }
-      fit.cells.push_back(cell);
+      cells.push_back(cell);
     }
   }
-  if (used < 2) {
-    throw std::invalid_argument("FitEdgeRebound: " + std::to_string(used) +
-                                " usable cells (aperture x class); at least 2 are needed");
-  }
-  const auto chi2_at = [&](double f) {
-    return ChiSquare(fit.cells, geometric, runs.size(), f, nullptr);
-  };
-  // The profile on the grid, then golden section in the best point's neighbourhood.
+  return used;
+}
+
+using Chi2At = std::function<double(double)>;
+
+// The profile on the grid, then golden section in the best point's neighbourhood: fit.f
+// and fit.chi2 at the minimum.
+void Minimise(EdgeReboundFit& fit, const Chi2At& chi2_at, int grid) {
   std::size_t best = 0;
   for (int i = 0; i <= grid; ++i) {
     const double f = static_cast<double>(i) / grid;
@@ -158,7 +162,10 @@ EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
     fit.f = fit.profile_f[best];
     fit.chi2 = fit.profile_chi2[best];
   }
-  // The interval's ends: where the profile crosses min + 3.84 (bisection from the minimum).
+}
+
+// The interval's ends: where the profile crosses min + 3.84 (bisection from the minimum).
+void Interval(EdgeReboundFit& fit, const Chi2At& chi2_at) {
   const double level = fit.chi2 + kDeltaChi2For95Pct;
   const auto crossing = [&](double inside, double outside) {
     for (int it = 0; it < 60; ++it) {
@@ -171,6 +178,24 @@ EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
   fit.high_at_bound = chi2_at(1.0) <= level;
   fit.low = fit.low_at_bound ? 0.0 : crossing(fit.f, 0.0);
   fit.high = fit.high_at_bound ? 1.0 : crossing(fit.f, 1.0);
+}
+
+}  // namespace
+
+EdgeReboundFit FitEdgeRebound(const std::vector<ApertureRuns>& runs,
+                              const GeometricExtraction& geometric, int grid) {
+  if (grid < 10) throw std::invalid_argument("FitEdgeRebound: grid must be at least 10 steps");
+  EdgeReboundFit fit;
+  const int used = BuildCells(runs, geometric, fit.cells);
+  if (used < 2) {
+    throw std::invalid_argument("FitEdgeRebound: " + std::to_string(used) +
+                                " usable cells (aperture x class); at least 2 are needed");
+  }
+  const Chi2At chi2_at = [&](double f) {
+    return ChiSquare(fit.cells, geometric, runs.size(), f, nullptr);
+  };
+  Minimise(fit, chi2_at, grid);
+  Interval(fit, chi2_at);
   fit.dof = used - 1;
   fit.p_value =
       fit.dof > 0
