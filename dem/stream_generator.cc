@@ -82,6 +82,91 @@ DischargePoint DrawFromBed(const HeadPulleyDischarge& discharge,
                               rng);
 }
 
+// A segment clipped to the window, with its bed's layering.
+struct Piece {
+  double t0, t1;
+  const plant::StreamSegment* segment;
+  const std::vector<plant::PerClass>* bed;  // its layering (empty: mixed)
+};
+
+// The stream's segments clipped to [ws, we] (those that end before they start, or carry a
+// negative, non-finite or ill-sized flow or bed layer, throw std::invalid_argument).
+std::vector<Piece> ClipToWindow(const plant::StreamDescription& stream, std::size_t n_classes,
+                                double ws, double we) {
+  std::vector<Piece> pieces;
+  for (std::size_t i = 0; i < stream.segments.size(); ++i) {
+    const auto& seg = stream.segments[i];
+    if (seg.flow_kg_per_s.size() != n_classes) {
+      throw std::invalid_argument("stream segment " + std::to_string(i) + " has " +
+                                  std::to_string(seg.flow_kg_per_s.size()) +
+                                  " class flows, the material has " + std::to_string(n_classes));
+    }
+    if (seg.t1_s < seg.t0_s) {
+      throw std::invalid_argument("stream segment " + std::to_string(i) + " ends before it starts");
+    }
+    for (double f : seg.flow_kg_per_s) {
+      if (!(f >= 0.0) || !std::isfinite(f)) {
+        throw std::invalid_argument("stream segment " + std::to_string(i) +
+                                    " has a negative or non-finite flow");
+      }
+    }
+    static const std::vector<plant::PerClass> kMixed;
+    const auto& bed =
+        i < stream.bed_layers_kg_per_s.size() ? stream.bed_layers_kg_per_s[i] : kMixed;
+    for (const plant::PerClass& layer : bed) {
+      bool ok = layer.size() == n_classes;
+      for (double f : layer) ok = ok && f >= 0.0 && std::isfinite(f);
+      if (!ok) {
+        throw std::invalid_argument("stream segment " + std::to_string(i) +
+                                    ": a bed layer needs one flow >= 0 per class (" +
+                                    std::to_string(layer.size()) + " given, " +
+                                    std::to_string(n_classes) + " classes)");
+      }
+    }
+    const double t0 = std::max(seg.t0_s, ws);
+    const double t1 = std::min(seg.t1_s, we);
+    if (t1 > t0) pieces.push_back({t0, t1, &seg, &bed});
+  }
+  return pieces;
+}
+
+// Where and how fast particle `sp` of class j crosses the cutter's plane: from the
+// pulley's discharge through the feed chute when there is one, else uniform over the
+// footprint (its slice across) falling at v_fall.
+void PlaceParticle(const std::optional<HeadPulleyDischarge>& discharge, const Piece& piece,
+                   std::size_t j, double diameter_m, const plant::StreamDescription& stream,
+                   const StreamOptions& options, double slice, double v_fall,
+                   kernel::RandomEngine& rng, std::uniform_real_distribution<double>& unit,
+                   StreamParticle& sp) {
+  if (discharge) {
+    double flow = 0.0;
+    for (double f : piece.segment->flow_kg_per_s) flow += f;
+    const double r = 0.5 * diameter_m;
+    DischargePoint d = DrawFromBed(*discharge, *piece.bed, j, flow, r, rng);
+    FeedChute(*discharge, flow, r, stream, options, &d);
+    const double c = std::cos(options.discharge.belt_heading_rad);
+    const double sn = std::sin(options.discharge.belt_heading_rad);
+    sp.s_m = stream.start_m + 0.5 * stream.width_m + d.x_m * c - d.y_m * sn;
+    sp.q_m = d.x_m * sn + d.y_m * c;
+    sp.v_s_m_per_s = d.vx_m_per_s * c - d.vy_m_per_s * sn;
+    sp.v_q_m_per_s = d.vx_m_per_s * sn + d.vy_m_per_s * c;
+    sp.v_z_m_per_s = d.vz_m_per_s;
+  } else {
+    sp.s_m = stream.start_m + unit(rng) * stream.width_m;
+    sp.q_m = (unit(rng) - 0.5) * slice;
+    sp.v_z_m_per_s = -v_fall;
+  }
+}
+
+// The whole particles of unit_kg in `available` kg (the remainder in [0, unit_kg)).
+std::int64_t WholeParticles(double available, double unit_kg) {
+  auto n = static_cast<std::int64_t>(std::floor(available / unit_kg));
+  // Rounding may leave the remainder a hair below 0 or at a whole particle.
+  while (n > 0 && available - static_cast<double>(n) * unit_kg < 0.0) --n;
+  while (available - static_cast<double>(n + 1) * unit_kg >= 0.0) ++n;
+  return n;
+}
+
 }  // namespace
 
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
@@ -119,46 +204,8 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
                                 " carried remainders for " + std::to_string(n_classes) +
                                 " classes");
   }
-  // Clip the segments to the window; per class cumulative mass for the time draw.
-  struct Piece {
-    double t0, t1;
-    const plant::StreamSegment* segment;
-    const std::vector<plant::PerClass>* bed;  // its layering (empty: mixed)
-  };
-  std::vector<Piece> pieces;
-  for (std::size_t i = 0; i < stream.segments.size(); ++i) {
-    const auto& seg = stream.segments[i];
-    if (seg.flow_kg_per_s.size() != n_classes) {
-      throw std::invalid_argument("stream segment " + std::to_string(i) + " has " +
-                                  std::to_string(seg.flow_kg_per_s.size()) +
-                                  " class flows, the material has " + std::to_string(n_classes));
-    }
-    if (seg.t1_s < seg.t0_s) {
-      throw std::invalid_argument("stream segment " + std::to_string(i) + " ends before it starts");
-    }
-    for (double f : seg.flow_kg_per_s) {
-      if (!(f >= 0.0) || !std::isfinite(f)) {
-        throw std::invalid_argument("stream segment " + std::to_string(i) +
-                                    " has a negative or non-finite flow");
-      }
-    }
-    static const std::vector<plant::PerClass> kMixed;
-    const auto& bed =
-        i < stream.bed_layers_kg_per_s.size() ? stream.bed_layers_kg_per_s[i] : kMixed;
-    for (const plant::PerClass& layer : bed) {
-      bool ok = layer.size() == n_classes;
-      for (double f : layer) ok = ok && f >= 0.0 && std::isfinite(f);
-      if (!ok) {
-        throw std::invalid_argument("stream segment " + std::to_string(i) +
-                                    ": a bed layer needs one flow >= 0 per class (" +
-                                    std::to_string(layer.size()) + " given, " +
-                                    std::to_string(n_classes) + " classes)");
-      }
-    }
-    const double t0 = std::max(seg.t0_s, ws);
-    const double t1 = std::min(seg.t1_s, we);
-    if (t1 > t0) pieces.push_back({t0, t1, &seg, &bed});
-  }
+  // Per class cumulative mass over the pieces, for the time draw.
+  const std::vector<Piece> pieces = ClipToWindow(stream, n_classes, ws, we);
   std::int64_t id = first_id;
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (std::size_t j = 0; j < n_classes; ++j) {
@@ -177,10 +224,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
                                   std::to_string(unit_kg) + ") kg");
     }
     const double available = total + carried;
-    auto n = static_cast<std::int64_t>(std::floor(available / unit_kg));
-    // Rounding may leave the remainder a hair below 0 or at a whole particle.
-    while (n > 0 && available - static_cast<double>(n) * unit_kg < 0.0) --n;
-    while (available - static_cast<double>(n + 1) * unit_kg >= 0.0) ++n;
+    const std::int64_t n = WholeParticles(available, unit_kg);
     out.count[j] = n;
     out.remainder_kg[j] = available - static_cast<double>(n) * unit_kg;
     for (std::int64_t k = 0; k < n; ++k) {
@@ -192,24 +236,8 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
       const std::size_t pi = std::min<std::size_t>(
           static_cast<std::size_t>(it - cumulative.begin()), pieces.size() - 1);
       sp.cross_time_s = pieces[pi].t0 + unit(rng) * (pieces[pi].t1 - pieces[pi].t0);
-      if (discharge) {
-        double flow = 0.0;
-        for (double f : pieces[pi].segment->flow_kg_per_s) flow += f;
-        const double r = 0.5 * diameters[j];
-        DischargePoint d = DrawFromBed(*discharge, *pieces[pi].bed, j, flow, r, rng);
-        FeedChute(*discharge, flow, r, stream, options, &d);
-        const double c = std::cos(options.discharge.belt_heading_rad);
-        const double sn = std::sin(options.discharge.belt_heading_rad);
-        sp.s_m = stream.start_m + 0.5 * stream.width_m + d.x_m * c - d.y_m * sn;
-        sp.q_m = d.x_m * sn + d.y_m * c;
-        sp.v_s_m_per_s = d.vx_m_per_s * c - d.vy_m_per_s * sn;
-        sp.v_q_m_per_s = d.vx_m_per_s * sn + d.vy_m_per_s * c;
-        sp.v_z_m_per_s = d.vz_m_per_s;
-      } else {
-        sp.s_m = stream.start_m + unit(rng) * stream.width_m;
-        sp.q_m = (unit(rng) - 0.5) * slice;
-        sp.v_z_m_per_s = -v_fall;
-      }
+      PlaceParticle(discharge, pieces[pi], j, diameters[j], stream, options, slice, v_fall, rng,
+                    unit, sp);
       out.particles.push_back(sp);
     }
   }
