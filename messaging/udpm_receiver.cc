@@ -158,35 +158,36 @@ std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
     Drop(&counters_.bad_datagrams, std::to_string(d.size()) + "-byte fragment datagram");
     return std::nullopt;
   }
-  const std::uint32_t seqno = U32(d.data() + 4);
-  const std::uint32_t msg_size = U32(d.data() + 8);
-  const std::uint32_t offset = U32(d.data() + 12);
-  const std::uint16_t fragment_no = U16(d.data() + 16);
-  const std::uint16_t fragments = U16(d.data() + 18);
+  FragmentHeader h;
+  h.seqno = U32(d.data() + 4);
+  h.msg_size = U32(d.data() + 8);
+  h.offset = U32(d.data() + 12);
+  h.fragment_no = U16(d.data() + 16);
+  h.fragments = U16(d.data() + 18);
   std::span<const std::uint8_t> body = d.subspan(kFragmentHeader);
 
   auto set = std::find_if(sets_.begin(), sets_.end(),
                           [&](const FragmentSet& s) { return s.sender == sender; });
   // A new message from a sender replaces the one it left unfinished (as LCM does).
   if (set != sets_.end() &&
-      (set->seqno != seqno || set->data.size() != msg_size || set->fragments != fragments)) {
+      (set->seqno != h.seqno || set->data.size() != h.msg_size || set->fragments != h.fragments)) {
     sets_.erase(set);
     set = sets_.end();
     ++counters_.evicted_sets;
   }
-  if (fragments == 0 || fragment_no >= fragments) {
+  if (h.fragments == 0 || h.fragment_no >= h.fragments) {
     Drop(&counters_.bad_fragments,
-         "fragment " + std::to_string(fragment_no) + " of " + std::to_string(fragments));
+         "fragment " + std::to_string(h.fragment_no) + " of " + std::to_string(h.fragments));
     return std::nullopt;
   }
-  if (msg_size > limits_.max_message_bytes) {
-    Drop(&counters_.oversize, std::to_string(msg_size) + "-byte fragmented message (cap " +
+  if (h.msg_size > limits_.max_message_bytes) {
+    Drop(&counters_.oversize, std::to_string(h.msg_size) + "-byte fragmented message (cap " +
                                   std::to_string(limits_.max_message_bytes) + ")");
     return std::nullopt;
   }
   // Fragment 0 carries the channel before its bytes.
   std::optional<std::string> channel;
-  if (fragment_no == 0) {
+  if (h.fragment_no == 0) {
     channel = Channel(body);
     if (!channel) return std::nullopt;
     body = body.subspan(channel->size() + 1);
@@ -195,52 +196,59 @@ std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
       return std::nullopt;
     }
   }
-  if (set == sets_.end()) {
-    if (fragment_no != 0) {
-      Drop(&counters_.orphan_fragments,
-           "fragment " + std::to_string(fragment_no) + " of a message whose fragment 0 never came");
-      return std::nullopt;
-    }
-    if (fragments > std::max<std::uint32_t>(msg_size, 1)) {
-      Drop(&counters_.bad_fragments,
-           std::to_string(fragments) + " fragments for " + std::to_string(msg_size) + " bytes");
-      return std::nullopt;
-    }
-    if (sets_.size() >= limits_.max_fragment_sets) {
-      sets_.pop_back();  // the least recently fed
-      ++counters_.evicted_sets;
-    }
-    FragmentSet fresh;
-    fresh.sender = sender;
-    fresh.seqno = seqno;
-    fresh.fragments = fragments;
-    fresh.channel = std::move(*channel);
-    fresh.data.assign(msg_size, 0);
-    fresh.have.assign(fragments, false);
-    fresh.recv_utime = recv_utime;
-    sets_.push_front(std::move(fresh));
-    set = sets_.begin();
-  } else {
-    sets_.splice(sets_.begin(), sets_, set);  // most recently fed first
-    set = sets_.begin();
-  }
+  set = AdmitFragment(set, h, sender, channel, recv_utime);
+  if (set == sets_.end()) return std::nullopt;
   // In 64 bits: liblcm's uint32 sum wrapped here.
-  if (std::uint64_t{offset} + body.size() > set->data.size()) {
-    Drop(&counters_.bad_fragments, "fragment " + std::to_string(fragment_no) + " at offset " +
-                                       std::to_string(offset) + " with " +
+  if (std::uint64_t{h.offset} + body.size() > set->data.size()) {
+    Drop(&counters_.bad_fragments, "fragment " + std::to_string(h.fragment_no) + " at offset " +
+                                       std::to_string(h.offset) + " with " +
                                        std::to_string(body.size()) + " bytes overruns a " +
                                        std::to_string(set->data.size()) + "-byte message");
     return std::nullopt;
   }
-  std::copy(body.begin(), body.end(), set->data.begin() + static_cast<std::ptrdiff_t>(offset));
-  if (!set->have[fragment_no]) {
-    set->have[fragment_no] = true;
+  std::copy(body.begin(), body.end(), set->data.begin() + static_cast<std::ptrdiff_t>(h.offset));
+  if (!set->have[h.fragment_no]) {
+    set->have[h.fragment_no] = true;
     ++set->received;
   }
   if (set->received < set->fragments) return std::nullopt;
   UdpmMessage out{std::move(set->channel), std::move(set->data), set->recv_utime};
   sets_.erase(set);
   return out;
+}
+
+UdpmParser::SetIterator UdpmParser::AdmitFragment(SetIterator set, const FragmentHeader& h,
+                                                  std::uint64_t sender,
+                                                  std::optional<std::string>& channel,
+                                                  std::int64_t recv_utime) {
+  if (set != sets_.end()) {
+    sets_.splice(sets_.begin(), sets_, set);  // most recently fed first
+    return sets_.begin();
+  }
+  if (h.fragment_no != 0) {
+    Drop(&counters_.orphan_fragments,
+         "fragment " + std::to_string(h.fragment_no) + " of a message whose fragment 0 never came");
+    return sets_.end();
+  }
+  if (h.fragments > std::max<std::uint32_t>(h.msg_size, 1)) {
+    Drop(&counters_.bad_fragments,
+         std::to_string(h.fragments) + " fragments for " + std::to_string(h.msg_size) + " bytes");
+    return sets_.end();
+  }
+  if (sets_.size() >= limits_.max_fragment_sets) {
+    sets_.pop_back();  // the least recently fed
+    ++counters_.evicted_sets;
+  }
+  FragmentSet fresh;
+  fresh.sender = sender;
+  fresh.seqno = h.seqno;
+  fresh.fragments = h.fragments;
+  fresh.channel = std::move(*channel);
+  fresh.data.assign(h.msg_size, 0);
+  fresh.have.assign(h.fragments, false);
+  fresh.recv_utime = recv_utime;
+  sets_.push_front(std::move(fresh));
+  return sets_.begin();
 }
 
 UdpmReceiver::UdpmReceiver(const UdpmUrl& url, UdpmLimits limits)

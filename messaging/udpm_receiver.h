@@ -91,9 +91,23 @@ class UdpmParser {
     std::vector<bool> have;
     std::int64_t recv_utime = 0;
   };
+  /// A fragment datagram's header fields.
+  struct FragmentHeader {
+    std::uint32_t seqno = 0;
+    std::uint32_t msg_size = 0;
+    std::uint32_t offset = 0;
+    std::uint16_t fragment_no = 0;
+    std::uint16_t fragments = 0;
+  };
+  using SetIterator = std::list<FragmentSet>::iterator;
   std::optional<UdpmMessage> Short(std::span<const std::uint8_t> d, std::int64_t recv_utime);
   std::optional<UdpmMessage> Fragment(std::span<const std::uint8_t> d, std::uint64_t sender,
                                       std::int64_t recv_utime);
+  /// The set fragment `h` from `sender` goes into, most recently fed first: `set` (the
+  /// sender's, or sets_.end()) moved to the front, else a new one from fragment 0 (taking
+  /// `channel`). sets_.end() when the fragment is dropped (counted).
+  SetIterator AdmitFragment(SetIterator set, const FragmentHeader& h, std::uint64_t sender,
+                            std::optional<std::string>& channel, std::int64_t recv_utime);
   /// The channel name starting at `d[0]` (NUL-terminated), or nullopt (counted).
   std::optional<std::string> Channel(std::span<const std::uint8_t> d);
   void Drop(std::uint64_t* counter, std::string why);
