@@ -174,6 +174,39 @@ void LogReader::Problem(std::string text) {
   if (damage_.first_problem.empty()) damage_.first_problem = std::move(text);
 }
 
+void LogReader::EndTruncated(std::string why) {
+  damage_.truncated = true;
+  damage_.truncation = std::move(why);
+  Problem(damage_.truncation);
+  position_ = file_bytes_;
+}
+
+std::uint64_t LogReader::SkipToNextMagic(std::uint64_t at) {
+  const std::uint64_t next = FindMagic(at + 1);
+  damage_.skipped_bytes += next - at;
+  position_ = next;
+  return next;
+}
+
+LogRecord LogReader::ReadRecord(std::uint64_t at, std::int64_t event_number,
+                                std::int64_t timestamp_us, std::int32_t channel_bytes,
+                                std::int32_t data_bytes) {
+  LogRecord record;
+  record.event_number = event_number;
+  record.timestamp_us = timestamp_us;
+  record.offset = at;
+  record.index = records_++;
+  record.channel.resize(static_cast<std::size_t>(channel_bytes));
+  ReadAt(at + kHeaderBytes, reinterpret_cast<std::uint8_t*>(record.channel.data()),
+         record.channel.size());
+  record.data.resize(static_cast<std::size_t>(data_bytes));
+  ReadAt(at + kHeaderBytes + static_cast<std::uint64_t>(channel_bytes), record.data.data(),
+         record.data.size());
+  position_ = at + kHeaderBytes + static_cast<std::uint64_t>(channel_bytes) +
+              static_cast<std::uint64_t>(data_bytes);
+  return record;
+}
+
 std::optional<LogRecord> LogReader::Next() {
   while (position_ < file_bytes_) {
     const std::uint64_t at = position_;
@@ -184,29 +217,21 @@ std::optional<LogRecord> LogReader::Next() {
       constexpr std::array<std::uint8_t, 3> kMagicHead = {0xED, 0xA1, 0xDA};
       if (std::equal(header.begin(), header.begin() + static_cast<std::ptrdiff_t>(left),
                      kMagicHead.begin())) {
-        damage_.truncated = true;
-        damage_.truncation = Where(records_, at) + ": the file ends inside its sync word";
-        Problem(damage_.truncation);
-        position_ = file_bytes_;
+        EndTruncated(Where(records_, at) + ": the file ends inside its sync word");
         return std::nullopt;
       }
     }
     if (left < 4 || !ReadAt(at, header.data(), 4) ||
         GetBigEndian<std::uint32_t>(header.data()) != kEventlogMagic) {
       // Not a record here: skip to the next sync word (or the end), as LCM's reader does.
-      const std::uint64_t next = FindMagic(at + 1);
-      damage_.skipped_bytes += next - at;
+      const std::uint64_t next = SkipToNextMagic(at);
       Problem(std::to_string(next - at) + " byte(s) that are no record at byte " +
               std::to_string(at));
-      position_ = next;
       continue;
     }
     if (left < kHeaderBytes) {
-      damage_.truncated = true;
-      damage_.truncation = Where(records_, at) + ": the file ends inside its header (" +
-                           std::to_string(left) + " of " + std::to_string(kHeaderBytes) + " bytes)";
-      Problem(damage_.truncation);
-      position_ = file_bytes_;
+      EndTruncated(Where(records_, at) + ": the file ends inside its header (" +
+                   std::to_string(left) + " of " + std::to_string(kHeaderBytes) + " bytes)");
       return std::nullopt;
     }
     ReadAt(at, header.data(), kHeaderBytes);
@@ -218,9 +243,7 @@ std::optional<LogRecord> LogReader::Next() {
       ++damage_.bad_headers;
       Problem(Where(records_, at) + ": impossible lengths (channel " +
               std::to_string(channel_bytes) + ", data " + std::to_string(data_bytes) + " bytes)");
-      const std::uint64_t next = FindMagic(at + 1);
-      damage_.skipped_bytes += next - at;
-      position_ = next;
+      SkipToNextMagic(at);
       continue;
     }
     const std::uint64_t body =
@@ -228,13 +251,10 @@ std::optional<LogRecord> LogReader::Next() {
     const bool over_cap = static_cast<std::uint64_t>(channel_bytes) > limits_.max_channel_bytes ||
                           static_cast<std::uint64_t>(data_bytes) > limits_.max_data_bytes;
     if (body > left - kHeaderBytes) {
-      damage_.truncated = true;
-      damage_.truncation = Where(records_, at) + ": its header promises " + std::to_string(body) +
-                           " bytes of channel and data, the file has " +
-                           std::to_string(left - kHeaderBytes) +
-                           (over_cap ? " (and it is over the size caps)" : "");
-      Problem(damage_.truncation);
-      position_ = file_bytes_;
+      EndTruncated(Where(records_, at) + ": its header promises " + std::to_string(body) +
+                   " bytes of channel and data, the file has " +
+                   std::to_string(left - kHeaderBytes) +
+                   (over_cap ? " (and it is over the size caps)" : ""));
       return std::nullopt;
     }
     if (over_cap) {
@@ -248,19 +268,7 @@ std::optional<LogRecord> LogReader::Next() {
       ++records_;
       continue;
     }
-    LogRecord record;
-    record.event_number = event_number;
-    record.timestamp_us = timestamp;
-    record.offset = at;
-    record.index = records_++;
-    record.channel.resize(static_cast<std::size_t>(channel_bytes));
-    ReadAt(at + kHeaderBytes, reinterpret_cast<std::uint8_t*>(record.channel.data()),
-           record.channel.size());
-    record.data.resize(static_cast<std::size_t>(data_bytes));
-    ReadAt(at + kHeaderBytes + static_cast<std::uint64_t>(channel_bytes), record.data.data(),
-           record.data.size());
-    position_ = at + kHeaderBytes + body;
-    return record;
+    return ReadRecord(at, event_number, timestamp, channel_bytes, data_bytes);
   }
   return std::nullopt;
 }

@@ -142,6 +142,14 @@ class LogReader {
   /// The offset of the next sync word at or after `from`, or file_bytes_ if none.
   std::uint64_t FindMagic(std::uint64_t from);
   void Problem(std::string text);
+  /// The file is cut short: `why` recorded as the truncation, nothing more is read.
+  void EndTruncated(std::string why);
+  /// Skips from `at` (no record there) to the next sync word, counted; returns its offset.
+  std::uint64_t SkipToNextMagic(std::uint64_t at);
+  /// The record whose header at `at` gave these fields and lengths (within the caps and
+  /// the file), read and numbered; position_ moves past it.
+  LogRecord ReadRecord(std::uint64_t at, std::int64_t event_number, std::int64_t timestamp_us,
+                       std::int32_t channel_bytes, std::int32_t data_bytes);
 
   std::string path_;
   LogReadLimits limits_;
