@@ -20,6 +20,7 @@ add_library(sampleline_plant_models
   pile/pile_body_front.cc
   pile/belt_2_burden.cc
   pile/segregation.cc
+  pile/segregation_circulation.cc
   pile/segregation_ode.cc
   pile/segregation_parameters.cc
   pile/segregation_landing.cc
