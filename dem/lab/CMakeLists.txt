@@ -19,6 +19,7 @@ add_library(sampleline_dem_lab
   belt_transfer_belt.cc
   belt_transfer_discharge.cc
   belt_transfer_landing.cc
+  belt_transfer_pile.cc
   belt_transfer_experiment.cc
 )
 target_link_libraries(sampleline_dem_lab PUBLIC sampleline_dem)

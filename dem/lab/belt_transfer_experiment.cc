@@ -11,6 +11,7 @@
 #include <stdexcept>
 
 #include "dem/lab/belt_transfer_belt.h"
+#include "dem/lab/belt_transfer_pile.h"
 #include "dem/lab/calibration.h"
 #include "dem/lab/lab_tools.h"
 #include "dem/lab/lab_world.h"
@@ -28,10 +29,6 @@ constexpr double kBelt2TailM = -0.3;
 constexpr double kSplashM = 4.0;
 // A particle this far below belt 2's top has left the belts.
 constexpr double kSinkBelowM = 0.05;
-// A stretch of belt this long with no grain centre on it separates the splash from the heap:
-// two of the largest grains (2 x 15 mm), 0.3 s of belt 2's travel at 10 cm/s.
-constexpr double kSplashGapM = 0.03;
-
 // The active zone's regions (belt_transfer_active_zone.h) reach this many of the largest
 // grains beyond the place where something happens: a woken grain forms its contacts
 // (Bullet builds them afresh) and the contact network carries an impact's or an edge's
@@ -47,12 +44,6 @@ constexpr double kZoneGrains = 3.0;
 // the edge disturbs it).
 double ZoneReach(double d_max, double pile_height_m, double repose_rad, double v, double settle_s) {
   return kZoneGrains * d_max + pile_height_m / std::tan(repose_rad) + v * settle_s;
-}
-
-double PileTop(const StageProfile& stage) {
-  double top = 0.0;
-  for (const PileColumn& c : stage.columns) top = std::max(top, c.top_m);
-  return top;
 }
 
 void Require(bool ok, const std::string& what) {
@@ -88,92 +79,8 @@ double RestingTopNear(const ParticleWorld& world, double x, double reach, double
   return top;
 }
 
-double Front(const ParticleWorld& world) {
-  double front = -1e300;
-  for (int s : world.active()) {
-    front =
-        std::max(front, static_cast<double>(world.Position(s).x()) + world.particle(s).radius_m);
-  }
-  return front;
-}
-
 void TranslateAll(ParticleWorld& world, double dx) {
   for (int s : world.active()) world.Translate(s, btVector3(static_cast<btScalar>(dx), 0, 0));
-}
-
-// Slots of the particles apart from the heap along the belt: sorted by x, the heap is the
-// heaviest run of particles whose neighbours along x are closer than kSplashGapM; the rest
-// (grains that bounced ahead or behind over a gap with no grain) are the splash. (A first
-// version asked for grain contacts, gaps under 1 mm, in 3-D: after the 1.23 m drop the pile
-// on belt 2 is a scattered layer, not a heap of touching grains, and 361 of 396 grains
-// came out as "splash".)
-std::vector<int> ApartFromTheHeap(const ParticleWorld& world) {
-  std::vector<std::pair<double, int>> along;
-  for (int s : world.active()) along.emplace_back(static_cast<double>(world.Position(s).x()), s);
-  std::sort(along.begin(), along.end());
-  std::size_t best_first = 0, best_last = 0, first = 0;
-  double best_mass = -1.0, mass = 0.0;
-  for (std::size_t i = 0; i < along.size(); ++i) {
-    if (i > 0 && along[i].first - along[i - 1].first >= kSplashGapM) {
-      first = i;
-      mass = 0.0;
-    }
-    mass += world.particle(along[i].second).mass_kg;
-    if (mass > best_mass) {
-      best_mass = mass;
-      best_first = first;
-      best_last = i;
-    }
-  }
-  std::vector<int> apart;
-  for (std::size_t i = 0; i < along.size(); ++i) {
-    if (i < best_first || i > best_last) apart.push_back(along[i].second);
-  }
-  return apart;
-}
-
-StageProfile Profile(const ParticleWorld& world, const std::string& stage, double belt_top_z,
-                     int bins, std::size_t classes) {
-  StageProfile out;
-  out.stage = stage;
-  double back = 1e300;
-  const double front = Front(world);
-  for (int s : world.active()) {
-    back = std::min(back, static_cast<double>(world.Position(s).x()) - world.particle(s).radius_m);
-  }
-  if (world.active().empty()) return out;
-  out.length_m = front - back;
-  const double dx = out.length_m / bins;
-  out.columns.resize(static_cast<std::size_t>(bins));
-  std::vector<std::vector<double>> height_sum(static_cast<std::size_t>(bins),
-                                              std::vector<double>(classes, 0.0));
-  std::vector<std::vector<int>> count(static_cast<std::size_t>(bins), std::vector<int>(classes, 0));
-  for (int i = 0; i < bins; ++i) {
-    PileColumn& c = out.columns[static_cast<std::size_t>(i)];
-    c.x_from_front_m = i * dx;
-    c.length_m = dx;
-    c.mass_kg.assign(classes, 0.0);
-    c.mean_height_m.assign(classes, 0.0);
-  }
-  for (int s : world.active()) {
-    const Particle& p = world.particle(s);
-    const btVector3 x = world.Position(s);
-    const int i =
-        std::clamp(static_cast<int>((front - static_cast<double>(x.x())) / dx), 0, bins - 1);
-    const auto ci = static_cast<std::size_t>(p.class_index);
-    PileColumn& c = out.columns[static_cast<std::size_t>(i)];
-    const double z = static_cast<double>(x.z()) - belt_top_z;
-    c.mass_kg[ci] += p.mass_kg;
-    c.top_m = std::max(c.top_m, z + p.radius_m);
-    height_sum[static_cast<std::size_t>(i)][ci] += z;
-    ++count[static_cast<std::size_t>(i)][ci];
-  }
-  for (std::size_t i = 0; i < out.columns.size(); ++i) {
-    for (std::size_t c = 0; c < classes; ++c) {
-      if (count[i][c] > 0) out.columns[i].mean_height_m[c] = height_sum[i][c] / count[i][c];
-    }
-  }
-  return out;
 }
 
 void RequireValid(const BeltTransferSetup& setup) {
@@ -413,7 +320,7 @@ void Transfer(TransferRig& rig, double d_max, double length_1) {
 void Discharge(TransferRig& rig, double d_max, double x_head_2) {
   ParticleWorld& world = rig.world;
   BeltTransferRun& run = rig.run;
-  run.ride_2_translation_m = std::max(0.0, x_head_2 - 0.002 - Front(world));
+  run.ride_2_translation_m = std::max(0.0, x_head_2 - 0.002 - PileFront(world));
   TranslateAll(world, run.ride_2_translation_m);
   if (rig.zone) {
     rig.zone->Rekey();
@@ -486,19 +393,19 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   Pour(rig, sequence, seed, layout.x_inlet, d_max);
   rig.Settle(v1, setup.settle_max_s);
   run.pour_s = rig.t;
-  run.stages.push_back(Profile(world, "belt_1", 0.0, setup.profile_bins, classes));
+  run.stages.push_back(ProfileOnBelt(world, "belt_1", 0.0, setup.profile_bins, classes));
 
   // Ride 1: the dynamic part (the check), then the rigid translation to the head.
   if (setup.dynamic_ride_s > 0.0) {
     say("dynamic ride");
     DynamicRide(rig);
   }
-  run.ride_1_translation_m = std::max(0.0, -0.002 - Front(world));
+  run.ride_1_translation_m = std::max(0.0, -0.002 - PileFront(world));
   TranslateAll(world, run.ride_1_translation_m);
 
   say("transfer");
   Transfer(rig, d_max, layout.length_1);
-  run.stages.push_back(Profile(world, "belt_2", -h, setup.profile_bins, classes));
+  run.stages.push_back(ProfileOnBelt(world, "belt_2", -h, setup.profile_bins, classes));
 
   say("discharge");
   Discharge(rig, d_max, layout.x_head_2);

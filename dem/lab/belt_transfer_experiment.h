@@ -43,6 +43,7 @@
 #include "dem/lab/belt_transfer_active_zone.h"
 #include "dem/lab/belt_transfer_discharge.h"
 #include "dem/lab/belt_transfer_landing.h"
+#include "dem/lab/belt_transfer_pile.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
@@ -74,21 +75,6 @@ struct BeltTransferSetup {
   bool active_zone = false;
   /// Its rest criterion.
   ActiveZoneOptions zone;
-};
-
-/// One column of a pile's profile, front first, in the belt's frame.
-struct PileColumn {
-  double x_from_front_m = 0.0;  // start of the column behind the pile's front
-  double length_m = 0.0;
-  double top_m = 0.0;                 // highest particle top above the belt
-  std::vector<double> mass_kg;        // per class
-  std::vector<double> mean_height_m;  // per class, centre above the belt (0: none there)
-};
-
-struct StageProfile {
-  std::string stage;  // "belt_1" (settled after the pour), "belt_2" (after the transfer)
-  double length_m = 0.0;
-  std::vector<PileColumn> columns;
 };
 
 /// How far the particles moved in belt 1's frame during the dynamic part of the ride.

@@ -18,7 +18,7 @@
 
 namespace sampleline::plant {
 
-/// The particle runs' splash gap (dem/lab/belt_transfer_experiment.cc, kSplashGapM).
+/// The particle runs' splash gap (dem/lab/belt_transfer_pile.cc, kSplashGapM).
 inline constexpr double kBodyGapM = 0.03;
 
 /// The expected front of a pile's body behind the front of equal columns of
