@@ -91,6 +91,20 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
   return r;
 }
 
+// The points a previous run finished (their results.json is there and matches the spec)
+// are read back and counted as resumed; the rest are to run.
+std::vector<bool> ResumeFinishedPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
+  const std::size_t n = spec.values.size();
+  outcome->points.resize(n);
+  std::vector<bool> done(n, false);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto file = outcome->dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
+    done[k] = LoadFinishedPoint(file, spec, spec.values[k], &outcome->points[k]);
+    if (done[k]) ++outcome->resumed;
+  }
+  return done;
+}
+
 }  // namespace
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
@@ -102,13 +116,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   if (shard.child() && shard.sweep != spec.name) return outcome;  // another child's sweep
   std::filesystem::create_directories(outcome.dir);
   const std::size_t n = spec.values.size();
-  outcome.points.resize(n);
-  std::vector<bool> done(n, false);
-  for (std::size_t k = 0; k < n; ++k) {
-    const auto file = outcome.dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
-    done[k] = LoadFinishedPoint(file, spec, spec.values[k], &outcome.points[k]);
-    if (done[k]) ++outcome.resumed;
-  }
+  const std::vector<bool> done = ResumeFinishedPoints(spec, &outcome);
   const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
   const bool particles = model == "dem" || model == "liggghts";
   const bool progress_on = options.progress && shard.count == 1;

@@ -53,6 +53,10 @@ struct Evaluator {
 
 }  // namespace
 
+// One Levenberg-Marquardt loop and the covariance at its minimum: the textbook algorithm
+// reads better whole than split across its damping, step and acceptance (a listed
+// exception to the size rule, docs/architecture.md).
+// NOLINTNEXTLINE(readability-function-size)
 LeastSquaresResult LevenbergMarquardt(const ResidualFunction& residuals,
                                       const std::vector<double>& start,
                                       const LeastSquaresOptions& options) {
@@ -128,7 +132,7 @@ LeastSquaresResult LevenbergMarquardt(const ResidualFunction& residuals,
   // Covariance from the SVD of J (J = U S V^T, so (J^T J)^-1 = V S^-2 V^T): better
   // conditioned than inverting J^T J, whose condition number is J's squared.
   const Eigen::JacobiSVD<MatrixXd> svd(j, Eigen::ComputeThinV);
-  const VectorXd sv = svd.singularValues();  // descending, p of them
+  const VectorXd& sv = svd.singularValues();  // descending, p of them
   const std::vector<double> values = ToStd(sv);
   const double condition = values.back() / values.front();
   if (!(condition > 1e-10)) {
@@ -140,7 +144,7 @@ LeastSquaresResult LevenbergMarquardt(const ResidualFunction& residuals,
   const double dof = static_cast<double>(n - p);
   out.cost = cost;
   out.residual_variance = cost / dof;
-  const MatrixXd v = svd.matrixV();
+  const MatrixXd& v = svd.matrixV();
   const MatrixXd cov =
       out.residual_variance * v * sv.cwiseInverse().cwiseAbs2().asDiagonal() * v.transpose();
   const double t = StudentTQuantile(0.975, dof);

@@ -88,6 +88,10 @@ kernel::IntegratorSettings PileOdeSystem::settings() const {
   return s;
 }
 
+// The right-hand side of the method-of-lines system, cell by cell: one numerical kernel
+// whose flux terms read together (a listed exception to the size rule,
+// docs/architecture.md).
+// NOLINTNEXTLINE(readability-function-size)
 void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
                                 std::span<double> dy) const {
   const int cells = nx * nz;

@@ -194,6 +194,92 @@ std::optional<double> WelchPValue(const std::vector<double>& a, const std::vecto
   return 2.0 * boost::math::cdf(boost::math::complement(dist, std::fabs(t)));
 }
 
+namespace {
+
+// One pass in Bullet, a clean cutter (Bullet's globals per pass), timed on this process.
+EngineDraw BulletDraw(const dem::DemConfig& config, const plant::CutterPassRequest& request) {
+  const double cpu0 = CpuSeconds(RUSAGE_SELF);
+  dem::BulletPassModel model(config);
+  const plant::CutterPassResult r = model.Pass(request);
+  const dem::PassDiagnostics& dg = model.last_diagnostics();
+  return {r.fed_kg,
+          r.sample_kg,
+          r.resting_kg,
+          dg.particles_generated,
+          r.wall_seconds,
+          CpuSeconds(RUSAGE_SELF) - cpu0,
+          static_cast<double>(dg.particle_steps),
+          dg.simulated_s,
+          config.time_step_s,
+          dg.left};
+}
+
+// The same pass in LIGGGHTS. Its processes (and mpirun) are children, waited for within the
+// pass, so their CPU is this process's children's.
+EngineDraw LiggghtsDraw(const dem::liggghts::LiggghtsConfig& config, const PassVariant& variant,
+                        int draw, bool keep_files, const plant::CutterPassRequest& request) {
+  const double cpu0 = CpuSeconds(RUSAGE_CHILDREN);
+  dem::liggghts::LiggghtsConfig lc = config;
+  if (keep_files) {
+    // Each pass in its own folder: OUT/liggghts/<pass>_draw_<i>/<cutter pass>/.
+    std::string name = variant.label + "_draw_" + std::to_string(draw + 1);
+    std::replace(name.begin(), name.end(), ' ', '_');
+    lc.work_dir = (std::filesystem::path(config.work_dir) / name).string();
+  }
+  dem::liggghts::LiggghtsPassModel model(lc);
+  const plant::CutterPassResult r = model.Pass(request);
+  const auto& cost = model.last_cost();
+  return {r.fed_kg,
+          r.sample_kg,
+          r.resting_kg,
+          cost.particles,
+          r.wall_seconds,
+          CpuSeconds(RUSAGE_CHILDREN) - cpu0,
+          static_cast<double>(cost.particle_steps),
+          cost.simulated_s,
+          cost.time_step_s,
+          cost.left};
+}
+
+// Both engines' draws of one variant, their cost ratios and the per-class Welch tests.
+VariantComparison CompareVariant(const plant::LineConfig& line, const PassVariant& v,
+                                 const ComparePassOptions& options,
+                                 const dem::DemConfig& bullet_config,
+                                 const dem::liggghts::LiggghtsConfig& liggghts_config,
+                                 const std::function<void(const std::string&)>& note) {
+  const std::size_t n = line.material.classes.size();
+  VariantComparison cmp;
+  cmp.variant = v;
+  cmp.ideal_share = IdealShare(line, v);
+  std::vector<EngineDraw> bullet, liggghts;
+  for (int i = 0; i < options.draws; ++i) {
+    const std::uint64_t seed = kernel::RandomStreams::ReplicateSeed(options.seed, i);
+    const auto request = v.primary ? PrimaryRequest(line, seed)
+                                   : VariantRequest(line, v, options.flow_kg_per_s, seed);
+    const std::string what =
+        v.label + ", draw " + std::to_string(i + 1) + "/" + std::to_string(options.draws);
+    if (note) note(what + ": Bullet");
+    bullet.push_back(BulletDraw(bullet_config, request));
+    if (note) note(what + ": LIGGGHTS");
+    liggghts.push_back(LiggghtsDraw(liggghts_config, v, i, options.keep_liggghts_files, request));
+  }
+  std::vector<double> ratio, cpu_ratio;
+  for (std::size_t i = 0; i < bullet.size(); ++i) {
+    ratio.push_back(bullet[i].wall_s / liggghts[i].wall_s);
+    cpu_ratio.push_back(bullet[i].cpu_s / liggghts[i].cpu_s);
+  }
+  cmp.wall_ratio = Median(ratio);
+  cmp.cpu_ratio = Median(cpu_ratio);
+  cmp.bullet = Summarise(std::move(bullet), n);
+  cmp.liggghts = Summarise(std::move(liggghts), n);
+  for (std::size_t c = 0; c < n; ++c) {
+    cmp.p_value.push_back(WelchPValue(ClassValues(cmp.bullet, c), ClassValues(cmp.liggghts, c)));
+  }
+  return cmp;
+}
+
+}  // namespace
+
 ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
                                  const ComparePassOptions& options,
                                  const std::function<void(const std::string&)>& note) {
@@ -207,7 +293,6 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
   result.draws = options.draws;
   result.seed = options.seed;
   for (const auto& c : line.material.classes) result.class_sizes_mm.push_back(c.diameter_m * 1e3);
-  const std::size_t n = line.material.classes.size();
   dem::DemConfig bullet_config = MakeDemConfig(scenario);  // the plant's belt 2 throws the stream
   bullet_config.threads = 1;                               // one core each
   dem::liggghts::LiggghtsConfig liggghts_config;
@@ -225,60 +310,8 @@ ComparePassResult RunComparePass(const scenarios::Scenario& scenario,
     variants = ComparePassVariants(line, options.reference_only);
   }
   for (const PassVariant& v : variants) {
-    VariantComparison cmp;
-    cmp.variant = v;
-    cmp.ideal_share = IdealShare(line, v);
-    std::vector<EngineDraw> bullet, liggghts;
-    for (int i = 0; i < options.draws; ++i) {
-      const std::uint64_t seed = kernel::RandomStreams::ReplicateSeed(options.seed, i);
-      const auto request = v.primary ? PrimaryRequest(line, seed)
-                                     : VariantRequest(line, v, options.flow_kg_per_s, seed);
-      const std::string what =
-          v.label + ", draw " + std::to_string(i + 1) + "/" + std::to_string(options.draws);
-      if (note) note(what + ": Bullet");
-      {
-        const double cpu0 = CpuSeconds(RUSAGE_SELF);
-        dem::BulletPassModel model(bullet_config);  // a clean cutter, Bullet's globals per pass
-        const plant::CutterPassResult r = model.Pass(request);
-        const dem::PassDiagnostics& dg = model.last_diagnostics();
-        bullet.push_back({r.fed_kg, r.sample_kg, r.resting_kg, dg.particles_generated,
-                          r.wall_seconds, CpuSeconds(RUSAGE_SELF) - cpu0,
-                          static_cast<double>(dg.particle_steps), dg.simulated_s,
-                          bullet_config.time_step_s, dg.left});
-      }
-      if (note) note(what + ": LIGGGHTS");
-      {
-        // The LIGGGHTS processes (and mpirun) are children, waited for within the pass.
-        const double cpu0 = CpuSeconds(RUSAGE_CHILDREN);
-        dem::liggghts::LiggghtsConfig lc = liggghts_config;
-        if (options.keep_liggghts_files) {
-          // Each pass in its own folder: OUT/liggghts/<pass>_draw_<i>/<cutter pass>/.
-          std::string name = v.label + "_draw_" + std::to_string(i + 1);
-          std::replace(name.begin(), name.end(), ' ', '_');
-          lc.work_dir = (std::filesystem::path(liggghts_config.work_dir) / name).string();
-        }
-        dem::liggghts::LiggghtsPassModel model(lc);
-        const plant::CutterPassResult r = model.Pass(request);
-        const auto& cost = model.last_cost();
-        liggghts.push_back({r.fed_kg, r.sample_kg, r.resting_kg, cost.particles, r.wall_seconds,
-                            CpuSeconds(RUSAGE_CHILDREN) - cpu0,
-                            static_cast<double>(cost.particle_steps), cost.simulated_s,
-                            cost.time_step_s, cost.left});
-      }
-    }
-    std::vector<double> ratio, cpu_ratio;
-    for (std::size_t i = 0; i < bullet.size(); ++i) {
-      ratio.push_back(bullet[i].wall_s / liggghts[i].wall_s);
-      cpu_ratio.push_back(bullet[i].cpu_s / liggghts[i].cpu_s);
-    }
-    cmp.wall_ratio = Median(ratio);
-    cmp.cpu_ratio = Median(cpu_ratio);
-    cmp.bullet = Summarise(std::move(bullet), n);
-    cmp.liggghts = Summarise(std::move(liggghts), n);
-    for (std::size_t c = 0; c < n; ++c) {
-      cmp.p_value.push_back(WelchPValue(ClassValues(cmp.bullet, c), ClassValues(cmp.liggghts, c)));
-    }
-    result.variants.push_back(std::move(cmp));
+    result.variants.push_back(
+        CompareVariant(line, v, options, bullet_config, liggghts_config, note));
   }
   return result;
 }
