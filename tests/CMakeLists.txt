@@ -13,7 +13,8 @@ target_compile_definitions(sampleline_test_main PRIVATE
 # PREFIX P: test names "P<Suite>.<Test>" (tests/web uses "web.").
 # FAST: the binary's cases carry the label `fast`, the developer's loop
 # (`ctest --test-dir build -L fast -j2`, under 90 s on a 2-core machine: docs/performance.md).
-# A binary is fast when all of it runs in a few seconds.
+# A binary is fast when it needs no browser, network namespace, LIGGGHTS, MPI or long
+# particle run (those carry their own labels) and asserts no wall-clock bound.
 # TIMING "Suite.Case:Suite2.*": the cases that assert a wall-clock bound (pacing, rate
 # limits, a stalled client). They are discovered apart with the label `timing` and never
 # `fast`: a loaded machine may break them, so they are not the developer's loop (CI runs

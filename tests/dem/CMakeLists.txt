@@ -8,8 +8,8 @@ sampleline_test(dem_test
   LIBS sampleline_dem_lab sampleline_plant_models
   FAST)
 # Whole Bullet passes (about a minute), and the lab's journal runs real heaps (half a minute).
-sampleline_test(dem_pass_test SOURCES pass_test.cc LIBS sampleline_dem sampleline_plant_models)
-sampleline_test(dem_lab_journal_test SOURCES calibration_journal_test.cc LIBS sampleline_dem_lab)
+sampleline_test(dem_pass_test SOURCES pass_test.cc LIBS sampleline_dem sampleline_plant_models FAST)
+sampleline_test(dem_lab_journal_test SOURCES calibration_journal_test.cc LIBS sampleline_dem_lab FAST)
 # The virtual lab and a reduced designed experiment: their own binary and label.
 sampleline_test(dem_calibration_test
   SOURCES calibration_test.cc

@@ -44,7 +44,7 @@ sampleline_test(messaging_line_test SOURCES line_bus_test.cc
 
 # The program's log commands on damaged and foreign logs (runs build/sampleline).
 if(TARGET sampleline)
-  sampleline_test(messaging_log_cli_test SOURCES log_cli_test.cc LIBS sampleline_messaging)
+  sampleline_test(messaging_log_cli_test SOURCES log_cli_test.cc LIBS sampleline_messaging FAST)
   add_dependencies(messaging_log_cli_test sampleline)
   target_compile_definitions(messaging_log_cli_test PRIVATE
     SAMPLELINE_PROGRAM="$<TARGET_FILE:sampleline>"
@@ -56,6 +56,7 @@ if(TARGET sampleline)
     add_test(NAME messaging_python_reader_test
              COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/test_sampleline_log.py)
     set_tests_properties(messaging_python_reader_test PROPERTIES ENVIRONMENT
-      "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_PROGRAM=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_PROGRAM=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+      LABELS fast)
   endif()
 endif()

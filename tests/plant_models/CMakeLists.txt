@@ -16,7 +16,7 @@ sampleline_test(plant_line_runs_test
   LIBS sampleline_plant_models FAST)
 
 sampleline_test(segregation_test SOURCES segregation_test.cc LIBS sampleline_plant_models FAST)
-sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_plant_fits)
+sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_plant_fits FAST)
 sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_plant_fits)
 sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
 # Each replicate's pile as whole particles, and the overdispersion estimator (issue 14 item 4).

@@ -1,21 +1,21 @@
-sampleline_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json)
+sampleline_test(cli_test SOURCES cli_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(cli_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_test sampleline)
 # What run and sweep tell a user (issue 15); --vtk frames are read back by Debian's
 # python3-vtk9 (scripts/setup.sh).
-sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json)
+sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
-sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin)
+sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
 add_dependencies(run_budget_test sampleline)
-sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli)
+sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli FAST)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(calibrate_segregation_test sampleline)
 sampleline_test(belt_transfer_experiment_test SOURCES belt_transfer_experiment_test.cc LIBS sampleline_cli)
 # The geometric model's edge rebound measured on the particle stage (issue 12).
-sampleline_test(calibrate_edge_rebound_test SOURCES calibrate_edge_rebound_test.cc LIBS sampleline_cli)
+sampleline_test(calibrate_edge_rebound_test SOURCES calibrate_edge_rebound_test.cc LIBS sampleline_cli FAST)
 
 # The report in a real browser (headless Chromium via playwright-core from web/).
 find_program(NODE_EXECUTABLE node)
@@ -71,7 +71,7 @@ sampleline_warnings(sampleline_soak)
 # quarter (docs/performance.md); keeping each cycle's record cost ~32 kB per cycle.
 add_test(NAME soak_one_day COMMAND sampleline_soak --cycles 144 --max-growth-kb 8
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass")
+set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION "soak: pass" LABELS fast)
 sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_cli FAST)
 # compare-pass's requests (twin/cli/compare_pass_command.h), answered by the geometric model.
 sampleline_test(compare_pass_request_test SOURCES compare_pass_request_test.cc LIBS sampleline_cli FAST)
