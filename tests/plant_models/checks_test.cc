@@ -88,6 +88,30 @@ TEST(SamplingRules, TooFewIncrementsAndOverflow) {
   EXPECT_EQ(VerdictOf(checks, "primary_cutter_no_overflow"), Verdict::kFail);
 }
 
+double FigureOf(const CheckResult& check, const std::string& name) {
+  for (const auto& [n, v] : check.figures) {
+    if (n == name) return v;
+  }
+  ADD_FAILURE() << check.rule << " has no figure " << name;
+  return 0.0;
+}
+
+// The vezin cutter holds aperture x blade height x stream depth (config.h): a 90 mm cutter
+// is overflow-checked on its own 0.09 x 0.05 x 0.04 m = 0.18 L, not on the 60 mm default's
+// 0.12 L (issue 26: the capacity was a fixed figure that no aperture changed).
+TEST(SamplingRules, VezinOverflowIsCheckedOnTheCuttersOwnVolume) {
+  LineConfig c;
+  c.vezin.aperture_m = 0.090;
+  const CheckResult* overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  ASSERT_NE(overflow, nullptr);
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.05 * 0.04);
+  // A taller blade holds more as well: 90 mm x 80 mm x 40 mm = 0.288 L.
+  c.vezin.blade_height_m = 0.080;
+  overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  ASSERT_NE(overflow, nullptr);
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.080 * 0.04);
+}
+
 // A hand-made timeline of the original plant: cut at 0, vezin 120..240 s, the burden
 // into the vezin feed from 125.4 to 135.9 s, 8 increments at full speed, parked at 183 deg.
 CycleTimeline GoodTimeline() {

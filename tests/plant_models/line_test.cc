@@ -54,6 +54,25 @@ TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
   }));
 }
 
+// Each cycle's overflow check measures the largest increment against the cutter's own
+// volume (aperture x blade height x stream depth, config.h): 0.09 x 0.05 x 0.04 m = 0.18 L
+// for a 90 mm cutter, the figure of the predicted check (checks_test.cc) too.
+TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
+  LineConfig config;
+  config.vezin.aperture_m = 0.090;
+  const LineResults r = OneCut(config);
+  const auto& checks = r.cycles.at(0).checks;
+  const auto it = std::find_if(checks.begin(), checks.end(), [](const CheckResult& c) {
+    return c.rule == "vezin_cutter_no_overflow";
+  });
+  ASSERT_NE(it, checks.end());
+  double capacity = 0.0;
+  for (const auto& [name, value] : it->figures) {
+    if (name == "capacity_m3") capacity = value;
+  }
+  EXPECT_DOUBLE_EQ(capacity, 0.090 * 0.05 * 0.04);
+}
+
 LineConfig Improved() {
   // plant.md "improved": primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60 t/h.
   LineConfig c;
