@@ -195,9 +195,6 @@ struct VezinConfig {
   double drop_height_m = 0.3;
   /// The cutter's edges are radial (a correct rotary cutter).
   bool radial_edges = true;
-  /// Volume the cutter holds during one pass before it overflows (assumed: aperture x
-  /// blade height x stream depth = 0.06 x 0.05 x 0.04 = 0.12 L).
-  double cutter_capacity_m3 = 0.06 * 0.05 * 0.04;
   /// Period of the rotor-motion samples handed to the pass model (s).
   double pass_motion_sample_period_s = 0.005;
   /// Rotor dynamics (assumed): inertia, viscous drag, drive torque (set from the target

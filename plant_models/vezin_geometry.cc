@@ -42,6 +42,10 @@ CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
   return g;
 }
 
+double VezinCutterCapacityM3(const VezinConfig& config) {
+  return config.aperture_m * config.blade_height_m * config.stream_depth_m;
+}
+
 double VezinGeometry::StreamCoverage(double theta_rad) const {
   const double two_pi = 2.0 * std::numbers::pi;
   const double s0 = stream_angle_rad - stream_half_rad();

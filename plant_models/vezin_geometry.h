@@ -54,6 +54,12 @@ struct VezinGeometry {
 /// The vezin's cutter as the pass models see it (one builder for both).
 CutterGeometry VezinCutterGeometry(const VezinConfig& config);
 
+/// Volume the cutter holds during one pass before it overflows (m3): its aperture x blade
+/// height x the stream's depth across the path (assumed: the cutter as deep as its blade
+/// over the stream's footprint; 0.06 x 0.05 x 0.04 m = 0.12 L by default). Derived, not a
+/// key, so that a wider or taller cutter is checked on its own volume (issue 26).
+double VezinCutterCapacityM3(const VezinConfig& config);
+
 /// Wraps an angle into [0, 2 pi).
 double WrapAngle(double rad);
 

@@ -388,7 +388,7 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
                                     config.material.bulk_density_kg_per_m3, pc.capacity_m3, -1));
   out.push_back(CheckCutterOverflow("vezin_cutter_no_overflow", p.peak_vezin_increment_kg,
                                     config.material.bulk_density_kg_per_m3,
-                                    config.vezin.cutter_capacity_m3, -1));
+                                    VezinCutterCapacityM3(config.vezin), -1));
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "plant_models/per_class.h"
+#include "plant_models/vezin_geometry.h"
 
 namespace sampleline::plant {
 
@@ -118,7 +119,7 @@ void CycleBook::TryComplete(int cycle, bool force) {
   for (const auto& inc : rec.increments) largest = std::max(largest, Sum(inc.event.sample_kg));
   rec.checks.push_back(CheckCutterOverflow("vezin_cutter_no_overflow", largest,
                                            config_.material.bulk_density_kg_per_m3,
-                                           config_.vezin.cutter_capacity_m3, cycle));
+                                           VezinCutterCapacityM3(config_.vezin), cycle));
   if (rec.cut) {
     rec.checks.push_back(CheckCutterOverflow("primary_cutter_no_overflow", Sum(rec.lot_kg),
                                              config_.material.bulk_density_kg_per_m3,
