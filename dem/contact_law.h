@@ -13,6 +13,7 @@
 #include <string>
 
 #include "dem/dem_config.h"
+#include "plant_models/config.h"
 
 namespace sampleline::dem {
 
@@ -92,6 +93,6 @@ double DampingRatio(double restitution);
 /// True for the sampler and the belt.
 inline bool IsWall(SurfaceKind kind) { return kind != SurfaceKind::kParticle; }
 
-constexpr double kGravityMPerS2 = 9.81;
+using plant::kGravityMPerS2;
 
 }  // namespace sampleline::dem

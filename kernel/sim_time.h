@@ -30,6 +30,14 @@ class SimTime {
     return SimTime(std::llround(seconds * 1e6));
   }
 
+  /// The nearest microsecond to `seconds`, at least one: the length of a scheduled step
+  /// or period, which must move time on (a zero step would repeat at the same instant).
+  /// @throws std::invalid_argument as FromSecondsRounded.
+  static SimTime StepFromSeconds(double seconds) {
+    const SimTime t = FromSecondsRounded(seconds);
+    return t.us_ < 1 ? SimTime(1) : t;
+  }
+
   static constexpr SimTime Zero() { return SimTime(0); }
   static constexpr SimTime Max() { return SimTime(std::numeric_limits<std::int64_t>::max()); }
 

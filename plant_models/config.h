@@ -13,6 +13,10 @@
 
 namespace sampleline::plant {
 
+/// Standard gravity, as the study's DEM runs use it (m/s2): the one definition for the
+/// plant's models and the particle engines.
+inline constexpr double kGravityMPerS2 = 9.81;
+
 constexpr double DegToRad(double deg) { return deg * std::numbers::pi / 180.0; }
 constexpr double TonnesPerHourToKgPerS(double t_per_h) { return t_per_h * 1000.0 / 3600.0; }
 
@@ -265,5 +269,12 @@ struct LineConfig {
   /// Cells of the coarse pile profiles published on the bus.
   int pile_profile_cells = 10;
 };
+
+/// The primary cutter's nominal increment (kg), Q A_p / V: the feed's nominal rate over the
+/// time the aperture takes to cross a point of the stream at full speed (the cutter at
+/// constant speed across a uniform stream; the station's real increment follows its motion).
+inline double NominalPrimaryIncrementKg(const LineConfig& line) {
+  return line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
+}
 
 }  // namespace sampleline::plant

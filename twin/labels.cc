@@ -24,6 +24,12 @@ std::string Fixed(double value, int decimals) {
   return os.str();
 }
 
+std::string Significant(double value, int digits) {
+  std::ostringstream os;
+  os << std::setprecision(digits) << value;
+  return os.str();
+}
+
 std::string ReplicateLogName(int index) {
   return "replicate_" + std::to_string(HumanNumber(index)) + ".lcmlog";
 }

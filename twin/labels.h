@@ -19,6 +19,10 @@ std::string ClassLabel(double size_mm);
 /// Fixed(12.5, 2) -> "12.50" (iostream's std::fixed).
 std::string Fixed(double value, int decimals);
 
+/// `value` in at most `digits` significant digits, as iostream's default format prints it:
+/// Significant(0.000125, 2) -> "0.00013", Significant(2.5e-7, 3) -> "2.5e-07".
+std::string Significant(double value, int digits);
+
 /// The number a person reads for a 0-based index (cycle, replicate, increment).
 inline int HumanNumber(int index) { return index + 1; }
 

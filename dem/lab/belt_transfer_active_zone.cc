@@ -4,10 +4,11 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "plant_models/config.h"
+
 namespace sampleline::dem {
 namespace {
 
-constexpr double kGravity = 9.81;
 // Added to the reach of a moving grain: contacts are found a little before the surfaces
 // touch (the adhesion range, the broadphase's 0.5 mm leaf margin, particle_world.cc), and
 // a carried grain's float pose is within a few um of its exact one.
@@ -109,7 +110,7 @@ void ActiveZone::WakeNear(int slot) {
     const double rel = std::hypot(static_cast<double>(v.x()) - speed_[belt],
                                   static_cast<double>(v.y()), static_cast<double>(v.z()));
     if (rel < options_.rest_speed_m_per_s) continue;
-    const double s = rel * horizon + 0.5 * kGravity * horizon * horizon;
+    const double s = rel * horizon + 0.5 * plant::kGravityMPerS2 * horizon * horizon;
     // Centre distance below which a carried grain of the largest size is woken.
     const double reach =
         p.radius_m + 2.0 * max_radius_m_ + 3.0 * s + 2.0 * max_radius_m_ + kContactMarginM;

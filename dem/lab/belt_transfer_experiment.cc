@@ -15,11 +15,11 @@
 #include "dem/lab/calibration.h"
 #include "dem/lab/lab_tools.h"
 #include "dem/lab/lab_world.h"
+#include "plant_models/config.h"
 
 namespace sampleline::dem {
 namespace {
 
-constexpr double kGravity = 9.81;
 // Skirt plates along both belts' sides up to their heads, and behind belt 2's landing zone
 // (assumed: plant.md gives no transfer geometry): 0.4 m high; belt 2 starts 0.3 m behind
 // belt 1's head. (With skirts 0.15 m high and on belt 2 only, 1-4 of 396 fines bounced off
@@ -282,7 +282,7 @@ void Transfer(TransferRig& rig, double d_max, double length_1) {
     // v1 sqrt(2 h / g) beyond it, where the impacts stir belt 2's layer.
     run.zone_head_1_m =
         ZoneReach(d_max, PileTop(run.stages.front()), repose, v1, zone_options.settle_s);
-    run.landing_x_m = v1 * std::sqrt(2.0 * h / kGravity);
+    run.landing_x_m = v1 * std::sqrt(2.0 * h / plant::kGravityMPerS2);
     run.zone_landing_m = ZoneReach(d_max, 0.0, repose, rig.v2, zone_options.settle_s);
     rig.zone->SetRegions(
         {{0, -run.zone_head_1_m, 1e300}, {1, -1e300, run.landing_x_m + run.zone_landing_m}});
@@ -366,8 +366,8 @@ BeltTransferRun RunBeltTransfer(const BeltTransferSetup& setup, std::uint64_t se
   const double v1 = b1.speed_m_per_s;
   const double v2 = b2.speed_m_per_s;
   const double t_drop = setup.line.belts.transfer_time_s;
-  const double h =
-      setup.drop_height_m > 0.0 ? setup.drop_height_m : 0.5 * kGravity * t_drop * t_drop;
+  const double h = setup.drop_height_m > 0.0 ? setup.drop_height_m
+                                             : 0.5 * plant::kGravityMPerS2 * t_drop * t_drop;
   Require(h > 0.0, "no drop height: set drop_height_m or belts.transfer_time_s > 0");
 
   BeltTransferRun run;

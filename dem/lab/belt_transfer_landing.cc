@@ -6,10 +6,10 @@
 #include <limits>
 #include <stdexcept>
 
+#include "plant_models/config.h"
+
 namespace sampleline::dem {
 namespace {
-
-constexpr double kGravity = 9.81;
 
 const char* FateName(TransferLanding::Fate fate) {
   switch (fate) {
@@ -31,7 +31,7 @@ TransferLandingRecorder::TransferLandingRecorder(double v1_m_per_s, double v2_m_
   if (!(v1_m_per_s > 0.0 && v2_m_per_s > 0.0 && drop_height_m > 0.0)) {
     throw std::invalid_argument("transfer landing: belt speeds and drop height must be > 0");
   }
-  fall_s_ = std::sqrt(2.0 * drop_height_m / kGravity);
+  fall_s_ = std::sqrt(2.0 * drop_height_m / plant::kGravityMPerS2);
 }
 
 void TransferLandingRecorder::Start(const ParticleWorld& world, double t_s) {

@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "plant_models/config.h"
+
 namespace sampleline::dem::liggghts {
 namespace {
 
@@ -45,7 +47,7 @@ std::string PassScriptText(const PassScript& s) {
   o += std::string("pair_style gran ") + kContactModel + "\npair_coeff * *\n";
   o += "timestep " + Num(s.time_step_s) + "\n";
   o += "fix pid all property/atom pid scalar no no no 0\n";
-  o += "fix gravity all gravity 9.81 vector 0 0 -1\n";
+  o += "fix gravity all gravity " + Num(plant::kGravityMPerS2) + " vector 0 0 -1\n";
   std::string meshes;
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {
     const std::string id = "wall" + std::to_string(i);

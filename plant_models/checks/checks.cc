@@ -246,7 +246,7 @@ CyclePrediction PredictCycle(const LineConfig& config) {
     throw std::invalid_argument("PredictCycle: belt speeds must be > 0");
   }
   const PrimaryKinematics k = PrimaryKinematics::FromConfig(config);
-  p.increment_kg = config.feed.total_rate_kg_per_s * pc.aperture_m / pc.speed_m_per_s;
+  p.increment_kg = NominalPrimaryIncrementKg(config);
   const double ramp_s = pc.speed_m_per_s / pc.acceleration_m_per_s2;
   const double ramp_m = 0.5 * pc.speed_m_per_s * ramp_s;
   const double leave_s = ramp_s + (k.leave_s_m() - ramp_m) / pc.speed_m_per_s;

@@ -27,8 +27,7 @@ SegregationTrip SegregationTrip::FromLine(const LineConfig& line, const PerClass
 }
 
 SegregationTrip SegregationTrip::Nominal(const LineConfig& line) {
-  const double kg =
-      line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
+  const double kg = NominalPrimaryIncrementKg(line);
   PerClass increment;
   for (const SizeClass& c : line.material.classes) increment.push_back(kg * c.mass_fraction);
   return FromLine(line, increment);

@@ -20,7 +20,6 @@ constexpr double kDiffusionScale = 0.042;
 constexpr double kBeltShearRate = 0.05;
 // Transfer: a dense surface flow at inertial number I ~ 0.3, shear = I * sqrt(g / d).
 constexpr double kTransferInertialNumber = 0.3;
-constexpr double kGravity = 9.81;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw std::invalid_argument("PileSegregation: " + what);
@@ -67,9 +66,10 @@ SegregationParameters PileSegregation::ResolveParameters(const SegregationConfig
   p.diffusion_scale = config.diffusion_scale > 0.0 ? config.diffusion_scale : kDiffusionScale;
   p.belt_shear_rate_1_per_s =
       config.belt_shear_rate_1_per_s > 0.0 ? config.belt_shear_rate_1_per_s : kBeltShearRate;
-  p.transfer_shear_rate_1_per_s = config.transfer_shear_rate_1_per_s > 0.0
-                                      ? config.transfer_shear_rate_1_per_s
-                                      : kTransferInertialNumber * std::sqrt(kGravity / mean_d);
+  p.transfer_shear_rate_1_per_s =
+      config.transfer_shear_rate_1_per_s > 0.0
+          ? config.transfer_shear_rate_1_per_s
+          : kTransferInertialNumber * std::sqrt(kGravityMPerS2 / mean_d);
   return p;
 }
 

@@ -11,16 +11,8 @@
 #include "plant_models/stations/cycle_book.h"
 
 namespace sampleline::plant {
-namespace {
 
 using kernel::SimTime;
-
-/// A duration as whole microseconds, at least one (so that every scheduled step moves).
-SimTime Duration(double seconds) {
-  return std::max(SimTime::FromMicros(1), SimTime::FromSecondsRounded(seconds));
-}
-
-}  // namespace
 
 Belts::Belts(const LineConfig& config, kernel::Simulator& simulator, CycleBook& book,
              VezinFeed& feed)
@@ -213,7 +205,7 @@ void Belts::StartNextColumn(Pile& p) {
 
 void Belts::OpenColumnSegment(Pile& p) {
   if (!state(2).running) return;
-  const SimTime duration = Duration(p.column_left_m / Speed(2));
+  const SimTime duration = SimTime::StepFromSeconds(p.column_left_m / Speed(2));
   const double seconds = duration.seconds();
   p.segment_flow = Scaled(p.column_left_kg, 1.0 / seconds);
   p.segment_t0 = sim_.now();

@@ -98,15 +98,6 @@ PerClass Feeders::Flow(double t_s) const {
 
 // ---- The feed station ---------------------------------------------------------------
 
-namespace {
-
-/// A feed step as whole microseconds, at least one (so that every step moves).
-kernel::SimTime StepDuration(double seconds) {
-  return std::max(kernel::SimTime::FromMicros(1), kernel::SimTime::FromSecondsRounded(seconds));
-}
-
-}  // namespace
-
 FeedStation::FeedStation(const LineConfig& config, kernel::Simulator& simulator, CycleBook& book)
     : config_(config),
       sim_(simulator),
@@ -124,7 +115,8 @@ void FeedStation::Start() {
   bank_time_ = sim_.now();
   step_mid_s_ = sim_.now().seconds() + 0.5 * config_.feed.feed_update_period_s;
   flow_ = feeders_.Flow(step_mid_s_);
-  sim_.ScheduleAfter(StepDuration(config_.feed.feed_update_period_s), ev_step_, [this] { Step(); });
+  sim_.ScheduleAfter(kernel::SimTime::StepFromSeconds(config_.feed.feed_update_period_s), ev_step_,
+                     [this] { Step(); });
 }
 
 void FeedStation::Bank() {
@@ -145,7 +137,8 @@ void FeedStation::Step() {
   Bank();
   step_mid_s_ = sim_.now().seconds() + 0.5 * config_.feed.feed_update_period_s;
   flow_ = feeders_.Flow(step_mid_s_);
-  sim_.ScheduleAfter(StepDuration(config_.feed.feed_update_period_s), ev_step_, [this] { Step(); });
+  sim_.ScheduleAfter(kernel::SimTime::StepFromSeconds(config_.feed.feed_update_period_s), ev_step_,
+                     [this] { Step(); });
 }
 
 void FeedStation::ReturnToMainStream(const PerClass& kg) {

@@ -189,9 +189,8 @@ void SamplingLine::Impl::SampleStates() {
   vezin.PublishState();
   belts.PublishStates();
   if (!book.AllComplete()) {
-    sim.ScheduleAfter(
-        std::max(SimTime::FromMicros(1), SimTime::FromSecondsRounded(config.state_sample_period_s)),
-        ev_state_sample, [this] { SampleStates(); });
+    sim.ScheduleAfter(SimTime::StepFromSeconds(config.state_sample_period_s), ev_state_sample,
+                      [this] { SampleStates(); });
   }
 }
 

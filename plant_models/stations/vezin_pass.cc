@@ -18,11 +18,6 @@ namespace {
 
 using kernel::SimTime;
 
-/// A duration as whole microseconds, at least one (so that every scheduled step moves).
-SimTime Duration(double seconds) {
-  return std::max(SimTime::FromMicros(1), SimTime::FromSecondsRounded(seconds));
-}
-
 void Invariant(bool ok, const std::string& what) {
   if (!ok) throw std::logic_error("vezin pass: " + what);
 }
@@ -40,6 +35,7 @@ VezinPasses::VezinPasses(const LineConfig& config, kernel::Simulator& simulator,
                          VezinFeed& feed, CutterPassModel& pass_model, Collector& collector,
                          RejectReturn& rejects)
     : config_(config),
+      geometry_(VezinGeometry::FromConfig(config.vezin)),
       sim_(simulator),
       book_(book),
       feed_(feed),
@@ -68,17 +64,19 @@ void VezinPasses::Begin(double theta, double omega, const VezinGeometry& geometr
   enter_ = sim_.now();
   const double r = geometry.centre_radius_m();  // the path coordinate's radius (cutter_pass.h)
   motion_ = {{sim_.now().seconds(), r * (theta - base_rad_), r * omega}};
-  motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
-                                     ev_motion_sample_, [this] { SampleMotion(); });
+  motion_event_ =
+      sim_.ScheduleAfter(SimTime::StepFromSeconds(config_.vezin.pass_motion_sample_period_s),
+                         ev_motion_sample_, [this] { SampleMotion(); });
 }
 
 void VezinPasses::SampleMotion() {
   if (!in_pass_ || !sim_.IsActive(rotor_)) return;
   const RotorState x = RotorState::Of(sim_.State(rotor_));
-  const double r = VezinGeometry::FromConfig(config_.vezin).centre_radius_m();
+  const double r = geometry_.centre_radius_m();
   motion_.push_back({sim_.now().seconds(), r * (x.theta_rad - base_rad_), r * x.omega_rad_per_s});
-  motion_event_ = sim_.ScheduleAfter(Duration(config_.vezin.pass_motion_sample_period_s),
-                                     ev_motion_sample_, [this] { SampleMotion(); });
+  motion_event_ =
+      sim_.ScheduleAfter(SimTime::StepFromSeconds(config_.vezin.pass_motion_sample_period_s),
+                         ev_motion_sample_, [this] { SampleMotion(); });
 }
 
 CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfig& material,
@@ -111,7 +109,7 @@ CutterPassRequest VezinPasses::Request(int cycle, int increment,
 }
 
 void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
-  const double r = VezinGeometry::FromConfig(config_.vezin).centre_radius_m();
+  const double r = geometry_.centre_radius_m();
   const double t_end = sim_.now().seconds();
   if (motion_.empty() || motion_.back().t_s < t_end) {
     motion_.push_back({t_end, r * (theta - base_rad_), r * omega});
@@ -142,8 +140,7 @@ void VezinPasses::Finish(double theta, double omega, int vezin_cycle) {
   retained_cycle_ = cycle;
   Deliver(result.sample_kg, reject_kg, taken, cycle);
 
-  const VezinGeometry vg = VezinGeometry::FromConfig(config_.vezin);
-  RecordIncrement(request, taken, result.sample_kg, reject_kg, vg, rec);
+  RecordIncrement(request, taken, result.sample_kg, reject_kg, geometry_, rec);
   for (const auto& [c, kg] : taken.by_cycle_kg) book_.TryComplete(c);
 }
 

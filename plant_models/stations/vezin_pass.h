@@ -17,12 +17,12 @@
 #include "plant_models/stations/collector.h"
 #include "plant_models/stations/reject_return.h"
 #include "plant_models/stations/vezin_feed.h"
+#include "plant_models/vezin_geometry.h"
 
 namespace sampleline::plant {
 
 class CycleBook;
 struct CycleRecord;
-struct VezinGeometry;
 
 /// The request for one vezin pass, its one builder (the line's passes; compare-pass's
 /// variants, twin/cli/compare_pass_command.h): the cutter and the stream's footprint and
@@ -78,6 +78,9 @@ class VezinPasses {
                        const VezinGeometry& geometry, CycleRecord& rec);
 
   const LineConfig& config_;
+  /// The cutter's geometry, built once from the configuration (every motion sample and
+  /// pass reads its radii).
+  const VezinGeometry geometry_;
   kernel::Simulator& sim_;
   CycleBook& book_;
   VezinFeed& feed_;

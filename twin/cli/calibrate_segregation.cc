@@ -16,17 +16,12 @@
 #include "twin/analysis/landing_csv.h"
 #include "twin/analysis/landing_kernel_report.h"
 #include "twin/analysis/segregation_fit_plot.h"
+#include "twin/labels.h"
 
 namespace sampleline::twin {
 namespace {
 
 constexpr const char* kHeader = "seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg";
-
-std::string Fixed(double v, int digits) {
-  std::ostringstream s;
-  s << std::setprecision(digits) << v;
-  return s.str();
-}
 
 }  // namespace
 
@@ -57,13 +52,13 @@ plant::DischargeRuns ReadDischargeCsv(const std::filesystem::path& path,
     if (bin_s == 0.0) bin_s = t1 - t0;
     if (std::fabs((t1 - t0) - bin_s) > 1e-9 * bin_s) {
       BadCsvField(path, line, "bin_end_s", f[2],
-                  "every bin must be " + Fixed(bin_s, 9) + " s wide");
+                  "every bin must be " + Significant(bin_s, 9) + " s wide");
     }
     const double index = t0 / bin_s;
     const long bin = std::lround(index);
     if (std::fabs(index - static_cast<double>(bin)) > 1e-6) {
       BadCsvField(path, line, "bin_start_s", f[1],
-                  "bins must start at multiples of " + Fixed(bin_s, 9) + " s");
+                  "bins must start at multiples of " + Significant(bin_s, 9) + " s");
     }
     const std::size_t c = CsvSizeClass(path, line, f[3], f[4], material);
     const double kg = CsvNumber(path, line, "mass_kg", f[5]);
@@ -168,7 +163,8 @@ LandingKernels MeasureLandingKernels(const std::vector<std::string>& landing_fil
   const plant::SegregationExperiment& first = experiments.front();
   const plant::MaterialConfig& material = first.trip.material;
   const double t = first.trip.belts.transfer_time_s;
-  const double drop_m = 0.5 * 9.81 * t * t;  // the experiment's default drop (g t^2 / 2)
+  const double drop_m =
+      0.5 * plant::kGravityMPerS2 * t * t;  // the experiment's default drop (g t^2 / 2)
   std::vector<double> diameters;
   for (const plant::SizeClass& c : material.classes) diameters.push_back(c.diameter_m);
   const double reference =
@@ -237,9 +233,9 @@ void WriteParameterTable(std::ostream& md, const plant::SegregationFitResult& fi
   }
   md << "\n| parameter | start | estimate | 95 % interval | sd of ln |\n|---|---|---|---|---|\n";
   for (const plant::FittedParameter& f : fit.parameters) {
-    md << "| `" << f.name << "` | " << Fixed(f.start, 6) << " | " << Fixed(f.estimate, 6) << " | "
-       << Fixed(f.lower_95, 6) << " .. " << Fixed(f.upper_95, 6) << " | " << Fixed(f.log_sd, 3)
-       << " |\n";
+    md << "| `" << f.name << "` | " << Significant(f.start, 6) << " | "
+       << Significant(f.estimate, 6) << " | " << Significant(f.lower_95, 6) << " .. "
+       << Significant(f.upper_95, 6) << " | " << Significant(f.log_sd, 3) << " |\n";
   }
 }
 
@@ -265,12 +261,13 @@ bool WriteSpreadTable(std::ostream& md,
         CompareWithSpread(experiments[e].data, fit.fitted[e],
                           plant::ClassParticleMasses(experiments[e].trip.material));
     md << "| " << experiments[e].name << " | " << s.runs << " | " << s.cells << " | "
-       << Fixed(s.rms_misfit_kg * 1e3, 4) << " | " << Fixed(s.rms_sd_kg * 1e3, 4) << " | "
-       << Fixed(100.0 * s.share_within_sd, 3) << " % | " << Fixed(100.0 * s.share_within_2se, 3)
-       << " % | " << Fixed(s.variance_ratio, 3) << " | " << Fixed(s.p_value, 2) << " |";
+       << Significant(s.rms_misfit_kg * 1e3, 4) << " | " << Significant(s.rms_sd_kg * 1e3, 4)
+       << " | " << Significant(100.0 * s.share_within_sd, 3) << " % | "
+       << Significant(100.0 * s.share_within_2se, 3) << " % | " << Significant(s.variance_ratio, 3)
+       << " | " << Significant(s.p_value, 2) << " |";
     for (std::size_t c = 0; c < s.class_variance_ratio.size(); ++c) {
-      md << (c ? "; " : " ") << Fixed(s.class_variance_ratio[c], 3) << " (p "
-         << Fixed(s.class_p_value[c], 2) << ")";
+      md << (c ? "; " : " ") << Significant(s.class_variance_ratio[c], 3) << " (p "
+         << Significant(s.class_p_value[c], 2) << ")";
     }
     md << " |\n";
     within = within && s.WithinSpread();
@@ -291,14 +288,16 @@ void WriteFitDiagnostics(std::ostream& md, const plant::SegregationFitResult& fi
   const std::size_t p = fit.parameters.size();
   for (std::size_t a = 0; a < p; ++a) {
     md << "    ";
-    for (std::size_t b = 0; b < p; ++b) md << std::setw(7) << Fixed(fit.correlation[a * p + b], 3);
+    for (std::size_t b = 0; b < p; ++b)
+      md << std::setw(7) << Significant(fit.correlation[a * p + b], 3);
     md << "\n";
   }
-  md << "\nResidual sd " << Fixed(fit.residual_sd_kg * 1000.0, 4) << " g per bin and class over "
-     << fit.residual_count << " residuals; " << fit.iterations << " iterations, " << fit.model_runs
-     << " model runs, " << (fit.converged ? "converged" : "NOT converged") << " ("
-     << fit.stop_reason << "); wall time " << Fixed(wall_s, 3)
-     << " s.\n\nCurves: " << curves.filename().string() << ".\n";
+  md << "\nResidual sd " << Significant(fit.residual_sd_kg * 1000.0, 4)
+     << " g per bin and class over " << fit.residual_count << " residuals; " << fit.iterations
+     << " iterations, " << fit.model_runs << " model runs, "
+     << (fit.converged ? "converged" : "NOT converged") << " (" << fit.stop_reason
+     << "); wall time " << Significant(wall_s, 3) << " s.\n\nCurves: " << curves.filename().string()
+     << ".\n";
 }
 
 void PrintFitSummary(const plant::SegregationFitResult& fit, double wall_s, bool within,
