@@ -16,7 +16,6 @@ add_library(sampleline_plant_models
   pile/pile.cc
   pile/pile_shape.cc
   pile/pile_realisation.cc
-  pile/pile_overdispersion.cc
   pile/pile_body_front.cc
   pile/belt_2_burden.cc
   pile/segregation.cc

@@ -124,7 +124,8 @@ struct SegregationConfig {
   /// Each replicate's pile is a draw of whole particles around the model's mean field
   /// (plant_models/pile/pile_realisation.h): the variance of a cell's particle count over the
   /// multinomial's. 1: independent particles (pure discreteness, the default until the
-  /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion); 0: no draw,
+  /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion, in
+  /// tests/plant_models/pile_overdispersion.h until a command uses it); 0: no draw,
   /// the mean field itself (every replicate's pile identical).
   double pile_overdispersion = 1.0;
   /// The transfer's landing kernel (segregation_landing.h; docs/segregation.md, "The

@@ -8,7 +8,6 @@ add_library(sampleline_dem_lab
   heap_surface.cc
   calibration.cc
   draw_down.cc
-  rest_angle.cc
   calibration_lab_run.cc
   calibration_design.cc
   calibration_jobs.cc

@@ -23,8 +23,8 @@
 //   phi = 0: no draw: the mean field itself.
 // Both forms aggregate: a group of cells (a column, a time bin at the pulley) has the same
 // phi as a cell (the Dirichlet's aggregation property), so phi measured on discharge bins
-// applies to the cells. EstimateOverdispersion (pile_overdispersion.h) measures it from
-// particle runs.
+// applies to the cells. EstimateOverdispersion (tests/plant_models/pile_overdispersion.h)
+// measures it from particle runs.
 
 #include <vector>
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "dem/lab/rest_angle.h"
 #include "plant_models/config.h"
+#include "tests/dem/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {

@@ -20,7 +20,8 @@ sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sample
 sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_plant_fits)
 sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
 # Each replicate's pile as whole particles, and the overdispersion estimator (issue 14 item 4).
-sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc
+# The estimator is test-only code (no model calls it yet), so it lives here.
+sampleline_test(plant_pile_realisation_test SOURCES pile_realisation_test.cc pile_overdispersion.cc
   LIBS sampleline_plant_models FAST)
 # The geometric model's edge rebound fitted to particle passes (issue 12; synthetic data).
 sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS sampleline_plant_fits FAST)

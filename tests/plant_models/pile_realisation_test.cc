@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "plant_models/pile/pile_overdispersion.h"
 #include "plant_models/pile/pile_shape.h"
 #include "plant_models/pile/segregation.h"
+#include "tests/plant_models/pile_overdispersion.h"
 
 namespace sampleline::plant {
 namespace {

@@ -1,4 +1,4 @@
-#include "dem/lab/rest_angle.h"
+#include "tests/dem/rest_angle.h"
 
 #include <cmath>
 #include <numbers>

@@ -1,4 +1,4 @@
-#include "plant_models/pile/pile_overdispersion.h"
+#include "tests/plant_models/pile_overdispersion.h"
 
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
