@@ -1,5 +1,12 @@
 # The particle engines for cutter passes (docs/dem.md): Bullet here, LIGGGHTS in liggghts/;
 # the virtual lab that calibrates and measures them in lab/, a target of its own above both.
+# The engines' configuration, header-only: what the scenario schema (scenarios/) binds its
+# dem.* keys to, without linking an engine (as sampleline_plant_boundary is the plant's).
+add_library(sampleline_dem_config INTERFACE)
+target_include_directories(sampleline_dem_config INTERFACE ${PROJECT_SOURCE_DIR})
+target_sources(sampleline_dem_config INTERFACE
+  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES dem_config.h liggghts/liggghts_config.h)
+
 add_library(sampleline_dem
   contact_law.cc
   impulse_contact_law.cc
@@ -21,7 +28,7 @@ add_library(sampleline_dem
 target_include_directories(sampleline_dem PUBLIC ${PROJECT_SOURCE_DIR})
 # Of the plant only its boundary headers (cutter_pass.h, config.h), not its stations.
 target_link_libraries(sampleline_dem PUBLIC sampleline_kernel sampleline_plant_boundary
-                                            PkgConfig::BULLET Threads::Threads)
+                                            sampleline_dem_config PkgConfig::BULLET Threads::Threads)
 sampleline_warnings(sampleline_dem)
 add_subdirectory(liggghts)
 add_subdirectory(lab)

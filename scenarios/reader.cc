@@ -346,7 +346,7 @@ void ApplyParam(const Context& ctx, const YAML::Node& node, const Param& p, Scen
                               : "not a known choice (did you mean '" + hint + "'?)",
                  allowed);
       }
-      p.text(sc) = t;
+      p.set_text(sc, t);
       break;
     }
   }

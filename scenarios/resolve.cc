@@ -18,7 +18,7 @@ std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario) {
       case Type::kBoolean:
         return p.boolean(c) ? "true" : "false";
       case Type::kText:
-        return p.text(c);
+        return p.get_text(c);
     }
     return "";
   };

@@ -189,7 +189,7 @@ std::vector<ParameterInfo> DescribeParameters() {
         break;
       case Type::kText:
         info.type = "text";
-        info.default_text = p.required ? "(required)" : p.text(defaults);
+        info.default_text = p.required ? "(required)" : p.get_text(defaults);
         if (info.default_text.empty()) info.default_text = "(empty)";
         break;
     }

@@ -13,10 +13,11 @@
 #include <string>
 #include <vector>
 
+#include "dem/dem_config.h"
+#include "dem/liggghts/liggghts_config.h"
 #include "plant_models/config.h"
 #include "plant_models/pile/segregation_landing.h"
 #include "plant_models/stations/geometric_pass.h"
-#include "scenarios/dem_settings.h"
 
 namespace sampleline::scenarios {
 
@@ -57,8 +58,13 @@ struct Scenario {
   /// run that is only logged), "on" or "off" (twin/twin.h, StateSamplesOn).
   std::string state_samples = "auto";
   int replicates = 1;
-  /// The particle stage's settings (`dem:`), mapped onto dem::DemConfig by twin/.
-  DemSettings dem;
+  /// The LIGGGHTS engine's own settings (`dem.liggghts_ranks`, `dem.liggghts_hostfile`);
+  /// its `dem` member is not read: twin/dem_factory gives the engine `dem` below.
+  dem::liggghts::LiggghtsConfig liggghts;
+  /// The particle stage's configuration (`dem:`): the schema binds its keys to the engines'
+  /// struct itself, so every default is dem/dem_config.h's. twin/dem_factory adds what the
+  /// plant gives (belt 2 throws the stream) and the soft law's time step.
+  dem::DemConfig dem;
   /// The geometric pass model's settings (`geometric:`): the edge rebound as measured on
   /// the particle stage unless the scenario says otherwise.
   plant::GeometricPassOptions geometric{.edge_rebound_fraction =

@@ -41,7 +41,7 @@ std::string AllowedText(const Param& p) {
 }
 
 Param Number(std::string key, std::string unit, double scale, double min, double max,
-             std::string meaning, std::function<double&(Scenario&)> field, bool min_inclusive) {
+             std::string meaning, Ref<double> field, bool min_inclusive) {
   Param p;
   p.key = std::move(key);
   p.unit = std::move(unit);
@@ -50,39 +50,43 @@ Param Number(std::string key, std::string unit, double scale, double min, double
   p.max = max;
   p.min_inclusive = min_inclusive;
   p.meaning = std::move(meaning);
-  p.number = std::move(field);
+  p.member = std::move(field.member);
+  p.number = std::move(field.get);
   return p;
 }
 
-Param Integer(std::string key, int min, int max, std::string meaning,
-              std::function<int&(Scenario&)> field) {
+Param Integer(std::string key, int min, int max, std::string meaning, Ref<int> field) {
   Param p;
   p.key = std::move(key);
   p.type = Type::kInteger;
   p.min = min;
   p.max = max;
   p.meaning = std::move(meaning);
-  p.integer = std::move(field);
+  p.member = std::move(field.member);
+  p.integer = std::move(field.get);
   return p;
 }
 
-Param Boolean(std::string key, std::string meaning, std::function<bool&(Scenario&)> field) {
+Param Boolean(std::string key, std::string meaning, Ref<bool> field) {
   Param p;
   p.key = std::move(key);
   p.type = Type::kBoolean;
   p.meaning = std::move(meaning);
-  p.boolean = std::move(field);
+  p.member = std::move(field.member);
+  p.boolean = std::move(field.get);
   return p;
 }
 
 Param Text(std::string key, std::vector<std::string> choices, std::string meaning,
-           std::function<std::string&(Scenario&)> field) {
+           Ref<std::string> field) {
   Param p;
   p.key = std::move(key);
   p.type = Type::kText;
   p.choices = std::move(choices);
   p.meaning = std::move(meaning);
-  p.text = std::move(field);
+  p.member = std::move(field.member);
+  p.get_text = [get = field.get](Scenario& c) { return get(c); };
+  p.set_text = [get = std::move(field.get)](Scenario& c, const std::string& t) { get(c) = t; };
   return p;
 }
 

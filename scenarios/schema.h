@@ -7,7 +7,10 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 #include "scenarios/scenario.h"
@@ -29,13 +32,38 @@ struct Param {
   bool zero_allowed = false;  // 0 is allowed besides the range ("0: off")
   bool required = false;
   std::vector<std::string> choices;  // kText with a closed set
-  // Accessors on the scenario (exactly one is set, by type).
+  /// The Scenario member the row binds, as written ("dem.material.restitution"), for the
+  /// rows built with SAMPLELINE_MEMBER (the engines' configuration); empty otherwise.
+  std::string member;
+  // Accessors on the scenario (exactly one kind is set, by type; kText has both of its).
   std::function<double&(Scenario&)> number;
   std::function<int&(Scenario&)> integer;
   std::function<std::uint64_t&(Scenario&)> integer64;
   std::function<bool&(Scenario&)> boolean;
-  std::function<std::string&(Scenario&)> text;
+  std::function<std::string(Scenario&)> get_text;
+  std::function<void(Scenario&, const std::string&)> set_text;
 };
+
+/// A schema row's accessor of a Scenario member, with the member's path when the row is
+/// built with SAMPLELINE_MEMBER (so that the path cannot drift from the member it names).
+template <class T>
+struct Ref {
+  template <class F>
+  requires std::is_invocable_v<F&, Scenario&> Ref(F f)
+      : get(std::move(f)) {}  // NOLINT(google-explicit-constructor): a plain lambda
+  Ref(std::string path, std::function<T&(Scenario&)> f)
+      : member(std::move(path)), get(std::move(f)) {}
+  std::string member;
+  std::function<T&(Scenario&)> get;
+};
+
+/// `Ref` to the Scenario member `path` (as `dem.time_step_s`), naming it: the engines'
+/// rows use it, and tests/scenarios/dem_fields_test.cc checks their members against the
+/// configuration structs' definitions.
+#define SAMPLELINE_MEMBER(path)                                                  \
+  {                                                                              \
+#path, [](::sampleline::scenarios::Scenario & c) -> auto& { return c.path; } \
+  }
 
 /// A key that is recognised but rejected, with the reason (not modelled, or moved).
 struct RetiredKey {
@@ -59,13 +87,35 @@ std::string FormatNumber(double v);
 
 // Table builders (schema.cc), shared by the stage tables (schema_stages.cc).
 Param Number(std::string key, std::string unit, double scale, double min, double max,
-             std::string meaning, std::function<double&(Scenario&)> field,
-             bool min_inclusive = true);
-Param Integer(std::string key, int min, int max, std::string meaning,
-              std::function<int&(Scenario&)> field);
-Param Boolean(std::string key, std::string meaning, std::function<bool&(Scenario&)> field);
+             std::string meaning, Ref<double> field, bool min_inclusive = true);
+Param Integer(std::string key, int min, int max, std::string meaning, Ref<int> field);
+Param Boolean(std::string key, std::string meaning, Ref<bool> field);
 Param Text(std::string key, std::vector<std::string> choices, std::string meaning,
-           std::function<std::string&(Scenario&)> field);
+           Ref<std::string> field);
+/// A text key over an enum: each choice's word and the value it stands for.
+template <class E>
+Param Choice(std::string key, std::vector<std::pair<std::string, E>> words, std::string meaning,
+             Ref<E> field) {
+  Param p;
+  p.key = std::move(key);
+  p.type = Type::kText;
+  for (const auto& w : words) p.choices.push_back(w.first);
+  p.meaning = std::move(meaning);
+  p.member = std::move(field.member);
+  p.get_text = [words, get = field.get](Scenario& c) {
+    for (const auto& [word, value] : words) {
+      if (get(c) == value) return word;
+    }
+    throw std::logic_error("schema: an enum value without a word");
+  };
+  // The reader checked the word against the choices.
+  p.set_text = [words, get = field.get](Scenario& c, const std::string& t) {
+    for (const auto& [word, value] : words) {
+      if (word == t) get(c) = value;
+    }
+  };
+  return p;
+}
 /// The `dem.*` and `geometric.*` keys.
 void AddStageParams(std::vector<Param>& schema);
 

@@ -10,15 +10,11 @@
 
 namespace sampleline::twin {
 
-/// The particle stage's configuration from the scenario's validated `dem:` settings
-/// (the schema in scenarios/ checked every key and range; this only maps fields).
-/// @throws std::invalid_argument on a contact law or stream model the stage does not know.
-dem::DemConfig MakeDemConfig(const scenarios::DemSettings& settings);
-
-/// The whole scenario's particle-stage configuration: MakeDemConfig(scenario.dem), belt 2's
-/// speed and width from the plant (`belts.belt_2.*`, the head pulley's discharge), and with
-/// the soft law, unless the scenario sets `dem.time_step_s`, the law's resolving time step
-/// for the scenario's classes (rest_steps scaled to keep the same rest time unless set).
+/// The whole scenario's particle-stage configuration: its `dem:` keys (scenario.dem, which
+/// the schema binds directly), belt 2's speed and width from the plant (`belts.belt_2.*`,
+/// the head pulley's discharge), and with the soft law, unless the scenario sets
+/// `dem.time_step_s`, the law's resolving time step for the scenario's classes (rest_steps
+/// scaled to keep the same rest time unless set).
 dem::DemConfig MakeDemConfig(const scenarios::Scenario& scenario);
 
 /// The Bullet particle stage, configured from the scenario's `dem:` section (with a size
@@ -27,10 +23,11 @@ dem::DemConfig MakeDemConfig(const scenarios::Scenario& scenario);
 std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenario& scenario,
                                                          const std::filesystem::path& vtk_dir = {});
 
-/// The LIGGGHTS reference engine with the same dem.* physics (dem/liggghts/), on
-/// dem.liggghts_ranks ranks. Each pass's script, meshes, dump and log go to a folder under
-/// `work_dir` (a temporary folder when empty), kept when the pass fails.
-dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::DemSettings& settings,
+/// The LIGGGHTS reference engine with the same dem.* physics (dem/liggghts/): the scenario's
+/// `dem:` keys with the stream thrown off the plant's belt 2 (the soft law's time step is
+/// LIGGGHTS' own), on dem.liggghts_ranks ranks. Each pass's script, meshes, dump and log go
+/// to a folder under `work_dir` (a temporary folder when empty), kept when the pass fails.
+dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::Scenario& scenario,
                                                  const std::filesystem::path& work_dir = {});
 std::unique_ptr<plant::CutterPassModel> MakeLiggghtsPassModel(
     const scenarios::Scenario& scenario, const std::filesystem::path& work_dir = {});

@@ -3,3 +3,7 @@ sampleline_test(scenario_extremes_test SOURCES extremes_test.cc LIBS sampleline_
 sampleline_test(scenario_keys_test SOURCES schema_keys_test.cc LIBS sampleline_twin sampleline_dem_lab FAST)
 # The sampling-rule verdicts of the study's sweep files (scenarios/study/).
 sampleline_test(study_rules_test SOURCES study_rules_test.cc LIBS sampleline_scenarios FAST)
+# The dem.* rows against the engines' configuration structs as their headers define them.
+sampleline_test(scenario_dem_fields_test FAST SOURCES dem_fields_test.cc LIBS sampleline_scenarios)
+target_compile_definitions(scenario_dem_fields_test
+  PRIVATE SAMPLELINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -3,7 +3,8 @@
 // to 0 where 0 means "off"; the result must either be rejected at load or by the run
 // budget (what `validate` checks) with a located message, or run to completion on the
 // geometric model, within the work the budget estimated for it. (The particle stage's keys
-// are checked by tests/twin/dem_factory_test.cc: a DEM run at each bound is hours of work.)
+// only build the stage at each bound, SchemaKeys.EveryDemBoundBuildsTheParticleStage in
+// schema_keys_test.cc: a DEM run at each bound is hours of work.)
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,8 @@
 // changes a field that a model reads. "What a model reads" is the list below: each entry
 // is a config field with the file that consumes it. A key that maps to a field no model
 // reads (the cutter inclination, moisture and draw-down angle were such keys) changes
-// nothing here and fails the test.
+// nothing here and fails the test. The dem.* keys bind the engines' structs themselves;
+// dem_fields_test.cc checks their members against the structs' definitions.
 
 #include <gtest/gtest.h>
 
@@ -105,47 +106,13 @@ Fields Consumed(const Scenario& s) {
   f["rules.edge_angle"] = r.min_edge_angle_rad;                     // checks.cc
   f["rules.increments"] = r.min_increments;                         // checks.cc
   f["geometric.edge_rebound"] = s.geometric.edge_rebound_fraction;  // geometric_pass.cc
-  // The particle stage reads dem::DemConfig (bullet_pass_model.cc, particle_world.cc,
-  // dem contact law, cutter.cc), built from the scenario by twin/dem_factory.
-  const dem::DemConfig d = twin::MakeDemConfig(s.dem);
-  f["dem.threads"] = d.threads;                      // task_scheduler.cc
-  f["dem.time_step"] = d.time_step_s;                // particle_world.cc
-  f["dem.solver_iterations"] = d.solver_iterations;  // particle_world.cc
-  f["dem.vezin_slice"] = d.vezin_slice_depth_m;      // bullet_pass_model.cc
-  f["dem.primary_slice"] = d.primary_slice_depth_m;  // bullet_pass_model.cc
-  f["dem.lip_margin"] = d.lip_margin_m;              // bullet_pass_model.cc
-  f["dem.injection_height"] = d.injection_height_m;  // bullet_pass_model.cc
-  f["dem.settle_max"] = d.settle_max_s;              // bullet_pass_model.cc
-  f["dem.rest_speed"] = d.rest_speed_m_per_s;        // bullet_pass_model.cc
-  f["dem.rest_steps"] = d.rest_steps;                // bullet_pass_model.cc
-  const auto& dm = d.material;
-  f["dem.young_particle"] = dm.young_particle_pa;              // dem contact law (soft contacts)
-  f["dem.young_boundary"] = dm.young_boundary_pa;              // dem contact law (soft contacts)
-  f["dem.poisson"] = dm.poisson_ratio;                         // dem contact law (soft contacts)
-  f["dem.restitution"] = dm.restitution;                       // dem contact law
-  f["dem.rolling"] = dm.rolling_friction;                      // dem contact law
-  f["dem.friction_belt"] = dm.friction_particle_belt;          // dem contact law
-  f["dem.friction_sampler"] = dm.friction_particle_sampler;    // dem contact law
-  f["dem.friction_particle"] = dm.friction_particle_particle;  // dem contact law
-  f["dem.adhesion_distance"] = dm.adhesion_distance_m;         // dem contact law, particle_world.cc
-  f["dem.adhesion_fraction"] = dm.adhesion_fraction;           // dem contact law
-  f["dem.restitution_scale"] = d.knobs.restitution_scale;      // dem contact law
-  f["dem.rolling_scale"] = d.knobs.rolling_scale;              // dem contact law
-  f["dem.friction_scale"] = d.knobs.friction_scale;            // dem contact law
-  f["dem.soft_restitution_scale"] = d.knobs.soft_restitution_scale;  // hertz_mindlin law
-  f["dem.soft_rolling_scale"] = d.knobs.soft_rolling_scale;          // hertz_mindlin law
-  f["dem.soft_friction_scale"] = d.knobs.soft_friction_scale;        // hertz_mindlin law
-  f["dem.contact_law"] = static_cast<double>(d.contact_law);         // contact_laws.cc
-  f["dem.stream_model"] = static_cast<double>(d.stream_model);       // stream_generator.cc
-  f["dem.pulley_radius"] = d.discharge.pulley_radius_m;              // head_pulley_discharge.cc
-  f["dem.belt_heading"] = d.discharge.belt_heading_rad;              // head_pulley_discharge.cc
-  f["dem.size_spread"] = d.size_spread.fraction;                     // size_spread_pass_model.cc
-  f["dem.size_spread_subclasses"] = d.size_spread.subclasses;        // size_spread_pass_model.cc
-  f["dem.soft_contacts"] = d.knobs.soft_contacts;                    // dem contact law
-  f["dem.impact_speed"] = d.knobs.reference_impact_speed_m_per_s;    // dem contact law
-  const auto lc = twin::MakeLiggghtsConfig(s.dem);
-  f["dem.liggghts_ranks"] = lc.ranks;  // dem/liggghts/launcher.cc
-  f["dem.liggghts_hostfile"] = static_cast<double>(std::hash<std::string>{}(lc.hostfile));
+  // The engines read dem::DemConfig and the LIGGGHTS engine's settings, which the dem.*
+  // rows bind directly: each row's value is its member's. dem_fields_test.cc checks that
+  // every member has its row and an engine source that reads it.
+  for (const ResolvedParameter& key : ResolveParameters(s)) {
+    if (key.key.rfind("dem.", 0) == 0)
+      f[key.key] = static_cast<double>(std::hash<std::string>{}(key.value));
+  }
   return f;
 }
 
@@ -268,50 +235,6 @@ TEST(SchemaKeys, ListsReachTheLine) {
   EXPECT_EQ(s.line.faults[0].target, "sample_belt_1");
 }
 
-// scenarios/dem_settings.h restates dem::DemConfig's defaults (scenarios/ may not depend
-// on dem/); they must agree, or a scenario without `dem:` would not run the study's set.
-TEST(SchemaKeys, DemDefaultsAreTheParticleStagesDefaults) {
-  const dem::DemConfig from_scenario = twin::MakeDemConfig(DemSettings{});
-  const dem::DemConfig defaults;
-  EXPECT_EQ(from_scenario.threads, defaults.threads);
-  EXPECT_EQ(from_scenario.time_step_s, defaults.time_step_s);
-  EXPECT_EQ(from_scenario.solver_iterations, defaults.solver_iterations);
-  EXPECT_EQ(from_scenario.vezin_slice_depth_m, defaults.vezin_slice_depth_m);
-  EXPECT_EQ(from_scenario.primary_slice_depth_m, defaults.primary_slice_depth_m);
-  EXPECT_EQ(from_scenario.lip_margin_m, defaults.lip_margin_m);
-  EXPECT_EQ(from_scenario.injection_height_m, defaults.injection_height_m);
-  EXPECT_EQ(from_scenario.settle_max_s, defaults.settle_max_s);
-  EXPECT_EQ(from_scenario.rest_speed_m_per_s, defaults.rest_speed_m_per_s);
-  EXPECT_EQ(from_scenario.rest_steps, defaults.rest_steps);
-  const auto& m = from_scenario.material;
-  const auto& dm = defaults.material;
-  EXPECT_EQ(m.young_particle_pa, dm.young_particle_pa);
-  EXPECT_EQ(m.young_boundary_pa, dm.young_boundary_pa);
-  EXPECT_EQ(m.poisson_ratio, dm.poisson_ratio);
-  EXPECT_EQ(m.restitution, dm.restitution);
-  EXPECT_EQ(m.rolling_friction, dm.rolling_friction);
-  EXPECT_EQ(m.friction_particle_belt, dm.friction_particle_belt);
-  EXPECT_EQ(m.friction_particle_sampler, dm.friction_particle_sampler);
-  EXPECT_EQ(m.friction_particle_particle, dm.friction_particle_particle);
-  EXPECT_EQ(m.adhesion_distance_m, dm.adhesion_distance_m);
-  EXPECT_EQ(m.adhesion_fraction, dm.adhesion_fraction);
-  EXPECT_EQ(from_scenario.knobs.restitution_scale, defaults.knobs.restitution_scale);
-  EXPECT_EQ(from_scenario.knobs.rolling_scale, defaults.knobs.rolling_scale);
-  EXPECT_EQ(from_scenario.knobs.friction_scale, defaults.knobs.friction_scale);
-  EXPECT_EQ(from_scenario.knobs.soft_restitution_scale, defaults.knobs.soft_restitution_scale);
-  EXPECT_EQ(from_scenario.knobs.soft_rolling_scale, defaults.knobs.soft_rolling_scale);
-  EXPECT_EQ(from_scenario.knobs.soft_friction_scale, defaults.knobs.soft_friction_scale);
-  EXPECT_EQ(from_scenario.contact_law, defaults.contact_law);
-  EXPECT_EQ(from_scenario.stream_model, defaults.stream_model);
-  EXPECT_EQ(from_scenario.discharge.pulley_radius_m, defaults.discharge.pulley_radius_m);
-  EXPECT_EQ(from_scenario.discharge.belt_heading_rad, defaults.discharge.belt_heading_rad);
-  EXPECT_EQ(from_scenario.size_spread.fraction, defaults.size_spread.fraction);
-  EXPECT_EQ(from_scenario.size_spread.subclasses, defaults.size_spread.subclasses);
-  EXPECT_EQ(from_scenario.knobs.soft_contacts, defaults.knobs.soft_contacts);
-  EXPECT_EQ(from_scenario.knobs.reference_impact_speed_m_per_s,
-            defaults.knobs.reference_impact_speed_m_per_s);
-}
-
 // The soft law's own heap knobs (dem.contact.soft_rolling_scale, soft_friction_scale): read
 // from a scenario, refused out of range with the file, line, key, value and what is allowed,
 // and what `sampleline calibrate --law hertz_mindlin` writes as its chosen knobs loads back.
@@ -320,7 +243,7 @@ TEST(SchemaKeys, SoftLawKnobsLoadAndAreRangeChecked) {
       "name: t\ndem:\n  contact_law: hertz_mindlin\n  contact:\n    soft_rolling_scale: 0.5\n"
       "    soft_friction_scale: 1.05\n",
       "test.yaml");
-  const dem::DemConfig c = twin::MakeDemConfig(s.dem);
+  const dem::DemConfig& c = s.dem;
   EXPECT_EQ(c.knobs.soft_rolling_scale, 0.5);
   EXPECT_EQ(c.knobs.soft_friction_scale, 1.05);
   EXPECT_EQ(c.knobs.rolling_scale, dem::ContactKnobs{}.rolling_scale);  // the impulse law's
@@ -341,8 +264,7 @@ TEST(SchemaKeys, SoftLawKnobsLoadAndAreRangeChecked) {
   record.design.chosen.soft_rolling_scale = 0.26;
   record.design.chosen.soft_friction_scale = 0.88;
   record.design.chosen.soft_restitution_scale = 0.574236;
-  const dem::DemConfig chosen =
-      twin::MakeDemConfig(LoadScenarioText(dem::ChosenKnobsYaml(record), "chosen.yaml").dem);
+  const dem::DemConfig chosen = LoadScenarioText(dem::ChosenKnobsYaml(record), "chosen.yaml").dem;
   EXPECT_EQ(chosen.contact_law, dem::ContactLawKind::kHertzMindlin);
   EXPECT_EQ(chosen.knobs.soft_rolling_scale, 0.26);
   EXPECT_EQ(chosen.knobs.soft_friction_scale, 0.88);

@@ -269,7 +269,7 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
       file_.empty() ? scenarios::LoadScenarioText("name: calibration\n", "<calibrate>", {})
                     : scenarios::LoadScenario(file_, {});
   dem::CalibrationRecord record;
-  record.base = MakeDemConfig(scenario.dem);
+  record.base = scenario.dem;
   record.base.threads = threads_;
   record.base.contact_law =
       law_ == "impulse" ? dem::ContactLawKind::kImpulse : dem::ContactLawKind::kHertzMindlin;

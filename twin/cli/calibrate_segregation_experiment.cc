@@ -145,7 +145,7 @@ int CalibrateSegregationExperimentCommand::Run() const {
           : scenarios::LoadScenario(scenario_, {});
   dem::BeltTransferSetup setup;
   setup.line = scenario.line;
-  setup.dem = MakeDemConfig(scenario.dem);
+  setup.dem = scenario.dem;
   const int particles = ExperimentParticles(setup.line, particles_, fraction_);
   setup.particles = particles;
   setup.bin_s = bin_s_;
