@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(sampleline VERSION 0.1.0 LANGUAGES C CXX)
 
-# One project; each top-level folder is its own library target (architecture.md).
+# One project; each top-level folder is its own library target (docs/architecture.md).
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

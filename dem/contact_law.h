@@ -1,9 +1,9 @@
 #pragma once
 
 // The contact-law seam of the particle stage (docs/dem.md, "Contact laws"). A contact law
-// maps the study's soft-sphere DEM parameters (physics.md) onto what Bullet's solver applies
-// at a contact point (normal: restitution or stiffness and damping; tangential: sliding
-// friction; rolling: a lever arm) and gives the adhesion force between two surfaces. It is
+// maps the study's soft-sphere DEM parameters (docs/dem.md, "Contact mapping") onto what Bullet's
+// solver applies at a contact point (normal: restitution or stiffness and damping; tangential:
+// sliding friction; rolling: a lever arm) and gives the adhesion force between two surfaces. It is
 // a const function of an explicit record of the contact, so it is testable without a world
 // (as Chrono's and MercuryDPM's contact models are). `ContactTable` and the world's pair
 // loop consume only this interface: a second law is a new implementation, not a change to

@@ -1,14 +1,15 @@
 #pragma once
 
 // Configuration of the Bullet particle stage (dem/). SI units. The DEM parameters are
-// the study's calibrated set (../shared/spec/physics.md); the "knob" values are the
+// the calibrated set of the DEM study (Minerals 2023, 13, 1460; the table in docs/dem.md,
+// "Contact mapping"); the "knob" values are the
 // Bullet-side mapping found by the virtual calibration (dem/lab/calibration.h, docs/dem.md).
 
 #include <string>
 
 namespace sampleline::dem {
 
-/// The study's DEM material parameters (physics.md, "DEM parameters").
+/// The study's DEM material parameters (docs/dem.md, "Contact mapping").
 struct DemMaterial {
   double young_particle_pa = 1.0e7;
   double young_boundary_pa = 1.0e11;  // belts and sampler
@@ -70,7 +71,7 @@ enum class StreamModel {
 /// are the plant's (`belts.belt_2.*`, copied by twin/dem_factory); the rest is assumed,
 /// each value with its source in docs/dem.md ("The stream from the head pulley").
 struct DischargeConfig {
-  double belt_speed_m_per_s = 0.10;  // plant.md: belt 2, assumed 10 cm/s
+  double belt_speed_m_per_s = 0.10;  // belt 2, assumed 10 cm/s (plant_models/config.h)
   double belt_width_m = 0.30;        // plant_models/config.h BeltConfig default (assumed)
   /// Pulley radius: assumed 0.1 m (a 200 mm drum, the smallest CEMA drum for a light
   /// 300 mm sample belt; no figure in the study).
@@ -82,7 +83,7 @@ struct DischargeConfig {
 };
 
 /// Optional size spread within a class (issue 12 item 2). The study simulated one size per
-/// class (physics.md), so the default is none. With spread s > 0 the diameters of a class
+/// class, so the default is none. With spread s > 0 the diameters of a class
 /// are uniform by number over [d (1 - s), d (1 + s)], resolved as `subclasses` equal-width
 /// sub-classes of their own diameter and mass (size_spread_pass_model.h).
 struct SizeSpreadConfig {

@@ -5,7 +5,7 @@
 // impact (or, with soft_contacts, Hertz linearised at a reference impact speed); tangential:
 // the study's sliding friction per pair type; rolling: a lever arm mu_r R* rolling_scale;
 // adhesion: a constant fraction of the lighter particle's weight inside the adhesive
-// distance (physics.md).
+// distance (the study).
 
 #include <limits>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
 
 // A size spread within each class (issue 12 item 2), resolved by any pass model that
-// simulates one size per class. The study used one size per class (physics.md); with
+// simulates one size per class. The study used one size per class; with
 // spread s the diameters of class j are uniform by number over [d_j (1 - s), d_j (1 + s)].
 // That interval is cut into K equal-width sub-classes [a_k, b_k]; sub-class k carries the
 // share w_k = (b_k^4 - a_k^4) / (b^4 - a^4) of the class's mass (number uniform in d, mass

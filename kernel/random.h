@@ -9,7 +9,7 @@ namespace sampleline::kernel {
 /// The engine every component draws from. 64-bit Mersenne Twister: its output sequence is
 /// fixed by the C++ standard, so a seed gives the same numbers on every conforming library.
 /// (Distributions such as std::normal_distribution are library-specific: bit-identical
-/// results are promised for the same build, as architecture.md says.)
+/// results are promised for the same build, as docs/architecture.md says.)
 using RandomEngine = std::mt19937_64;
 
 /// Derives one independent random stream per component from a single scenario seed.

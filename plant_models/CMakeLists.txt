@@ -1,4 +1,4 @@
-# The plant (plant.md), in four layers over its vocabulary (docs/architecture.md):
+# The plant (the study), in four layers over its vocabulary (docs/architecture.md):
 #   plant_models/            configuration, the pass boundary, events, the mass ledger,
 #                            the cutters' geometry, extraction and statistics
 #   plant_models/pile/       the increment as a pile on the belts and its segregation

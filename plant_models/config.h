@@ -1,9 +1,10 @@
 #pragma once
 
 // Plain configuration structs of the sampling line, in SI units. The scenario loader
-// (scenarios/) fills them from plant units; defaults are the plant's original settings
-// (../shared/spec/plant.md). A value marked "assumed" or "derived" has no figure in the
-// study and is a scenario parameter with this default.
+// (scenarios/) fills them from plant units; defaults are the plant's original settings as
+// the DEM study (Minerals 2023, 13, 1460) gives them (scenarios/cds_original.yaml). A value
+// marked "assumed" or "derived" has no figure in the study and is a scenario parameter with
+// this default (docs/plant_model.md, "Derived defaults").
 
 #include <cmath>
 #include <cstdint>
@@ -108,7 +109,7 @@ struct BeltConfig {
   double width_m = 0.30;  // assumed: belt width the pile spreads on
 };
 
-/// Size segregation in the pile (physics.md, "Segregation on the belts").
+/// Size segregation in the pile (docs/segregation.md).
 struct SegregationConfig {
   bool enabled = true;
   /// Percolation velocity scale S0 (m/s) at unit shear rate and unit size-ratio term
@@ -177,16 +178,16 @@ struct SampleBeltsConfig {
 struct VezinConfig {
   double aperture_m = 0.060;
   double edge_angle_rad = DegToRad(70.0);
-  /// Inclination alpha of the sample chute below the throat (plant.md: 70 deg).
+  /// Inclination alpha of the sample chute below the throat (the study's 70 deg).
   double inclination_rad = DegToRad(70.0);
   /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
-  /// the study or plant.md; 8 mm, the particle stage's earlier lip_width_m).
+  /// the study; 8 mm, the particle stage's earlier lip_width_m).
   double lip_width_m = 0.008;
   double cutter_speed_m_per_s = 0.45;  // Vmax, at the (effective) cutting radius
   /// Effective cutting radius r_e: where the cutter's opening is the aperture A and its speed
   /// is cutter_speed; the stream's inner edge lies there (the narrowest opening it meets,
   /// cutter_pass.h), the stream spans r_e .. r_e + stream_depth. Derived from the plant's
-  /// 10 % split with radial edges (plant.md, station 5): a sector of 0.1 x 2 pi = 36 deg
+  /// 10 % split with radial edges (the study's vezin, station 5): a sector of 0.1 x 2 pi = 36 deg
   /// whose chord opening is A at r_e, r_e = A / (2 sin(pi x 0.1)) = 0.0971 m.
   double cutting_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi * 0.1));
   double blade_height_m = 0.05;  // assumed
@@ -243,7 +244,8 @@ struct FaultConfig {
   int count = 1;            // sensor misses: how many flag passes go unseen
 };
 
-/// Theory-of-sampling rule thresholds (physics.md).
+/// Theory-of-sampling rule thresholds (docs/plant_model.md, "Sampling rules of a
+/// configuration").
 struct RulesConfig {
   double min_aperture_top_sizes = 3.0;
   double min_aperture_m = 0.010;

@@ -1,6 +1,6 @@
 #pragma once
 
-// Extraction of a size class (physics.md, "Extraction of a size class"):
+// Extraction of a size class (the study's definition):
 //
 //     E_j = ( m_gs / m_s ) / ( m_gl / m_l ) * 100 %
 //

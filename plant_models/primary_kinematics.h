@@ -1,6 +1,6 @@
 #pragma once
 
-// The primary cross-cut cutter's kinematics as the configuration gives them (plant.md,
+// The primary cross-cut cutter's kinematics as the configuration gives them (the study,
 // station 2): its travel, where the aperture meets and leaves the stream, and how much of
 // the stream it covers at each point. The station (stations/primary_cutter.h) moves along
 // them; the timing checks predict from them.

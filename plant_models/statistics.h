@@ -1,6 +1,6 @@
 #pragma once
 
-// Statistics over replicates (physics.md): mean, standard deviation with n - 1, variance,
+// Statistics over replicates (the study): mean, standard deviation with n - 1, variance,
 // and the 95 % confidence half-width t(0.975, n - 1) * s / sqrt(n) with the Student t
 // quantile from Boost.Math (not a hand-typed table).
 //

@@ -76,7 +76,7 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
   RotorDynamics d;
   d.inertia_kg_m2 = config.rotor_inertia_kg_m2;
   d.drag_n_m_s = config.rotor_drag_n_m_s;
-  // The cutter speed Vmax is quoted at the effective cutting radius (plant.md: 45 cm/s at
+  // The cutter speed Vmax is quoted at the effective cutting radius (the study: 45 cm/s at
   // 0.097 m is 0.74 turns/s).
   d.target_rad_per_s = config.cutter_speed_m_per_s / config.cutting_radius_m;
   d.full_drive_n_m =

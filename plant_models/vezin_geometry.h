@@ -1,6 +1,7 @@
 #pragma once
 
-// The vezin cutter's geometry as the configuration gives it (plant.md, station 5): the
+// The vezin cutter's geometry as the configuration gives it (docs/plant_model.md, "Vezin
+// sampler"): the
 // sector, the stream it crosses and the angles at which a pass opens and closes. The rotor
 // (stations/vezin.h), the timing checks and the pass models all read it from here, with the
 // rotor's dynamics (RotorDynamics: its inertia, drag, drive and brake).

@@ -144,7 +144,7 @@ void AddPlantParams(std::vector<Param>& s) {
                    "logged (a status every 60 s instead); 'on' always; 'off' never",
                    [](Scenario& c) -> std::string& { return c.state_samples; }));
 
-  // Material (plant.md, "The ore").
+  // Material (the study's ore: scenarios/cds_original.yaml).
   s.push_back(Number(
       "material.particle_density_g_per_cm3", "g/cm3", kGcm3, 0.5, 25, "Particle (solid) density",
       [](Scenario& c) -> double& { return c.line.material.particle_density_kg_per_m3; }));
@@ -360,7 +360,8 @@ void AddPlantParams(std::vector<Param>& s) {
                     "shift; 0: never)",
                     [](Scenario& c) -> double& { return c.line.collector.change_period_s; })));
 
-  // Sampling-rule thresholds (physics.md): they change verdicts, never the run.
+  // Sampling-rule thresholds (docs/plant_model.md, "Sampling rules of a configuration"):
+  // they change verdicts, never the run.
   s.push_back(Number("rules.min_aperture_top_sizes", "D", 1.0, 0, 100,
                      "Minimum aperture in top sizes (3 D)",
                      [](Scenario& c) -> double& { return c.line.rules.min_aperture_top_sizes; }));

@@ -91,7 +91,7 @@ void AddStageParams(std::vector<Param>& s) {
                       "Sub-classes that resolve the size spread of each class",
                       SAMPLELINE_MEMBER(dem.size_spread.subclasses)));
 
-  // The study's DEM material parameters (physics.md, "DEM parameters").
+  // The study's DEM material parameters (docs/dem.md, "Contact mapping").
   const std::string m = "dem.material.";
   s.push_back(Number(m + "young_particle_pa", "Pa", 1.0, 1e5, 1e12,
                      "Young's modulus of the particles (used by soft contacts)",

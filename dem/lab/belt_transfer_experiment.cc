@@ -21,7 +21,7 @@ namespace sampleline::dem {
 namespace {
 
 // Skirt plates along both belts' sides up to their heads, and behind belt 2's landing zone
-// (assumed: plant.md gives no transfer geometry): 0.4 m high; belt 2 starts 0.3 m behind
+// (assumed: the study gives no transfer geometry): 0.4 m high; belt 2 starts 0.3 m behind
 // belt 1's head. (With skirts 0.15 m high and on belt 2 only, 1-4 of 396 fines bounced off
 // the belts; fines splash up to ~4 m ahead, so belt 2's head is placed beyond that.)
 constexpr double kSkirtHeightM = 0.4;

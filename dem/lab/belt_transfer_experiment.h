@@ -58,7 +58,7 @@ struct BeltTransferSetup {
   int particles = 1000;
   double bin_s = 0.25;
   /// Fall from belt 1's top to belt 2's (m); 0: the free fall of belts.transfer_time_s,
-  /// g t^2 / 2 (plant.md gives no transfer geometry: the drop time is the config's figure).
+  /// g t^2 / 2 (the study gives no transfer geometry: the drop time is the config's figure).
   double drop_height_m = 0.0;
   /// Seconds of belt 1's ride simulated in full before the rigid translation (0: none).
   double dynamic_ride_s = 0.0;

@@ -1,7 +1,7 @@
 #pragma once
 
 // The virtual lab (issue 12 item 4), the study's calibration tests reproduced with the
-// stage's own contact law (physics.md, "How the study calibrated them"): a drop test for the
+// stage's own contact law (the study's calibration, docs/calibration.md): a drop test for the
 // coefficient of restitution, a poured heap (free-flow test) for the angle of repose, and a
 // central-flow test for the draw-down angle (draw_down.h). The designed experiment
 // over the contact knobs that uses them is calibration_design.h.

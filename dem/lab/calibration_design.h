@@ -1,7 +1,7 @@
 #pragma once
 
 // The designed experiment that calibrates the contact knobs (issue 12 item 4), as the study
-// calibrated its own (physics.md): a 2-level full factorial over the mapped knobs (rolling,
+// calibrated its own (the study): a 2-level full factorial over the mapped knobs (rolling,
 // restitution and friction scales by default) with centre points, each run the virtual lab
 // (drop test, poured heap, draw-down test) on the plant's size distribution; per response an
 // analysis of variance of the factorial effects (error from the centre points' replicates)
@@ -9,7 +9,7 @@
 // (coded x in [-1, 1]) as the response surface; the chosen knobs minimise
 // sum_r ((y_r(x) - target_r) / tolerance_r)^2 over the design cube; and a verification at the
 // chosen knobs over several seeds gives each response's mean, seed-to-seed spread and
-// residual against its target. The targets are the lab's (physics.md, plant.md): angle of
+// residual against its target. The targets are the lab's (the study): angle of
 // repose 29 deg, draw-down angle 67 deg, restitution 0.30. Never tuned to an output: the
 // fit is only against those targets.
 

@@ -1,6 +1,6 @@
 #pragma once
 
-// The central-flow (draw-down) test of the study's calibration (physics.md: the ore's
+// The central-flow (draw-down) test of the study's calibration (the ore's
 // draw-down angle is 67 deg). A box is filled by pouring the ore's size distribution, a
 // slot in the middle of its floor is opened, the material drains through it, and the angle
 // of the crater's flanks left standing on both sides of the slot is the draw-down angle.

@@ -1,6 +1,7 @@
 #pragma once
 
-// Theory-of-sampling rule checks and timing checks (physics.md, plant.md "Timing").
+// Theory-of-sampling rule checks and timing checks (docs/plant_model.md, "Timing checks on a
+// recorded timeline" and "Sampling rules of a configuration").
 //
 // The rule checks judge a configuration (and, per cycle, what the line recorded). The
 // timing checks are pure functions of a recorded timeline plus the geometry, so they run

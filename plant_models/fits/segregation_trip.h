@@ -37,7 +37,7 @@ struct SegregationTrip {
   /// The trip of `line`'s configuration for an increment of `increment_kg`.
   static SegregationTrip FromLine(const LineConfig& line, const PerClass& increment_kg);
   /// The same for the nominal primary increment: Q A_p / V (the feed's nominal rate, the
-  /// primary aperture and cutter speed; plant.md) with the feed's make-up.
+  /// primary aperture and cutter speed; the study) with the feed's make-up.
   static SegregationTrip Nominal(const LineConfig& line);
 };
 

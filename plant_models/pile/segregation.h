@@ -1,6 +1,6 @@
 #pragma once
 
-// Size segregation of a sample pile on the belts (physics.md, "Segregation on the belts").
+// Size segregation of a sample pile on the belts (docs/segregation.md).
 //
 // CONTRACT (plant line <-> segregation): the belt transport in plant_models/ moves the pile
 // and decides when it travels, stops, transfers and discharges; this class only evolves
@@ -20,7 +20,7 @@
 //   - shear-driven diffusion D = k * shear_rate * d_mean^2 (Fan et al. 2014);
 //   - a surface-flow circulation: the upper part of the pile flows towards the FRONT and
 //     returns along the belt (heap flow: the coarse-rich top runs down the front slope to
-//     the toe; plant.md's "circular pattern"). It is what moves coarse to the front and
+//     the toe; the study's "circular pattern"). It is what moves coarse to the front and
 //     fines to the back; it acts at every re-pouring (Transfer, FormHeap: for one slope
 //     run) and, as a slower creep, while the pile rides the belt (Evolve).
 // The method of lines system is integrated with SUNDIALS CVODE (kernel::CvodeIntegrator).

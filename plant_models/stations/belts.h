@@ -1,11 +1,11 @@
 #pragma once
 
-// Sample belts 1 and 2 with the transfer point between them (plant.md, stations 3 and 4):
-// a burden is laid on belt 1, travels to its head, falls through the transfer (stretched
-// by the speed ratio) onto belt 2, travels to its head and discharges into the vezin feed
-// column by column, front first, each column at a constant flow over whole microseconds.
-// A belt may stop and restart (belt-stop fault): burdens on it stand, a discharge pauses.
-// The size field of each burden (pile.h) segregates while it moves when enabled.
+// Sample belts 1 and 2 with the transfer point between them (the study's stations 3 and 4;
+// docs/plant_model.md, "Stations"): a burden is laid on belt 1, travels to its head, falls through
+// the transfer (stretched by the speed ratio) onto belt 2, travels to its head and discharges into
+// the vezin feed column by column, front first, each column at a constant flow over whole
+// microseconds. A belt may stop and restart (belt-stop fault): burdens on it stand, a discharge
+// pauses. The size field of each burden (pile.h) segregates while it moves when enabled.
 
 #include <array>
 #include <functional>

@@ -1,6 +1,6 @@
 #pragma once
 
-// The sample collector (plant.md): it keeps the vezin's sample up to its capacity; what
+// The sample collector (the study): it keeps the vezin's sample up to its capacity; what
 // does not fit overflows to the reject return (one alarm, the first time).
 //
 // Lab composites. Every collector.change_period_s of plant time (a shift) the lab takes

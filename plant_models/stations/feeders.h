@@ -1,6 +1,7 @@
 #pragma once
 
-// The two feeders discharging at one common point (plant.md, station 1).
+// The two feeders discharging at one common point (the study's station 1; docs/plant_model.md,
+// "Stations").
 //
 // Each feeder delivers share * total rate, modulated by a sinusoidal rate fluctuation of
 // random phase (per feeder, from its own random stream); the size make-up drifts slowly

@@ -1,6 +1,6 @@
 #pragma once
 
-// The whole sampling line (plant.md): feeders, primary cross-cut sampler, sample belt 1,
+// The whole sampling line (the study): feeders, primary cross-cut sampler, sample belt 1,
 // transfer point, sample belt 2, vezin sampler with its position sensor, sample collector
 // and reject return, wired onto a kernel::Simulator.
 //

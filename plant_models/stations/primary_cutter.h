@@ -1,8 +1,8 @@
 #pragma once
 
-// The primary cross-cut sampler (plant.md, station 2): its motion as a CVODE subsystem and
-// the station that reacts to it (cut command, stall, park, overflow, constant-speed check,
-// discharge of the increment to sample belt 1).
+// The primary cross-cut sampler (the study's station 2; docs/plant_model.md, "Stations"): its
+// motion as a CVODE subsystem and the station that reacts to it (cut command, stall, park,
+// overflow, constant-speed check, discharge of the increment to sample belt 1).
 //
 // Travel coordinate s (m) runs from 0 at the start park to travel() at the end park, the
 // same for both directions (the station mirrors it for the reported position). With the

@@ -1,6 +1,6 @@
 #pragma once
 
-// The reject return (plant.md): everything the vezin does not keep, and the collector's
+// The reject return (the study): everything the vezin does not keep, and the collector's
 // overflow, goes back to the mill feed belt after a fixed transit time.
 
 #include <deque>

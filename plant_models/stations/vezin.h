@@ -1,6 +1,6 @@
 #pragma once
 
-// The vezin rotor (plant.md, station 5) as a CVODE subsystem.
+// The vezin rotor (the study's station 5; docs/plant_model.md, "Stations") as a CVODE subsystem.
 //
 // The cutter is a radial sector of angle beta = 2 asin(A / (2 r_e)) (SectorAngleRad: the
 // aperture A is the narrowest opening the stream meets, at its inner edge, which lies at

@@ -16,7 +16,7 @@
 namespace sampleline::dem {
 namespace {
 
-// A 10 mm sphere set down on belt 2 (0.10 m/s, plant.md) from rest: friction (particle-
+// A 10 mm sphere set down on belt 2 (0.10 m/s, the study) from rest: friction (particle-
 // belt 0.70 * the calibrated friction_scale 0.75, dem_config.h) accelerates it at mu g =
 // 5.2 m/s2 until it rolls without slipping, within v / (mu g) = 19 ms of sliding (a sliding
 // sphere reaches rolling at 2/7 of that for the spin, so sooner); then the rolling

@@ -25,7 +25,7 @@ std::string ReadFile(const std::filesystem::path& p) {
 }
 
 TEST(CalibrationTest, DropTestGivesTheStudysRestitution) {
-  // physics.md: coefficient of restitution 0.30. A single impact is deterministic; 0.01
+  // The study: coefficient of restitution 0.30. A single impact is deterministic; 0.01
   // covers the gravity and adhesion impulses during the contact step.
   for (double d : {0.0025, 0.010, 0.015}) {
     const DropTestResult r = RunDropTest(DemConfig{}, d, 2830.0, 0.05);

@@ -12,7 +12,7 @@
 namespace sampleline::dem {
 namespace {
 
-// Mass of a sphere of the ore (2830 kg/m^3, physics.md) of diameter d.
+// Mass of a sphere of the ore (2830 kg/m^3, the study) of diameter d.
 double SphereMass(double d) { return 2830.0 * std::numbers::pi / 6.0 * d * d * d; }
 
 const ContactSide kSampler{SurfaceKind::kSampler, 0.0, 0.0};
@@ -21,7 +21,7 @@ ContactSide Sphere(double d) { return {SurfaceKind::kParticle, 0.5 * d, SphereMa
 
 TEST(ContactLawTest, FrictionPerPairTypeIsTheStudys) {
   const DemMaterial m;
-  // physics.md table: particle-particle 0.90, particle-sampler 0.50, particle-belt 0.70.
+  // The study's table: particle-particle 0.90, particle-sampler 0.50, particle-belt 0.70.
   EXPECT_EQ(PairFriction(m, SurfaceKind::kParticle, SurfaceKind::kParticle), 0.90);
   EXPECT_EQ(PairFriction(m, SurfaceKind::kParticle, SurfaceKind::kSampler), 0.50);
   EXPECT_EQ(PairFriction(m, SurfaceKind::kSampler, SurfaceKind::kParticle), 0.50);
@@ -40,7 +40,7 @@ TEST(ImpulseContactLawTest, FrictionCapIsThePairsCoefficient) {
   unscaled.friction_scale = 1.0;
   const ImpulseContactLaw law(DemMaterial{}, unscaled);
   // Bullet caps the friction impulse at mu times the normal impulse: mu is the study's
-  // coefficient of the pair, whatever the sizes (0.90 / 0.50 / 0.70, physics.md).
+  // coefficient of the pair, whatever the sizes (0.90 / 0.50 / 0.70, the study).
   EXPECT_EQ(law.SolverParams({Sphere(0.0025), Sphere(0.015), 0.0}).friction, 0.90);
   EXPECT_EQ(law.SolverParams({Sphere(0.010), kSampler, 0.0}).friction, 0.50);
   EXPECT_EQ(law.SolverParams({kBelt, Sphere(0.010), 0.0}).friction, 0.70);
@@ -62,7 +62,7 @@ TEST(ImpulseContactLawTest, RollingArmIsMuRTimesTheReducedRadius) {
 TEST(ImpulseContactLawTest, ImpulseRestitutionIsTheStudysTimesTheScale) {
   DemMaterial m;
   ContactKnobs knobs;
-  // physics.md: e = 0.30, applied per impact as Bullet's restitution (scale 1).
+  // The study: e = 0.30, applied per impact as Bullet's restitution (scale 1).
   EXPECT_DOUBLE_EQ(ImpulseContactLaw(m, knobs).SolverParams({Sphere(0.01), kBelt, 0.0}).restitution,
                    0.30);
   knobs.restitution_scale = 4.0;  // 1.2 would create energy: capped at 1
@@ -107,7 +107,7 @@ TEST(ImpulseContactLawTest, AdhesionIsTheFractionOfTheLighterWeightInsideTheDist
   const ImpulseContactLaw law(DemMaterial{}, ContactKnobs{});
   const ContactSide fine = Sphere(0.0025);
   const ContactSide coarse = Sphere(0.015);
-  // physics.md: constant force 0.58 x weight while the gap is under 1.25 mm. A 2.5 mm sphere
+  // The study: constant force 0.58 x weight while the gap is under 1.25 mm. A 2.5 mm sphere
   // weighs 2830 x pi/6 x (2.5e-3)^3 = 2.3153e-5 kg: 0.58 x 2.3153e-5 x 9.81 = 1.3174e-4 N,
   // also against a 15 mm one (the lighter of the two decides).
   EXPECT_NEAR(law.AdhesionForce({fine, coarse, 0.0}), 1.31735e-4, 1e-8);

@@ -19,7 +19,7 @@ plant::CutterGeometry Vezin(double aperture_m) {
   g.kind = plant::CutterKind::kVezinRotary;
   g.aperture_m = aperture_m;
   g.edge_angle_rad = plant::DegToRad(70.0);
-  g.inclination_rad = plant::DegToRad(70.0);  // plant.md: alpha
+  g.inclination_rad = plant::DegToRad(70.0);  // The study: alpha
   g.blade_height_m = 0.05;
   // config.h: the effective cutting radius r_e = A / (2 sin 18 deg) = 97.08 mm is the plant's
   // 40 mm deep stream's inner edge; its centre is 20 mm further out.

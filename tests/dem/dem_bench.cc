@@ -22,7 +22,7 @@ namespace sampleline::dem {
 namespace {
 
 // Vezin feed at a nominal primary rate: the primary increment Q A_p / V (50 mm aperture,
-// 0.45 m/s) leaves belt 2 over the ~10.8 s the 8 vezin turns take (plant.md), so the vezin
+// 0.45 m/s) leaves belt 2 over the ~10.8 s the 8 vezin turns take (the study), so the vezin
 // sees Q * (0.05 / 0.45) / 10.8 s = 0.21 kg/s at 73 t/h.
 double VezinFeedKgPerS(double primary_t_per_h) {
   return plant::TonnesPerHourToKgPerS(primary_t_per_h) * (0.05 / 0.45) / 10.8;

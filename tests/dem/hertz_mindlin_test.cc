@@ -43,7 +43,7 @@ TEST(HertzMindlinContactLawTest, StiffnessGivesTheHertzForceAtTheOverlap) {
 // Each law reads its own rolling and friction scales (dem_config.h): the soft law
 // soft_rolling_scale and soft_friction_scale, the impulse law rolling_scale and
 // friction_scale. Expected values: the pair's sliding friction 0.90 (particle-particle,
-// physics.md) times the law's scale, and the lever arm mu_r R* = 0.69 x 2.5 mm = 1.725 mm
+// the study) times the law's scale, and the lever arm mu_r R* = 0.69 x 2.5 mm = 1.725 mm
 // (two 10 mm spheres) times the law's scale.
 TEST(HertzMindlinContactLawTest, ReadsItsOwnRollingAndFrictionScales) {
   const DemMaterial m;

@@ -17,7 +17,7 @@ struct PassSpec {
   plant::CutterKind kind = plant::CutterKind::kVezinRotary;
   double aperture_m = 0.060;
   double edge_angle_deg = 70.0;
-  double inclination_deg = 70.0;  // plant.md: the vezin's alpha
+  double inclination_deg = 70.0;  // The study: the vezin's alpha
   double lip_width_m = 0.008;     // assumed, as VezinConfig::lip_width_m
   double speed_m_per_s = 0.45;
   double stream_width_m = 0.04;

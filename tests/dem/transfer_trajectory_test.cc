@@ -44,7 +44,7 @@ TransferSpread Spread(double increment_kg, double v1) {
   pile.Evolve((line.belts.belt_1.length_m - shape.front_offset_m) / v1,
               pile.parameters().belt_shear_rate_1_per_s);
   // Belt 1's head pulley: assumed the same 0.1 m drum as belt 2's (dem_config.h); the
-  // drop onto belt 2 assumed 0.3 m (plant.md gives none; at these speeds the throw is
+  // drop onto belt 2 assumed 0.3 m (the study gives none; at these speeds the throw is
   // under 0.1 mm, so the drop hardly matters).
   DischargeConfig c;
   c.belt_speed_m_per_s = v1;
@@ -91,7 +91,7 @@ TransferSpread Spread(double increment_kg, double v1) {
 }
 
 TEST(TransferTrajectoryTest, LandingSpreadBySizeIsSmallAgainstThePileOnBelt2) {
-  // Original (2.253 kg, belt 1 at 3 cm/s) and improved (2.451 kg, 1.5 cm/s), plant.md.
+  // Original (2.253 kg, belt 1 at 3 cm/s) and improved (2.451 kg, 1.5 cm/s), the study.
   for (const auto& [kg, v1] : {std::pair{2.253, 0.03}, std::pair{2.451, 0.015}}) {
     const TransferSpread s = Spread(kg, v1);
     const auto [lo, hi] = std::minmax_element(s.landing_m.begin(), s.landing_m.end());

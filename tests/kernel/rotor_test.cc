@@ -18,7 +18,7 @@ namespace sampleline::kernel {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-// The vezin's figures (plant.md): 0.45 m/s at r = 0.0955 m is w_inf = 4.71 rad/s; with
+// The vezin's figures (the study): 0.45 m/s at r = 0.0955 m is w_inf = 4.71 rad/s; with
 // I = 0.5 kg m^2 and c = 0.5 N m s, T = 1 s and tau = c w_inf.
 constexpr double kInertia = 0.5, kDrag = 0.5, kWInf = 0.45 / 0.0955;
 constexpr double kTau = kDrag * kWInf;

@@ -80,7 +80,7 @@ TEST(ContactMappingTest, SjkrCohesionHoldsASphereWhereTheStudysAdhesionLetsItSli
 }
 
 TEST(ContactMappingTest, TableCarriesTheStudysParametersPerPair) {
-  const DemMaterial m;  // physics.md: the study's set
+  const DemMaterial m;  // the study's set
   const std::vector<double> d = {0.0025, 0.010};
   const PairTable t = MakePairTable(m, d, 2830.0);
   ASSERT_EQ(t.types, 3);  // two classes and the sampler

@@ -68,7 +68,7 @@ TEST(ConvexMeshTest, LipMeshesEncloseTheCutterModelsPrisms) {
     g.aperture_m = 0.06;
     g.edge_angle_rad = plant::DegToRad(gamma_deg);
     g.blade_height_m = 0.05;
-    g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (plant.md: alpha 70 deg)
+    g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (the study: alpha 70 deg)
     const double half_length = 0.04, w = 0.008;
     g.lip_width_m = w;
     const CutterModel cutter(g, half_length);
@@ -106,7 +106,7 @@ TEST(ConvexMeshTest, RotatedRotorLipsKeepTheirFaces) {
   g.aperture_m = 0.06;
   g.edge_angle_rad = plant::DegToRad(70.0);
   g.blade_height_m = 0.05;
-  g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (plant.md: alpha 70 deg)
+  g.inclination_rad = plant::DegToRad(70.0);  // the plant's chute (the study: alpha 70 deg)
   g.centre_radius_m = 0.3;  // a stream 40 mm deep (the cutter's 0.04 below) centred at 0.3 m
   g.inner_radius_m = 0.28;  // its inner edge, where the opening is the aperture
   g.lip_width_m = 0.008;

@@ -45,8 +45,8 @@ TEST(LcmBusTest, MemqDeliversInPublishOrderToMatchingSubscriptions) {
 }
 
 TEST(LcmBusTest, HandlerExceptionIsRethrownFromHandleAndTheBusGoesOn) {
-  // LCM's C dispatcher must never be unwound through (style.md, the Cantera rule): the
-  // exception is held and rethrown once lcm_handle has returned.
+  // LCM's C dispatcher must never be unwound through (the Cantera rule: a C callback is never
+  // unwound by a C++ exception): the exception is held and rethrown once lcm_handle has returned.
   LcmBus bus("memq://");
   int calls = 0;
   const SubscriptionId id =

@@ -22,7 +22,7 @@ namespace {
 
 TEST(LineBusTest, LogHoldsTheRunAndGivesTheSameTimingVerdicts) {
   const auto path = testing::TempLogPath("line_bus_test");
-  plant::LineConfig config;  // cds_original (plant.md)
+  plant::LineConfig config;  // cds_original (the study)
   config.cycles = 2;         // two cycles: the overlap check needs the next cut
   plant::GeometricPassModel model;
   plant::LineResults results;
@@ -54,7 +54,7 @@ TEST(LineBusTest, LogHoldsTheRunAndGivesTheSameTimingVerdicts) {
   EXPECT_EQ(kind(MessageKind::kVezinCut), increments);
   EXPECT_EQ(kind(MessageKind::kIncrementResult), increments);
   EXPECT_EQ(kind(MessageKind::kAlarm), results.alarms.size());
-  EXPECT_GE(increments, 2u * 7u);  // the original plant takes >= 7 per cycle (plant.md)
+  EXPECT_GE(increments, 2u * 7u);  // the original plant takes >= 7 per cycle (the study)
 
   // In simulated-time order.
   for (std::size_t i = 1; i < recorded.messages.size(); ++i) {

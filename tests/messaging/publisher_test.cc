@@ -140,7 +140,7 @@ TEST(PublisherTest, ScriptedRunGivesEveryMessageOnceInEventOrder) {
 }
 
 TEST(PublisherTest, SameScriptGivesTheSameLogBitForBit) {
-  // Determinism (architecture.md): with the wall clock fixed, nothing else varies.
+  // Determinism (docs/architecture.md): with the wall clock fixed, nothing else varies.
   std::vector<std::vector<LogRecord>> logs;
   for (int run = 0; run < 2; ++run) {
     const auto path = TempPath("publisher_test_det" + std::to_string(run));

@@ -22,7 +22,7 @@ Verdict VerdictOf(const std::vector<CheckResult>& checks, const std::string& rul
 }
 
 TEST(SamplingRules, OriginalSettingsPassEveryRule) {
-  // plant.md's original settings: 50 and 60 mm apertures (3.3 D and 4 D), 0.45 m/s,
+  // The study's original settings: 50 and 60 mm apertures (3.3 D and 4 D), 0.45 m/s,
   // 70 deg edges, radial; 8 increments predicted; a 1.3 L increment in a 6 L bucket.
   const auto checks = CheckSamplingRules(LineConfig{});
   for (const auto& c : checks) EXPECT_EQ(c.verdict, Verdict::kPass) << c.rule << ": " << c.text;
@@ -36,7 +36,7 @@ TEST(SamplingRules, OriginalSettingsPassEveryRule) {
 }
 
 TEST(SamplingRules, StudyApertureLevels) {
-  // physics.md levels 15, 22.5, 30 mm are 1, 1.5, 2 D: below 3 D; 45 mm is exactly 3 D
+  // The study's levels 15, 22.5, 30 mm are 1, 1.5, 2 D: below 3 D; 45 mm is exactly 3 D
   // (pass) and 60 mm 4 D. None is under 10 mm.
   for (double a : {0.015, 0.0225, 0.030, 0.045, 0.060}) {
     LineConfig c;

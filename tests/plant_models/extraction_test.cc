@@ -29,7 +29,7 @@ TEST(Extraction, UnbiasedSampleIsHundredPercentForEveryClass) {
 }
 
 TEST(Extraction, EmptySampleHasNoExtraction) {
-  // physics.md: an empty sample has no extraction (never 0 % or NaN).
+  // The study: an empty sample has no extraction (never 0 % or NaN).
   const Extraction e = ComputeExtraction({0.0, 0.0}, {1.0, 2.0});
   EXPECT_FALSE(e[0].has_value());
   EXPECT_FALSE(e[1].has_value());

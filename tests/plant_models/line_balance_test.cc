@@ -11,7 +11,7 @@
 namespace sampleline::plant {
 namespace {
 
-// Checks the mass balance after every kernel event (architecture.md: per class, at every
+// Checks the mass balance after every kernel event (docs/architecture.md: per class, at every
 // event). The residual must be round-off: each transfer debits and credits the same
 // number and each flow is piecewise constant on whole microseconds.
 class BalanceProbe : public LineProbe {

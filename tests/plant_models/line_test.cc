@@ -74,7 +74,8 @@ TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
 }
 
 LineConfig Improved() {
-  // plant.md "improved": primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60 t/h.
+  // The study's "improved" settings: primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60
+  // t/h.
   LineConfig c;
   c.name = "cds_improved";
   c.primary.speed_m_per_s = 0.34;
@@ -128,7 +129,7 @@ void ExpectKeptFractionWithinBound(const CycleRecord& c, const LineConfig& confi
   const double f = VezinGeometry::FromConfig(config.vezin).sector_rad() / (2.0 * std::numbers::pi);
   if (config.vezin.cutting_radius_m == VezinConfig{}.cutting_radius_m &&
       config.vezin.aperture_m == VezinConfig{}.aperture_m) {
-    EXPECT_NEAR(f, 0.1, 1e-12);  // plant.md: "about 10 %"
+    EXPECT_NEAR(f, 0.1, 1e-12);  // The study: "about 10 %"
   }
   const double turn =
       2.0 * std::numbers::pi * config.vezin.cutting_radius_m / config.vezin.cutter_speed_m_per_s;

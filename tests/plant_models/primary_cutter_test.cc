@@ -86,7 +86,7 @@ double AnalyticIncrementKg(const LineConfig& c) {
 }
 
 TEST(PrimaryCutter, CorrectCutterTakesQTimesAOverV) {
-  // plant.md: for a cutter at constant speed through the whole stream the increment is
+  // The study: for a cutter at constant speed through the whole stream the increment is
   // Q A_p / V = 20.278 kg/s * 0.05 m / 0.45 m/s = 2.2531 kg, class by class in the feed's
   // proportions (25/25/30/15/5 %).
   Station s{OneCycle()};

@@ -1,6 +1,6 @@
 #pragma once
 
-// The two plants the segregation fit's test and benchmark use (plant.md): the original
+// The two plants the segregation fit's test and benchmark use (the study): the original
 // configuration (config.h defaults) with the nominal primary increment of the feed make-up,
 // 73 t/h * 0.05 m / 0.45 m/s = 2.253 kg; the improved one, 60 t/h, primary cutter
 // 0.34 m/s, belt 1 at 0.015 m/s: 2.451 kg.

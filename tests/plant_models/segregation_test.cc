@@ -17,7 +17,7 @@ namespace sampleline::plant {
 namespace {
 
 // The plant's primary increment: Q * A_p / V = (73 t/h = 20.28 kg/s) * 0.05 m / 0.45 m/s
-// = 2.253 kg (plant.md, station 2).
+// = 2.253 kg (the study's station 2).
 constexpr double kIncrementKg = 73.0 / 3.6 * 0.05 / 0.45;
 
 // A pile as the cutter's discharge lays it on belt 1: 12 columns over 0.12 m, the first
@@ -37,7 +37,7 @@ std::vector<PerClass> PlantPile(const MaterialConfig& material, int n = 12) {
   return columns;
 }
 
-// The default trip (plant.md, config.h defaults): heap formation under the discharge
+// The default trip (the study, config.h defaults): heap formation under the discharge
 // chute (one transfer time), belt 1 (0.60 m at 0.03 m/s = 20 s), the transfer onto belt 2
 // (0.10 / 0.03 times faster), belt 2 (10.2 m at 0.10 m/s = 102 s).
 void DefaultTrip(PileSegregation& pile) {
@@ -284,7 +284,7 @@ TEST(PileSegregationTest, CoarseArriveFirst) {
   EXPECT_GT(tail[0] / Sum(tail), 0.25);
 }
 
-// Calibration check (docs/segregation.md, "Calibration"): plant.md says the first vezin
+// Calibration check (docs/segregation.md, "Calibration"): the study says the first vezin
 // increments are rich in coarse particles and the last ones hold almost only fines. The
 // belt surface-flow ratio's default was chosen so that the plant's default trip, with the
 // burden laid as the line lays it (pile_shape.h, 3.5 s discharge, belt 1 at 0.03 m/s),

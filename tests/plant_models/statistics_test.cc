@@ -10,7 +10,7 @@ namespace sampleline::plant {
 namespace {
 
 TEST(Statistics, StudentTQuantileMatchesTables) {
-  // Printed tables: t(0.975, 2) = 4.303 (physics.md), t(0.975, 10) = 2.228,
+  // Printed tables: t(0.975, 2) = 4.303 (the study), t(0.975, 10) = 2.228,
   // t(0.975, 1) = 12.706; and the normal limit 1.960 for large dof.
   EXPECT_NEAR(StudentTQuantile(0.975, 2), 4.303, 5e-4);
   EXPECT_NEAR(StudentTQuantile(0.975, 10), 2.228, 5e-4);

@@ -56,7 +56,7 @@ TEST(VezinRotor, BrakesToRestAsTheClosedFormSays) {
 
 TEST(VezinRotor, OnePassPerTurnAtFullSpeed) {
   // Full drive from rest: w(t) = w0 (1 - e^(-t)), w0 = Vmax / r_e = 0.45 / 0.09708 =
-  // 4.6353 rad/s (0.738 turns/s, plant.md's "about 0.74"). Once settled, successive "enters"
+  // 4.6353 rad/s (0.738 turns/s, the study's "about 0.74"). Once settled, successive "enters"
   // are one turn apart, 2 pi / w0 = 1.3555 s, and each pass lasts 0.2447 s (leading lip's
   // outer edge in to trailing lip's out, below).
   const VezinConfig c;

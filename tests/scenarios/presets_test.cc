@@ -1,4 +1,4 @@
-// The shipped presets say what plant.md and physics.md say.
+// The shipped presets say what the study says.
 
 #include <gtest/gtest.h>
 
@@ -37,7 +37,7 @@ TEST(Presets, OriginalIsThePlantAsBuilt) {
     EXPECT_DOUBLE_EQ(s.line.material.classes[i].mass_fraction,
                      defaults.material.classes[i].mass_fraction);
   }
-  // plant.md's figures, in SI.
+  // The study's figures, in SI.
   EXPECT_DOUBLE_EQ(s.line.feed.total_rate_kg_per_s, 73.0 / 3.6);
   EXPECT_DOUBLE_EQ(s.line.vezin.start_delay_s, 120.0);
   EXPECT_DOUBLE_EQ(s.line.vezin.run_duration_s, 120.0);
@@ -58,7 +58,7 @@ TEST(Presets, ImprovedChangesExactlyThePlantsThreeSettings) {
 TEST(Presets, StudySweepsHoldTheStudysLevels) {
   const auto sweeps = LoadSweeps(Repo() / "scenarios/study/all.yaml");
   ASSERT_EQ(sweeps.size(), 4u);
-  // physics.md's table, one parameter per column.
+  // The study's table, one parameter per column.
   EXPECT_EQ(sweeps[0].parameter, "vezin.aperture_mm");
   EXPECT_EQ(sweeps[0].values, (std::vector<double>{15, 22.5, 30, 45, 60}));
   EXPECT_EQ(sweeps[1].parameter, "vezin.cutter_speed_cm_per_s");

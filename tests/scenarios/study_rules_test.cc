@@ -28,7 +28,7 @@ Flags NonPassing(const scenarios::Scenario& sc) {
 TEST(StudyRules, EachSweepFlagsExactlyThePointsThatBreakARule) {
   const std::filesystem::path repo = std::getenv("SAMPLELINE_SOURCE_DIR");
   const auto sweeps = scenarios::LoadSweeps(repo / "scenarios/study/all.yaml");
-  // Expected non-passing rules per point, from physics.md's thresholds with D = 15 mm:
+  // Expected non-passing rules per point, from the study's thresholds with D = 15 mm:
   //   aperture >= 3 D = 45 mm (and >= 10 mm: every level passes that one);
   //   edge angle >= 50 deg fails below, and below the 59 deg internal friction angle it
   //   warns (the study saw fines on the blade tops below 50 deg);

@@ -38,7 +38,7 @@ std::string LastLine(const std::string& text) {
 
 TEST(CliOutput, LateVezinExits1AndSaysWhy) {
   // The vezin starts 150 s after the primary cut. The burden would reach it 135.4 s after
-  // the cut as a rigid stream (plant.md timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s)
+  // the cut as a rigid stream (the study's timing: belt 1 0.6 m at 3 cm/s, belt 2 at 10 cm/s)
   // and be gone 10.5 s later. The measured landing kernel (segregation_landing.h) spreads
   // it: its reach behind the fines' mean, 7 tail scales (b- = 1.34 b+, sd 0.167 m at
   // 2.5 mm: b- = 0.134 m, 0.90 m with the mode's offset), and the fines' mean shift

@@ -21,7 +21,7 @@
 namespace sampleline::twin {
 namespace {
 
-// The study's aperture levels in top sizes (physics.md, "The study's parameter sweeps").
+// The study's aperture levels in top sizes (the study's parameter sweeps, scenarios/study/).
 constexpr double kStudyLevelsInTopSizes[] = {1.0, 1.5, 2.0, 3.0, 4.0};
 
 double ProcessCpuSeconds() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }

@@ -11,7 +11,7 @@
 // --active-zone off: every particle simulated throughout the transfer and the discharge
 // (the full simulation the active zone, dem/lab/belt_transfer_active_zone.h, is checked against).
 // --fraction F: the particles of F times the configuration's nominal primary increment
-// (Q A_p / V, plant.md), n = F M sum_j f_j / m_j (mass fractions f_j, particle masses m_j),
+// (Q A_p / V, the study), n = F M sum_j f_j / m_j (mass fractions f_j, particle masses m_j),
 // so that the original and the improved plant are reduced alike.
 // Output in DIR: discharge.csv (seed,bin_start_s,bin_end_s,class,diameter_m,mass_kg),
 // profiles.csv (the pile on belt 1 after the pour and on belt 2 after the transfer, per

@@ -131,7 +131,8 @@ std::vector<PassVariant> ComparePassVariants(const plant::LineConfig& line, bool
   std::vector<PassVariant> out = {
       {"reference", false, v.aperture_m, v.edge_angle_rad, v.cutter_speed_m_per_s}};
   if (reference_only) return out;
-  // The study's levels (physics.md, "parameter sweeps") around the reference, one at a time.
+  // The study's levels (the study's parameter sweeps, scenarios/study/) around the reference, one
+  // at a time.
   out.push_back({"A = 1 D", false, 1.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
   out.push_back({"A = 2 D", false, 2.0 * d, v.edge_angle_rad, v.cutter_speed_m_per_s});
   out.push_back(

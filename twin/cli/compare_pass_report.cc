@@ -21,7 +21,7 @@ std::string Sci(double v) {
   return buf;
 }
 
-// "mean +- half-width" (or "-" without an extraction: physics.md, never 0 % or NaN).
+// "mean +- half-width" (or "-" without an extraction: the study, never 0 % or NaN).
 std::string Interval(const std::optional<plant::ReplicateStats>& s, int digits) {
   if (!s) return "-";
   return Fixed(s->mean, digits) + (s->half_width ? " ± " + Fixed(*s->half_width, digits) : "");
