@@ -33,8 +33,9 @@ void AddStageParams(std::vector<Param>& s) {
   }
   {
     Param p = Number("dem.primary_slice_depth_m", "m", 1.0, 0.005, 1,
-                     "Slice of the stream across the primary cutter path that is simulated "
-                     "(0: the whole stream)",
+                     "Slice of the stream across the primary cutter path that compare-pass's "
+                     "primary particle pass simulates (the line's primary cutter is never a "
+                     "particle pass; 0: the whole stream)",
                      SAMPLELINE_MEMBER(dem.primary_slice_depth_m));
     p.zero_allowed = true;
     s.push_back(std::move(p));
