@@ -102,10 +102,10 @@ constexpr double kTph = 1000.0 / 3600.0;  // t/h -> kg/s
 constexpr double kGcm3 = 1000.0;          // g/cm3 -> kg/m3
 constexpr double kDay = 86400.0;
 
-// The plant's keys. Ranges are what the models are built for (each bound keeps a run
-// finite and well posed: tests/scenarios/extremes_test.cc runs the line at every bound);
-// a value outside them is an input error, located at its key.
-void AddPlantParams(std::vector<Param>& s) {
+// The plant's keys, one function a section, in file order. Ranges are what the models are
+// built for (each bound keeps a run finite and well posed: tests/scenarios/extremes_test.cc
+// runs the line at every bound); a value outside them is an input error, located at its key.
+void AddRunParams(std::vector<Param>& s) {
   {
     Param name = Text("name", {}, "Name of the configuration (results folder, bus, report)",
                       [](Scenario& c) -> std::string& { return c.line.name; });
@@ -143,7 +143,9 @@ void AddPlantParams(std::vector<Param>& s) {
                    "state_sample_period_s is given, and leaves them out of a run that is only "
                    "logged (a status every 60 s instead); 'on' always; 'off' never",
                    [](Scenario& c) -> std::string& { return c.state_samples; }));
+}
 
+void AddMaterialAndFeedParams(std::vector<Param>& s) {
   // Material (the study's ore: scenarios/cds_original.yaml).
   s.push_back(Number(
       "material.particle_density_g_per_cm3", "g/cm3", kGcm3, 0.5, 25, "Particle (solid) density",
@@ -183,7 +185,9 @@ void AddPlantParams(std::vector<Param>& s) {
   s.push_back(Number("feed.stream_width_mm", "mm", kMm, 10, 10000,
                      "Width of the falling stream along the primary cutter's path (assumed 300 mm)",
                      [](Scenario& c) -> double& { return c.line.feed.stream_width_m; }));
+}
 
+void AddPrimaryParams(std::vector<Param>& s) {
   // Primary cross-cut sampler.
   s.push_back(Number("primary.aperture_mm", "mm", kMm, 1, 1000,
                      "Primary cutter aperture (assumed 50 mm)",
@@ -211,8 +215,9 @@ void AddPlantParams(std::vector<Param>& s) {
   s.push_back(Number("primary.discharge_duration_s", "s", 1.0, 0.1, 3600,
                      "How long the cutter's continuous discharge onto belt 1 lasts",
                      [](Scenario& c) -> double& { return c.line.primary.discharge_duration_s; }));
+}
 
-  // Belts.
+void AddBeltParams(std::vector<Param>& s) {
   for (int b = 1; b <= 2; ++b) {
     const std::string k = "belts.belt_" + std::to_string(b) + ".";
     auto belt = [b](Scenario& c) -> plant::BeltConfig& {
@@ -261,6 +266,9 @@ void AddPlantParams(std::vector<Param>& s) {
              "count variance over the multinomial's (1: independent particles, until particle runs "
              "measure it; 0: no draw, every replicate's pile the mean)",
              [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
+}
+
+void AddLandingParams(std::vector<Param>& s) {
   // The transfer's landing kernel (plant_models/pile/segregation_landing.h): the defaults are the
   // particle runs' measurement (WithMeasuredLanding); every landing key 0 is the rigid stream.
   s.push_back(
@@ -291,7 +299,9 @@ void AddPlantParams(std::vector<Param>& s) {
       "belts.segregation.landing_asymmetry", "", 1.0, 0.05, 20,
       "The Laplace landing kernel's tail scale towards belt 2's tail over that towards its head",
       [](Scenario& c) -> double& { return c.line.belts.segregation.landing_asymmetry; }));
+}
 
+void AddVezinAndCollectorParams(std::vector<Param>& s) {
   // Vezin.
   s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,
                      "Vezin cutter aperture at the stream (60 mm; study sweep 15-60)",
@@ -359,7 +369,9 @@ void AddPlantParams(std::vector<Param>& s) {
                     "away and an empty collector put in place (28800 s: an 8 h "
                     "shift; 0: never)",
                     [](Scenario& c) -> double& { return c.line.collector.change_period_s; })));
+}
 
+void AddRulesParams(std::vector<Param>& s) {
   // Sampling-rule thresholds (docs/plant_model.md, "Sampling rules of a configuration"):
   // they change verdicts, never the run.
   s.push_back(Number("rules.min_aperture_top_sizes", "D", 1.0, 0, 100,
@@ -384,7 +396,13 @@ void AddPlantParams(std::vector<Param>& s) {
 const std::vector<Param>& Schema() {
   static const std::vector<Param> schema = [] {
     std::vector<Param> s;
-    AddPlantParams(s);
+    AddRunParams(s);
+    AddMaterialAndFeedParams(s);
+    AddPrimaryParams(s);
+    AddBeltParams(s);
+    AddLandingParams(s);
+    AddVezinAndCollectorParams(s);
+    AddRulesParams(s);
     AddStageParams(s);
     return s;
   }();

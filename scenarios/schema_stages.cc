@@ -7,14 +7,19 @@
 
 namespace sampleline::scenarios::detail {
 
-void AddStageParams(std::vector<Param>& s) {
-  using S = Scenario;
+namespace {
+
+using S = Scenario;
+
+void AddGeometricParams(std::vector<Param>& s) {
   s.push_back(Number("geometric.edge_rebound_fraction", "", 1.0, 0, 1,
                      "Fraction of the particles striking a blade edge that bounce away (0: pure "
                      "centre-of-gravity rule; the default is measured on the particle stage by "
                      "`calibrate edge-rebound`, docs/plant_model.md)",
                      [](S& c) -> double& { return c.geometric.edge_rebound_fraction; }));
+}
 
+void AddDemNumericsParams(std::vector<Param>& s) {
   // Numerics of the stage. The time-step bound keeps Bullet's fixed step under the
   // tunnelling limit of docs/dem.md; below 1 us a pass would take hours.
   s.push_back(Integer("dem.threads", 1, 64, "Worker threads of the particle stage",
@@ -91,7 +96,9 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Integer("dem.size_spread_subclasses", 1, 20,
                       "Sub-classes that resolve the size spread of each class",
                       SAMPLELINE_MEMBER(dem.size_spread.subclasses)));
+}
 
+void AddDemMaterialParams(std::vector<Param>& s) {
   // The study's DEM material parameters (docs/dem.md, "Contact mapping").
   const std::string m = "dem.material.";
   s.push_back(Number(m + "young_particle_pa", "Pa", 1.0, 1e5, 1e12,
@@ -121,7 +128,9 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Number(m + "adhesion_fraction", "", 1.0, 0, 10,
                      "Adhesion force as a fraction of the lighter particle's weight",
                      SAMPLELINE_MEMBER(dem.material.adhesion_fraction)));
+}
 
+void AddDemContactParams(std::vector<Param>& s) {
   // The Bullet-side mapping of the contact law (docs/dem.md, "Virtual calibration").
   const std::string k = "dem.contact.";
   s.push_back(
@@ -154,7 +163,9 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Number(k + "reference_impact_speed_m_per_s", "m/s", 1.0, 0.01, 100,
                      "Impact speed at which the Hertz stiffness is linearised (soft contacts)",
                      SAMPLELINE_MEMBER(dem.knobs.reference_impact_speed_m_per_s)));
+}
 
+void AddLiggghtsParams(std::vector<Param>& s) {
   // The LIGGGHTS reference engine (pass_model: liggghts, docs/dem.md "LIGGGHTS"): the same
   // dem.* physics, run as a child process on this many MPI ranks.
   s.push_back(Integer("dem.liggghts_ranks", 1, 4096,
@@ -163,6 +174,16 @@ void AddStageParams(std::vector<Param>& s) {
   s.push_back(Text("dem.liggghts_hostfile", {},
                    "Open MPI hostfile for the LIGGGHTS passes (empty: this machine only)",
                    SAMPLELINE_MEMBER(liggghts.hostfile)));
+}
+
+}  // namespace
+
+void AddStageParams(std::vector<Param>& s) {
+  AddGeometricParams(s);
+  AddDemNumericsParams(s);
+  AddDemMaterialParams(s);
+  AddDemContactParams(s);
+  AddLiggghtsParams(s);
 }
 
 }  // namespace sampleline::scenarios::detail
