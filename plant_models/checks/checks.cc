@@ -301,8 +301,10 @@ CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bu
       {{"increment_m3", volume}, {"capacity_m3", capacity_m3}}, cycle);
 }
 
-std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
-  std::vector<CheckResult> out;
+namespace {
+
+// The aperture and speed rules, for each cutter.
+void AppendCutterRules(const LineConfig& config, std::vector<CheckResult>& out) {
   const auto& r = config.rules;
   const double top = config.material.top_size_m;
   struct Cutter {
@@ -336,6 +338,14 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
             Fmt(r.max_cutter_speed_m_per_s, 2) + " m/s)",
         {{"speed_m_per_s", c.speed_m_per_s}, {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
   }
+}
+
+}  // namespace
+
+std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
+  std::vector<CheckResult> out;
+  AppendCutterRules(config, out);
+  const auto& r = config.rules;
   // The primary's ramps must fit between the parks and the stream.
   const auto& pc = config.primary;
   const double accel_m = pc.speed_m_per_s * pc.speed_m_per_s / (2.0 * pc.acceleration_m_per_s2);
