@@ -1,4 +1,4 @@
-# The plant after the study (plant.md, "improved" configuration): the three changes, all
+# The plant after the study (its "improved" configuration): the three changes, all
 # else as built. Aim: a longer, flatter pile under the vezin, more increments per cycle.
 name: cds_improved
 description: Plant after the study (primary 34 cm/s, belt 1 at 1.5 cm/s, feed <= 60 t/h)

@@ -1,4 +1,4 @@
-# The plant as built: the feed sampling line of plant.md, original settings.
+# The plant as built: the feed sampling line of the study, original settings.
 # Figures from the DEM study (Minerals 2023, 13, 1460) unless marked "assumed" or "derived".
 # Units are in the key names; `sampleline describe` lists every key with its range.
 name: cds_original

@@ -1,4 +1,4 @@
-# The study's aperture sweep (physics.md, "The study's parameter sweeps"): five levels, one
+# The study's aperture sweep (the DEM study, Minerals 2023, 13, 1460): five levels, one
 # parameter at a time, the others at the plant's original settings, in triplicate.
 name: aperture
 description: "Cutter aperture: 1, 1.5, 2, 3 and 4 top sizes (D = 15 mm)"

@@ -1,4 +1,4 @@
-# The study's cutter_speed sweep (physics.md, "The study's parameter sweeps"): five levels, one
+# The study's cutter_speed sweep (the DEM study, Minerals 2023, 13, 1460): five levels, one
 # parameter at a time, the others at the plant's original settings, in triplicate.
 name: cutter_speed
 description: "Cutter velocity"

@@ -1,4 +1,4 @@
-# The study's edge_angle sweep (physics.md, "The study's parameter sweeps"): five levels, one
+# The study's edge_angle sweep (the DEM study, Minerals 2023, 13, 1460): five levels, one
 # parameter at a time, the others at the plant's original settings, in triplicate.
 name: edge_angle
 description: "Cutter edge angle (alpha fixed at 70 deg)"

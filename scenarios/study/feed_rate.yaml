@@ -1,4 +1,4 @@
-# The study's feed_rate sweep (physics.md, "The study's parameter sweeps"): five levels, one
+# The study's feed_rate sweep (the DEM study, Minerals 2023, 13, 1460): five levels, one
 # parameter at a time, the others at the plant's original settings, in triplicate.
 name: feed_rate
 description: "Solid feed rate"
