@@ -1,9 +1,10 @@
 #pragma once
 
 // Plain configuration structs of the sampling line, in SI units. The scenario loader
-// (scenarios/) fills them from plant units; defaults are the plant's original settings
-// (../shared/spec/plant.md). A value marked "assumed" or "derived" has no figure in the
-// study and is a scenario parameter with this default.
+// (scenarios/) fills them from plant units; defaults are the plant's original settings as
+// the DEM study (Minerals 2023, 13, 1460) gives them (scenarios/cds_original.yaml). A value
+// marked "assumed" or "derived" has no figure in the study and is a scenario parameter with
+// this default (docs/plant_model.md, "Derived defaults").
 
 #include <cmath>
 #include <cstdint>
@@ -12,6 +13,10 @@
 #include <vector>
 
 namespace sampleline::plant {
+
+/// Standard gravity, as the study's DEM runs use it (m/s2): the one definition for the
+/// plant's models and the particle engines.
+inline constexpr double kGravityMPerS2 = 9.81;
 
 constexpr double DegToRad(double deg) { return deg * std::numbers::pi / 180.0; }
 constexpr double TonnesPerHourToKgPerS(double t_per_h) { return t_per_h * 1000.0 / 3600.0; }
@@ -104,7 +109,7 @@ struct BeltConfig {
   double width_m = 0.30;  // assumed: belt width the pile spreads on
 };
 
-/// Size segregation in the pile (physics.md, "Segregation on the belts").
+/// Size segregation in the pile (docs/segregation.md).
 struct SegregationConfig {
   bool enabled = true;
   /// Percolation velocity scale S0 (m/s) at unit shear rate and unit size-ratio term
@@ -120,7 +125,8 @@ struct SegregationConfig {
   /// Each replicate's pile is a draw of whole particles around the model's mean field
   /// (plant_models/pile/pile_realisation.h): the variance of a cell's particle count over the
   /// multinomial's. 1: independent particles (pure discreteness, the default until the
-  /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion); 0: no draw,
+  /// particle runs' seed-to-seed spread measures it: EstimateOverdispersion, in
+  /// tests/plant_models/pile_overdispersion.h until a command uses it); 0: no draw,
   /// the mean field itself (every replicate's pile identical).
   double pile_overdispersion = 1.0;
   /// The transfer's landing kernel (segregation_landing.h; docs/segregation.md, "The
@@ -172,16 +178,16 @@ struct SampleBeltsConfig {
 struct VezinConfig {
   double aperture_m = 0.060;
   double edge_angle_rad = DegToRad(70.0);
-  /// Inclination alpha of the sample chute below the throat (plant.md: 70 deg).
+  /// Inclination alpha of the sample chute below the throat (the study's 70 deg).
   double inclination_rad = DegToRad(70.0);
   /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
-  /// the study or plant.md; 8 mm, the particle stage's earlier lip_width_m).
+  /// the study; 8 mm, the particle stage's earlier lip_width_m).
   double lip_width_m = 0.008;
   double cutter_speed_m_per_s = 0.45;  // Vmax, at the (effective) cutting radius
   /// Effective cutting radius r_e: where the cutter's opening is the aperture A and its speed
   /// is cutter_speed; the stream's inner edge lies there (the narrowest opening it meets,
   /// cutter_pass.h), the stream spans r_e .. r_e + stream_depth. Derived from the plant's
-  /// 10 % split with radial edges (plant.md, station 5): a sector of 0.1 x 2 pi = 36 deg
+  /// 10 % split with radial edges (the study's vezin, station 5): a sector of 0.1 x 2 pi = 36 deg
   /// whose chord opening is A at r_e, r_e = A / (2 sin(pi x 0.1)) = 0.0971 m.
   double cutting_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi * 0.1));
   double blade_height_m = 0.05;  // assumed
@@ -195,9 +201,6 @@ struct VezinConfig {
   double drop_height_m = 0.3;
   /// The cutter's edges are radial (a correct rotary cutter).
   bool radial_edges = true;
-  /// Volume the cutter holds during one pass before it overflows (assumed: aperture x
-  /// blade height x stream depth = 0.06 x 0.05 x 0.04 = 0.12 L).
-  double cutter_capacity_m3 = 0.06 * 0.05 * 0.04;
   /// Period of the rotor-motion samples handed to the pass model (s).
   double pass_motion_sample_period_s = 0.005;
   /// Rotor dynamics (assumed): inertia, viscous drag, drive torque (set from the target
@@ -241,7 +244,8 @@ struct FaultConfig {
   int count = 1;            // sensor misses: how many flag passes go unseen
 };
 
-/// Theory-of-sampling rule thresholds (physics.md).
+/// Theory-of-sampling rule thresholds (docs/plant_model.md, "Sampling rules of a
+/// configuration").
 struct RulesConfig {
   double min_aperture_top_sizes = 3.0;
   double min_aperture_m = 0.010;
@@ -268,5 +272,12 @@ struct LineConfig {
   /// Cells of the coarse pile profiles published on the bus.
   int pile_profile_cells = 10;
 };
+
+/// The primary cutter's nominal increment (kg), Q A_p / V: the feed's nominal rate over the
+/// time the aperture takes to cross a point of the stream at full speed (the cutter at
+/// constant speed across a uniform stream; the station's real increment follows its motion).
+inline double NominalPrimaryIncrementKg(const LineConfig& line) {
+  return line.feed.total_rate_kg_per_s * line.primary.aperture_m / line.primary.speed_m_per_s;
+}
 
 }  // namespace sampleline::plant

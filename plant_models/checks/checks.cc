@@ -246,7 +246,7 @@ CyclePrediction PredictCycle(const LineConfig& config) {
     throw std::invalid_argument("PredictCycle: belt speeds must be > 0");
   }
   const PrimaryKinematics k = PrimaryKinematics::FromConfig(config);
-  p.increment_kg = config.feed.total_rate_kg_per_s * pc.aperture_m / pc.speed_m_per_s;
+  p.increment_kg = NominalPrimaryIncrementKg(config);
   const double ramp_s = pc.speed_m_per_s / pc.acceleration_m_per_s2;
   const double ramp_m = 0.5 * pc.speed_m_per_s * ramp_s;
   const double leave_s = ramp_s + (k.leave_s_m() - ramp_m) / pc.speed_m_per_s;
@@ -301,8 +301,10 @@ CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bu
       {{"increment_m3", volume}, {"capacity_m3", capacity_m3}}, cycle);
 }
 
-std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
-  std::vector<CheckResult> out;
+namespace {
+
+// The aperture and speed rules, for each cutter.
+void AppendCutterRules(const LineConfig& config, std::vector<CheckResult>& out) {
   const auto& r = config.rules;
   const double top = config.material.top_size_m;
   struct Cutter {
@@ -336,6 +338,14 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
             Fmt(r.max_cutter_speed_m_per_s, 2) + " m/s)",
         {{"speed_m_per_s", c.speed_m_per_s}, {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
   }
+}
+
+}  // namespace
+
+std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
+  std::vector<CheckResult> out;
+  AppendCutterRules(config, out);
+  const auto& r = config.rules;
   // The primary's ramps must fit between the parks and the stream.
   const auto& pc = config.primary;
   const double accel_m = pc.speed_m_per_s * pc.speed_m_per_s / (2.0 * pc.acceleration_m_per_s2);
@@ -388,7 +398,7 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
                                     config.material.bulk_density_kg_per_m3, pc.capacity_m3, -1));
   out.push_back(CheckCutterOverflow("vezin_cutter_no_overflow", p.peak_vezin_increment_kg,
                                     config.material.bulk_density_kg_per_m3,
-                                    config.vezin.cutter_capacity_m3, -1));
+                                    VezinCutterCapacityM3(config.vezin), -1));
   return out;
 }
 

@@ -22,7 +22,7 @@ Verdict VerdictOf(const std::vector<CheckResult>& checks, const std::string& rul
 }
 
 TEST(SamplingRules, OriginalSettingsPassEveryRule) {
-  // plant.md's original settings: 50 and 60 mm apertures (3.3 D and 4 D), 0.45 m/s,
+  // The study's original settings: 50 and 60 mm apertures (3.3 D and 4 D), 0.45 m/s,
   // 70 deg edges, radial; 8 increments predicted; a 1.3 L increment in a 6 L bucket.
   const auto checks = CheckSamplingRules(LineConfig{});
   for (const auto& c : checks) EXPECT_EQ(c.verdict, Verdict::kPass) << c.rule << ": " << c.text;
@@ -36,7 +36,7 @@ TEST(SamplingRules, OriginalSettingsPassEveryRule) {
 }
 
 TEST(SamplingRules, StudyApertureLevels) {
-  // physics.md levels 15, 22.5, 30 mm are 1, 1.5, 2 D: below 3 D; 45 mm is exactly 3 D
+  // The study's levels 15, 22.5, 30 mm are 1, 1.5, 2 D: below 3 D; 45 mm is exactly 3 D
   // (pass) and 60 mm 4 D. None is under 10 mm.
   for (double a : {0.015, 0.0225, 0.030, 0.045, 0.060}) {
     LineConfig c;
@@ -86,6 +86,30 @@ TEST(SamplingRules, TooFewIncrementsAndOverflow) {
   const auto checks = CheckSamplingRules(c);
   EXPECT_EQ(VerdictOf(checks, "min_increments_per_primary_predicted"), Verdict::kFail);
   EXPECT_EQ(VerdictOf(checks, "primary_cutter_no_overflow"), Verdict::kFail);
+}
+
+double FigureOf(const CheckResult& check, const std::string& name) {
+  for (const auto& [n, v] : check.figures) {
+    if (n == name) return v;
+  }
+  ADD_FAILURE() << check.rule << " has no figure " << name;
+  return 0.0;
+}
+
+// The vezin cutter holds aperture x blade height x stream depth (config.h): a 90 mm cutter
+// is overflow-checked on its own 0.09 x 0.05 x 0.04 m = 0.18 L, not on the 60 mm default's
+// 0.12 L (issue 26: the capacity was a fixed figure that no aperture changed).
+TEST(SamplingRules, VezinOverflowIsCheckedOnTheCuttersOwnVolume) {
+  LineConfig c;
+  c.vezin.aperture_m = 0.090;
+  const CheckResult* overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  ASSERT_NE(overflow, nullptr);
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.05 * 0.04);
+  // A taller blade holds more as well: 90 mm x 80 mm x 40 mm = 0.288 L.
+  c.vezin.blade_height_m = 0.080;
+  overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  ASSERT_NE(overflow, nullptr);
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.080 * 0.04);
 }
 
 // A hand-made timeline of the original plant: cut at 0, vezin 120..240 s, the burden

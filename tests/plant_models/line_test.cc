@@ -54,8 +54,28 @@ TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
   }));
 }
 
+// Each cycle's overflow check measures the largest increment against the cutter's own
+// volume (aperture x blade height x stream depth, config.h): 0.09 x 0.05 x 0.04 m = 0.18 L
+// for a 90 mm cutter, the figure of the predicted check (checks_test.cc) too.
+TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
+  LineConfig config;
+  config.vezin.aperture_m = 0.090;
+  const LineResults r = OneCut(config);
+  const auto& checks = r.cycles.at(0).checks;
+  const auto it = std::find_if(checks.begin(), checks.end(), [](const CheckResult& c) {
+    return c.rule == "vezin_cutter_no_overflow";
+  });
+  ASSERT_NE(it, checks.end());
+  double capacity = 0.0;
+  for (const auto& [name, value] : it->figures) {
+    if (name == "capacity_m3") capacity = value;
+  }
+  EXPECT_DOUBLE_EQ(capacity, 0.090 * 0.05 * 0.04);
+}
+
 LineConfig Improved() {
-  // plant.md "improved": primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60 t/h.
+  // The study's "improved" settings: primary 45 -> 34 cm/s, belt 1 3 -> 1.5 cm/s, feed at most 60
+  // t/h.
   LineConfig c;
   c.name = "cds_improved";
   c.primary.speed_m_per_s = 0.34;
@@ -109,7 +129,7 @@ void ExpectKeptFractionWithinBound(const CycleRecord& c, const LineConfig& confi
   const double f = VezinGeometry::FromConfig(config.vezin).sector_rad() / (2.0 * std::numbers::pi);
   if (config.vezin.cutting_radius_m == VezinConfig{}.cutting_radius_m &&
       config.vezin.aperture_m == VezinConfig{}.aperture_m) {
-    EXPECT_NEAR(f, 0.1, 1e-12);  // plant.md: "about 10 %"
+    EXPECT_NEAR(f, 0.1, 1e-12);  // The study: "about 10 %"
   }
   const double turn =
       2.0 * std::numbers::pi * config.vezin.cutting_radius_m / config.vezin.cutter_speed_m_per_s;
