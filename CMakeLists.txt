@@ -64,7 +64,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(CLI11 REQUIRED CONFIG)
 find_package(Threads REQUIRED)
 
-# LCM 1.3.1 ships no CMake config (platform-notes.md): library and generator by hand.
+# LCM 1.3.1 ships no CMake config (docs/platform-notes.md): library and generator by hand.
 find_library(LCM_LIBRARY lcm REQUIRED)
 find_path(LCM_INCLUDE_DIR lcm/lcm-cpp.hpp REQUIRED)
 find_program(LCM_GEN lcm-gen REQUIRED)

@@ -4,7 +4,7 @@
 // (static or kinematic), the contact mapping of contact_law.h applied per contact point,
 // and the constant adhesion force applied every step.
 //
-// Scale (platform-notes.md): Bullet is tuned for metre-sized bodies. Its margins and
+// Scale (docs/platform-notes.md): Bullet is tuned for metre-sized bodies. Its margins and
 // thresholds (gContactBreakingThreshold 0.02, gDbvtMargin 0.05, convex margin 0.04) and the
 // absolute tolerances inside its GJK/EPA narrowphase (1e-4) are in world units. In metres
 // the first turn nearly every pair of mm particles into a broadphase pair, and the second

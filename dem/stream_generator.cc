@@ -167,6 +167,15 @@ std::int64_t WholeParticles(double available, double unit_kg) {
   return n;
 }
 
+// The belt that throws the stream: as the request gives it (the line's belt 2 at this
+// pass), else the engine's configured one (a lab or unit request names none).
+DischargeConfig ThrowingBelt(const StreamOptions& options, const plant::StreamDescription& stream) {
+  DischargeConfig belt = options.discharge;
+  if (stream.belt_speed_m_per_s > 0.0) belt.belt_speed_m_per_s = stream.belt_speed_m_per_s;
+  if (stream.belt_width_m > 0.0) belt.belt_width_m = stream.belt_width_m;
+  return belt;
+}
+
 }  // namespace
 
 GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double slice_depth_m,
@@ -196,7 +205,7 @@ GeneratedStream GenerateStream(const plant::CutterPassRequest& request, double s
           "stream: the head-pulley stream is simulated whole (slice depth 0), not a slice of " +
           std::to_string(slice) + " m of " + std::to_string(depth) + " m");
     }
-    discharge.emplace(options.discharge, request.material, stream.drop_height_m);
+    discharge.emplace(ThrowingBelt(options, stream), request.material, stream.drop_height_m);
   }
   const double v_fall = std::sqrt(2.0 * kGravityMPerS2 * stream.drop_height_m);
   if (!carried_kg.empty() && carried_kg.size() != n_classes) {

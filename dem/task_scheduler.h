@@ -1,6 +1,6 @@
 #pragma once
 
-// Our own Bullet task scheduler (platform-notes.md: the Debian build ships none).
+// Our own Bullet task scheduler (docs/platform-notes.md: the Debian build ships none).
 //
 // Debian's libLinearMath 3.24 is built without BT_THREADSAFE: its btParallelFor calls the
 // loop body directly and never reaches the installed scheduler (checked by disassembly,

@@ -2,7 +2,7 @@
 #
 # The message types live in types/*.lcm (package sampleline_lcm). lcm-gen turns them into
 # C++ headers and Java classes in the BUILD tree at build time; generated code is never
-# committed. lcm-gen 1.3.1 ships no CMake support (platform-notes.md), hence the custom
+# committed. lcm-gen 1.3.1 ships no CMake support (docs/platform-notes.md), hence the custom
 # commands.
 
 set(SAMPLELINE_LCM_TYPES

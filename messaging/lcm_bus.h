@@ -18,7 +18,7 @@
 namespace sampleline::messaging {
 
 /// Default production URL: multicast on the LCM group, ttl=0 (never leaves the host unless
-/// the user raises it), with a receive buffer that holds bursts (platform-notes.md).
+/// the user raises it), with a receive buffer that holds bursts (docs/platform-notes.md).
 inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 
 /// The bus over LCM, for any provider URL: udpm:// (production), memq:// (in-process,

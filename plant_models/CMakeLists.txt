@@ -46,7 +46,7 @@ sampleline_warnings(sampleline_plant_models)
 add_library(sampleline_plant_boundary INTERFACE)
 target_include_directories(sampleline_plant_boundary INTERFACE ${PROJECT_SOURCE_DIR})
 target_sources(sampleline_plant_boundary INTERFACE
-  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES config.h cutter_pass.h)
+  FILE_SET HEADERS BASE_DIRS ${PROJECT_SOURCE_DIR} FILES config.h cutter_pass.h number_text.h)
 target_link_libraries(sampleline_plant_models PUBLIC sampleline_plant_boundary)
 
 # Fitting the plant's models to measured curves (docs/segregation.md, "Fitting the model";

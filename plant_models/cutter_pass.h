@@ -87,6 +87,11 @@ struct StreamDescription {
   /// model may use it to size a representative slice.
   double depth_m = 0.0;
   double drop_height_m = 0.3;  // free fall from the feed chute to the cutter lip
+  /// The belt whose head pulley throws the stream (belt 2 for the vezin) as the line runs
+  /// it at this pass: its speed and width. 0: not given (a lab or unit request), and a
+  /// model that throws the stream off a pulley uses its own configured belt.
+  double belt_speed_m_per_s = 0.0;
+  double belt_width_m = 0.0;
   std::vector<StreamSegment> segments;
   /// The bed's make-up as it leaves the belt (issue 14 item 3), per segment:
   /// bed_layers_kg_per_s[i][k][j] is segment i's flow of class j from layer k of the pile's

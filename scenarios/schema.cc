@@ -4,14 +4,11 @@
 #include <set>
 #include <sstream>
 
+#include "plant_models/number_text.h"
+
 namespace sampleline::scenarios::detail {
 
-std::string FormatNumber(double v) {
-  std::ostringstream os;
-  os.precision(10);
-  os << v;
-  return os.str();
-}
+std::string FormatNumber(double v) { return plant::Significant(v, 10); }
 
 std::string AllowedText(const Param& p) {
   switch (p.type) {
@@ -411,7 +408,7 @@ const std::vector<Param>& Schema() {
 
 const std::vector<ParameterInfo>& ListInfos() {
   static const std::vector<ParameterInfo> infos = {
-      {"material.classes", "list", "", "5 classes of plant.md",
+      {"material.classes", "list", "", "5 classes of docs/plant.md",
        "1 to 127 items {size_mm > 0 and <= 1000, mass_fraction_pct >= 0 and <= 100}; "
        "fractions sum to 100",
        "Size classes of the ore, one DEM particle size each", false},

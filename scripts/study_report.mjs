@@ -44,7 +44,7 @@ md.push('# The study, run through the twin', '');
 md.push('This page is written by `./scripts/study.sh` from the shipped scenarios (`' + sweepFile +
   '`, `scenarios/cds_original.yaml`, `scenarios/cds_improved.yaml`); rerunning the command reproduces every number ' +
   '(runs are deterministic for their seeds). Extraction E_j = (m_gs/m_s)/(m_gl/m_l) x 100 % per size class ' +
-  '(physics.md); 100 % is no bias. Intervals are 95 % Student t intervals over replicates (t(0.975, 2) = 4.303 for ' +
+  '(docs/physics.md); 100 % is no bias. Intervals are 95 % Student t intervals over replicates (t(0.975, 2) = 4.303 for ' +
   'triplicates). A bias is called significant when 100 % lies outside the interval.', '');
 // The study's wall time is the sum of its runs' recorded wall times, so that a resumed
 // study reports what the runs cost, not how long the resume took.

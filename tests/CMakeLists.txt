@@ -4,7 +4,7 @@ include(GoogleTest)
 
 # sampleline_test(NAME SOURCES ... LIBS ...): a GoogleTest binary discovered by ctest.
 # Every test runs with LCM on the in-process memq provider (test_main.cc): no test
-# touches a network unless it builds its own namespace (platform-notes.md).
+# touches a network unless it builds its own namespace (docs/platform-notes.md).
 add_library(sampleline_test_main STATIC test_main.cc)
 target_link_libraries(sampleline_test_main PUBLIC GTest::gtest GTest::gmock)
 target_compile_definitions(sampleline_test_main PRIVATE

@@ -7,7 +7,7 @@
 
 int main(int argc, char** argv) {
   // Unit tests use LCM's in-process provider: no test sends packets unless it made its
-  // own network namespace (platform-notes.md).
+  // own network namespace (docs/platform-notes.md).
   setenv("LCM_DEFAULT_URL", "memq://", 0);
   setenv("SAMPLELINE_SOURCE_DIR", SAMPLELINE_SOURCE_DIR, 0);
   setenv("SAMPLELINE_BINARY_DIR", SAMPLELINE_BINARY_DIR, 0);

@@ -12,9 +12,9 @@
 namespace sampleline::twin {
 
 dem::DemConfig MakeDemConfig(const scenarios::Scenario& scenario) {
-  dem::DemConfig c = scenario.dem;  // fields with no scenario key keep dem's defaults
-  c.discharge.belt_speed_m_per_s = scenario.line.belts.belt_2.speed_m_per_s;
-  c.discharge.belt_width_m = scenario.line.belts.belt_2.width_m;
+  // Fields with no scenario key keep dem's defaults. The belt that throws the stream is not
+  // copied here: each pass request carries belt 2 as the line runs it (cutter_pass.h).
+  dem::DemConfig c = scenario.dem;
   const auto law = dem::MakeContactLaw(c);
   if (law->soft() && scenario.where.count("dem.time_step_s") == 0) {
     // The soft law's step must resolve its shortest contact (the smallest sphere of the
@@ -49,9 +49,8 @@ std::unique_ptr<plant::CutterPassModel> MakeDemPassModel(const scenarios::Scenar
 dem::liggghts::LiggghtsConfig MakeLiggghtsConfig(const scenarios::Scenario& scenario,
                                                  const std::filesystem::path& work_dir) {
   dem::liggghts::LiggghtsConfig config = scenario.liggghts;
+  // The same stream as the Bullet stage's: thrown off belt 2, which each request carries.
   config.dem = scenario.dem;
-  // The same stream as the Bullet stage's: thrown off the plant's belt 2.
-  config.dem.discharge = MakeDemConfig(scenario).discharge;
   config.work_dir = work_dir.string();
   return config;
 }

@@ -18,18 +18,6 @@ std::string ClassLabel(double size_mm) {
   return s + " mm";
 }
 
-std::string Fixed(double value, int decimals) {
-  std::ostringstream os;
-  os << std::fixed << std::setprecision(decimals) << value;
-  return os.str();
-}
-
-std::string Significant(double value, int digits) {
-  std::ostringstream os;
-  os << std::setprecision(digits) << value;
-  return os.str();
-}
-
 std::string ReplicateLogName(int index) {
   return "replicate_" + std::to_string(HumanNumber(index)) + ".lcmlog";
 }

@@ -8,6 +8,8 @@
 
 #include <string>
 
+#include "plant_models/number_text.h"
+
 namespace sampleline::twin {
 
 /// A class's nominal size as the shortest decimal and " mm": 2.5 -> "2.5 mm",
@@ -15,13 +17,9 @@ namespace sampleline::twin {
 /// size that went through metres (0.0063 m * 1e3 = 6.300000000000001) reads as written.
 std::string ClassLabel(double size_mm);
 
-/// `value` with `decimals` digits after the point, as the tables print figures:
-/// Fixed(12.5, 2) -> "12.50" (iostream's std::fixed).
-std::string Fixed(double value, int decimals);
-
-/// `value` in at most `digits` significant digits, as iostream's default format prints it:
-/// Significant(0.000125, 2) -> "0.00013", Significant(2.5e-7, 3) -> "2.5e-07".
-std::string Significant(double value, int digits);
+/// The number formats (plant_models/number_text.h), by their names here too.
+using plant::Fixed;
+using plant::Significant;
 
 /// The number a person reads for a 0-based index (cycle, replicate, increment).
 inline int HumanNumber(int index) { return index + 1; }

@@ -9,16 +9,16 @@
 #include <stdexcept>
 
 #include "dem/lab/svg_plot.h"
+#include "plant_models/number_text.h"
 
 namespace sampleline::dem {
 namespace {
 
+// A figure of the report: significant digits, "-" for none (nan), "inf" for no bound.
 std::string Fmt(double v, int digits = 4) {
   if (std::isnan(v)) return "-";
   if (std::isinf(v)) return "inf";
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
+  return plant::Significant(v, digits);
 }
 
 bool Measured(const CalibrationRecord& r, Response resp) {

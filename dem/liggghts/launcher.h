@@ -1,7 +1,7 @@
 #pragma once
 
 // How a LIGGGHTS script is started: `liggghts` alone for one rank, `mpirun -np N` for more
-// (platform-notes.md). Output goes line-buffered to the log (`stdbuf -oL`): LIGGGHTS ends
+// (docs/platform-notes.md). Output goes line-buffered to the log (`stdbuf -oL`): LIGGGHTS ends
 // with MPI_Abort on an error, which loses a block-buffered stdout, and with it the message.
 // As root, Open MPI refuses to start unless OMPI_ALLOW_RUN_AS_ROOT(_CONFIRM) are set: the
 // launcher sets them, so users need not.

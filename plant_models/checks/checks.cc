@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant_models/number_text.h"
 #include "plant_models/pile/belt_2_burden.h"
 #include "plant_models/pile/pile_shape.h"
 #include "plant_models/primary_kinematics.h"
@@ -27,12 +28,8 @@ CheckResult Make(std::string rule, Verdict verdict, std::string text,
   return r;
 }
 
-std::string Fmt(double v, int digits = 3) {
-  std::ostringstream o;
-  o.precision(digits);
-  o << std::fixed << v;
-  return o.str();
-}
+// Figures in a check's text: three decimals unless said.
+std::string Fmt(double v, int digits = 3) { return Fixed(v, digits); }
 
 }  // namespace
 
@@ -50,11 +47,13 @@ TimingGeometry TimingGeometry::FromConfig(const LineConfig& config) {
   return g;
 }
 
-std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingGeometry& g,
-                                          std::optional<double> next_cut_s) {
-  std::vector<CheckResult> out;
+namespace {
+
+// Primary cutter at constant speed across the whole stream.
+void CheckPrimarySpeed(const CycleTimeline& tl, const TimingGeometry& g,
+                       std::vector<CheckResult>* out_ptr) {
+  std::vector<CheckResult>& out = *out_ptr;
   const int c = tl.cycle;
-  // Primary cutter at constant speed across the whole stream.
   if (tl.primary) {
     const auto& p = *tl.primary;
     const double v_min = (1.0 - g.speed_tolerance) * g.primary_speed_m_per_s;
@@ -74,7 +73,13 @@ std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingG
                         {"stalled", p.stalled ? 1.0 : 0.0}},
                        c));
   }
-  // The increment reaches the vezin inside its run window.
+}
+
+// The increment reaches the vezin inside its run window.
+void CheckIncrementWindow(const CycleTimeline& tl, const TimingGeometry& g,
+                          std::vector<CheckResult>* out_ptr) {
+  std::vector<CheckResult>& out = *out_ptr;
+  const int c = tl.cycle;
   if (!tl.pile_head_s || !tl.pile_tail_s) {
     out.push_back(Make("increment_in_vezin_window", Verdict::kWarn,
                        "no material of this cycle reached the vezin feed", {}, c));
@@ -112,7 +117,13 @@ std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingG
                            Fmt(stop) + " s (margin " + Fmt(stop - tail) + " s)",
                        figures, c));
   }
-  // The vezin parks outside the stream.
+}
+
+// The vezin parks outside the stream.
+void CheckVezinPark(const CycleTimeline& tl, const TimingGeometry& g,
+                    std::vector<CheckResult>* out_ptr) {
+  std::vector<CheckResult>& out = *out_ptr;
+  const int c = tl.cycle;
   if (tl.park_angle_rad) {
     const double cover = g.vezin.StreamCoverage(*tl.park_angle_rad);
     out.push_back(Make("vezin_parks_outside_stream", cover > 0.0 ? Verdict::kFail : Verdict::kPass,
@@ -123,9 +134,13 @@ std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingG
                         {"park_s", tl.vezin_park_s.value_or(0.0)}},
                        c));
   }
-  // Enough increments.
-  out.push_back(CheckIncrementCount(static_cast<int>(tl.increments.size()), g.min_increments, c));
-  // Vezin at constant speed over every increment.
+}
+
+// Vezin at constant speed over every increment.
+void CheckVezinSpeed(const CycleTimeline& tl, const TimingGeometry& g,
+                     std::vector<CheckResult>* out_ptr) {
+  std::vector<CheckResult>& out = *out_ptr;
+  const int c = tl.cycle;
   if (!tl.increments.empty()) {
     double worst = g.vezin_speed_m_per_s;
     double worst_t = tl.increments.front().enter_s;
@@ -144,7 +159,13 @@ std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingG
                         {"nominal_m_per_s", g.vezin_speed_m_per_s}},
                        c));
   }
-  // The cycle is over before the next cut.
+}
+
+// The cycle is over before the next cut.
+void CheckNoOverlap(const CycleTimeline& tl, std::optional<double> next_cut_s,
+                    std::vector<CheckResult>* out_ptr) {
+  std::vector<CheckResult>& out = *out_ptr;
+  const int c = tl.cycle;
   if (next_cut_s) {
     double end = tl.primary ? tl.primary->park_s : 0.0;
     if (tl.vezin_park_s) end = std::max(end, *tl.vezin_park_s);
@@ -155,6 +176,21 @@ std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingG
              "cycle ends at " + Fmt(end) + " s, next primary cut at " + Fmt(*next_cut_s) + " s",
              {{"cycle_end_s", end}, {"next_cut_s", *next_cut_s}}, c));
   }
+}
+
+}  // namespace
+
+std::vector<CheckResult> CheckCycleTiming(const CycleTimeline& tl, const TimingGeometry& g,
+                                          std::optional<double> next_cut_s) {
+  std::vector<CheckResult> out;
+  CheckPrimarySpeed(tl, g, &out);
+  CheckIncrementWindow(tl, g, &out);
+  CheckVezinPark(tl, g, &out);
+  // Enough increments.
+  out.push_back(
+      CheckIncrementCount(static_cast<int>(tl.increments.size()), g.min_increments, tl.cycle));
+  CheckVezinSpeed(tl, g, &out);
+  CheckNoOverlap(tl, next_cut_s, &out);
   return out;
 }
 

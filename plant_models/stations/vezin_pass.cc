@@ -8,6 +8,7 @@
 #include <string>
 
 #include "plant_models/extraction.h"
+#include "plant_models/number_text.h"
 #include "plant_models/per_class.h"
 #include "plant_models/stations/cycle_book.h"
 #include "plant_models/stations/vezin.h"
@@ -23,11 +24,7 @@ void Invariant(bool ok, const std::string& what) {
 }
 
 /// A mass for a message, in significant digits (std::to_string prints 1e-15 kg as 0.000000).
-std::string Kg(double kg) {
-  std::ostringstream s;
-  s << kg << " kg";
-  return s.str();
-}
+std::string Kg(double kg) { return Significant(kg, 6) + " kg"; }
 
 }  // namespace
 
@@ -79,9 +76,9 @@ void VezinPasses::SampleMotion() {
                          ev_motion_sample_, [this] { SampleMotion(); });
 }
 
-CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfig& material,
-                                   double window_start_s, double window_end_s,
-                                   std::vector<MotionSample> motion) {
+CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const BeltConfig& feed_belt,
+                                   const MaterialConfig& material, double window_start_s,
+                                   double window_end_s, std::vector<MotionSample> motion) {
   CutterPassRequest request;
   request.window_start_s = window_start_s;
   request.window_end_s = window_end_s;
@@ -91,14 +88,17 @@ CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfi
   request.stream.width_m = vezin.stream_width_m;
   request.stream.depth_m = vezin.stream_depth_m;
   request.stream.drop_height_m = vezin.drop_height_m;
+  request.stream.belt_speed_m_per_s = feed_belt.speed_m_per_s;
+  request.stream.belt_width_m = feed_belt.width_m;
   request.material = material;
   return request;
 }
 
 CutterPassRequest VezinPasses::Request(int cycle, int increment,
                                        const VezinFeed::Taken& taken) const {
-  CutterPassRequest request = VezinPassRequest(config_.vezin, config_.material, enter_.seconds(),
-                                               sim_.now().seconds(), motion_);
+  CutterPassRequest request =
+      VezinPassRequest(config_.vezin, config_.belts.belt_2, config_.material, enter_.seconds(),
+                       sim_.now().seconds(), motion_);
   request.cycle = cycle;
   request.increment = increment;
   request.seed = sim_.random().StreamSeed("vezin.pass." + std::to_string(cycle) + "." +

@@ -26,11 +26,12 @@ struct CycleRecord;
 
 /// The request for one vezin pass, its one builder (the line's passes; compare-pass's
 /// variants, twin/cli/compare_pass_command.h): the cutter and the stream's footprint and
-/// drop from `vezin`, the material, the window and the cutter's motion. The caller sets
-/// the stream's segments (and bed layers), the cycle, the increment and the seed.
-CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const MaterialConfig& material,
-                                   double window_start_s, double window_end_s,
-                                   std::vector<MotionSample> motion);
+/// drop from `vezin`, the belt that throws it (`feed_belt`, belt 2), the material, the
+/// window and the cutter's motion. The caller sets the stream's segments (and bed layers),
+/// the cycle, the increment and the seed.
+CutterPassRequest VezinPassRequest(const VezinConfig& vezin, const BeltConfig& feed_belt,
+                                   const MaterialConfig& material, double window_start_s,
+                                   double window_end_s, std::vector<MotionSample> motion);
 
 class VezinPasses {
  public:

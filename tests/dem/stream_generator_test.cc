@@ -96,6 +96,44 @@ TEST(StreamGeneratorTest, ASliceSimulatesOneSphereForEveryDepthOverSlice) {
   EXPECT_NEAR(static_cast<double>(g.count[0]) * unit + g.remainder_kg[0], g.fed_kg[0], 1e-12);
 }
 
+TEST(StreamGeneratorTest, TheRequestsBeltThrowsTheStream) {
+  // The belt that throws the stream travels in the pass request (plant_models/cutter_pass.h):
+  // a request naming belt 2 at 5 cm/s and 40 cm wide gives, draw for draw, the stream of an
+  // engine configured with that belt, whatever the engine's own belt (the default 10 cm/s,
+  // 30 cm); and a request that names no belt gets the engine's, which throws another stream.
+  testing::PassSpec spec;
+  const plant::CutterPassRequest r = testing::MakePass(spec);
+  ASSERT_EQ(r.geometry.kind, plant::CutterKind::kVezinRotary);  // the pulley throws for it
+  StreamOptions engine;
+  engine.model = StreamModel::kHeadPulley;
+  StreamOptions configured = engine;
+  configured.discharge.belt_speed_m_per_s = 0.05;
+  configured.discharge.belt_width_m = 0.40;
+  plant::CutterPassRequest named = r;
+  named.stream.belt_speed_m_per_s = 0.05;
+  named.stream.belt_width_m = 0.40;
+  kernel::RandomEngine a(3), b(3), c(3);
+  const GeneratedStream from_request = GenerateStream(named, 0.0, {}, 1, a, engine);
+  const GeneratedStream from_engine = GenerateStream(r, 0.0, {}, 1, b, configured);
+  const GeneratedStream engines_belt = GenerateStream(r, 0.0, {}, 1, c, engine);
+  ASSERT_EQ(from_request.particles.size(), from_engine.particles.size());
+  ASSERT_EQ(from_request.particles.size(), engines_belt.particles.size());
+  ASSERT_FALSE(from_request.particles.empty());
+  bool differs = false;
+  for (std::size_t i = 0; i < from_request.particles.size(); ++i) {
+    const StreamParticle& p = from_request.particles[i];
+    const StreamParticle& q = from_engine.particles[i];
+    EXPECT_EQ(p.s_m, q.s_m);
+    EXPECT_EQ(p.q_m, q.q_m);
+    EXPECT_EQ(p.cross_time_s, q.cross_time_s);
+    EXPECT_EQ(p.v_s_m_per_s, q.v_s_m_per_s);
+    EXPECT_EQ(p.v_z_m_per_s, q.v_z_m_per_s);
+    const StreamParticle& e = engines_belt.particles[i];
+    differs = differs || e.s_m != p.s_m || e.q_m != p.q_m || e.v_s_m_per_s != p.v_s_m_per_s;
+  }
+  EXPECT_TRUE(differs) << "a belt at twice the speed threw the same stream";
+}
+
 TEST(StreamGeneratorTest, RejectsInconsistentStreams) {
   testing::PassSpec spec;
   plant::CutterPassRequest r = testing::MakePass(spec);

@@ -58,7 +58,7 @@ TEST(SweepParallel, JobsAndMpiRanksGiveTheSameResultsAsOneProcess) {
   const fs::path dir = TempDir("sweep_parallel");
   WriteSweep(dir, "geometric", "[30, 42, 54, 60]", 2);
   RunOneAndTwoJobs(dir);
-  // As a user starts it: mpirun as root needs its two variables (platform-notes.md);
+  // As a user starts it: mpirun as root needs its two variables (docs/platform-notes.md);
   // --oversubscribe: the CI machine may have fewer free cores than ranks.
   const Outcome mpi = RunProgram(
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe '" +

@@ -1,6 +1,6 @@
 #!/bin/sh
 # Runs INSIDE a private network namespace (netns_test.cc starts it with unshare -n and sets
-# up multicast on loopback, platform-notes.md). Nothing here can reach a real network.
+# up multicast on loopback, docs/platform-notes.md). Nothing here can reach a real network.
 #
 #   netns_bus_test.sh record WORK DRIVER
 #       lcm-logger records udpm while the publishing command runs and a live subscriber

@@ -1,4 +1,4 @@
-// Multicast LCM (udpm) inside a private network namespace (platform-notes.md: no test sends
+// Multicast LCM (udpm) inside a private network namespace (docs/platform-notes.md: no test sends
 // a packet anywhere but loopback). Skipped only if a namespace cannot be created.
 //
 // RecordAndReplay: the publishing command (a scripted run; SAMPLELINE_NETNS_PUBLISH_CMD
@@ -30,7 +30,7 @@ bool CanUnshare(std::string* why) {
   if (std::system("unshare -n true >/dev/null 2>&1") != 0) {
     *why =
         "cannot create a private network namespace (`unshare -n` failed: needs root or "
-        "CAP_SYS_ADMIN); udpm is only tested inside one (platform-notes.md)";
+        "CAP_SYS_ADMIN); udpm is only tested inside one (docs/platform-notes.md)";
     return false;
   }
   return true;

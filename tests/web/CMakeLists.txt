@@ -2,7 +2,7 @@
 #  - dashboard_hub_test, dashboard_http_test: GoogleTest, in-process and on 127.0.0.1.
 #  - dashboard_browser_*: headless Chromium (playwright-core from web/node_modules) on the
 #    dashboard, with a publisher on udpm://, all inside a private network namespace
-#    (platform-notes.md; needs root for `unshare -n`). Label "browser".
+#    (docs/platform-notes.md; needs root for `unshare -n`). Label "browser".
 if(NOT TARGET sampleline_dashboard)
   return()
 endif()

@@ -39,7 +39,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import { pathToFileURL } from 'node:url';
 
-// A 4 MB receive buffer (platform-notes.md): with the kernel's default a starved
+// A 4 MB receive buffer (docs/platform-notes.md): with the kernel's default a starved
 // subscriber thread on a loaded 2-core machine loses bursts.
 export const LCM_URL = 'udpm://239.255.76.67:7667?ttl=0&recv_buf_size=4000000';
 const env = process.env;

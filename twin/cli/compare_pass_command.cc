@@ -169,8 +169,8 @@ plant::CutterPassRequest VariantRequest(const plant::LineConfig& line, const Pas
     const double t = t_enter - 0.2 + i * period;
     motion.push_back({t, r_c * (omega * (t - t_enter) - g.lip_rad()), r_c * omega});
   }
-  plant::CutterPassRequest r =
-      plant::VezinPassRequest(z, line.material, t_enter, t_leave, std::move(motion));
+  plant::CutterPassRequest r = plant::VezinPassRequest(z, line.belts.belt_2, line.material, t_enter,
+                                                       t_leave, std::move(motion));
   r.seed = seed;
   // A mixed bed (no layers), steady.
   plant::StreamSegment steady{0.0, r.window_end_s + 1.0, {}};
