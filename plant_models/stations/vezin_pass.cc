@@ -11,8 +11,8 @@
 #include "plant_models/number_text.h"
 #include "plant_models/per_class.h"
 #include "plant_models/stations/cycle_book.h"
-#include "plant_models/stations/vezin.h"
 #include "plant_models/stations/vezin_state.h"
+#include "plant_models/vezin_geometry.h"
 
 namespace sampleline::plant {
 namespace {

@@ -15,7 +15,6 @@ namespace sampleline::plant {
 namespace {
 
 using kernel::Seconds;
-using kernel::SimTime;
 
 // Segregation off: the burden keeps its laid columns (the field has its own tests).
 LineConfig Plain() {
