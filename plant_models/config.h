@@ -134,7 +134,8 @@ struct SegregationConfig {
   /// rigid stream's place, Laplace or normal, mean shift + shift_per_ln_d ln(d_c / d_ref), sd
   /// spread (d_c / d_ref)^spread_exponent (m; + towards the head; d_ref the feed's mass-mean
   /// diameter). All 0 (here): the rigid stream, re-poured (the Transfer of the model before
-  /// it was measured). A scenario's default is the measured kernel (WithMeasuredLanding).
+  /// it was measured), the scenarios' default too; the measured kernel (WithMeasuredLanding)
+  /// is an option (scenarios/scenario.h says why).
   double landing_spread_m = 0.0;
   double landing_spread_exponent = 0.0;
   double landing_shift_m = 0.0;

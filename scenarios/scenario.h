@@ -50,9 +50,14 @@ struct Location {
 struct Scenario {
   std::string source;       // file it came from ("<string>" for text)
   std::string description;  // free text from the file
-  /// The line: LineConfig's defaults with the transfer's landing kernel as measured
-  /// (plant_models/pile/segregation_landing.h).
-  plant::LineConfig line = plant::WithMeasuredLanding(plant::LineConfig{});
+  /// The line: LineConfig's defaults, the rigid stream at the transfer. The landing kernel
+  /// the particle runs measured (plant::WithMeasuredLanding) is an option, set by its keys,
+  /// not the default: the plant takes 8 vezin increments a cycle in its original settings
+  /// and the rigid stream gives 8, the kernel 18; it was measured with a material that
+  /// drains at 9-22 deg where the ore stands at 67 deg (issue 31), so the plant's
+  /// observation is evidence against that material, not for the kernel
+  /// (docs/segregation.md, "What is shipped").
+  plant::LineConfig line;
   std::string pass_model = "geometric";  // "geometric" or "dem"
   /// Station-state samples and the 1 s twin status: "auto" (on for a live run, off for a
   /// run that is only logged), "on" or "off" (twin/twin.h, StateSamplesOn).

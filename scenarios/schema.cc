@@ -266,8 +266,9 @@ void AddBeltParams(std::vector<Param>& s) {
 }
 
 void AddLandingParams(std::vector<Param>& s) {
-  // The transfer's landing kernel (plant_models/pile/segregation_landing.h): the defaults are the
-  // particle runs' measurement (WithMeasuredLanding); every landing key 0 is the rigid stream.
+  // The transfer's landing kernel (plant_models/pile/segregation_landing.h): every landing key
+  // 0, the default, is the rigid stream; the particle runs' measurement (WithMeasuredLanding)
+  // is an option (docs/segregation.md, "What is shipped").
   s.push_back(
       Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
              "Sd of a grain's landing displacement along belt 2 from the rigid stream's "

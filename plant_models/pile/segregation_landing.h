@@ -81,9 +81,8 @@ struct LandedPile {
 
 /// `config` with the transfer's landing kernel as the particle runs measured it
 /// (docs/segregation.md, "The transfer's landing spread": calibrate segregation --landings,
-/// both plants pooled): the plant a scenario describes by default. LineConfig's own defaults
-/// stay the rigid stream, the model without the measured term, which the unit tests'
-/// analytic timings are made for.
+/// both plants pooled). An option, not the default (scenarios/scenario.h says why): the
+/// scenarios and LineConfig's own defaults are the rigid stream.
 LineConfig WithMeasuredLanding(LineConfig config);
 
 /// Lands `columns` (front first, equal columns over `length_m`, already stretched onto

@@ -139,8 +139,8 @@ TEST(CalibrateSegregationTest, CommandFitsADataFile) {
 TEST(CalibrateSegregationTest, EvaluateSaysWhetherTheModelLiesWithinTheRunsSpread) {
   const auto dir = TempDir("seg_eval");
   // The runs are drawn around the model `calibrate segregation` evaluates without a
-  // --scenario: the default scenario's line, with the measured landing kernel.
-  const plant::LineConfig line = plant::WithMeasuredLanding(plant::LineConfig{});
+  // --scenario: the default scenario's line (the rigid stream at the transfer).
+  const plant::LineConfig line{};
   const plant::SegregationTrip trip = plant::SegregationTrip::Nominal(line);
   const plant::DischargeCurves clean =
       plant::SimulateDischarge(trip, line.belts.segregation, {}, 0.5);

@@ -97,10 +97,11 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   // The geometric model with a steady feed gives identical replicates: say so.
   EXPECT_NE(o.out.find("replicates gave identical extractions"), std::string::npos) << o.out;
   EXPECT_NE(o.out.find("--pass-model dem"), std::string::npos) << o.out;
-  // The identical replicates, and in each of the 4 replicate-cycles the two warnings of the
-  // landed body's front (the measured landing kernel puts it 1.48 s after the vezin's start,
-  // the rotor needs 4.6 s): vezin_at_speed_at_head and vezin_constant_speed.
-  EXPECT_NE(LastLine(o.out).find("(9 warnings)"), std::string::npos) << o.out;
+  // The identical replicates are the one warning: with the rigid stream at the transfer (the
+  // scenarios' default) the pile's head reaches the vezin 5.4 s after its start (125.4 s
+  // after the cut, docs/segregation.md), after the rotor's 4.6 s to full speed, so no
+  // timing check warns.
+  EXPECT_NE(LastLine(o.out).find("(1 warning)"), std::string::npos) << o.out;
   // Quiet on stderr when it is not a terminal (here a file).
   EXPECT_EQ(o.err, "");
   // By default each replicate draws its own pile: the replicates differ, no such warning.

@@ -103,12 +103,11 @@ TEST(TwinNetns, LcmLoggerRecordsEveryEventTheResultsReport) {
       ++heard_alarms;
     }
   }
-  // 2 cycles of the original plant: 2 cuts, 18 increments each, 2 summaries. With the
-  // measured landing kernel (the scenarios' default) the landed body takes about 16 passes
-  // (PredictCycle: 15.8) and its thin tails 2 more (tests/plant_models/line_test.cc,
-  // ThePredictedLandedBodyIsTheLinesBody); the rigid stream took 8. Whatever the counts,
-  // they must be the same.
-  EXPECT_EQ(reported.size(), 2u + 36u + 2u);
+  // 2 cycles of the original plant: 2 cuts, 8 increments each, 2 summaries. With the
+  // rigid stream at the transfer (the scenarios' default) the burden discharges in 10.52 s
+  // and takes (10.52 + pass) / turn = 7.9 passes (PredictCycle), 8 as the plant does; the
+  // measured landing kernel took 18. Whatever the counts, they must be the same.
+  EXPECT_EQ(reported.size(), 2u + 16u + 2u);
   EXPECT_EQ(heard, reported);
   EXPECT_EQ(heard_alarms, alarms);
 
