@@ -16,7 +16,7 @@ base=${2:-}
 [[ -f $build/compile_commands.json ]] || { echo "tidy: no $build/compile_commands.json" >&2; exit 2; }
 if [[ -z $base ]]; then
   head_time=$(git log -1 --format=%ct HEAD)
-  base=$(git rev-list -1 --before="$((head_time - 86400))" HEAD || true)
+  base=$(git rev-list -1 --before="@$((head_time - 86400))" HEAD || true)
   [[ -n $base ]] || base=all
 fi
 mapfile -t all_sources < <(git ls-files '*.cc' | grep -v '^tests/fuzz/' || true)
