@@ -21,6 +21,7 @@ import argparse
 import os
 import re
 import shutil
+import subprocess
 import sys
 import tempfile
 
@@ -62,6 +63,15 @@ def standard_header(name):
 
 
 def sources(root):
+    """The tree's .h and .cc files: git's tracked files in a checkout (build trees of any
+    name, generated sources, are not the tree's), else every file below the root."""
+    if os.path.isdir(os.path.join(root, ".git")) or os.path.isfile(os.path.join(root, ".git")):
+        listed = subprocess.run(["git", "-C", root, "ls-files", "*.h", "*.cc"],
+                                capture_output=True, text=True, check=True).stdout.split()
+        for path in sorted(listed):
+            if path.split("/", 1)[0] not in SKIP_DIRS:
+                yield os.path.normpath(path)
+        return
     for top, dirs, files in os.walk(root):
         rel_top = os.path.relpath(top, root)
         if rel_top == ".":

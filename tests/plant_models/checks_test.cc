@@ -102,12 +102,15 @@ double FigureOf(const CheckResult& check, const std::string& name) {
 TEST(SamplingRules, VezinOverflowIsCheckedOnTheCuttersOwnVolume) {
   LineConfig c;
   c.vezin.aperture_m = 0.090;
-  const CheckResult* overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  // The checks are kept while their results are read (Find points into them).
+  const std::vector<CheckResult> wide = CheckSamplingRules(c);
+  const CheckResult* overflow = Find(wide, "vezin_cutter_no_overflow");
   ASSERT_NE(overflow, nullptr);
   EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.05 * 0.04);
   // A taller blade holds more as well: 90 mm x 80 mm x 40 mm = 0.288 L.
   c.vezin.blade_height_m = 0.080;
-  overflow = Find(CheckSamplingRules(c), "vezin_cutter_no_overflow");
+  const std::vector<CheckResult> tall = CheckSamplingRules(c);
+  overflow = Find(tall, "vezin_cutter_no_overflow");
   ASSERT_NE(overflow, nullptr);
   EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.080 * 0.04);
 }
