@@ -6,9 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include <boost/math/distributions/chi_squared.hpp>
-
 #include <algorithm>
+#include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <stdexcept>
 
@@ -80,8 +79,8 @@ TEST(CalibrateEdgeReboundTest, RunsRealParticlesDeterministicallyAndFitsBothMode
   ASSERT_GE(used, 2);
   EXPECT_NEAR(a.fit.chi2, chi2, 1e-9 * std::max(1.0, chi2));
   EXPECT_EQ(a.fit.dof, used - 1);
-  const double p = boost::math::cdf(
-      boost::math::complement(boost::math::chi_squared(a.fit.dof), a.fit.chi2));
+  const double p =
+      boost::math::cdf(boost::math::complement(boost::math::chi_squared(a.fit.dof), a.fit.chi2));
   EXPECT_NEAR(a.fit.p_value, p, 1e-12);
   ASSERT_EQ(a.fit.profile_f.size(), a.fit.profile_chi2.size());
   ASSERT_GT(a.fit.profile_f.size(), 10u);
