@@ -9,6 +9,7 @@ target_sources(sampleline_dem_config INTERFACE
 
 add_library(sampleline_dem
   contact_law.cc
+  rest_angle.cc
   impulse_contact_law.cc
   hertz_mindlin_contact_law.cc
   contact_laws.cc

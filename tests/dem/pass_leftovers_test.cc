@@ -8,7 +8,7 @@
 #include <numbers>
 
 #include "plant_models/config.h"
-#include "tests/dem/rest_angle.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {

@@ -4,7 +4,7 @@
 #include <numbers>
 
 #include "dem/lab/lab_world.h"
-#include "tests/dem/rest_angle.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {

@@ -3,11 +3,11 @@
 # `liggghts` and `openmpi-bin` packages (scripts/setup.sh).
 sampleline_test(liggghts_unit_test
   SOURCES convex_mesh_test.cc contact_mapping_test.cc dump_reader_test.cc
-          liggghts_ledger_test.cc ${PROJECT_SOURCE_DIR}/tests/dem/rest_angle.cc
+          liggghts_ledger_test.cc
   LIBS sampleline_dem_liggghts sampleline_dem_lab FAST)
 sampleline_test(liggghts_test
   SOURCES liggghts_pass_test.cc liggghts_adhesion_test.cc liggghts_entry_test.cc
-          liggghts_incline_test.cc ${PROJECT_SOURCE_DIR}/tests/dem/rest_angle.cc
+          liggghts_incline_test.cc
   LIBS sampleline_dem_liggghts sampleline_dem_lab
   LABELS liggghts)
 # Sweeps over threads, processes and MPI ranks (twin/sweep_shards.h): needs mpirun.

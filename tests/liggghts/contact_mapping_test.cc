@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "dem/contact_law.h"
-#include "tests/dem/rest_angle.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem::liggghts {
 namespace {

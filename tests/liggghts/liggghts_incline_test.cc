@@ -20,7 +20,7 @@
 #include "dem/liggghts/contact_mapping.h"
 #include "dem/liggghts/dump_reader.h"
 #include "dem/liggghts/launcher.h"
-#include "tests/dem/rest_angle.h"
+#include "dem/rest_angle.h"
 #include "tests/liggghts/plate_script.h"
 
 namespace sampleline::dem::liggghts {

@@ -1,7 +1,7 @@
 #pragma once
 
-// The steepest plane a sphere rests on (docs/dem.md, "Blade tops"): a sphere on a plane
-// tilted by a carries m g sin a along the plane at its contact, and the contact's normal
+// The steepest plane a sphere rests on, in closed form (docs/dem.md, "Blade tops"): a sphere on a
+// plane tilted by a carries m g sin a along the plane at its contact, and the contact's normal
 // force is m g cos a plus what an adhesion adds, `boost` m g. It stays while that
 // tangential force is within `coefficient` times the normal force: mu for sliding; for
 // rolling, the torque the contact must carry (the tangential force times R) within

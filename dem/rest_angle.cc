@@ -1,4 +1,4 @@
-#include "tests/dem/rest_angle.h"
+#include "dem/rest_angle.h"
 
 #include <cmath>
 #include <numbers>
