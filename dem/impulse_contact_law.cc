@@ -33,7 +33,7 @@ double ImpulseContactLaw::AdhesionForce(const ContactRecord& contact) const {
   } else {
     mass = IsWall(a.kind) ? b.mass_kg : a.mass_kg;
   }
-  return material_.adhesion_fraction * mass * kGravityMPerS2;
+  return material_.adhesion_fraction * knobs_.adhesion_scale * mass * kGravityMPerS2;
 }
 
 }  // namespace sampleline::dem

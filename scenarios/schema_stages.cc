@@ -157,6 +157,10 @@ void AddDemContactParams(std::vector<Param>& s) {
                      "Hertz-Mindlin Coulomb cap = sliding friction x this (not calibrated yet, "
                      "the impulse law's value 0.75, docs/calibration.md)",
                      SAMPLELINE_MEMBER(dem.knobs.soft_friction_scale)));
+  s.push_back(Number(k + "adhesion_scale", "", 1.0, 0, 10,
+                     "Adhesion force = adhesion_fraction x weight x this, both laws (1.0: the "
+                     "study's value; the design's third factor, docs/calibration.md)",
+                     SAMPLELINE_MEMBER(dem.knobs.adhesion_scale)));
   s.push_back(Boolean(k + "soft_contacts",
                       "Per-contact stiffness and damping from Hertz and the restitution",
                       SAMPLELINE_MEMBER(dem.knobs.soft_contacts)));

@@ -8,6 +8,7 @@ add_library(sampleline_dem_lab
   heap_surface.cc
   calibration.cc
   draw_down.cc
+  incline.cc
   calibration_lab_run.cc
   calibration_design.cc
   calibration_jobs.cc

@@ -196,7 +196,8 @@ void RequireValidDesign(const DemConfig& base, const DesignOptions& o) {
       throw std::invalid_argument(
           "calibration design: factor '" + f.name + "' is not read by the " +
           (base.contact_law == ContactLawKind::kImpulse ? "impulse" : "hertz_mindlin") +
-          " law (the soft_* knobs are hertz_mindlin's, the others the impulse law's)");
+          " law (the soft_* knobs are hertz_mindlin's, adhesion_scale both laws', the others the "
+          "impulse law's)");
     }
     if (!names.insert(f.name).second) {
       throw std::invalid_argument("calibration design: factor '" + f.name + "' twice");
@@ -355,11 +356,13 @@ double& KnobByName(ContactKnobs& knobs, const std::string& name) {
   if (name == "soft_restitution_scale") return knobs.soft_restitution_scale;
   if (name == "soft_rolling_scale") return knobs.soft_rolling_scale;
   if (name == "soft_friction_scale") return knobs.soft_friction_scale;
+  if (name == "adhesion_scale") return knobs.adhesion_scale;
   throw std::invalid_argument("calibration factor '" + name + "' is not one of " +
                               std::string(kKnobNames));
 }
 
 bool KnobBelongsToLaw(const std::string& name, ContactLawKind law) {
+  if (name == "adhesion_scale") return true;  // both laws' adhesion (dem_config.h)
   const bool soft = name.rfind("soft_", 0) == 0;
   return soft == (law == ContactLawKind::kHertzMindlin);
 }

@@ -29,11 +29,12 @@ namespace sampleline::dem {
 double& KnobByName(ContactKnobs& knobs, const std::string& name);
 inline constexpr const char* kKnobNames =
     "rolling_scale, restitution_scale, friction_scale (the impulse law's), "
-    "soft_restitution_scale, soft_rolling_scale, soft_friction_scale (hertz_mindlin's)";
+    "soft_restitution_scale, soft_rolling_scale, soft_friction_scale (hertz_mindlin's), "
+    "adhesion_scale (both laws')";
 
 /// True when `name` (a knob of kKnobNames) is read by the law `law`: the soft_* knobs by
-/// hertz_mindlin, the others by impulse. A design that varies a knob its law does not read
-/// measures nothing.
+/// hertz_mindlin, adhesion_scale by both, the others by impulse. A design that varies a knob its
+/// law does not read measures nothing.
 bool KnobBelongsToLaw(const std::string& name, ContactLawKind law);
 
 struct EffectRow {

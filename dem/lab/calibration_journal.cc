@@ -159,6 +159,7 @@ void VisitKey(V& v, std::string& law, std::uint64_t& seed, int& heap_particles,
   v("soft_restitution_scale", k.soft_restitution_scale);
   v("soft_rolling_scale", k.soft_rolling_scale);
   v("soft_friction_scale", k.soft_friction_scale);
+  v("adhesion_scale", k.adhesion_scale);
   v("soft_contacts", k.soft_contacts);
   v("reference_impact_speed_m_per_s", k.reference_impact_speed_m_per_s);
   v("setup", setup);
@@ -212,7 +213,7 @@ void VisitResults(V& v, R& r) {
   v("draw_down_wall_s", d.wall_s);
 }
 
-constexpr std::size_t kKeyColumns = 13;
+constexpr std::size_t kKeyColumns = 14;
 
 std::string Join(const std::vector<std::string>& cells, std::size_t from, std::size_t to) {
   std::string s;

@@ -57,6 +57,7 @@ std::string LawKnobs(const dem::DemConfig& config) {
     s << "soft_rolling_scale " << k.soft_rolling_scale << ", soft_friction_scale "
       << k.soft_friction_scale << ", soft_restitution_scale " << k.soft_restitution_scale;
   }
+  s << ", adhesion_scale " << k.adhesion_scale;
   return s.str();
 }
 
@@ -295,7 +296,8 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
     if (!dem::KnobBelongsToLaw(f.name, record.base.contact_law)) {
       throw std::invalid_argument("--factor " + f.name + ": not read by --law " + law_ +
                                   " (the soft_* knobs are hertz_mindlin's, rolling_scale, "
-                                  "restitution_scale and friction_scale the impulse law's)");
+                                  "restitution_scale and friction_scale the impulse law's, "
+                                  "adhesion_scale both's)");
     }
   }
   return record;
