@@ -7,7 +7,9 @@ add_library(sampleline_dem_lab
   pour_inlet.cc
   heap_surface.cc
   calibration.cc
+  lab_box.cc
   draw_down.cc
+  box_flow.cc
   incline.cc
   calibration_lab_run.cc
   calibration_design.cc

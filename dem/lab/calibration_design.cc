@@ -18,7 +18,8 @@ namespace sampleline::dem {
 namespace {
 
 constexpr std::array<Response, kResponseCount> kResponses = {
-    Response::kReposeAngle, Response::kDrawDownAngle, Response::kRestitution};
+    Response::kReposeAngle, Response::kDrawDownAngle, Response::kRestitution, Response::kSlumpAngle,
+    Response::kRestAngle};
 
 // log of the beta function's continued fraction for I_x(a, b) (Lentz's method).
 double BetaContinuedFraction(double a, double b, double x) {
@@ -226,7 +227,8 @@ struct PlanRunner {
   int done = 0;
 
   void Record(const LabRun& run) {
-    d.particle_steps += run.heap.particle_steps + run.draw_down.particle_steps;
+    d.particle_steps +=
+        run.heap.particle_steps + run.draw_down.particle_steps + run.box_flow.particle_steps;
     d.runs.push_back(run);
     ++done;
     if (progress) progress(d.runs.back(), done, total);
@@ -282,19 +284,24 @@ std::vector<LabPlan> FactorialPlans(const DemConfig& base, const DesignOptions& 
   return plans;
 }
 
-// One analysis per response the lab measured, against its target and tolerance.
+// One analysis per response the lab measured, against its target and tolerance; the slump
+// angle against the internal friction angle, outside the objective (no lab figure).
 void AnalyseResponses(const DemConfig& base, const DesignOptions& o, DesignResult& d) {
   const double deg = std::numbers::pi / 180.0;
   const double targets[kResponseCount] = {
       (o.repose_target_rad > 0.0 ? o.repose_target_rad : o.material.repose_angle_rad) / deg,
       (o.draw_down_target_rad > 0.0 ? o.draw_down_target_rad : o.material.drawdown_angle_rad) / deg,
-      o.restitution_target > 0.0 ? o.restitution_target : base.material.restitution};
+      o.restitution_target > 0.0 ? o.restitution_target : base.material.restitution,
+      o.material.internal_friction_angle_rad / deg,
+      StudyRestAngleRad(base.material, o.incline.surface) / deg};
   const double tolerances[kResponseCount] = {
-      o.repose_tolerance_rad / deg, o.draw_down_tolerance_rad / deg, o.restitution_tolerance};
+      o.repose_tolerance_rad / deg, o.draw_down_tolerance_rad / deg, o.restitution_tolerance, 0.0,
+      o.rest_angle_tolerance_rad / deg};
   for (int r = 0; r < kResponseCount; ++r) {
     const Response resp = kResponses[static_cast<std::size_t>(r)];
     if (resp == Response::kReposeAngle && o.heap_particles <= 0) continue;
     if (resp == Response::kDrawDownAngle && o.draw_down_particles <= 0) continue;
+    if (resp == Response::kSlumpAngle && o.box_flow_particles <= 0) continue;
     d.analyses.push_back(Analyse(resp, d, targets[r], tolerances[r]));
   }
 }
@@ -316,6 +323,7 @@ void ChooseCoded(DesignResult& d, int k) {
     double j = 0.0;
     for (double xi : x) j += 1e-6 * xi * xi;
     for (const auto& a : d.analyses) {
+      if (!a.InObjective()) continue;
       const double z = (a.Predict(x) - a.target) / a.tolerance;
       j += z * z;
     }

@@ -48,7 +48,9 @@ struct EffectRow {
 struct ResponseAnalysis {
   Response response = Response::kReposeAngle;
   double target = 0.0;
+  /// 0: a plausibility figure beside `target`, outside the objective (the slump angle).
   double tolerance = 0.0;
+  bool InObjective() const { return tolerance > 0.0; }
   std::vector<double> coefficients;  // b0, then one per term, as `terms`
   std::vector<EffectRow> effects;
   int error_dof = 0;

@@ -40,7 +40,12 @@ bool ReadAll(int fd, void* data, std::size_t n) {
   return true;
 }
 
-// The child's message: drop, draw-down, the heap's scalars, then its grains.
+// The child's message: drop, incline, draw-down, box flow, the heap's scalars, then its
+// grains. The first four go as bytes: plain structs of numbers.
+static_assert(std::is_trivially_copyable_v<DropTestResult> &&
+              std::is_trivially_copyable_v<InclineTestResult> &&
+              std::is_trivially_copyable_v<DrawDownResult> &&
+              std::is_trivially_copyable_v<BoxFlowResult>);
 struct HeapScalars {
   int particles = 0;
   double simulated_s = 0.0;
@@ -57,7 +62,9 @@ struct HeapScalars {
 
 void Send(int fd, const LabRun& run) {
   WriteAll(fd, &run.drop, sizeof run.drop);
+  WriteAll(fd, &run.incline, sizeof run.incline);
   WriteAll(fd, &run.draw_down, sizeof run.draw_down);
+  WriteAll(fd, &run.box_flow, sizeof run.box_flow);
   const HeapScalars h{run.heap.particles,
                       run.heap.simulated_s,
                       run.heap.particle_steps,
@@ -80,8 +87,9 @@ LabRun Receive(int fd, const LabPlan& plan, const DesignOptions& o) {
   run.seed = plan.seed;
   run.role = plan.role;
   HeapScalars h;
-  if (!ReadAll(fd, &run.drop, sizeof run.drop) ||
-      !ReadAll(fd, &run.draw_down, sizeof run.draw_down) || !ReadAll(fd, &h, sizeof h)) {
+  if (!ReadAll(fd, &run.drop, sizeof run.drop) || !ReadAll(fd, &run.incline, sizeof run.incline) ||
+      !ReadAll(fd, &run.draw_down, sizeof run.draw_down) ||
+      !ReadAll(fd, &run.box_flow, sizeof run.box_flow) || !ReadAll(fd, &h, sizeof h)) {
     throw std::runtime_error("calibration: a lab run's worker (seed " + std::to_string(plan.seed) +
                              ") ended without its results");
   }

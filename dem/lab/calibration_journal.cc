@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <array>
 #include <cerrno>
 #include <cstdio>
 #include <cstdlib>
@@ -147,12 +148,13 @@ struct Reader {
 
 // The key's columns: what determines a run.
 template <class V, class K>
-void VisitKey(V& v, std::string& law, std::uint64_t& seed, int& heap_particles,
-              int& draw_down_particles, K& k, std::string& setup) {
+void VisitKey(V& v, std::string& law, std::uint64_t& seed, std::array<int, 3>& counts, K& k,
+              std::string& setup) {
   v("law", law);
   v("seed", seed);
-  v("heap_particles", heap_particles);
-  v("draw_down_particles", draw_down_particles);
+  v("heap_particles", counts[0]);
+  v("draw_down_particles", counts[1]);
+  v("box_flow_particles", counts[2]);
   v("restitution_scale", k.restitution_scale);
   v("rolling_scale", k.rolling_scale);
   v("friction_scale", k.friction_scale);
@@ -172,6 +174,11 @@ void VisitResults(V& v, R& r) {
   v("drop_impact_m_per_s", r.drop.impact_speed_m_per_s);
   v("drop_rebound_m_per_s", r.drop.rebound_speed_m_per_s);
   v("drop_restitution", r.drop.restitution);
+  v("incline_rest_angle_rad", r.incline.rest_angle_rad);
+  v("incline_moves_at_rad", r.incline.moves_at_rad);
+  v("incline_mapped_rad", r.incline.mapped_rad);
+  v("incline_study_rad", r.incline.study_rad);
+  v("incline_tilts_tried", r.incline.tilts_tried);
   auto& h = r.heap;
   v("heap_poured", h.particles);
   v("heap_angle_rad", h.angle_rad);
@@ -206,14 +213,28 @@ void VisitResults(V& v, R& r) {
   v("draw_down_right_angle_rad", d.right_angle_rad);
   v("draw_down_left_bins", d.left_bins);
   v("draw_down_right_bins", d.right_bins);
+  v("draw_down_left_bounded", d.left_bounded);
+  v("draw_down_right_bounded", d.right_bounded);
   v("draw_down_overlapping_fills", d.overlapping_fills);
   v("draw_down_filled_mass_kg", d.filled_mass_kg);
   v("draw_down_simulated_s", d.simulated_s);
   v("draw_down_particle_steps", d.particle_steps);
   v("draw_down_wall_s", d.wall_s);
+  auto& b = r.box_flow;
+  v("box_flow_particles_filled", b.particles);
+  v("box_flow_flowed_out", b.flowed_out);
+  v("box_flow_fill_height_m", b.fill_height_m);
+  v("box_flow_angle_rad", b.slope.angle_rad);
+  v("box_flow_bins", b.slope.bins);
+  v("box_flow_bounded", b.slope.bounded_by_wall);
+  v("box_flow_overlapping_fills", b.overlapping_fills);
+  v("box_flow_filled_mass_kg", b.filled_mass_kg);
+  v("box_flow_simulated_s", b.simulated_s);
+  v("box_flow_particle_steps", b.particle_steps);
+  v("box_flow_wall_s", b.wall_s);
 }
 
-constexpr std::size_t kKeyColumns = 14;
+constexpr std::size_t kKeyColumns = 15;
 
 std::string Join(const std::vector<std::string>& cells, std::size_t from, std::size_t to) {
   std::string s;
@@ -248,9 +269,21 @@ std::string SetupFingerprint(const DemConfig& base, const DesignOptions& o) {
   const HeapOptions& h = o.heap;
   for (double v : {h.pour_interval_s, h.settle_max_s, h.rest_speed_m_per_s, h.max_inlet_wait_s})
     add(v);
+  const auto add_fill = [&](const LabBoxFill& f) {
+    for (double v :
+         {f.fill_interval_s, f.settle_s, f.drain_max_s, f.rest_speed_m_per_s, f.max_fill_wait_s}) {
+      add(v);
+    }
+  };
   const DrawDownOptions& d = o.draw_down;
-  for (double v : {d.box_length_m, d.box_depth_m, d.slot_width_m, d.fill_interval_s, d.settle_s,
-                   d.drain_max_s, d.rest_speed_m_per_s, d.max_fill_wait_s}) {
+  for (double v : {d.box_length_m, d.box_depth_m, d.slot_width_m}) add(v);
+  add_fill(d.fill);
+  add(o.box_flow.box_length_m);
+  add(o.box_flow.box_depth_m);
+  add_fill(o.box_flow.fill);
+  const InclineOptions& i = o.incline;
+  for (double v : {i.diameter_m, static_cast<double>(i.surface), i.hold_s, i.moving_speed_m_per_s,
+                   i.resolution_rad}) {
     add(v);
   }
   std::uint64_t hash = 14695981039346656037ull;
@@ -273,10 +306,9 @@ std::string LabRunKey(const DemConfig& base, const DesignOptions& o, const Conta
                       std::uint64_t seed) {
   std::string law = LawName(base.contact_law);
   std::string setup = SetupFingerprint(base, o);
-  int heap = o.heap_particles;
-  int draw_down = o.draw_down_particles;
+  std::array<int, 3> counts = {o.heap_particles, o.draw_down_particles, o.box_flow_particles};
   Writer w;
-  VisitKey(w, law, seed, heap, draw_down, knobs, setup);
+  VisitKey(w, law, seed, counts, knobs, setup);
   return Join(w.cells, 0, w.cells.size());
 }
 
@@ -285,11 +317,10 @@ std::string LabJournalHeader() {
   std::string law;
   std::string setup;
   std::uint64_t seed = 0;
-  int a = 0;
-  int b = 0;
+  std::array<int, 3> counts{};
   ContactKnobs k;
   LabRun r;
-  VisitKey(n, law, seed, a, b, k, setup);
+  VisitKey(n, law, seed, counts, k, setup);
   VisitResults(n, r);
   return Join(n.names, 0, n.names.size());
 }
@@ -308,10 +339,9 @@ bool ParseLabJournalRow(const std::string& row, std::string& key, LabRun& run) {
   Reader r{cells};
   std::string law;
   std::string setup;
-  int heap = 0;
-  int draw_down = 0;
+  std::array<int, 3> counts{};
   run = LabRun{};
-  VisitKey(r, law, run.seed, heap, draw_down, run.knobs, setup);
+  VisitKey(r, law, run.seed, counts, run.knobs, setup);
   VisitResults(r, run);
   if (!r.ok || r.next != cells.size()) return false;
   key = Join(cells, 0, kKeyColumns);

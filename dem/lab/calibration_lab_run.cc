@@ -28,11 +28,17 @@ LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactK
   run.role = std::move(role);
   run.drop = RunDropTest(config, o.drop_diameter_m, o.material.particle_density_kg_per_m3,
                          o.drop_height_m);
+  InclineOptions incline = o.incline;
+  incline.density_kg_per_m3 = o.material.particle_density_kg_per_m3;
+  run.incline = RunInclineTest(config, incline);
   if (o.heap_particles > 0) {
     run.heap = RunHeapTest(config, o.material, o.heap_particles, seed, o.heap);
   }
   if (o.draw_down_particles > 0) {
     run.draw_down = RunDrawDownTest(config, o.material, o.draw_down_particles, seed, o.draw_down);
+  }
+  if (o.box_flow_particles > 0) {
+    run.box_flow = RunBoxFlowTest(config, o.material, o.box_flow_particles, seed, o.box_flow);
   }
   run.cpu_s = ProcessCpuSeconds() - cpu_start;
   return run;
@@ -46,6 +52,10 @@ std::string ResponseName(Response r) {
       return "draw-down angle";
     case Response::kRestitution:
       return "restitution";
+    case Response::kSlumpAngle:
+      return "slump angle";
+    case Response::kRestAngle:
+      return "rest angle on steel";
   }
   return "?";
 }
@@ -61,6 +71,10 @@ double LabRun::Value(Response r) const {
       return draw_down.angle_rad * deg;
     case Response::kRestitution:
       return drop.restitution;
+    case Response::kSlumpAngle:
+      return box_flow.slope.angle_rad * deg;
+    case Response::kRestAngle:
+      return incline.rest_angle_rad * deg;
   }
   return 0.0;
 }

@@ -12,8 +12,10 @@
 #include <vector>
 
 #include "dem/dem_config.h"
+#include "dem/lab/box_flow.h"
 #include "dem/lab/calibration.h"
 #include "dem/lab/draw_down.h"
+#include "dem/lab/incline.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
@@ -25,17 +27,23 @@ struct DesignFactor {
   double high = 0.0;
 };
 
-enum class Response { kReposeAngle, kDrawDownAngle, kRestitution };
-constexpr int kResponseCount = 3;
+/// The lab's responses: the study's three lab tests (heap, central flow, box flow), the drop
+/// test and the single-particle incline test on the sampler's steel (incline.h).
+enum class Response { kReposeAngle, kDrawDownAngle, kRestitution, kSlumpAngle, kRestAngle };
+constexpr int kResponseCount = 5;
 std::string ResponseName(Response r);
 std::string ResponseUnit(Response r);
 
 struct DesignOptions {
   plant::MaterialConfig material;  // the plant's size distribution and densities
+  /// The study's three factors (physics.md): sliding friction, rolling friction, adhesion,
+  /// each around the study's own value (scale 1) (docs/calibration.md, "The design of
+  /// issue 31").
   std::vector<DesignFactor> factors = {
-      {"rolling_scale", 0.1, 0.9}, {"restitution_scale", 0.8, 1.2}, {"friction_scale", 0.7, 1.1}};
+      {"rolling_scale", 0.4, 1.0}, {"friction_scale", 0.75, 1.25}, {"adhesion_scale", 0.5, 2.0}};
   int heap_particles = 2000;
-  int draw_down_particles = 0;  // 0: none (docs/calibration.md: not yet usable)
+  int draw_down_particles = 0;  // 0: none
+  int box_flow_particles = 0;   // 0: none
   int replicates = 1;           // seeds per factorial corner (the study: one)
   int centre_points = 2;        // seeds at the centre (pure error, curvature)
   int verify_seeds = 3;         // seeds at the chosen knobs
@@ -50,8 +58,14 @@ struct DesignOptions {
   double repose_tolerance_rad = 3.0 * 3.14159265358979323846 / 180.0;
   double draw_down_tolerance_rad = 5.0 * 3.14159265358979323846 / 180.0;
   double restitution_tolerance = 0.01;
+  /// The rest angle's target is the study's closed form on the sampler's steel (41.6 deg,
+  /// incline.h StudyRestAngleRad); the slump angle has no target (the study gives no lab
+  /// figure): it is shown beside the internal friction angle (59 deg).
+  double rest_angle_tolerance_rad = 5.0 * 3.14159265358979323846 / 180.0;
   HeapOptions heap;
   DrawDownOptions draw_down;
+  BoxFlowOptions box_flow;
+  InclineOptions incline;  // the fines on the sampler's steel
 };
 
 struct LabRun {
@@ -60,8 +74,10 @@ struct LabRun {
   std::uint64_t seed = 0;
   std::string role;  // "factorial", "centre", "verify"
   DropTestResult drop;
+  InclineTestResult incline;
   HeapTestResult heap;
   DrawDownResult draw_down;
+  BoxFlowResult box_flow;
   /// CPU time of the run (s, user + system of the process that ran it).
   double cpu_s = 0.0;
   /// Read from the design's journal (calibration_journal.h) instead of run: no grains.
@@ -77,7 +93,8 @@ struct LabPlan {
   std::string role;
 };
 
-/// One lab run: the drop test, the heap and the draw-down test (as `options` asks) at `knobs`
+/// One lab run: the drop test, the incline test, the heap, the draw-down and the box-flow
+/// test (as `options` asks) at `knobs`
 /// with `base`'s law and material, the lab's time step (LabTimeStep).
 LabRun RunLabTests(const DemConfig& base, const DesignOptions& options, const ContactKnobs& knobs,
                    std::vector<double> coded, std::uint64_t seed, std::string role);

@@ -110,14 +110,19 @@ void MarkdownDesign(std::ostringstream& m, const CalibrationRecord& r) {
     << "Written by `sampleline calibrate`. Law: **" << d.law << "**; " << d.runs.size()
     << " lab runs, " << Fmt(d.wall_s, 3) << " s wall, "
     << Fmt(static_cast<double>(d.particle_steps), 3) << " particle-steps.\n\n"
-    << "Virtual lab (dem/lab/calibration.h, dem/lab/draw_down.h): drop test ("
+    << "Virtual lab (dem/lab/calibration.h, incline.h, draw_down.h, box_flow.h): drop test ("
     << Fmt(o.drop_diameter_m * 1e3) << " mm sphere, " << Fmt(o.drop_height_m * 1e3)
-    << " mm onto the sampler plate); poured heap of " << o.heap_particles
+    << " mm onto the sampler plate); incline test (a lone " << Fmt(o.incline.diameter_m * 1e3)
+    << " mm sphere on the sampler's steel: the steepest tilt it rests on, beside the study's "
+       "closed form); poured heap of "
+    << o.heap_particles
     << " particles of the plant's size distribution on the belt surface, each entering the "
        "inlet only where it overlaps nothing (dem/lab/pour_inlet.h); draw-down test of "
     << o.draw_down_particles << " particles (box " << Fmt(o.draw_down.box_length_m * 1e3) << " x "
     << Fmt(o.draw_down.box_depth_m * 1e3) << " mm, slot " << Fmt(o.draw_down.slot_width_m * 1e3)
-    << " mm). Size distribution (by mass):";
+    << " mm); box-flow test of " << o.box_flow_particles << " particles (box "
+    << Fmt(o.box_flow.box_length_m * 1e3) << " x " << Fmt(o.box_flow.box_depth_m * 1e3)
+    << " mm, the gate opened). Size distribution (by mass):";
   for (const auto& c : o.material.classes) {
     m << " " << Fmt(c.diameter_m * 1e3) << " mm " << Fmt(c.mass_fraction * 100) << " %;";
   }
@@ -136,22 +141,31 @@ void MarkdownRuns(std::ostringstream& m, const CalibrationRecord& r) {
   m << "\n## Runs\n\nrepose: the cone fit over the ring medians (dem/lab/heap_surface.h); +- its "
        "standard error over the sectors; ring max: the highest-particle-per-ring estimator of "
        "2026-12-15 on the same heap.\n\n"
-       "| # | role | seed | coded | restitution | repose (deg) | +- (deg) | ring max (deg) | "
-       "draw-down (deg) | heap particles | drained | wall (s) |\n"
-       "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "2026-12-15 on the same heap. A draw-down or slump figure marked * is a flank the box's "
+       "wall ends (dem/lab/lab_box.h): a lower bound.\n\n"
+       "| # | role | seed | coded | restitution | rest angle (deg) | repose (deg) | +- (deg) | "
+       "ring max (deg) | draw-down (deg) | slump (deg) | heap particles | drained | CPU (s) |\n"
+       "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (std::size_t i = 0; i < d.runs.size(); ++i) {
     const auto& run = d.runs[i];
     m << "| " << i + 1 << " | " << run.role << " | " << run.seed << " | " << Coded(run.coded)
-      << " | " << Fmt(run.drop.restitution) << " | "
-      << (Measured(r, Response::kReposeAngle) ? Fmt(run.heap.angle_rad * deg, 3) : "-") << " | "
+      << " | " << Fmt(run.drop.restitution) << " | " << Fmt(run.incline.rest_angle_rad * deg, 3)
+      << " | " << (Measured(r, Response::kReposeAngle) ? Fmt(run.heap.angle_rad * deg, 3) : "-")
+      << " | "
       << (Measured(r, Response::kReposeAngle)
               ? Fmt(run.heap.surface.standard_error_rad * deg, 2) + " | " +
                     Fmt(run.heap.surface.ring_max_angle_rad * deg, 3)
               : "- | -")
       << " | "
-      << (Measured(r, Response::kDrawDownAngle) ? Fmt(run.draw_down.angle_rad * deg, 3) : "-")
-      << " | " << run.heap.particles << " | " << run.draw_down.drained << " | "
-      << Fmt(run.heap.wall_s + run.draw_down.wall_s, 3) << " |\n";
+      << (Measured(r, Response::kDrawDownAngle)
+              ? Fmt(run.draw_down.angle_rad * deg, 3) + (run.draw_down.Bounded() ? "*" : "")
+              : "-")
+      << " | "
+      << (Measured(r, Response::kSlumpAngle) ? Fmt(run.box_flow.slope.angle_rad * deg, 3) +
+                                                   (run.box_flow.slope.bounded_by_wall ? "*" : "")
+                                             : "-")
+      << " | " << run.heap.particles << " | " << run.draw_down.drained << " | " << Fmt(run.cpu_s, 3)
+      << " |\n";
   }
 }
 
@@ -160,8 +174,10 @@ void MarkdownAnalyses(std::ostringstream& m, const CalibrationRecord& r) {
   const auto& d = r.design;
   m << "\n## Analysis of variance\n\n";
   for (const auto& a : d.analyses) {
-    m << "### " << ResponseName(a.response) << " (target " << Fmt(a.target) << " "
-      << ResponseUnit(a.response) << ")\n\n"
+    m << "### " << ResponseName(a.response) << " (" << (a.InObjective() ? "target " : "beside ")
+      << Fmt(a.target) << " " << ResponseUnit(a.response)
+      << (a.InObjective() ? "" : ", the internal friction angle: no lab figure, not a target")
+      << ")\n\n"
       << "Error: " << a.error_source << ", " << a.error_dof << " dof, mean square "
       << Fmt(a.error_mean_square) << "; curvature (centre mean - factorial mean) "
       << Fmt(a.curvature)
@@ -251,7 +267,8 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
   c << "run,role,seed";
   for (const auto& f : r.design.factors) c << "," << f.name;
   c << ",restitution,repose_deg,repose_se_deg,ring_max_deg,height_mm,foot_radius_mm,draw_down_deg,"
-       "heap_particles,drained,particle_steps,wall_s,overlapping_pours,pour_s,cpu_s\n";
+       "heap_particles,drained,particle_steps,wall_s,overlapping_pours,pour_s,cpu_s,"
+       "rest_angle_deg,draw_down_bounded,slump_deg,slump_bounded\n";
   for (std::size_t i = 0; i < r.design.runs.size(); ++i) {
     const auto& run = r.design.runs[i];
     c << i + 1 << "," << run.role << "," << run.seed;
@@ -262,9 +279,12 @@ std::string CalibrationCsv(const CalibrationRecord& r) {
       << Fmt(run.heap.surface.ring_max_angle_rad * deg, 6) << "," << Fmt(run.heap.height_m * 1e3, 5)
       << "," << Fmt(run.heap.radius_m * 1e3, 5) << "," << Fmt(run.draw_down.angle_rad * deg, 6)
       << "," << run.heap.particles << "," << run.draw_down.drained << ","
-      << run.heap.particle_steps + run.draw_down.particle_steps << ","
-      << Fmt(run.heap.wall_s + run.draw_down.wall_s, 4) << "," << run.heap.overlapping_pours << ","
-      << Fmt(run.heap.pour_s, 4) << "," << Fmt(run.cpu_s, 4) << "\n";
+      << run.heap.particle_steps + run.draw_down.particle_steps + run.box_flow.particle_steps << ","
+      << Fmt(run.heap.wall_s + run.draw_down.wall_s + run.box_flow.wall_s, 4) << ","
+      << run.heap.overlapping_pours << "," << Fmt(run.heap.pour_s, 4) << "," << Fmt(run.cpu_s, 4)
+      << "," << Fmt(run.incline.rest_angle_rad * deg, 6) << "," << (run.draw_down.Bounded() ? 1 : 0)
+      << "," << Fmt(run.box_flow.slope.angle_rad * deg, 6) << ","
+      << (run.box_flow.slope.bounded_by_wall ? 1 : 0) << "\n";
   }
   return c.str();
 }

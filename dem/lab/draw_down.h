@@ -11,45 +11,48 @@
 #include <cstdint>
 
 #include "dem/dem_config.h"
+#include "dem/lab/lab_box.h"
 #include "plant_models/config.h"
 
 namespace sampleline::dem {
 
-/// The box, sized for the plant's ore (top size d_max = 15 mm). The slot: a bed arches
-/// (bridges) over an opening narrower than about 5-6 particle diameters (Beverloo's law's
-/// empty annulus k d, k about 1.5 (1-3), on both sides, and the 5-6 d of the arching rule for
-/// coarse free-flowing material), so the slot is 6 d_max = 90 mm: no arch of the coarse
-/// spheres can span it, and the fines (2.5 mm) see 36 diameters. The box of the first design
-/// (70 x 30 mm, a 25 mm slot, 1.7 d_max) bridged (docs/calibration.md). Shoulders of 3 d_max
-/// (45 mm) on each side: a flank at the ore's 67 deg rising a fill height of 3 d_max from the
-/// slot edge covers 0.42 of that, one at 45 deg all of it, so a flank of 45 deg or steeper
-/// stands on the floor, not on the end walls (the shipped knobs' 22 deg does not:
-/// docs/calibration.md). Depth 2 d_max (quasi-2D, as before).
+/// The box, sized for the plant's ore (top size d_max = 15 mm) by DrawDownBoxFor's rule:
+/// - the slot: a bed arches (bridges) over an opening narrower than about 5-6 particle
+///   diameters (Beverloo's law's empty annulus k d, k about 1.5 (1-3), on both sides, and the
+///   5-6 d of the arching rule for coarse free-flowing material), so the slot is 6 d_max =
+///   90 mm: no arch of the coarse spheres spans it, and the fines (2.5 mm) see 36 diameters.
+///   The box of the first design (70 x 30 mm, a 25 mm slot, 1.7 d_max) bridged;
+/// - the shoulders: the crater's wall is read between 15 % and 85 % of the fill height, and
+///   the lab's test reads the wall of a crater, not a bed drained to the end walls. A wall as
+///   shallow as 30 deg (just above the ore's 29 deg repose: a drained crater stands at its
+///   repose or steeper) rising 0.85 of a 4 d_max fill ends 0.85 x 60 mm / tan 30 = 88 mm
+///   from the slot's edge, so each shoulder is 6 d_max = 90 mm (the ore's 67 deg wall covers
+///   0.24 of it). The box of issue 12 (3 d_max shoulders) was bounded by its end walls below
+///   45 deg and read 8-24 deg (docs/calibration.md): a flank that still reaches the wall
+///   is flagged (Flank::bounded_by_wall), its angle a lower bound;
+/// - depth 2 d_max (quasi-2D): 270 x 30 mm, about 8000 particles for a 4 d_max fill.
 struct DrawDownOptions {
-  double box_length_m = 0.18;  // x: the slot plus two shoulders of 45 mm
+  double box_length_m = 0.27;  // x: the slot plus two shoulders of 90 mm
   double box_depth_m = 0.03;   // y: 2 top sizes
   double slot_width_m = 0.09;  // 6 top sizes: no arch spans it
-  /// Particles enter the rain over the whole box at this mean rate, several per step where
-  /// there is room (pour_inlet.h), from 2 top sizes above the bed.
-  double fill_interval_s = 2.5e-5;
-  double settle_s = 0.1;     // after filling, before the slot opens
-  double drain_max_s = 0.5;  // drain until at rest, at most this long
-  double rest_speed_m_per_s = 0.01;
-  /// A particle that finds no room in the rain waits; longer than this is an error.
-  double max_fill_wait_s = 1.0;
+  LabBoxFill fill;
 };
 
 struct DrawDownResult {
-  int particles = 0;  // filled
-  int drained = 0;    // left through the slot
-  double fill_height_m = 0.0;
-  double angle_rad = 0.0;  // mean of the two flanks (0 where a side has no flank)
+  int particles = 0;           // filled
+  int drained = 0;             // left through the slot
+  double fill_height_m = 0.0;  // the bed's level before the slot opens (lab_box.h BedLevel)
+  double angle_rad = 0.0;      // mean of the two flanks (0 where a side has no flank)
   double left_angle_rad = 0.0;
   double right_angle_rad = 0.0;
   /// Bins of each flank inside the fitted band (15-85 % of the fill height): a side with
   /// fewer than 2 has no flank (no crater formed, e.g. the bed bridged over the slot).
   int left_bins = 0;
   int right_bins = 0;
+  /// A flank the box's end wall ends (lab_box.h Flank::bounded_by_wall): its angle is a
+  /// lower bound.
+  bool left_bounded = false;
+  bool right_bounded = false;
   /// Particles that entered overlapping one already in the box (counted over all of them).
   int overlapping_fills = 0;
   double filled_mass_kg = 0.0;
@@ -57,10 +60,11 @@ struct DrawDownResult {
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;
   bool HasCrater() const { return left_bins >= 2 && right_bins >= 2; }
+  bool Bounded() const { return left_bounded || right_bounded; }
 };
 
 /// The box of DrawDownOptions' rule for `material`'s top size d_max: slot 6 d_max, shoulders
-/// 3 d_max, depth 2 d_max (the defaults are this box for the plant's ore).
+/// 6 d_max, depth 2 d_max (the defaults are this box for the plant's ore).
 DrawDownOptions DrawDownBoxFor(const plant::MaterialConfig& material);
 
 /// @throws std::invalid_argument when the box cannot hold the particles or the slot is

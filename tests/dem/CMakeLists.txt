@@ -4,7 +4,7 @@ sampleline_test(dem_test
           stream_generator_test.cc hertz_mindlin_test.cc head_pulley_discharge_test.cc
           size_spread_test.cc cutter_test.cc pass_leftovers_test.cc homogeneity_test.cc
           pass_ledger_test.cc heap_surface_test.cc bed_layers_test.cc
-          transfer_trajectory_test.cc pour_inlet_test.cc incline_test.cc
+          transfer_trajectory_test.cc pour_inlet_test.cc incline_test.cc lab_box_test.cc
   LIBS sampleline_dem_lab sampleline_plant_models
   FAST)
 # Whole Bullet passes (about a minute), and the lab's journal runs real heaps (half a minute).

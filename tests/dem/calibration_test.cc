@@ -13,6 +13,7 @@
 #include "dem/lab/calibration_jobs.h"
 #include "dem/lab/calibration_report.h"
 #include "dem/lab/lab_tools.h"
+#include "dem/rest_angle.h"
 
 namespace sampleline::dem {
 namespace {
@@ -79,11 +80,11 @@ TEST(CalibrationTest, PouredHeapEntersEveryParticleAndNoneInsideAnother) {
 }
 
 // The draw-down box of the arching rule (dem/lab/draw_down.h: slot 6 d_max, shoulders
-// 3 d_max): the plant's ore gets the 180 x 30 mm box with a 90 mm slot, and a bed of 100
-// spheres of 5 mm in the box the rule gives them (60 x 10 mm, slot 30 mm, about 3 diameters
+// 6 d_max): the plant's ore gets the 270 x 30 mm box with a 90 mm slot, and a bed of 100
+// spheres of 5 mm in the box the rule gives them (90 x 10 mm, slot 30 mm, about 2.4 diameters
 // deep at the bulk density) drains without an arch and leaves a flank on both sides. With
-// no arch the whole column over the slot leaves, half the bed (the slot is half the floor),
-// plus the wedges under the flanks; 0.4 of it allows the bed's uneven top.
+// no arch the whole column over the slot leaves, a third of the bed (the slot is a third of
+// the floor), plus the wedges under the flanks; 0.3 of the bed allows its uneven top.
 TEST(CalibrationTest, DrawDownBoxOfTheArchingRuleDrainsAndLeavesTwoFlanks) {
   const DrawDownOptions plant_box = DrawDownBoxFor(plant::MaterialConfig{});
   EXPECT_DOUBLE_EQ(plant_box.slot_width_m, 0.09);  // 6 x 15 mm
@@ -95,7 +96,7 @@ TEST(CalibrationTest, DrawDownBoxOfTheArchingRuleDrainsAndLeavesTwoFlanks) {
   DemConfig config;
   config.time_step_s = LabTimeStep(config, spheres);
   const DrawDownOptions box = DrawDownBoxFor(spheres);
-  EXPECT_DOUBLE_EQ(box.box_length_m, 0.06);
+  EXPECT_DOUBLE_EQ(box.box_length_m, 0.09);  // 30 mm slot + 2 x 30 mm shoulders
   const int count = 100;
   const DrawDownResult r = RunDrawDownTest(config, spheres, count, 3, box);
   std::printf("5 mm draw-down: drained %d of %d, flanks %.1f (%d bins) and %.1f deg (%d bins)\n",
@@ -105,7 +106,7 @@ TEST(CalibrationTest, DrawDownBoxOfTheArchingRuleDrainsAndLeavesTwoFlanks) {
   EXPECT_EQ(r.overlapping_fills, 0);
   const double m = spheres.particle_density_kg_per_m3 * std::numbers::pi / 6.0 * 1.25e-7;
   EXPECT_NEAR(r.filled_mass_kg, count * m, 1e-12);
-  EXPECT_GE(r.drained, static_cast<int>(0.4 * count));
+  EXPECT_GE(r.drained, static_cast<int>(0.3 * count));
   EXPECT_TRUE(r.HasCrater());
 }
 
@@ -144,7 +145,7 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
   record.pairs = MappedPairs(record.base, o.material);
   const DesignResult& d = record.design;
   ASSERT_EQ(d.runs.size(), 2u * 2u + 1u + 1u);
-  ASSERT_EQ(d.analyses.size(), 3u);
+  ASSERT_EQ(d.analyses.size(), 4u);  // repose, draw-down, restitution, rest angle (no box flow)
   double low = 0.0;
   double high = 0.0;
   for (const auto& run : d.runs) {
@@ -165,8 +166,20 @@ TEST(CalibrationTest, ReducedDesignRunsEndToEndAndRollingSteepensTheHeap) {
     if (a.response == Response::kReposeAngle) {
       EXPECT_GT(a.effects[0].effect, 5.0);
     }
+    if (a.response == Response::kRestAngle) {
+      // The lone sphere on steel (dem/lab/incline.h), deterministic: the closed forms of
+      // dem/rest_angle.h. Rolling 0.05: it rolls, arm 0.69 x 0.05 = 0.0345 R, 3.1 deg;
+      // rolling 1.0: it slides, mu 0.5 x 0.91, 38.4 deg (adhesion 0.58 both). Within the
+      // bisection's 0.25 deg and the hold's 0.16 deg at each level.
+      const DemMaterial m;
+      const double deg = 180.0 / std::numbers::pi;
+      const double rolls = RestAngleRad(m.rolling_friction * 0.05, m.adhesion_fraction) * deg;
+      const double slides =
+          RestAngleRad(m.friction_particle_sampler * 0.91, m.adhesion_fraction) * deg;
+      EXPECT_NEAR(a.effects[0].effect, slides - rolls, 1.0);
+    }
   }
-  ASSERT_EQ(d.verified.size(), 3u);
+  ASSERT_EQ(d.verified.size(), 4u);
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / "sampleline_calibration_test";
   std::filesystem::remove_all(dir);

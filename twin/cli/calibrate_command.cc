@@ -67,7 +67,8 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_ = app.add_subcommand(
       "calibrate",
       "Calibrate the particle stage's contact knobs by a designed experiment (virtual lab: "
-      "drop test, poured heap, draw-down test) and write the report");
+      "drop test, incline test, poured heap, draw-down test, box-flow test) and write the "
+      "report");
   command_->add_option("FILE", file_, "Scenario whose material and dem: settings to start from")
       ->check(CLI::ExistingFile);
   command_->add_option("--law", law_, "Contact law whose knobs the design varies")
@@ -80,6 +81,11 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_
       ->add_option("--draw-down-particles", draw_down_particles_,
                    "Particles in each draw-down test (0: no draw-down test)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_
+      ->add_option("--box-flow-particles", box_flow_particles_,
+                   "Particles in each box-flow (slump) test (0: no box-flow test)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
   command_->add_option("--replicates", replicates_, "Seeds per factorial corner")
@@ -95,8 +101,9 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_
       ->add_option("--factor", factors_,
                    "A knob and its two levels, NAME=LOW:HIGH (repeatable; default, impulse: "
-                   "rolling_scale=0.1:0.9 restitution_scale=0.8:1.2 friction_scale=0.7:1.1; "
-                   "hertz_mindlin: soft_rolling_scale=0.1:0.9 soft_friction_scale=0.7:1.1)")
+                   "rolling_scale=0.4:1.0 friction_scale=0.75:1.25 adhesion_scale=0.5:2.0; "
+                   "hertz_mindlin: soft_rolling_scale=0.4:1.0 soft_friction_scale=0.75:1.25 "
+                   "adhesion_scale=0.5:2.0)")
       ->type_name("NAME=LOW:HIGH");
   command_
       ->add_option("--soft-heap-particles", soft_heap_particles_,
@@ -111,8 +118,14 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
                      "Pour one heap at FILE's knobs and write its particles and profile (no "
                      "design)");
   command_->add_flag("--draw-down-only", draw_down_only_,
-                     "Run one draw-down test (--draw-down-particles, default 5000) at FILE's "
+                     "Run one draw-down test (--draw-down-particles, default 8000) at FILE's "
                      "knobs and print its flanks (no design)");
+  command_->add_flag("--box-flow-only", box_flow_only_,
+                     "Run one box-flow test (--box-flow-particles, default 2700) at FILE's "
+                     "knobs and print its slope (no design)");
+  command_->add_flag("--incline-only", incline_only_,
+                     "Run the single-particle incline test at FILE's knobs and print the rest "
+                     "angle beside its closed forms (no design)");
   command_
       ->add_option("--jobs", jobs_,
                    "Lab runs at a time, each in its own process (the design's runs are "
@@ -154,7 +167,7 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
                                       const plant::MaterialConfig& material) const {
   dem::DemConfig config = base;
   config.time_step_s = dem::LabTimeStep(config, material);
-  const int count = draw_down_particles_ > 0 ? draw_down_particles_ : 5000;
+  const int count = draw_down_particles_ > 0 ? draw_down_particles_ : 8000;
   const dem::DrawDownOptions box = dem::DrawDownBoxFor(material);
   const dem::DrawDownResult r = dem::RunDrawDownTest(config, material, count, seed_, box);
   const double deg = 180.0 / std::numbers::pi;
@@ -163,13 +176,56 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
             << box.slot_width_m * 1e3 << " mm, " << r.particles << " particles ("
             << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step " << config.time_step_s
             << " s): fill height " << r.fill_height_m * 1e3 << " mm, drained " << r.drained
-            << ", flanks " << r.left_angle_rad * deg << " deg (" << r.left_bins << " bins) and "
-            << r.right_angle_rad * deg << " deg (" << r.right_bins << " bins), angle "
-            << r.angle_rad * deg << " deg, " << r.overlapping_fills
+            << ", flanks " << r.left_angle_rad * deg << " deg (" << r.left_bins << " bins"
+            << (r.left_bounded ? ", ends at the wall" : "") << ") and " << r.right_angle_rad * deg
+            << " deg (" << r.right_bins << " bins" << (r.right_bounded ? ", ends at the wall" : "")
+            << "), angle " << r.angle_rad * deg << " deg, " << r.overlapping_fills
             << " particles entered overlapping another, " << r.simulated_s << " s simulated, "
             << r.wall_s << " s\n";
   if (!r.HasCrater()) std::cout << "no crater: a side has no flank in the fitted band\n";
+  if (r.Bounded()) std::cout << "a flank ends at the box's wall: its angle is a lower bound\n";
   return r.HasCrater() ? 0 : 1;
+}
+
+int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
+                                     const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const int count = box_flow_particles_ > 0 ? box_flow_particles_ : 2700;
+  const dem::BoxFlowOptions box = dem::BoxFlowBoxFor(material);
+  const dem::BoxFlowResult r = dem::RunBoxFlowTest(config, material, count, seed_, box);
+  const double deg = 180.0 / std::numbers::pi;
+  std::cout << "box flow (" << law_ << ", " << LawKnobs(config) << ", box "
+            << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, " << r.particles
+            << " particles (" << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step "
+            << config.time_step_s << " s): fill height " << r.fill_height_m * 1e3
+            << " mm, flowed out " << r.flowed_out << ", slope " << r.slope.angle_rad * deg
+            << " deg (" << r.slope.bins << " bins"
+            << (r.slope.bounded_by_wall ? ", ends at the back wall" : "")
+            << ") beside the internal friction angle " << material.internal_friction_angle_rad * deg
+            << " deg, " << r.overlapping_fills << " particles entered overlapping another, "
+            << r.simulated_s << " s simulated, " << r.wall_s << " s\n";
+  return r.slope.bins >= 2 ? 0 : 1;
+}
+
+int CalibrateCommand::RunInclineOnly(const dem::DemConfig& base,
+                                     const plant::MaterialConfig& material) const {
+  dem::DemConfig config = base;
+  config.time_step_s = dem::LabTimeStep(config, material);
+  const double deg = 180.0 / std::numbers::pi;
+  for (const auto surface : {dem::SurfaceKind::kSampler, dem::SurfaceKind::kBelt}) {
+    dem::InclineOptions o;
+    o.surface = surface;
+    o.density_kg_per_m3 = material.particle_density_kg_per_m3;
+    const dem::InclineTestResult r = dem::RunInclineTest(config, o);
+    std::cout << "incline (" << law_ << ", " << LawKnobs(config) << ", " << o.diameter_m * 1e3
+              << " mm sphere on "
+              << (surface == dem::SurfaceKind::kSampler ? "the sampler's steel" : "the belt")
+              << "): rests at " << r.rest_angle_rad * deg << " deg, moves at "
+              << r.moves_at_rad * deg << " deg; closed form as mapped " << r.mapped_rad * deg
+              << " deg, with the study's parameters " << r.study_rad * deg << " deg\n";
+  }
+  return 0;
 }
 
 bool CalibrateCommand::parsed() const { return command_->parsed(); }
@@ -210,13 +266,16 @@ void RunLabDesign(dem::CalibrationRecord* record, const std::filesystem::path& h
       [&](const dem::LabRun& run, int done, int total) {
         std::cout << "run " << done << "/" << total << " (" << run.role << ", seed " << run.seed
                   << (run.resumed ? ", from the journal" : "") << "): restitution "
-                  << run.drop.restitution << ", repose " << run.heap.angle_rad * deg << " +- "
-                  << run.heap.surface.standard_error_rad * deg << " deg (ring max "
+                  << run.drop.restitution << ", rest angle on steel "
+                  << run.incline.rest_angle_rad * deg << " deg, repose " << run.heap.angle_rad * deg
+                  << " +- " << run.heap.surface.standard_error_rad * deg << " deg (ring max "
                   << run.heap.surface.ring_max_angle_rad * deg << "), height "
                   << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
-                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg, "
-                  << run.heap.wall_s + run.draw_down.wall_s << " s wall, " << run.cpu_s << " s CPU"
-                  << std::endl;
+                  << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg"
+                  << (run.draw_down.Bounded() ? " (a flank ends at the wall)" : "") << ", slump "
+                  << run.box_flow.slope.angle_rad * deg << " deg, "
+                  << run.heap.wall_s + run.draw_down.wall_s + run.box_flow.wall_s << " s wall, "
+                  << run.cpu_s << " s CPU" << std::endl;
         // A run from the journal has no grains: its dumps are the session's that made it.
         if (o.heap_particles > 0 && !run.resumed) {
           dem::WriteHeapDump(heaps, "run" + std::to_string(done) + "_" + run.role, run.heap);
@@ -254,6 +313,11 @@ bool ReportVerified(const dem::CalibrationRecord& record) {
     for (const auto& a : record.design.analyses) {
       if (a.response == v.response) tolerance = a.tolerance;
     }
+    if (!(tolerance > 0.0)) {  // a plausibility figure (the slump angle), not a target
+      std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
+                << " (seed-to-seed sd) beside " << v.target << " (no lab figure)\n";
+      continue;
+    }
     const bool met = std::fabs(v.residual) <= tolerance;
     std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
               << " (seed-to-seed sd) against " << v.target << " +- " << tolerance << ": "
@@ -279,6 +343,8 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
   o.heap_particles = heap_particles_;
   o.draw_down_particles = draw_down_particles_;
   o.draw_down = dem::DrawDownBoxFor(o.material);  // the arching rule for its top size
+  o.box_flow_particles = box_flow_particles_;
+  o.box_flow = dem::BoxFlowBoxFor(o.material);
   o.replicates = replicates_;
   o.centre_points = centre_points_;
   o.verify_seeds = verify_seeds_;
@@ -290,7 +356,9 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
   } else if (law_ == "hertz_mindlin") {
     // The soft law's restitution knob is its dashpot's, the drop test's; the heap's knobs
     // over the impulse design's ranges (docs/calibration.md).
-    o.factors = {{"soft_rolling_scale", 0.1, 0.9}, {"soft_friction_scale", 0.7, 1.1}};
+    o.factors = {{"soft_rolling_scale", 0.4, 1.0},
+                 {"soft_friction_scale", 0.75, 1.25},
+                 {"adhesion_scale", 0.5, 2.0}};
   }
   for (const auto& f : o.factors) {
     if (!dem::KnobBelongsToLaw(f.name, record.base.contact_law)) {
@@ -311,6 +379,8 @@ int CalibrateCommand::Run() const {
   std::filesystem::create_directories(out_dir_);
   if (heap_only_) return RunHeapOnly(record.base, record.options.material);
   if (draw_down_only_) return RunDrawDownOnly(record.base, record.options.material);
+  if (box_flow_only_) return RunBoxFlowOnly(record.base, record.options.material);
+  if (incline_only_) return RunInclineOnly(record.base, record.options.material);
   const std::filesystem::path journal_path =
       std::filesystem::path(out_dir_) / dem::LabJournal::kFileName;
   if (!resume_ && std::filesystem::exists(journal_path) &&

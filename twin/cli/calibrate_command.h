@@ -64,6 +64,7 @@ class CalibrateCommand {
   std::string out_dir_ = "results/calibration";
   int heap_particles_ = 2000;
   int draw_down_particles_ = 0;
+  int box_flow_particles_ = 0;
   int replicates_ = 1;
   int centre_points_ = 2;
   int verify_seeds_ = 3;
@@ -74,11 +75,15 @@ class CalibrateCommand {
   int jobs_ = 1;
   bool heap_only_ = false;
   bool draw_down_only_ = false;
+  bool box_flow_only_ = false;
+  bool incline_only_ = false;
   bool resume_ = false;
   /// The design's record before any lab run: the base config and the design's options.
   dem::CalibrationRecord MakeRecord() const;
   int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
+  int RunBoxFlowOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
+  int RunInclineOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
   std::optional<CalibrateSegregationCommand> segregation_;
   std::optional<CalibrateSegregationExperimentCommand> experiment_;
   std::optional<CalibrateEdgeReboundCommand> edge_rebound_;

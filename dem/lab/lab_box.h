@@ -1,0 +1,86 @@
+#pragma once
+
+// What the virtual lab's two box tests share (the central-flow test, draw_down.h, and the
+// box-flow test, box_flow.h): a quasi-2D steel box filled by a level, overlap-free rain of
+// the material's size distribution and settled; a drain that removes what leaves the box
+// until the rest is at rest; and the flank fitted to the surface left standing. Each test
+// builds its own walls (where the box opens is what tells the two apart).
+
+#include <cstdint>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "dem/particle_world.h"
+#include "plant_models/config.h"
+
+namespace sampleline::dem {
+
+/// How the box is filled and settled, and how long its drain may take.
+struct LabBoxFill {
+  /// Particles enter the rain over the whole box at this mean rate, several per step where
+  /// there is room (pour_inlet.h), from 2 top sizes above the bed.
+  double fill_interval_s = 2.5e-5;
+  double settle_s = 0.1;  // after filling, before the box opens
+  /// Drain until every particle is slower than rest_speed, at most this long.
+  double drain_max_s = 1.0;
+  double rest_speed_m_per_s = 0.01;
+  /// A particle that finds no room in the rain waits; longer than this is an error.
+  double max_fill_wait_s = 1.0;
+};
+
+/// What the fill left in the box.
+struct LabBoxBed {
+  int particles = 0;
+  double highest_top_m = 0.0;  // the highest particle top after settling
+  int overlapping_fills = 0;   // entered overlapping a particle already there
+  double filled_mass_kg = 0.0;
+  std::int64_t steps = 0;
+};
+
+/// The walls' height for `sequence` in a box of length x depth: twice the height it fills at
+/// the ore's bulk density (the lab's loose fill), plus 4 d_max.
+double LabBoxWallHeight(const plant::MaterialConfig& material, const std::vector<double>& diameters,
+                        const std::vector<int>& sequence, double length_m, double depth_m);
+
+/// Rains `sequence` into the box [-length/2, length/2] x [-depth/2, depth/2] above z = 0 (its
+/// walls already in `world`), then settles it. @throws std::invalid_argument when the rain
+/// finds no room for max_fill_wait_s or the bed reaches the walls' top (`test` names the
+/// test in the message).
+LabBoxBed FillLabBox(ParticleWorld& world, const std::vector<int>& sequence,
+                     const std::vector<double>& diameters, double length_m, double depth_m,
+                     double wall_height_m, double dt, const LabBoxFill& fill, std::mt19937_64& rng,
+                     const char* test);
+
+/// Steps until every particle is at rest (checked every 25 steps after the first 100) or
+/// drain_max_s, removing each particle that falls below `floor_z` - 2 d_max. Returns the
+/// particles removed; `steps` grows by the steps taken.
+int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max, double dt,
+                     std::int64_t& steps);
+
+/// A flank read off a surface profile: the highest particle top per bin, bin 0 at the foot
+/// (the slot's edge, the gate), fitted where the surface is between 15 % and 85 % of the fill
+/// height.
+struct Flank {
+  double angle_rad = 0.0;  // 0 with fewer than 2 bins in the band: no flank
+  int bins = 0;
+  /// The band runs into the far wall: the flank's last bin is the box's last and the surface
+  /// there is still under 85 % of the fill height, so the wall, not the material, ends the
+  /// flank and the angle is a lower bound of what a larger box would read. Read from the
+  /// bin next to the wall: below 85 % of the fill height (or empty) is bounded.
+  bool bounded_by_wall = false;
+};
+Flank FitFlank(const std::vector<double>& surface, double bin_m, double fill_height_m);
+
+/// The bed's level in a box of `length_m` centred at x = 0: the median over bins of `bin_m`
+/// of the highest particle top per bin. Not the highest top: one coarse sphere stands a top
+/// size proud of the bed (15 mm on a 60 mm bed), so a band of 85 % of the highest top would
+/// take the undisturbed bed itself for a flank (docs/calibration.md).
+double BedLevel(const ParticleWorld& world, double length_m, double bin_m);
+
+/// The bin width of the box tests' surface profiles: half the larger of the count-median
+/// diameter and half the top size (3.75 mm for the plant's ore: a coarse sphere's top lifts
+/// one or two bins, not the whole flank).
+double LabBoxBin(const plant::MaterialConfig& material, int count);
+
+}  // namespace sampleline::dem
