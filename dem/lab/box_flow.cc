@@ -57,7 +57,8 @@ BoxFlowOptions BoxFlowBoxFor(const plant::MaterialConfig& material) {
 }
 
 BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfig& material,
-                             int count, std::uint64_t seed, const BoxFlowOptions& o) {
+                             int count, std::uint64_t seed, const BoxFlowOptions& o,
+                             const BoxFlowTrace& trace) {
   const auto wall_start = std::chrono::steady_clock::now();
   const std::vector<double> diameters = ClassDiameters(material);
   const double d_max = *std::max_element(diameters.begin(), diameters.end());
@@ -83,7 +84,13 @@ BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfi
   btTransform away = IdentityPose();
   away.setOrigin(btVector3(static_cast<btScalar>(10.0 * wall_height), 0, 0));
   world.SetWallTarget(gate, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
-  out.flowed_out = DrainUntilAtRest(world, o.fill, d_max, dt, step);
+  DrainTrace drain_trace;
+  if (trace) {
+    drain_trace = [&](double drain_s, int drained) {
+      trace(drain_s, drained, MeasureSlope(world, o, bin, out.fill_height_m));
+    };
+  }
+  out.flowed_out = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest, drain_trace);
   out.slope = MeasureSlope(world, o, bin, out.fill_height_m);
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;

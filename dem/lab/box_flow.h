@@ -10,6 +10,7 @@
 // deep, steel walls and floor.
 
 #include <cstdint>
+#include <functional>
 
 #include "dem/dem_config.h"
 #include "dem/lab/lab_box.h"
@@ -33,6 +34,7 @@ struct BoxFlowResult {
   int flowed_out = 0;
   double fill_height_m = 0.0;  // the bed's level before the gate opens (lab_box.h BedLevel)
   Flank slope;                 // from the gate towards the back wall
+  bool at_rest = false;        // the drain ended with every particle at rest (not at drain_max_s)
   int overlapping_fills = 0;
   double filled_mass_kg = 0.0;
   double simulated_s = 0.0;
@@ -44,8 +46,13 @@ struct BoxFlowResult {
 /// deep (the defaults are this box for the plant's ore).
 BoxFlowOptions BoxFlowBoxFor(const plant::MaterialConfig& material);
 
+/// Every tenth of a second of the drain: the time since the gate opened, the particles out,
+/// the slope as it stands then.
+using BoxFlowTrace = std::function<void(double drain_s, int flowed_out, const Flank& slope)>;
+
 /// @throws std::invalid_argument when the box cannot hold the particles.
 BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfig& material,
-                             int count, std::uint64_t seed, const BoxFlowOptions& options = {});
+                             int count, std::uint64_t seed, const BoxFlowOptions& options = {},
+                             const BoxFlowTrace& trace = {});
 
 }  // namespace sampleline::dem

@@ -215,6 +215,7 @@ void VisitResults(V& v, R& r) {
   v("draw_down_right_bins", d.right_bins);
   v("draw_down_left_bounded", d.left_bounded);
   v("draw_down_right_bounded", d.right_bounded);
+  v("draw_down_at_rest", d.at_rest);
   v("draw_down_overlapping_fills", d.overlapping_fills);
   v("draw_down_filled_mass_kg", d.filled_mass_kg);
   v("draw_down_simulated_s", d.simulated_s);
@@ -227,6 +228,7 @@ void VisitResults(V& v, R& r) {
   v("box_flow_angle_rad", b.slope.angle_rad);
   v("box_flow_bins", b.slope.bins);
   v("box_flow_bounded", b.slope.bounded_by_wall);
+  v("box_flow_at_rest", b.at_rest);
   v("box_flow_overlapping_fills", b.overlapping_fills);
   v("box_flow_filled_mass_kg", b.filled_mass_kg);
   v("box_flow_simulated_s", b.simulated_s);
@@ -264,6 +266,7 @@ std::string SetupFingerprint(const DemConfig& base, const DesignOptions& o) {
     add(v);
   }
   add(base.solver_iterations);
+  add(o.lab_time_step_s);
   add(o.drop_diameter_m);
   add(o.drop_height_m);
   const HeapOptions& h = o.heap;

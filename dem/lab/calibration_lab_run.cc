@@ -1,5 +1,6 @@
 #include "dem/lab/calibration_lab_run.h"
 
+#include <algorithm>
 #include <ctime>
 #include <numbers>
 #include <utility>
@@ -15,12 +16,18 @@ double ProcessCpuSeconds() {
 
 }  // namespace
 
+DemConfig LabConfigFor(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs) {
+  DemConfig config = base;
+  config.knobs = knobs;
+  const double law_step = LabTimeStep(config, o.material);
+  config.time_step_s = o.lab_time_step_s > 0.0 ? std::min(o.lab_time_step_s, law_step) : law_step;
+  return config;
+}
+
 LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactKnobs& knobs,
                    std::vector<double> coded, std::uint64_t seed, std::string role) {
   const double cpu_start = ProcessCpuSeconds();
-  DemConfig config = base;
-  config.knobs = knobs;
-  config.time_step_s = LabTimeStep(config, o.material);
+  const DemConfig config = LabConfigFor(base, o, knobs);
   LabRun run;
   run.coded = std::move(coded);
   run.knobs = knobs;

@@ -49,6 +49,9 @@ struct DesignOptions {
   int verify_seeds = 3;         // seeds at the chosen knobs
   int jobs = 1;                 // lab runs at a time, each in its own process (calibration_jobs.h)
   std::uint64_t seed = 29;
+  /// The lab tests' time step (s); 0: the law's (LabTimeStep). A convergence study's knob,
+  /// as the solver iterations are (docs/calibration.md).
+  double lab_time_step_s = 0.0;
   double drop_diameter_m = 0.010;
   double drop_height_m = 0.05;
   /// Targets and the tolerance each residual is weighed with.
@@ -92,6 +95,11 @@ struct LabPlan {
   std::uint64_t seed = 0;
   std::string role;
 };
+
+/// The configuration a lab test runs with: `base` with `knobs` at the lab's time step (the
+/// options' lab_time_step_s, never longer than the law resolves, or LabTimeStep).
+DemConfig LabConfigFor(const DemConfig& base, const DesignOptions& options,
+                       const ContactKnobs& knobs);
 
 /// One lab run: the drop test, the incline test, the heap, the draw-down and the box-flow
 /// test (as `options` asks) at `knobs`

@@ -110,7 +110,7 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
   btTransform away = IdentityPose();
   away.setOrigin(btVector3(0, 0, static_cast<btScalar>(-10.0 * wall_height)));
   world.SetWallTarget(plug, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
-  out.drained = DrainUntilAtRest(world, o.fill, d_max, dt, step);
+  out.drained = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest);
   MeasureFlanks(world, o, bin, out.fill_height_m, out);
   out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
   out.simulated_s = static_cast<double>(step) * dt;

@@ -53,6 +53,7 @@ struct DrawDownResult {
   /// lower bound.
   bool left_bounded = false;
   bool right_bounded = false;
+  bool at_rest = false;  // the drain ended with every particle at rest (not at drain_max_s)
   /// Particles that entered overlapping one already in the box (counted over all of them).
   int overlapping_fills = 0;
   double filled_mass_kg = 0.0;

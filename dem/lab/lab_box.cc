@@ -87,9 +87,11 @@ LabBoxBed FillLabBox(ParticleWorld& world, const std::vector<int>& sequence,
 }
 
 int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max, double dt,
-                     std::int64_t& steps) {
+                     std::int64_t& steps, bool& at_rest, const DrainTrace& trace) {
   const auto drain_steps = static_cast<std::int64_t>(std::ceil(fill.drain_max_s / dt));
+  const auto trace_every = std::max<std::int64_t>(1, std::llround(0.1 / dt));
   int drained = 0;
+  at_rest = false;
   for (std::int64_t k = 0; k < drain_steps; ++k) {
     world.Step();
     ++steps;
@@ -99,7 +101,11 @@ int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max,
         ++drained;
       }
     }
-    if (k > 100 && k % 25 == 0 && MaxSpeed(world) < fill.rest_speed_m_per_s) break;
+    if (trace && (k + 1) % trace_every == 0) trace(static_cast<double>(k + 1) * dt, drained);
+    if (k > 100 && k % 25 == 0 && MaxSpeed(world) < fill.rest_speed_m_per_s) {
+      at_rest = true;
+      break;
+    }
   }
   return drained;
 }

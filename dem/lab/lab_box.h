@@ -7,6 +7,7 @@
 // builds its own walls (where the box opens is what tells the two apart).
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <utility>
 #include <vector>
@@ -52,11 +53,15 @@ LabBoxBed FillLabBox(ParticleWorld& world, const std::vector<int>& sequence,
                      double wall_height_m, double dt, const LabBoxFill& fill, std::mt19937_64& rng,
                      const char* test);
 
+/// Called every tenth of a second of the drain with the time since the box opened (s) and
+/// the particles removed so far: a trace of how the bed comes to rest (or does not).
+using DrainTrace = std::function<void(double drain_s, int drained)>;
+
 /// Steps until every particle is at rest (checked every 25 steps after the first 100) or
-/// drain_max_s, removing each particle that falls below `floor_z` - 2 d_max. Returns the
-/// particles removed; `steps` grows by the steps taken.
+/// drain_max_s, removing each particle that falls below the floor by 2 d_max. Returns the
+/// particles removed; `steps` grows by the steps taken; `at_rest` tells which ended it.
 int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max, double dt,
-                     std::int64_t& steps);
+                     std::int64_t& steps, bool& at_rest, const DrainTrace& trace = {});
 
 /// A flank read off a surface profile: the highest particle top per bin, bin 0 at the foot
 /// (the slot's edge, the gate), fitted where the surface is between 15 % and 85 % of the fill

@@ -88,6 +88,18 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
                    "Particles in each box-flow (slump) test (0: no box-flow test)")
       ->capture_default_str()
       ->check(CLI::Range(0, 100000));
+  command_
+      ->add_option("--lab-time-step", lab_time_step_s_,
+                   "The lab tests' time step (s; 0: the law's, 4e-4 for the impulse law; never "
+                   "longer than a soft law resolves)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e-3));
+  command_
+      ->add_option("--drain-max", drain_max_s_,
+                   "Longest drain of the box tests (s; 0: 1 s), which end earlier when every "
+                   "particle is at rest")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
   command_->add_option("--replicates", replicates_, "Seeds per factorial corner")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));
@@ -141,9 +153,9 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
 }
 
 int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
-                                  const plant::MaterialConfig& material) const {
-  dem::DemConfig config = base;
-  config.time_step_s = dem::LabTimeStep(config, material);
+                                  const dem::DesignOptions& options) const {
+  const dem::DemConfig config = dem::LabConfigFor(base, options, base.knobs);
+  const plant::MaterialConfig& material = options.material;
   const dem::HeapTestResult heap = dem::RunHeapTest(config, material, heap_particles_, seed_);
   const double deg = 180.0 / std::numbers::pi;
   std::cout << "heap (" << law_ << ", " << LawKnobs(config) << ", " << heap.particles
@@ -164,11 +176,11 @@ int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,
 }
 
 int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
-                                      const plant::MaterialConfig& material) const {
-  dem::DemConfig config = base;
-  config.time_step_s = dem::LabTimeStep(config, material);
+                                      const dem::DesignOptions& options) const {
+  const dem::DemConfig config = dem::LabConfigFor(base, options, base.knobs);
+  const plant::MaterialConfig& material = options.material;
   const int count = draw_down_particles_ > 0 ? draw_down_particles_ : 8000;
-  const dem::DrawDownOptions box = dem::DrawDownBoxFor(material);
+  const dem::DrawDownOptions& box = options.draw_down;
   const dem::DrawDownResult r = dem::RunDrawDownTest(config, material, count, seed_, box);
   const double deg = 180.0 / std::numbers::pi;
   std::cout << "draw-down (" << law_ << ", " << LawKnobs(config) << ", box "
@@ -184,17 +196,23 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
             << r.wall_s << " s\n";
   if (!r.HasCrater()) std::cout << "no crater: a side has no flank in the fitted band\n";
   if (r.Bounded()) std::cout << "a flank ends at the box's wall: its angle is a lower bound\n";
+  if (!r.at_rest) std::cout << "the bed was NOT at rest when the drain ended\n";
   return r.HasCrater() ? 0 : 1;
 }
 
 int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
-                                     const plant::MaterialConfig& material) const {
-  dem::DemConfig config = base;
-  config.time_step_s = dem::LabTimeStep(config, material);
+                                     const dem::DesignOptions& options) const {
+  const dem::DemConfig config = dem::LabConfigFor(base, options, base.knobs);
+  const plant::MaterialConfig& material = options.material;
   const int count = box_flow_particles_ > 0 ? box_flow_particles_ : 2700;
-  const dem::BoxFlowOptions box = dem::BoxFlowBoxFor(material);
-  const dem::BoxFlowResult r = dem::RunBoxFlowTest(config, material, count, seed_, box);
+  const dem::BoxFlowOptions& box = options.box_flow;
   const double deg = 180.0 / std::numbers::pi;
+  const dem::BoxFlowResult r = dem::RunBoxFlowTest(
+      config, material, count, seed_, box,
+      [&](double drain_s, int flowed_out, const dem::Flank& slope) {
+        std::cout << "  " << drain_s << " s after the gate opened: " << flowed_out << " out, slope "
+                  << slope.angle_rad * deg << " deg (" << slope.bins << " bins)" << std::endl;
+      });
   std::cout << "box flow (" << law_ << ", " << LawKnobs(config) << ", box "
             << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, " << r.particles
             << " particles (" << r.filled_mass_kg * 1e3 << " g), seed " << seed_ << ", step "
@@ -209,9 +227,9 @@ int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
 }
 
 int CalibrateCommand::RunInclineOnly(const dem::DemConfig& base,
-                                     const plant::MaterialConfig& material) const {
-  dem::DemConfig config = base;
-  config.time_step_s = dem::LabTimeStep(config, material);
+                                     const dem::DesignOptions& options) const {
+  const dem::DemConfig config = dem::LabConfigFor(base, options, base.knobs);
+  const plant::MaterialConfig& material = options.material;
   const double deg = 180.0 / std::numbers::pi;
   for (const auto surface : {dem::SurfaceKind::kSampler, dem::SurfaceKind::kBelt}) {
     dem::InclineOptions o;
@@ -345,6 +363,11 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
   o.draw_down = dem::DrawDownBoxFor(o.material);  // the arching rule for its top size
   o.box_flow_particles = box_flow_particles_;
   o.box_flow = dem::BoxFlowBoxFor(o.material);
+  o.lab_time_step_s = lab_time_step_s_;
+  if (drain_max_s_ > 0.0) {
+    o.draw_down.fill.drain_max_s = drain_max_s_;
+    o.box_flow.fill.drain_max_s = drain_max_s_;
+  }
   o.replicates = replicates_;
   o.centre_points = centre_points_;
   o.verify_seeds = verify_seeds_;
@@ -377,10 +400,10 @@ int CalibrateCommand::Run() const {
   if (edge_rebound_->parsed()) return edge_rebound_->Run();
   dem::CalibrationRecord record = MakeRecord();
   std::filesystem::create_directories(out_dir_);
-  if (heap_only_) return RunHeapOnly(record.base, record.options.material);
-  if (draw_down_only_) return RunDrawDownOnly(record.base, record.options.material);
-  if (box_flow_only_) return RunBoxFlowOnly(record.base, record.options.material);
-  if (incline_only_) return RunInclineOnly(record.base, record.options.material);
+  if (heap_only_) return RunHeapOnly(record.base, record.options);
+  if (draw_down_only_) return RunDrawDownOnly(record.base, record.options);
+  if (box_flow_only_) return RunBoxFlowOnly(record.base, record.options);
+  if (incline_only_) return RunInclineOnly(record.base, record.options);
   const std::filesystem::path journal_path =
       std::filesystem::path(out_dir_) / dem::LabJournal::kFileName;
   if (!resume_ && std::filesystem::exists(journal_path) &&

@@ -65,6 +65,8 @@ class CalibrateCommand {
   int heap_particles_ = 2000;
   int draw_down_particles_ = 0;
   int box_flow_particles_ = 0;
+  double lab_time_step_s_ = 0.0;
+  double drain_max_s_ = 0.0;
   int replicates_ = 1;
   int centre_points_ = 2;
   int verify_seeds_ = 3;
@@ -80,10 +82,10 @@ class CalibrateCommand {
   bool resume_ = false;
   /// The design's record before any lab run: the base config and the design's options.
   dem::CalibrationRecord MakeRecord() const;
-  int RunHeapOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
-  int RunDrawDownOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
-  int RunBoxFlowOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
-  int RunInclineOnly(const dem::DemConfig& config, const plant::MaterialConfig& material) const;
+  int RunHeapOnly(const dem::DemConfig& base, const dem::DesignOptions& options) const;
+  int RunDrawDownOnly(const dem::DemConfig& base, const dem::DesignOptions& options) const;
+  int RunBoxFlowOnly(const dem::DemConfig& base, const dem::DesignOptions& options) const;
+  int RunInclineOnly(const dem::DemConfig& base, const dem::DesignOptions& options) const;
   std::optional<CalibrateSegregationCommand> segregation_;
   std::optional<CalibrateSegregationExperimentCommand> experiment_;
   std::optional<CalibrateEdgeReboundCommand> edge_rebound_;
