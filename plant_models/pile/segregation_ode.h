@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "kernel/continuous.h"
-#include "plant_models/pile/segregation.h"
+#include "plant_models/pile/segregation_options.h"
 
 namespace sampleline::plant::segregation_detail {
 
