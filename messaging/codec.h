@@ -14,21 +14,11 @@
 #include <vector>
 
 #include "kernel/sim_time.h"
+#include "messaging/lcm_types.h"
 #include "messaging/wire_check.h"
 #include "plant_models/line_events.h"
-#include "sampleline_lcm/alarm_t.hpp"
-#include "sampleline_lcm/cycle_summary_t.hpp"
-#include "sampleline_lcm/increment_result_t.hpp"
-#include "sampleline_lcm/pile_profile_t.hpp"
-#include "sampleline_lcm/primary_cut_t.hpp"
-#include "sampleline_lcm/station_state_t.hpp"
-#include "sampleline_lcm/twin_status_t.hpp"
-#include "sampleline_lcm/vezin_cut_t.hpp"
-#include "sampleline_lcm/vezin_phase_t.hpp"
 
 namespace sampleline::messaging {
-
-namespace lcmt = ::sampleline_lcm;
 
 enum class VezinPhase : std::int8_t {
   kStart = lcmt::vezin_phase_t::PHASE_START,

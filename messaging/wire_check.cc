@@ -1,6 +1,6 @@
 #include "messaging/wire_check.h"
 
-#include "messaging/codec.h"
+#include "messaging/lcm_types.h"
 
 namespace sampleline::messaging {
 namespace {
