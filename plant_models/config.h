@@ -135,7 +135,7 @@ struct SegregationConfig {
   /// spread (d_c / d_ref)^spread_exponent (m; + towards the head; d_ref the feed's mass-mean
   /// diameter). All 0 (here): the rigid stream, re-poured (the Transfer of the model before
   /// it was measured), the scenarios' default too; the measured kernel (WithMeasuredLanding)
-  /// is an option (scenarios/scenario.h says why).
+  /// is an option (scenarios/scenario_config.h says why).
   double landing_spread_m = 0.0;
   double landing_spread_exponent = 0.0;
   double landing_shift_m = 0.0;

@@ -1,5 +1,6 @@
-add_library(sampleline_scenarios scenario.cc schema.cc schema_stages.cc reader.cc lists.cc
-                                 validate.cc sweeps.cc resolve.cc)
+add_library(sampleline_scenarios scenario.cc scenario_error.cc override.cc loader.cc schema.cc
+                                 schema_stages.cc reader.cc utf8_text.cc lists.cc validate.cc
+                                 sweeps.cc resolve.cc)
 target_include_directories(sampleline_scenarios PUBLIC ${PROJECT_SOURCE_DIR})
 # The dem.* keys bind the engines' configuration itself (sampleline_dem_config, header-only),
 # not a copy of it.

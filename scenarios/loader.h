@@ -6,7 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/override.h"
+#include "scenarios/scenario_config.h"
 
 namespace sampleline::scenarios::detail {
 

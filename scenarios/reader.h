@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/scenario_config.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios::detail {
@@ -37,8 +37,6 @@ void CheckTree(const Context& ctx, const YAML::Node& node, const std::string& pa
 
 /// The node's text for messages: its scalar, or <list>, <map>, <empty>.
 std::string Scalar(const YAML::Node& n);
-/// Message-safe text: control characters and invalid UTF-8 bytes as \n, \t, \xNN.
-std::string Escape(const std::string& text);
 /// The closest candidate within a third of the word's length, or "".
 std::string Suggest(const std::string& word, const std::vector<std::string>& candidates);
 

@@ -1,5 +1,6 @@
 // ResolveParameters (scenario.h): the scenario as it ran, for results.json and the report.
 
+#include "scenarios/scenario.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {

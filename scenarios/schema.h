@@ -13,7 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "scenarios/scenario.h"
+#include "scenarios/parameter_info.h"
+#include "scenarios/scenario_config.h"
 
 namespace sampleline::scenarios::detail {
 

@@ -1,12 +1,13 @@
 // Sweep and study files (docs/scenarios.md, "Sweeps"): a sweep's base scenario gets the
 // sweep's own keys (pass_model, cycles), then the --set overrides, then the cross-field
 // checks; every value is checked against the schema before any point runs, located at
-// the value. Includes are capped in depth, files and sweeps (scenario.h).
+// the value. Includes are capped in depth, files and sweeps (input_caps.h).
 
 #include <filesystem>
 
 #include "scenarios/loader.h"
 #include "scenarios/reader.h"
+#include "scenarios/scenario.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {

@@ -3,11 +3,14 @@
 // sweep value) gave, so the user is sent to a line they wrote. Single-key ranges are in
 // the schema table (schema.cc); station constructors only assert their invariants.
 
+#include "scenarios/validate.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 #include "plant_models/vezin_geometry.h"
+#include "scenarios/scenario_error.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {

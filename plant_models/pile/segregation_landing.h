@@ -81,7 +81,7 @@ struct LandedPile {
 
 /// `config` with the transfer's landing kernel as the particle runs measured it
 /// (docs/segregation.md, "The transfer's landing spread": calibrate segregation --landings,
-/// both plants pooled). An option, not the default (scenarios/scenario.h says why): the
+/// both plants pooled). An option, not the default (scenarios/scenario_config.h says why): the
 /// scenarios and LineConfig's own defaults are the rigid stream.
 LineConfig WithMeasuredLanding(LineConfig config);
 
