@@ -60,8 +60,9 @@ foreach(dir kernel plant_models dem liggghts messaging scenarios twin web)
 endforeach()
 
 # The layering rule (docs/architecture.md, tests/layering/layers.txt): every include points
-# down, CLI11 only in the command line; and the checker's own test, which plants an upward
-# include in a scratch tree and expects it reported.
+# down, CLI11 only in the command line, no include circle among a folder's units; and the
+# checker's own test, which plants an upward include and a circle in a scratch tree and
+# expects them reported.
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_test(NAME layering COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.py
          --root ${PROJECT_SOURCE_DIR})

@@ -9,13 +9,17 @@ Reads the allowed folder dependencies from layers.txt beside this file and check
     `!` line or the nearest one above it in the tree), and where the folder has an `=`
     line, is a standard header or starts with one of its prefixes;
   - every folder that holds sources is listed (a new folder states its layer);
+  - no include circle among a folder's units (a unit is a stem's .h and .cc: a.h includes
+    b.h while b.cc includes a.h is a circle, as is a -> b -> c -> a): the declarations
+    both sides need belong in a header of their own;
   - CLI11 is linked (CMake: CLI11::CLI11) only in twin/ and tests/.
 Exit 0 and one line when the tree keeps the rule; 1 with one line per breach (file, line,
 the include, what the folder may include) otherwise.
 
   check_layers.py [--root DIR] [--self-test]
---self-test plants an upward include (and a CLI11 include outside the command line) in a
-copy of a minimal tree and checks that both are reported; it is a ctest test of its own.
+--self-test plants an upward include, a CLI11 include outside the command line and an
+include circle between two units of a folder in a copy of a minimal tree and checks that
+each is reported; it is a ctest test of its own.
 """
 import argparse
 import os
@@ -92,10 +96,61 @@ def forbidden_for(folder, forbidden):
     return []
 
 
+def unit_circles(includes):
+    """The include circles among units. `includes` maps (folder, stem) to a list of
+    (path, line, included path) for the quoted includes of another unit of the same folder.
+    One line per circle (a strongly connected set of units), with the includes that close it.
+    """
+    graph = {u: {(os.path.dirname(t), os.path.splitext(os.path.basename(t))[0])
+                 for _, _, t in edges} for u, edges in includes.items()}
+    for targets in list(graph.values()):
+        for t in targets:
+            graph.setdefault(t, set())
+    index, low, stack, on_stack, circles = {}, {}, [], set(), []
+
+    def visit(unit):  # Tarjan's strongly connected components
+        index[unit] = low[unit] = len(index)
+        stack.append(unit)
+        on_stack.add(unit)
+        for nxt in sorted(graph[unit]):
+            if nxt not in index:
+                visit(nxt)
+                low[unit] = min(low[unit], low[nxt])
+            elif nxt in on_stack:
+                low[unit] = min(low[unit], index[nxt])
+        if low[unit] == index[unit]:
+            members = set()
+            while True:
+                top = stack.pop()
+                on_stack.discard(top)
+                members.add(top)
+                if top == unit:
+                    break
+            if len(members) > 1:
+                circles.append(members)
+
+    for unit in sorted(graph):
+        if unit not in index:
+            visit(unit)
+    out = []
+    for members in circles:
+        folder = next(iter(members))[0]
+        names = ", ".join(sorted(stem for _, stem in members))
+        closing = [f"{path}:{line} includes {target}"
+                   for unit in sorted(members) for path, line, target in includes.get(unit, [])
+                   if (os.path.dirname(target),
+                       os.path.splitext(os.path.basename(target))[0]) in members]
+        out.append(f"{folder or '.'}: include circle among the units {names} ("
+                   + "; ".join(closing) + "): move what both sides need into a header of "
+                   "its own")
+    return sorted(out)
+
+
 def check(root, layers_path):
     allowed, forbidden, only = read_layers(layers_path)
     breaches = []
     checked = 0
+    same_folder = {}  # (folder, stem) -> includes of another unit of the folder
     for path in sources(root):
         folder = os.path.dirname(path)
         if folder not in allowed:
@@ -112,6 +167,9 @@ def check(root, layers_path):
                     if not os.path.isfile(os.path.join(root, target)):
                         continue  # generated (lcm-gen) or a system header in quotes
                     dep = os.path.dirname(target)
+                    unit = (folder, os.path.splitext(os.path.basename(path))[0])
+                    if dep == folder and os.path.splitext(os.path.basename(target))[0] != unit[1]:
+                        same_folder.setdefault(unit, []).append((path, number, target))
                     if dep != folder and dep not in allowed[folder]:
                         may = " ".join(sorted(allowed[folder])) or "nothing"
                         breaches.append(f"{path}:{number}: includes \"{target}\": {folder} "
@@ -129,6 +187,7 @@ def check(root, layers_path):
                         if name.startswith(prefix):
                             breaches.append(f"{path}:{number}: includes <{name}>, forbidden "
                                             f"in {folder} (layers.txt)")
+    breaches += unit_circles(same_folder)
     for top, dirs, files in os.walk(root):
         rel_top = os.path.relpath(top, root)
         if rel_top == ".":
@@ -148,7 +207,8 @@ def check(root, layers_path):
 
 
 def self_test():
-    """A minimal tree that keeps the rule, then one upward include and one CLI11 include."""
+    """A minimal tree that keeps the rule, then one upward include, one CLI11 include and
+    one include circle between two units of a folder."""
     tmp = tempfile.mkdtemp(prefix="layering_")
     try:
         os.makedirs(os.path.join(tmp, "low"))
@@ -160,18 +220,30 @@ def self_test():
             f.write("#pragma once\n#include <vector>\n")
         with open(os.path.join(tmp, "high", "b.h"), "w") as f:
             f.write('#pragma once\n#include "low/a.h"\n')
+        # Units of one folder that include each other one way only: no circle. A unit's
+        # .cc including its own .h is none either.
+        with open(os.path.join(tmp, "low", "c.h"), "w") as f:
+            f.write('#pragma once\n#include "low/a.h"\n')
+        with open(os.path.join(tmp, "low", "c.cc"), "w") as f:
+            f.write('#include "low/c.h"\n')
         _, clean = check(tmp, layers)
         if clean:
             print("layering self-test: a clean tree reported", clean)
             return 1
         with open(os.path.join(tmp, "low", "a.h"), "a") as f:
             f.write('#include "high/b.h"\n#include <CLI/CLI.hpp>\n#include <yaml-cpp/yaml.h>\n')
+        # c.h includes a.h; a.cc including c.h closes a circle of the units a and c.
+        with open(os.path.join(tmp, "low", "a.cc"), "w") as f:
+            f.write('#include "low/a.h"\n#include "low/c.h"\n')
         _, planted = check(tmp, layers)
         upward = [b for b in planted if 'includes "high/b.h"' in b]
         cli = [b for b in planted if "<CLI/CLI.hpp>" in b and "forbidden" in b]
         yaml = [b for b in planted if "<yaml-cpp/yaml.h>" in b]
-        if len(upward) != 1 or len(cli) != 1 or len(yaml) != 1:
-            print("layering self-test: the planted breaches were not both reported:", planted)
+        circle = [b for b in planted if "include circle among the units a, c" in b
+                  and "low/a.cc:2 includes low/c.h" in b and "low/c.h:2 includes low/a.h" in b]
+        if len(upward) != 1 or len(cli) != 1 or len(yaml) != 1 or len(circle) != 1:
+            print("layering self-test: the planted breaches were not each reported once:",
+                  planted)
             return 1
         print("layering self-test: pass (" + "; ".join(planted) + ")")
         return 0
@@ -193,7 +265,8 @@ def main():
     if breaches:
         print(f"layering: {len(breaches)} breach(es) in {checked} files")
         return 1
-    print(f"layering: pass ({checked} files, every include points down)")
+    print(f"layering: pass ({checked} files, every include points down, no include circle "
+          "within a folder)")
     return 0
 
 
