@@ -3,7 +3,9 @@ sampleline_test(scenario_extremes_test SOURCES extremes_test.cc LIBS sampleline_
 sampleline_test(scenario_keys_test SOURCES schema_keys_test.cc LIBS sampleline_twin sampleline_dem_lab FAST)
 # The sampling-rule verdicts of the study's sweep files (scenarios/study/).
 sampleline_test(study_rules_test SOURCES study_rules_test.cc LIBS sampleline_scenarios FAST)
-# The dem.* rows against the engines' configuration structs as their headers define them.
-sampleline_test(scenario_dem_fields_test FAST SOURCES dem_fields_test.cc LIBS sampleline_scenarios)
+# The dem.* rows against the engines' configuration structs as their headers define them
+# (struct_fields.cc: test support that reads the structs' members from a header's text).
+sampleline_test(scenario_dem_fields_test FAST SOURCES dem_fields_test.cc struct_fields.cc
+                LIBS sampleline_scenarios)
 target_compile_definitions(scenario_dem_fields_test
   PRIVATE SAMPLELINE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
