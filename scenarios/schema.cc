@@ -105,12 +105,12 @@ constexpr double kDay = 86400.0;
 void AddRunParams(std::vector<Param>& s) {
   {
     Param name = Text("name", {}, "Name of the configuration (results folder, bus, report)",
-                      [](Scenario& c) -> std::string& { return c.line.name; });
+                      SAMPLELINE_MEMBER(line.name));
     name.required = true;
     s.push_back(std::move(name));
   }
   s.push_back(Text("description", {}, "Free text describing the configuration",
-                   [](Scenario& c) -> std::string& { return c.description; }));
+                   SAMPLELINE_MEMBER(description)));
   {
     Param seed;
     seed.key = "seed";
@@ -119,254 +119,252 @@ void AddRunParams(std::vector<Param>& s) {
     seed.max = 18446744073709551615.0;
     seed.meaning =
         "Scenario seed; every component's random stream and each replicate's seed derive from it";
-    seed.integer64 = [](Scenario& c) -> std::uint64_t& { return c.line.seed; };
+    const Ref<std::uint64_t> field = SAMPLELINE_MEMBER(line.seed);
+    seed.member = field.member;
+    seed.integer64 = field.get;
     s.push_back(std::move(seed));
   }
   s.push_back(Integer("cycles", 1, 100000, "Primary cuts to simulate, each with its vezin cycle",
-                      [](Scenario& c) -> int& { return c.line.cycles; }));
+                      SAMPLELINE_MEMBER(line.cycles)));
   s.push_back(Integer("replicates", 1, 1000, "Replicates of the run (differing only in seed)",
-                      [](Scenario& c) -> int& { return c.replicates; }));
+                      SAMPLELINE_MEMBER(replicates)));
   s.push_back(
       Text("pass_model", {"geometric", "dem", "liggghts"},
            "What resolves each vezin cutter pass: the geometric model, the Bullet particle stage "
            "or the LIGGGHTS reference engine (same dem.* physics)",
-           [](Scenario& c) -> std::string& { return c.pass_model; }));
+           SAMPLELINE_MEMBER(pass_model)));
   s.push_back(ZeroOr(Number("state_sample_period_s", "s", 1.0, 0.001, 3600,
                             "Period of station-state samples on the bus (0: none)",
-                            [](Scenario& c) -> double& { return c.line.state_sample_period_s; })));
+                            SAMPLELINE_MEMBER(line.state_sample_period_s))));
   s.push_back(Text("state_samples", {"auto", "on", "off"},
                    "Station-state samples (every state_sample_period_s) and a twin status every "
                    "second: 'auto' sends them on a live run (--lcm-url or --realtime) or when "
                    "state_sample_period_s is given, and leaves them out of a run that is only "
                    "logged (a status every 60 s instead); 'on' always; 'off' never",
-                   [](Scenario& c) -> std::string& { return c.state_samples; }));
+                   SAMPLELINE_MEMBER(state_samples)));
 }
 
 void AddMaterialAndFeedParams(std::vector<Param>& s) {
   // Material (the study's ore: scenarios/cds_original.yaml).
-  s.push_back(Number(
-      "material.particle_density_g_per_cm3", "g/cm3", kGcm3, 0.5, 25, "Particle (solid) density",
-      [](Scenario& c) -> double& { return c.line.material.particle_density_kg_per_m3; }));
-  s.push_back(
-      Number("material.bulk_density_g_per_cm3", "g/cm3", kGcm3, 0.1, 25,
-             "Bulk density of the ore as it lies on a belt (at most the particle density)",
-             [](Scenario& c) -> double& { return c.line.material.bulk_density_kg_per_m3; }));
-  s.push_back(Number(
-      "material.internal_friction_angle_deg", "deg", kDeg, 1, 89, "Internal angle of friction",
-      [](Scenario& c) -> double& { return c.line.material.internal_friction_angle_rad; }));
+  s.push_back(Number("material.particle_density_g_per_cm3", "g/cm3", kGcm3, 0.5, 25,
+                     "Particle (solid) density",
+                     SAMPLELINE_MEMBER(line.material.particle_density_kg_per_m3)));
+  s.push_back(Number("material.bulk_density_g_per_cm3", "g/cm3", kGcm3, 0.1, 25,
+                     "Bulk density of the ore as it lies on a belt (at most the particle density)",
+                     SAMPLELINE_MEMBER(line.material.bulk_density_kg_per_m3)));
+  s.push_back(Number("material.internal_friction_angle_deg", "deg", kDeg, 1, 89,
+                     "Internal angle of friction",
+                     SAMPLELINE_MEMBER(line.material.internal_friction_angle_rad)));
   s.push_back(Number("material.repose_angle_deg", "deg", kDeg, 5, 85,
                      "Angle of repose: the slope of the pile laid on belt 1",
-                     [](Scenario& c) -> double& { return c.line.material.repose_angle_rad; }));
+                     SAMPLELINE_MEMBER(line.material.repose_angle_rad)));
   s.push_back(Number("material.top_size_mm", "mm", kMm, 0.1, 1000,
                      "Top size D (d95 / largest class) used by the sampling rules",
-                     [](Scenario& c) -> double& { return c.line.material.top_size_m; }));
+                     SAMPLELINE_MEMBER(line.material.top_size_m)));
 
   // Feed.
   s.push_back(Number("feed.feed_rate_t_per_h", "t/h", kTph, 0.1, 10000,
                      "Combined solids rate of both feeders (studied range 60-120 t/h)",
-                     [](Scenario& c) -> double& { return c.line.feed.total_rate_kg_per_s; }));
+                     SAMPLELINE_MEMBER(line.feed.total_rate_kg_per_s)));
   s.push_back(Number("feed.rate_fluctuation_pct", "%", kPct, 0, 90,
                      "Relative amplitude of a sinusoidal feed-rate fluctuation",
-                     [](Scenario& c) -> double& { return c.line.feed.rate_fluctuation; }));
+                     SAMPLELINE_MEMBER(line.feed.rate_fluctuation)));
   s.push_back(Number("feed.rate_fluctuation_period_s", "s", 1.0, 1, 1e6,
                      "Period of the feed-rate fluctuation",
-                     [](Scenario& c) -> double& { return c.line.feed.rate_fluctuation_period_s; }));
+                     SAMPLELINE_MEMBER(line.feed.rate_fluctuation_period_s)));
   s.push_back(
       Number("feed.composition_drift_pct", "%", kPct, 0, 99,
              "Slow shift of the fines fraction (percentage points; less than the finest class's "
              "fraction and than 100 minus it)",
-             [](Scenario& c) -> double& { return c.line.feed.composition_drift; }));
-  s.push_back(Number(
-      "feed.composition_drift_period_s", "s", 1.0, 1, 1e6, "Period of the size make-up drift",
-      [](Scenario& c) -> double& { return c.line.feed.composition_drift_period_s; }));
+             SAMPLELINE_MEMBER(line.feed.composition_drift)));
+  s.push_back(Number("feed.composition_drift_period_s", "s", 1.0, 1, 1e6,
+                     "Period of the size make-up drift",
+                     SAMPLELINE_MEMBER(line.feed.composition_drift_period_s)));
   s.push_back(Number("feed.stream_width_mm", "mm", kMm, 10, 10000,
                      "Width of the falling stream along the primary cutter's path (assumed 300 mm)",
-                     [](Scenario& c) -> double& { return c.line.feed.stream_width_m; }));
+                     SAMPLELINE_MEMBER(line.feed.stream_width_m)));
 }
 
 void AddPrimaryParams(std::vector<Param>& s) {
   // Primary cross-cut sampler.
   s.push_back(Number("primary.aperture_mm", "mm", kMm, 1, 1000,
                      "Primary cutter aperture (assumed 50 mm)",
-                     [](Scenario& c) -> double& { return c.line.primary.aperture_m; }));
+                     SAMPLELINE_MEMBER(line.primary.aperture_m)));
   s.push_back(Number("primary.cutter_speed_cm_per_s", "cm/s", kCm, 1, 500,
                      "Primary cutter travel speed across the stream (45 original, 34 improved)",
-                     [](Scenario& c) -> double& { return c.line.primary.speed_m_per_s; }));
+                     SAMPLELINE_MEMBER(line.primary.speed_m_per_s)));
   s.push_back(Number("primary.acceleration_m_per_s2", "m/s2", 1.0, 0.01, 1000,
                      "Primary cutter acceleration from park (assumed)",
-                     [](Scenario& c) -> double& { return c.line.primary.acceleration_m_per_s2; }));
+                     SAMPLELINE_MEMBER(line.primary.acceleration_m_per_s2)));
   s.push_back(Number("primary.deceleration_m_per_s2", "m/s2", 1.0, 0.01, 1000,
                      "Primary cutter deceleration into park (assumed)",
-                     [](Scenario& c) -> double& { return c.line.primary.deceleration_m_per_s2; }));
+                     SAMPLELINE_MEMBER(line.primary.deceleration_m_per_s2)));
   s.push_back(Number("primary.park_clearance_mm", "mm", kMm, 0, 10000,
                      "Distance from each park position to the near edge of the stream (assumed)",
-                     [](Scenario& c) -> double& { return c.line.primary.park_clearance_m; }));
+                     SAMPLELINE_MEMBER(line.primary.park_clearance_m)));
   s.push_back(Number("primary.cut_interval_s", "s", 1.0, 1, kDay,
                      "Time between primary cuts (assumed 10 min)",
-                     [](Scenario& c) -> double& { return c.line.primary.cut_interval_s; }));
+                     SAMPLELINE_MEMBER(line.primary.cut_interval_s)));
   s.push_back(Number("primary.first_cut_s", "s", 1.0, 0, kDay, "Time of the first cut command",
-                     [](Scenario& c) -> double& { return c.line.primary.first_cut_s; }));
+                     SAMPLELINE_MEMBER(line.primary.first_cut_s)));
   s.push_back(Number("primary.discharge_delay_s", "s", 1.0, 0, 3600,
                      "From the cutter leaving the stream to its discharge reaching belt 1",
-                     [](Scenario& c) -> double& { return c.line.primary.discharge_delay_s; }));
+                     SAMPLELINE_MEMBER(line.primary.discharge_delay_s)));
   s.push_back(Number("primary.discharge_duration_s", "s", 1.0, 0.1, 3600,
                      "How long the cutter's continuous discharge onto belt 1 lasts",
-                     [](Scenario& c) -> double& { return c.line.primary.discharge_duration_s; }));
+                     SAMPLELINE_MEMBER(line.primary.discharge_duration_s)));
+}
+
+// One sample belt's keys; each row names its member (SAMPLELINE_MEMBER at the call).
+void AddBelt(std::vector<Param>& s, int b, Ref<double> speed, Ref<double> length,
+             Ref<double> width) {
+  const std::string k = "belts.belt_" + std::to_string(b) + ".";
+  s.push_back(Number(k + "speed_cm_per_s", "cm/s", kCm, 1, 200,
+                     b == 1 ? "Sample belt 1 speed (3 original, 1.5 improved)"
+                            : "Sample belt 2 speed (assumed 10 cm/s)",
+                     std::move(speed)));
+  s.push_back(Number(k + "length_m", "m", 1.0, 0, 50,
+                     "From where the burden lands to the head pulley (derived)",
+                     std::move(length)));
+  s.push_back(Number(k + "width_mm", "mm", kMm, 10, 5000, "Belt width the pile spreads on",
+                     std::move(width)));
 }
 
 void AddBeltParams(std::vector<Param>& s) {
-  for (int b = 1; b <= 2; ++b) {
-    const std::string k = "belts.belt_" + std::to_string(b) + ".";
-    auto belt = [b](Scenario& c) -> plant::BeltConfig& {
-      return b == 1 ? c.line.belts.belt_1 : c.line.belts.belt_2;
-    };
-    s.push_back(Number(k + "speed_cm_per_s", "cm/s", kCm, 1, 200,
-                       b == 1 ? "Sample belt 1 speed (3 original, 1.5 improved)"
-                              : "Sample belt 2 speed (assumed 10 cm/s)",
-                       [belt](Scenario& c) -> double& { return belt(c).speed_m_per_s; }));
-    s.push_back(Number(k + "length_m", "m", 1.0, 0, 50,
-                       "From where the burden lands to the head pulley (derived)",
-                       [belt](Scenario& c) -> double& { return belt(c).length_m; }));
-    s.push_back(Number(k + "width_mm", "mm", kMm, 10, 5000, "Belt width the pile spreads on",
-                       [belt](Scenario& c) -> double& { return belt(c).width_m; }));
-  }
+  AddBelt(s, 1, SAMPLELINE_MEMBER(line.belts.belt_1.speed_m_per_s),
+          SAMPLELINE_MEMBER(line.belts.belt_1.length_m),
+          SAMPLELINE_MEMBER(line.belts.belt_1.width_m));
+  AddBelt(s, 2, SAMPLELINE_MEMBER(line.belts.belt_2.speed_m_per_s),
+          SAMPLELINE_MEMBER(line.belts.belt_2.length_m),
+          SAMPLELINE_MEMBER(line.belts.belt_2.width_m));
   s.push_back(Number("belts.transfer_time_s", "s", 1.0, 0, 600,
                      "Drop time at the transfer point from belt 1 to belt 2",
-                     [](Scenario& c) -> double& { return c.line.belts.transfer_time_s; }));
+                     SAMPLELINE_MEMBER(line.belts.transfer_time_s)));
   s.push_back(Boolean("belts.segregation.enabled", "Size segregation of the pile on the belts",
-                      [](Scenario& c) -> bool& { return c.line.belts.segregation.enabled; }));
-  s.push_back(ZeroOr(
-      Number("belts.segregation.percolation_scale_m", "m", 1.0, 1e-5, 0.05,
-             "Percolation velocity scale S0 (0: the model's documented default)",
-             [](Scenario& c) -> double& { return c.line.belts.segregation.percolation_scale_m; })));
-  s.push_back(ZeroOr(Number(
-      "belts.segregation.belt_shear_rate_1_per_s", "1/s", 1.0, 0.001, 2,
-      "Shear rate in the pile on a moving belt (0: documented default)",
-      [](Scenario& c) -> double& { return c.line.belts.segregation.belt_shear_rate_1_per_s; })));
-  s.push_back(ZeroOr(Number("belts.segregation.transfer_shear_rate_1_per_s", "1/s", 1.0, 0.01, 100,
-                            "Shear rate at a transfer point (0: documented default)",
-                            [](Scenario& c) -> double& {
-                              return c.line.belts.segregation.transfer_shear_rate_1_per_s;
-                            })));
-  s.push_back(ZeroOr(
-      Number("belts.segregation.diffusion_scale", "", 1.0, 1e-4, 1,
-             "Shear-diffusion coefficient scale k in D = k gamma_dot d^2 (0: default)",
-             [](Scenario& c) -> double& { return c.line.belts.segregation.diffusion_scale; })));
+                      SAMPLELINE_MEMBER(line.belts.segregation.enabled)));
+  s.push_back(ZeroOr(Number("belts.segregation.percolation_scale_m", "m", 1.0, 1e-5, 0.05,
+                            "Percolation velocity scale S0 (0: the model's documented default)",
+                            SAMPLELINE_MEMBER(line.belts.segregation.percolation_scale_m))));
+  s.push_back(ZeroOr(Number("belts.segregation.belt_shear_rate_1_per_s", "1/s", 1.0, 0.001, 2,
+                            "Shear rate in the pile on a moving belt (0: documented default)",
+                            SAMPLELINE_MEMBER(line.belts.segregation.belt_shear_rate_1_per_s))));
+  s.push_back(
+      ZeroOr(Number("belts.segregation.transfer_shear_rate_1_per_s", "1/s", 1.0, 0.01, 100,
+                    "Shear rate at a transfer point (0: documented default)",
+                    SAMPLELINE_MEMBER(line.belts.segregation.transfer_shear_rate_1_per_s))));
+  s.push_back(
+      ZeroOr(Number("belts.segregation.diffusion_scale", "", 1.0, 1e-4, 1,
+                    "Shear-diffusion coefficient scale k in D = k gamma_dot d^2 (0: default)",
+                    SAMPLELINE_MEMBER(line.belts.segregation.diffusion_scale))));
   s.push_back(Integer("belts.segregation.grid_cells", 2, 100, "Grid cells along the pile",
-                      [](Scenario& c) -> int& { return c.line.belts.segregation.grid_cells; }));
+                      SAMPLELINE_MEMBER(line.belts.segregation.grid_cells)));
   s.push_back(Integer("belts.segregation.grid_layers", 1, 20,
                       "Grid layers through the pile's depth",
-                      [](Scenario& c) -> int& { return c.line.belts.segregation.grid_layers; }));
+                      SAMPLELINE_MEMBER(line.belts.segregation.grid_layers)));
   s.push_back(
       Number("belts.segregation.pile_overdispersion", "", 1.0, 0, 1e6,
              "Spread of each replicate's pile of whole particles around the model's mean: a cell's "
              "count variance over the multinomial's (1: independent particles, until particle runs "
              "measure it; 0: no draw, every replicate's pile the mean)",
-             [](Scenario& c) -> double& { return c.line.belts.segregation.pile_overdispersion; }));
+             SAMPLELINE_MEMBER(line.belts.segregation.pile_overdispersion)));
 }
 
 void AddLandingParams(std::vector<Param>& s) {
   // The transfer's landing kernel (plant_models/pile/segregation_landing.h): every landing key
   // 0, the default, is the rigid stream; the particle runs' measurement (WithMeasuredLanding)
   // is an option (docs/segregation.md, "What is shipped").
-  s.push_back(
-      Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
-             "Sd of a grain's landing displacement along belt 2 from the rigid stream's "
-             "place, at the feed's mean diameter (0 with every landing key 0: the rigid "
-             "stream, re-poured)",
-             [](Scenario& c) -> double& { return c.line.belts.segregation.landing_spread_m; }));
-  s.push_back(Number(
-      "belts.segregation.landing_spread_exponent", "", 1.0, -5, 5,
-      "The landing sd's power of the class diameter over the feed's mean diameter",
-      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_spread_exponent; }));
-  s.push_back(
-      Number("belts.segregation.landing_shift_mm", "mm", kMm, -2000, 2000,
-             "Mean landing displacement along belt 2 at the feed's mean diameter "
-             "(+ towards the head)",
-             [](Scenario& c) -> double& { return c.line.belts.segregation.landing_shift_m; }));
+  s.push_back(Number("belts.segregation.landing_spread_mm", "mm", kMm, 0, 2000,
+                     "Sd of a grain's landing displacement along belt 2 from the rigid stream's "
+                     "place, at the feed's mean diameter (0 with every landing key 0: the rigid "
+                     "stream, re-poured)",
+                     SAMPLELINE_MEMBER(line.belts.segregation.landing_spread_m)));
+  s.push_back(Number("belts.segregation.landing_spread_exponent", "", 1.0, -5, 5,
+                     "The landing sd's power of the class diameter over the feed's mean diameter",
+                     SAMPLELINE_MEMBER(line.belts.segregation.landing_spread_exponent)));
+  s.push_back(Number("belts.segregation.landing_shift_mm", "mm", kMm, -2000, 2000,
+                     "Mean landing displacement along belt 2 at the feed's mean diameter "
+                     "(+ towards the head)",
+                     SAMPLELINE_MEMBER(line.belts.segregation.landing_shift_m)));
   s.push_back(Number(
       "belts.segregation.landing_shift_per_ln_d_mm", "mm", kMm, -2000, 2000,
       "The mean landing displacement's change per unit ln(class diameter / feed mean diameter)",
-      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_shift_per_ln_d_m; }));
-  s.push_back(
-      Boolean("belts.segregation.landing_laplace",
-              "The landing kernel is Laplace (true, as the particle runs' grains are) or "
-              "normal (false)",
-              [](Scenario& c) -> bool& { return c.line.belts.segregation.landing_laplace; }));
+      SAMPLELINE_MEMBER(line.belts.segregation.landing_shift_per_ln_d_m)));
+  s.push_back(Boolean("belts.segregation.landing_laplace",
+                      "The landing kernel is Laplace (true, as the particle runs' grains are) or "
+                      "normal (false)",
+                      SAMPLELINE_MEMBER(line.belts.segregation.landing_laplace)));
   s.push_back(Number(
       "belts.segregation.landing_asymmetry", "", 1.0, 0.05, 20,
       "The Laplace landing kernel's tail scale towards belt 2's tail over that towards its head",
-      [](Scenario& c) -> double& { return c.line.belts.segregation.landing_asymmetry; }));
+      SAMPLELINE_MEMBER(line.belts.segregation.landing_asymmetry)));
 }
 
 void AddVezinAndCollectorParams(std::vector<Param>& s) {
   // Vezin.
   s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,
                      "Vezin cutter aperture at the stream (60 mm; study sweep 15-60)",
-                     [](Scenario& c) -> double& { return c.line.vezin.aperture_m; }));
+                     SAMPLELINE_MEMBER(line.vezin.aperture_m)));
   s.push_back(Number("vezin.edge_angle_deg", "deg", kDeg, 1, 89,
                      "Cutter edge angle gamma (70 deg; study sweep 1-70)",
-                     [](Scenario& c) -> double& { return c.line.vezin.edge_angle_rad; }));
+                     SAMPLELINE_MEMBER(line.vezin.edge_angle_rad)));
   s.push_back(Number("vezin.cutter_speed_cm_per_s", "cm/s", kCm, 1, 1000,
                      "Cutter speed at the cutting radius (45 cm/s; study sweep 45-105)",
-                     [](Scenario& c) -> double& { return c.line.vezin.cutter_speed_m_per_s; }));
+                     SAMPLELINE_MEMBER(line.vezin.cutter_speed_m_per_s)));
   s.push_back(
       Number("vezin.cutting_radius_mm", "mm", kMm, 10, 5000,
              "Effective cutting radius: where the opening is the aperture and the speed the "
              "cutter speed; the stream's inner edge (97.1 mm, from the 10 % split)",
-             [](Scenario& c) -> double& { return c.line.vezin.cutting_radius_m; }));
+             SAMPLELINE_MEMBER(line.vezin.cutting_radius_m)));
   s.push_back(Number("vezin.blade_height_mm", "mm", kMm, 1, 2000, "Cutter blade height (assumed)",
-                     [](Scenario& c) -> double& { return c.line.vezin.blade_height_m; }));
+                     SAMPLELINE_MEMBER(line.vezin.blade_height_m)));
   s.push_back(Number("vezin.lip_width_mm", "mm", kMm, 0.5, 100,
                      "Width of each cutter lip's bevelled top, the blade top (assumed: 8 mm)",
-                     [](Scenario& c) -> double& { return c.line.vezin.lip_width_m; }));
+                     SAMPLELINE_MEMBER(line.vezin.lip_width_m)));
   s.push_back(Number("vezin.inclination_deg", "deg", kDeg, 1, 90,
                      "Inclination alpha of the sample chute below the cutter (70 deg; below "
                      "the rolling angle material rests in it)",
-                     [](Scenario& c) -> double& { return c.line.vezin.inclination_rad; }));
+                     SAMPLELINE_MEMBER(line.vezin.inclination_rad)));
   s.push_back(Number("vezin.stream_angle_deg", "deg", kDeg, -360, 360,
                      "Angular position of the feed stream's centre",
-                     [](Scenario& c) -> double& { return c.line.vezin.stream_angle_rad; }));
+                     SAMPLELINE_MEMBER(line.vezin.stream_angle_rad)));
   s.push_back(Number("vezin.stream_width_mm", "mm", kMm, 1, 2000,
                      "Width of the feed stream along the cutter path (assumed)",
-                     [](Scenario& c) -> double& { return c.line.vezin.stream_width_m; }));
+                     SAMPLELINE_MEMBER(line.vezin.stream_width_m)));
   s.push_back(Number("vezin.rotor.inertia_kg_m2", "kg m2", 1.0, 0.01, 1000,
-                     "Rotor inertia (assumed)",
-                     [](Scenario& c) -> double& { return c.line.vezin.rotor_inertia_kg_m2; }));
+                     "Rotor inertia (assumed)", SAMPLELINE_MEMBER(line.vezin.rotor_inertia_kg_m2)));
   s.push_back(Number("vezin.rotor.drag_n_m_s", "N m s", 1.0, 0.01, 100,
                      "Viscous drag on the rotor (assumed)",
-                     [](Scenario& c) -> double& { return c.line.vezin.rotor_drag_n_m_s; }));
+                     SAMPLELINE_MEMBER(line.vezin.rotor_drag_n_m_s)));
   s.push_back(ZeroOr(Number("vezin.rotor.drive_torque_n_m", "N m", 1.0, 0.01, 1000,
                             "Drive torque (0: drag times the target angular speed; its steady "
                             "cutter speed, torque / drag x radius, at most 10 m/s)",
-                            [](Scenario& c) -> double& { return c.line.vezin.drive_torque_n_m; })));
+                            SAMPLELINE_MEMBER(line.vezin.drive_torque_n_m))));
   s.push_back(Number("vezin.rotor.creep_speed_pct", "%", kPct, 1, 100,
                      "Speed after the stop command, until the sensor sees the park flag",
-                     [](Scenario& c) -> double& { return c.line.vezin.creep_speed_fraction; }));
+                     SAMPLELINE_MEMBER(line.vezin.creep_speed_fraction)));
   s.push_back(Number("vezin.rotor.brake_torque_n_m", "N m", 1.0, 0.01, 1e5,
                      "Brake torque at the park flag",
-                     [](Scenario& c) -> double& { return c.line.vezin.brake_torque_n_m; }));
+                     SAMPLELINE_MEMBER(line.vezin.brake_torque_n_m)));
   s.push_back(Number("vezin.park_angle_deg", "deg", kDeg, -360, 360,
                      "Angle of the park flag (must be outside the stream)",
-                     [](Scenario& c) -> double& { return c.line.vezin.park_angle_rad; }));
+                     SAMPLELINE_MEMBER(line.vezin.park_angle_rad)));
   s.push_back(Number("vezin.delay_s", "s", 1.0, 0, kDay,
                      "Vezin start after each primary cut (120 s; less than the cut interval)",
-                     [](Scenario& c) -> double& { return c.line.vezin.start_delay_s; }));
+                     SAMPLELINE_MEMBER(line.vezin.start_delay_s)));
   s.push_back(Number("vezin.run_s", "s", 1.0, 1, kDay,
                      "How long the vezin runs each cycle (120 s; with the sensor timeout, less "
                      "than the cut interval)",
-                     [](Scenario& c) -> double& { return c.line.vezin.run_duration_s; }));
+                     SAMPLELINE_MEMBER(line.vezin.run_duration_s)));
   s.push_back(Number("vezin.sensor_timeout_s", "s", 1.0, 0.1, 3600,
                      "Backup stop when the position sensor never sees the flag",
-                     [](Scenario& c) -> double& { return c.line.vezin.sensor_timeout_s; }));
+                     SAMPLELINE_MEMBER(line.vezin.sensor_timeout_s)));
   s.push_back(Number("collector.capacity_kg", "kg", 1.0, 0.01, 1e6, "Sample collector capacity",
-                     [](Scenario& c) -> double& { return c.line.collector.capacity_kg; }));
-  s.push_back(
-      ZeroOr(Number("collector.change_period_s", "s", 1.0, 60, 365 * kDay,
-                    "The lab's change-over: every this long the composite is taken "
-                    "away and an empty collector put in place (28800 s: an 8 h "
-                    "shift; 0: never)",
-                    [](Scenario& c) -> double& { return c.line.collector.change_period_s; })));
+                     SAMPLELINE_MEMBER(line.collector.capacity_kg)));
+  s.push_back(ZeroOr(Number("collector.change_period_s", "s", 1.0, 60, 365 * kDay,
+                            "The lab's change-over: every this long the composite is taken "
+                            "away and an empty collector put in place (28800 s: an 8 h "
+                            "shift; 0: never)",
+                            SAMPLELINE_MEMBER(line.collector.change_period_s))));
 }
 
 void AddRulesParams(std::vector<Param>& s) {
@@ -374,19 +372,19 @@ void AddRulesParams(std::vector<Param>& s) {
   // they change verdicts, never the run.
   s.push_back(Number("rules.min_aperture_top_sizes", "D", 1.0, 0, 100,
                      "Minimum aperture in top sizes (3 D)",
-                     [](Scenario& c) -> double& { return c.line.rules.min_aperture_top_sizes; }));
+                     SAMPLELINE_MEMBER(line.rules.min_aperture_top_sizes)));
   s.push_back(Number("rules.min_aperture_mm", "mm", kMm, 0, 1000,
                      "Minimum aperture in any case (10 mm)",
-                     [](Scenario& c) -> double& { return c.line.rules.min_aperture_m; }));
+                     SAMPLELINE_MEMBER(line.rules.min_aperture_m)));
   s.push_back(Number("rules.max_cutter_speed_cm_per_s", "cm/s", kCm, 0, 1000,
                      "Maximum falling-stream cutter speed (60 cm/s)",
-                     [](Scenario& c) -> double& { return c.line.rules.max_cutter_speed_m_per_s; }));
+                     SAMPLELINE_MEMBER(line.rules.max_cutter_speed_m_per_s)));
   s.push_back(Number("rules.min_edge_angle_deg", "deg", kDeg, 0, 90,
                      "Minimum cutter edge angle (50 deg: below it fines pile on blade tops)",
-                     [](Scenario& c) -> double& { return c.line.rules.min_edge_angle_rad; }));
+                     SAMPLELINE_MEMBER(line.rules.min_edge_angle_rad)));
   s.push_back(Integer("rules.min_increments", 1, 1000,
                       "Minimum vezin increments per primary increment (7)",
-                      [](Scenario& c) -> int& { return c.line.rules.min_increments; }));
+                      SAMPLELINE_MEMBER(line.rules.min_increments)));
 }
 
 }  // namespace

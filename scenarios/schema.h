@@ -33,8 +33,9 @@ struct Param {
   bool zero_allowed = false;  // 0 is allowed besides the range ("0: off")
   bool required = false;
   std::vector<std::string> choices;  // kText with a closed set
-  /// The Scenario member the row binds, as written ("dem.material.restitution"), for the
-  /// rows built with SAMPLELINE_MEMBER (the engines' configuration); empty otherwise.
+  /// The Scenario member the row binds, as written ("line.vezin.aperture_m",
+  /// "dem.material.restitution"): every row is built with SAMPLELINE_MEMBER, so that the
+  /// schema's tests can hold the rows against the configuration structs' definitions.
   std::string member;
   // Accessors on the scenario (exactly one kind is set, by type; kText has both of its).
   std::function<double&(Scenario&)> number;
@@ -58,9 +59,10 @@ struct Ref {
   std::function<T&(Scenario&)> get;
 };
 
-/// `Ref` to the Scenario member `path` (as `dem.time_step_s`), naming it: the engines'
-/// rows use it, and tests/scenarios/dem_fields_test.cc checks their members against the
-/// configuration structs' definitions.
+/// `Ref` to the Scenario member `path` (as `dem.time_step_s`), naming it: every row uses
+/// it, and the schema's tests check the members against the configuration structs'
+/// definitions (tests/scenarios/dem_fields_test.cc the engines', schema_keys_test.cc the
+/// line's and the Scenario's own).
 #define SAMPLELINE_MEMBER(path)                                                  \
   {                                                                              \
 #path, [](::sampleline::scenarios::Scenario & c) -> auto& { return c.path; } \

@@ -1,7 +1,8 @@
 // The pass models' keys: `dem.*` (the particle engines: each row binds a member of
 // dem::DemConfig, or of dem::liggghts::LiggghtsConfig for the LIGGGHTS engine's own two, by
 // SAMPLELINE_MEMBER; dem/dem_config.h gives the source of every default) and `geometric.*`
-// (plant::GeometricPassOptions). SI units, as in the engines' structs.
+// (plant::GeometricPassOptions, its row by SAMPLELINE_MEMBER too). SI units, as in the
+// engines' structs.
 
 #include "scenarios/schema.h"
 
@@ -9,14 +10,12 @@ namespace sampleline::scenarios::detail {
 
 namespace {
 
-using S = Scenario;
-
 void AddGeometricParams(std::vector<Param>& s) {
   s.push_back(Number("geometric.edge_rebound_fraction", "", 1.0, 0, 1,
                      "Fraction of the particles striking a blade edge that bounce away (0: pure "
                      "centre-of-gravity rule; the default is measured on the particle stage by "
                      "`calibrate edge-rebound`, docs/plant_model.md)",
-                     [](S& c) -> double& { return c.geometric.edge_rebound_fraction; }));
+                     SAMPLELINE_MEMBER(geometric.edge_rebound_fraction)));
 }
 
 void AddDemNumericsParams(std::vector<Param>& s) {
