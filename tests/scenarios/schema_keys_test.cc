@@ -1,118 +1,150 @@
-// No dead keys (issue 11): every schema key, set to another value within its range,
-// changes a field that a model reads. "What a model reads" is the list below: each entry
-// is a config field with the file that consumes it. A key that maps to a field no model
-// reads (the cutter inclination, moisture and draw-down angle were such keys) changes
-// nothing here and fails the test. The dem.* keys bind the engines' structs themselves;
-// dem_fields_test.cc checks their members against the structs' definitions.
+// No dead keys (issue 11) and no field without a key (issue 26). The fields are read from
+// the headers themselves (tests/scenarios/struct_fields.h): the Scenario's own members
+// (scenarios/scenario_config.h), the line's LineConfig and every struct it nests
+// (plant_models/config.h) and the geometric model's options. Every field is bound by a
+// schema row (SAMPLELINE_MEMBER names it) or listed below as deliberately no key, with
+// why; every key, set to another value within its range, changes exactly the field it
+// binds; and every field a key binds is read by a model's source. A field added to
+// config.h without a key, or a key whose field no model reads, fails here without anyone
+// updating a list of fields. The dem.* keys bind the engines' structs, which
+// dem_fields_test.cc holds against their own headers.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <functional>
 #include <map>
+#include <set>
+#include <string>
+#include <vector>
 
 #include "dem/dem_config.h"
 #include "dem/lab/calibration_report.h"
 #include "scenarios/scenario.h"
+#include "scenarios/schema.h"
+#include "tests/scenarios/struct_fields.h"
 #include "twin/dem_factory.h"
 
 namespace sampleline::scenarios {
 namespace {
 
+namespace fs = std::filesystem;
+using struct_fields::ReadsAsMember;
+
+// The headers that define the Scenario and the structs below it, as one text.
+std::string ScenarioHeaders() {
+  const fs::path src = SAMPLELINE_SOURCE_DIR;
+  return struct_fields::ReadText(src / "scenarios/scenario_config.h") +
+         struct_fields::ReadText(src / "plant_models/config.h") +
+         struct_fields::ReadText(src / "plant_models/stations/geometric_pass.h");
+}
+
+// The Scenario's fields that are deliberately no scalar key, and why.
+const struct_fields::NotKeys& NotKeys() {
+  static const struct_fields::NotKeys kNotKeys = {
+      {"source", "the file the scenario came from (the loader's)"},
+      {"where", "where each key that was given came from (the loader's)"},
+      {"dem", "the engines' struct: dem_fields_test.cc holds its members against its header"},
+      {"liggghts", "the LIGGGHTS engine's struct: dem_fields_test.cc, likewise"},
+      {"line.material.moisture_fraction",
+       "not modelled: no station or pass model reads it (material.moisture_pct is retired)"},
+      {"line.material.drawdown_angle_rad",
+       "not modelled by the line (material.drawdown_angle_deg is retired); the virtual lab's "
+       "draw-down target defaults to it"},
+      {"line.feed.feed_update_period_s", "numerics: the step the feed is constant over"},
+      {"line.primary.capacity_m3", "no key yet: the assumed 6 L bucket (config.h)"},
+      {"line.belts.belt_1.name", "the belt's name: fault targets and the bus name it"},
+      {"line.belts.belt_2.name", "the belt's name: fault targets and the bus name it"},
+      {"line.vezin.stream_depth_m", "no key yet: the assumed 40 mm of the stream's footprint"},
+      {"line.vezin.drop_height_m", "no key yet: the assumed 0.3 m fall to the cutter lip"},
+      {"line.vezin.radial_edges", "the cutter's edges are radial; a sampling rule checks it"},
+      {"line.vezin.pass_motion_sample_period_s", "numerics: the rotor-motion samples' period"},
+      {"line.reject_return.transit_s", "no key yet: the assumed 60 s return"},
+      {"line.pile_profile_cells", "output, not physics: the bus's coarse pile profiles"},
+  };
+  return kNotKeys;
+}
+
+// The list sections (material.classes, feed.feeders, faults): keys of the file, no schema
+// rows; the member each fills.
+const std::map<std::string, std::string>& ListSections() {
+  static const std::map<std::string, std::string> kLists = {
+      {"line.material.classes", "material.classes"},
+      {"line.feed.feeders", "feed.feeders"},
+      {"line.faults", "faults"},
+  };
+  return kLists;
+}
+
+// Fields with a key that no model is meant to read, and why.
+const std::map<std::string, std::string>& NotRead() {
+  static const std::map<std::string, std::string> kNotRead = {
+      {"description", "free text for the file's readers, like a comment"},
+  };
+  return kNotRead;
+}
+
+bool IsEngineMember(const std::string& member) {
+  return member.rfind("dem.", 0) == 0 || member.rfind("liggghts.", 0) == 0;
+}
+
+// Every field of the Scenario, as `headers` define them ("line.vezin.aperture_m").
+std::vector<std::string> HeaderFields(const std::string& headers) {
+  const struct_fields::Structs structs = struct_fields::ParseStructs(headers);
+  if (!structs.count("Scenario")) return {};
+  return struct_fields::MemberPaths(structs, "Scenario", "");
+}
+
+// What is wrong between the headers' fields and the schema's rows (empty: nothing).
+std::vector<std::string> FieldProblems(const std::string& headers) {
+  const std::vector<std::string> fields = HeaderFields(headers);
+  if (fields.empty()) return {"struct Scenario not found"};
+  struct_fields::Rows rows;
+  for (const detail::Param& p : detail::Schema()) {
+    if (!IsEngineMember(p.member)) rows[p.member].push_back(p.key);
+  }
+  for (const auto& [member, key] : ListSections()) rows[member].push_back(key);
+  return struct_fields::BindingProblems(fields, rows, NotKeys());
+}
+
+// The fields the models read: every field of the headers that a row binds, but those listed
+// as no key or as read by no model; and the members the engines' rows bind.
+const std::vector<std::string>& ModelFields() {
+  static const std::vector<std::string> fields = [] {
+    std::set<std::string> bound;
+    for (const detail::Param& p : detail::Schema()) bound.insert(p.member);
+    std::vector<std::string> out;
+    for (const std::string& f : HeaderFields(ScenarioHeaders())) {
+      if (bound.count(f) && !NotKeys().count(f) && !NotRead().count(f)) out.push_back(f);
+    }
+    for (const detail::Param& p : detail::Schema()) {
+      if (IsEngineMember(p.member)) out.push_back(p.member);
+    }
+    return out;
+  }();
+  return fields;
+}
+
+// A row's value in `s`, as a number (a text by its hash).
+double RowValue(const detail::Param& p, Scenario& s) {
+  if (p.number) return p.number(s);
+  if (p.integer) return p.integer(s);
+  if (p.integer64) return static_cast<double>(p.integer64(s));
+  if (p.boolean) return p.boolean(s) ? 1.0 : 0.0;
+  return static_cast<double>(std::hash<std::string>{}(p.get_text(s)));
+}
+
 using Fields = std::map<std::string, double>;
 
-// The fields the models consume, by name.
-Fields Consumed(const Scenario& s) {
-  const auto& l = s.line;
+// The fields the models read, by member path, with their values in `scenario`.
+Fields Consumed(const Scenario& scenario) {
+  Scenario s = scenario;  // the rows' accessors take a scenario they may write
+  std::map<std::string, const detail::Param*> row_of;
+  for (const detail::Param& p : detail::Schema()) row_of[p.member] = &p;
   Fields f;
-  f["line.name"] = static_cast<double>(std::hash<std::string>{}(l.name));  // results, bus
-  f["line.seed"] = static_cast<double>(l.seed);                            // RandomStreams
-  f["line.cycles"] = l.cycles;                                             // line.cc
-  f["replicates"] = s.replicates;                                          // twin.cc
-  f["pass_model"] = s.pass_model == "dem" ? 1.0 : 0.0;                     // twin.cc
-  f["state_samples"] = static_cast<double>(std::hash<std::string>{}(s.state_samples));  // twin.cc
-  f["line.state_sample_period_s"] = l.state_sample_period_s;                            // line.cc
-  const auto& m = l.material;
-  f["material.particle_density"] = m.particle_density_kg_per_m3;    // dem stream, contact law
-  f["material.bulk_density"] = m.bulk_density_kg_per_m3;            // line.cc, segregation.cc
-  f["material.internal_friction"] = m.internal_friction_angle_rad;  // checks.cc
-  f["material.repose"] = m.repose_angle_rad;                        // pile_shape.cc
-  f["material.top_size"] = m.top_size_m;                            // checks.cc
-  const auto& fd = l.feed;
-  f["feed.rate"] = fd.total_rate_kg_per_s;                      // feeders.cc
-  f["feed.fluctuation"] = fd.rate_fluctuation;                  // feeders.cc
-  f["feed.fluctuation_period"] = fd.rate_fluctuation_period_s;  // feeders.cc
-  f["feed.drift"] = fd.composition_drift;                       // feeders.cc
-  f["feed.drift_period"] = fd.composition_drift_period_s;       // feeders.cc
-  f["feed.stream_width"] = fd.stream_width_m;                   // primary_cutter.cc
-  const auto& p = l.primary;
-  f["primary.aperture"] = p.aperture_m;                      // primary_cutter.cc
-  f["primary.speed"] = p.speed_m_per_s;                      // primary_cutter.cc
-  f["primary.acceleration"] = p.acceleration_m_per_s2;       // primary_cutter.cc
-  f["primary.deceleration"] = p.deceleration_m_per_s2;       // primary_cutter.cc
-  f["primary.park_clearance"] = p.park_clearance_m;          // primary_cutter.cc
-  f["primary.cut_interval"] = p.cut_interval_s;              // line.cc
-  f["primary.first_cut"] = p.first_cut_s;                    // line.cc
-  f["primary.discharge_delay"] = p.discharge_delay_s;        // line.cc
-  f["primary.discharge_duration"] = p.discharge_duration_s;  // pile_shape.cc
-  for (int b = 1; b <= 2; ++b) {
-    const auto& belt = b == 1 ? l.belts.belt_1 : l.belts.belt_2;
-    const std::string k = "belt_" + std::to_string(b) + ".";
-    f[k + "speed"] = belt.speed_m_per_s;  // line.cc, segregation.cc
-    f[k + "length"] = belt.length_m;      // line.cc
-    f[k + "width"] = belt.width_m;        // pile_shape.cc
-  }
-  const auto& g = l.belts.segregation;
-  f["belts.transfer_time"] = l.belts.transfer_time_s;                // line.cc
-  f["segregation.enabled"] = g.enabled;                              // line.cc
-  f["segregation.percolation"] = g.percolation_scale_m;              // segregation.cc
-  f["segregation.belt_shear"] = g.belt_shear_rate_1_per_s;           // segregation.cc
-  f["segregation.transfer_shear"] = g.transfer_shear_rate_1_per_s;   // segregation.cc
-  f["segregation.diffusion"] = g.diffusion_scale;                    // segregation.cc
-  f["segregation.cells"] = g.grid_cells;                             // segregation.cc
-  f["segregation.layers"] = g.grid_layers;                           // segregation.cc
-  f["segregation.overdispersion"] = g.pile_overdispersion;           // belts.cc
-  f["segregation.landing_spread"] = g.landing_spread_m;              // segregation_landing.cc
-  f["segregation.landing_exponent"] = g.landing_spread_exponent;     // segregation_landing.cc
-  f["segregation.landing_shift"] = g.landing_shift_m;                // segregation_landing.cc
-  f["segregation.landing_shift_ln_d"] = g.landing_shift_per_ln_d_m;  // segregation_landing.cc
-  f["segregation.landing_laplace"] = g.landing_laplace;              // segregation_landing.cc
-  f["segregation.landing_asymmetry"] = g.landing_asymmetry;          // segregation_landing.cc
-  const auto& v = l.vezin;
-  f["vezin.aperture"] = v.aperture_m;                          // vezin.cc, pass models
-  f["vezin.edge_angle"] = v.edge_angle_rad;                    // dem/cutter.cc, checks.cc
-  f["vezin.speed"] = v.cutter_speed_m_per_s;                   // vezin.cc
-  f["vezin.radius"] = v.cutting_radius_m;                      // vezin.cc, dem/cutter.cc
-  f["vezin.blade_height"] = v.blade_height_m;                  // dem/cutter.cc
-  f["vezin.lip_width"] = v.lip_width_m;                        // vezin.cc, dem/cutter.cc
-  f["vezin.inclination"] = v.inclination_rad;                  // dem/cutter.cc (the chute)
-  f["vezin.stream_angle"] = v.stream_angle_rad;                // vezin.cc
-  f["vezin.stream_width"] = v.stream_width_m;                  // vezin.cc
-  f["vezin.inertia"] = v.rotor_inertia_kg_m2;                  // vezin.cc
-  f["vezin.drag"] = v.rotor_drag_n_m_s;                        // vezin.cc
-  f["vezin.drive_torque"] = v.drive_torque_n_m;                // vezin.cc
-  f["vezin.creep"] = v.creep_speed_fraction;                   // vezin.cc
-  f["vezin.brake"] = v.brake_torque_n_m;                       // vezin.cc
-  f["vezin.park_angle"] = v.park_angle_rad;                    // vezin.cc
-  f["vezin.delay"] = v.start_delay_s;                          // line.cc
-  f["vezin.run"] = v.run_duration_s;                           // line.cc
-  f["vezin.sensor_timeout"] = v.sensor_timeout_s;              // line.cc
-  f["collector.capacity"] = l.collector.capacity_kg;           // line.cc
-  f["collector.change_period"] = l.collector.change_period_s;  // collector.cc
-  const auto& r = l.rules;
-  f["rules.top_sizes"] = r.min_aperture_top_sizes;                  // checks.cc
-  f["rules.aperture"] = r.min_aperture_m;                           // checks.cc
-  f["rules.speed"] = r.max_cutter_speed_m_per_s;                    // checks.cc
-  f["rules.edge_angle"] = r.min_edge_angle_rad;                     // checks.cc
-  f["rules.increments"] = r.min_increments;                         // checks.cc
-  f["geometric.edge_rebound"] = s.geometric.edge_rebound_fraction;  // geometric_pass.cc
-  // The engines read dem::DemConfig and the LIGGGHTS engine's settings, which the dem.*
-  // rows bind directly: each row's value is its member's. dem_fields_test.cc checks that
-  // every member has its row and an engine source that reads it.
-  for (const ResolvedParameter& key : ResolveParameters(s)) {
-    if (key.key.rfind("dem.", 0) == 0)
-      f[key.key] = static_cast<double>(std::hash<std::string>{}(key.value));
-  }
+  for (const std::string& field : ModelFields()) f[field] = RowValue(*row_of.at(field), s);
   return f;
 }
 
@@ -156,8 +188,9 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
   int keys = 0;
   for (const ParameterInfo& p : DescribeParameters()) {
     if (p.type == "list") continue;  // list sections: ListsReachTheLine below
-    // Free text for readers of the file, like a comment; no model is meant to read it.
-    if (p.key == "description") continue;
+    const detail::Param* row = detail::FindParam(p.key);
+    ASSERT_NE(row, nullptr) << p.key;
+    if (NotRead().count(row->member)) continue;
     ++keys;
     bool tried = false;
     for (const std::string& value : Candidates(p)) {
@@ -169,14 +202,89 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
       }
       tried = true;
       const auto changed = Changed(before, Consumed(s));
-      // Exactly one consumed field moves: the one the key maps to.
-      EXPECT_EQ(changed.size(), 1u) << p.key << "=" << value << " changed "
-                                    << (changed.empty() ? "nothing a model reads" : changed[0]);
+      // Exactly one consumed field moves: the one the key binds.
+      EXPECT_EQ(changed, std::vector<std::string>{row->member})
+          << p.key << "=" << value << " changed "
+          << (changed.empty() ? "nothing a model reads" : changed[0]);
       break;
     }
     EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
   }
   EXPECT_GT(keys, 80);
+}
+
+// Every field of the headers has its row, or is listed as no key with why; every row binds
+// a field; no field has two rows.
+TEST(SchemaKeys, EveryFieldHasAKey) {
+  for (const std::string& problem : FieldProblems(ScenarioHeaders())) ADD_FAILURE() << problem;
+  EXPECT_GT(ModelFields().size(), 100u);  // about 75 of the line's and the run's, 35 engines'
+}
+
+TEST(SchemaKeys, EveryKeyNamesItsField) {
+  for (const detail::Param& p : detail::Schema()) {
+    EXPECT_FALSE(p.member.empty()) << p.key << ": built without SAMPLELINE_MEMBER";
+  }
+  std::set<std::string> lists;
+  for (const auto& [member, key] : ListSections()) lists.insert(key);
+  for (const ParameterInfo& info : detail::ListInfos()) {
+    EXPECT_TRUE(lists.erase(info.key)) << info.key << ": a list section without its field";
+  }
+  EXPECT_TRUE(lists.empty()) << *lists.begin() << " is no list section";
+}
+
+// The check sees what a header change does: a field added to config.h without a row fails
+// it (one in a comment does not), in a struct LineConfig holds and in one nested deeper; a
+// field removed from under its row fails it too. Problems come in the headers' order.
+TEST(SchemaKeys, AFieldWithoutAKeyIsFound) {
+  std::string text = ScenarioHeaders();
+  const auto insert_after = [&text](const std::string& anchor, const std::string& what) {
+    const std::size_t at = text.find(anchor);
+    ASSERT_NE(at, std::string::npos) << anchor;
+    text.insert(at + anchor.size(), what);
+  };
+  insert_after("struct VezinConfig {",
+               "\n  // double commented_out = 1.0;\n  /* int also_not = 2; */\n"
+               "  double dummy_field_m = 0.5;\n");
+  EXPECT_EQ(FieldProblems(text),
+            std::vector<std::string>{"line.vezin.dummy_field_m has no schema row"});
+  insert_after("struct SegregationConfig {", "\n  bool nested_dummy = false;\n");
+  EXPECT_EQ(FieldProblems(text),
+            (std::vector<std::string>{"line.belts.segregation.nested_dummy has no schema row",
+                                      "line.vezin.dummy_field_m has no schema row"}));
+  std::string removed = ScenarioHeaders();
+  const std::string top_size = "double top_size_m = 0.015;";
+  ASSERT_NE(removed.find(top_size), std::string::npos);
+  removed.erase(removed.find(top_size), top_size.size());
+  EXPECT_EQ(FieldProblems(removed),
+            std::vector<std::string>{
+                "material.top_size_mm binds line.material.top_size_m, not a parsed member"});
+}
+
+// The sources of the models: what reads a field (the schema's own folder, which sets and
+// cross-checks every field, and the tests are no model).
+const std::string& ModelSources() {
+  static const std::string sources = [] {
+    const fs::path src = SAMPLELINE_SOURCE_DIR;
+    return struct_fields::SourcesBelow(
+        {src / "plant_models", src / "dem", src / "messaging", src / "twin"});
+  }();
+  return sources;
+}
+
+// Every field a key binds is read as a member by a model's source (by its name alone: a
+// name as common as `name` or `speed_m_per_s` is read somewhere whatever the key does; the
+// test above ties each key to its field).
+TEST(SchemaKeys, EveryFieldAKeyBindsHasAReader) {
+  for (const std::string& field : ModelFields()) {
+    const std::string leaf = field.substr(field.rfind('.') + 1);
+    EXPECT_TRUE(ReadsAsMember(ModelSources(), leaf)) << field << ": no model source reads it";
+  }
+}
+
+// The reader check can fail: the moisture, no key, is read by no model.
+TEST(SchemaKeys, AFieldNoModelReadsHasNoReader) {
+  EXPECT_FALSE(ReadsAsMember(ModelSources(), "moisture_fraction"));
+  EXPECT_TRUE(ReadsAsMember(ModelSources(), "top_size_m"));  // the sampling rules'
 }
 
 // The check above cannot pass by accident: a field that no model reads (here the moisture
