@@ -37,8 +37,8 @@ int AddBox(ParticleWorld& world, const DrawDownOptions& o, double wall_height) {
 }
 
 // Flanks: from each slot edge outwards, the highest particle top per bin, and each side's
-// angle fitted against the fill height.
-void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double bin, double fill,
+// angle fitted against the level its shoulder still stands at (lab_box.h FitFlank).
+void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double bin,
                    DrawDownResult& out) {
   const double hx = 0.5 * o.box_length_m;
   const double hs = 0.5 * o.slot_width_m;
@@ -59,8 +59,8 @@ void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double 
       if (b < bins) right[b] = std::max(right[b], z);
     }
   }
-  const Flank l = FitFlank(left, bin, fill);
-  const Flank r = FitFlank(right, bin, fill);
+  const Flank l = FitFlank(left, bin);
+  const Flank r = FitFlank(right, bin);
   out.left_angle_rad = l.angle_rad;
   out.left_bins = l.bins;
   out.left_bounded = l.bounded_by_wall;
@@ -111,7 +111,7 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
   away.setOrigin(btVector3(0, 0, static_cast<btScalar>(-10.0 * wall_height)));
   world.SetWallTarget(plug, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
   out.drained = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest);
-  MeasureFlanks(world, o, bin, out.fill_height_m, out);
+  MeasureFlanks(world, o, bin, out);
   out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;

@@ -110,17 +110,25 @@ int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max,
   return drained;
 }
 
-Flank FitFlank(const std::vector<double>& surface, double bin_m, double fill_height_m) {
+Flank FitFlank(const std::vector<double>& surface, double bin_m) {
+  Flank f;
+  if (surface.empty()) return f;
+  const std::size_t far_from = surface.size() - std::max<std::size_t>(1, surface.size() / 3);
+  std::vector<double> far(surface.begin() + static_cast<std::ptrdiff_t>(far_from), surface.end());
+  std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(far.size() / 2),
+                   far.end());
+  f.level_m = far[far.size() / 2];
   std::vector<std::array<double, 2>> pts;
+  std::size_t last = 0;
   for (std::size_t b = 0; b < surface.size(); ++b) {
     const double z = surface[b];
-    if (z < 0.15 * fill_height_m || z > 0.85 * fill_height_m) continue;
+    if (z < 0.15 * f.level_m || z > 0.85 * f.level_m) continue;
     pts.push_back({(static_cast<double>(b) + 0.5) * bin_m, z});
+    last = b;
   }
-  Flank f;
   f.bins = static_cast<int>(pts.size());
   f.angle_rad = f.bins >= 2 ? std::atan(FitSlope(pts)) : 0.0;
-  f.bounded_by_wall = !surface.empty() && surface.back() < 0.85 * fill_height_m;
+  f.bounded_by_wall = f.bins >= 2 && last >= far_from;
   return f;
 }
 

@@ -64,18 +64,21 @@ int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max,
                      std::int64_t& steps, bool& at_rest, const DrainTrace& trace = {});
 
 /// A flank read off a surface profile: the highest particle top per bin, bin 0 at the foot
-/// (the slot's edge, the gate), fitted where the surface is between 15 % and 85 % of the fill
-/// height.
+/// (the slot's edge, the gate), fitted where the surface is between 15 % and 85 % of the
+/// level the bed still stands at after the drain: the median of the third of the bins
+/// farthest from the foot. Not the level before the box opened: the bed compacts while it
+/// drains (by 15 % of its height in the box-flow test at 200 solver iterations, where 6 %
+/// of it left: docs/calibration.md), so a band against the first level would take the
+/// compacted undisturbed bed for a flank.
 struct Flank {
   double angle_rad = 0.0;  // 0 with fewer than 2 bins in the band: no flank
   int bins = 0;
-  /// The band runs into the far wall: the flank's last bin is the box's last and the surface
-  /// there is still under 85 % of the fill height, so the wall, not the material, ends the
-  /// flank and the angle is a lower bound of what a larger box would read. Read from the
-  /// bin next to the wall: below 85 % of the fill height (or empty) is bounded.
+  double level_m = 0.0;  // the far third's median surface
+  /// The band runs into the far third: the box is too short for the flank, whose angle is
+  /// then a lower bound of what a larger box would read.
   bool bounded_by_wall = false;
 };
-Flank FitFlank(const std::vector<double>& surface, double bin_m, double fill_height_m);
+Flank FitFlank(const std::vector<double>& surface, double bin_m);
 
 /// The bed's level in a box of `length_m` centred at x = 0: the median over bins of `bin_m`
 /// of the highest particle top per bin. Not the highest top: one coarse sphere stands a top
