@@ -29,8 +29,8 @@ int AddBox(ParticleWorld& world, const BoxFlowOptions& o, double wall_height) {
                        IdentityPose(), true);
 }
 
-// The slope: from the gate inwards, the highest particle top per bin.
-Flank MeasureSlope(const ParticleWorld& world, const BoxFlowOptions& o, double bin) {
+// The surface: from the gate inwards, the highest particle top per bin.
+std::vector<double> Surface(const ParticleWorld& world, const BoxFlowOptions& o, double bin) {
   const double hx = 0.5 * o.box_length_m;
   const auto bins = static_cast<std::size_t>(std::floor(o.box_length_m / bin + 1e-9));
   std::vector<double> surface(bins, -1.0);
@@ -42,7 +42,7 @@ Flank MeasureSlope(const ParticleWorld& world, const BoxFlowOptions& o, double b
     const auto b = static_cast<std::size_t>(from_gate / bin);
     if (b < bins) surface[b] = std::max(surface[b], z);
   }
-  return FitFlank(surface, bin);
+  return surface;
 }
 
 }  // namespace
@@ -87,11 +87,12 @@ BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfi
   DrainTrace drain_trace;
   if (trace) {
     drain_trace = [&](double drain_s, int drained) {
-      trace(drain_s, drained, MeasureSlope(world, o, bin));
+      const std::vector<double> surface = Surface(world, o, bin);
+      trace(drain_s, drained, surface, FitFlank(surface, bin));
     };
   }
   out.flowed_out = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest, drain_trace);
-  out.slope = MeasureSlope(world, o, bin);
+  out.slope = FitFlank(Surface(world, o, bin), bin);
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;
   out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

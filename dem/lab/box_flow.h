@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "dem/dem_config.h"
 #include "dem/lab/lab_box.h"
@@ -47,8 +48,9 @@ struct BoxFlowResult {
 BoxFlowOptions BoxFlowBoxFor(const plant::MaterialConfig& material);
 
 /// Every tenth of a second of the drain: the time since the gate opened, the particles out,
-/// the slope as it stands then.
-using BoxFlowTrace = std::function<void(double drain_s, int flowed_out, const Flank& slope)>;
+/// the surface profile (m, bin 0 at the gate) and the slope read off it then.
+using BoxFlowTrace = std::function<void(double drain_s, int flowed_out,
+                                        const std::vector<double>& surface, const Flank& slope)>;
 
 /// @throws std::invalid_argument when the box cannot hold the particles.
 BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfig& material,

@@ -209,9 +209,13 @@ int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
   const double deg = 180.0 / std::numbers::pi;
   const dem::BoxFlowResult r = dem::RunBoxFlowTest(
       config, material, count, seed_, box,
-      [&](double drain_s, int flowed_out, const dem::Flank& slope) {
-        std::cout << "  " << drain_s << " s after the gate opened: " << flowed_out << " out, slope "
-                  << slope.angle_rad * deg << " deg (" << slope.bins << " bins)" << std::endl;
+      [&](double drain_s, int flowed_out, const std::vector<double>& surface,
+          const dem::Flank& slope) {
+        std::cout << "  " << drain_s << " s after the gate opened: " << flowed_out
+                  << " out, slope " << slope.angle_rad * deg << " deg (" << slope.bins
+                  << " bins, level " << slope.level_m * 1e3 << " mm); surface (mm from the gate):";
+        for (double z : surface) std::cout << " " << std::lround(z * 1e3);
+        std::cout << std::endl;
       });
   std::cout << "box flow (" << law_ << ", " << LawKnobs(config) << ", box "
             << box.box_length_m * 1e3 << " x " << box.box_depth_m * 1e3 << " mm, " << r.particles
