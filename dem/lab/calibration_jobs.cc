@@ -57,6 +57,7 @@ struct HeapScalars {
   std::int64_t pour_wait_steps = 0;
   double pour_s = 0.0;
   double cpu_s = 0.0;
+  double load_1min = 0.0;
   std::uint64_t grains = 0;
 };
 
@@ -75,6 +76,7 @@ void Send(int fd, const LabRun& run) {
                       run.heap.pour_wait_steps,
                       run.heap.pour_s,
                       run.cpu_s,
+                      run.load_1min,
                       run.heap.grains.size()};
   WriteAll(fd, &h, sizeof h);
   WriteAll(fd, run.heap.grains.data(), run.heap.grains.size() * sizeof(SettledGrain));
@@ -107,6 +109,8 @@ LabRun Receive(int fd, const LabPlan& plan, const DesignOptions& o) {
   run.heap.pour_wait_steps = h.pour_wait_steps;
   run.heap.pour_s = h.pour_s;
   run.cpu_s = h.cpu_s;
+  run.load_1min = h.load_1min;
+  run.program_version = o.program_version;
   if (o.heap_particles > 0) {
     MeasureHeap(run.heap, HeapSurfaceOptionsFor(o.material, o.heap_particles));
   }

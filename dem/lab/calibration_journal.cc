@@ -25,7 +25,14 @@ std::string Num(double v) {
 // Writes each visited field as text (17 digits for doubles: they read back exactly).
 struct Writer {
   std::vector<std::string> cells;
-  void operator()(const char*, const std::string& v) { cells.push_back(v); }
+  // A text cell holds no separator: a comma or a line break would cut the row.
+  void operator()(const char*, const std::string& v) {
+    std::string cell = v;
+    for (char& c : cell) {
+      if (c == ',' || c == '\n' || c == '\r') c = ';';
+    }
+    cells.push_back(cell);
+  }
   void operator()(const char*, double v) { cells.push_back(Num(v)); }
   void operator()(const char*, int v) { cells.push_back(std::to_string(v)); }
   void operator()(const char*, std::int64_t v) { cells.push_back(std::to_string(v)); }
@@ -171,6 +178,8 @@ void VisitKey(V& v, std::string& law, std::uint64_t& seed, std::array<int, 3>& c
 template <class V, class R>
 void VisitResults(V& v, R& r) {
   v("cpu_s", r.cpu_s);
+  v("load_1min", r.load_1min);
+  v("program_version", r.program_version);
   v("drop_impact_m_per_s", r.drop.impact_speed_m_per_s);
   v("drop_rebound_m_per_s", r.drop.rebound_speed_m_per_s);
   v("drop_restitution", r.drop.restitution);
@@ -215,6 +224,7 @@ void VisitResults(V& v, R& r) {
   v("draw_down_right_bins", d.right_bins);
   v("draw_down_left_bounded", d.left_bounded);
   v("draw_down_right_bounded", d.right_bounded);
+  v("draw_down_over_slot", d.over_slot);
   v("draw_down_at_rest", d.at_rest);
   v("draw_down_overlapping_fills", d.overlapping_fills);
   v("draw_down_filled_mass_kg", d.filled_mass_kg);
@@ -227,6 +237,8 @@ void VisitResults(V& v, R& r) {
   v("box_flow_fill_height_m", b.fill_height_m);
   v("box_flow_angle_rad", b.slope.angle_rad);
   v("box_flow_bins", b.slope.bins);
+  v("box_flow_level_m", b.slope.level_m);
+  v("box_flow_rim_m", b.slope.rim_m);
   v("box_flow_bounded", b.slope.bounded_by_wall);
   v("box_flow_at_rest", b.at_rest);
   v("box_flow_overlapping_fills", b.overlapping_fills);

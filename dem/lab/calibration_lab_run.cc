@@ -1,6 +1,7 @@
 #include "dem/lab/calibration_lab_run.h"
 
 #include <algorithm>
+#include <cstdlib>
 #include <ctime>
 #include <numbers>
 #include <utility>
@@ -48,6 +49,9 @@ LabRun RunLabTests(const DemConfig& base, const DesignOptions& o, const ContactK
     run.box_flow = RunBoxFlowTest(config, o.material, o.box_flow_particles, seed, o.box_flow);
   }
   run.cpu_s = ProcessCpuSeconds() - cpu_start;
+  double load[1] = {0.0};
+  if (::getloadavg(load, 1) == 1) run.load_1min = load[0];
+  run.program_version = o.program_version;
   return run;
 }
 

@@ -48,6 +48,8 @@ struct DesignOptions {
   int centre_points = 2;        // seeds at the centre (pure error, curvature)
   int verify_seeds = 3;         // seeds at the chosen knobs
   int jobs = 1;                 // lab runs at a time, each in its own process (calibration_jobs.h)
+  /// The program's version (twin/version.h), written with every run into the journal.
+  std::string program_version;
   std::uint64_t seed = 29;
   /// The lab tests' time step (s); 0: the law's (LabTimeStep). A convergence study's knob,
   /// as the solver iterations are (docs/calibration.md).
@@ -81,8 +83,11 @@ struct LabRun {
   HeapTestResult heap;
   DrawDownResult draw_down;
   BoxFlowResult box_flow;
-  /// CPU time of the run (s, user + system of the process that ran it).
+  /// CPU time of the run (s, user + system of the process that ran it), the machine's load
+  /// (1-minute average) when it ended, and the program that made it (DesignOptions).
   double cpu_s = 0.0;
+  double load_1min = 0.0;
+  std::string program_version;
   /// Read from the design's journal (calibration_journal.h) instead of run: no grains.
   bool resumed = false;
   double Value(Response r) const;

@@ -38,7 +38,7 @@ int AddBox(ParticleWorld& world, const DrawDownOptions& o, double wall_height) {
 
 // Flanks: from each slot edge outwards, the highest particle top per bin, and each side's
 // angle fitted against the level its shoulder still stands at (lab_box.h FitFlank).
-void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double bin,
+void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double bin, double d_max,
                    DrawDownResult& out) {
   const double hx = 0.5 * o.box_length_m;
   const double hs = 0.5 * o.slot_width_m;
@@ -46,11 +46,14 @@ void MeasureFlanks(const ParticleWorld& world, const DrawDownOptions& o, double 
   const auto bins = static_cast<std::size_t>(std::floor((hx - hs) / bin + 1e-9));
   std::vector<double> left(bins, -1.0);
   std::vector<double> right(bins, -1.0);
+  // Over the slot, a top size in from its edges: a sphere leaning on an edge is no arch.
+  const double interior = std::max(hs - d_max, 0.5 * hs);
   for (int s : world.active()) {
     const btVector3 p = world.Position(s);
     const double z = static_cast<double>(p.z()) + world.particle(s).radius_m;
     const double x = static_cast<double>(p.x());
     if (z < 0.0) continue;
+    if (std::fabs(x) < interior && static_cast<double>(p.z()) > 0.0) ++out.over_slot;
     if (x <= -hs) {
       const auto b = static_cast<std::size_t>((-hs - x) / bin);
       if (b < bins) left[b] = std::max(left[b], z);
@@ -111,7 +114,7 @@ DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialCon
   away.setOrigin(btVector3(0, 0, static_cast<btScalar>(-10.0 * wall_height)));
   world.SetWallTarget(plug, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
   out.drained = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest);
-  MeasureFlanks(world, o, bin, out);
+  MeasureFlanks(world, o, bin, d_max, out);
   out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
   out.simulated_s = static_cast<double>(step) * dt;
   out.particle_steps = world.stats().particle_steps;

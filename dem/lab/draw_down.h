@@ -45,10 +45,13 @@ struct DrawDownResult {
   double angle_rad = 0.0;      // mean of the two flanks (0 where a side has no flank)
   double left_angle_rad = 0.0;
   double right_angle_rad = 0.0;
-  /// Bins of each flank inside the fitted band (15-85 % of the fill height): a side with
-  /// fewer than 2 has no flank (no crater formed, e.g. the bed bridged over the slot).
+  /// Whole bins from each slot edge to its rim (lab_box.h Flank).
   int left_bins = 0;
   int right_bins = 0;
+  /// Particles still standing over the slot after the drain (above the floor's level, a top
+  /// size or more in from its edges): a bed that arched over it keeps a column there and has
+  /// no crater.
+  int over_slot = 0;
   /// A flank the box's end wall ends (lab_box.h Flank::bounded_by_wall): its angle is a
   /// lower bound.
   bool left_bounded = false;
@@ -60,7 +63,8 @@ struct DrawDownResult {
   double simulated_s = 0.0;
   std::int64_t particle_steps = 0;
   double wall_s = 0.0;
-  bool HasCrater() const { return left_bins >= 2 && right_bins >= 2; }
+  /// The slot cleared: fewer particles over it than 1 % of the bed.
+  bool HasCrater() const { return over_slot * 100 < particles; }
   bool Bounded() const { return left_bounded || right_bounded; }
 };
 

@@ -113,22 +113,29 @@ int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max,
 Flank FitFlank(const std::vector<double>& surface, double bin_m) {
   Flank f;
   if (surface.empty()) return f;
-  const std::size_t far_from = surface.size() - std::max<std::size_t>(1, surface.size() / 3);
+  const std::size_t n = surface.size();
+  const std::size_t far_from = n - std::max<std::size_t>(1, n / 3);
   std::vector<double> far(surface.begin() + static_cast<std::ptrdiff_t>(far_from), surface.end());
   std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(far.size() / 2),
                    far.end());
   f.level_m = far[far.size() / 2];
-  std::vector<std::array<double, 2>> pts;
-  std::size_t last = 0;
-  for (std::size_t b = 0; b < surface.size(); ++b) {
-    const double z = surface[b];
-    if (z < 0.15 * f.level_m || z > 0.85 * f.level_m) continue;
-    pts.push_back({(static_cast<double>(b) + 0.5) * bin_m, z});
-    last = b;
+  std::vector<double> envelope(surface);
+  for (std::size_t b = n - 1; b-- > 0;) envelope[b] = std::min(envelope[b], envelope[b + 1]);
+  const double rim = 0.85 * f.level_m;
+  std::size_t b = 0;
+  while (b < n && envelope[b] < rim) ++b;
+  f.bins = static_cast<int>(b);
+  if (b >= far_from) {
+    f.bounded_by_wall = true;
+    f.rim_m = static_cast<double>(far_from) * bin_m;
+  } else if (b == 0) {
+    f.rim_m = 0.5 * bin_m;
+  } else {
+    const double lo = envelope[b - 1];
+    const double hi = envelope[b];
+    f.rim_m = (static_cast<double>(b) - 0.5 + (rim - lo) / (hi - lo)) * bin_m;
   }
-  f.bins = static_cast<int>(pts.size());
-  f.angle_rad = f.bins >= 2 ? std::atan(FitSlope(pts)) : 0.0;
-  f.bounded_by_wall = f.bins >= 2 && last >= far_from;
+  f.angle_rad = std::atan2(rim, f.rim_m);
   return f;
 }
 

@@ -63,19 +63,29 @@ using DrainTrace = std::function<void(double drain_s, int drained)>;
 int DrainUntilAtRest(ParticleWorld& world, const LabBoxFill& fill, double d_max, double dt,
                      std::int64_t& steps, bool& at_rest, const DrainTrace& trace = {});
 
-/// A flank read off a surface profile: the highest particle top per bin, bin 0 at the foot
-/// (the slot's edge, the gate), fitted where the surface is between 15 % and 85 % of the
-/// level the bed still stands at after the drain: the median of the third of the bins
-/// farthest from the foot. Not the level before the box opened: the bed compacts while it
-/// drains (by 15 % of its height in the box-flow test at 200 solver iterations, where 6 %
-/// of it left: docs/calibration.md), so a band against the first level would take the
-/// compacted undisturbed bed for a flank.
+/// A flank read off a surface profile (the highest particle top per bin, bin 0 at the foot:
+/// the slot's edge, the gate) as the lab reads a crater or a slump: the angle of the line
+/// from the foot at the floor to the rim, where the surface reaches 85 % of the level the bed
+/// still stands at after the drain.
+/// - The level is the median surface of the third of the bins farthest from the foot, not the
+///   level before the box opened: the bed compacts while it drains (by 11 % of its height in
+///   the box-flow test at the study's values, 12 % of it out: docs/calibration.md).
+/// - The surface is taken as its lower envelope from the far end inwards (each bin no higher
+///   than any bin beyond it): a coarse sphere resting on the fines stands a top size proud of
+///   them and would otherwise set the rim.
+/// - The rim is interpolated between bin centres. A face still standing above the rim in the
+///   first bin reads as the line to that bin's centre (about 87 deg for the plant's ore): the
+///   bins resolve no steeper.
+/// A fit of a straight line to the surface between 15 % and 85 % of the level (the reading
+/// before 2026-12-25) takes a face that stands vertical to 75 % of the level and a gently
+/// eroded top for a flank of a few degrees: it read 3 deg where the bed stood.
 struct Flank {
-  double angle_rad = 0.0;  // 0 with fewer than 2 bins in the band: no flank
-  int bins = 0;
+  double angle_rad = 0.0;
   double level_m = 0.0;  // the far third's median surface
-  /// The band runs into the far third: the box is too short for the flank, whose angle is
-  /// then a lower bound of what a larger box would read.
+  double rim_m = 0.0;    // from the foot to where the surface reaches 85 % of the level
+  int bins = 0;          // whole bins from the foot to the rim (0: the face is within one)
+  /// The rim lies in the far third, or beyond: the box is too short for the flank and the
+  /// angle is no reading of the material.
   bool bounded_by_wall = false;
 };
 Flank FitFlank(const std::vector<double>& surface, double bin_m);

@@ -20,7 +20,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // is the far third's (1 m), the fit takes only the bins between 15 % and 85 % of it and reads
 // the wall's own slope, exactly (a straight line), and the flat top ends it inside the box,
 // short of the far third: not bounded.
-TEST(LabBoxTest, FlankFitReadsTheWallBetween15And85PercentOfTheLevel) {
+TEST(LabBoxTest, AFlankReadsAsTheLineFromTheFootToTheRim) {
   const double bin = 0.01;
   std::vector<double> surface;
   for (int b = 0; b < 200; ++b) {
@@ -30,23 +30,22 @@ TEST(LabBoxTest, FlankFitReadsTheWallBetween15And85PercentOfTheLevel) {
   const Flank f = FitFlank(surface, bin);
   EXPECT_DOUBLE_EQ(f.level_m, 1.0);
   EXPECT_NEAR(f.angle_rad / kDeg, 60.0, 1e-9);
-  // 0.15 / tan 60 = 0.0866 m to 0.85 / tan 60 = 0.4907 m: the bins centred there, 9 to 48.
-  EXPECT_EQ(f.bins, 40);
+  // The rim, 0.85 m, at 0.85 / tan 60 = 0.4907 m: bin 49 is the first whose centre is past it.
+  EXPECT_NEAR(f.rim_m, 0.85 / std::tan(60.0 * kDeg), 1e-12);
+  EXPECT_EQ(f.bins, 49);
   EXPECT_FALSE(f.bounded_by_wall);
 }
 
 // The same wall at 20 deg all the way to the far wall (a box too short for it): the far
-// third's median (bin 100 of 0-149, 0.37 m) is no level, the band reaches into the far third,
-// so the wall ends the flank: bounded, the angle a lower bound.
+// third's median (bin 125 of 0-149, 0.46 m) is no level, and the rim (85 % of it, at 1.06 m)
+// lies in the far third: the wall ends the flank, bounded.
 TEST(LabBoxTest, AFlankStillRisingAtTheWallIsBounded) {
   const double bin = 0.01;
   std::vector<double> surface;
   for (int b = 0; b < 150; ++b) surface.push_back((b + 0.5) * bin * std::tan(20.0 * kDeg));
-  const Flank f = FitFlank(surface, bin);
-  EXPECT_NEAR(f.angle_rad / kDeg, 20.0, 1e-9);
-  EXPECT_TRUE(f.bounded_by_wall);
-  EXPECT_LT(FitFlank({0.5}, bin).bins, 2);  // one bin is its own level: no flank
-  EXPECT_EQ(FitFlank({0.5}, bin).angle_rad, 0.0);
+  EXPECT_TRUE(FitFlank(surface, bin).bounded_by_wall);
+  // A one-bin profile is its own level and its own far third.
+  EXPECT_TRUE(FitFlank({0.5}, bin).bounded_by_wall);
 }
 
 // A bed that compacted to 0.8 m while it drained, with its wall at 60 deg: read against the
@@ -62,6 +61,26 @@ TEST(LabBoxTest, ACompactedBedIsReadAgainstTheLevelItStillStandsAt) {
   EXPECT_DOUBLE_EQ(f.level_m, 0.8);
   EXPECT_NEAR(f.angle_rad / kDeg, 60.0, 1e-9);
   EXPECT_FALSE(f.bounded_by_wall);
+}
+
+// A face standing vertical to 0.75 m at the foot, the top eroded gently to the 1 m level (the
+// box-flow bed at the study's values, docs/calibration.md): the line from the foot to the rim
+// (0.85 m, reached 0.2 m in at 0.5 m per metre) stands at atan(0.85 / 0.2) = 76.8 deg, where
+// the 15-85 % fit of before read the top's 26.6 deg. And a coarse sphere a quarter of the
+// level proud of the face's top in bin 2 does not set the rim (the lower envelope).
+TEST(LabBoxTest, AStandingFaceReadsSteepAndAProudSphereDoesNotSetTheRim) {
+  const double bin = 0.01;
+  std::vector<double> surface;
+  for (int b = 0; b < 120; ++b) surface.push_back(std::min(1.0, 0.75 + 0.5 * (b + 0.5) * bin));
+  surface[2] += 0.25;
+  const Flank f = FitFlank(surface, bin);
+  EXPECT_DOUBLE_EQ(f.level_m, 1.0);
+  EXPECT_NEAR(f.rim_m, 0.2, 1e-12);
+  EXPECT_NEAR(f.angle_rad / kDeg, std::atan(0.85 / 0.2) / kDeg, 1e-9);
+  // A face above the rim already in the first bin: the line to that bin's centre.
+  const Flank wall = FitFlank(std::vector<double>(30, 1.0), bin);
+  EXPECT_EQ(wall.bins, 0);
+  EXPECT_NEAR(wall.angle_rad, std::atan(0.85 / 0.005), 1e-12);
 }
 
 // A flat layer of 5 mm spheres on a floor, one 15 mm sphere resting on it: the level is the

@@ -14,6 +14,7 @@
 #include "dem/lab/draw_down.h"
 #include "scenarios/scenario.h"
 #include "twin/dem_factory.h"
+#include "twin/version.h"
 
 namespace sampleline::twin {
 namespace {
@@ -194,7 +195,9 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
             << "), angle " << r.angle_rad * deg << " deg, " << r.overlapping_fills
             << " particles entered overlapping another, " << r.simulated_s << " s simulated, "
             << r.wall_s << " s\n";
-  if (!r.HasCrater()) std::cout << "no crater: a side has no flank in the fitted band\n";
+  if (!r.HasCrater()) {
+    std::cout << "no crater: " << r.over_slot << " particles still stand over the slot\n";
+  }
   if (r.Bounded()) std::cout << "a flank ends at the box's wall: its angle is a lower bound\n";
   if (!r.at_rest) std::cout << "the bed was NOT at rest when the drain ended\n";
   return r.HasCrater() ? 0 : 1;
@@ -211,9 +214,9 @@ int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
       config, material, count, seed_, box,
       [&](double drain_s, int flowed_out, const std::vector<double>& surface,
           const dem::Flank& slope) {
-        std::cout << "  " << drain_s << " s after the gate opened: " << flowed_out
-                  << " out, slope " << slope.angle_rad * deg << " deg (" << slope.bins
-                  << " bins, level " << slope.level_m * 1e3 << " mm); surface (mm from the gate):";
+        std::cout << "  " << drain_s << " s after the gate opened: " << flowed_out << " out, slope "
+                  << slope.angle_rad * deg << " deg (" << slope.bins << " bins, level "
+                  << slope.level_m * 1e3 << " mm); surface (mm from the gate):";
         for (double z : surface) std::cout << " " << std::lround(z * 1e3);
         std::cout << std::endl;
       });
@@ -227,7 +230,7 @@ int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
             << ") beside the internal friction angle " << material.internal_friction_angle_rad * deg
             << " deg, " << r.overlapping_fills << " particles entered overlapping another, "
             << r.simulated_s << " s simulated, " << r.wall_s << " s\n";
-  return r.slope.bins >= 2 ? 0 : 1;
+  return 0;
 }
 
 int CalibrateCommand::RunInclineOnly(const dem::DemConfig& base,
@@ -377,6 +380,7 @@ dem::CalibrationRecord CalibrateCommand::MakeRecord() const {
   o.verify_seeds = verify_seeds_;
   o.seed = seed_;
   o.jobs = jobs_;
+  o.program_version = ProgramVersion();
   if (!factors_.empty()) {
     o.factors.clear();
     for (const auto& f : factors_) o.factors.push_back(ParseFactor(f));
