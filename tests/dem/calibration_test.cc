@@ -9,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "dem/lab/box_flow.h"
 #include "dem/lab/calibration_design.h"
 #include "dem/lab/calibration_jobs.h"
 #include "dem/lab/calibration_report.h"
@@ -108,6 +109,48 @@ TEST(CalibrationTest, DrawDownBoxOfTheArchingRuleDrainsAndLeavesTwoFlanks) {
   EXPECT_NEAR(r.filled_mass_kg, count * m, 1e-12);
   EXPECT_GE(r.drained, static_cast<int>(0.3 * count));
   EXPECT_TRUE(r.HasCrater());
+}
+
+// The box-flow test (dem/lab/box_flow.h) on 5 mm spheres in the box its rule gives them
+// (30 x 10 mm, filled about 4 diameters deep by 110 of them): a free-flowing bed (rolling arm
+// 0.05, no adhesion: a sphere rolls off any slope over 2 deg) runs out of the gate and leaves
+// a low slope; a cohesive, rolling-locked one (rolling 1.0, adhesion twice the study's) keeps
+// more of itself and stands steeper. Measured (seeds 7 and 8, 2026-12-25): free 22.7 and
+// 31.2 deg with 91 and 86 of 110 out, cohesive 54.9 and 49.9 deg with 9 and 30 out; the test
+// asserts the order and a margin of 10 deg, well inside the 25 deg gap.
+TEST(CalibrationTest, BoxFlowSlopeStandsSteeperForACohesiveBed) {
+  plant::MaterialConfig spheres;
+  spheres.classes = {{0.005, 1.0}};
+  const BoxFlowOptions box = BoxFlowBoxFor(spheres);
+  EXPECT_DOUBLE_EQ(box.box_length_m, 0.03);  // 6 diameters
+  EXPECT_DOUBLE_EQ(box.box_depth_m, 0.01);   // 2 diameters
+  const auto slope = [&](double rolling, double adhesion, std::uint64_t seed) {
+    DemConfig config;
+    config.knobs.rolling_scale = rolling;
+    config.knobs.adhesion_scale = adhesion;
+    config.time_step_s = LabTimeStep(config, spheres);
+    const BoxFlowResult r = RunBoxFlowTest(config, spheres, 110, seed, box);
+    EXPECT_EQ(r.particles, 110);
+    EXPECT_EQ(r.overlapping_fills, 0);
+    std::printf("box flow rolling %.2f adhesion %.1f seed %llu: %d out, slope %.1f deg\n", rolling,
+                adhesion, static_cast<unsigned long long>(seed), r.flowed_out,
+                r.slope.angle_rad * 180.0 / std::numbers::pi);
+    return std::pair<double, int>{r.slope.angle_rad * 180.0 / std::numbers::pi, r.flowed_out};
+  };
+  double free_deg = 0.0;
+  double cohesive_deg = 0.0;
+  int free_out = 0;
+  int cohesive_out = 0;
+  for (std::uint64_t seed : {7u, 8u}) {
+    const auto f = slope(0.05, 0.0, seed);
+    const auto c = slope(1.0, 2.0, seed);
+    free_deg += 0.5 * f.first;
+    cohesive_deg += 0.5 * c.first;
+    free_out += f.second;
+    cohesive_out += c.second;
+  }
+  EXPECT_GT(cohesive_deg, free_deg + 10.0);
+  EXPECT_GT(free_out, cohesive_out);
 }
 
 TEST(CalibrationTest, FTailMatchesTables) {
