@@ -208,9 +208,9 @@ void RequireValidDesign(const DemConfig& base, const DesignOptions& o) {
                                   "' needs 0 < low < high");
     }
   }
-  if (o.replicates < 1 || o.centre_points < 0 || o.verify_seeds < 1) {
+  if (o.replicates < 1 || o.centre_points < 0 || o.verify_seeds < 0) {
     throw std::invalid_argument(
-        "calibration design: replicates >= 1, centre points >= 0, verify seeds >= 1");
+        "calibration design: replicates >= 1, centre points >= 0, verify seeds >= 0");
   }
 }
 
@@ -344,6 +344,11 @@ void Verify(DesignResult& d) {
     std::vector<double> ys;
     for (const auto& run : d.runs) {
       if (run.role == "verify") ys.push_back(run.Value(a.response));
+    }
+    if (ys.empty()) {  // not verified yet (0 verification seeds)
+      v.mean = v.sd = v.residual = std::numeric_limits<double>::quiet_NaN();
+      d.verified.push_back(v);
+      continue;
     }
     for (double y : ys) v.mean += y;
     v.mean /= static_cast<double>(ys.size());

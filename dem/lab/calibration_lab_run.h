@@ -46,7 +46,7 @@ struct DesignOptions {
   int box_flow_particles = 0;   // 0: none
   int replicates = 1;           // seeds per factorial corner (the study: one)
   int centre_points = 2;        // seeds at the centre (pure error, curvature)
-  int verify_seeds = 3;         // seeds at the chosen knobs
+  int verify_seeds = 3;         // seeds at the chosen knobs (0: chosen, not verified yet)
   int jobs = 1;                 // lab runs at a time, each in its own process (calibration_jobs.h)
   /// The program's version (twin/version.h), written with every run into the journal.
   std::string program_version;

@@ -199,7 +199,11 @@ void MarkdownChosen(std::ostringstream& m, const CalibrationRecord& r) {
   const auto& d = r.design;
   const auto& o = r.options;
   m << "## Chosen knobs\n\nAt coded " << Coded(d.chosen_coded) << ": **" << Knobs(r, d.chosen)
-    << "**.\n\n| response | target | surface predicts | verified mean | seed-to-seed sd | "
+    << "**."
+    << (o.verify_seeds == 0 ? " **Not verified yet** (no verification seeds: the surface's "
+                              "prediction only)."
+                            : "")
+    << "\n\n| response | target | surface predicts | verified mean | seed-to-seed sd | "
        "standard error of the mean | residual |\n|---|---|---|---|---|---|---|\n";
   for (const auto& v : d.verified) {
     m << "| " << ResponseName(v.response) << " | " << Fmt(v.target) << " | " << Fmt(v.predicted)

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -203,6 +204,46 @@ TEST(LabJournalTest, AResumedDesignGivesTheReportOfOneThatNeverStopped) {
   }
   fs::remove_all(whole);
   fs::remove_all(stopped);
+}
+
+// A design stopped after its factorial part (a long design spread over sessions) can be
+// analysed from its journal with no verification seeds: the same runs reused, nothing made,
+// the same chosen knobs as the design that goes on to verify them, and the report says they
+// are not verified (every verified figure NaN, shown as "-").
+TEST(LabJournalTest, ADesignWithoutVerificationChoosesFromItsJournalAndSaysSo) {
+  const DesignOptions o = SmallDesign();
+  const DemConfig base;
+  const fs::path dir = FreshDir("unverified");
+  DesignResult verified;
+  {
+    LabJournal journal(dir / LabJournal::kFileName, base, o);
+    verified = RunDesign(base, o, {}, &journal);
+  }
+  DesignOptions analyse_only = o;
+  analyse_only.verify_seeds = 0;
+  int made = 0;
+  DesignResult chosen;
+  {
+    LabJournal journal(dir / LabJournal::kFileName, base, analyse_only);
+    chosen = RunDesign(
+        base, analyse_only, [&](const LabRun& run, int, int) { made += run.resumed ? 0 : 1; },
+        &journal);
+  }
+  EXPECT_EQ(made, 0);
+  EXPECT_EQ(chosen.runs.size(), 3u);  // 2 corners and the centre, all from the journal
+  EXPECT_EQ(chosen.chosen_coded, verified.chosen_coded);
+  ASSERT_EQ(chosen.verified.size(), verified.verified.size());
+  for (const auto& v : chosen.verified) {
+    EXPECT_TRUE(std::isnan(v.mean));
+    EXPECT_FALSE(std::isnan(v.predicted));
+  }
+  CalibrationRecord record;
+  record.base = base;
+  record.options = analyse_only;
+  record.design = chosen;
+  record.pairs = MappedPairs(base, o.material);
+  EXPECT_NE(CalibrationMarkdown(record).find("Not verified yet"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 // A design's factor must be a knob its law reads: the soft law's heap knobs are its own.

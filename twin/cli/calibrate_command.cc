@@ -107,9 +107,11 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_option("--centre-points", centre_points_, "Seeds at the design's centre")
       ->capture_default_str()
       ->check(CLI::Range(0, 50));
-  command_->add_option("--verify-seeds", verify_seeds_, "Seeds at the chosen knobs")
+  command_
+      ->add_option("--verify-seeds", verify_seeds_,
+                   "Seeds at the chosen knobs (0: analyse and choose, verify later; exit 1)")
       ->capture_default_str()
-      ->check(CLI::Range(1, 50));
+      ->check(CLI::Range(0, 50));
   command_->add_option("--seed", seed_, "First seed")->capture_default_str();
   command_
       ->add_option("--factor", factors_,
@@ -337,6 +339,12 @@ bool ReportVerified(const dem::CalibrationRecord& record) {
     double tolerance = 0.0;
     for (const auto& a : record.design.analyses) {
       if (a.response == v.response) tolerance = a.tolerance;
+    }
+    if (std::isnan(v.mean)) {
+      std::cout << dem::ResponseName(v.response) << ": the surface predicts " << v.predicted
+                << " against " << v.target << ", not verified (--verify-seeds 0)\n";
+      ok = false;
+      continue;
     }
     if (!(tolerance > 0.0)) {  // a plausibility figure (the slump angle), not a target
       std::cout << dem::ResponseName(v.response) << ": " << v.mean << " +- " << v.sd
