@@ -76,31 +76,7 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(CLI::IsMember({"impulse", "hertz_mindlin"}));
   command_->add_option("--out", out_dir_, "Report folder")->capture_default_str();
-  command_->add_option("--heap-particles", heap_particles_, "Particles in each poured heap")
-      ->capture_default_str()
-      ->check(CLI::Range(50, 100000));
-  command_
-      ->add_option("--draw-down-particles", draw_down_particles_,
-                   "Particles in each draw-down test (0: no draw-down test)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
-  command_
-      ->add_option("--box-flow-particles", box_flow_particles_,
-                   "Particles in each box-flow (slump) test (0: no box-flow test)")
-      ->capture_default_str()
-      ->check(CLI::Range(0, 100000));
-  command_
-      ->add_option("--lab-time-step", lab_time_step_s_,
-                   "The lab tests' time step (s; 0: the law's, 4e-4 for the impulse law; never "
-                   "longer than a soft law resolves)")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 1e-3));
-  command_
-      ->add_option("--drain-max", drain_max_s_,
-                   "Longest drain of the box tests (s; 0: 1 s), which end earlier when every "
-                   "particle is at rest")
-      ->capture_default_str()
-      ->check(CLI::Range(0.0, 20.0));
+  AddLabOptions();
   command_->add_option("--replicates", replicates_, "Seeds per factorial corner")
       ->capture_default_str()
       ->check(CLI::Range(1, 20));
@@ -129,18 +105,7 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   command_->add_flag("--resume", resume_,
                      "Reuse the completed lab runs of --out's journal (lab_runs.csv, written as "
                      "each run ends) and run only the missing ones");
-  command_->add_flag("--heap-only", heap_only_,
-                     "Pour one heap at FILE's knobs and write its particles and profile (no "
-                     "design)");
-  command_->add_flag("--draw-down-only", draw_down_only_,
-                     "Run one draw-down test (--draw-down-particles, default 8000) at FILE's "
-                     "knobs and print its flanks (no design)");
-  command_->add_flag("--box-flow-only", box_flow_only_,
-                     "Run one box-flow test (--box-flow-particles, default 2700) at FILE's "
-                     "knobs and print its slope (no design)");
-  command_->add_flag("--incline-only", incline_only_,
-                     "Run the single-particle incline test at FILE's knobs and print the rest "
-                     "angle beside its closed forms (no design)");
+  AddSingleTestFlags();
   command_
       ->add_option("--jobs", jobs_,
                    "Lab runs at a time, each in its own process (the design's runs are "
@@ -153,6 +118,51 @@ CalibrateCommand::CalibrateCommand(CLI::App& app) {
   segregation_.emplace(*command_);
   experiment_.emplace(*command_);
   edge_rebound_.emplace(*command_);
+}
+
+// The lab tests' sizes and numerics (what every lab run of a design or a single test uses).
+void CalibrateCommand::AddLabOptions() {
+  command_->add_option("--heap-particles", heap_particles_, "Particles in each poured heap")
+      ->capture_default_str()
+      ->check(CLI::Range(50, 100000));
+  command_
+      ->add_option("--draw-down-particles", draw_down_particles_,
+                   "Particles in each draw-down test (0: no draw-down test)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_
+      ->add_option("--box-flow-particles", box_flow_particles_,
+                   "Particles in each box-flow (slump) test (0: no box-flow test)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 100000));
+  command_
+      ->add_option("--lab-time-step", lab_time_step_s_,
+                   "The lab tests' time step (s; 0: the law's, 4e-4 for the impulse law; never "
+                   "longer than a soft law resolves)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1e-3));
+  command_
+      ->add_option("--drain-max", drain_max_s_,
+                   "Longest drain of the box tests (s; 0: 1 s), which end earlier when every "
+                   "particle is at rest")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 20.0));
+}
+
+// One lab test at FILE's knobs, no design.
+void CalibrateCommand::AddSingleTestFlags() {
+  command_->add_flag("--heap-only", heap_only_,
+                     "Pour one heap at FILE's knobs and write its particles and profile (no "
+                     "design)");
+  command_->add_flag("--draw-down-only", draw_down_only_,
+                     "Run one draw-down test (--draw-down-particles, default 8000) at FILE's "
+                     "knobs and print its flanks (no design)");
+  command_->add_flag("--box-flow-only", box_flow_only_,
+                     "Run one box-flow test (--box-flow-particles, default 2700) at FILE's "
+                     "knobs and print its slope (no design)");
+  command_->add_flag("--incline-only", incline_only_,
+                     "Run the single-particle incline test at FILE's knobs and print the rest "
+                     "angle beside its closed forms (no design)");
 }
 
 int CalibrateCommand::RunHeapOnly(const dem::DemConfig& base,

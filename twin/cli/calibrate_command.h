@@ -58,6 +58,8 @@ class CalibrateCommand {
   int Run() const;
 
  private:
+  void AddLabOptions();
+  void AddSingleTestFlags();
   CLI::App* command_ = nullptr;
   std::string file_;
   std::string law_ = "impulse";
