@@ -300,6 +300,11 @@ void ParticleWorld::Carry(int slot, const btVector3& velocity_m_per_s) {
   btRigidBody& body = *p.body;
   world_->removeRigidBody(&body);
   body.setMassProps(0, btVector3(0, 0, 0));  // sets CF_STATIC_OBJECT: kinematic instead
+  // setMassProps zeroes the local inverse inertia only; the solver reads the world one.
+  // Left as it was, a dynamic sphere's contact saw a carried one that could still turn
+  // (its friction and rolling impulses half spent on turning it, never applied): a sphere
+  // resting on a carried one rolled off at any tilt (tests/dem/incline_test.cc).
+  body.updateInertiaTensor();
   body.setCollisionFlags((body.getCollisionFlags() & ~btCollisionObject::CF_STATIC_OBJECT) |
                          btCollisionObject::CF_KINEMATIC_OBJECT);
   body.setActivationState(DISABLE_DEACTIVATION);
