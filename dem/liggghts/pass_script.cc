@@ -42,9 +42,13 @@ std::string PassScriptText(const PassScript& s) {
   o += "region domain block " + Num(s.box[0]) + " " + Num(s.box[1]) + " " + Num(s.box[2]) + " " +
        Num(s.box[3]) + " " + Num(s.box[4]) + " " + Num(s.box[5]) + " units box\n";
   o += "create_box " + std::to_string(s.table.types) + " domain\n";
-  o += "neighbor 0.001 bin\nneigh_modify delay 0\n";
+  o += "neighbor " + Num(NeighborSkin(s.table)) + " bin\nneigh_modify delay 0\n";
   o += PropertyCommands(s.table);
-  o += std::string("pair_style gran ") + kContactModel + "\npair_coeff * *\n";
+  const std::string model = ContactModelText(s.table.options, false);
+  const std::string settings = ContactSettingsText(s.table.options, false);
+  const std::string wall_model = ContactModelText(s.table.options, true);
+  const std::string wall_settings = ContactSettingsText(s.table.options, true);
+  o += "pair_style gran " + model + settings + "\npair_coeff * *\n";
   o += "timestep " + Num(s.time_step_s) + "\n";
   o += "fix pid all property/atom pid scalar no no no 0\n";
   o += "fix gravity all gravity " + Num(plant::kGravityMPerS2) + " vector 0 0 -1\n";
@@ -55,8 +59,8 @@ std::string PassScriptText(const PassScript& s) {
          std::to_string(wall_type) + "\n";
     meshes += " " + id;
   }
-  o += std::string("fix walls all wall/gran ") + kContactModel + " mesh n_meshes " +
-       std::to_string(s.mesh_files.size()) + " meshes" + meshes + "\n";
+  o += "fix walls all wall/gran " + wall_model + " mesh n_meshes " +
+       std::to_string(s.mesh_files.size()) + " meshes" + meshes + wall_settings + "\n";
   const double rate0 = s.slices.empty() ? 0.0 : s.slices.front().cutter_rate;
   o += "variable w equal " + Num(rate0) + "\nvariable zero equal 0\n";
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {

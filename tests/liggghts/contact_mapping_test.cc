@@ -121,5 +121,74 @@ TEST(ContactMappingTest, DefaultStepResolvesTheShortestContact) {
   EXPECT_NEAR(dt, 1.0e-5, 0.1e-5);
 }
 
+// Easo's capillary bridge as LIGGGHTS 3.8 computes it (cohesion_model_easo_capillary_
+// viscous.h with contact angle 0 and no viscosity): in contact pi sigma sqrt(R_i R_j)
+// (e^B + C), B = 0.48 - 0.0082 ln V*, C = 0.078 + 0.0018 ln V*, V* = V_bond / R_max^3; beyond
+// contact e^B becomes e^(A s / R_max + B), A = -1.1 V*^-0.53; none past the rupture gap
+// V_bond^(1/3). Two equal spheres of radius R each give half their liquid times
+// 1 - sqrt(1 - 1/4) to the bridge; a dry wall gives none, and the sphere half its own.
+TEST(ContactMappingTest, EasoBridgeForceIsLiggghtsClosedForm) {
+  const double r = 0.00125, content = 1.0, sigma = 0.02;
+  const double v_liquid = 4.0 / 3.0 * std::numbers::pi * r * r * r * content;
+  const double v_pp = v_liquid * (1.0 - std::sqrt(0.75));  // two halves
+  EXPECT_NEAR(EasoRuptureGap(r, r, content), std::cbrt(v_pp), 1e-15);
+  EXPECT_NEAR(EasoRuptureGap(r, 0.0, content), std::cbrt(0.5 * v_liquid), 1e-15);
+  const double vs = v_pp / (r * r * r);
+  const double b = 0.48 - 0.0082 * std::log(vs), c = 0.078 + 0.0018 * std::log(vs);
+  const double in_contact = std::numbers::pi * sigma * r * (std::exp(b) + c);
+  EXPECT_NEAR(EasoBridgeForce(sigma, r, r, content, 0.0), in_contact, 1e-15);
+  // The overlap does not change it (the study's force is constant too).
+  EXPECT_EQ(EasoBridgeForce(sigma, r, r, content, -1e-6), in_contact);
+  const double gap = 0.5 * EasoRuptureGap(r, r, content);
+  const double a = -1.1 * std::pow(vs, -0.53);
+  EXPECT_NEAR(EasoBridgeForce(sigma, r, r, content, gap),
+              std::numbers::pi * sigma * r * (std::exp(a * gap / r + b) + c), 1e-15);
+  EXPECT_EQ(EasoBridgeForce(sigma, r, r, content, 1.01 * EasoRuptureGap(r, r, content)), 0.0);
+  // Its scale is sqrt(R_i R_j), not the study's lighter weight: with one liquid content the
+  // scaled bond volume V* is the same for equal spheres of any size, so two 10 mm spheres pull
+  // exactly 4 x as hard as two 2.5 mm ones, where the study's adhesion is 64 x.
+  const double ratio = EasoBridgeForce(sigma, 4 * r, 4 * r, content, 0.0) /
+                       EasoBridgeForce(sigma, r, r, content, 0.0);
+  EXPECT_NEAR(ratio, 4.0, 1e-12);
+}
+
+// The Easo mapping: the smallest class's bridge with itself pulls with the study's 0.58 m g
+// in contact and ruptures at the study's 1.25 mm; the walls keep SJKR's per-pair k.
+TEST(ContactMappingTest, EasoMappingGivesTheSmallestClassTheStudysAdhesion) {
+  const DemMaterial m;
+  ContactOptions o;
+  o.particles = {CohesionModel::kEasoCapillary, false};
+  o.walls = {CohesionModel::kSjkr, true};
+  const std::vector<double> d = {0.0025, 0.010};
+  const PairTable t = MakePairTable(m, d, 2830.0, o);
+  const double r = 0.00125;
+  const double mass = 2830.0 * 4.0 / 3.0 * std::numbers::pi * r * r * r;
+  EXPECT_NEAR(EasoBridgeForce(t.surface_tension_n_per_m, r, r, t.liquid_content, 0.0),
+              0.58 * mass * kGravityMPerS2, 1e-15);
+  EXPECT_NEAR(EasoRuptureGap(r, r, t.liquid_content), 0.00125, 1e-12);
+  EXPECT_NEAR((t.max_separation_ratio - 1.0) * 2.0 * r, 0.00125, 1e-12);  // the same cap
+  // The range of the largest pair that can form (10 mm with 10 mm, capped by the ratio).
+  EXPECT_NEAR(t.adhesion_range_m,
+              std::min((t.max_separation_ratio - 1.0) * 0.010,
+                       EasoRuptureGap(0.005, 0.005, t.liquid_content)),
+              1e-12);
+  // LIGGGHTS widens the particles' lists for the bridges itself; the walls' SJKR needs none.
+  EXPECT_EQ(NeighborSkin(t), 0.001);
+  // The script text: Easo's properties and SJKR's k (for the walls), the two models.
+  const std::string p = PropertyCommands(t);
+  for (const char* name :
+       {"surfaceTension", "fluidViscosity scalar 0", "surfaceLiquidContentInitial",
+        "maxSeparationDistanceRatio", "contactAngle peratomtype 0 0 0", "cohesionEnergyDensity"}) {
+    EXPECT_NE(p.find(name), std::string::npos) << name;
+  }
+  EXPECT_EQ(
+      ContactModelText(o, false),
+      "model hertz tangential history cohesion easo/capillary/viscous rolling_friction epsd2");
+  EXPECT_EQ(ContactModelText(o, true),
+            "model hertz tangential history cohesion sjkr rolling_friction epsd2");
+  EXPECT_EQ(ContactSettingsText(o, false), "");
+  EXPECT_EQ(ContactSettingsText(o, true), " tangential_reduce on");
+}
+
 }  // namespace
 }  // namespace sampleline::dem::liggghts

@@ -24,12 +24,13 @@ namespace {
 
 constexpr double kDiameter = 0.010, kDensity = 2830.0;
 
-// Height of the sphere's centre after the pull (m).
-double FinalHeight(double pull_fraction, const std::string& name) {
+// Height of the sphere's centre after the pull (m), with the given contact options.
+double FinalHeight(double pull_fraction, const std::string& name,
+                   const ContactOptions& options = {}) {
   const auto dir = testing::PlateDir("adhesion_" + name);
   testing::WritePlate(dir, 0.0);
   const DemConfig config;
-  const PairTable table = MakePairTable(config.material, {kDiameter}, kDensity);
+  const PairTable table = MakePairTable(config.material, {kDiameter}, kDensity, options);
   const double dt = DefaultTimeStep(config, {kDiameter}, kDensity);
   const double r = 0.5 * kDiameter;
   const double weight = kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r * kGravityMPerS2;
@@ -42,7 +43,7 @@ double FinalHeight(double pull_fraction, const std::string& name) {
                 settle, ramp, settle + ramp, settle + ramp);
   const auto x = testing::RunPlate(
       dir,
-      testing::PlatePreamble(table, dt, "") + "create_atoms " + std::to_string(ClassType(0)) +
+      testing::PlatePreamble(table, dt) + "create_atoms " + std::to_string(ClassType(0)) +
           " single 0 0 " + std::to_string(r) + " units box\nset atom * diameter " +
           std::to_string(kDiameter) + " density " + std::to_string(kDensity) +
           " property/atom pid 1\nrun " + std::to_string(settle) + "\n" + pull +
