@@ -10,9 +10,9 @@
 //   tangential  `tangential history`: Mindlin spring capped by Coulomb with mu per pair;
 //   rolling     `rolling_friction epsd2`: elastic-plastic spring, torque capped at
 //               mu_r R* F_n (the study's "type C" model without its viscous part);
-//   adhesion    `cohesion sjkr` by default; ContactOptions may put Easo's capillary bridge
-//               (`cohesion easo/capillary/viscous`, viscosity 0) on particle pairs or walls,
-//               each with its tangential_reduce.
+//   adhesion    particle pairs `cohesion easo/capillary/viscous` (viscosity 0): a force
+//               independent of the overlap while in contact, which lasts as a decaying bridge
+//               to a rupture gap; walls `cohesion sjkr`, `tangential_reduce on`.
 //
 // LIGGGHTS has no constant-force adhesion acting across a gap. Easo's capillary bridge is the
 // nearest: its contact force is constant, so mapped to the study's f m g (f = 0.58, m the
@@ -74,9 +74,17 @@ struct CohesionOptions {
 /// The contact options of `pair_style gran` (particle pairs) and `fix wall/gran` (walls),
 /// each with its own cohesion (docs/dem.md, "LIGGGHTS: the contact model", where the
 /// choice is justified with the single-particle tests).
+///
+/// The defaults are the choice: particle pairs Easo's bridge with tangential_reduce off (the
+/// study's constant force, seen by the caps as the study's model has it: the fines rest on
+/// a sphere of their size at the study's 29.9 deg), walls SJKR with tangential_reduce on
+/// (Easo's bridge crashes LIGGGHTS 3.8 on mesh walls; SJKR with its cohesion outside the
+/// caps holds a sphere on any face up to vertical, with it inside them at the friction angle,
+/// the nearer of the two to the study's 41.6 deg), rolling EPSD2 (EPSD and EPSD3 rest it
+/// alike; CDT does not).
 struct ContactOptions {
-  CohesionOptions particles;
-  CohesionOptions walls;
+  CohesionOptions particles{CohesionModel::kEasoCapillary, false};
+  CohesionOptions walls{CohesionModel::kSjkr, true};
   RollingModel rolling = RollingModel::kEpsd2;
   /// kEpsd, kEpsd3: the rolling dashpot's eta_r (Ai et al. 2011 used 0.3). The study gives
   /// none.

@@ -154,6 +154,65 @@ TEST(LiggghtsInclineTest, DISABLED_MeasureRollingOptions) {
            {kEasoOff, kSjkrOn, RollingModel::kCdt}});
 }
 
+// The tolerance of a bisected rest angle: the bracket (90 deg / 2^9 = 0.18 deg) plus the
+// 0.16 deg a sphere just above the critical tilt needs to be seen moving in the hold
+// (plate_script.h), rounded up.
+constexpr double kRestTolDeg = 0.5;
+
+// The chosen mapping (contact_mapping.h's defaults) on the particle bed: the fines rest on a
+// sphere of their size where the study's closed form says, 29.9 deg (rolling, 0.345, with
+// the adhesion 0.58 m g added to the normal force: Easo's constant bridge in contact, which
+// the caps see with tangential_reduce off). With SJKR in the caps (off) they stay up to 90
+// deg, with SJKR out of them (on) only to the rolling angle without adhesion, 19.0 deg
+// (docs/dem.md's table).
+TEST(LiggghtsInclineTest, OnTheParticleBedTheFinesRestAtTheStudysRollingAngle) {
+  const DemMaterial m;
+  const PairTable t = MakePairTable(m, {kDiameter}, kDensity);
+  const testing::RestAngle r =
+      testing::BisectRestAngle(t, {kDiameter}, 0, kDensity, Support::kSphere, "bed_fines");
+  EXPECT_NEAR(r.rest_rad / kDeg, StudyRestAngleRad(m, SurfaceKind::kParticle) / kDeg, kRestTolDeg);
+}
+
+// The mapping's limit in a mixture: one surface tension for every pair, set by the fines, and
+// a bridge that scales with sqrt(R_i R_j) where the study's adhesion scales with the lighter
+// weight (R^3). A 10 mm sphere on one of its size gets the bridge's force, not 0.58 of its
+// weight: its boost b = F / m g (0.036: 4 x the fines' force for 64 x their weight), and it
+// rests where the closed form with that b says (19.7 deg, against the study's 29.9).
+TEST(LiggghtsInclineTest, ACoarseSphereRestsWhereItsBridgeSays) {
+  const DemMaterial m;
+  const std::vector<double> classes = {kDiameter, 0.010};
+  const PairTable t = MakePairTable(m, classes, kDensity);
+  const double r = 0.005;
+  const double weight = kDensity * 4.0 / 3.0 * std::numbers::pi * r * r * r * kGravityMPerS2;
+  const double boost =
+      EasoBridgeForce(t.surface_tension_n_per_m, r, r, t.liquid_content, 0.0) / weight;
+  EXPECT_LT(boost, 0.1 * m.adhesion_fraction);
+  const double closed = RestAngleRad(0.5 * m.rolling_friction, boost);  // rolling, R* / R = 1/2
+  const testing::RestAngle rest =
+      testing::BisectRestAngle(t, classes, 1, kDensity, Support::kSphere, "bed_coarse");
+  EXPECT_NEAR(rest.rest_rad / kDeg, closed / kDeg, kRestTolDeg);
+  EXPECT_LT(rest.moves_at_rad, StudyRestAngleRad(m, SurfaceKind::kParticle) - 5.0 * kDeg);
+}
+
+// On the walls (SJKR, its cohesion out of the caps) a sphere rests at the friction angle the
+// caps give without the adhesion (rest_angle.h with b = 0): on steel sliding, atan 0.5 =
+// 26.6 deg; on the belt rolling, atan 0.69 = 34.6 deg (sliding's atan 0.7 is 35.0). The
+// study's 41.6 and 53.8 deg need the adhesion in the caps, which SJKR cannot give as a
+// constant (off: 27/4 of it and more, so the sphere stays up to 90 deg, the next test).
+TEST(LiggghtsInclineTest, OnTheWallsItRestsAtTheFrictionAngle) {
+  const DemMaterial m;
+  for (SurfaceKind wall : {SurfaceKind::kSampler, SurfaceKind::kBelt}) {
+    const PairTable t = MakePairTable(m, {kDiameter}, kDensity, ContactOptions{}, wall);
+    const double mu = PairFriction(m, SurfaceKind::kParticle, wall);
+    const double closed = std::min(RestAngleRad(mu, 0.0), RestAngleRad(m.rolling_friction, 0.0));
+    const testing::RestAngle r =
+        testing::BisectRestAngle(t, {kDiameter}, 0, kDensity, Support::kPlate,
+                                 wall == SurfaceKind::kBelt ? "wall_belt" : "wall_steel");
+    EXPECT_NEAR(r.rest_rad / kDeg, closed / kDeg, kRestTolDeg) << static_cast<int>(wall);
+    EXPECT_LT(r.moves_at_rad, StudyRestAngleRad(m, wall) - 10.0 * kDeg);
+  }
+}
+
 // Why the walls' SJKR keeps its cohesion out of the caps (docs/dem_blade_tops.md): in them
 // (tangential_reduce off, the mapping before issue 31) a 2.5 mm sphere on the sampler at the
 // chute's and blade tops' 70 deg stays, where the study's adhesion lets it slide above 41.6:
