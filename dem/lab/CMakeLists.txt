@@ -11,6 +11,7 @@ add_library(sampleline_dem_lab
   draw_down.cc
   box_flow.cc
   incline.cc
+  liggghts_heap.cc
   calibration_lab_run.cc
   calibration_design.cc
   calibration_jobs.cc
@@ -24,5 +25,6 @@ add_library(sampleline_dem_lab
   belt_transfer_pile.cc
   belt_transfer_experiment.cc
 )
-target_link_libraries(sampleline_dem_lab PUBLIC sampleline_dem)
+# The reference engine's lab tests (liggghts_heap.h) drive LIGGGHTS as a child process.
+target_link_libraries(sampleline_dem_lab PUBLIC sampleline_dem sampleline_dem_liggghts)
 sampleline_warnings(sampleline_dem_lab)
