@@ -78,7 +78,14 @@ LiggghtsHeapScriptResult LiggghtsHeapScript(const DemConfig& config,
   s += "variable slow atom \"(vx*vx+vy*vy+vz*vz) < 0.0025\"\nvariable zslow atom \"v_slow*z\"\n";
   s += "compute top all reduce max v_zslow\n";
   s += "variable speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute vmax all reduce max v_speed\n";
-  s += "variable zin equal \"c_top+" + Num(3.0 * d_max) + "\"\n";
+  // The inlet never comes down: the highest of top + 3 top sizes so far (zlast, frozen after
+  // each pour). The resting top can drop when the apex grain starts to move, and an inlet
+  // that came down with it put a new particle into the one poured an interval before at the
+  // higher plane (that heap's first run lost 103 of 2000 particles, blown out of the box at up
+  // to 5.8 m/s); the recent pours' check assumes one plane, which a rising inlet only makes safer.
+  s += "variable zlast equal 0\n";
+  s += "variable zc equal \"c_top+" + Num(3.0 * d_max) + "\"\n";
+  s += "variable zin equal \"(v_zc>v_zlast)*v_zc+(v_zc<=v_zlast)*v_zlast\"\n";
   s += "variable vmax equal c_vmax\n";
   // Thermo on the last step of every run keeps both computes current between runs.
   s += "thermo_style custom step atoms c_top c_vmax\nthermo 100000000\n";
@@ -115,7 +122,7 @@ LiggghtsHeapScriptResult LiggghtsHeapScript(const DemConfig& config,
       s += "region new sphere " + xyz + " 1e-7 units box\n";
       s += "set region new diameter " + Num(2.0 * r_new) + " density " + Num(rho) +
            " vx 0 vy 0 vz -0.3 property/atom pid " + std::to_string(k + 1) + "\n";
-      s += "region new delete\n";
+      s += "region new delete\nvariable zlast equal " + z + "\n";
       recent.push_back({x, y, r_new, t});
       out.pour_s = t;
       ++k;

@@ -13,7 +13,8 @@
 //      PourParticle's, from the inlet: a disk 1.5 top sizes across, 3 top sizes above the
 //      heap's resting top. LIGGGHTS computes that top itself (the highest centre of the
 //      particles slower than 5 cm/s, RestingTop's rule) at the end of each interval, and the
-//      create_atoms line reads it (`${zin}`); the point in the disk is drawn here, from the
+//      create_atoms line reads it (`${zin}`; the inlet rises with the top and never comes
+//      down, see the script); the point in the disk is drawn here, from the
 //      Bullet lab's candidate stream (InletCandidates), the first that keeps clear of the
 //      particles poured in the last 0.2 s, each where its fall from the inlet puts it then
 //      (the only ones that can be near an inlet 3 top sizes above the heap);

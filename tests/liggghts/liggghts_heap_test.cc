@@ -18,8 +18,8 @@ namespace sampleline::dem {
 namespace {
 
 // The script creates each particle of the seed's class sequence once, with our id, at the
-// inlet 3 top sizes (45 mm) above the resting top that LIGGGHTS reads (${zin}), and runs one
-// pour interval (0.5 ms, whole steps) per attempt.
+// inlet 3 top sizes (45 mm) above the resting top that LIGGGHTS reads (${zin}, the highest
+// such plane so far), and runs one pour interval (0.5 ms, whole steps) per attempt.
 TEST(LiggghtsHeapTest, ScriptPoursTheBulletLabsSequence) {
   const DemConfig config;
   const plant::MaterialConfig material;
@@ -36,7 +36,7 @@ TEST(LiggghtsHeapTest, ScriptPoursTheBulletLabsSequence) {
     EXPECT_EQ((*it)[2], k == 0 ? "0.045" : "${zin}") << k;
   }
   EXPECT_EQ(k, 40);
-  EXPECT_NE(s.text.find("variable zin equal \"c_top+0.045\""), std::string::npos);
+  EXPECT_NE(s.text.find("variable zc equal \"c_top+0.045\""), std::string::npos);
   const long interval = std::lround(5e-4 / s.time_step_s);
   EXPECT_NE(s.text.find("run " + std::to_string(interval) + "\n"), std::string::npos);
   // The floor is the belt (the wall type's friction 0.7 with every class).

@@ -3,8 +3,9 @@
 // parameters as published (dem/lab/liggghts_heap.h), its angle by the Bullet lab's estimator,
 // one row appended to a journal when it ends, so that a later session can resume:
 //
-//   liggghts_lab_run heap COUNT SEED JOURNAL.csv COMMIT [COMMAND-AS-RUN]
+//   liggghts_lab_run heap COUNT SEED JOURNAL.csv COMMIT [COMMAND-AS-RUN [WORK_DIR]]
 //
+// (WORK_DIR: keep the script, the log and the end state there.)
 // Columns: when (UTC), commit, command, test, count, seed, particles, angle (deg), its
 // standard error (deg), height and foot radius (mm), pour time (s), inlet waits, LIGGGHTS
 // CPU (s), wall (s), load average at the end, result.
@@ -22,13 +23,16 @@
 int main(int argc, char** argv) {
   using namespace sampleline::dem;
   if (argc < 6 || std::string(argv[1]) != "heap") {
-    std::fprintf(stderr, "usage: %s heap COUNT SEED JOURNAL.csv COMMIT [COMMAND]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s heap COUNT SEED JOURNAL.csv COMMIT [COMMAND [WORK_DIR]]\n",
+                 argv[0]);
     return 2;
   }
   const int count = std::atoi(argv[2]);
   const auto seed = static_cast<std::uint64_t>(std::strtoull(argv[3], nullptr, 10));
   const std::string journal = argv[4], commit = argv[5];
   const std::string command = argc > 6 ? argv[6] : "";
+  LiggghtsHeapOptions options;
+  if (argc > 7) options.work_dir = argv[7];
   std::string row_tail = ",,,,,,,,,";  // the nine figures, empty when the run failed
   std::string result = "ok";
   int code = 0;
@@ -36,7 +40,7 @@ int main(int argc, char** argv) {
   try {
     const DemConfig config;  // the study's parameters (DemMaterial); LIGGGHTS has no knobs
     const sampleline::plant::MaterialConfig material;
-    const LiggghtsHeapResult r = RunLiggghtsHeapTest(config, material, count, seed);
+    const LiggghtsHeapResult r = RunLiggghtsHeapTest(config, material, count, seed, options);
     const double deg = 180.0 / std::numbers::pi;
     char buf[512];
     std::snprintf(buf, sizeof buf, "%d,%.2f,%.2f,%.1f,%.1f,%.3f,%d,%.1f,%.1f", r.heap.particles,
