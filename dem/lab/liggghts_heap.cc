@@ -39,6 +39,43 @@ struct Recent {
   double x, y, radius, t;
 };
 
+// Up to the pours: the box, the table, the belt floor, and the variables the pours and the
+// settling read (the resting top, the inlet's height, the fastest particle).
+std::string HeapPreamble(const liggghts::PairTable& table, double dt, double d_max) {
+  std::string s = "# A poured heap, written by sampleline (dem/lab/liggghts_heap.h).\n";
+  s += "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n";
+  s += "communicate single vel yes\nunits si\nhard_particles yes\n";
+  // The Bullet lab's floor is 1 m across; the box is that, 0.4 m high.
+  s += "region domain block -0.5 0.5 -0.5 0.5 -0.01 0.4 units box\n";
+  s += "create_box " + std::to_string(table.types) + " domain\n";
+  s += "neighbor " + Num(liggghts::NeighborSkin(table)) + " bin\nneigh_modify delay 0\n";
+  s += liggghts::PropertyCommands(table);
+  s += liggghts::PairStyleCommand(table);
+  s += "timestep " + Num(dt) + "\n";
+  s += "fix pid all property/atom pid scalar no no no 0\n";
+  s += "fix gravity all gravity " + Num(kGravityMPerS2) + " vector 0 0 -1\n";
+  s += liggghts::WallGranCommand(
+      table, "floor", "primitive type " + std::to_string(liggghts::kWallType) + " zplane 0.0");
+  s += "fix integrate all nve/sphere\n";
+  // RestingTop's rule: the highest centre of a particle slower than 5 cm/s (0 if none).
+  s += "variable slow atom \"(vx*vx+vy*vy+vz*vz) < 0.0025\"\nvariable zslow atom \"v_slow*z\"\n";
+  s += "compute top all reduce max v_zslow\n";
+  s += "variable speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute vmax all reduce max v_speed\n";
+  // The inlet never comes down: the highest of top + 3 top sizes so far (zlast, frozen after
+  // each pour). The resting top can drop when the apex grain starts to move, and an inlet
+  // that came down with it put a new particle into the one poured an interval before at the
+  // higher plane (that heap's first run lost 103 of 2000 particles, blown out of the box at up
+  // to 5.8 m/s); the recent pours' check assumes one plane, which a rising inlet only makes safer.
+  s += "variable zlast equal 0\n";
+  s += "variable zc equal \"c_top+" + Num(3.0 * d_max) + "\"\n";
+  s += "variable zin equal \"(v_zc>v_zlast)*v_zc+(v_zc<=v_zlast)*v_zlast\"\n";
+  s += "variable vmax equal c_vmax\n";
+  // Thermo on the last step of every run keeps both computes current between runs.
+  s += "thermo_style custom step atoms c_top c_vmax\nthermo 100000000\n";
+  s += "thermo_modify lost ignore norm no\nrun 0\n";
+  return s;
+}
+
 }  // namespace
 
 LiggghtsHeapScriptResult LiggghtsHeapScript(const DemConfig& config,
@@ -57,39 +94,7 @@ LiggghtsHeapScriptResult LiggghtsHeapScript(const DemConfig& config,
   const liggghts::PairTable table =
       liggghts::MakePairTable(config.material, diameters, rho, o.contact, SurfaceKind::kBelt);
   const long interval = std::max(1L, std::lround(o.heap.pour_interval_s / dt));
-  std::string s = "# A poured heap, written by sampleline (dem/lab/liggghts_heap.h).\n";
-  s += "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n";
-  s += "communicate single vel yes\nunits si\nhard_particles yes\n";
-  // The Bullet lab's floor is 1 m across; the box is that, 0.4 m high.
-  s += "region domain block -0.5 0.5 -0.5 0.5 -0.01 0.4 units box\n";
-  s += "create_box " + std::to_string(table.types) + " domain\n";
-  s += "neighbor " + Num(liggghts::NeighborSkin(table)) + " bin\nneigh_modify delay 0\n";
-  s += liggghts::PropertyCommands(table);
-  s += "pair_style gran " + liggghts::ContactModelText(table.options, false) +
-       liggghts::ContactSettingsText(table.options, false) + "\npair_coeff * *\n";
-  s += "timestep " + Num(dt) + "\n";
-  s += "fix pid all property/atom pid scalar no no no 0\n";
-  s += "fix gravity all gravity " + Num(kGravityMPerS2) + " vector 0 0 -1\n";
-  s += "fix floor all wall/gran " + liggghts::ContactModelText(table.options, true) +
-       " primitive type " + std::to_string(liggghts::kWallType) + " zplane 0.0" +
-       liggghts::ContactSettingsText(table.options, true) + "\n";
-  s += "fix integrate all nve/sphere\n";
-  // RestingTop's rule: the highest centre of a particle slower than 5 cm/s (0 if none).
-  s += "variable slow atom \"(vx*vx+vy*vy+vz*vz) < 0.0025\"\nvariable zslow atom \"v_slow*z\"\n";
-  s += "compute top all reduce max v_zslow\n";
-  s += "variable speed atom \"sqrt(vx*vx+vy*vy+vz*vz)\"\ncompute vmax all reduce max v_speed\n";
-  // The inlet never comes down: the highest of top + 3 top sizes so far (zlast, frozen after
-  // each pour). The resting top can drop when the apex grain starts to move, and an inlet
-  // that came down with it put a new particle into the one poured an interval before at the
-  // higher plane (that heap's first run lost 103 of 2000 particles, blown out of the box at up
-  // to 5.8 m/s); the recent pours' check assumes one plane, which a rising inlet only makes safer.
-  s += "variable zlast equal 0\n";
-  s += "variable zc equal \"c_top+" + Num(3.0 * d_max) + "\"\n";
-  s += "variable zin equal \"(v_zc>v_zlast)*v_zc+(v_zc<=v_zlast)*v_zlast\"\n";
-  s += "variable vmax equal c_vmax\n";
-  // Thermo on the last step of every run keeps both computes current between runs.
-  s += "thermo_style custom step atoms c_top c_vmax\nthermo 100000000\n";
-  s += "thermo_modify lost ignore norm no\nrun 0\n";
+  std::string s = HeapPreamble(table, dt, d_max);
 
   const std::vector<int> sequence = PouredClassSequence(material, count, seed);
   std::mt19937_64 rng(seed ^ 0x9e3779b97f4a7c15ULL);

@@ -110,6 +110,16 @@ std::string ContactSettingsText(const ContactOptions& o, bool walls) {
   return (walls ? o.walls : o.particles).tangential_reduce ? " tangential_reduce on" : "";
 }
 
+std::string PairStyleCommand(const PairTable& t) {
+  return "pair_style gran " + ContactModelText(t.options, false) +
+         ContactSettingsText(t.options, false) + "\npair_coeff * *\n";
+}
+
+std::string WallGranCommand(const PairTable& t, const std::string& id, const std::string& walls) {
+  return "fix " + id + " all wall/gran " + ContactModelText(t.options, true) + " " + walls +
+         ContactSettingsText(t.options, true) + "\n";
+}
+
 namespace {
 
 // The liquid bridge's volume (m^3) and the radius it is scaled by, as LIGGGHTS 3.8 computes

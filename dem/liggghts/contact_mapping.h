@@ -100,6 +100,15 @@ std::string ContactModelText(const ContactOptions& options, bool walls);
 /// end of `pair_style gran`'s line or of `fix wall/gran`'s (after its meshes).
 std::string ContactSettingsText(const ContactOptions& options, bool walls);
 
+struct PairTable;
+
+/// `pair_style gran MODEL SETTINGS` and `pair_coeff * *` (two lines) for the table's options.
+std::string PairStyleCommand(const PairTable& table);
+/// `fix ID all wall/gran MODEL WALLS SETTINGS` (one line): `walls` is what names the walls,
+/// e.g. "mesh n_meshes 1 meshes plate" or "primitive type 1 zplane 0.0".
+std::string WallGranCommand(const PairTable& table, const std::string& id,
+                            const std::string& walls);
+
 /// Easo's capillary bridge as LIGGGHTS 3.8 computes it (cohesion_model_easo_capillary_
 /// viscous.h, contact angle 0, no viscosity): the attraction (N) between a sphere of radius
 /// r_i and a sphere of radius r_j (r_j = 0: a dry wall) at the surface gap `gap_m` (<= 0: in

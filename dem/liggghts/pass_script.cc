@@ -44,11 +44,7 @@ std::string PassScriptText(const PassScript& s) {
   o += "create_box " + std::to_string(s.table.types) + " domain\n";
   o += "neighbor " + Num(NeighborSkin(s.table)) + " bin\nneigh_modify delay 0\n";
   o += PropertyCommands(s.table);
-  const std::string model = ContactModelText(s.table.options, false);
-  const std::string settings = ContactSettingsText(s.table.options, false);
-  const std::string wall_model = ContactModelText(s.table.options, true);
-  const std::string wall_settings = ContactSettingsText(s.table.options, true);
-  o += "pair_style gran " + model + settings + "\npair_coeff * *\n";
+  o += PairStyleCommand(s.table);
   o += "timestep " + Num(s.time_step_s) + "\n";
   o += "fix pid all property/atom pid scalar no no no 0\n";
   o += "fix gravity all gravity " + Num(plant::kGravityMPerS2) + " vector 0 0 -1\n";
@@ -59,8 +55,8 @@ std::string PassScriptText(const PassScript& s) {
          std::to_string(wall_type) + "\n";
     meshes += " " + id;
   }
-  o += "fix walls all wall/gran " + wall_model + " mesh n_meshes " +
-       std::to_string(s.mesh_files.size()) + " meshes" + meshes + wall_settings + "\n";
+  o += WallGranCommand(s.table, "walls",
+                       "mesh n_meshes " + std::to_string(s.mesh_files.size()) + " meshes" + meshes);
   const double rate0 = s.slices.empty() ? 0.0 : s.slices.front().cutter_rate;
   o += "variable w equal " + Num(rate0) + "\nvariable zero equal 0\n";
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {

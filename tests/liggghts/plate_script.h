@@ -48,21 +48,17 @@ inline std::string PlatePreamble(const liggghts::PairTable& table, double dt_s,
   std::snprintf(step, sizeof step, "timestep %.12g\n", dt_s);
   char skin[64];
   std::snprintf(skin, sizeof skin, "neighbor %.9g bin\n", liggghts::NeighborSkin(table));
-  const std::string model = liggghts::ContactModelText(table.options, false);
-  const std::string settings = liggghts::ContactSettingsText(table.options, false);
-  const std::string wall_model = liggghts::ContactModelText(table.options, true);
-  const std::string wall_settings = liggghts::ContactSettingsText(table.options, true);
   return std::string(
              "atom_style granular\natom_modify map array sort 0 0\nboundary f f f\nnewton off\n"
              "communicate single vel yes\nunits si\nhard_particles yes\n"
              "region domain block -0.05 0.05 -0.05 0.05 -0.05 0.1 units box\ncreate_box ") +
          std::to_string(table.types) + " domain\n" + skin + "neigh_modify delay 0\n" +
-         liggghts::PropertyCommands(table) + "pair_style gran " + model + settings +
-         "\npair_coeff * *\n" + step + "fix pid all property/atom pid scalar no no no 0\n" +
+         liggghts::PropertyCommands(table) + liggghts::PairStyleCommand(table) + step +
+         "fix pid all property/atom pid scalar no no no 0\n" +
          "fix gravity all gravity 9.81 vector " + gravity + "\n" +
          "fix plate all mesh/surface file plate.stl type " + std::to_string(liggghts::kWallType) +
-         "\n" + "fix walls all wall/gran " + wall_model + " mesh n_meshes 1 meshes plate" +
-         wall_settings + "\nfix integrate all nve/sphere\nrun 0\n";
+         "\n" + liggghts::WallGranCommand(table, "walls", "mesh n_meshes 1 meshes plate") +
+         "fix integrate all nve/sphere\nrun 0\n";
 }
 
 /// Runs `script` (PlatePreamble and what follows it) in `dir` as plate.in, writes the end
