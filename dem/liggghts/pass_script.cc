@@ -42,9 +42,9 @@ std::string PassScriptText(const PassScript& s) {
   o += "region domain block " + Num(s.box[0]) + " " + Num(s.box[1]) + " " + Num(s.box[2]) + " " +
        Num(s.box[3]) + " " + Num(s.box[4]) + " " + Num(s.box[5]) + " units box\n";
   o += "create_box " + std::to_string(s.table.types) + " domain\n";
-  o += "neighbor 0.001 bin\nneigh_modify delay 0\n";
+  o += "neighbor " + Num(NeighborSkin(s.table)) + " bin\nneigh_modify delay 0\n";
   o += PropertyCommands(s.table);
-  o += std::string("pair_style gran ") + kContactModel + "\npair_coeff * *\n";
+  o += PairStyleCommand(s.table);
   o += "timestep " + Num(s.time_step_s) + "\n";
   o += "fix pid all property/atom pid scalar no no no 0\n";
   o += "fix gravity all gravity " + Num(plant::kGravityMPerS2) + " vector 0 0 -1\n";
@@ -55,8 +55,8 @@ std::string PassScriptText(const PassScript& s) {
          std::to_string(wall_type) + "\n";
     meshes += " " + id;
   }
-  o += std::string("fix walls all wall/gran ") + kContactModel + " mesh n_meshes " +
-       std::to_string(s.mesh_files.size()) + " meshes" + meshes + "\n";
+  o += WallGranCommand(s.table, "walls",
+                       "mesh n_meshes " + std::to_string(s.mesh_files.size()) + " meshes" + meshes);
   const double rate0 = s.slices.empty() ? 0.0 : s.slices.front().cutter_rate;
   o += "variable w equal " + Num(rate0) + "\nvariable zero equal 0\n";
   for (std::size_t i = 0; i < s.mesh_files.size(); ++i) {
