@@ -20,10 +20,10 @@
 namespace sampleline::dem {
 
 /// The box, sized for the plant's ore (d_max = 15 mm) by BoxFlowBoxFor's rule: the slope is
-/// read from the gate's foot between 15 % and 85 % of the fill height; one as shallow as
-/// 30 deg (as the central-flow test's rule, draw_down.h) rising 0.85 of a 4 d_max fill ends
-/// 88 mm from the gate, so the box is 6 d_max = 90 mm long (a flank the back wall still ends
-/// is flagged, its angle a lower bound), 2 d_max deep; about 2700 particles fill it 4 d_max.
+/// read from the gate's foot to its rim (lab_box.h FitFlank); one as shallow as 30 deg (as
+/// the central-flow test's rule, draw_down.h) rising 0.85 of a 4 d_max fill ends 88 mm from
+/// the gate, so the box is 6 d_max = 90 mm long (a slope whose rim lies in the far third is
+/// flagged), 2 d_max deep; about 2700 particles fill it 4 d_max.
 struct BoxFlowOptions {
   double box_length_m = 0.09;
   double box_depth_m = 0.03;

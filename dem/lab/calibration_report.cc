@@ -140,9 +140,9 @@ void MarkdownRuns(std::ostringstream& m, const CalibrationRecord& r) {
   const double deg = 180.0 / std::numbers::pi;
   m << "\n## Runs\n\nrepose: the cone fit over the ring medians (dem/lab/heap_surface.h); +- its "
        "standard error over the sectors; ring max: the highest-particle-per-ring estimator of "
-       "2026-12-15 on the same heap.\n\n"
-       "2026-12-15 on the same heap. A draw-down or slump figure marked * is a flank the box's "
-       "wall ends (dem/lab/lab_box.h): a lower bound.\n\n"
+       "2026-12-15 on the same heap. Draw-down and slump: the line from the foot to the rim "
+       "(dem/lab/lab_box.h); a figure marked * is a flank the box is too short for, no "
+       "reading.\n\n"
        "| # | role | seed | coded | restitution | rest angle (deg) | repose (deg) | +- (deg) | "
        "ring max (deg) | draw-down (deg) | slump (deg) | heap particles | drained | CPU (s) |\n"
        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";

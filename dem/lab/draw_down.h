@@ -5,8 +5,8 @@
 // slot in the middle of its floor is opened, the material drains through it, and the angle
 // of the crater's flanks left standing on both sides of the slot is the draw-down angle.
 // Quasi-2D: the box is a few top sizes deep (y) so the crater is a trough along y and its
-// flanks are planes, fitted as the highest particle top per x bin between 15 % and 85 %
-// of the fill height. Walls are the sampler's steel (the lab box), floor too.
+// flanks are planes, each read from the slot's edge to its rim (lab_box.h FitFlank). Walls
+// are the sampler's steel (the lab box), floor too.
 
 #include <cstdint>
 
@@ -22,14 +22,15 @@ namespace sampleline::dem {
 ///   5-6 d of the arching rule for coarse free-flowing material), so the slot is 6 d_max =
 ///   90 mm: no arch of the coarse spheres spans it, and the fines (2.5 mm) see 36 diameters.
 ///   The box of the first design (70 x 30 mm, a 25 mm slot, 1.7 d_max) bridged;
-/// - the shoulders: the crater's wall is read between 15 % and 85 % of the fill height, and
-///   the lab's test reads the wall of a crater, not a bed drained to the end walls. A wall as
+/// - the shoulders: the crater's wall is read from the slot's edge to where it reaches 85 %
+///   of the bed's level, and the lab's test reads the wall of a crater, not a bed drained to
+///   the end walls. A wall as
 ///   shallow as 30 deg (just above the ore's 29 deg repose: a drained crater stands at its
 ///   repose or steeper) rising 0.85 of a 4 d_max fill ends 0.85 x 60 mm / tan 30 = 88 mm
 ///   from the slot's edge, so each shoulder is 6 d_max = 90 mm (the ore's 67 deg wall covers
 ///   0.24 of it). The box of issue 12 (3 d_max shoulders) was bounded by its end walls below
-///   45 deg and read 8-24 deg (docs/calibration.md): a flank that still reaches the wall
-///   is flagged (Flank::bounded_by_wall), its angle a lower bound;
+///   45 deg (docs/calibration.md): a flank whose rim lies in the shoulder's far third is
+///   flagged (Flank::bounded_by_wall);
 /// - depth 2 d_max (quasi-2D): 270 x 30 mm, about 8000 particles for a 4 d_max fill.
 struct DrawDownOptions {
   double box_length_m = 0.27;  // x: the slot plus two shoulders of 90 mm
@@ -52,8 +53,8 @@ struct DrawDownResult {
   /// size or more in from its edges): a bed that arched over it keeps a column there and has
   /// no crater.
   int over_slot = 0;
-  /// A flank the box's end wall ends (lab_box.h Flank::bounded_by_wall): its angle is a
-  /// lower bound.
+  /// A flank the box is too short for (lab_box.h Flank::bounded_by_wall): no reading of the
+  /// material.
   bool left_bounded = false;
   bool right_bounded = false;
   bool at_rest = false;  // the drain ended with every particle at rest (not at drain_max_s)

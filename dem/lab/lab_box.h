@@ -3,7 +3,7 @@
 // What the virtual lab's two box tests share (the central-flow test, draw_down.h, and the
 // box-flow test, box_flow.h): a quasi-2D steel box filled by a level, overlap-free rain of
 // the material's size distribution and settled; a drain that removes what leaves the box
-// until the rest is at rest; and the flank fitted to the surface left standing. Each test
+// until the rest is at rest; and the flank read off the surface left standing (FitFlank). Each test
 // builds its own walls (where the box opens is what tells the two apart).
 
 #include <cstdint>

@@ -210,7 +210,7 @@ int CalibrateCommand::RunDrawDownOnly(const dem::DemConfig& base,
   if (!r.HasCrater()) {
     std::cout << "no crater: " << r.over_slot << " particles still stand over the slot\n";
   }
-  if (r.Bounded()) std::cout << "a flank ends at the box's wall: its angle is a lower bound\n";
+  if (r.Bounded()) std::cout << "a flank is too long for the box: its angle is no reading\n";
   if (!r.at_rest) std::cout << "the bed was NOT at rest when the drain ended\n";
   return r.HasCrater() ? 0 : 1;
 }
