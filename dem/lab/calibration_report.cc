@@ -300,6 +300,10 @@ std::string ChosenKnobsYaml(const CalibrationRecord& r) {
     << "; calibration.md beside this file has the design, its analysis and the verification).\n"
     << "# Load it as a scenario (sampleline calibrate chosen.yaml --heap-only ...), or copy the\n"
     << "# dem.contact keys into the defaults to ship them (docs/calibration.md).\n"
+    << (r.options.verify_seeds == 0
+            ? "# NOT VERIFIED: chosen from the factorial runs alone (--verify-seeds 0); do not "
+              "ship it before a verification.\n"
+            : "")
     << "name: chosen_knobs\ndem:\n";
   if (soft) y << "  contact_law: hertz_mindlin\n";
   y << "  contact:\n";

@@ -243,6 +243,7 @@ TEST(LabJournalTest, ADesignWithoutVerificationChoosesFromItsJournalAndSaysSo) {
   record.design = chosen;
   record.pairs = MappedPairs(base, o.material);
   EXPECT_NE(CalibrationMarkdown(record).find("Not verified yet"), std::string::npos);
+  EXPECT_NE(ChosenKnobsYaml(record).find("NOT VERIFIED"), std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -309,8 +309,8 @@ void RunLabDesign(dem::CalibrationRecord* record, const std::filesystem::path& h
                   << run.heap.surface.ring_max_angle_rad * deg << "), height "
                   << run.heap.height_m * 1e3 << " mm, foot radius " << run.heap.radius_m * 1e3
                   << " mm, draw-down " << run.draw_down.angle_rad * deg << " deg"
-                  << (run.draw_down.Bounded() ? " (a flank ends at the wall)" : "") << ", slump "
-                  << run.box_flow.slope.angle_rad * deg << " deg, "
+                  << (run.draw_down.Bounded() ? " (a flank too long for the box)" : "")
+                  << ", slump " << run.box_flow.slope.angle_rad * deg << " deg, "
                   << run.heap.wall_s + run.draw_down.wall_s + run.box_flow.wall_s << " s wall, "
                   << run.cpu_s << " s CPU" << std::endl;
         // A run from the journal has no grains: its dumps are the session's that made it.
