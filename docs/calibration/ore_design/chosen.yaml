@@ -1,7 +1,6 @@
 # The chosen knobs of a designed experiment (sampleline calibrate, law impulse; calibration.md beside this file has the design, its analysis and the verification).
 # Load it as a scenario (sampleline calibrate chosen.yaml --heap-only ...), or copy the
 # dem.contact keys into the defaults to ship them (docs/calibration.md).
-# NOT VERIFIED: chosen from the factorial runs alone (--verify-seeds 0); do not ship it before a verification.
 name: chosen_knobs
 dem:
   contact:
