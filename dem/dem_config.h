@@ -48,7 +48,7 @@ struct ContactKnobs {
   double soft_rolling_scale = 0.14;
   double soft_friction_scale = 0.75;
   /// Adhesion force = the study's fraction of the lighter weight (DemMaterial) x this, read by
-  /// both laws: the study's design varied the adhesion as its third factor (physics.md), so
+  /// both laws: the study's design varied the adhesion as its third factor (docs/physics.md), so
   /// the twin's design does too (docs/calibration.md). 1.0: the study's 0.58 itself.
   double adhesion_scale = 1.0;
   /// Soft contacts: Bullet's per-contact stiffness and damping (from Hertz and e).

@@ -1,11 +1,11 @@
 #pragma once
 
 // The box-flow (slump) test of the study's calibration, the second of its three lab tests
-// (physics.md: free flow, box flow, central flow). A box is filled by the same level rain as
+// (docs/physics.md: free flow, box flow, central flow). A box is filled by the same level rain as
 // the central-flow test (lab_box.h), its front wall (the gate) is taken away, the material
 // flows out over the floor's edge, and the angle of the slope left standing between the back
 // wall and the gate is the slump plane's. The study gives no lab figure for it: it is
-// reported beside the ore's internal friction angle (59 deg, physics.md) as a plausibility
+// reported beside the ore's internal friction angle (59 deg, docs/physics.md) as a plausibility
 // figure, not a target (issue 31 item 1). Quasi-2D as the central-flow test: 2 top sizes
 // deep, steel walls and floor.
 

@@ -36,7 +36,7 @@ std::string ResponseUnit(Response r);
 
 struct DesignOptions {
   plant::MaterialConfig material;  // the plant's size distribution and densities
-  /// The study's three factors (physics.md): sliding friction, rolling friction, adhesion,
+  /// The study's three factors (docs/physics.md): sliding friction, rolling friction, adhesion,
   /// each around the study's own value (scale 1) (docs/calibration.md, "The design of
   /// issue 31").
   std::vector<DesignFactor> factors = {

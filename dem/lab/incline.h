@@ -1,6 +1,6 @@
 #pragma once
 
-// The single-particle incline test of the virtual lab (issue 31 item 2; physics.md, "DEM
+// The single-particle incline test of the virtual lab (issue 31 item 2; docs/physics.md, "DEM
 // parameters"): a lone sphere set down at rest on a surface tilted by a, held for a while;
 // the steepest tilt at which it stays, found by bisection. The surfaces are the study's
 // three material pairs: a plate of the sampler's steel (mu 0.5) or of the belt (mu 0.7),

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant_models/config.h"
 #include "dem/rest_angle.h"
+#include "plant_models/config.h"
 
 namespace sampleline::dem {
 namespace {
