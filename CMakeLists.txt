@@ -12,6 +12,8 @@ endif()
 
 option(SAMPLELINE_WERROR "Treat warnings in our own code as errors" ON)
 option(SAMPLELINE_BUILD_TESTS "Build the GoogleTest suites and benchmarks" ON)
+# The benchmarks are no test: the sanitizer tree of CI leaves them out (scripts/test.sh).
+option(SAMPLELINE_BUILD_BENCHMARKS "With the tests, build the Google Benchmark binaries" ON)
 # Reliability builds (docs/reliability.md), each in a build tree of its own:
 #   -DSAMPLELINE_SANITIZE=ON  everything with AddressSanitizer + UndefinedBehaviorSanitizer
 #                             (gcc or clang), any report fatal;

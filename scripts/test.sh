@@ -6,7 +6,7 @@
 #   2. sanitize: the unit tests built with ASan + UBSan (the browser, netns, study, slow,
 #      liggghts and mpi labels left out: those drive other programs, and run in stage 1),
 #      any sanitizer report fatal;
-#   3. tidy: clang-tidy (scripts/tidy-checks.yaml) on the C++ files a day of work changed,
+#   3. tidy: clang-tidy (scripts/tidy-checks.yaml) on the C++ files a session changed,
 #      with the clang tree's compile commands (scripts/tidy.sh);
 #   4. fuzz: the libFuzzer targets, each run for SAMPLELINE_FUZZ_RUNS executions (default
 #      20000) or SAMPLELINE_FUZZ_SECONDS (default 30), whichever ends first, from its seeds
@@ -45,7 +45,7 @@ configure_clang_tree() {
   cmake -S . -B build-clang -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 \
-    -DSAMPLELINE_FUZZ=ON -DSAMPLELINE_BUILD_TESTS="$1"
+    -DSAMPLELINE_FUZZ=ON -DSAMPLELINE_BUILD_TESTS="$1" -DSAMPLELINE_BUILD_BENCHMARKS=OFF
 }
 
 if [[ " $stages " == *" sanitize "* ]]; then

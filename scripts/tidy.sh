@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
-# clang-tidy on the C++ files a day of work changed (issue 26): the checks of
+# clang-tidy on the C++ files a session's work changed (issue 26): the checks of
 # scripts/tidy-checks.yaml (a small set the whole tree passes), over the .cc files changed
 # since BASE and the .cc files that include a changed header. BASE defaults to the newest
-# commit at least a day older than HEAD (a session's work); `all` checks every file.
+# commit at least 4 hours older than HEAD: a session is stopped at 3 hours and CI runs once
+# per session on what it landed, so every commit of that landing is newer, with an hour to
+# spare (a window of a day re-checked the sessions before it: 243 files, 4 minutes, after
+# the renovation).
+# `all` checks every file.
 #
 #   scripts/tidy.sh BUILD_DIR [BASE|all]
 # BUILD_DIR must hold compile_commands.json and the generated headers (a built tree).
@@ -16,7 +20,7 @@ base=${2:-}
 [[ -f $build/compile_commands.json ]] || { echo "tidy: no $build/compile_commands.json" >&2; exit 2; }
 if [[ -z $base ]]; then
   head_time=$(git log -1 --format=%ct HEAD)
-  base=$(git rev-list -1 --before="@$((head_time - 86400))" HEAD || true)
+  base=$(git rev-list -1 --before="@$((head_time - 4 * 3600))" HEAD || true)
   [[ -n $base ]] || base=all
 fi
 mapfile -t all_sources < <(git ls-files '*.cc' | grep -v '^tests/fuzz/' || true)

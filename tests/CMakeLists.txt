@@ -47,8 +47,12 @@ function(sampleline_test name)
     PROPERTIES LABELS "${labels}")
 endfunction()
 
-# sampleline_benchmark(NAME SOURCES ... LIBS ...): a Google Benchmark binary (not a test).
+# sampleline_benchmark(NAME SOURCES ... LIBS ...): a Google Benchmark binary (not a test);
+# none with -DSAMPLELINE_BUILD_BENCHMARKS=OFF.
 function(sampleline_benchmark name)
+  if(NOT SAMPLELINE_BUILD_BENCHMARKS)
+    return()
+  endif()
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark benchmark::benchmark_main)

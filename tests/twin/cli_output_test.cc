@@ -140,6 +140,17 @@ TEST(CliOutput, UserMistakesExit2WithWhatToDo) {
   EXPECT_FALSE(fs::exists(dir / "frames")) << "nothing written before the flags were checked";
 }
 
+TEST(CliOutput, RealtimeZeroRunsUnpacedAsTheDefaultDoes) {
+  // `--realtime 0` is the default spelled out (twin.h: 0 is as fast as possible); the
+  // browser tests pass it for a run they only record. Same seed, same increments.
+  const fs::path dir = cli::TempDir("realtime0");
+  Write(dir / "s.yaml", "name: s\n");
+  ASSERT_EQ(cli::RunProgram("run s.yaml --cycles 1 --seed 5 --out a", dir).status, 0);
+  const cli::Outcome zero = cli::RunProgram("run s.yaml --cycles 1 --seed 5 --realtime 0 --out b", dir);
+  ASSERT_EQ(zero.status, 0) << zero.err;
+  EXPECT_EQ(cli::Slurp(dir / "a/s/increments.csv"), cli::Slurp(dir / "b/s/increments.csv"));
+}
+
 TEST(CliOutput, VersionInProgramAndResults) {
   const fs::path dir = cli::TempDir("version");
   const cli::Outcome v = cli::RunProgram("--version", dir);

@@ -54,7 +54,7 @@ set(browser_env
 if(TARGET sampleline)
   list(APPEND browser_env
     "SAMPLELINE_TWIN=$<TARGET_FILE:sampleline>"
-    "SAMPLELINE_DASHBOARD_PUBLISHER=[\"$<TARGET_FILE:sampleline>\",\"run\",\"scenarios/cds_original.yaml\",\"--replicates\",\"1\",\"--cycles\",\"3\",\"--seed\",\"{seed}\",\"--realtime\",\"50\",\"--lcm-url\",\"{url}\",\"--out\",\"{out_dir}\"]"
+    "SAMPLELINE_DASHBOARD_PUBLISHER=[\"$<TARGET_FILE:sampleline>\",\"run\",\"scenarios/cds_original.yaml\",\"--replicates\",\"1\",\"--cycles\",\"3\",\"--seed\",\"{seed}\",\"--realtime\",\"{realtime}\",\"--lcm-url\",\"{url}\",\"--out\",\"{out_dir}\"]"
     "SAMPLELINE_DASHBOARD_EXPECTED_FILE={out_dir}/cds_original/results.json"
     "SAMPLELINE_DASHBOARD_LOG_FILE={out_dir}/cds_original/replicate_1.lcmlog"
     "SAMPLELINE_DASHBOARD_EXPECTED_ADAPTER=${CMAKE_CURRENT_SOURCE_DIR}/results_adapter.mjs"

@@ -12,10 +12,13 @@
 //   SAMPLELINE_WEB_DIR, CHROMIUM, LCM_LOGPLAYER, SAMPLELINE_TEST_OUT (screenshots, logs)
 //   SAMPLELINE_DASHBOARD_PUBLISHER  optional: the publisher command as a JSON array, with
 //                                   placeholders {url} {seed} {expected} {log} {rate}
-//                                   {stop_after_cycle} {out_dir}, e.g. the twin itself:
-//                                   {out_dir} (a fresh folder per run), e.g. the twin:
+//                                   {realtime} {stop_after_cycle} {out_dir} (a fresh folder
+//                                   per run), e.g. the twin itself:
 //     '["build/sampleline","run","scenarios/cds_original.yaml","--cycles","3",
-//       "--seed","{seed}","--realtime","{rate}","--lcm-url","{url}","--out","{out_dir}"]'
+//       "--seed","{seed}","--realtime","{realtime}","--lcm-url","{url}","--out","{out_dir}"]'
+//                                   {rate} is the scripted publisher's pace, {realtime} the
+//                                   twin's (simulated s per wall s); rate 0 means unpaced,
+//                                   and so realtime 0 unless a test asks for another.
 //   SAMPLELINE_DASHBOARD_EXPECTED_FILE  optional: where that publisher leaves the expected
 //                                   values, same placeholders, e.g.
 //                                   '{out_dir}/cds_original/results.json'
@@ -105,12 +108,14 @@ export async function startDashboard({ url = LCM_URL, port = 0, args = [] } = {}
 }
 
 /// Starts a publisher for one run; `done` resolves to its exit code, `expectedFile` is
-/// where the expected values will be once it is done.
-export function startPublisher({ url = LCM_URL, seed = 1, expected, log = '', rate = 20, stopAfterCycle = -1, args = [] }) {
+/// where the expected values will be once it is done. `rate` paces the scripted publisher
+/// and `realtime` the twin (50: a 1200 s cycle in 24 s); 0 runs either unpaced.
+export function startPublisher({ url = LCM_URL, seed = 1, expected, log = '', rate = 20,
+  realtime = rate === 0 ? 0 : 50, stopAfterCycle = -1, args = [] }) {
   const outDir = path.join(OUT_DIR, `run-${path.basename(expected, '.json')}`);
   fs.rmSync(outDir, { recursive: true, force: true });
   fs.mkdirSync(outDir, { recursive: true });
-  const values = { url, seed: String(seed), expected, log, rate: String(rate),
+  const values = { url, seed: String(seed), expected, log, rate: String(rate), realtime: String(realtime),
     stop_after_cycle: String(stopAfterCycle), out_dir: outDir };
   const fill = (a) => a.replace(/\{(\w+)\}/g, (_, k) => (k in values ? values[k] : `{${k}}`));
   let argv;

@@ -33,7 +33,9 @@ test('twin killed, the page says no data; twin restarts, the page follows the ne
 
     // Run 2: sequence numbers start again; the page drops run 1 and shows run 2 only.
     const secondFile = path.join(OUT_DIR, 'reconnect-2.json');
-    const second = startPublisher({ seed: 12, expected: secondFile, rate: 20 });
+    // Runs 2 and 3 are only watched to their end: paced at 200 x (18 s a run, not 72 s at
+    // the 50 x of run 1, which the page must catch mid-run).
+    const second = startPublisher({ seed: 12, expected: secondFile, rate: 20, realtime: 200 });
     assert.equal(await second.done, 0);
     const expected2 = await loadExpected(second.expectedFile);
     const view2 = await waitForPage(page, (v) => v.run === '#2' && complete(expected2)(v),
@@ -47,7 +49,7 @@ test('twin killed, the page says no data; twin restarts, the page follows the ne
     dashboard = await startDashboard({ port });
     await waitForPage(page, (v) => v.conn === 'waiting', { what: 'the page back on the new server', timeout: 15000 });
     const thirdFile = path.join(OUT_DIR, 'reconnect-3.json');
-    const third = startPublisher({ seed: 13, expected: thirdFile, rate: 20 });
+    const third = startPublisher({ seed: 13, expected: thirdFile, rate: 20, realtime: 200 });
     assert.equal(await third.done, 0);
     const expected3 = await loadExpected(third.expectedFile);
     const view3 = await waitForPage(page, (v) => v.run === '#1' && complete(expected3)(v),

@@ -122,8 +122,8 @@ Command AddRunCommand(CLI::App& app) {
   run->add_option("--pass-model", o->pass_model,
                   "geometric, dem or liggghts (default: the scenario's)")
       ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
-  run->add_option("--realtime", o->realtime, "Pace at K x real time (default: as fast as possible)")
-      ->check(CLI::PositiveNumber);
+  run->add_option("--realtime", o->realtime, "Pace at K x real time (0, the default: as fast as possible)")
+      ->check(CLI::NonNegativeNumber);
   run->add_option("--cycles", o->cycles, "Cycles (default: the scenario's)")
       ->check(CLI::Range(1, 100000));
   run->add_option("--lcm-url", o->lcm_url,
