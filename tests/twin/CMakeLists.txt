@@ -22,7 +22,11 @@ find_program(NODE_EXECUTABLE node)
 if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}/web/node_modules/playwright-core)
   add_test(NAME report_browser
            COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/report.test.mjs)
+  # COST (about its seconds here): a fresh tree has no CTestCostData, and ctest then starts
+  # the tests in order of COST; the Chromium tests run one at a time (RESOURCE_LOCK), so
+  # they go first, beside the unit tests, not in a serial tail (tests/web/CMakeLists.txt).
   set_tests_properties(report_browser PROPERTIES LABELS browser TIMEOUT 300
+    RESOURCE_LOCK chromium COST 30
     ENVIRONMENT "SAMPLELINE_BIN=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAMPLELINE_BINARY_DIR=${PROJECT_BINARY_DIR};SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web;LCM_DEFAULT_URL=memq://")
 else()
   message(FATAL_ERROR "tests/twin: the report's browser test needs node, /usr/bin/chromium and web/node_modules/playwright-core: run ./scripts/setup.sh")
@@ -40,6 +44,7 @@ add_test(NAME study_small
                  ${PROJECT_SOURCE_DIR}/scripts/study.sh ${CMAKE_CURRENT_BINARY_DIR}/study_small/out 2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(study_small PROPERTIES LABELS "browser;study" TIMEOUT 600 RESOURCE_LOCK chromium
+                     COST 10
                      PASS_REGULAR_EXPRESSION "study: .*study.md written")
 
 # The twin on udpm in a private network namespace, recorded by lcm-logger (issue #6).
@@ -53,7 +58,9 @@ if(TARGET messaging_bus_driver)
   sampleline_warnings(twin_netns_test)
   add_test(NAME twin_netns_test COMMAND twin_netns_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # A GTEST_SKIP (no unshare here) reports as skipped, not passed.
-  set_tests_properties(twin_netns_test PROPERTIES LABELS netns RUN_SERIAL TRUE TIMEOUT 300
+  # COST above every other test's: a serial test waits for every running test to end, so it
+  # goes first, alone for its ~25 s, rather than behind a Chromium test (tests/web).
+  set_tests_properties(twin_netns_test PROPERTIES LABELS netns RUN_SERIAL TRUE TIMEOUT 300 COST 1000
                        SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
   add_dependencies(twin_netns_test sampleline messaging_bus_driver)
   target_compile_definitions(twin_netns_test PRIVATE

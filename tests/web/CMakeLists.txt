@@ -60,6 +60,14 @@ if(TARGET sampleline)
     "SAMPLELINE_DASHBOARD_EXPECTED_ADAPTER=${CMAKE_CURRENT_SOURCE_DIR}/results_adapter.mjs"
     "SAMPLELINE_DASHBOARD_REPLAY_SPEED=100")
 endif()
+# COST: about each test's seconds on a 2-core machine. Without CTestCostData (a fresh
+# clone, as in CI) ctest starts tests in order of COST, else in the order they were added,
+# which left these serial tests to the end of the run, one slot busy and the other idle
+# (about 400 s of CI's wall time); first, they run beside the unit tests.
+set(browser_cost_live 75)
+set(browser_cost_replay 30)
+set(browser_cost_reconnect 75)
+set(browser_cost_piles 50)
 foreach(name live replay reconnect piles)
   add_test(NAME dashboard_browser_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh ${NODE_EXECUTABLE} --test
@@ -68,5 +76,5 @@ foreach(name live replay reconnect piles)
   set_tests_properties(dashboard_browser_${name} PROPERTIES
                        ENVIRONMENT "${browser_env}" LABELS "browser" TIMEOUT 300
                        # One Chromium at a time: the machine has two cores.
-                       RESOURCE_LOCK chromium)
+                       RESOURCE_LOCK chromium COST ${browser_cost_${name}})
 endforeach()
