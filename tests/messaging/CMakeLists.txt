@@ -58,5 +58,17 @@ if(TARGET sampleline)
     set_tests_properties(messaging_python_reader_test PROPERTIES ENVIRONMENT
       "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_PROGRAM=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
       LABELS fast)
+    # The same reader on crafted logs: channel names as files, exit codes, and the records
+    # it accepts against the C++ reader's (issue 33 finding 6).
+    add_executable(messaging_log_records log_records_tool.cc)
+    target_link_libraries(messaging_log_records PRIVATE sampleline_messaging)
+    sampleline_warnings(messaging_log_records)
+    foreach(suite lcm_eventlog hostile_logs)
+      add_test(NAME messaging_python_${suite}_test
+               COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/python/test_${suite}.py)
+      set_tests_properties(messaging_python_${suite}_test PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${SAMPLELINE_PYTHON_DIR};SAMPLELINE_LOG_RECORDS=$<TARGET_FILE:messaging_log_records>"
+        LABELS fast)
+    endforeach()
   endif()
 endif()
