@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <set>
 
 namespace sampleline::scenarios::detail {
@@ -44,6 +45,7 @@ void ParseClasses(const Context& ctx, const YAML::Node& node, Scenario& sc) {
   const std::string allowed = "a list of {size_mm, mass_fraction_pct}";
   RequireList(ctx, node, key, kMaxClasses, allowed, false);
   std::vector<plant::SizeClass> classes;
+  std::map<double, std::size_t> first_of_size;  // size (mm) -> the class that has it
   double sum = 0.0;
   for (std::size_t i = 0; i < node.size(); ++i) {
     const YAML::Node item = node[i];
@@ -52,6 +54,12 @@ void ParseClasses(const Context& ctx, const YAML::Node& node, Scenario& sc) {
                 allowed);
     const double size = ReadInRange(ctx, item["size_mm"], ik + ".size_mm", 0.1, 1000, false,
                                     "a number >= 0.1 and <= 1000 (mm)");
+    // Two classes of one size are one class split in two: every per-class figure (the
+    // extraction, the pile's segregation) would count it twice, each with part of its mass.
+    if (const auto [it, inserted] = first_of_size.emplace(size, i); !inserted)
+      ctx.Fail(item["size_mm"], ik + ".size_mm",
+               FormatNumber(size) + " mm, as " + key + "[" + std::to_string(it->second) + "]",
+               "a class of that size is already listed", "distinct sizes, one class each");
     const double frac = ReadInRange(ctx, item["mass_fraction_pct"], ik + ".mass_fraction_pct", 0,
                                     100, false, "a number >= 0 and <= 100 (%)");
     sc.where[ik + ".size_mm"] = ctx.At(item["size_mm"]);

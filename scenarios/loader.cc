@@ -85,9 +85,7 @@ Scenario ParseUnvalidated(const std::string& text, const std::string& file) {
   const YAML::Node root = ParseYaml(text, ctx);
   if (!root || root.IsNull())
     throw ScenarioError(file, 0, 0, "", "", "the file is empty", "a mapping with at least 'name'");
-  if (!root.IsMap())
-    ctx.Fail(root, "", Scalar(root), "expected a mapping of keys at the top",
-             "a mapping with at least 'name'");
+  if (!root.IsMap()) FailNotAMapping(ctx, root, "a scenario");
   Scenario sc;
   sc.source = file;
   try {

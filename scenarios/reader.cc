@@ -65,16 +65,33 @@ YAML::Node ParseYaml(const std::string& text, const Context& ctx) {
                             : "the text is not valid UTF-8",
                         "UTF-8 text without control characters");
   }
-  YAML::Node root;
+  std::vector<YAML::Node> documents;
   try {
-    root = YAML::Load(text);
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(ctx.file, ctx.has_lines ? e.mark.line + 1 : 0,
                         ctx.has_lines ? e.mark.column + 1 : 0, "", "",
                         "YAML syntax error: " + e.msg, "valid YAML");
   }
+  // yaml-cpp's Load reads the first document only: the rest was silently ignored.
+  if (documents.size() > 1)
+    ctx.Fail(documents[1], "", "", "a second YAML document (after a '---' line)",
+             "one YAML document per file");
+  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
   if (root && !root.IsNull()) CheckTree(ctx, root, "");
   return root;
+}
+
+void FailNotAMapping(const Context& ctx, const YAML::Node& root, const std::string& what) {
+  // Any readable file can be named as a base or an include (notes, a key file): it is not
+  // echoed, only its kind and its first few bytes, escaped.
+  constexpr std::size_t kExcerptBytes = 12;
+  const std::string kind = root.IsSequence()
+                               ? std::string("a YAML list")
+                               : "text of " + std::to_string(root.Scalar().size()) + " bytes";
+  ctx.Fail(root, "", root.IsScalar() ? Excerpt(root.Scalar(), kExcerptBytes) : Scalar(root),
+           "not " + what + ": the file is " + kind + ", not a mapping of keys",
+           "a mapping with at least 'name'");
 }
 
 namespace {
@@ -133,7 +150,7 @@ void CheckTree(const Context& ctx, const YAML::Node& node, const std::string& pa
 
 std::string Scalar(const YAML::Node& n) {
   if (!n.IsDefined()) return "<missing>";
-  if (n.IsScalar()) return Escape(n.Scalar());
+  if (n.IsScalar()) return Excerpt(n.Scalar());
   if (n.IsSequence()) return "<list>";
   if (n.IsMap()) return "<map>";
   return "<empty>";

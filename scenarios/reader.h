@@ -35,7 +35,13 @@ YAML::Node ParseYaml(const std::string& text, const Context& ctx);
 /// The parsed tree's structure (see the file comment); `path` names the node in messages.
 void CheckTree(const Context& ctx, const YAML::Node& node, const std::string& path);
 
-/// The node's text for messages: its scalar, or <list>, <map>, <empty>.
+/// Fails: the file's top level `root` is not a mapping, so the file is not `what` ("a
+/// scenario"); says its kind and a short excerpt, never its content.
+[[noreturn]] void FailNotAMapping(const Context& ctx, const YAML::Node& root,
+                                  const std::string& what);
+
+/// The node's text for messages: its scalar (escaped, at most kMaxExcerptBytes of it), or
+/// <list>, <map>, <empty>.
 std::string Scalar(const YAML::Node& n);
 /// The closest candidate within a third of the word's length, or "".
 std::string Suggest(const std::string& word, const std::vector<std::string>& candidates);

@@ -408,8 +408,8 @@ const std::vector<Param>& Schema() {
 const std::vector<ParameterInfo>& ListInfos() {
   static const std::vector<ParameterInfo> infos = {
       {"material.classes", "list", "", "5 classes of docs/plant.md",
-       "1 to 127 items {size_mm > 0 and <= 1000, mass_fraction_pct >= 0 and <= 100}; "
-       "fractions sum to 100",
+       "1 to 127 items {size_mm > 0 and <= 1000, mass_fraction_pct >= 0 and <= 100}, sizes "
+       "distinct; fractions sum to 100",
        "Size classes of the ore, one DEM particle size each", false},
       {"feed.feeders", "list", "", "feeder_1 50 %, feeder_2 50 %",
        "1 to 16 items {name, share_pct >= 0 and <= 100}, names distinct; shares sum to 100",

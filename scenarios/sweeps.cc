@@ -101,8 +101,7 @@ std::vector<SweepSpec> LoadSweepFile(const std::filesystem::path& path, int dept
   const YAML::Node root = detail::ParseYaml(detail::ReadFile(path), ctx);
   if (!root || root.IsNull())
     throw ScenarioError(ctx.file, 0, 0, "", "", "the file is empty", "a sweep or a study file");
-  if (!root.IsMap())
-    ctx.Fail(root, "", Scalar(root), "expected a mapping", "a sweep or a study file");
+  if (!root.IsMap()) detail::FailNotAMapping(ctx, root, "a sweep or a study file");
   if (!root["include"]) return {LoadOneSweep(ctx, root, path, overrides)};
 
   detail::CheckKeys(ctx, root, "", {"name", "description", "include"});

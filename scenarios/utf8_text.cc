@@ -1,5 +1,6 @@
 #include "scenarios/utf8_text.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace sampleline::scenarios::detail {
@@ -75,6 +76,17 @@ std::string Escape(const std::string& text) {
     ++i;
   }
   return out;
+}
+
+std::string Excerpt(const std::string& text, std::size_t max_bytes) {
+  if (text.size() <= max_bytes) return Escape(text);
+  std::size_t cut = 0;
+  while (cut < text.size()) {
+    const std::size_t n = std::max<std::size_t>(Utf8Length(text, cut), 1);
+    if (cut + n > max_bytes) break;
+    cut += n;
+  }
+  return Escape(text.substr(0, cut)) + "...";
 }
 
 }  // namespace sampleline::scenarios::detail

@@ -16,5 +16,9 @@ bool IsControl(unsigned char c);
 std::size_t FirstBadByte(const std::string& s, bool allow_line_breaks);
 /// Message-safe text: control characters and invalid UTF-8 bytes as \n, \t, \xNN.
 std::string Escape(const std::string& text);
+/// Bytes of a value a message quotes; a longer one is cut (on a character boundary).
+inline constexpr std::size_t kMaxExcerptBytes = 40;
+/// Escape(text), cut after `max_bytes` with "...".
+std::string Excerpt(const std::string& text, std::size_t max_bytes = kMaxExcerptBytes);
 
 }  // namespace sampleline::scenarios::detail

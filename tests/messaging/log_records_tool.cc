@@ -68,8 +68,7 @@ int main(int argc, char** argv) {
     const auto& damage = reader.damage();
     std::printf("damage %llu %llu %llu %d\n", static_cast<unsigned long long>(damage.skipped_bytes),
                 static_cast<unsigned long long>(damage.bad_headers),
-                static_cast<unsigned long long>(damage.oversize_records),
-                damage.truncated ? 1 : 0);
+                static_cast<unsigned long long>(damage.oversize_records), damage.truncated ? 1 : 0);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 2;

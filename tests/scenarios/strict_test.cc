@@ -216,6 +216,41 @@ TEST(Strict, SetFlagsAreValidatedLikeTheFileAndNamed) {
               "--set vezin={aperture_mm: 0}: vezin.aperture_mm: out of range");
 }
 
+// Issue 33 finding 7: yaml-cpp's Load read the first document and dropped the rest, so
+// "seed: 5" below was silently not applied.
+TEST(Strict, ASecondYamlDocumentIsRefused) {
+  // The second document starts on line 3, after the '---' of line 2.
+  ExpectError(ErrorOf("name: t\n---\nname: u\nseed: 5\n"),
+              "test.yaml:3:1: a second YAML document (after a '---' line) (allowed: one YAML "
+              "document per file)");
+  // An empty second document too: yaml-cpp places it after its '---' (line 3).
+  ExpectError(ErrorOf("name: t\n---\n"), "test.yaml:3:1: a second YAML document");
+  // One document with its start and end markers is one document.
+  EXPECT_EQ(ErrorOf("---\nname: t\n...\n"), "(no error)");
+  EXPECT_NE(ErrorOf("name: t\n", {"seed=1\n---\n2"}).find("a second YAML document"),
+            std::string::npos);
+}
+
+// Issue 33 finding 7: two classes of one size were accepted.
+TEST(Strict, DuplicateClassSizesAreRefused) {
+  const std::string classes =
+      "name: t\nmaterial:\n  classes:\n    - {size_mm: 2.5, mass_fraction_pct: 40}\n"
+      "    - {size_mm: 6.3, mass_fraction_pct: 30}\n    - {size_mm: 6.30, mass_fraction_pct: "
+      "30}\n";
+  // Line 6 is the third class; its size is at column 17.
+  ExpectError(ErrorOf(classes),
+              "test.yaml:6:17: material.classes[2].size_mm: a class of that size is already "
+              "listed (value 6.3 mm, as material.classes[1]; allowed: distinct sizes, one class "
+              "each)");
+  ExpectError(ErrorOf("name: t\n", {"material.classes=[{size_mm: 1, mass_fraction_pct: 50}, "
+                                    "{size_mm: 1, mass_fraction_pct: 50}]"}),
+              "--set material.classes=");
+  EXPECT_NE(ErrorOf("name: t\n", {"material.classes=[{size_mm: 1, mass_fraction_pct: 50}, "
+                                  "{size_mm: 1, mass_fraction_pct: 50}]"})
+                .find("material.classes[1].size_mm: a class of that size is already listed"),
+            std::string::npos);
+}
+
 class SweepFiles : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -298,6 +333,31 @@ TEST_F(SweepFiles, IncludesAreCappedInDepthAndCount) {
                    "files per study)"),
             std::string::npos)
       << e;
+}
+
+// Issue 33 finding 7: a base or include that is no YAML mapping (any readable file) was
+// echoed whole in the message, every line of it.
+TEST_F(SweepFiles, ANonScenarioFileIsNamedNotEchoed) {
+  Write("notes.txt",
+        "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin\nsecret_token=abc123\n");
+  Write("s.yaml", "name: s\nbase: notes.txt\nparameter: vezin.aperture_mm\nvalues: [30]\n");
+  Write("study.yaml", "name: st\ninclude: [notes.txt]\n");
+  // 81 bytes: the three lines of notes.txt, read by YAML as one folded text of 81 bytes.
+  const std::string excerpt = " (value root:x:0:0:r...; allowed: a mapping with at least 'name')";
+  EXPECT_EQ(ErrorOfSweep("s.yaml"), F("notes.txt") +
+                                        ":1:1: not a scenario: the file is text of 81 bytes, not "
+                                        "a mapping of keys" +
+                                        excerpt);
+  EXPECT_EQ(ErrorOfSweep("study.yaml"), F("notes.txt") +
+                                            ":1:1: not a sweep or a study file: the file is text "
+                                            "of 81 bytes, not a mapping of keys" +
+                                            excerpt);
+  Write("list.yaml", "- a\n- secret\n");
+  Write("s.yaml", "name: s\nbase: list.yaml\nparameter: vezin.aperture_mm\nvalues: [30]\n");
+  ExpectError(ErrorOfSweep("s.yaml"),
+              F("list.yaml") +
+                  ":1:1: not a scenario: the file is a YAML list, not a mapping of "
+                  "keys (value <list>;");
 }
 
 }  // namespace
