@@ -44,7 +44,7 @@ constexpr double kPileStateDefault = 40.0 * 10.0 * 5.0;
 // One estimated rotor step in default-pile steps, measured here (CPU time, with the
 // compiled vector operations of kernel/serial_vector_ops.h; docs/performance.md): a
 // default pile step 0.044 ms (segregation_bench TripOriginal: 12.2 ms for 280 steps); the
-// rotor of budget_rotor_stiff_10_cycles.yaml (drag 100 N m s, inertia 0.01 kg m^2) runs one
+// rotor of budget_rotor_stiff_100_cycles.yaml (drag 100 N m s, inertia 0.01 kg m^2) runs one
 // cycle in 1.08 s for 1.26e6 estimated steps, 0.86 us each: 1/51.
 constexpr double kRotorStepWork = 1.0 / 51.0;
 // The kernel's time resolution: no period is shorter (plant_models/stations/line.cc, Duration).

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -77,26 +78,7 @@ struct Reproducer {
   const char* file;
   const char* key;   // a key the refusal must name
   const char* flag;  // the cap it passes, when the budget refuses it
-  /// The caps it is refused under (default: the defaults).
-  RunCaps caps = {};
 };
-
-// The ODE-work reproducers of issue 17 ran for minutes when the cap was set; with the
-// compiled vector operations (docs/performance.md) the same 10 cycles take 30 to 60 s and
-// pass the default cap (3e6). They stay refused under a cap of that run's old meaning:
-// 2e5 default-pile steps, about 9 s of pile work at 0.044 ms a step.
-RunCaps OdeCap() {
-  RunCaps caps;
-  caps.max_ode_work = 2e5;
-  return caps;
-}
-// A run only logged leaves state samples out (twin/state_sampling.h): the log-size
-// reproducers are refused as a live run, which sends them.
-RunCaps Live() {
-  RunCaps caps;
-  caps.live = true;
-  return caps;
-}
 
 std::string ParamName(const ::testing::TestParamInfo<Reproducer>& info) {
   std::string name = fs::path(info.param.file).stem().string();
@@ -138,10 +120,13 @@ INSTANTIATE_TEST_SUITE_P(
 class InRange : public ::testing::TestWithParam<Reproducer> {};
 
 // Values inside the schema's ranges whose combination is still too much: the budget
-// refuses them, naming the key and the cap.
+// refuses them at the default caps (as docs/reliability.md says), naming the key and the
+// cap. Three of them were checked under lowered caps after b2adec0 raised --max-ode-work
+// 30-fold and left state samples out of runs only logged, so the test passed while
+// `validate` let them through (issue 33 finding 7); they are now sized for the defaults.
 TEST_P(InRange, RefusedByTheBudget) {
   const Reproducer& r = GetParam();
-  const Refused e = Refusal(Regression(r.file), r.caps);
+  const Refused e = Refusal(Regression(r.file));
   EXPECT_FALSE(e.by_loader) << e.what;
   EXPECT_NE(e.key.find(r.key), std::string::npos) << e.what;
   EXPECT_NE(e.what.find(r.flag), std::string::npos) << e.what;
@@ -154,11 +139,11 @@ INSTANTIATE_TEST_SUITE_P(
         Reproducer{"budget_cycles_10000_day_interval.yaml", "primary.cut_interval_s",
                    "--max-events"},
         Reproducer{"budget_first_cut_day_sample_1ms.yaml", "state_sample_period_s", "--max-events"},
-        Reproducer{"budget_rotor_stiff_10_cycles.yaml", "vezin.rotor.drag_n_m_s", "--max-ode-work",
-                   OdeCap()},
-        Reproducer{"budget_pile_fine_grid_10_cycles.yaml", "belts.segregation.grid_cells",
-                   "--max-ode-work", OdeCap()},
-        Reproducer{"budget_replicates_1000.yaml", "replicates", "--max-log-mb", Live()},
+        Reproducer{"budget_rotor_stiff_100_cycles.yaml", "vezin.rotor.drag_n_m_s",
+                   "--max-ode-work"},
+        Reproducer{"budget_pile_fine_grid_100_cycles.yaml", "belts.segregation.grid_cells",
+                   "--max-ode-work"},
+        Reproducer{"budget_replicates_1000_state_samples.yaml", "replicates", "--max-log-mb"},
         Reproducer{"budget_vezin_run_day.yaml", "vezin.run_s", "--max-events"}),
     ParamName);
 
@@ -322,6 +307,31 @@ TEST(RunBudget, FreeDiskIsChecked) {
   }
   est.log_bytes.value = 1e3;
   EXPECT_NO_THROW(CheckFreeDisk(fs::temp_directory_path(), est, caps));
+}
+
+// Every budget reproducer, as a user meets it: `validate` at the default caps exits 2 and
+// says which cap (a new reproducer is held by this test without being listed).
+TEST(RunBudget, ValidateRefusesEveryBudgetReproducer) {
+  const fs::path bin = fs::path(std::getenv("SAMPLELINE_BINARY_DIR")) / "sampleline";
+  const ScratchDir dir("reproducers");
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(Regression(""))) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("budget_", 0) != 0) continue;
+    ++files;
+    const fs::path said = dir / (name + ".txt");
+    const int status = std::system(
+        (bin.string() + " validate " + entry.path().string() + " >" + said.string() + " 2>&1")
+            .c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << name;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << name;
+    std::stringstream read;
+    read << std::ifstream(said).rdbuf();
+    const std::string text = read.str();
+    EXPECT_NE(text.find("run budget exceeded"), std::string::npos) << name << ": " << text;
+    EXPECT_NE(text.find("(--max-"), std::string::npos) << name << ": " << text;
+  }
+  EXPECT_EQ(files, 6);  // the six of docs/reliability.md's table
 }
 
 // The command line: validate and run refuse with exit 2 and write nothing.

@@ -1,9 +1,11 @@
-# Run budget (issue 17 item 2): in range, 1000 replicates of 1.3 MB of log: refused on --max-log-mb
+# Run budget (issue 17 item 2): in range, 100 x 20 grid at shear 2 /s over 100 cycles: refused on --max-ode-work
+# (5.8e6 estimated, cap 3e6). Was 10 cycles, refused under the cap of 1e5 before b2adec0;
+# with the 3e6 cap that commit set, 10 cycles (5.8e5) passed validate and ran 239 s (issue 33).
 name: cds_original
 description: Plant as built (original settings of the DEM study)
 seed: 1
-cycles: 1
-replicates: 1000
+cycles: 100
+replicates: 3
 pass_model: geometric
 
 material:
@@ -33,7 +35,8 @@ primary:
 
 belts:
   belt_1: {speed_cm_per_s: 3}    # the "primary conveyor belt"
-  belt_2: {speed_cm_per_s: 10}   # assumed; lengths derived (see docs/plant_model.md)
+  belt_2: {speed_cm_per_s: 10}
+  segregation: {grid_cells: 100, grid_layers: 20, belt_shear_rate_1_per_s: 2}
 
 vezin:
   aperture_mm: 60

@@ -1,10 +1,13 @@
-# Run budget (issue 17 item 2): in range, rotor time constant 1e-4 s over 10 cycles: refused on --max-ode-work
+# Run budget (issue 17 item 2): in range, 1000 replicates of 1.3 MB of log: refused on --max-log-mb.
+# The 1.3 MB are the state samples: since b2adec0 a run only logged has none unless asked
+# (state_samples: on), and without it the 1000 replicates log 9 MB, passed and ran (issue 33).
 name: cds_original
 description: Plant as built (original settings of the DEM study)
 seed: 1
-cycles: 10
-replicates: 3
+cycles: 1
+replicates: 1000
 pass_model: geometric
+state_samples: "on"
 
 material:
   particle_density_g_per_cm3: 2.83
@@ -40,5 +43,4 @@ vezin:
   edge_angle_deg: 70
   cutter_speed_cm_per_s: 45
   delay_s: 120                   # started 2 min after each primary cut
-  run_s: 120
-  rotor: {drag_n_m_s: 100, inertia_kg_m2: 0.01}
+  run_s: 120                     # runs 2 min, then stopped at the park flag

@@ -1,8 +1,10 @@
-# Run budget (issue 17 item 2): in range, 100 x 20 grid at shear 2 /s over 10 cycles: refused on --max-ode-work
+# Run budget (issue 17 item 2): in range, rotor time constant 1e-4 s over 100 cycles: refused on --max-ode-work
+# (7.3e6 estimated, cap 3e6). Was 10 cycles, refused under the cap of 1e5 before b2adec0;
+# with the 3e6 cap that commit set, 10 cycles (7.3e5) passed validate and ran (issue 33).
 name: cds_original
 description: Plant as built (original settings of the DEM study)
 seed: 1
-cycles: 10
+cycles: 100
 replicates: 3
 pass_model: geometric
 
@@ -33,12 +35,12 @@ primary:
 
 belts:
   belt_1: {speed_cm_per_s: 3}    # the "primary conveyor belt"
-  belt_2: {speed_cm_per_s: 10}
-  segregation: {grid_cells: 100, grid_layers: 20, belt_shear_rate_1_per_s: 2}
+  belt_2: {speed_cm_per_s: 10}   # assumed; lengths derived (see docs/plant_model.md)
 
 vezin:
   aperture_mm: 60
   edge_angle_deg: 70
   cutter_speed_cm_per_s: 45
   delay_s: 120                   # started 2 min after each primary cut
-  run_s: 120                     # runs 2 min, then stopped at the park flag
+  run_s: 120
+  rotor: {drag_n_m_s: 100, inertia_kg_m2: 0.01}
