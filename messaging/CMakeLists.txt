@@ -106,3 +106,6 @@ set(SAMPLELINE_PYTHON_DIR ${lcm_python_dir} CACHE INTERNAL "generated Python typ
 install(DIRECTORY ${lcm_python_dir}/sampleline_lcm DESTINATION share/sampleline/python)
 install(PROGRAMS ${PROJECT_SOURCE_DIR}/python/sampleline_log.py
         DESTINATION share/sampleline/python)
+install(FILES ${PROJECT_SOURCE_DIR}/python/lcm_eventlog.py
+              ${PROJECT_SOURCE_DIR}/python/channel_files.py
+        DESTINATION share/sampleline/python)
