@@ -36,6 +36,9 @@ import sampleline_lcm  # noqa: E402
 DEFAULT_PREFIX = "SAMPLELINE_"
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_INTERNAL = 0, 1, 2, 3
 MAX_PROBLEMS_KEPT = 10
+# Distinct channels counted by name: a log of a million one-record channels is counted in
+# bounded memory (messaging/decoder.h counts as many).
+MAX_COUNTED_CHANNELS = channel_files.MAX_CHANNEL_FILES
 
 # Every top-level type of the catalogue (messaging/README.md), found by its fingerprint.
 TYPES = {
@@ -54,7 +57,8 @@ class Log:
     def __init__(self):
         self.records = 0          # records read (over-cap ones are damage)
         self.rows = {}            # channel (str) -> list of dicts (read_log only)
-        self.counts = {}          # channel (str) -> [rows, type of the first]
+        self.counts = {}          # channel (str) -> [rows, type of the first], capped
+        self.uncounted = 0        # messages on channels past MAX_COUNTED_CHANNELS
         self.other_channels = 0   # records outside the prefix, skipped
         self.unreadable = 0       # records under the prefix that do not decode
         self.problems = []        # the first MAX_PROBLEMS_KEPT, located
@@ -142,8 +146,10 @@ def iter_messages(path, prefix=DEFAULT_PREFIX, log=None):
                 log.has_status = True
                 log.ended = log.ended or row["state"] == sampleline_lcm.twin_status_t.STATE_ENDED
             row["log_timestamp_us"] = record.timestamp_us
-            count = log.counts.setdefault(channel, [0, row["type"]])
-            count[0] += 1
+            if channel in log.counts or len(log.counts) < MAX_COUNTED_CHANNELS:
+                log.counts.setdefault(channel, [0, row["type"]])[0] += 1
+            else:
+                log.uncounted += 1
             yield channel, row
 
 
@@ -163,7 +169,7 @@ def assess(log, path, prefix):
     if not log.starts_with_record:
         return EXIT_BAD_INPUT, name + " is not an LCM log: it does not start with the event-log " \
             "sync word \\xed\\xa1\\xda\\x01"
-    under_prefix = log.unreadable + sum(n for n, _ in log.counts.values())
+    under_prefix = log.unreadable + log.uncounted + sum(n for n, _ in log.counts.values())
     if under_prefix == 0 and not log.damage.truncated:
         return EXIT_BAD_INPUT, "%s is an LCM log of %d record(s) with no channel under the " \
             "prefix %s: not a sampleline recording" % (name, log.records, printable(prefix))
@@ -223,6 +229,9 @@ def convert(path, prefix, out_dir):
 def report(log):
     for channel, (rows, first_type) in sorted(log.counts.items()):
         print("%-36s %8d %s" % (printable(channel), rows, first_type))
+    if log.uncounted:
+        print("%-36s %8d (channels past the first %d)" % ("...", log.uncounted,
+                                                          MAX_COUNTED_CHANNELS))
     print("%d record(s), %d on other channels, %d could not be read%s"
           % (log.records, log.other_channels, log.unreadable,
              ", cut short" if log.truncated else ""))

@@ -149,17 +149,23 @@ class HostileLogTest(unittest.TestCase):
         self.assertIn("internal error: KeyError", said)
 
     def test_channels_past_the_cap_are_counted_not_written(self):
-        # 3 channels allowed, 2 files open at once: the 4th channel is refused, the first
-        # is reopened to append its second row.
+        # 3 channels allowed, 2 files open at once: the 4th channel and the status are
+        # refused, the first channel's file is reopened to append its second row.
         names = [b"SAMPLELINE_STATE_%d" % i for i in range(4)] + [b"SAMPLELINE_STATE_0"]
         path = self.log(b"".join(record(n, message("station")) for n in names) + STATUS)
         with mock.patch.object(sampleline_log.channel_files, "MAX_CHANNEL_FILES", 3), \
                 mock.patch.object(sampleline_log.channel_files, "MAX_OPEN_FILES", 2), \
+                mock.patch.object(sampleline_log, "MAX_COUNTED_CHANNELS", 3), \
                 mock.patch("sys.stdout"), mock.patch("sys.stderr"):
             self.assertEqual(sampleline_log.main([path, "--out", self.out]), 1)
+            log = sampleline_log.convert(path, "SAMPLELINE_", self.out)
         rows = {name: len(r) for name, r in self.tables().items()}
         self.assertEqual(rows, {"SAMPLELINE_STATE_0.csv": 2, "SAMPLELINE_STATE_1.csv": 1,
                                 "SAMPLELINE_STATE_2.csv": 1})
+        # Counted by name: the first 3 channels; the 4th and the status only as a number.
+        self.assertEqual(sorted(log.counts), ["SAMPLELINE_STATE_0", "SAMPLELINE_STATE_1",
+                                              "SAMPLELINE_STATE_2"])
+        self.assertEqual((log.uncounted, log.refused_rows), (2, 2))
 
     def bytes_read(self, records):
         path = self.log(crafted_logs.clean_log(records, b"\x00"), "g%d" % records)
