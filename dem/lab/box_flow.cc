@@ -1,13 +1,10 @@
 #include "dem/lab/box_flow.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <random>
 #include <vector>
 
 #include "dem/lab/lab_tools.h"
-#include "dem/lab/lab_world.h"
 
 namespace sampleline::dem {
 namespace {
@@ -59,43 +56,31 @@ BoxFlowOptions BoxFlowBoxFor(const plant::MaterialConfig& material) {
 BoxFlowResult RunBoxFlowTest(const DemConfig& config, const plant::MaterialConfig& material,
                              int count, std::uint64_t seed, const BoxFlowOptions& o,
                              const BoxFlowTrace& trace) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  const std::vector<double> diameters = ClassDiameters(material);
-  const double d_max = *std::max_element(diameters.begin(), diameters.end());
-  const std::vector<int> sequence = PouredClassSequence(material, count, seed);
-  const double wall_height =
-      LabBoxWallHeight(material, diameters, sequence, o.box_length_m, o.box_depth_m);
-  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
-  ParticleWorld& world = lab.world;
-  const int gate = AddBox(world, o, wall_height);
-  std::mt19937_64 rng(seed ^ 0x8cb92ba72f3d8dd7ULL);
-  const double dt = config.time_step_s;
-  const LabBoxBed bed = FillLabBox(world, sequence, diameters, o.box_length_m, o.box_depth_m,
-                                   wall_height, dt, o.fill, rng, "box-flow test");
   BoxFlowResult out;
-  out.particles = bed.particles;
-  const double bin = LabBoxBin(material, count);
-  out.fill_height_m = BedLevel(world, o.box_length_m, bin);
-  out.overlapping_fills = bed.overlapping_fills;
-  out.filled_mass_kg = bed.filled_mass_kg;
-  std::int64_t step = bed.steps;
+  LabBoxProcedure procedure;
+  procedure.test = "box-flow test";
+  procedure.fill_salt = 0x8cb92ba72f3d8dd7ULL;
+  procedure.box_length_m = o.box_length_m;
+  procedure.box_depth_m = o.box_depth_m;
+  procedure.fill = o.fill;
+  procedure.add_walls = [&o](ParticleWorld& world, double wall_height) {
+    return AddBox(world, o, wall_height);
+  };
   // Open the gate: it leaves outwards, away from the bed, within one step (lifted or lowered
   // it would slide along the bed's face at the step's speed and drag it).
-  btTransform away = IdentityPose();
-  away.setOrigin(btVector3(static_cast<btScalar>(10.0 * wall_height), 0, 0));
-  world.SetWallTarget(gate, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
-  DrainTrace drain_trace;
+  procedure.opened_offset_per_wall_height = {10.0, 0.0, 0.0};
   if (trace) {
-    drain_trace = [&](double drain_s, int drained) {
-      const std::vector<double> surface = Surface(world, o, bin);
-      trace(drain_s, drained, surface, FitFlank(surface, bin));
+    procedure.trace = [&o, &trace](const ParticleWorld& world, double bin) -> DrainTrace {
+      return [&world, &o, &trace, bin](double drain_s, int drained) {
+        const std::vector<double> surface = Surface(world, o, bin);
+        trace(drain_s, drained, surface, FitFlank(surface, bin));
+      };
     };
   }
-  out.flowed_out = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest, drain_trace);
-  out.slope = FitFlank(Surface(world, o, bin), bin);
-  out.simulated_s = static_cast<double>(step) * dt;
-  out.particle_steps = world.stats().particle_steps;
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  procedure.measure = [&o, &out](const ParticleWorld& world, double bin, double /*d_max*/) {
+    out.slope = FitFlank(Surface(world, o, bin), bin);
+  };
+  out.flowed_out = RunLabBox(config, material, count, seed, procedure, out);
   return out;
 }
 

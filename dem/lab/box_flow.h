@@ -30,17 +30,10 @@ struct BoxFlowOptions {
   LabBoxFill fill;
 };
 
-struct BoxFlowResult {
-  int particles = 0;  // filled
+/// The bed and its cost (lab_box.h LabBoxRunStats), and what flowed out past the gate.
+struct BoxFlowResult : LabBoxRunStats {
   int flowed_out = 0;
-  double fill_height_m = 0.0;  // the bed's level before the gate opens (lab_box.h BedLevel)
-  Flank slope;                 // from the gate towards the back wall
-  bool at_rest = false;        // the drain ended with every particle at rest (not at drain_max_s)
-  int overlapping_fills = 0;
-  double filled_mass_kg = 0.0;
-  double simulated_s = 0.0;
-  std::int64_t particle_steps = 0;
-  double wall_s = 0.0;
+  Flank slope;  // from the gate towards the back wall
 };
 
 /// The box of BoxFlowOptions' rule for `material`'s top size d_max: 6 d_max long, 2 d_max

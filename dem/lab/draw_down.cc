@@ -1,15 +1,12 @@
 #include "dem/lab/draw_down.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "dem/lab/lab_tools.h"
-#include "dem/lab/lab_world.h"
 
 namespace sampleline::dem {
 namespace {
@@ -86,39 +83,26 @@ DrawDownOptions DrawDownBoxFor(const plant::MaterialConfig& material) {
 
 DrawDownResult RunDrawDownTest(const DemConfig& config, const plant::MaterialConfig& material,
                                int count, std::uint64_t seed, const DrawDownOptions& o) {
-  const auto wall_start = std::chrono::steady_clock::now();
   if (!(o.slot_width_m > 0.0 && o.slot_width_m < o.box_length_m)) {
     throw std::invalid_argument("draw-down test: the slot must be narrower than the box");
   }
-  const std::vector<double> diameters = ClassDiameters(material);
-  const double d_max = *std::max_element(diameters.begin(), diameters.end());
-  const std::vector<int> sequence = PouredClassSequence(material, count, seed);
-  const double wall_height =
-      LabBoxWallHeight(material, diameters, sequence, o.box_length_m, o.box_depth_m);
-  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
-  ParticleWorld& world = lab.world;
-  const int plug = AddBox(world, o, wall_height);
-  std::mt19937_64 rng(seed ^ 0xd1b54a32d192ed03ULL);
-  const double dt = config.time_step_s;
-  const LabBoxBed bed = FillLabBox(world, sequence, diameters, o.box_length_m, o.box_depth_m,
-                                   wall_height, dt, o.fill, rng, "draw-down test");
   DrawDownResult out;
-  out.particles = bed.particles;
-  const double bin = LabBoxBin(material, count);
-  out.fill_height_m = BedLevel(world, o.box_length_m, bin);
-  out.overlapping_fills = bed.overlapping_fills;
-  out.filled_mass_kg = bed.filled_mass_kg;
-  std::int64_t step = bed.steps;
+  LabBoxProcedure procedure;
+  procedure.test = "draw-down test";
+  procedure.fill_salt = 0xd1b54a32d192ed03ULL;
+  procedure.box_length_m = o.box_length_m;
+  procedure.box_depth_m = o.box_depth_m;
+  procedure.fill = o.fill;
+  procedure.add_walls = [&o](ParticleWorld& world, double wall_height) {
+    return AddBox(world, o, wall_height);
+  };
   // Open the slot: the plug drops out of the way within one step.
-  btTransform away = IdentityPose();
-  away.setOrigin(btVector3(0, 0, static_cast<btScalar>(-10.0 * wall_height)));
-  world.SetWallTarget(plug, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
-  out.drained = DrainUntilAtRest(world, o.fill, d_max, dt, step, out.at_rest);
-  MeasureFlanks(world, o, bin, d_max, out);
-  out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
-  out.simulated_s = static_cast<double>(step) * dt;
-  out.particle_steps = world.stats().particle_steps;
-  out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  procedure.opened_offset_per_wall_height = {0.0, 0.0, -10.0};
+  procedure.measure = [&o, &out](const ParticleWorld& world, double bin, double d_max) {
+    MeasureFlanks(world, o, bin, d_max, out);
+    out.angle_rad = 0.5 * (out.left_angle_rad + out.right_angle_rad);
+  };
+  out.drained = RunLabBox(config, material, count, seed, procedure, out);
   return out;
 }
 

@@ -39,11 +39,10 @@ struct DrawDownOptions {
   LabBoxFill fill;
 };
 
-struct DrawDownResult {
-  int particles = 0;           // filled
-  int drained = 0;             // left through the slot
-  double fill_height_m = 0.0;  // the bed's level before the slot opens (lab_box.h BedLevel)
-  double angle_rad = 0.0;      // mean of the two flanks (0 where a side has no flank)
+/// The bed and its cost (lab_box.h LabBoxRunStats), and the crater.
+struct DrawDownResult : LabBoxRunStats {
+  int drained = 0;         // left through the slot
+  double angle_rad = 0.0;  // mean of the two flanks (0 where a side has no flank)
   double left_angle_rad = 0.0;
   double right_angle_rad = 0.0;
   /// Whole bins from each slot edge to its rim (lab_box.h Flank).
@@ -57,13 +56,6 @@ struct DrawDownResult {
   /// material.
   bool left_bounded = false;
   bool right_bounded = false;
-  bool at_rest = false;  // the drain ended with every particle at rest (not at drain_max_s)
-  /// Particles that entered overlapping one already in the box (counted over all of them).
-  int overlapping_fills = 0;
-  double filled_mass_kg = 0.0;
-  double simulated_s = 0.0;
-  std::int64_t particle_steps = 0;
-  double wall_s = 0.0;
   /// The slot cleared: fewer particles over it than 1 % of the bed.
   bool HasCrater() const { return over_slot * 100 < particles; }
   bool Bounded() const { return left_bounded || right_bounded; }

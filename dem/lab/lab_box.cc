@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 #include <optional>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "dem/lab/lab_tools.h"
+#include "dem/lab/lab_world.h"
 #include "dem/lab/pour_inlet.h"
 
 namespace sampleline::dem {
@@ -160,6 +162,45 @@ double LabBoxBin(const plant::MaterialConfig& material, int count) {
   const std::vector<double> diameters = ClassDiameters(material);
   const double d_max = *std::max_element(diameters.begin(), diameters.end());
   return 0.5 * std::max(CountMedianDiameter(material, count), 0.5 * d_max);
+}
+
+int RunLabBox(const DemConfig& config, const plant::MaterialConfig& material, int count,
+              std::uint64_t seed, const LabBoxProcedure& procedure, LabBoxRunStats& stats) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::vector<double> diameters = ClassDiameters(material);
+  const double d_max = *std::max_element(diameters.begin(), diameters.end());
+  const std::vector<int> sequence = PouredClassSequence(material, count, seed);
+  const double wall_height = LabBoxWallHeight(material, diameters, sequence, procedure.box_length_m,
+                                              procedure.box_depth_m);
+  LabWorld lab(config, diameters, material.particle_density_kg_per_m3, config.threads);
+  ParticleWorld& world = lab.world;
+  const int opening = procedure.add_walls(world, wall_height);
+  std::mt19937_64 rng(seed ^ procedure.fill_salt);
+  const double dt = config.time_step_s;
+  const LabBoxBed bed =
+      FillLabBox(world, sequence, diameters, procedure.box_length_m, procedure.box_depth_m,
+                 wall_height, dt, procedure.fill, rng, procedure.test);
+  stats.particles = bed.particles;
+  const double bin = LabBoxBin(material, count);
+  stats.fill_height_m = BedLevel(world, procedure.box_length_m, bin);
+  stats.overlapping_fills = bed.overlapping_fills;
+  stats.filled_mass_kg = bed.filled_mass_kg;
+  std::int64_t step = bed.steps;
+  btTransform away = IdentityPose();
+  const std::array<double, 3>& offset = procedure.opened_offset_per_wall_height;
+  away.setOrigin(btVector3(static_cast<btScalar>(offset[0] * wall_height),
+                           static_cast<btScalar>(offset[1] * wall_height),
+                           static_cast<btScalar>(offset[2] * wall_height)));
+  world.SetWallTarget(opening, away, btVector3(0, 0, 0), btVector3(0, 0, 0));
+  const DrainTrace trace = procedure.trace ? procedure.trace(world, bin) : DrainTrace{};
+  const int drained =
+      DrainUntilAtRest(world, procedure.fill, d_max, dt, step, stats.at_rest, trace);
+  procedure.measure(world, bin, d_max);
+  stats.simulated_s = static_cast<double>(step) * dt;
+  stats.particle_steps = world.stats().particle_steps;
+  stats.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return drained;
 }
 
 }  // namespace sampleline::dem

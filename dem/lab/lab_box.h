@@ -6,12 +6,14 @@
 // until the rest is at rest; and the flank read off the surface left standing (FitFlank). Each test
 // builds its own walls (where the box opens is what tells the two apart).
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <random>
 #include <utility>
 #include <vector>
 
+#include "dem/dem_config.h"
 #include "dem/particle_world.h"
 #include "plant_models/config.h"
 
@@ -100,5 +102,43 @@ double BedLevel(const ParticleWorld& world, double length_m, double bin_m);
 /// diameter and half the top size (3.75 mm for the plant's ore: a coarse sphere's top lifts
 /// one or two bins, not the whole flank).
 double LabBoxBin(const plant::MaterialConfig& material, int count);
+
+/// What every box test reports of its bed and its cost, beside its own reading.
+struct LabBoxRunStats {
+  int particles = 0;           // filled
+  double fill_height_m = 0.0;  // the bed's level before the box opens (BedLevel)
+  bool at_rest = false;        // the drain ended with every particle at rest (not at drain_max_s)
+  /// Particles that entered overlapping one already in the box (counted over all of them).
+  int overlapping_fills = 0;
+  double filled_mass_kg = 0.0;
+  double simulated_s = 0.0;
+  std::int64_t particle_steps = 0;
+  double wall_s = 0.0;
+};
+
+/// One box test, as each test sets it: its walls, where its opening goes, what it reads.
+struct LabBoxProcedure {
+  const char* test = "";        // names the test in messages
+  std::uint64_t fill_salt = 0;  // the rain's random stream is seed ^ fill_salt
+  double box_length_m = 0.0;    // the box [-length/2, length/2] x [-depth/2, depth/2]
+  double box_depth_m = 0.0;
+  LabBoxFill fill;
+  /// Adds the floor and walls for walls `wall_height_m` high; returns the wall that opens.
+  std::function<int(ParticleWorld& world, double wall_height_m)> add_walls;
+  /// The opening wall is moved by this many wall heights (x, y, z) within one step, out of
+  /// the way.
+  std::array<double, 3> opened_offset_per_wall_height{0.0, 0.0, 0.0};
+  /// Optional: the drain's trace, given the world and the surface bin (LabBoxBin).
+  std::function<DrainTrace(const ParticleWorld& world, double bin_m)> trace;
+  /// Reads the bed left standing, given the surface bin and the top size.
+  std::function<void(const ParticleWorld& world, double bin_m, double d_max)> measure;
+};
+
+/// The box tests' one procedure: the material's poured sequence for `seed`, walls of
+/// LabBoxWallHeight, the rain (FillLabBox), the level before the box opens (BedLevel), the
+/// opening, the drain (DrainUntilAtRest), then `measure`. Returns the particles drained;
+/// `stats` gets the rest. @throws std::invalid_argument as FillLabBox.
+int RunLabBox(const DemConfig& config, const plant::MaterialConfig& material, int count,
+              std::uint64_t seed, const LabBoxProcedure& procedure, LabBoxRunStats& stats);
 
 }  // namespace sampleline::dem
