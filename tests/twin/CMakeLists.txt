@@ -56,6 +56,7 @@ if(TARGET messaging_bus_driver)
   target_link_libraries(twin_netns_test PRIVATE sampleline_messaging nlohmann_json::nlohmann_json
                                                 sampleline_test_main)
   sampleline_warnings(twin_netns_test)
+  sampleline_test_code(twin_netns_test)
   add_test(NAME twin_netns_test COMMAND twin_netns_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   # A GTEST_SKIP (no unshare here) reports as skipped, not passed.
   # COST above every other test's: a serial test waits for every running test to end, so it

@@ -29,6 +29,7 @@ if(TARGET CLI11::CLI11)
   target_link_libraries(sampleline-scripted-publisher PRIVATE CLI11::CLI11)
 endif()
 sampleline_warnings(sampleline-scripted-publisher)
+sampleline_test_code(sampleline-scripted-publisher)
 
 find_program(NODE_EXECUTABLE node)
 find_program(UNSHARE_EXECUTABLE unshare)
