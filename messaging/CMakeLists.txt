@@ -50,6 +50,10 @@ add_library(sampleline_messaging
   pile_tracker.cc
   rate_limited_bus.cc
   replay.cc
+  log_pacer.cc
+  log_window.cc
+  observer_feed.cc
+  sequence_tracker.cc
   timeline.cc
   udpm_receiver.cc
   wire_check.cc

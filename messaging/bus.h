@@ -34,6 +34,11 @@ class Bus {
   /// >0 when a message was handled, 0 on timeout, <0 at the end of a log (file://) or on a
   /// transport error. An exception thrown by a handler is rethrown here.
   virtual int Handle(int timeout_ms) = 0;
+
+  /// Inside a handler: who sent the message being delivered (udpm: its source address and
+  /// port), so that a subscriber can tell senders apart (sequence_tracker.h); 0 where the
+  /// transport has one source (a log, memq) or outside a delivery.
+  virtual std::uint64_t current_sender() const { return 0; }
 };
 
 }  // namespace sampleline::messaging

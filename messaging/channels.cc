@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "plant_models/config.h"
+
 namespace sampleline::messaging {
 namespace {
 
@@ -86,6 +88,22 @@ std::optional<MessageKind> Channels::Classify(std::string_view channel) const {
   if (StartsWith(rest, "STATE_") && rest.size() > 6) return MessageKind::kStationState;
   if (StartsWith(rest, "PILE_") && rest.size() > 5) return MessageKind::kPileProfile;
   return std::nullopt;
+}
+
+std::vector<std::string> Channels::PlantSampleChannels() const {
+  const plant::SampleBeltsConfig belts;
+  // The stations' names (plant_models/stations: PrimaryCutter::name(), Vezin::name()) and
+  // the belts' (config.h); messaging_line_test checks that the real line publishes its
+  // samples on these channels only.
+  std::vector<std::string> out;
+  for (const std::string_view station :
+       {std::string_view("primary_cutter"), std::string_view("vezin"),
+        std::string_view(belts.belt_1.name), std::string_view(belts.belt_2.name)}) {
+    out.push_back(StationState(station));
+  }
+  out.push_back(PileProfile(belts.belt_1.name));
+  out.push_back(PileProfile(belts.belt_2.name));
+  return out;
 }
 
 std::string Channels::AllChannelsRegex() const {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sampleline::messaging {
 
@@ -55,6 +56,11 @@ class Channels {
   /// The message kind a channel of this prefix carries; nullopt for a channel outside the
   /// catalogue (another prefix, or an unknown name under ours).
   std::optional<MessageKind> Classify(std::string_view channel) const;
+
+  /// The station-state and pile-profile channels the shipped line publishes under this
+  /// prefix (its four stations, its two belts' piles): a receiver keeps room for them
+  /// whatever else arrives, since anyone on the network can invent more (issue 33).
+  std::vector<std::string> PlantSampleChannels() const;
 
   /// POSIX regex (LCM subscription syntax) matching every channel under the prefix.
   std::string AllChannelsRegex() const;

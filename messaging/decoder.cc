@@ -53,7 +53,7 @@ Decoder::Decoder(std::string_view prefix) : channels_(prefix) {}
 
 std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
                                               std::span<const std::uint8_t> data,
-                                              std::int64_t recv_utime) {
+                                              std::int64_t recv_utime, std::uint64_t sender) {
   ++counters_.received;
   const std::optional<MessageKind> kind = channels_.Classify(channel);
   if (!kind) {
@@ -91,6 +91,7 @@ std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
   out.utime = UtimeOf(out.message);
   out.seq = SeqOf(out.message);
   out.recv_utime = recv_utime;
+  out.sender = sender;
 
   ++counters_.decoded;
   ++counters_.per_kind[static_cast<std::size_t>(*kind)];
@@ -102,19 +103,12 @@ std::optional<DecodedMessage> Decoder::Decode(const std::string& channel,
   } else {
     ++counters_.uncounted_channel_messages;
   }
-  if (last_seq_) {
-    // In unsigned arithmetic: a corrupt seq near INT64_MIN/MAX must not overflow (found by
-    // the lcm_log_reader fuzz target).
-    const auto step = static_cast<std::uint64_t>(out.seq) - static_cast<std::uint64_t>(*last_seq_);
-    if (out.seq > *last_seq_) {
-      counters_.seq_missing += step - 1;
-    } else {
-      ++counters_.seq_backwards;
-    }
-  } else {
-    counters_.first_seq = out.seq;  // > 0: joined a running twin late, or lost the first
-  }
-  last_seq_ = out.seq;
+  // > 0: joined a running twin late, or lost the first.
+  if (counters_.decoded == 1) counters_.first_seq = out.seq;
+  sequence_.Observe(sender, out.seq);
+  counters_.seq_missing = sequence_.totals().missing;
+  counters_.seq_backwards = sequence_.totals().backwards;
+  counters_.seq_jumps = sequence_.totals().jumps;
   return out;
 }
 
@@ -124,21 +118,22 @@ std::string Decoder::Report() const {
   s << "received " << c.received << ", decoded " << c.decoded << ", rejected " << c.rejected()
     << " (foreign " << c.foreign << ", too short " << c.too_short << ", wrong fingerprint "
     << c.wrong_fingerprint << ", malformed " << c.malformed << ", trailing bytes "
-    << c.trailing_bytes << "), sequence gaps " << c.seq_missing << ", backwards "
-    << c.seq_backwards;
+    << c.trailing_bytes << "), sequence gaps " << c.seq_missing << ", backwards " << c.seq_backwards
+    << ", jumps " << c.seq_jumps;
   if (!c.last_problem.empty()) s << "; last problem: " << c.last_problem;
   return s.str();
 }
 
 Subscriber::Subscriber(Bus* bus, std::string_view prefix, Callback callback)
     : bus_(bus), decoder_(prefix), callback_(std::move(callback)) {
-  subscription_ = bus_->Subscribe(
-      decoder_.channels().AllChannelsRegex(),
-      [this](const std::string& channel, std::span<const std::uint8_t> data,
-             std::int64_t recv_utime) {
-        std::optional<DecodedMessage> message = decoder_.Decode(channel, data, recv_utime);
-        if (message && callback_) callback_(*message);
-      });
+  subscription_ =
+      bus_->Subscribe(decoder_.channels().AllChannelsRegex(),
+                      [this](const std::string& channel, std::span<const std::uint8_t> data,
+                             std::int64_t recv_utime) {
+                        std::optional<DecodedMessage> message =
+                            decoder_.Decode(channel, data, recv_utime, bus_->current_sender());
+                        if (message && callback_) callback_(*message);
+                      });
 }
 
 Subscriber::~Subscriber() { bus_->Unsubscribe(subscription_); }

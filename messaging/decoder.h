@@ -16,6 +16,7 @@
 #include "messaging/bus.h"
 #include "messaging/channels.h"
 #include "messaging/codec.h"
+#include "messaging/sequence_tracker.h"
 
 namespace sampleline::messaging {
 
@@ -31,6 +32,8 @@ struct DecodedMessage {
   std::int64_t utime = 0;       // the message's simulated time, us
   std::int64_t seq = 0;         // the message's sequence number
   std::int64_t recv_utime = 0;  // wall clock at reception, or the log timestamp, us
+  /// Who sent it (udpm: source address and port, Bus::current_sender); 0 from a log.
+  std::uint64_t sender = 0;
   /// Read from a log: the record's number in the file (from 0) and its byte offset, for
   /// located errors; -1 for a message received live.
   std::int64_t record = -1;
@@ -49,9 +52,12 @@ struct DecoderCounters {
   std::uint64_t malformed = 0;  // truncated or impossible lengths
   std::uint64_t trailing_bytes = 0;
   /// Sequence numbers skipped (a subscriber to all our channels sees every seq once, in
-  /// order: a gap is a lost message) and seen going backwards (reordered or duplicated).
+  /// order: a gap is a lost message), seen going backwards (reordered or duplicated), and
+  /// forward steps too large to be losses; per sender, summed, saturating
+  /// (sequence_tracker.h).
   std::uint64_t seq_missing = 0;
   std::uint64_t seq_backwards = 0;
+  std::uint64_t seq_jumps = 0;
   /// Sequence number of the first decoded message (every run starts at 0), -1 before.
   std::int64_t first_seq = -1;
   std::array<std::uint64_t, kMessageKindCount> per_kind{};
@@ -72,19 +78,21 @@ class Decoder {
   explicit Decoder(std::string_view prefix = kDefaultChannelPrefix);
 
   /// The decoded message, or nullopt (counted) if it is foreign or does not decode.
-  /// Never throws on any input bytes.
+  /// `sender` keys the sequence accounting. Never throws on any input bytes.
   std::optional<DecodedMessage> Decode(const std::string& channel,
-                                       std::span<const std::uint8_t> data, std::int64_t recv_utime);
+                                       std::span<const std::uint8_t> data, std::int64_t recv_utime,
+                                       std::uint64_t sender = 0);
 
   const DecoderCounters& counters() const { return counters_; }
   const Channels& channels() const { return channels_; }
+  const SequenceTracker& sequence() const { return sequence_; }
   /// One line: "received R, decoded D, rejected X (foreign F, fingerprint P, ...)".
   std::string Report() const;
 
  private:
   Channels channels_;
   DecoderCounters counters_;
-  std::optional<std::int64_t> last_seq_;
+  SequenceTracker sequence_;
 };
 
 /// Subscribes to every channel under a prefix on a bus and hands decoded messages to a

@@ -27,14 +27,21 @@ struct FileUrl {
   std::string path;
   std::string mode = "r";
   double speed = 1.0;
+  double max_gap_s = kDefaultMaxGapS;
 };
 
-/// file://PATH?mode=r|w|a&speed=S, liblcm's file provider syntax.
+/// A Handle() on a file moves at most this far through garbage before it returns, so that
+/// a file of fake records keeps the caller responsive (the dashboard stops within one).
+constexpr std::uint64_t kFileScanBytesPerHandle = std::uint64_t{1} << 20;
+
+/// file://PATH?mode=r|w|a&speed=S&max_gap=G, liblcm's file provider syntax (and max_gap,
+/// ours: the longest wait between two records, s).
 FileUrl ParseFileUrl(const std::string& url) {
   auto bad = [&](const std::string& why) {
     return std::invalid_argument("LCM URL \"" + url + "\": " + why +
-                                 " (expected file://PATH?mode=r&speed=S to read a log, S >= 0, "
-                                 "0 as fast as possible; file://PATH?mode=w to write one)");
+                                 " (expected file://PATH?mode=r&speed=S&max_gap=G to read a log, "
+                                 "S >= 0, 0 as fast as possible, G > 0 s; file://PATH?mode=w to "
+                                 "write one)");
   };
   FileUrl out;
   const LcmUrlParts parts = SplitLcmUrl(url, "file://");
@@ -50,8 +57,14 @@ FileUrl ParseFileUrl(const std::string& url) {
       if (value.empty() || *end != '\0' || !(out.speed >= 0.0) || out.speed > 1e12) {
         throw bad("speed=" + value);
       }
+    } else if (key == "max_gap") {
+      char* end = nullptr;
+      out.max_gap_s = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0' || !(out.max_gap_s > 0.0) || out.max_gap_s > 1e9) {
+        throw bad("max_gap=" + value);
+      }
     } else {
-      throw bad("unknown option \"" + key + "\" (allowed: mode, speed)");
+      throw bad("unknown option \"" + key + "\" (allowed: mode, speed, max_gap)");
     }
   }
   return out;
@@ -99,7 +112,7 @@ LcmBus::LcmBus(const std::string& url) : url_(url) {
     if (file.mode == "r") {
       kind_ = Kind::kFileRead;
       reader_ = std::make_unique<LogReader>(file.path);
-      speed_ = file.speed;
+      if (file.speed > 0.0) pacer_.emplace(file.speed, file.max_gap_s);
       return;
     }
     // Written by the first Publish only: a subscriber given this URL must not truncate it.
@@ -240,20 +253,20 @@ void LcmBus::DeliverOwn(const std::string& channel, std::span<const std::uint8_t
 
 int LcmBus::HandleFile(int timeout_ms) {
   if (!next_record_ && !log_ended_) {
-    next_record_ = reader_->Next();
-    log_ended_ = !next_record_;
+    next_record_ = reader_->Next(kFileScanBytesPerHandle);
+    if (!next_record_) {
+      log_ended_ = reader_->finished();
+      if (!log_ended_) return 0;  // garbage so far: the caller may stop before the rest
+    } else if (pacer_) {
+      next_due_s_ = pacer_->DueSeconds(next_record_->timestamp_us);
+    }
   }
   if (!next_record_) return -1;  // as liblcm's file provider at the end of a log
-  if (speed_ > 0.0) {
+  if (pacer_) {
     const std::int64_t now = SteadyMicros();
-    if (!first_timestamp_us_) {
-      first_timestamp_us_ = next_record_->timestamp_us;
-      start_wall_us_ = now;
-    }
-    const double due_us =
-        static_cast<double>(start_wall_us_) +
-        static_cast<double>(next_record_->timestamp_us - *first_timestamp_us_) / speed_;
-    const double wait_us = due_us - static_cast<double>(now);
+    if (!start_wall_us_) start_wall_us_ = now;
+    const double wait_us =
+        static_cast<double>(*start_wall_us_) + next_due_s_ * 1e6 - static_cast<double>(now);
     if (wait_us > 0.0) {
       if (timeout_ms >= 0 && wait_us > 1000.0 * timeout_ms) {
         std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
@@ -279,7 +292,9 @@ int LcmBus::Handle(int timeout_ms) {
       }
       std::optional<UdpmMessage> message = udpm_->Receive(timeout_ms);
       if (!message) return 0;
+      current_sender_ = message->sender;
       DeliverOwn(message->channel, message->data, message->recv_utime);
+      current_sender_ = 0;
       return 1;
     }
     case Kind::kFileWrite:

@@ -13,6 +13,7 @@
 
 #include "messaging/bus.h"
 #include "messaging/log_file.h"
+#include "messaging/log_pacer.h"
 #include "messaging/udpm_receiver.h"
 
 namespace sampleline::messaging {
@@ -29,7 +30,8 @@ inline constexpr const char* kDefaultLcmUrl = "udpm://239.255.76.67:7667?ttl=0";
 /// - udpm://: UdpmReceiver (udpm_receiver.h), bounds-checked reassembly with capped
 ///   buffers; liblcm only publishes (it never sets up its receive side);
 /// - file://: LogReader (log_file.h), paced like liblcm's file provider (speed=S: the
-///   recorded spacing divided by S; 0: as fast as possible; default 1). A file URL with
+///   recorded spacing divided by S; 0: as fast as possible; default 1; no wait longer than
+///   max_gap=G seconds, default kDefaultMaxGapS: log_pacer.h). A file URL with
 ///   mode=w is write-only: subscribing on it is refused (no subscriber truncates a log),
 ///   and the file is created by the first Publish only;
 /// - memq:// stays on liblcm (in-process: only this process publishes);
@@ -50,6 +52,8 @@ class LcmBus final : public Bus {
   SubscriptionId Subscribe(const std::string& channel_regex, MessageHandler handler) override;
   void Unsubscribe(SubscriptionId id) override;
   int Handle(int timeout_ms) override;
+  /// udpm: the datagram's source address and port, while a handler runs.
+  std::uint64_t current_sender() const override { return current_sender_; }
 
   /// memq://: LCM queues this many messages per subscription before it drops the newest
   /// (default 30). udpm:// and file:// read only inside Handle, so the socket's receive
@@ -70,6 +74,10 @@ class LcmBus final : public Bus {
   const UdpmCounters* udpm_counters() const { return udpm_ ? &udpm_->counters() : nullptr; }
   /// file:// reader's damage so far (nullptr on another URL).
   const LogDamage* log_damage() const { return reader_ ? &reader_->damage() : nullptr; }
+  /// file:// reader (nullptr on another URL), for its counters.
+  const LogReader* log_reader() const { return reader_.get(); }
+  /// file:// waits cut to max_gap (0 without pacing).
+  std::uint64_t log_gaps_capped() const { return pacer_ ? pacer_->gaps_capped() : 0; }
 
  private:
   enum class Kind { kUdpm, kFileRead, kFileWrite, kMemq, kPublishOnly };
@@ -98,12 +106,13 @@ class LcmBus final : public Bus {
 
   UdpmUrl udpm_url_;
   std::unique_ptr<UdpmReceiver> udpm_;  // created by the first subscription
+  std::uint64_t current_sender_ = 0;    // of the udpm message being delivered
 
   std::unique_ptr<LogReader> reader_;  // file:// mode=r
-  double speed_ = 1.0;
+  std::optional<LogPacer> pacer_;      // speed > 0
   std::optional<LogRecord> next_record_;
-  std::optional<std::int64_t> first_timestamp_us_;
-  std::int64_t start_wall_us_ = 0;
+  double next_due_s_ = 0.0;                    // of next_record_, after the first record
+  std::optional<std::int64_t> start_wall_us_;  // when the first record was due
   bool log_ended_ = false;
 };
 

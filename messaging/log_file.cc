@@ -131,43 +131,15 @@ LogReader::LogReader(const std::string& path, LogReadLimits limits)
     throw std::invalid_argument("LCM log \"" + path + "\" is not a regular file");
   }
   file_bytes_ = static_cast<std::uint64_t>(st.st_size);
+  window_ = std::make_unique<LogWindow>(file_.get(), file_bytes_, path_);
   std::array<std::uint8_t, 4> head{};
   starts_with_record_ = file_bytes_ >= 4 && ReadAt(0, head.data(), 4) &&
                         GetBigEndian<std::uint32_t>(head.data()) == kEventlogMagic;
 }
 
-bool LogReader::ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n) {
-  if (offset > file_bytes_ || n > file_bytes_ - offset) return false;
-  // Seek only when not already there: a seek drops stdio's buffer, and records are read
-  // in order.
-  if ((offset != stdio_position_ &&
-       ::fseeko(file_.get(), static_cast<off_t>(offset), SEEK_SET) != 0) ||
-      std::fread(out, 1, n, file_.get()) != n) {
-    stdio_position_ = ~std::uint64_t{0};
-    throw std::runtime_error("reading LCM log \"" + path_ + "\" at byte " + std::to_string(offset) +
-                             " failed");
-  }
-  stdio_position_ = offset + n;
-  return true;
-}
-
 std::uint64_t LogReader::FindMagic(std::uint64_t from) {
-  constexpr std::size_t kChunk = 1 << 16;
-  std::vector<std::uint8_t> chunk(kChunk);
-  const std::array<std::uint8_t, 4> magic = {0xED, 0xA1, 0xDA, 0x01};
-  while (from + 4 <= file_bytes_) {
-    const std::size_t n =
-        static_cast<std::size_t>(std::min<std::uint64_t>(kChunk, file_bytes_ - from));
-    ReadAt(from, chunk.data(), n);
-    const auto it = std::search(chunk.begin(), chunk.begin() + static_cast<std::ptrdiff_t>(n),
-                                magic.begin(), magic.end());
-    if (it != chunk.begin() + static_cast<std::ptrdiff_t>(n)) {
-      return from + static_cast<std::uint64_t>(it - chunk.begin());
-    }
-    if (n < 4) break;
-    from += n - 3;  // a sync word may straddle two chunks
-  }
-  return file_bytes_;
+  static constexpr std::array<std::uint8_t, 4> kMagic = {0xED, 0xA1, 0xDA, 0x01};
+  return window_->Find(from, kMagic);
 }
 
 void LogReader::Problem(std::string text) {
@@ -207,8 +179,12 @@ LogRecord LogReader::ReadRecord(std::uint64_t at, std::int64_t event_number,
   return record;
 }
 
-std::optional<LogRecord> LogReader::Next() {
+std::optional<LogRecord> LogReader::Next() { return Next(~std::uint64_t{0}); }
+
+std::optional<LogRecord> LogReader::Next(std::uint64_t scan_bytes) {
+  const std::uint64_t start = position_;
   while (position_ < file_bytes_) {
+    if (position_ - start > scan_bytes) return std::nullopt;  // finished() stays false
     const std::uint64_t at = position_;
     const std::uint64_t left = file_bytes_ - at;
     std::array<std::uint8_t, kHeaderBytes> header{};
@@ -225,8 +201,10 @@ std::optional<LogRecord> LogReader::Next() {
         GetBigEndian<std::uint32_t>(header.data()) != kEventlogMagic) {
       // Not a record here: skip to the next sync word (or the end), as LCM's reader does.
       const std::uint64_t next = SkipToNextMagic(at);
-      Problem(std::to_string(next - at) + " byte(s) that are no record at byte " +
-              std::to_string(at));
+      if (WantsProblem()) {
+        Problem(std::to_string(next - at) + " byte(s) that are no record at byte " +
+                std::to_string(at));
+      }
       continue;
     }
     if (left < kHeaderBytes) {
@@ -241,8 +219,10 @@ std::optional<LogRecord> LogReader::Next() {
     const auto data_bytes = GetBigEndian<std::int32_t>(header.data() + 24);
     if (channel_bytes <= 0 || data_bytes < 0) {
       ++damage_.bad_headers;
-      Problem(Where(records_, at) + ": impossible lengths (channel " +
-              std::to_string(channel_bytes) + ", data " + std::to_string(data_bytes) + " bytes)");
+      if (WantsProblem()) {
+        Problem(Where(records_, at) + ": impossible lengths (channel " +
+                std::to_string(channel_bytes) + ", data " + std::to_string(data_bytes) + " bytes)");
+      }
       SkipToNextMagic(at);
       continue;
     }
@@ -260,10 +240,12 @@ std::optional<LogRecord> LogReader::Next() {
     if (over_cap) {
       // The record is complete in the file: skip it whole, the next one follows.
       ++damage_.oversize_records;
-      Problem(Where(records_, at) + ": " + std::to_string(channel_bytes) + " channel and " +
-              std::to_string(data_bytes) + " data bytes, over the caps (" +
-              std::to_string(limits_.max_channel_bytes) + ", " +
-              std::to_string(limits_.max_data_bytes) + ")");
+      if (WantsProblem()) {
+        Problem(Where(records_, at) + ": " + std::to_string(channel_bytes) + " channel and " +
+                std::to_string(data_bytes) + " data bytes, over the caps (" +
+                std::to_string(limits_.max_channel_bytes) + ", " +
+                std::to_string(limits_.max_data_bytes) + ")");
+      }
       position_ = at + kHeaderBytes + body;
       ++records_;
       continue;

@@ -15,6 +15,8 @@
 #include <string>
 #include <vector>
 
+#include "messaging/log_window.h"
+
 namespace sampleline::messaging {
 
 /// LCM's eventlog sync word, at the start of every record.
@@ -121,7 +123,8 @@ struct LogDamage {
 
 /// Reads a log from the start, record by record, bounded: memory per record is at most
 /// the caps, never more than what is left of the file. Garbage between records is skipped
-/// up to the next sync word (as LCM's reader does) and counted.
+/// up to the next sync word (as LCM's reader does) and counted. Time is linear in the file:
+/// it is read through one window (log_window.h), each byte fetched about once.
 class LogReader {
  public:
   /// @throws std::invalid_argument if `path` cannot be opened or is not a regular file.
@@ -130,6 +133,14 @@ class LogReader {
   /// The next record, or nullopt at the end of the file or where it is cut short
   /// (damage() says which). @throws std::runtime_error on a read error of the disk.
   std::optional<LogRecord> Next();
+  /// The same, but gives up (nullopt, finished() false) once it has moved `scan_bytes`
+  /// past garbage without finding a record, so that a caller that must stay responsive
+  /// (the dashboard's file source) never spends longer than that in one call.
+  std::optional<LogRecord> Next(std::uint64_t scan_bytes);
+  /// Nothing more to read (the end, or a cut-short end).
+  bool finished() const { return position_ >= file_bytes_; }
+  /// Bytes fetched from the file so far (LogWindow::bytes_fetched).
+  std::uint64_t bytes_fetched() const { return window_->bytes_fetched(); }
 
   const std::string& path() const { return path_; }
   std::uint64_t file_bytes() const { return file_bytes_; }
@@ -138,10 +149,15 @@ class LogReader {
   const LogDamage& damage() const { return damage_; }
 
  private:
-  bool ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n);
+  bool ReadAt(std::uint64_t offset, std::uint8_t* out, std::size_t n) {
+    return window_->Read(offset, out, n);
+  }
   /// The offset of the next sync word at or after `from`, or file_bytes_ if none.
   std::uint64_t FindMagic(std::uint64_t from);
   void Problem(std::string text);
+  /// Whether a problem would still be recorded (only the first is: a flood of bad
+  /// records must not build a text for each).
+  bool WantsProblem() const { return damage_.first_problem.empty(); }
   /// The file is cut short: `why` recorded as the truncation, nothing more is read.
   void EndTruncated(std::string why);
   /// Skips from `at` (no record there) to the next sync word, counted; returns its offset.
@@ -155,8 +171,8 @@ class LogReader {
   LogReadLimits limits_;
   std::unique_ptr<std::FILE, internal::FileCloser> file_;
   std::uint64_t file_bytes_ = 0;
-  std::uint64_t position_ = 0;        // where the next record starts
-  std::uint64_t stdio_position_ = 0;  // where the FILE stands
+  std::unique_ptr<LogWindow> window_;
+  std::uint64_t position_ = 0;  // where the next record starts
   std::uint64_t records_ = 0;
   bool starts_with_record_ = false;
   LogDamage damage_;

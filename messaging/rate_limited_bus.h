@@ -27,6 +27,7 @@ class RateLimitedBus final : public Bus {
   }
   void Unsubscribe(SubscriptionId id) override { inner_->Unsubscribe(id); }
   int Handle(int timeout_ms) override { return inner_->Handle(timeout_ms); }
+  std::uint64_t current_sender() const override { return inner_->current_sender(); }
 
   /// Wall time spent waiting for the rate, s.
   double waited_s() const { return waited_s_; }

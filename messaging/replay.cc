@@ -14,17 +14,23 @@
 
 namespace sampleline::messaging {
 
-ReplayStats ReplayLog(const std::string& path, double speed, Bus* bus) {
+ReplayStats ReplayLog(const std::string& path, double speed, Bus* bus, const ReplayPacing& pacing) {
   LogReader reader(path);
   ReplayStats stats;
   const auto wall_start = std::chrono::steady_clock::now();
+  std::optional<LogPacer> pacer;
+  if (speed > 0.0) pacer.emplace(speed, pacing.max_gap_s);
   std::optional<std::int64_t> first_us;
   std::int64_t last_us = 0;
   while (std::optional<LogRecord> record = reader.Next()) {
     if (!first_us) first_us = record->timestamp_us;
     last_us = record->timestamp_us;
-    if (speed > 0.0) {
-      const double due_s = static_cast<double>(record->timestamp_us - *first_us) * 1e-6 / speed;
+    if (pacer) {
+      const std::uint64_t capped_before = pacer->gaps_capped();
+      const double due_s = pacer->DueSeconds(record->timestamp_us);
+      if (pacer->gaps_capped() != capped_before && pacing.on_gap_capped) {
+        pacing.on_gap_capped(pacer->last_wait_asked_s());
+      }
       std::this_thread::sleep_until(wall_start +
                                     std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                         std::chrono::duration<double>(due_s)));
@@ -32,18 +38,34 @@ ReplayStats ReplayLog(const std::string& path, double speed, Bus* bus) {
     if (!bus->Publish(record->channel, record->data)) ++stats.bus_failures;
     ++stats.messages;
   }
-  if (first_us) stats.log_span_s = static_cast<double>(last_us - *first_us) * 1e-6;
+  if (first_us) stats.log_span_s = MicrosBetween(*first_us, last_us) * 1e-6;
+  if (pacer) {
+    stats.gaps_capped = pacer->gaps_capped();
+    stats.longest_gap_s = pacer->longest_gap_s();
+  }
   stats.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return stats;
 }
 
-ReplayStats ReplayLog(const std::string& path, double speed, const std::string& url) {
+ReplayStats ReplayLog(const std::string& path, double speed, const std::string& url,
+                      const ReplayPacing& pacing) {
   LcmBus bus(url);
-  return ReplayLog(path, speed, &bus);
+  return ReplayLog(path, speed, &bus, pacing);
 }
 
 RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix, bool keep_messages) {
+  RecordedLog kept;
+  RecordedLog log =
+      ReadRecordedLog(path, prefix, [&kept, keep_messages](const DecodedMessage& message) {
+        if (keep_messages) kept.messages.push_back(message);
+      });
+  log.messages = std::move(kept.messages);
+  return log;
+}
+
+RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix,
+                            const std::function<void(const DecodedMessage&)>& on_message) {
   LogReader reader(path);
   Decoder decoder(prefix);
   RecordedLog log;
@@ -85,7 +107,7 @@ RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix, bo
       log.has_status = true;
       log.ended = log.ended || status->state == lcmt::twin_status_t::STATE_ENDED;
     }
-    if (keep_messages) log.messages.push_back(std::move(*message));
+    on_message(*message);
   }
   log.counters = decoder.counters();
   log.damage = reader.damage();
@@ -149,107 +171,6 @@ RecordingAssessment AssessRecording(const RecordedLog& log, const std::string& p
   out.state = RecordingState::kIncomplete;
   for (const std::string& m : missing) out.text += (out.text.empty() ? "" : "; ") + m;
   return out;
-}
-
-namespace {
-
-std::optional<std::int32_t> CycleOf(const Message& message) {
-  return std::visit(
-      [](const auto& m) -> std::optional<std::int32_t> {
-        if constexpr (requires { m.cycle; }) {
-          return m.cycle;
-        } else {
-          return std::nullopt;
-        }
-      },
-      message);
-}
-
-}  // namespace
-
-void CheckCycleFields(const std::vector<DecodedMessage>& messages) {
-  for (const DecodedMessage& m : messages) {
-    const std::optional<std::int32_t> cycle = CycleOf(m.message);
-    if (!cycle || (*cycle >= 0 && *cycle < kMaxLogCycle)) continue;
-    std::string where = m.record >= 0 ? "record " + std::to_string(m.record + 1) + " at byte " +
-                                            std::to_string(m.offset) + ", "
-                                      : std::string();
-    throw std::invalid_argument(where + "channel " + m.channel + ": cycle " +
-                                std::to_string(*cycle) + " out of range (a 0-based index, 0 to " +
-                                std::to_string(kMaxLogCycle - 1) + ")");
-  }
-}
-
-FeedStats FeedToObserver(const std::vector<DecodedMessage>& messages,
-                         plant::LineObserver* observer) {
-  CheckCycleFields(messages);
-  FeedStats stats;
-  const lcmt::vezin_cut_t* pending_cut = nullptr;
-  auto flush_cut = [&] {
-    if (pending_cut == nullptr) return;
-    observer->OnVezinIncrement(ToEvent(*pending_cut, nullptr));
-    ++stats.vezin_increments;
-    ++stats.cuts_without_result;
-    pending_cut = nullptr;
-  };
-  for (const DecodedMessage& m : messages) {
-    if (const auto* result = std::get_if<lcmt::increment_result_t>(&m.message)) {
-      if (pending_cut != nullptr && pending_cut->cycle == result->cycle &&
-          pending_cut->index == result->index) {
-        observer->OnVezinIncrement(ToEvent(*pending_cut, result));
-        ++stats.vezin_increments;
-        pending_cut = nullptr;
-      } else {
-        flush_cut();
-        ++stats.results_without_cut;
-      }
-      continue;
-    }
-    flush_cut();
-    std::visit(
-        [&](const auto& msg) {
-          using T = std::decay_t<decltype(msg)>;
-          if constexpr (std::is_same_v<T, lcmt::primary_cut_t>) {
-            observer->OnPrimaryCut(ToEvent(msg));
-            ++stats.primary_cuts;
-          } else if constexpr (std::is_same_v<T, lcmt::vezin_phase_t>) {
-            const kernel::SimTime time = kernel::SimTime::FromMicros(msg.utime);
-            ++stats.vezin_phases;
-            switch (msg.phase) {
-              case lcmt::vezin_phase_t::PHASE_START:
-                observer->OnVezinStart(time, msg.cycle);
-                break;
-              case lcmt::vezin_phase_t::PHASE_STOP:
-                observer->OnVezinStop(time, msg.cycle);
-                break;
-              case lcmt::vezin_phase_t::PHASE_PARK:
-                observer->OnVezinPark(time, msg.cycle, msg.park_angle_rad);
-                break;
-              default:
-                --stats.vezin_phases;  // an unknown phase from a newer publisher: skip
-                break;
-            }
-          } else if constexpr (std::is_same_v<T, lcmt::vezin_cut_t>) {
-            pending_cut = &msg;
-          } else if constexpr (std::is_same_v<T, lcmt::cycle_summary_t>) {
-            observer->OnCycleSummary(ToEvent(msg));
-            ++stats.cycle_summaries;
-          } else if constexpr (std::is_same_v<T, lcmt::station_state_t>) {
-            observer->OnStationState(ToEvent(msg));
-            ++stats.station_states;
-          } else if constexpr (std::is_same_v<T, lcmt::pile_profile_t>) {
-            observer->OnPileProfile(ToEvent(msg));
-            ++stats.pile_profiles;
-          } else if constexpr (std::is_same_v<T, lcmt::alarm_t>) {
-            observer->OnAlarm(ToEvent(msg));
-            ++stats.alarms;
-          }
-          // twin_status_t: not a line event.
-        },
-        m.message);
-  }
-  flush_cut();
-  return stats;
 }
 
 }  // namespace sampleline::messaging

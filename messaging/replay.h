@@ -4,6 +4,7 @@
 // line's event sequence (sampleline check-timing --log).
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,8 @@
 #include "messaging/channels.h"
 #include "messaging/decoder.h"
 #include "messaging/log_file.h"
+#include "messaging/log_pacer.h"
+#include "messaging/observer_feed.h"
 #include "plant_models/checks/checks.h"
 #include "plant_models/line_events.h"
 
@@ -22,16 +25,29 @@ struct ReplayStats {
   std::uint64_t bus_failures = 0;  // refused by the transport
   double log_span_s = 0.0;         // last minus first log timestamp, s
   double wall_s = 0.0;             // how long the replay took, s
+  std::uint64_t gaps_capped = 0;   // waits cut to max_gap_s (LogPacer)
+  double longest_gap_s = 0.0;      // the longest of them before the cut, wall s
+};
+
+/// How a replay keeps the recorded pace.
+struct ReplayPacing {
+  /// The longest wait between two records, wall seconds (> 0).
+  double max_gap_s = kDefaultMaxGapS;
+  /// Called when a wait is cut to max_gap_s, with the wait the log asked for (wall s).
+  std::function<void(double asked_s)> on_gap_capped;
 };
 
 /// Republishes every event of the log at `path` on `bus`, on its recorded channel, in file
 /// order. `speed` > 0 keeps the recorded spacing divided by `speed` (1: as recorded; the
-/// twin's own logs are stamped in simulated time, so 1 is the plant's pace); `speed` <= 0
-/// sends as fast as possible. The same as `lcm-logplayer --speed=K LOG`.
+/// twin's own logs are stamped in simulated time, so 1 is the plant's pace), no wait longer
+/// than `pacing.max_gap_s`; `speed` <= 0 sends as fast as possible. The same as
+/// `lcm-logplayer --speed=K LOG`, with the gaps capped.
 /// @throws std::invalid_argument if the log cannot be opened.
-ReplayStats ReplayLog(const std::string& path, double speed, Bus* bus);
+ReplayStats ReplayLog(const std::string& path, double speed, Bus* bus,
+                      const ReplayPacing& pacing = {});
 /// The same on a new LcmBus for `url` ("" for LCM's default).
-ReplayStats ReplayLog(const std::string& path, double speed, const std::string& url);
+ReplayStats ReplayLog(const std::string& path, double speed, const std::string& url,
+                      const ReplayPacing& pacing = {});
 
 /// A log decoded: every message of our catalogue in file order, and what did not decode.
 struct RecordedLog {
@@ -54,6 +70,10 @@ struct RecordedLog {
 RecordedLog ReadRecordedLog(const std::string& path,
                             std::string_view prefix = kDefaultChannelPrefix,
                             bool keep_messages = true);
+/// The same, handing each decoded message to `on_message` in file order and keeping none:
+/// memory independent of the log's length (check-timing --log, issue 33).
+RecordedLog ReadRecordedLog(const std::string& path, std::string_view prefix,
+                            const std::function<void(const DecodedMessage&)>& on_message);
 
 /// What a log is, for check-timing --log and replay (issue #15).
 enum class RecordingState {
@@ -69,34 +89,5 @@ RecordingAssessment AssessRecording(const RecordedLog& log, const std::string& p
                                     std::string_view prefix = kDefaultChannelPrefix);
 /// "R record(s); D message(s) read, U could not be read (...)" for a report line.
 std::string DescribeReading(const RecordedLog& log);
-
-/// Cycle indices a log may carry (0-based); a larger one is a corrupt field, refused
-/// before anything is sized by it (issue #17). The timeline recorder's own bound.
-inline constexpr int kMaxLogCycle = plant::TimelineRecorder::kMaxCycles;
-
-/// @throws std::invalid_argument naming the record, byte offset, channel and value of the
-/// first message whose cycle is negative or >= kMaxLogCycle.
-void CheckCycleFields(const std::vector<DecodedMessage>& messages);
-
-struct FeedStats {
-  std::uint64_t primary_cuts = 0;
-  std::uint64_t vezin_phases = 0;
-  std::uint64_t vezin_increments = 0;     // delivered passes
-  std::uint64_t cuts_without_result = 0;  // vezin_cut_t with no increment_result_t after it
-  std::uint64_t results_without_cut = 0;  // increment_result_t with no cut before (dropped)
-  std::uint64_t cycle_summaries = 0;
-  std::uint64_t station_states = 0;
-  std::uint64_t pile_profiles = 0;
-  std::uint64_t alarms = 0;
-};
-
-/// Plays recorded messages into a LineObserver as the line would have reported them (the
-/// inverse of BusPublisher), in the given order. A vezin_cut_t is delivered with the
-/// increment_result_t of the same cycle and index that follows it, or alone (empty masses)
-/// if none does: plant instrumentation may publish cut times only.
-/// @throws std::invalid_argument on a cycle field out of range (CheckCycleFields), before
-/// any message is delivered.
-FeedStats FeedToObserver(const std::vector<DecodedMessage>& messages,
-                         plant::LineObserver* observer);
 
 }  // namespace sampleline::messaging

@@ -135,7 +135,10 @@ std::optional<UdpmMessage> UdpmParser::Feed(std::span<const std::uint8_t> datagr
           return h.str();
         }());
   }
-  if (out) ++counters_.messages;
+  if (out) {
+    ++counters_.messages;
+    out->sender = sender;
+  }
   return out;
 }
 
@@ -149,7 +152,7 @@ std::optional<UdpmMessage> UdpmParser::Short(std::span<const std::uint8_t> d,
     Drop(&counters_.oversize, std::to_string(payload.size()) + "-byte message on " + *channel);
     return std::nullopt;
   }
-  return UdpmMessage{std::move(*channel), {payload.begin(), payload.end()}, recv_utime};
+  return UdpmMessage{std::move(*channel), {payload.begin(), payload.end()}, recv_utime, 0};
 }
 
 std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
@@ -212,7 +215,7 @@ std::optional<UdpmMessage> UdpmParser::Fragment(std::span<const std::uint8_t> d,
     ++set->received;
   }
   if (set->received < set->fragments) return std::nullopt;
-  UdpmMessage out{std::move(set->channel), std::move(set->data), set->recv_utime};
+  UdpmMessage out{std::move(set->channel), std::move(set->data), set->recv_utime, sender};
   sets_.erase(set);
   return out;
 }

@@ -65,6 +65,7 @@ struct UdpmMessage {
   std::string channel;
   std::vector<std::uint8_t> data;
   std::int64_t recv_utime = 0;
+  std::uint64_t sender = 0;  // the `sender` key it was fed with
 };
 
 /// Datagrams in, messages out: the protocol without the socket (fuzzed on its own).

@@ -19,6 +19,8 @@ sampleline_embed_assets(
 
 add_library(sampleline_dashboard event_json.cc hub.cc dashboard.cc guarded_server.cc
             connection_stream.cc listen_socket.cc work_pool.cc ${assets_cc})
+# The hub's channel table (issue 33).
+target_sources(sampleline_dashboard PRIVATE channel_table.cc)
 target_include_directories(sampleline_dashboard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_dashboard PUBLIC sampleline_messaging nlohmann_json::nlohmann_json
                                            PRIVATE PkgConfig::HTTPLIB Threads::Threads)

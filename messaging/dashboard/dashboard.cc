@@ -75,6 +75,13 @@ std::string ServerStatsJson(const ServerStats& s) {
       .dump();
 }
 
+// The hub keeps room for the twin's own channels under the prefix (channel_table.h).
+HubOptions HubOptionsFor(const DashboardOptions& options) {
+  HubOptions hub = options.hub;
+  hub.channel_prefix = options.channel_prefix;
+  return hub;
+}
+
 }  // namespace
 
 std::string_view ContentTypeFor(std::string_view name) {
@@ -88,7 +95,8 @@ std::string_view ContentTypeFor(std::string_view name) {
   return "application/octet-stream";
 }
 
-Dashboard::Dashboard(DashboardOptions options) : options_(std::move(options)), hub_(options_.hub) {
+Dashboard::Dashboard(DashboardOptions options)
+    : options_(std::move(options)), hub_(HubOptionsFor(options_)) {
   if (options_.port < 0 || options_.port > 65535) {
     throw std::invalid_argument("dashboard port must be 0..65535, got " +
                                 std::to_string(options_.port));

@@ -22,7 +22,10 @@ void AppendEvent(std::string* out, const std::string& json_text) {
 
 }  // namespace
 
-Hub::Hub(HubOptions options) : options_(std::move(options)) {
+Hub::Hub(HubOptions options)
+    : options_(std::move(options)),
+      channel_table_(Channels(options_.channel_prefix).PlantSampleChannels(),
+                     options_.max_channels) {
   if (options_.client_queue_capacity < 1) options_.client_queue_capacity = 1;
 }
 
@@ -45,18 +48,25 @@ void Hub::Publish(const DecodedMessage& message) {
       message.kind == MessageKind::kTwinStatus ? std::string() : message.channel;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (coalescable && !key.empty() && !stations_.contains(key) && !piles_.contains(key) &&
-        stations_.size() + piles_.size() >= options_.max_channels) {
-      // Anyone on the network can invent channels under our prefix: a new one beyond the
-      // cap is neither kept nor forwarded (nor may it start a new run).
-      ++refused_channels_;
-      return;
-    }
     // Every run numbers its messages from 0: a number that goes back is a new run. The
     // first message of all starts run 1 the same way, so that every page learns the run
-    // from a snapshot.
-    if (run_ == 0 || (last_seq_ && message.seq < *last_seq_)) StartNewRunLocked();
-    last_seq_ = message.seq;
+    // from a snapshot. Per sender (issue 33): only the run's own sender's numbers count,
+    // and another sender starts a run only with a first message (seq 0, as a restarted
+    // twin or lcm-logplayer does), so that a forged number cannot end the run.
+    const bool run_sender = message.sender == run_sender_;
+    if (run_ == 0 || (run_sender && last_seq_ && message.seq < *last_seq_) ||
+        (!run_sender && message.seq == 0)) {
+      StartNewRunLocked();
+      run_sender_ = message.sender;
+    }
+    // Anyone on the network can invent channels under our prefix: they displace each
+    // other, never the line's own (channel_table.h).
+    if (coalescable && !key.empty()) {
+      if (std::optional<std::string> evicted = channel_table_.Touch(key)) {
+        ForgetChannelLocked(*evicted);
+      }
+    }
+    if (message.sender == run_sender_) last_seq_ = message.seq;
     ++messages_;
     ++run_messages_;
     last_message_time_ = Now();
@@ -109,6 +119,7 @@ void Hub::StartNewRunLocked() {
   station_history_.clear();
   station_history_last_s_.clear();
   piles_.clear();
+  channel_table_.Clear();
   timeline_.clear();
   increments_.clear();
   cycles_.clear();
@@ -153,6 +164,32 @@ void Hub::TrimToBudgetLocked() {
     retained_bytes_ -= oldest->front().json->size();
     oldest->pop_front();
     ++snapshot_evicted_;
+  }
+}
+
+void Hub::ForgetChannelLocked(const std::string& channel) {
+  auto forget = [this](std::map<std::string, Item>* kept, const std::string& key) {
+    if (auto it = kept->find(key); it != kept->end()) {
+      retained_bytes_ -= it->second.json->size();
+      kept->erase(it);
+    }
+  };
+  forget(&stations_, channel);
+  forget(&piles_, channel);
+  if (auto it = station_history_.find(channel); it != station_history_.end()) {
+    for (const Item& item : it->second) retained_bytes_ -= item.json->size();
+    station_history_.erase(it);
+  }
+  station_history_last_s_.erase(channel);
+  // A browser's coalesced samples are keyed by channel too: they must not grow with the
+  // channels an attacker invents.
+  for (const std::shared_ptr<Client>& client : clients_) {
+    auto& latest = client->latest_;
+    auto it = std::find_if(latest.begin(), latest.end(),
+                           [&channel](const auto& entry) { return entry.first == channel; });
+    if (it == latest.end()) continue;
+    client->queued_bytes_ -= it->second.json->size();
+    latest.erase(it);
   }
 }
 
@@ -402,7 +439,7 @@ HubStats Hub::Stats() {
     stats.resyncs += client->stats_.resyncs;
   }
   stats.source = source_;
-  stats.refused_channels = refused_channels_;
+  stats.evicted_channels = channel_table_.evicted();
   stats.refused_too_large = refused_too_large_;
   stats.snapshot_evicted = snapshot_evicted_;
   stats.snapshot_bytes = retained_bytes_;
@@ -434,7 +471,7 @@ std::string Hub::StatsJson() {
                    {"resyncs", stats.resyncs},
                    {"per_client", clients},
                    {"channels", stats.channels},
-                   {"refused_channels", stats.refused_channels},
+                   {"evicted_channels", stats.evicted_channels},
                    {"refused_too_large", stats.refused_too_large},
                    {"snapshot_bytes", stats.snapshot_bytes},
                    {"snapshot_evicted", stats.snapshot_evicted},

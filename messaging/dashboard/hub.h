@@ -18,7 +18,8 @@
 //
 // A new run (the twin restarted, or a log is replayed again) is recognised by its sequence
 // numbers starting again: the kept state is cleared and every browser gets a snapshot of
-// the new run (also for the very first message, run 1).
+// the new run (also for the very first message, run 1). Numbers are followed per sender:
+// another sender's start a run only from 0 (Publish).
 
 #include <chrono>
 #include <condition_variable>
@@ -33,6 +34,7 @@
 #include <string>
 #include <vector>
 
+#include "messaging/dashboard/channel_table.h"
 #include "messaging/decoder.h"
 
 namespace sampleline::messaging::dashboard {
@@ -47,8 +49,11 @@ struct HubOptions {
   std::size_t max_cycles = 2000;
   std::size_t max_timeline = 600;  // primary cuts, vezin phases and vezin cuts
   std::size_t max_alarms = 200;
-  /// Distinct station-state and pile-profile channels kept (the shipped plant has 6);
-  /// messages on further channels are refused and counted (refused_channels).
+  /// The twin's channel prefix: the line's own station-state and pile-profile channels
+  /// under it (Channels::PlantSampleChannels, 6) are always kept (channel_table.h).
+  std::string channel_prefix = std::string(kDefaultChannelPrefix);
+  /// Other station-state and pile-profile channels kept at once; a new one beyond them
+  /// displaces the one updated least recently (evicted_channels).
   std::size_t max_channels = 64;
   /// A message whose JSON is larger is refused and counted (refused_too_large); a pile
   /// profile of 40 cells x 127 classes is ~120 kB.
@@ -104,7 +109,7 @@ struct HubStats {
   std::vector<ClientStats> per_client;  // connected browsers
   SourceInfo source;
   std::size_t channels = 0;             // station and pile channels kept
-  std::uint64_t refused_channels = 0;   // messages on channels beyond max_channels
+  std::uint64_t evicted_channels = 0;   // other channels displaced beyond max_channels
   std::uint64_t refused_too_large = 0;  // messages over max_message_bytes
   std::uint64_t snapshot_evicted = 0;   // kept events dropped for max_snapshot_bytes
   std::size_t snapshot_bytes = 0;       // kept JSON now
@@ -160,6 +165,8 @@ class Hub {
   void KeepLocked(Item* slot, const Item& item);
   void PushLocked(std::deque<Item>* queue, const Item& item, std::size_t capacity);
   void TrimToBudgetLocked();
+  /// Drops what is kept and queued for a channel the table displaced.
+  void ForgetChannelLocked(const std::string& channel);
   std::vector<std::shared_ptr<const std::string>> SnapshotItemsLocked() const;
   std::string SnapshotHeadLocked() const;
   static std::string JoinSnapshot(const std::string& head,
@@ -175,6 +182,7 @@ class Hub {
 
   // The current run.
   std::int64_t run_ = 0;
+  std::uint64_t run_sender_ = 0;  // DecodedMessage::sender of the run's publisher
   std::optional<std::int64_t> last_seq_;
   std::uint64_t messages_ = 0;
   std::uint64_t run_messages_ = 0;
@@ -184,9 +192,10 @@ class Hub {
   std::map<std::string, std::deque<Item>> station_history_;
   std::map<std::string, double> station_history_last_s_;
   std::map<std::string, Item> piles_;  // by channel
+  ChannelTable channel_table_;         // which of stations_ and piles_ are kept
   std::deque<Item> timeline_, increments_, cycles_, alarms_;
   std::size_t retained_bytes_ = 0;
-  std::uint64_t refused_channels_ = 0, refused_too_large_ = 0, snapshot_evicted_ = 0;
+  std::uint64_t refused_too_large_ = 0, snapshot_evicted_ = 0;
 
   SourceInfo source_;
   std::vector<std::shared_ptr<Client>> clients_;

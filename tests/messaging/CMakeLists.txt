@@ -1,7 +1,8 @@
 # Unit tests on memq:// (no network).
 sampleline_test(messaging_test
   SOURCES codec_test.cc decoder_test.cc lcm_bus_test.cc publisher_test.cc replay_test.cc
-          log_reader_test.cc wire_check_test.cc udpm_parser_test.cc
+          log_reader_test.cc wire_check_test.cc udpm_parser_test.cc sequence_tracker_test.cc
+          log_hostile_test.cc
   LIBS sampleline_messaging
   TIMING "RateLimitedBusTest.*:ReplayTest.SpeedScalesTheRecordedSpacing" FAST)
 

@@ -153,9 +153,11 @@ TEST(DecoderTest, ExtremeSequenceNumbersDoNotOverflow) {
   for (std::int64_t seq : {std::int64_t{2}, -kMax, kMax, std::int64_t{0}}) {
     decoder.Decode("SAMPLELINE_STATE_X", StateWithSeq(seq), 0);
   }
-  // -(2^63 - 1) is behind 2; then up to 2^63 - 1: 2^64 - 2 apart, 2^64 - 3 missing; then back.
+  // -(2^63 - 1) is behind 2; then up to 2^63 - 1: 2^64 - 2 apart, a jump (over
+  // SequenceTracker::kMaxGap), not 2^64 - 3 lost messages (issue 33); then back.
   EXPECT_EQ(decoder.counters().seq_backwards, 2u);
-  EXPECT_EQ(decoder.counters().seq_missing, ~std::uint64_t{0} - 2);
+  EXPECT_EQ(decoder.counters().seq_jumps, 1u);
+  EXPECT_EQ(decoder.counters().seq_missing, 0u);
 }
 
 TEST(DecoderTest, DistinctChannelsCountedAreCapped) {

@@ -4,6 +4,14 @@
 //       receiver) until PROBE_END arrives or SECONDS pass; write what arrived to OUT
 //   udpm_probe publish URL              publish PROBE_SMALL (100 B), PROBE_BIG (200 000 B,
 //       fragmented by liblcm's sender) and PROBE_END with LcmBus (liblcm publishes)
+//   udpm_probe forge GROUP PORT COUNT SEQ   send COUNT station states with sequence number
+//       SEQ on invented channels SAMPLELINE_STATE_FORGED_<i>, from a socket of its own
+//       (another sender than any twin): issue 33's channel-table attack
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <chrono>
 #include <cstdint>
@@ -15,6 +23,7 @@
 #include <thread>
 #include <vector>
 
+#include "messaging/codec.h"
 #include "messaging/lcm_bus.h"
 
 namespace {
@@ -80,6 +89,47 @@ int Publish(const std::string& url) {
   return ok ? 0 : 1;
 }
 
+// LCM's short message: "LC02", a transport sequence number, the channel, NUL, the payload.
+std::vector<std::uint8_t> ShortDatagram(const std::string& channel,
+                                        const std::vector<std::uint8_t>& payload) {
+  std::vector<std::uint8_t> out = {0x4C, 0x43, 0x30, 0x32, 0, 0, 0, 0};
+  out.insert(out.end(), channel.begin(), channel.end());
+  out.push_back(0);
+  out.insert(out.end(), payload.begin(), payload.end());
+  return out;
+}
+
+int Forge(const std::string& group, int port, int count, std::int64_t seq) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  if (fd < 0) return 1;
+  const unsigned char ttl = 0;
+  ::setsockopt(fd, IPPROTO_IP, IP_MULTICAST_TTL, &ttl, sizeof(ttl));
+  sockaddr_in to{};
+  to.sin_family = AF_INET;
+  to.sin_port = htons(static_cast<std::uint16_t>(port));
+  ::inet_pton(AF_INET, group.c_str(), &to.sin_addr);
+  std::vector<std::uint8_t> payload;
+  int sent = 0;
+  for (int i = 0; i < count; ++i) {
+    sampleline::messaging::lcmt::station_state_t m{};
+    m.seq = seq;
+    m.station = "forged_" + std::to_string(i);
+    m.mode_name = "running";
+    sampleline::messaging::EncodeInto(m, &payload);
+    const std::vector<std::uint8_t> d =
+        ShortDatagram("SAMPLELINE_STATE_FORGED_" + std::to_string(i), payload);
+    if (::sendto(fd, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to), sizeof(to)) ==
+        static_cast<ssize_t>(d.size())) {
+      ++sent;
+    }
+    // Paced, so that the receiver's socket buffer keeps every one.
+    if (i % 50 == 49) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ::close(fd);
+  std::cout << "forged " << sent << "\n";
+  return sent == count ? 0 : 1;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -88,10 +138,14 @@ int main(int argc, char** argv) {
     if (args.size() == 4 && args[0] == "listen")
       return Listen(args[1], std::stod(args[2]), args[3]);
     if (args.size() == 2 && args[0] == "publish") return Publish(args[1]);
+    if (args.size() == 5 && args[0] == "forge") {
+      return Forge(args[1], std::stoi(args[2]), std::stoi(args[3]), std::stoll(args[4]));
+    }
   } catch (const std::exception& e) {
     std::cerr << "udpm_probe: " << e.what() << "\n";
     return 3;
   }
-  std::cerr << "usage: udpm_probe listen URL SECONDS OUT | publish URL\n";
+  std::cerr << "usage: udpm_probe listen URL SECONDS OUT | publish URL | forge GROUP PORT COUNT "
+               "SEQ\n";
   return 2;
 }

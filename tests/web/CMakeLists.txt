@@ -21,6 +21,20 @@ sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_tes
 sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
                 LABELS "load")
 
+# Issue 33 finding 4: forged udpm channels and sequence numbers against the dashboard, in a
+# private network namespace (skipped without unshare).
+if(TARGET messaging_udpm_probe AND TARGET messaging_bus_driver AND TARGET sampleline-dashboard)
+  sampleline_test(dashboard_udpm_netns_test PREFIX "web." SOURCES dashboard_udpm_netns_test.cc
+                  LIBS sampleline_messaging nlohmann_json::nlohmann_json LABELS netns)
+  add_dependencies(dashboard_udpm_netns_test messaging_udpm_probe messaging_bus_driver
+                   sampleline-dashboard)
+  target_compile_definitions(dashboard_udpm_netns_test PRIVATE
+    SAMPLELINE_DASHBOARD="$<TARGET_FILE:sampleline-dashboard>"
+    SAMPLELINE_UDPM_PROBE="$<TARGET_FILE:messaging_udpm_probe>"
+    SAMPLELINE_BUS_DRIVER="$<TARGET_FILE:messaging_bus_driver>"
+    SAMPLELINE_FORGERY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_udpm_forgery.sh")
+endif()
+
 # A scripted run published with the twin's own publisher (the browser tests' default
 # publisher until they run the twin itself; see tests/web/harness.mjs).
 add_executable(sampleline-scripted-publisher scripted_publisher.cc)

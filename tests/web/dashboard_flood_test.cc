@@ -227,9 +227,10 @@ TEST_F(DashboardFlood, TwoHundredThousandForeignStationChannels) {
   EXPECT_LT(slowest_probe_s, kProbeLimitS);
   const HubStats stats = dashboard.hub().Stats();
   EXPECT_EQ(stats.source.decoded, static_cast<std::uint64_t>(kChannels));
-  // 64 channels kept (HubOptions::max_channels), the rest refused and counted.
+  // 64 invented channels kept (HubOptions::max_channels), each new one beyond displacing
+  // the least recently updated (issue 33: the line's own channels are reserved apart).
   EXPECT_EQ(stats.channels, 64u);
-  EXPECT_EQ(stats.refused_channels, static_cast<std::uint64_t>(kChannels - 64));
+  EXPECT_EQ(stats.evicted_channels, static_cast<std::uint64_t>(kChannels - 64));
   // The snapshot holds 64 stations (latest + thinned history, ~200 B each): well under
   // 1 MB, where issue 17 measured 36 MB sent to every browser.
   const ProbeResult snapshot = Probe(port, "/snapshot.json");

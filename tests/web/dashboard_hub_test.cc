@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <string>
@@ -268,20 +269,75 @@ TEST(DashboardHub, RefusesBrowsersBeyondTheLimitAndEndsDisconnectedStreams) {
   EXPECT_FALSE(hub.NextChunk(*b, milliseconds(0)).has_value());
 }
 
-TEST(DashboardHub, ChannelsBeyondTheCapAreRefusedAndCounted) {
+TEST(DashboardHub, InventedChannelsDisplaceEachOtherNeverThePlantsOwn) {
+  // Issue 33 finding 4: 64 invented station channels filled the table and the real run's
+  // channels were refused for the whole run. Now the line's own six channels
+  // (Channels::PlantSampleChannels) are reserved and the invented ones evict each other.
   HubOptions options;
   options.max_channels = 3;
   Hub hub(options);
-  for (int i = 0; i < 10; ++i) hub.Publish(State(i, "station_" + std::to_string(i), 0.1 * i, 1.0));
-  // A known channel still updates.
-  hub.Publish(State(10, "station_1", 2.0, 5.0));
+  std::int64_t seq = 0;
+  for (int i = 0; i < 10; ++i) hub.Publish(State(seq++, "forged_" + std::to_string(i), 0.1, 1.0));
+  // The plant's stations after the flood: every one is kept and updates.
+  const std::vector<std::string> plant = {"primary_cutter", "vezin", "sample_belt_1",
+                                          "sample_belt_2"};
+  for (const std::string& station : plant) hub.Publish(State(seq++, station, 1.0, 2.0));
+  for (int i = 10; i < 1000; ++i) {
+    hub.Publish(State(seq++, "forged_" + std::to_string(i), 1.5, 1.0));
+  }
+  for (const std::string& station : plant) hub.Publish(State(seq++, station, 2.0, 5.0));
   const HubStats stats = hub.Stats();
-  EXPECT_EQ(stats.channels, 3u);
-  EXPECT_EQ(stats.refused_channels, 7u);
+  // 4 plant stations + max_channels (3) invented ones; the other 997 invented evicted.
+  EXPECT_EQ(stats.channels, 4u + 3u);
+  EXPECT_EQ(stats.evicted_channels, 1000u - 3u);
+  EXPECT_EQ(stats.messages, static_cast<std::uint64_t>(seq));  // nothing refused
   const json snapshot = json::parse(hub.SnapshotJson());
+  std::map<std::string, double> latest_speed;
+  for (const json& e : snapshot["events"]) {
+    latest_speed[e["station"].get<std::string>()] = e["speed"].get<double>();
+  }
+  for (const std::string& station : plant) EXPECT_EQ(latest_speed[station], 5.0) << station;
+  // The invented channels kept are the three updated last.
+  EXPECT_TRUE(latest_speed.contains("forged_999") && latest_speed.contains("forged_997"));
+  EXPECT_FALSE(latest_speed.contains("forged_996"));
+}
+
+TEST(DashboardHub, ABrowsersQueueDoesNotGrowWithInventedChannels) {
+  HubOptions options;
+  options.max_channels = 3;
+  Hub hub(options);
+  hub.Publish(State(0, "vezin", 0.0, 1.0));  // run 1
+  auto client = hub.Connect();
+  ASSERT_TRUE(hub.NextChunk(*client, milliseconds(0)));  // its snapshot
+  hub.Publish(State(1, "vezin", 0.1, 1.0));
+  std::int64_t seq = 2;
+  for (int i = 0; i < 500; ++i) hub.Publish(State(seq++, "forged_" + std::to_string(i), 0.1, 1.0));
+  // Queued: the plant's vezin and the 3 invented channels still kept, one sample each.
   std::set<std::string> stations;
-  for (const json& e : snapshot["events"]) stations.insert(e["station"].get<std::string>());
-  EXPECT_EQ(stations, (std::set<std::string>{"station_0", "station_1", "station_2"}));
+  for (const json& e : Events(*hub.NextChunk(*client, milliseconds(0)))) {
+    if (e.contains("station")) stations.insert(e["station"].get<std::string>());  // no heartbeat
+  }
+  EXPECT_EQ(stations, (std::set<std::string>{"vezin", "forged_497", "forged_498", "forged_499"}));
+}
+
+TEST(DashboardHub, AnotherSendersNumbersNeitherEndNorRestartTheRun) {
+  Hub hub;
+  const auto from = [](DecodedMessage m, std::uint64_t sender) {
+    m.sender = sender;
+    return m;
+  };
+  // The twin (sender 1) numbers 0, 1, 2...; a forger (sender 2) sends 8.8e18, then 5.
+  hub.Publish(from(State(0, "vezin", 0.0, 1.0), 1));
+  hub.Publish(from(State(1, "vezin", 0.1, 1.0), 1));
+  hub.Publish(from(State(8'800'000'000'000'000'000, "vezin", 0.2, 9.0), 2));
+  hub.Publish(from(State(2, "vezin", 0.3, 1.0), 1));
+  hub.Publish(from(State(5, "vezin", 0.4, 9.0), 2));
+  hub.Publish(from(State(3, "vezin", 0.5, 1.0), 1));
+  EXPECT_EQ(hub.Stats().run, 1);
+  EXPECT_EQ(hub.Stats().run_messages, 6u);
+  // A restarted twin is a new sender that starts from 0: a new run.
+  hub.Publish(from(State(0, "vezin", 0.0, 1.0), 3));
+  EXPECT_EQ(hub.Stats().run, 2);
 }
 
 TEST(DashboardHub, OversizedMessageIsRefused) {

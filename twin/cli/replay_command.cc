@@ -15,6 +15,7 @@ namespace {
 struct ReplayOptions {
   std::string log;
   double speed = 1.0;
+  double max_gap_s = messaging::kDefaultMaxGapS;
   std::string lcm_url = DefaultLcmUrl();
   std::string channel_prefix = "SAMPLELINE_";
 };
@@ -26,7 +27,23 @@ int RunReplay(const ReplayOptions& o) {
   if (recording.state == messaging::RecordingState::kNotARecording) {
     throw std::invalid_argument(recording.text);
   }
-  const auto stats = messaging::ReplayLog(o.log, o.speed, o.lcm_url);
+  messaging::ReplayPacing pacing;
+  pacing.max_gap_s = o.max_gap_s;
+  std::uint64_t said = 0;
+  pacing.on_gap_capped = [&o, &said](double asked_s) {
+    // Said as it happens, for the first few: a replay that seems to skip is explained.
+    constexpr std::uint64_t kSaidAtMost = 5;
+    if (++said <= kSaidAtMost) {
+      std::cerr << "replay: the log waits " << asked_s << " s between two records; waiting "
+                << o.max_gap_s << " s (--max-gap)"
+                << (said == kSaidAtMost ? "; further cuts counted at the end" : "") << "\n";
+    }
+  };
+  const auto stats = messaging::ReplayLog(o.log, o.speed, o.lcm_url, pacing);
+  if (stats.gaps_capped > 0) {
+    std::cerr << "replay: " << stats.gaps_capped << " wait(s) longer than --max-gap " << o.max_gap_s
+              << " s cut to it (the longest " << stats.longest_gap_s << " s)\n";
+  }
   std::cout << "replayed " << stats.messages << " message(s) from " << o.log << " ("
             << messaging::DescribeReading(scan) << ")\n";
   if (recording.state == messaging::RecordingState::kIncomplete) {
@@ -45,6 +62,12 @@ Command AddReplayCommand(CLI::App& app) {
   replay->add_option("--speed", o->speed, "Replay speed factor (0: as fast as possible)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  replay
+      ->add_option("--max-gap", o->max_gap_s,
+                   "Longest wait between two messages, s: a longer silence in the log is cut to "
+                   "it, said on stderr")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   replay->add_option("--lcm-url", o->lcm_url, "Where to publish (default: $LCM_DEFAULT_URL)");
   replay
       ->add_option("--channel-prefix", o->channel_prefix, "Prefix of the recorded twin's channels")
