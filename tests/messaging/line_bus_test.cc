@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <set>
 
 #include "messaging/lcm_bus.h"
 #include "messaging/log_file.h"
@@ -55,6 +56,17 @@ TEST(LineBusTest, LogHoldsTheRunAndGivesTheSameTimingVerdicts) {
   EXPECT_EQ(kind(MessageKind::kIncrementResult), increments);
   EXPECT_EQ(kind(MessageKind::kAlarm), results.alarms.size());
   EXPECT_GE(increments, 2u * 7u);  // the original plant takes >= 7 per cycle (the study)
+
+  // The line publishes its samples on the channels a receiver reserves for it (issue 33:
+  // the dashboard keeps them whatever channels are invented), and on no other.
+  const std::vector<std::string> reserved = Channels().PlantSampleChannels();
+  std::set<std::string> sample_channels;
+  for (const DecodedMessage& m : recorded.messages) {
+    if (m.kind == MessageKind::kStationState || m.kind == MessageKind::kPileProfile) {
+      sample_channels.insert(m.channel);
+    }
+  }
+  EXPECT_EQ(sample_channels, std::set<std::string>(reserved.begin(), reserved.end()));
 
   // In simulated-time order.
   for (std::size_t i = 1; i < recorded.messages.size(); ++i) {

@@ -4,7 +4,9 @@
 // exit 3.
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <cstdlib>
@@ -13,7 +15,9 @@
 #include <string>
 #include <vector>
 
+#include "messaging/codec.h"
 #include "messaging/log_file.h"
+#include "tests/address_sanitizer.h"
 
 namespace sampleline::messaging {
 namespace {
@@ -26,8 +30,16 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
+/// The program under test: this build's, or another build's (SAMPLELINE_PROGRAM_UNDER_TEST,
+/// to show that a test fails on the code before a fix).
+const char* Program() {
+  const char* other = std::getenv("SAMPLELINE_PROGRAM_UNDER_TEST");
+  return other != nullptr ? other : SAMPLELINE_PROGRAM;
+}
+
 Outcome Sampleline(const std::string& args) {
-  const std::string command = "LCM_DEFAULT_URL=memq:// " SAMPLELINE_PROGRAM " " + args + " 2>&1";
+  const std::string command =
+      "LCM_DEFAULT_URL=memq:// " + std::string(Program()) + " " + args + " 2>&1";
   Outcome out;
   FILE* pipe = ::popen(command.c_str(), "r");
   if (pipe == nullptr) return out;
@@ -36,6 +48,27 @@ Outcome Sampleline(const std::string& args) {
   const int status = ::pclose(pipe);
   out.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return out;
+}
+
+/// Runs the program with `args` (stdout and stderr to /dev/null); its exit code and its
+/// peak resident set (the kernel's counter, getrusage's ru_maxrss: KiB).
+std::pair<int, long> SamplelinePeakRss(const std::vector<std::string>& args) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    std::vector<char*> argv = {const_cast<char*>(Program())};
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    std::FILE* null = std::fopen("/dev/null", "w");
+    ::dup2(::fileno(null), 1);
+    ::dup2(::fileno(null), 2);
+    ::setenv("LCM_DEFAULT_URL", "memq://", 1);
+    ::execv(Program(), argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ::wait4(pid, &status, 0, &usage);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, usage.ru_maxrss};
 }
 
 Bytes ReadBytes(const fs::path& path) {
@@ -196,6 +229,85 @@ TEST_F(LogCliTest, UndecodableMessagesAreCountedAndMakeTheRecordingIncomplete) {
   EXPECT_NE(o.output.find("1 could not be read (malformed 1"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("vezin_phase_t.phase_name: string length -2147483648"), std::string::npos)
       << o.output;
+}
+
+}  // namespace
+}  // namespace sampleline::messaging
+
+namespace sampleline::messaging {
+namespace {
+
+// A log of station states (what a state-sampled run's log is, 99.8 %) that reached its
+// size cap: written until LogWriter refuses the event that would pass `cap_bytes`.
+fs::path StateLogAtCap(const fs::path& path, std::uint64_t cap_bytes) {
+  LogWriter log(path.string());
+  log.set_max_bytes(cap_bytes);
+  std::vector<std::uint8_t> bytes;
+  lcmt::station_state_t m{};
+  m.station = "vezin";
+  m.mode_name = "running";
+  try {
+    for (std::int64_t seq = 0;; ++seq) {
+      m.seq = seq;
+      m.utime = 100'000 * seq;
+      EncodeInto(m, &bytes);
+      log.Write("SAMPLELINE_STATE_VEZIN", bytes, m.utime);
+    }
+  } catch (const LogFullError&) {
+  }
+  return path;
+}
+
+TEST_F(LogCliTest, CheckTimingMemoryDoesNotGrowWithTheLog) {
+  // Issue 33 finding 5: check-timing held every message (RSS about 3.5 x the log: a log at
+  // the 1 GB cap needed ~3.5 GB). Two logs at their caps, 8 and 32 MB (--max-log-mb's
+  // write-side cap, scaled down: the reader's bound is what is measured).
+  const fs::path small = StateLogAtCap(dir_ / "cap_8mb.lcm", 8u << 20);
+  const fs::path large = StateLogAtCap(dir_ / "cap_32mb.lcm", 32u << 20);
+  const auto [small_exit, small_kib] = SamplelinePeakRss({"check-timing", "--log", small.string()});
+  const auto [large_exit, large_kib] = SamplelinePeakRss({"check-timing", "--log", large.string()});
+  EXPECT_EQ(small_exit, 0);
+  EXPECT_EQ(large_exit, 0);
+  const long growth_kib = large_kib - small_kib;
+  std::cout << "[ figures  ] check-timing peak RSS " << small_kib << " KiB (8 MB log), "
+            << large_kib << " KiB (32 MB log)\n";
+  if (build_info::kAddressSanitizer) {
+    GTEST_SKIP() << "RSS bound not checked under ASan (its quarantine holds freed memory)";
+  }
+  // Holding the messages grew it by ~3.5 x the 24 MB more of log (~84 MB); streamed, the
+  // allocator's margin only: at most 1/8 of the extra log (3 MB).
+  EXPECT_LT(growth_kib, 3 * 1024) << "peak RSS grows with the log";
+}
+
+TEST_F(LogCliTest, ReplayCutsALongSilenceAndSaysSo) {
+  // Issue 33 finding 5: a second record 1e12 us after the first made replay sleep 11.6
+  // days without a word. A twin recording (status, then its ended status) with that gap.
+  const fs::path path = dir_ / "silence.lcm";
+  {
+    LogWriter log(path.string());
+    std::vector<std::uint8_t> bytes;
+    lcmt::twin_status_t status{};
+    status.state_name = "running";
+    EncodeInto(status, &bytes);
+    log.Write("SAMPLELINE_STATUS", bytes, 0);
+    status.seq = 1;
+    status.utime = 1'000'000'000'000;
+    status.state = lcmt::twin_status_t::STATE_ENDED;
+    status.state_name = "ended";
+    EncodeInto(status, &bytes);
+    log.Write("SAMPLELINE_STATUS", bytes, status.utime);
+  }
+  const Outcome o = Sampleline("replay --max-gap 0.01 " + path.string());
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("replayed 2 message(s)"), std::string::npos) << o.output;
+  // 1e12 us at speed 1 is 1e6 s: said as it is cut, and counted at the end.
+  EXPECT_NE(o.output.find("waits 1e+06 s between two records; waiting 0.01 s (--max-gap)"),
+            std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("1 wait(s) longer than --max-gap 0.01 s cut to it"), std::string::npos)
+      << o.output;
+  const Outcome bad = Sampleline("replay --max-gap 0 " + path.string());
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
 }
 
 }  // namespace
