@@ -8,19 +8,27 @@
 
 namespace sampleline::twin {
 
-LogTimelines TimelinesFromLog(const std::string& path, const std::string& channel_prefix) {
+LogTimelines TimelinesFromLog(const std::string& path, const std::string& channel_prefix,
+                              std::uint64_t max_increments) {
   // Streamed: each message goes into the recorder as it is read and none is kept, so memory
   // does not grow with the log (a log at the 1 GB cap is ~99.8 % station states, which the
   // recorder ignores; issue 33).
   plant::TimelineRecorder recorder;
   messaging::ObserverFeed feed(&recorder);
   std::optional<std::string> bad_cycle;  // the first, reported after the assessment
+  std::uint64_t increments = 0;
   int last_summarised = -1;
   bool summarises = false;
   const messaging::RecordedLog log =
       messaging::ReadRecordedLog(path, channel_prefix, [&](const messaging::DecodedMessage& m) {
         if (bad_cycle) return;  // nothing more is delivered: the log is refused
         bad_cycle = messaging::CycleFieldProblem(m);
+        if (!bad_cycle && m.kind == messaging::MessageKind::kVezinCut &&
+            ++increments > max_increments) {
+          bad_cycle = "record " + std::to_string(m.record + 1) + " at byte " +
+                      std::to_string(m.offset) + ": more than " + std::to_string(max_increments) +
+                      " vezin increments in one log (a year of cycles has about 1000000)";
+        }
         if (bad_cycle) return;
         if (const auto* s = std::get_if<messaging::lcmt::cycle_summary_t>(&m.message)) {
           last_summarised = std::max(last_summarised, s->cycle);

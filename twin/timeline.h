@@ -2,6 +2,7 @@
 
 // Cut sequences read back from an LCM log, for `sampleline check-timing --log`.
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,12 +21,20 @@ struct LogTimelines {
   std::string reading;                       // messaging::DescribeReading
 };
 
+/// Vezin increments a log may carry in all: a year of 10-minute cycles at 20 a cycle is
+/// about 1e6. Bounds the timelines kept (24 B an increment, ~100 MB) whatever the log's
+/// length, with the cycle bound (messaging::kMaxLogCycle).
+inline constexpr std::uint64_t kMaxLogIncrements = 4'000'000;
+
 /// Reads an LCM log with our types (the twin's own, or plant instrumentation publishing
 /// the same types) and rebuilds its cycles' timelines with plant::TimelineRecorder.
 /// @throws std::invalid_argument if the log cannot be read, is not a sampleline recording
 /// (empty, not an LCM log, no channel under the prefix: says what was found), or carries a
-/// cycle field out of range (says which record, byte, channel and value).
+/// cycle field out of range (says which record, byte, channel and value) or more than
+/// `max_increments` vezin increments (says where the first one over is). Streams the log:
+/// memory is that of the timelines, not of the log (issue 33).
 LogTimelines TimelinesFromLog(const std::string& path,
-                              const std::string& channel_prefix = "SAMPLELINE_");
+                              const std::string& channel_prefix = "SAMPLELINE_",
+                              std::uint64_t max_increments = kMaxLogIncrements);
 
 }  // namespace sampleline::twin
