@@ -18,7 +18,8 @@ sampleline_embed_assets(
          chart.umd.js=${web_dir}/node_modules/chart.js/dist/chart.umd.js)
 
 add_library(sampleline_dashboard event_json.cc hub.cc dashboard.cc guarded_server.cc
-            connection_stream.cc listen_socket.cc work_pool.cc ${assets_cc})
+            connection_stream.cc listen_socket.cc work_pool.cc request_head.cc stream_slots.cc
+            ${assets_cc})
 target_include_directories(sampleline_dashboard PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sampleline_dashboard PUBLIC sampleline_messaging nlohmann_json::nlohmann_json
                                            PRIVATE PkgConfig::HTTPLIB Threads::Threads)

@@ -30,7 +30,12 @@ bool ConnectionStream::WaitFor(short events, Clock::time_point until) const {
     if (left.count() <= 0) return false;
     pollfd p{fd_, events, 0};
     const int n = ::poll(&p, 1, static_cast<int>(std::min<long long>(left.count(), 1000)));
-    if (n > 0) return (p.revents & (events | POLLHUP | POLLERR)) != 0;
+    if (n > 0) {
+      // A hung-up socket cannot be written (also one the gatekeeper shut down to evict
+      // its stream, guarded_server.cc); for reading it is the end, which read() returns.
+      if (events == POLLOUT && (p.revents & (POLLHUP | POLLERR)) != 0) return false;
+      return (p.revents & (events | POLLHUP | POLLERR)) != 0;
+    }
     if (n < 0 && errno != EINTR) return false;
   }
 }

@@ -4,7 +4,8 @@
 // request's bytes the gatekeeper already read (the whole header block) come first, then
 // the socket, every read against one deadline (a slow-loris body cannot hold a worker) and
 // every write against a timeout per write and, for a file, a deadline for the whole
-// response (a client that reads a byte now and then cannot hold a worker either).
+// response (a client that reads a byte now and then cannot hold a worker either). A socket
+// that is hung up (or shut down by the gatekeeper) is not writable.
 
 #include <httplib.h>
 

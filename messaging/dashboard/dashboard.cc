@@ -71,7 +71,11 @@ std::string ServerStatsJson(const ServerStats& s) {
                         {"request_timeouts", s.request_timeouts},
                         {"headers_too_large", s.headers_too_large},
                         {"files_busy", s.files_busy},
-                        {"streams_busy", s.streams_busy}}
+                        {"streams_busy", s.streams_busy},
+                        {"streams_evicted", s.streams_evicted},
+                        {"requests_refused", s.requests_refused},
+                        {"bodies_refused", s.bodies_refused},
+                        {"ranges_dropped", s.ranges_dropped}}
       .dump();
 }
 
@@ -142,6 +146,8 @@ void Dashboard::SetUpRoutes() {
             static constexpr std::string_view kRetry = "retry: 1000\n\n";
             if (!sink.write(kRetry.data(), kRetry.size())) return false;
           }
+          // A stream evicted for a newer one (stream_slots.h) ends here, not a write later.
+          if (!sink.is_writable()) return false;
           const std::optional<std::string> chunk =
               hub_.NextChunk(*client, std::chrono::milliseconds(500));
           if (!chunk) return false;  // shutting down: close the stream

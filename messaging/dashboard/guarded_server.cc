@@ -12,40 +12,36 @@
 #include <utility>
 
 #include "messaging/dashboard/connection_stream.h"
+#include "messaging/dashboard/request_head.h"
 
 namespace sampleline::messaging::dashboard {
 namespace {
 
 constexpr std::string_view kHeaderEnd = "\r\n\r\n";
 
-// The request target of "GET /events?x HTTP/1.1": "/events".
-std::string_view RequestPath(std::string_view head) {
-  const std::size_t space = head.find(' ');
-  if (space == std::string_view::npos) return {};
-  std::string_view rest = head.substr(space + 1);
-  rest = rest.substr(0, rest.find_first_of(" ?\r\n"));
-  return rest;
-}
-
 // A short answer from the gatekeeper itself (it never waits on a socket): what does not
 // fit into the socket's send buffer at once is not sent.
-void QuickReply(int fd, int status, std::string_view reason, std::string_view text) {
+void QuickReply(int fd, int status, std::string_view reason, std::string_view text,
+                std::string_view extra_headers = "Retry-After: 2\r\n") {
   std::string reply = "HTTP/1.1 " + std::to_string(status) + " " + std::string(reason) +
                       "\r\nContent-Type: text/plain; charset=utf-8\r\nContent-Length: " +
-                      std::to_string(text.size()) +
-                      "\r\nConnection: close\r\nRetry-After: 2\r\n\r\n" + std::string(text);
+                      std::to_string(text.size()) + "\r\nConnection: close\r\n" +
+                      std::string(extra_headers) + "\r\n" + std::string(text);
   [[maybe_unused]] const ssize_t sent =
       ::send(fd, reply.data(), reply.size(), MSG_DONTWAIT | MSG_NOSIGNAL);
 }
 
 }  // namespace
 
-GuardedServer::GuardedServer(ServerLimits limits) : limits_(std::move(limits)) {
+GuardedServer::GuardedServer(ServerLimits limits)
+    : limits_(std::move(limits)),
+      stream_slots_(limits_.stream_threads, limits_.max_streams_per_client,
+                    limits_.stream_min_life) {
   limits_.max_connections = std::max<std::size_t>(limits_.max_connections, 1);
   limits_.max_connections_per_client = std::max<std::size_t>(limits_.max_connections_per_client, 1);
   // Connection handling is ours (Serve()); httplib only parses and routes.
   set_keep_alive_max_count(static_cast<std::size_t>(std::max(limits_.keep_alive_requests, 1)));
-  set_payload_max_length(64 * 1024);  // the routes take no body
+  set_payload_max_length(0);  // the routes take no body (request_head.h refuses one)
 }
 
 GuardedServer::~GuardedServer() { Shutdown(); }
@@ -68,7 +64,10 @@ void GuardedServer::Start() {
   // httplib ends chunked (event-stream) responses once svr_sock_ is invalid; it must hold
   // a valid socket while we serve.
   svr_sock_ = listen_->fd();
-  stream_pool_ = std::make_unique<WorkPool>(limits_.stream_threads, 0);
+  // Streams are admitted within stream_threads (stream_slots_); one admitted in place of
+  // an evicted stream waits in the queue until the evicted one's worker has seen its
+  // socket shut down (at most a NextChunk wait, dashboard.cc).
+  stream_pool_ = std::make_unique<WorkPool>(limits_.stream_threads, limits_.stream_threads);
   file_pool_ = std::make_unique<WorkPool>(limits_.file_threads, limits_.file_queue);
   started_ = true;
   gatekeeper_ = std::thread([this] { GatekeeperLoop(); });
@@ -164,19 +163,19 @@ void GuardedServer::AcceptAll() {
     {
       std::lock_guard<std::mutex> lock(table_mutex_);
       const auto it = per_client_.find(c->ip);
-      const std::size_t has = it == per_client_.end() ? 0 : it->second.connections;
+      const std::size_t has = it == per_client_.end() ? 0 : it->second;
       if (has >= limits_.max_connections_per_client) {
         room = Room::kClientFull;
       } else if (open_ >= limits_.max_connections) {
         room = Room::kServerFull;
       } else {
-        ++per_client_[c->ip].connections;
+        ++per_client_[c->ip];
         ++open_;
       }
     }
     if (room == Room::kServerFull && EvictOldestWaiting()) {
       std::lock_guard<std::mutex> lock(table_mutex_);
-      ++per_client_[c->ip].connections;
+      ++per_client_[c->ip];
       ++open_;
       room = Room::kYes;
     }
@@ -232,24 +231,7 @@ void GuardedServer::ReadSome(const ConnectionPtr& c) {
 
 void GuardedServer::Dispatch(const ConnectionPtr& c) {
   Unwatch(c);
-  const std::string_view path = RequestPath(c->buffer);
-  c->stream = path == "/events";
-  if (c->stream) {
-    bool allowed = false;
-    {
-      std::lock_guard<std::mutex> lock(table_mutex_);
-      PerClient& client = per_client_[c->ip];
-      allowed = client.streams < limits_.max_streams_per_client;
-      if (allowed) ++client.streams;
-    }
-    if (!allowed) {
-      ++counters_.refused_streams_per_client;
-      c->stream = false;
-      QuickReply(c->fd, 503, "Service Unavailable", "too many event streams from this address\n");
-      Close(c);
-      return;
-    }
-  }
+  if (!Vet(c) || (c->stream && !AdmitStream(c))) return;
   WorkPool& pool = c->stream ? *stream_pool_ : *file_pool_;
   if (!pool.TryPost([this, c] { Serve(c); })) {
     ++(c->stream ? counters_.streams_busy : counters_.files_busy);
@@ -259,6 +241,53 @@ void GuardedServer::Dispatch(const ConnectionPtr& c) {
     return;
   }
   ++counters_.requests;
+}
+
+bool GuardedServer::Vet(const ConnectionPtr& c) {
+  const std::size_t end = c->buffer.find(kHeaderEnd) + kHeaderEnd.size();
+  VettedRequest vetted = VetRequestHead(std::string_view(c->buffer).substr(0, end));
+  if (!vetted.admitted) {
+    const bool body = vetted.refusal == RequestRefusal::kBody;
+    ++(body ? counters_.bodies_refused : counters_.requests_refused);
+    QuickReply(c->fd, vetted.status, vetted.reason, vetted.text,
+               vetted.refusal == RequestRefusal::kMethod ? "Allow: GET, HEAD\r\n" : "");
+    Close(c);
+    return false;
+  }
+  if (vetted.range_dropped) ++counters_.ranges_dropped;
+  // Bytes after the block are the next pipelined request (no request has a body).
+  c->buffer = std::move(vetted.head) + c->buffer.substr(end);
+  c->stream = vetted.kind == RequestKind::kEventStream;
+  return true;
+}
+
+bool GuardedServer::AdmitStream(const ConnectionPtr& c) {
+  StreamSlots::Admission admission;
+  {
+    std::lock_guard<std::mutex> lock(table_mutex_);
+    c->id = ++next_stream_id_;
+    admission = stream_slots_.Admit(c->id, c->ip, Clock::now());
+    if (admission.admitted) streams_[c->id] = c;
+    if (admission.evicted) {
+      const auto it = streams_.find(*admission.evicted);
+      if (it != streams_.end()) {
+        // Its worker finds the socket unwritable (connection_stream.h) and ends the stream;
+        // Close() (under this lock, so the descriptor is still this connection's) then
+        // releases nothing more: the slot is already the newcomer's.
+        if (it->second->fd >= 0) ::shutdown(it->second->fd, SHUT_RDWR);
+        streams_.erase(it);
+      }
+    }
+  }
+  if (admission.evicted) ++counters_.streams_evicted;
+  if (admission.admitted) return true;
+  ++(admission.client_full ? counters_.refused_streams_per_client : counters_.streams_busy);
+  c->stream = false;  // it holds no slot
+  QuickReply(c->fd, 503, "Service Unavailable",
+             admission.client_full ? "too many event streams from this address\n"
+                                   : "too many dashboard clients\n");
+  Close(c);
+  return false;
 }
 
 void GuardedServer::ExpireWaiting(Clock::time_point now) {
@@ -330,15 +359,18 @@ void GuardedServer::GiveBack(const ConnectionPtr& c) {
 }
 
 void GuardedServer::Close(const ConnectionPtr& c) {
+  std::lock_guard<std::mutex> lock(table_mutex_);
   if (c->fd < 0) return;
   ::close(c->fd);
   c->fd = -1;
-  std::lock_guard<std::mutex> lock(table_mutex_);
   auto it = per_client_.find(c->ip);
   if (it != per_client_.end()) {
-    if (it->second.connections > 0) --it->second.connections;
-    if (c->stream && it->second.streams > 0) --it->second.streams;
-    if (it->second.connections == 0) per_client_.erase(it);
+    if (it->second > 0) --it->second;
+    if (it->second == 0) per_client_.erase(it);
+  }
+  if (c->stream) {
+    stream_slots_.Release(c->id);
+    streams_.erase(c->id);
   }
   if (open_ > 0) --open_;
 }
@@ -356,6 +388,10 @@ ServerStats GuardedServer::Stats() const {
   s.headers_too_large = counters_.headers_too_large.load();
   s.files_busy = counters_.files_busy.load();
   s.streams_busy = counters_.streams_busy.load();
+  s.streams_evicted = counters_.streams_evicted.load();
+  s.requests_refused = counters_.requests_refused.load();
+  s.bodies_refused = counters_.bodies_refused.load();
+  s.ranges_dropped = counters_.ranges_dropped.load();
   std::lock_guard<std::mutex> lock(table_mutex_);
   s.open = open_;
   return s;

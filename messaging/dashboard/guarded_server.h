@@ -17,10 +17,14 @@
 //   SO_REUSEPORT (listen_socket.h).
 // - Event streams and the other requests have separate worker budgets; a full budget is
 //   answered at once with 503 by the gatekeeper, never queued without bound.
+// - Every request header is vetted before a worker sees it (request_head.h): parsed
+//   strictly, classified and routed on one decoding of its path, no body, one range at
+//   most; httplib gets the vetted, normalised header block.
 // - Per peer address: at most `max_connections_per_client` open connections and
-//   `max_streams_per_client` event streams. Overall at most `max_connections`: beyond
-//   it the connection that has waited longest for its request header is closed to make
-//   room, so a flood of idle sockets cannot lock out a new client.
+//   `max_streams_per_client` event streams; a new stream beyond that (or beyond every
+//   stream worker) closes an old one (stream_slots.h). Overall at most
+//   `max_connections`: beyond it the connection that has waited longest for its request
+//   header is closed to make room, so a flood of idle sockets cannot lock out a new client.
 // Everything refused is counted (Stats(), shown in /stats.json).
 
 #include <httplib.h>
@@ -38,6 +42,7 @@
 
 #include "messaging/dashboard/listen_socket.h"
 #include "messaging/dashboard/server_limits.h"
+#include "messaging/dashboard/stream_slots.h"
 #include "messaging/dashboard/work_pool.h"
 
 namespace sampleline::messaging::dashboard {
@@ -68,7 +73,8 @@ class GuardedServer : public httplib::Server {
     std::string buffer;  // request bytes read so far
     Clock::time_point deadline;
     int requests = 0;
-    bool stream = false;
+    bool stream = false;   // the current request is an event stream holding a slot
+    std::uint64_t id = 0;  // its slot (stream_slots_)
   };
   using ConnectionPtr = std::shared_ptr<Connection>;
 
@@ -80,6 +86,8 @@ class GuardedServer : public httplib::Server {
   void Watch(const ConnectionPtr& connection);
   void ReadSome(const ConnectionPtr& connection);
   void Dispatch(const ConnectionPtr& connection);
+  bool Vet(const ConnectionPtr& connection);
+  bool AdmitStream(const ConnectionPtr& connection);
   void ExpireWaiting(Clock::time_point now);
   bool EvictOldestWaiting();
   void Unwatch(const ConnectionPtr& connection);
@@ -103,19 +111,19 @@ class GuardedServer : public httplib::Server {
   std::mutex returned_mutex_;
   std::vector<ConnectionPtr> returned_;
 
-  // Open connections and streams per peer address (every thread).
-  struct PerClient {
-    std::size_t connections = 0;
-    std::size_t streams = 0;
-  };
+  // Open connections per peer address, and the event streams (every thread).
   mutable std::mutex table_mutex_;
-  std::unordered_map<std::string, PerClient> per_client_;
+  std::unordered_map<std::string, std::size_t> per_client_;
   std::size_t open_ = 0;
+  StreamSlots stream_slots_;
+  std::unordered_map<std::uint64_t, ConnectionPtr> streams_;  // by slot id
+  std::uint64_t next_stream_id_ = 0;
 
   struct Counters {
     std::atomic<std::uint64_t> accepted{0}, requests{0}, refused_per_client{0},
         refused_streams_per_client{0}, evicted{0}, refused_full{0}, request_timeouts{0},
-        headers_too_large{0}, files_busy{0}, streams_busy{0}, waiting{0};
+        headers_too_large{0}, files_busy{0}, streams_busy{0}, waiting{0}, streams_evicted{0},
+        requests_refused{0}, bodies_refused{0}, ranges_dropped{0};
   };
   Counters counters_;
 };

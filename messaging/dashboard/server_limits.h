@@ -13,7 +13,11 @@ struct ServerLimits {
   int listen_backlog = 1024;
   std::size_t max_connections = 1024;
   std::size_t max_connections_per_client = 64;
+  /// Event streams per peer address; beyond it the address's oldest stream is closed to
+  /// make room (stream_slots.h: every local browser shares 127.0.0.1).
   std::size_t max_streams_per_client = 8;
+  /// An event stream is not closed to make room before it has lived this long.
+  std::chrono::milliseconds stream_min_life{2000};
   /// Worker threads for /events (each open stream holds one) and for everything else.
   std::size_t stream_threads = 16;
   std::size_t file_threads = 4;
@@ -39,8 +43,12 @@ struct ServerStats {
   std::uint64_t refused_full = 0;      // no room and nothing to evict
   std::uint64_t request_timeouts = 0;  // no complete header within request_timeout
   std::uint64_t headers_too_large = 0;
-  std::uint64_t files_busy = 0;    // 503: the file budget was full
-  std::uint64_t streams_busy = 0;  // 503: every stream worker was busy
+  std::uint64_t files_busy = 0;        // 503: the file budget was full
+  std::uint64_t streams_busy = 0;      // 503: every stream worker was busy
+  std::uint64_t streams_evicted = 0;   // closed to make room for a newer one (stream_slots.h)
+  std::uint64_t requests_refused = 0;  // 400, 404 or 405 from the gatekeeper (request_head.h)
+  std::uint64_t bodies_refused = 0;    // 413: a request body was announced
+  std::uint64_t ranges_dropped = 0;    // several or malformed ranges: the whole file served
 };
 
 }  // namespace sampleline::messaging::dashboard

@@ -17,6 +17,9 @@ sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
                 TIMING "DashboardHttp.StalledBrowserSlowsNeitherTheHubNorTheOthers" FAST)
 sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging FAST)
 sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard FAST)
+# The gatekeeper's request vetting and stream slots (issue 33), without sockets.
+sampleline_test(dashboard_request_test PREFIX "web." SOURCES request_head_test.cc stream_slots_test.cc
+                LIBS sampleline_dashboard FAST)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
 sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
                 LABELS "load")
