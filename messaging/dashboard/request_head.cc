@@ -221,8 +221,9 @@ VettedRequest VetRequestHead(std::string_view block) {
       !ReadHeaders(block.substr(line_end + kCrlf.size()), &facts) || facts.malformed) {
     return Refuse(RequestRefusal::kMalformed);
   }
-  if (method != "GET" && method != "HEAD") return Refuse(RequestRefusal::kMethod);
+  // A body first: whatever the method, no worker is to wait for it.
   if (facts.body) return Refuse(RequestRefusal::kBody);
+  if (method != "GET" && method != "HEAD") return Refuse(RequestRefusal::kMethod);
   if (path_result == PathResult::kUnroutable) return Refuse(RequestRefusal::kPath);
 
   VettedRequest r;

@@ -9,6 +9,20 @@
 
 namespace sampleline::messaging::dashboard {
 
+/// The most memory the dashboard's own buffers can hold, whatever the network sends it
+/// (docs/dashboard.md and docs/reliability.md state the same), at the defaults of
+/// HubOptions (hub.h) and ServerLimits:
+///     8 MiB  JSON kept for snapshots (HubOptions::max_snapshot_bytes)
+///    64 MiB  queued for browsers (16 streams x HubOptions::client_queue_bytes, 4 MiB)
+///   160 MiB  a snapshot string per request being answered (16 stream workers + 4 file
+///            workers, 8 MiB each)
+///     8 MiB  request headers being read (max_connections 1024 x max_header_bytes + 1)
+///     4 MiB  files being sent (4 file workers x kFileResponseBytes)
+/// = 244 MiB and 1 KiB: at most 245 MiB. tests/web/memory_bound_test.cc adds these up from
+/// the defaults; the attack tests (dashboard_attack_test.cc) measure the process against it.
+inline constexpr std::size_t kFileResponseBytes = std::size_t{1} << 20;  // asset, gzip, zlib
+inline constexpr std::size_t kWorstCaseMemoryBytes = std::size_t{245} << 20;
+
 struct ServerLimits {
   int listen_backlog = 1024;
   std::size_t max_connections = 1024;

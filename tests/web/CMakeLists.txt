@@ -18,11 +18,26 @@ sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
 sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging FAST)
 sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard FAST)
 # The gatekeeper's request vetting and stream slots (issue 33), without sockets.
-sampleline_test(dashboard_request_test PREFIX "web." SOURCES request_head_test.cc stream_slots_test.cc
+sampleline_test(dashboard_request_test PREFIX "web." SOURCES request_head_test.cc stream_slots_test.cc memory_bound_test.cc
                 LIBS sampleline_dashboard FAST)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
 sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
                 LABELS "load")
+
+# Issue 33 finding 3's attacks on the HTTP side, each with a genuine udpm publisher and
+# browser, inside a private network namespace (in_netns.sh, needs root): a few seconds each.
+find_program(UNSHARE_EXECUTABLE unshare)
+add_executable(dashboard_attack_test dashboard_attack_test.cc)
+target_link_libraries(dashboard_attack_test PRIVATE sampleline_dashboard sampleline_test_main)
+sampleline_warnings(dashboard_attack_test)
+if(UNSHARE_EXECUTABLE)
+  add_test(NAME web.DashboardAttack
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:dashboard_attack_test>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # A GTEST_SKIP (outside a namespace) reports as skipped, not passed.
+  set_tests_properties(web.DashboardAttack PROPERTIES LABELS "netns;load;timing" RUN_SERIAL TRUE
+                       TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
+endif()
 
 # A scripted run published with the twin's own publisher (the browser tests' default
 # publisher until they run the twin itself; see tests/web/harness.mjs).

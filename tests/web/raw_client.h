@@ -114,6 +114,25 @@ inline std::size_t ResidentBytes() {
   return 0;
 }
 
+/// The peak resident set size of this process since start or ResetPeakResident(), bytes
+/// (/proc/self/status VmHWM).
+inline std::size_t PeakResidentBytes() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.starts_with("VmHWM:")) return std::stoull(line.substr(6)) * 1024;
+  }
+  return 0;
+}
+
+/// Sets the peak resident set size to the present one (proc(5): clear_refs, value 5).
+inline bool ResetPeakResident() {
+  std::ofstream clear("/proc/self/clear_refs");
+  clear << "5";
+  clear.flush();
+  return static_cast<bool>(clear);
+}
+
 /// Raises the soft limit of open files to the hard one (floods open a thousand sockets).
 inline std::size_t RaiseFileLimit() {
   rlimit limit{};

@@ -74,7 +74,7 @@ TEST(RequestHead, AnAnnouncedBodyIsRefusedAtOnce) {
     EXPECT_EQ(r.status, 413) << header;
     EXPECT_EQ(r.refusal, RequestRefusal::kBody) << header;
   }
-  EXPECT_EQ(VetRequestHead(Block("POST / HTTP/1.1", "Content-Length: 100\r\n")).status, 405);
+  EXPECT_EQ(VetRequestHead(Block("POST / HTTP/1.1", "Content-Length: 100\r\n")).status, 413);
   EXPECT_TRUE(VetRequestHead(Block("GET / HTTP/1.1", "Content-Length: 0\r\n")).admitted);
   EXPECT_EQ(VetRequestHead(Block("GET / HTTP/1.1", "Content-Length: -1\r\n")).status, 400);
 }
