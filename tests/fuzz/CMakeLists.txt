@@ -43,6 +43,14 @@ sampleline_add_fuzzer(sweep_loader
   SOURCES sweep_loader_fuzz.cc ${PROJECT_SOURCE_DIR}/twin/run_budget.cc
   LIBS sampleline_scenarios sampleline_plant_models sampleline_messaging)
 
+# The dashboard's HTTP request path (issue 33): the gatekeeper's vetting, then httplib's
+# parsing and routing in GuardedServer.
+if(TARGET sampleline_dashboard)
+  pkg_check_modules(HTTPLIB_FUZZ REQUIRED IMPORTED_TARGET cpp-httplib)
+  sampleline_add_fuzzer(http_request SOURCES http_request_fuzz.cc
+                        LIBS sampleline_dashboard PkgConfig::HTTPLIB_FUZZ)
+endif()
+
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/messaging/CMakeLists.txt)
   add_subdirectory(messaging)
 endif()
