@@ -283,6 +283,8 @@ TEST_F(DashboardAttack, FourRequestsOfTwoThousandRangesEach) {
   }
   ExpectRootAnswered(2000ms);
   for (std::thread& reader : readers) reader.join();
+  std::cout << "chart.umd.js " << chart << " B; answers " << received[0] << ", " << received[1]
+            << ", " << received[2] << ", " << received[3] << " B\n";
   for (std::size_t bytes : received) {
     // The whole file once (the ranges dropped) and a response header (~200 B; 1 KiB).
     EXPECT_GT(bytes, chart);
@@ -333,6 +335,27 @@ TEST_F(DashboardAttack, SixtyEightPostBodiesTrickledAtAByteASecond) {
   for (int fd : attack.fds) closed += testing::ClosedWithin(fd, 100ms) ? 1 : 0;
   EXPECT_EQ(closed, 68);  // refused at once (413), no worker waited for the bodies
   EXPECT_EQ(ServerStats().value("bodies_refused", 0), 68);
+  ExpectWithinDocumentedMemory();
+  ExpectEveryGenuineMessage(&browser);
+}
+
+TEST_F(DashboardAttack, SixtyEightBrotliRequestsForChartJs) {
+  GenuineBrowser browser(port_);
+  // Found with issue 33: httplib compressed with brotli when asked, 0.5 s of CPU and
+  // ~10 MB per answer of chart.umd.js (gzip: 15 ms). 68 at once (4 file workers + 64
+  // queued) kept `/` waiting for seconds.
+  Attackers attack(port_, 68,
+                   "GET /chart.umd.js HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept-Encoding: br\r\n"
+                   "Connection: close\r\n\r\n");
+  std::atomic<bool> reading{true};
+  std::thread reader([&] {  // the attackers take their answers
+    while (reading.load()) {
+      for (int fd : attack.fds) Drain(fd, 1ms, 1 << 20);
+    }
+  });
+  ExpectRootAnswered(2000ms);
+  reading.store(false);
+  reader.join();
   ExpectWithinDocumentedMemory();
   ExpectEveryGenuineMessage(&browser);
 }
