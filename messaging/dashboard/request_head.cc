@@ -178,23 +178,25 @@ bool ReadHeaders(std::string_view lines, HeaderFacts* facts) {
   return false;  // no empty line
 }
 
+// The gatekeeper's answer to each refusal, in the order of RequestRefusal.
+struct RefusalAnswer {
+  int status;
+  std::string_view reason, text;
+};
+constexpr RefusalAnswer kRefusalAnswers[] = {
+    {400, "Bad Request", "malformed request\n"},
+    {405, "Method Not Allowed", "only GET and HEAD\n"},
+    {413, "Payload Too Large", "no request body is accepted\n"},
+    {404, "Not Found", "not found\n"},
+};
+
 VettedRequest Refuse(RequestRefusal refusal) {
+  const RefusalAnswer& answer = kRefusalAnswers[static_cast<std::size_t>(refusal)];
   VettedRequest r;
   r.refusal = refusal;
-  switch (refusal) {
-    case RequestRefusal::kMalformed:
-      r.status = 400, r.reason = "Bad Request", r.text = "malformed request\n";
-      break;
-    case RequestRefusal::kMethod:
-      r.status = 405, r.reason = "Method Not Allowed", r.text = "only GET and HEAD\n";
-      break;
-    case RequestRefusal::kBody:
-      r.status = 413, r.reason = "Payload Too Large", r.text = "no request body is accepted\n";
-      break;
-    case RequestRefusal::kPath:
-      r.status = 404, r.reason = "Not Found", r.text = "not found\n";
-      break;
-  }
+  r.status = answer.status;
+  r.reason = answer.reason;
+  r.text = answer.text;
   return r;
 }
 
@@ -233,7 +235,7 @@ VettedRequest VetRequestHead(std::string_view block) {
   if (facts.close) {
     r.head += "Connection: close\r\n";
   } else if (facts.keep_alive) {
-    r.head += "Connection: keep-alive\r\n";
+    r.head += "Connection: Keep-Alive\r\n";  // httplib keeps HTTP/1.0 open on this spelling
   }
   if (facts.range_lines == 1 && facts.range) {
     r.head += "Range: " + *facts.range + std::string(kCrlf);

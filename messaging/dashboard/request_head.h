@@ -15,7 +15,7 @@
 //   copy of the whole file in httplib's multipart answer) or a malformed one is dropped,
 //   and the whole file is served (RFC 7233 section 3.1 lets a server ignore Range).
 // - Of the other headers only what httplib acts on is passed on, normalised: Connection
-//   (close or keep-alive) and Accept-Encoding as gzip alone (httplib's brotli costs 0.5 s
+//   (close or Keep-Alive) and Accept-Encoding as gzip alone (httplib's brotli costs 0.5 s
 //   of CPU and 10 MB per response of chart.umd.js; gzip 15 ms).
 
 #include <string>
@@ -30,6 +30,7 @@ enum class RequestKind {
 };
 
 /// Why a request was refused (each has a counter in ServerStats).
+// (request_head.cc answers each from a table in this order.)
 enum class RequestRefusal {
   kMalformed,  // 400: not a request line and headers we can read
   kMethod,     // 405: a method other than GET and HEAD

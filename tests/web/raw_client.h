@@ -104,26 +104,22 @@ inline ProbeResult Probe(int port, const std::string& path, const std::string& s
 
 using sampleline::build_info::kAddressSanitizer;  // tests/address_sanitizer.h
 
-/// Resident set size of this process, bytes (/proc/self/status VmRSS).
-inline std::size_t ResidentBytes() {
+/// A "KEY: N kB" line of /proc/self/status, in bytes (0 if absent).
+inline std::size_t StatusBytes(const std::string& key) {
   std::ifstream status("/proc/self/status");
   std::string line;
   while (std::getline(status, line)) {
-    if (line.starts_with("VmRSS:")) return std::stoull(line.substr(6)) * 1024;
+    if (line.starts_with(key + ":")) return std::stoull(line.substr(key.size() + 1)) * 1024;
   }
   return 0;
 }
 
+/// Resident set size of this process, bytes (/proc/self/status VmRSS).
+inline std::size_t ResidentBytes() { return StatusBytes("VmRSS"); }
+
 /// The peak resident set size of this process since start or ResetPeakResident(), bytes
 /// (/proc/self/status VmHWM).
-inline std::size_t PeakResidentBytes() {
-  std::ifstream status("/proc/self/status");
-  std::string line;
-  while (std::getline(status, line)) {
-    if (line.starts_with("VmHWM:")) return std::stoull(line.substr(6)) * 1024;
-  }
-  return 0;
-}
+inline std::size_t PeakResidentBytes() { return StatusBytes("VmHWM"); }
 
 /// Sets the peak resident set size to the present one (proc(5): clear_refs, value 5).
 inline bool ResetPeakResident() {

@@ -108,7 +108,7 @@ TEST(RequestHead, ConnectionAndGzipArePassedOnBrotliIsNot) {
   VettedRequest r = VetRequestHead(
       Block("GET / HTTP/1.0", "connection: Keep-Alive\r\nAccept-Encoding: gzip, deflate, br\r\n"));
   ASSERT_TRUE(r.admitted);
-  EXPECT_EQ(r.head, "GET / HTTP/1.0\r\nConnection: keep-alive\r\nAccept-Encoding: gzip\r\n\r\n");
+  EXPECT_EQ(r.head, "GET / HTTP/1.0\r\nConnection: Keep-Alive\r\nAccept-Encoding: gzip\r\n\r\n");
   r = VetRequestHead(Block("GET / HTTP/1.1", "Connection: close\r\nAccept-Encoding: br\r\n"));
   EXPECT_EQ(r.head, "GET / HTTP/1.1\r\nConnection: close\r\n\r\n");
   r = VetRequestHead(Block("GET / HTTP/1.1", "Accept-Encoding: gzip;q=0, br\r\n"));
