@@ -34,8 +34,10 @@ if(UNSHARE_EXECUTABLE)
   add_test(NAME web.DashboardAttack
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:dashboard_attack_test>
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # A GTEST_SKIP (outside a namespace) reports as skipped, not passed.
-  set_tests_properties(web.DashboardAttack PROPERTIES LABELS "netns;load;timing" RUN_SERIAL TRUE
+  # A GTEST_SKIP (outside a namespace) reports as skipped, not passed. Not serial: its probes
+  # answer in milliseconds against the 1 s asserted, so it runs beside other tests; COST is
+  # about its seconds (the ordering of a fresh tree, see the browser tests below).
+  set_tests_properties(web.DashboardAttack PROPERTIES LABELS "netns;load;timing" COST 20
                        TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()
 
