@@ -18,7 +18,8 @@ sampleline_embed_assets(
          chart.umd.js=${web_dir}/node_modules/chart.js/dist/chart.umd.js)
 
 add_library(sampleline_dashboard event_json.cc hub.cc dashboard.cc guarded_server.cc
-            connection_stream.cc listen_socket.cc work_pool.cc ${assets_cc})
+            connection_stream.cc listen_socket.cc work_pool.cc request_head.cc stream_slots.cc
+            ${assets_cc})
 # The hub's channel table (issue 33).
 target_sources(sampleline_dashboard PRIVATE channel_table.cc)
 target_include_directories(sampleline_dashboard PUBLIC ${PROJECT_SOURCE_DIR})

@@ -17,6 +17,9 @@ sampleline_test(dashboard_http_test PREFIX "web." SOURCES dashboard_http_test.cc
                 TIMING "DashboardHttp.StalledBrowserSlowsNeitherTheHubNorTheOthers" FAST)
 sampleline_test(pile_tracker_test PREFIX "web." SOURCES pile_tracker_test.cc LIBS sampleline_messaging FAST)
 sampleline_test(dashboard_server_test PREFIX "web." SOURCES dashboard_server_test.cc LIBS sampleline_dashboard FAST)
+# The gatekeeper's request vetting and stream slots (issue 33), without sockets.
+sampleline_test(dashboard_request_test PREFIX "web." SOURCES request_head_test.cc stream_slots_test.cc memory_bound_test.cc
+                LIBS sampleline_dashboard FAST)
 # Floods on loopback (issue 17 reproducer 6): bounded in count and time, about 25 s.
 sampleline_test(dashboard_flood_test PREFIX "web." SOURCES dashboard_flood_test.cc LIBS sampleline_dashboard
                 LABELS "load")
@@ -33,6 +36,24 @@ if(TARGET messaging_udpm_probe AND TARGET messaging_bus_driver AND TARGET sample
     SAMPLELINE_UDPM_PROBE="$<TARGET_FILE:messaging_udpm_probe>"
     SAMPLELINE_BUS_DRIVER="$<TARGET_FILE:messaging_bus_driver>"
     SAMPLELINE_FORGERY_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/netns_udpm_forgery.sh")
+endif()
+
+# Issue 33 finding 3's attacks on the HTTP side, each with a genuine udpm publisher and
+# browser, inside a private network namespace (in_netns.sh, needs root): a few seconds each.
+find_program(UNSHARE_EXECUTABLE unshare)
+add_executable(dashboard_attack_test dashboard_attack_test.cc)
+target_link_libraries(dashboard_attack_test PRIVATE sampleline_dashboard sampleline_test_main)
+sampleline_warnings(dashboard_attack_test)
+sampleline_test_code(dashboard_attack_test)
+if(UNSHARE_EXECUTABLE)
+  add_test(NAME web.DashboardAttack
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh $<TARGET_FILE:dashboard_attack_test>
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  # A GTEST_SKIP (outside a namespace) reports as skipped, not passed. Not serial: its probes
+  # answer in milliseconds against the 1 s asserted, so it runs beside other tests; COST is
+  # about its seconds (the ordering of a fresh tree, see the browser tests below).
+  set_tests_properties(web.DashboardAttack PROPERTIES LABELS "netns;load;timing" COST 20
+                       TIMEOUT 120 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endif()
 
 # A scripted run published with the twin's own publisher (the browser tests' default
