@@ -1,5 +1,7 @@
 #include "kernel/random.h"
 
+#include "kernel/fnv1a.h"
+
 namespace sampleline::kernel {
 namespace {
 
@@ -10,16 +12,6 @@ std::uint64_t SplitMix64(std::uint64_t x) {
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
   x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
   return x ^ (x >> 31);
-}
-
-// FNV-1a: stable across platforms and runs (std::hash is not).
-std::uint64_t Fnv1a(std::string_view text) {
-  std::uint64_t h = 0xCBF29CE484222325ULL;
-  for (const char c : text) {
-    h ^= static_cast<unsigned char>(c);
-    h *= 0x100000001B3ULL;
-  }
-  return h;
 }
 
 }  // namespace

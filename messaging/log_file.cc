@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <type_traits>
 
 namespace sampleline::messaging {
@@ -56,7 +58,9 @@ LogWriter::~LogWriter() {
 
 bool LogWriter::WriteOut() {
   if (buffer_.empty()) return true;
+  errno = 0;
   const bool ok = std::fwrite(buffer_.data(), 1, buffer_.size(), file_.get()) == buffer_.size();
+  if (!ok && write_errno_ == 0) write_errno_ = errno != 0 ? errno : EIO;
   buffer_.clear();
   return ok;
 }
@@ -80,8 +84,9 @@ void LogWriter::Write(const std::string& channel, std::span<const std::uint8_t> 
                        " (--max-log-mb); the events before it are kept");
   }
   if (buffer_.size() + need > buffer_.capacity() && !WriteOut()) {
-    throw std::runtime_error("writing LCM log \"" + path_ + "\" failed (before event " +
-                             std::to_string(events_written_) + ")");
+    throw std::system_error(
+        write_errno_, std::generic_category(),
+        "writing LCM log \"" + path_ + "\" (before event " + std::to_string(events_written_) + ")");
   }
   std::uint8_t header[kHeaderBytes];
   std::uint8_t* p = PutBigEndian(header, kEventlogMagic);
@@ -97,8 +102,10 @@ void LogWriter::Write(const std::string& channel, std::span<const std::uint8_t> 
 }
 
 void LogWriter::Flush() {
-  if (!WriteOut() || std::fflush(file_.get()) != 0) {
-    throw std::runtime_error("flushing LCM log \"" + path_ + "\" failed");
+  if (WriteOut() && write_errno_ == 0 && std::fflush(file_.get()) != 0) write_errno_ = errno;
+  if (write_errno_ != 0) {
+    throw std::system_error(write_errno_, std::generic_category(),
+                            "writing LCM log \"" + path_ + "\"");
   }
 }
 

@@ -64,11 +64,12 @@ class LogWriter {
   LogWriter(const LogWriter&) = delete;
   LogWriter& operator=(const LogWriter&) = delete;
 
-  /// @throws std::runtime_error if the write fails (disk full: the log would be silently
-  /// incomplete otherwise).
+  /// @throws std::system_error with the write's errno if it fails (ENOSPC, disk full: the
+  /// log would be silently incomplete otherwise).
   void Write(const std::string& channel, std::span<const std::uint8_t> data,
              std::int64_t timestamp_us);
   /// Pushes buffered events to the file, so that a reader sees them (end of a run).
+  /// @throws std::system_error if this or any earlier write failed (with its errno).
   void Flush();
 
   const std::string& path() const { return path_; }
@@ -92,6 +93,7 @@ class LogWriter {
   std::uint64_t max_bytes_ = 0;
   bool full_ = false;
   std::int64_t events_dropped_ = 0;
+  int write_errno_ = 0;  // of the first failed write (0: none)
 };
 
 /// Caps on what one record may claim (messaging/README.md lists them with the reasons).

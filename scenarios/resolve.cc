@@ -1,19 +1,32 @@
-// ResolveParameters (scenario.h): the scenario as it ran, for results.json and the report.
+// ResolveParameters and ExactParameters (scenario.h): the scenario as it ran, for
+// results.json and the report, and for its fingerprint.
+
+#include <charconv>
 
 #include "scenarios/scenario.h"
 #include "scenarios/schema.h"
 
 namespace sampleline::scenarios {
+namespace {
 
-std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario) {
-  using detail::FormatNumber;
+// The shortest text that reads back as `v` exactly (30 and 30.00000000001 differ).
+std::string ExactNumber(double v) {
+  char text[32];
+  const auto end = std::to_chars(text, text + sizeof text, v).ptr;
+  return std::string(text, end);
+}
+
+// Every schema parameter and list: in plant units to 10 digits (shown), or `exact`: each
+// number as the double it is stored as, in SI, to its last bit (the fingerprint's).
+std::vector<ResolvedParameter> Resolve(const Scenario& scenario, bool exact) {
   using detail::Type;
+  const auto number = exact ? ExactNumber : detail::FormatNumber;
   // The schema's accessors take a mutable scenario; copies keep the caller's const.
   Scenario sc = scenario, defaults;
-  auto value_text = [](const detail::Param& p, Scenario& c) -> std::string {
+  auto value_text = [&number, exact](const detail::Param& p, Scenario& c) -> std::string {
     switch (p.type) {
       case Type::kNumber:
-        return FormatNumber(p.number(c) / p.scale);
+        return number(exact ? p.number(c) : p.number(c) / p.scale);
       case Type::kInteger:
         return p.integer64 ? std::to_string(p.integer64(c)) : std::to_string(p.integer(c));
       case Type::kBoolean:
@@ -30,28 +43,28 @@ std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario) {
     out.push_back(std::move(r));
   }
   // The lists, written out item by item.
-  auto classes = [](const Scenario& c) {
+  auto classes = [&number](const Scenario& c) {
     std::string s;
     for (const auto& k : c.line.material.classes) {
-      s += (s.empty() ? "" : ", ") + FormatNumber(k.diameter_m * 1e3) + " mm " +
-           FormatNumber(k.mass_fraction * 100.0) + " %";
+      s += (s.empty() ? "" : ", ") + number(k.diameter_m * 1e3) + " mm " +
+           number(k.mass_fraction * 100.0) + " %";
     }
     return s;
   };
-  auto feeders = [](const Scenario& c) {
+  auto feeders = [&number](const Scenario& c) {
     std::string s;
     for (const auto& f : c.line.feed.feeders)
-      s += (s.empty() ? "" : ", ") + f.name + " " + FormatNumber(f.share * 100.0) + " %";
+      s += (s.empty() ? "" : ", ") + f.name + " " + number(f.share * 100.0) + " %";
     return s;
   };
-  auto faults = [](const Scenario& c) {
+  auto faults = [&number](const Scenario& c) {
     static const char* const kKinds[] = {"sensor_miss", "feeder_trip", "belt_stop",
                                          "primary_stall"};
     std::string s;
     for (const auto& f : c.line.faults) {
       s += (s.empty() ? "" : "; ") + std::string(kKinds[static_cast<int>(f.kind)]) + " at " +
-           FormatNumber(f.time_s) + " s";
-      if (f.duration_s > 0) s += " for " + FormatNumber(f.duration_s) + " s";
+           number(f.time_s) + " s";
+      if (f.duration_s > 0) s += " for " + number(f.duration_s) + " s";
       if (!f.target.empty()) s += " on " + f.target;
       if (f.kind == plant::FaultConfig::Kind::kSensorMiss) s += " x" + std::to_string(f.count);
     }
@@ -64,6 +77,16 @@ std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario) {
   list("feed.feeders", feeders(sc), feeders(defaults));
   list("faults", faults(sc), faults(defaults));
   return out;
+}
+
+}  // namespace
+
+std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario) {
+  return Resolve(scenario, false);
+}
+
+std::vector<ResolvedParameter> ExactParameters(const Scenario& scenario) {
+  return Resolve(scenario, true);
 }
 
 }  // namespace sampleline::scenarios

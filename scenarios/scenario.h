@@ -33,6 +33,9 @@ struct ResolvedParameter {
 /// Every schema parameter (the lists included) with its value in `scenario`,
 /// in schema order.
 std::vector<ResolvedParameter> ResolveParameters(const Scenario& scenario);
+/// The same with every number written exactly (the shortest text that reads back as the
+/// same double), for a configuration's fingerprint (twin/run_fingerprint.h).
+std::vector<ResolvedParameter> ExactParameters(const Scenario& scenario);
 
 /// @throws ScenarioError on any problem with the file or an override (never anything
 /// else for bad input).

@@ -3,6 +3,7 @@
 // checks; every value is checked against the schema before any point runs, located at
 // the value. Includes are capped in depth, files and sweeps (input_caps.h).
 
+#include <algorithm>
 #include <filesystem>
 
 #include "scenarios/loader.h"
@@ -85,12 +86,16 @@ SweepSpec LoadOneSweep(const Context& ctx, const YAML::Node& root,
   if (values.size() > kMaxSweepValues)
     ctx.Fail(values, "values", std::to_string(values.size()) + " values", "too many values",
              "at most " + std::to_string(kMaxSweepValues));
-  // Every value against the schema and the cross-field checks, before any run.
+  // Every value against the schema and the cross-field checks, before any run; a value
+  // listed twice would be one point under two names (and one folder).
   for (const auto& v : values) {
     Scenario probe = spec.base;
     detail::ApplyParam(ctx, v, *p, probe);
     ValidateScenario(probe);
-    spec.values.push_back(detail::ReadNumber(ctx, v, spec.parameter, ""));
+    const double value = detail::ReadNumber(ctx, v, spec.parameter, "");
+    if (std::find(spec.values.begin(), spec.values.end(), value) != spec.values.end())
+      ctx.Fail(v, "values", Scalar(v), "the value is listed twice", "each value once");
+    spec.values.push_back(value);
   }
   return spec;
 }
@@ -123,6 +128,16 @@ std::vector<SweepSpec> LoadSweepFile(const std::filesystem::path& path, int dept
     if (!std::filesystem::is_regular_file(sub, ec))
       ctx.Fail(item, "include", Scalar(item), "no such file", "sweep files next to " + ctx.file);
     auto more = LoadSweepFile(sub, depth + 1, budget, overrides);
+    // A sweep's name is its folder below --out: two of one name would share their points.
+    for (const SweepSpec& added : more) {
+      for (const SweepSpec& earlier : out) {
+        if (earlier.name == added.name)
+          ctx.Fail(item, "include", Scalar(item),
+                   "sweep name '" + added.name + "' is already used by " +
+                       std::filesystem::path(earlier.source).filename().string(),
+                   "sweeps of distinct names (their folders below --out)");
+      }
+    }
     out.insert(out.end(), more.begin(), more.end());
     if (out.size() > kMaxSweeps)
       ctx.Fail(item, "include", Scalar(item), "too many sweeps",

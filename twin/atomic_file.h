@@ -9,7 +9,8 @@
 
 namespace sampleline::twin {
 
-/// A file written through `path`.tmp, renamed into place when committed.
+/// A file written through a temporary beside it (`path`.<pid>.<n>.tmp, unique to the
+/// process and the file), renamed into place when committed.
 class AtomicFile {
  public:
   /// @throws std::runtime_error when the temporary cannot be created.
@@ -18,7 +19,8 @@ class AtomicFile {
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   std::ostream& stream() { return out_; }
-  /// Flushes and renames into place. @throws std::runtime_error on a write failure.
+  /// Flushes and renames into place. @throws std::system_error on a write failure with its
+  /// errno (ENOSPC when the disk is full), std::runtime_error when none is known.
   void Commit();
 
  private:
@@ -26,6 +28,10 @@ class AtomicFile {
   std::ofstream out_;
   bool committed_ = false;
 };
+
+/// Throws the failure to write `path`: a std::system_error of `error` (an errno), or a
+/// std::runtime_error when it is 0 (not known).
+[[noreturn]] void ThrowWriteFailure(const std::filesystem::path& path, int error);
 
 /// Writes `text` to `path` atomically (an AtomicFile of one piece).
 /// @throws std::runtime_error on a write failure.

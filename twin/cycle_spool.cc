@@ -1,9 +1,13 @@
 #include "twin/cycle_spool.h"
 
+#include <unistd.h>
+
+#include <cerrno>
 #include <iomanip>
 #include <stdexcept>
 #include <system_error>
 
+#include "twin/atomic_file.h"
 #include "twin/cycle_pieces.h"
 #include "twin/json_stream.h"
 #include "twin/labels.h"
@@ -31,10 +35,12 @@ CycleSpool::CycleSpool(const std::filesystem::path& dir, int replicate) : replic
                                        "report_timing", "increments"};
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     Stream& s = parts_[k];
-    s.path =
-        dir / (".replicate_" + std::to_string(HumanNumber(replicate)) + "." + kNames[k] + ".spool");
+    // The pid keeps two processes' spools apart, whatever folder they are given.
+    s.path = dir / (".replicate_" + std::to_string(HumanNumber(replicate)) + "." +
+                    std::to_string(getpid()) + "." + kNames[k] + ".spool");
+    errno = 0;
     s.out.open(s.path, std::ios::binary | std::ios::trunc);
-    if (!s.out) throw std::runtime_error("cannot write " + s.path.string());
+    if (!s.out) ThrowWriteFailure(s.path, errno);
   }
   parts_[kIncrementRows].out << std::setprecision(10);
 }
@@ -55,11 +61,19 @@ void CycleSpool::Add(const plant::CycleRecord& c, const std::vector<plant::Check
   }
   Compact(parts_[kReportCycles].out, parts_[kReportCycles].count++, ReportCycleJson(c));
   WriteIncrementRows(parts_[kIncrementRows].out, replicate_, c);
+  // The first failed write's errno, taken at once (ENOSPC: the disk is full); Finish throws it.
+  for (const Stream& s : parts_) {
+    if (!s.out && failed_ == nullptr) {
+      failed_ = &s;
+      failed_errno_ = errno;
+    }
+  }
 }
 
 void CycleSpool::Finish() {
   if (finished_) return;
   finished_ = true;
+  if (failed_ != nullptr) ThrowWriteFailure(failed_->path, failed_errno_);
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     Stream& s = parts_[k];
     const bool compact = k == kReportCycles || k == kReportTiming;
@@ -72,8 +86,9 @@ void CycleSpool::Finish() {
         s.out << "\n" << std::string(kResultsElementDepth - 1, ' ') << "]";
       }
     }
+    errno = 0;
     s.out.flush();
-    if (!s.out) throw std::runtime_error("failed writing " + s.path.string());
+    if (!s.out) ThrowWriteFailure(s.path, errno);
     s.out.close();
   }
 }

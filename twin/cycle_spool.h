@@ -22,15 +22,16 @@ class CycleSpool {
  public:
   enum Part { kResultsCycles, kResultsTiming, kReportCycles, kReportTiming, kIncrementRows };
 
-  /// Files `dir`/.replicate_N.<part>.spool (removed with the spool). @throws
-  /// std::runtime_error when one cannot be created.
+  /// Files `dir`/.replicate_N.<pid>.<part>.spool (removed with the spool). @throws
+  /// std::system_error (or std::runtime_error) when one cannot be created.
   CycleSpool(const std::filesystem::path& dir, int replicate);
   ~CycleSpool();
   CycleSpool(const CycleSpool&) = delete;
   CycleSpool& operator=(const CycleSpool&) = delete;
 
   void Add(const plant::CycleRecord& cycle, const std::vector<plant::CheckResult>& timing);
-  /// Closes the arrays; after it, Copy. @throws std::runtime_error on a write failure.
+  /// Closes the arrays; after it, Copy. @throws std::system_error on a write failure, with
+  /// the errno of the first one (ENOSPC: the disk is full).
   void Finish();
   /// The part's bytes (an array's whole value, or the CSV rows) to `out`.
   void Copy(Part part, std::ostream& out) const;
@@ -44,6 +45,8 @@ class CycleSpool {
   int replicate_;
   std::array<Stream, 5> parts_;
   bool finished_ = false;
+  const Stream* failed_ = nullptr;  // the first part whose write failed
+  int failed_errno_ = 0;
 };
 
 /// Feeds each retired cycle to the digest and, when given, the spool.

@@ -16,6 +16,16 @@ json ParametersJson(const std::vector<scenarios::ResolvedParameter>& parameters)
   return a;
 }
 
+std::vector<scenarios::ResolvedParameter> ParametersFromJson(const json& array) {
+  std::vector<scenarios::ResolvedParameter> out;
+  for (const auto& p : array) {
+    out.push_back({p.at("key").get<std::string>(), p.value("unit", ""),
+                   p.at("value").get<std::string>(), p.value("default", ""),
+                   p.value("is_default", false)});
+  }
+  return out;
+}
+
 json VerdictJson(const RunVerdict& verdict, bool human_numbers) {
   const int shift = human_numbers ? 1 : 0;
   auto index = [shift](int i) { return i >= 0 ? json(i + shift) : json(nullptr); };

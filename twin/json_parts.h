@@ -13,6 +13,8 @@ namespace sampleline::twin {
 
 /// [{key, unit, value, default, is_default}, ...]
 nlohmann::json ParametersJson(const std::vector<scenarios::ResolvedParameter>& parameters);
+/// ParametersJson read back. @throws nlohmann::json::exception when malformed.
+std::vector<scenarios::ResolvedParameter> ParametersFromJson(const nlohmann::json& array);
 
 /// {overall, headline, failures: [...], warnings: [...]}; replicate and cycle as 0-based
 /// indices (results.json, like the LCM messages) or, with `human_numbers`, counted from 1

@@ -65,6 +65,7 @@ json RunHeaderJson(const RunResults& r) {
   for (const double d : r.class_sizes_mm) labels.push_back(ClassLabel(d));
   j["class_labels"] = labels;
   j["parameters"] = ParametersJson(r.parameters);
+  if (!r.fingerprint.empty()) j["fingerprint"] = r.fingerprint;
   j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/false);
   if (!r.sweep_parameter.empty()) {
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"value", r.sweep_value}};
@@ -177,6 +178,8 @@ RunResults ReadResultsJson(const std::filesystem::path& path) {
   r.pass_model = j.value("pass_model", "");
   r.version = j.value("version", "");
   r.cycles = j.value("cycles", 0);
+  r.fingerprint = j.value("fingerprint", "");
+  if (j.contains("parameters")) r.parameters = ParametersFromJson(j["parameters"]);
   r.class_sizes_mm = j.at("class_sizes_mm").get<std::vector<double>>();
   if (j.contains("sweep")) {
     r.sweep_parameter = j["sweep"].at("parameter").get<std::string>();

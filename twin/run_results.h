@@ -48,6 +48,7 @@ struct RunResults {
   /// The scenario as it ran (command-line overrides applied): every parameter, its
   /// value and whether it is the default.
   std::vector<scenarios::ResolvedParameter> parameters;
+  std::string fingerprint;  // of the scenario as it ran (run_fingerprint.h)
   std::vector<double> class_sizes_mm;
   std::vector<double> class_feed_pct;  // the feed's size make-up (material.classes)
   std::vector<ReplicateRecord> replicates;

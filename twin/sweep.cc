@@ -3,18 +3,25 @@
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <exception>
 #include <iomanip>
 #include <mutex>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include "twin/atomic_file.h"
 #include "twin/increments_csv.h"
 #include "twin/labels.h"
+#include "twin/output_lock.h"
 #include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results_json.h"
+#include "twin/run_fingerprint.h"
 #include "twin/sweep_shards.h"
 
 namespace sampleline::twin {
@@ -22,36 +29,81 @@ namespace {
 
 using nlohmann::json;
 
+// "<parameter>=<value>", the value to 10 digits as before, or to as many as it takes to
+// read back as itself: distinct values never share a folder (30 and 30.00000000001 did).
 std::string PointDirName(const std::string& parameter, double value) {
-  std::ostringstream os;
-  os << parameter << "=" << std::setprecision(10) << value;
-  return os.str();
+  std::string text;
+  for (int digits = 10; digits <= 17; ++digits) {
+    std::ostringstream os;
+    os << std::setprecision(digits) << value;
+    text = os.str();
+    if (std::strtod(text.c_str(), nullptr) == value) break;
+  }
+  return parameter + "=" + text;
 }
 
-// A point counts as done only when its results.json parses and matches the spec.
-bool LoadFinishedPoint(const std::filesystem::path& file, const scenarios::SweepSpec& spec,
-                       double value, RunResults* out) {
-  if (!std::filesystem::exists(file)) return false;
+// Point k's scenario and options: the base with the swept value, one seed per sweep (every
+// point sees the same replicate seeds, so the points differ only in the swept parameter:
+// common random numbers).
+scenarios::Scenario PointScenario(const scenarios::SweepSpec& spec, std::size_t k) {
+  scenarios::Scenario sc = spec.base;
+  scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
+  return sc;
+}
+
+TwinOptions PointOptions(const scenarios::SweepSpec& spec, const SweepOptions& options) {
+  TwinOptions to;
+  to.replicates = spec.replicates;
+  to.seed = spec.seed;
+  to.pass_model = options.pass_model;
+  return to;
+}
+
+// What a point's results.json must say to stand for the request.
+struct PointRequest {
+  std::string fingerprint;
+  std::vector<scenarios::ResolvedParameter> parameters;  // for the message when it differs
+};
+
+PointRequest RequestOf(const scenarios::SweepSpec& spec, const SweepOptions& options,
+                       std::size_t k) {
+  const scenarios::Scenario sc = PointScenario(spec, k);
+  const TwinOptions to = PointOptions(spec, options);
+  return {RunFingerprintOf(sc, to), scenarios::ResolveParameters(ScenarioAsRun(sc, to))};
+}
+
+enum class PointState { kAbsent, kDone, kOther };
+
+// kDone when the point's results.json parses and its fingerprint is the request's (then
+// read into `out`); kOther when it holds another configuration (`other` says how).
+PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios::SweepSpec& spec,
+                             double value, const PointRequest& request, RunResults* out,
+                             std::string* other = nullptr) {
+  if (!std::filesystem::exists(file)) return PointState::kAbsent;
   try {
     RunResults r = ReadResultsJson(file);
-    if (r.sweep_parameter != spec.parameter || r.sweep_value != value ||
-        static_cast<int>(r.replicates.size()) != spec.replicates) {
-      return false;
+    if (r.fingerprint != request.fingerprint || r.sweep_parameter != spec.parameter ||
+        r.sweep_value != value) {
+      if (other)
+        *other = DescribeDifference({true, r.fingerprint, r.parameters}, request.parameters);
+      return PointState::kOther;
     }
     *out = std::move(r);
-    return true;
+    return PointState::kDone;
   } catch (const std::exception&) {
-    return false;  // unreadable: run it again
+    return PointState::kAbsent;  // unreadable (not a results.json this program finished)
   }
 }
 
 // Every point from its results.json, as a resumed sweep takes them (after other processes
 // ran them). @throws std::runtime_error naming the points that are missing.
-void GatherPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
+void GatherPoints(const scenarios::SweepSpec& spec, const SweepOptions& options,
+                  SweepOutcome* outcome) {
   std::string missing;
   for (std::size_t k = 0; k < spec.values.size(); ++k) {
     const auto file = outcome->dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
-    if (!LoadFinishedPoint(file, spec, spec.values[k], &outcome->points[k])) {
+    if (LoadFinishedPoint(file, spec, spec.values[k], RequestOf(spec, options, k),
+                          &outcome->points[k]) != PointState::kDone) {
       missing += (missing.empty() ? "" : ", ") + PointDirName(spec.parameter, spec.values[k]);
     }
   }
@@ -61,18 +113,13 @@ void GatherPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
 }
 
 // One point: the base with the swept value, run and written into its folder under
-// `sweep_dir`; results.json last, as its presence marks the point done.
+// `sweep_dir`; results.json last, as its presence marks the point done (an earlier
+// configuration's is removed first: the folder never shows it beside this run's files).
 RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& options, std::size_t k,
                     const std::filesystem::path& sweep_dir, Progress& progress,
                     const std::string& resumed_note) {
-  scenarios::Scenario sc = spec.base;
-  scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
-  // One seed per sweep: every point sees the same replicate seeds, so the points
-  // differ only in the swept parameter (common random numbers).
-  TwinOptions to;
-  to.replicates = spec.replicates;
-  to.seed = spec.seed;
-  to.pass_model = options.pass_model;
+  const scenarios::Scenario sc = PointScenario(spec, k);
+  TwinOptions to = PointOptions(spec, options);
   // Inside a point, the cycle being run (a particle-stage point takes minutes).
   const std::string point = PointDirName(spec.parameter, spec.values[k]);
   to.on_cycle = [&progress, &spec, &resumed_note, point](int rep, int cycle, int cycles) {
@@ -82,6 +129,7 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
   };
   const auto dir = sweep_dir / point;
   std::filesystem::create_directories(dir);
+  std::filesystem::remove(dir / "results.json");
   RunResults r = RunScenario(sc, to);
   r.sweep_parameter = spec.parameter;
   r.sweep_value = spec.values[k];
@@ -91,18 +139,48 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
   return r;
 }
 
-// The points a previous run finished (their results.json is there and matches the spec)
-// are read back and counted as resumed; the rest are to run.
-std::vector<bool> ResumeFinishedPoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
+// The points a previous run finished for this very request (their results.json is there
+// with the request's fingerprint) are read back and counted as resumed; the rest are to
+// run. @throws std::invalid_argument when points hold another configuration's results,
+// unless --force (then they run again).
+std::vector<bool> ResumeFinishedPoints(const scenarios::SweepSpec& spec,
+                                       const SweepOptions& options, SweepOutcome* outcome) {
   const std::size_t n = spec.values.size();
   outcome->points.resize(n);
   std::vector<bool> done(n, false);
+  std::string others;
+  int other_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const auto file = outcome->dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
-    done[k] = LoadFinishedPoint(file, spec, spec.values[k], &outcome->points[k]);
+    const std::string point = PointDirName(spec.parameter, spec.values[k]);
+    std::string how;
+    const PointState state =
+        LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.values[k],
+                          RequestOf(spec, options, k), &outcome->points[k], &how);
+    done[k] = state == PointState::kDone;
     if (done[k]) ++outcome->resumed;
+    if (state == PointState::kOther && ++other_count == 1) others = point + ": " + how;
+  }
+  if (other_count > 0 && !options.force) {
+    throw std::invalid_argument(
+        "sweep " + spec.name + ": " + outcome->dir.string() + " holds " +
+        std::to_string(other_count) + " point(s) of another configuration (" + others +
+        (other_count > 1 ? "; and " + std::to_string(other_count - 1) + " more" : "") +
+        "); a sweep resumes only its own points: choose another folder with --out DIR, or add "
+        "--force to run them again");
   }
   return done;
+}
+
+// A point's failure as the sweep reports it: a write error keeps its type (a full disk is
+// exit 1, not an internal error).
+[[noreturn]] void ThrowSweepFailure(const std::string& message, const std::exception_ptr& cause) {
+  try {
+    if (cause) std::rethrow_exception(cause);
+  } catch (const std::system_error&) {
+    throw;
+  } catch (...) {
+  }
+  throw std::runtime_error(message);
 }
 
 }  // namespace
@@ -115,8 +193,12 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   outcome.dir = options.out_dir / spec.name;
   if (shard.child() && shard.sweep != spec.name) return outcome;  // another child's sweep
   std::filesystem::create_directories(outcome.dir);
+  // One writer per folder: the sweep's own process; its --jobs children and mpirun ranks
+  // share the folder with it by design (rank 0 holds it).
+  std::optional<OutputFolderLock> folder_lock;
+  if (!shard.child() && shard.index == 0) folder_lock.emplace(outcome.dir);
   const std::size_t n = spec.values.size();
-  const std::vector<bool> done = ResumeFinishedPoints(spec, &outcome);
+  const std::vector<bool> done = ResumeFinishedPoints(spec, options, &outcome);
   const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
   const bool particles = model == "dem" || model == "liggghts";
   const bool progress_on = options.progress && shard.count == 1;
@@ -137,7 +219,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
                    static_cast<int>(n) - outcome.resumed, options.jobs);
     }
     RunSweepChildren(spec.name, options.jobs, outcome.dir / ".jobs");
-    GatherPoints(spec, &outcome);
+    GatherPoints(spec, options, &outcome);
     return finish();
   }
   // Per point run, with an ETA from the points run so far (resumed points took no time,
@@ -148,6 +230,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::string first_error;
+  std::exception_ptr first_cause;
   auto worker = [&] {
     for (;;) {
       const std::size_t k = next++;
@@ -159,8 +242,10 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
                       PointDirName(spec.parameter, spec.values[k]));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (first_error.empty())
+        if (first_error.empty()) {
           first_error = PointDirName(spec.parameter, spec.values[k]) + ": " + e.what();
+          first_cause = std::current_exception();
+        }
       }
     }
   };
@@ -176,13 +261,13 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
       first_error.empty() ? std::string() : "sweep " + spec.name + " failed at " + first_error;
   if (shard.mpi) {
     MarkRankDone(outcome.dir, shard, error);
-    if (!error.empty()) throw std::runtime_error(error);
+    if (!error.empty()) ThrowSweepFailure(error, first_cause);
     if (shard.index != 0) return outcome;  // rank 0 gathers
     WaitForRanks(outcome.dir, shard);
   }
-  if (!error.empty()) throw std::runtime_error(error);
+  if (!error.empty()) ThrowSweepFailure(error, first_cause);
   if (shard.child()) return outcome;  // the parent gathers
-  if (shard.count > 1) GatherPoints(spec, &outcome);
+  if (shard.count > 1) GatherPoints(spec, options, &outcome);
   return finish();
 }
 

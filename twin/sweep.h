@@ -2,8 +2,10 @@
 
 // Running a sweep: every point and replicate, points in parallel, resumable. Each point's
 // results are written atomically under OUT/<sweep>/<parameter>=<value>/; a restarted sweep
-// takes every point whose results.json is complete and runs only the others, so a killed
-// sweep finishes with exactly the results of an uninterrupted one (runs are deterministic).
+// takes every point whose results.json is complete and carries the request's fingerprint
+// (run_fingerprint.h) and runs only the others, so a killed sweep finishes with exactly the
+// results of an uninterrupted one (runs are deterministic). Points of another configuration
+// are refused unless --force; one sweep writes a folder at a time (output_lock.h).
 
 #include <filesystem>
 #include <functional>
@@ -23,6 +25,8 @@ struct SweepOptions {
   int jobs = 1;
   std::string pass_model;  // "" : the sweep's
   bool progress = true;    // per point with an ETA on stderr, on a terminal only
+  /// Run again the points whose results hold another configuration (else refused).
+  bool force = false;
 };
 
 struct SweepOutcome {

@@ -16,6 +16,7 @@
 #include "twin/dem_factory.h"
 #include "twin/labels.h"
 #include "twin/run_budget.h"
+#include "twin/run_fingerprint.h"
 #include "twin/state_sampling.h"
 #include "twin/version.h"
 
@@ -54,12 +55,30 @@ std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario&
                               "' (allowed: geometric, dem, liggghts)");
 }
 
+scenarios::Scenario ScenarioAsRun(const scenarios::Scenario& scenario, const TwinOptions& options) {
+  scenarios::Scenario ran = scenario;
+  if (options.replicates > 0) ran.replicates = options.replicates;
+  ran.line.seed = options.seed.value_or(scenario.line.seed);
+  if (!options.pass_model.empty()) ran.pass_model = options.pass_model;
+  if (options.cycles > 0) ran.line.cycles = options.cycles;
+  return ran;
+}
+
+bool LiveRun(const TwinOptions& options) {
+  return !options.lcm_url.empty() || options.realtime_factor > 0.0;
+}
+
+std::string RunFingerprintOf(const scenarios::Scenario& scenario, const TwinOptions& options) {
+  return RunFingerprint(ScenarioAsRun(scenario, options),
+                        StateSamplesOn(scenario, LiveRun(options)));
+}
+
 namespace {
 
 // The run's header: what ran (the scenario with the overrides applied), its classes and
 // its sampling rules; no replicate yet.
 RunResults ResultsHeader(const scenarios::Scenario& scenario, const TwinOptions& options,
-                         int replicates, std::uint64_t base_seed) {
+                         std::uint64_t base_seed) {
   RunResults results;
   results.scenario = scenario.line.name;
   results.source = scenario.source;
@@ -70,15 +89,12 @@ RunResults ResultsHeader(const scenarios::Scenario& scenario, const TwinOptions&
   }
   results.rules = plant::CheckSamplingRules(scenario.line);
   // What ran, for results.json and the report: the scenario with the overrides applied.
-  scenarios::Scenario ran = scenario;
-  ran.replicates = replicates;
-  ran.line.seed = base_seed;
-  ran.pass_model = results.pass_model;
-  if (options.cycles > 0) ran.line.cycles = options.cycles;
+  const scenarios::Scenario ran = ScenarioAsRun(scenario, options);
   results.version = ProgramVersion();
   results.base_seed = base_seed;
   results.cycles = ran.line.cycles;
   results.parameters = scenarios::ResolveParameters(ran);
+  results.fingerprint = RunFingerprintOf(scenario, options);
   return results;
 }
 
@@ -226,11 +242,11 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
                        const ReplicateCallback& on_replicate) {
   const int replicates = options.replicates > 0 ? options.replicates : scenario.replicates;
   const std::uint64_t base_seed = options.seed.value_or(scenario.line.seed);
-  RunResults results = ResultsHeader(scenario, options, replicates, base_seed);
+  RunResults results = ResultsHeader(scenario, options, base_seed);
   LiveBus bus;
   OpenBus(options, &bus);
   // Live: someone may watch (a bus, or paced); else the run is only logged.
-  const bool live = !options.lcm_url.empty() || options.realtime_factor > 0.0;
+  const bool live = LiveRun(options);
   const plant::LineConfig line_config = WithStateSampling(scenario, live).line;
   CapsUsed used;
   for (int i = 0; i < replicates; ++i) {

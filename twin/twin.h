@@ -62,6 +62,15 @@ std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario&
                                                       const std::string& model,
                                                       const std::filesystem::path& vtk_dir = {});
 
+/// The scenario as RunScenario runs it: `options`' replicates, seed, pass model and cycles
+/// applied (what results.json's parameters and fingerprint describe).
+scenarios::Scenario ScenarioAsRun(const scenarios::Scenario& scenario, const TwinOptions& options);
+/// Whether a run with `options` is live: someone may watch it (a bus, or paced).
+bool LiveRun(const TwinOptions& options);
+/// The fingerprint of `scenario` run with `options` (run_fingerprint.h), as results.json
+/// will carry it.
+std::string RunFingerprintOf(const scenarios::Scenario& scenario, const TwinOptions& options);
+
 /// Runs every replicate of `scenario`. A replicate that fails midway keeps what it had
 /// recorded, with `error` set; the others still run. Replicate i runs with seed
 /// RandomStreams::ReplicateSeed(base seed, i).

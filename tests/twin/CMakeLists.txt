@@ -82,3 +82,8 @@ set_tests_properties(soak_one_day PROPERTIES TIMEOUT 300 PASS_REGULAR_EXPRESSION
 sampleline_test(segregation_fit_plot_test SOURCES segregation_fit_plot_test.cc LIBS sampleline_cli FAST)
 # compare-pass's requests (twin/cli/compare_pass_command.h), answered by the geometric model.
 sampleline_test(compare_pass_request_test SOURCES compare_pass_request_test.cc LIBS sampleline_cli FAST)
+# An output folder's integrity (issue 33 findings 1 and 2, issue 27 item 8): resumes and
+# reruns keyed on the configuration's fingerprint, one writer per folder, disk full.
+sampleline_test(output_folder_test SOURCES output_folder_test.cc LIBS nlohmann_json::nlohmann_json FAST)
+target_include_directories(output_folder_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(output_folder_test sampleline)

@@ -4,13 +4,15 @@
 //
 // Exit status (all subcommands): 0 success; 1 the run or the checks failed (check-timing:
 // at least one verdict is "fail"); 2 bad input (scenario, sweep or log file, or flags);
-// 3 an internal error.
+// 3 an internal error. A full disk is 1 with "no space left on device".
 
 #include <CLI/CLI.hpp>
+#include <cerrno>
 #include <exception>
 #include <iostream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "scenarios/scenario.h"
@@ -43,6 +45,16 @@ int RunParsed(const std::vector<twin::Command>& commands) {
   } catch (const std::invalid_argument& e) {
     std::cerr << "error: " << e.what() << "\n";
     return twin::kExitBadInput;
+  } catch (const std::system_error& e) {
+    // A full disk is the run failing, said plainly (what it was writing, errno's words);
+    // the outputs of the run are not left half-written (docs/outputs.md).
+    if (e.code() == std::errc::no_space_on_device || e.code().value() == EDQUOT) {
+      std::cerr << "error: no space left on device: " << e.what()
+                << "; free some space or choose another folder with --out DIR\n";
+      return twin::kExitFailed;
+    }
+    std::cerr << "error: " << e.what() << "\n";
+    return twin::kExitInternal;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
     return twin::kExitInternal;

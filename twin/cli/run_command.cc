@@ -9,9 +9,12 @@
 
 #include "scenarios/scenario.h"
 #include "twin/increments_csv.h"
+#include "twin/output_lock.h"
 #include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results_json.h"
+#include "twin/run_fingerprint.h"
+#include "twin/run_staging.h"
 #include "twin/run_summary.h"
 #include "twin/twin.h"
 #include "twin/verdict.h"
@@ -35,7 +38,8 @@ void CheckRunInputs(const RunCommandOptions& o, const scenarios::Scenario& sc,
   RequireWritableFolder(o.vtk_dir, "--vtk", o.vtk_dir);
 }
 
-TwinOptions MakeTwinOptions(const RunCommandOptions& o, const std::filesystem::path& dir) {
+// The run's options but its log and spool folders (the staging folder's, run_staging.h).
+TwinOptions MakeTwinOptions(const RunCommandOptions& o) {
   TwinOptions options;
   options.max_events = o.caps.max_events;
   options.max_log_bytes = o.caps.max_log_bytes;
@@ -47,17 +51,23 @@ TwinOptions MakeTwinOptions(const RunCommandOptions& o, const std::filesystem::p
   options.lcm_url = o.lcm_url;
   options.channel_prefix = o.channel_prefix;
   options.network_rate_limit_hz = o.lcm_rate_hz;
-  options.log_dir = dir;
-  options.spool_dir = dir;  // the cycles go to disk as they retire (flat memory)
   options.vtk_dir = o.vtk_dir;
   return options;
 }
 
-// Writes the run's files and prints its summary; returns the exit status.
-int Report(const RunResults& r, const std::filesystem::path& dir, const std::string& vtk_dir) {
-  WriteResultsJson(r, dir / "results.json");
-  WriteIncrementsCsv(r, dir / "increments.csv");
-  WriteReport(r, dir / "report.html");
+// Writes the run's files into the staging folder, moves them into `dir` and prints the
+// run's summary; returns the exit status.
+int Report(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& dir,
+           const std::string& vtk_dir) {
+  // The logs were written into the staging folder; results.json names them where they land.
+  for (ReplicateRecord& rep : r.replicates) {
+    if (!rep.log_file.empty())
+      rep.log_file = (dir / std::filesystem::path(rep.log_file).filename()).string();
+  }
+  WriteResultsJson(r, staged.staging() / "results.json");
+  WriteIncrementsCsv(r, staged.staging() / "increments.csv");
+  WriteReport(r, staged.staging() / "report.html");
+  staged.Commit();
   const RunVerdict verdict = JudgeRun(r);
   PrintRunSummary(r, verdict, std::cout);
   std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
@@ -81,13 +91,21 @@ int RunScenarioCommand(const RunCommandOptions& o) {
   run_caps.live = !o.lcm_url.empty() || o.realtime > 0.0;  // as RunScenario decides it
   const std::filesystem::path dir = std::filesystem::path(o.out_dir) / sc.line.name;
   CheckRunInputs(o, sc, planned, run_caps, dir);
+  // One writer per folder, and one configuration: the folder's results are replaced only
+  // by this configuration's (an identical rerun), or with --force.
+  const OutputFolderLock lock(dir);
+  TwinOptions options = MakeTwinOptions(o);
+  RequireSameConfiguration(dir, RunFingerprintOf(sc, options),
+                           scenarios::ResolveParameters(ScenarioAsRun(sc, options)), o.force);
   try {
     CheckFreeDisk(dir, EstimateRun(planned, run_caps), run_caps);
   } catch (const std::runtime_error& e) {
     std::cerr << "error: " << e.what() << "\n";
     return kExitFailed;
   }
-  TwinOptions options = MakeTwinOptions(o, dir);
+  StagedRunFolder staged(dir);
+  options.log_dir = staged.staging();
+  options.spool_dir = staged.staging();  // the cycles go to disk as they retire (flat memory)
   // Progress per cycle on a terminal (quiet otherwise).
   const int n_replicates = o.replicates > 0 ? o.replicates : sc.replicates;
   const int n_cycles = sc.line.cycles;  // --cycles is already applied as an override
@@ -97,14 +115,14 @@ int RunScenarioCommand(const RunCommandOptions& o) {
                   std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
                   std::to_string(of));
   };
-  const RunResults r = RunScenario(sc, options, [&](int i, int n, const ReplicateRecord& rep) {
+  RunResults r = RunScenario(sc, options, [&](int i, int n, const ReplicateRecord& rep) {
     if (rep.error.empty()) return;
     progress.Finish();
     std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
                  static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
   });
   progress.Finish();
-  return Report(r, dir, o.vtk_dir);
+  return Report(r, staged, dir, o.vtk_dir);
 }
 
 }  // namespace
@@ -122,7 +140,8 @@ Command AddRunCommand(CLI::App& app) {
   run->add_option("--pass-model", o->pass_model,
                   "geometric, dem or liggghts (default: the scenario's)")
       ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
-  run->add_option("--realtime", o->realtime, "Pace at K x real time (0, the default: as fast as possible)")
+  run->add_option("--realtime", o->realtime,
+                  "Pace at K x real time (0, the default: as fast as possible)")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--cycles", o->cycles, "Cycles (default: the scenario's)")
       ->check(CLI::Range(1, 100000));
@@ -139,6 +158,8 @@ Command AddRunCommand(CLI::App& app) {
   run->add_option("--vtk", o->vtk_dir,
                   "Write VTK frames of every particle-stage pass under DIR/replicate_N/ "
                   "(ParaView; needs --pass-model dem)");
+  run->add_flag("--force", o->force,
+                "Replace results of another configuration in the output folder (else refused)");
   AddCapOptions(run, &o->caps);
   return {run, [o, seed_text, seed_opt] {
             if (*seed_opt) o->seed = *seed_text;

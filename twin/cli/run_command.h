@@ -28,6 +28,7 @@ struct RunCommandOptions {
   double lcm_rate_hz = 1000.0;
   std::vector<std::string> sets;
   std::string vtk_dir;
+  bool force = false;  // replace results of another configuration in the output folder
   RunCaps caps;
 };
 

@@ -20,6 +20,7 @@ struct SweepCommandOptions {
   int jobs = 1;
   std::string pass_model;
   std::vector<std::string> sets;
+  bool force = false;
   RunCaps caps;
 };
 
@@ -31,6 +32,7 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   options.out_dir = o.out_dir;
   options.jobs = o.jobs;
   options.pass_model = o.pass_model;
+  options.force = o.force;
   for (const auto& spec : specs) {
     const SweepOutcome out = RunSweep(spec, options);
     std::cout << "sweep " << out.name << ": " << out.points.size() << " points (" << out.ran
@@ -57,6 +59,8 @@ Command AddSweepCommand(CLI::App& app) {
       ->check(CLI::IsMember({"geometric", "dem", "liggghts"}));
   sweep->add_option("--set", o->sets, std::string(kSetHelp) + " (on every sweep's base)")
       ->type_name("KEY=VALUE");
+  sweep->add_flag("--force", o->force,
+                  "Run again the points whose results in --out hold another configuration");
   AddCapOptions(sweep, &o->caps);
   return {sweep, [o] { return RunSweepCommand(*o); }};
 }
