@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <exception>
 #include <iomanip>
+#include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -171,6 +172,14 @@ std::vector<bool> ResumeFinishedPoints(const scenarios::SweepSpec& spec,
   return done;
 }
 
+// One writer per folder: the sweep's own process; its --jobs children and mpirun ranks
+// share the folder with it by design (rank 0 holds it). Null: shared.
+std::unique_ptr<OutputFolderLock> LockSweepFolder(const Shard& shard,
+                                                  const std::filesystem::path& dir) {
+  if (shard.child() || shard.index != 0) return nullptr;
+  return std::make_unique<OutputFolderLock>(dir);
+}
+
 // A point's failure as the sweep reports it: a write error keeps its type (a full disk is
 // exit 1, not an internal error).
 [[noreturn]] void ThrowSweepFailure(const std::string& message, const std::exception_ptr& cause) {
@@ -193,10 +202,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   outcome.dir = options.out_dir / spec.name;
   if (shard.child() && shard.sweep != spec.name) return outcome;  // another child's sweep
   std::filesystem::create_directories(outcome.dir);
-  // One writer per folder: the sweep's own process; its --jobs children and mpirun ranks
-  // share the folder with it by design (rank 0 holds it).
-  std::optional<OutputFolderLock> folder_lock;
-  if (!shard.child() && shard.index == 0) folder_lock.emplace(outcome.dir);
+  const std::unique_ptr<OutputFolderLock> folder_lock = LockSweepFolder(shard, outcome.dir);
   const std::size_t n = spec.values.size();
   const std::vector<bool> done = ResumeFinishedPoints(spec, options, &outcome);
   const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
@@ -230,7 +236,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   std::atomic<std::size_t> next{0};
   std::mutex error_mutex;
   std::string first_error;
-  std::exception_ptr first_cause;
+  std::exception_ptr first_cause;  // its exception, to keep a write error's type
   auto worker = [&] {
     for (;;) {
       const std::size_t k = next++;
@@ -242,10 +248,9 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
                       PointDirName(spec.parameter, spec.values[k]));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
-        if (first_error.empty()) {
+        if (!first_cause) first_cause = std::current_exception();
+        if (first_error.empty())
           first_error = PointDirName(spec.parameter, spec.values[k]) + ": " + e.what();
-          first_cause = std::current_exception();
-        }
       }
     }
   };

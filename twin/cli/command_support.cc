@@ -1,5 +1,7 @@
 #include "twin/cli/command_support.h"
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <cstdio>
@@ -19,7 +21,9 @@ void RequireWritableFolder(const std::filesystem::path& dir, const std::string& 
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (!ec) {
-    const std::filesystem::path probe = dir / ".sampleline_write_test";
+    // Per process: two runs probing one folder must not remove each other's probe.
+    const std::filesystem::path probe =
+        dir / (".sampleline_write_test." + std::to_string(getpid()));
     std::FILE* f = std::fopen(probe.c_str(), "w");
     if (f) {
       std::fclose(f);
