@@ -26,6 +26,7 @@
 #include "scenarios/schema.h"
 #include "tests/scenarios/struct_fields.h"
 #include "twin/dem_factory.h"
+#include "twin/run_fingerprint.h"
 
 namespace sampleline::scenarios {
 namespace {
@@ -211,6 +212,43 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
     EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
   }
   EXPECT_GT(keys, 80);
+}
+
+// The fingerprint that keys resumes and reruns (twin/run_fingerprint.h) comes from the same
+// table: every key but the free-text description moves it, and so does a value that the
+// 10 digits of results.json's parameters do not show (issue 33 finding 1).
+TEST(SchemaKeys, EveryKeyChangesTheRunFingerprint) {
+  const std::string before = twin::RunFingerprint(LoadScenarioText("name: t\n", "t.yaml"), false);
+  int keys = 0;
+  for (const ParameterInfo& p : DescribeParameters()) {
+    if (p.type == "list" || p.key == "description") continue;
+    bool tried = false;
+    for (const std::string& value : Candidates(p)) {
+      Scenario s;
+      try {
+        s = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}));
+      } catch (const ScenarioError&) {
+        continue;  // a cross-field check refused this value; try the next
+      }
+      tried = true;
+      EXPECT_NE(twin::RunFingerprint(s, false), before) << p.key << "=" << value;
+      break;
+    }
+    EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
+    ++keys;
+  }
+  EXPECT_GT(keys, 80);
+  auto fingerprint = [](const std::string& text) {
+    return twin::RunFingerprint(LoadScenarioText("name: t\n" + text, "t.yaml"), false);
+  };
+  EXPECT_NE(fingerprint("vezin: {aperture_mm: 30.00000000001}\n"),
+            fingerprint("vezin: {aperture_mm: 30}\n"));
+  EXPECT_EQ(fingerprint("description: another text\n"), before);
+  EXPECT_NE(fingerprint("material: {classes: [{size_mm: 2.5, mass_fraction_pct: 100}]}\n"), before);
+  EXPECT_NE(fingerprint("feed: {feeders: [{name: a, share_pct: 100}]}\n"), before);
+  EXPECT_NE(fingerprint("faults: [{kind: sensor_miss, time_s: 30}]\n"), before);
+  // Whether state samples are sent moves results in the 11th digit (docs/outputs.md).
+  EXPECT_NE(twin::RunFingerprint(LoadScenarioText("name: t\n", "t.yaml"), true), before);
 }
 
 // Every field of the headers has its row, or is listed as no key with why; every row binds
