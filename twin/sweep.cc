@@ -30,9 +30,9 @@ namespace {
 
 using nlohmann::json;
 
-// "<parameter>=<value>", the value to 10 digits as before, or to as many as it takes to
-// read back as itself: distinct values never share a folder (30 and 30.00000000001 did).
-std::string PointDirName(const std::string& parameter, double value) {
+// A swept value to 10 digits as before, or to as many as it takes to read back as itself:
+// distinct values never share a folder or look alike in sweep.csv (30 and 30.00000000001 did).
+std::string ValueText(double value) {
   std::string text;
   for (int digits = 10; digits <= 17; ++digits) {
     std::ostringstream os;
@@ -40,7 +40,12 @@ std::string PointDirName(const std::string& parameter, double value) {
     text = os.str();
     if (std::strtod(text.c_str(), nullptr) == value) break;
   }
-  return parameter + "=" + text;
+  return text;
+}
+
+// A point's folder: "<parameter>=<value>".
+std::string PointDirName(const std::string& parameter, double value) {
+  return parameter + "=" + ValueText(value);
 }
 
 // Point k's scenario and options: the base with the swept value, one seed per sweep (every
@@ -293,7 +298,7 @@ void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& 
     row["parameter"] = p.sweep_parameter;
     row["value"] = p.sweep_value;
     json stats = json::array();
-    csv << p.sweep_parameter << "," << p.sweep_value;
+    csv << p.sweep_parameter << "," << ValueText(p.sweep_value);
     for (std::size_t j = 0; j < p.class_stats.size(); ++j) {
       const auto& s = p.class_stats[j].stats;
       auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };

@@ -104,14 +104,17 @@ TEST(OutputFolder, DistinctValuesGetDistinctFoldersAndDuplicatesAreRefused) {
   const fs::path dir = TempDir("values");
   fs::copy_file(Repo() / "scenarios/cds_original.yaml", dir / "base.yaml");
   const std::string head = "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\n";
-  std::ofstream(dir / "close.yaml")
-      << head << "values: [30, 30.00000000001]\nreplicates: 1\ncycles: 1\n"
+  std::ofstream(dir / "close.yaml") << head
+                                    << "values: [30, 30.00000000001]\nreplicates: 1\ncycles: 1\n"
                                        "pass_model: geometric\n";
   const Outcome close = RunProgram("sweep close.yaml --out out", dir);
   ASSERT_EQ(close.status, 0) << close.err;
   EXPECT_NE(close.out.find("(2 run, 0 resumed)"), std::string::npos) << close.out;
   EXPECT_TRUE(fs::exists(dir / "out/s/vezin.aperture_mm=30/results.json"));
   EXPECT_TRUE(fs::exists(dir / "out/s/vezin.aperture_mm=30.00000000001/results.json"));
+  const std::string csv = Slurp(dir / "out/s/sweep.csv");
+  EXPECT_NE(csv.find("\nvezin.aperture_mm,30,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nvezin.aperture_mm,30.00000000001,"), std::string::npos) << csv;
 
   std::ofstream(dir / "twice.yaml") << head << "values: [30, 36, 30.0]\n";
   const Outcome twice = RunProgram("validate twice.yaml", dir);
@@ -265,9 +268,10 @@ wait $pid
 echo $? >"$work/full.status"
 cp -a R "$work/after"
 )";
-  const int raw = std::system(("unshare -m --propagation private sh '" + (dir / "fill.sh").string() +
-                               "' '" + dir.string() + "' '" + Bin() + "' '" + scenario + "'")
-                                  .c_str());
+  const int raw =
+      std::system(("unshare -m --propagation private sh '" + (dir / "fill.sh").string() + "' '" +
+                   dir.string() + "' '" + Bin() + "' '" + scenario + "'")
+                      .c_str());
   if (!WIFEXITED(raw) || WEXITSTATUS(raw) != 0) GTEST_SKIP() << "no private tmpfs here (root?)";
   ASSERT_EQ(Slurp(dir / "earlier.status"), "0\n") << Slurp(dir / "earlier.out");
   EXPECT_EQ(Slurp(dir / "full.status"), "1\n") << Slurp(dir / "full.err");
@@ -275,7 +279,8 @@ cp -a R "$work/after"
             std::string::npos)
       << Slurp(dir / "full.err");
   for (const char* name : {"results.json", "increments.csv", "report.html", "replicate_1.lcmlog"}) {
-    const fs::path was = dir / "earlier/cds_original" / name, is = dir / "after/cds_original" / name;
+    const fs::path was = dir / "earlier/cds_original" / name,
+                   is = dir / "after/cds_original" / name;
     ASSERT_TRUE(fs::exists(is)) << name;
     EXPECT_TRUE(Slurp(was) == Slurp(is)) << name << " changed";
   }
