@@ -328,11 +328,28 @@ TEST_F(SweepFiles, IncludesAreCappedInDepthAndCount) {
     Write("a" + std::to_string(i) + ".yaml",
           "name: a\ninclude: [" + p + ", " + p + ", " + p + ", " + p + "]\n");
   }
+  // Issue 33: the second inclusion of leaf.yaml is a second sweep named "leaf" (they would
+  // share a folder), refused at once: line 2, column 22 of a0.yaml is its second item.
   const std::string e = ErrorOfSweep("a3.yaml");
-  EXPECT_NE(e.find(":2:38: include: too many included files (value a1.yaml; allowed: at most 64 "
-                   "files per study)"),
+  EXPECT_NE(e.find("a0.yaml:2:22: include: sweep name 'leaf' is already used by leaf.yaml"),
             std::string::npos)
       << e;
+  // The file cap with distinct sweeps: 65 leaves in one study, the 65th (line 67: the
+  // list's items start on line 3, at column 5) past the 64 files a study may read.
+  std::string many = "name: m\ninclude:\n";
+  for (int i = 0; i <= kMaxIncludedFiles; ++i) {
+    const std::string leaf = "leaf" + std::to_string(i);
+    Write(leaf + ".yaml", "name: " + leaf +
+                              "\nbase: base.yaml\nparameter: vezin.aperture_mm\n"
+                              "values: [30]\n");
+    many += "  - " + leaf + ".yaml\n";
+  }
+  Write("many.yaml", many);
+  const std::string cap = ErrorOfSweep("many.yaml");
+  EXPECT_NE(cap.find("many.yaml:67:5: include: too many included files (value leaf64.yaml; "
+                     "allowed: at most 64 files per study)"),
+            std::string::npos)
+      << cap;
 }
 
 // Issue 33 finding 7: a base or include that is no YAML mapping (any readable file) was
