@@ -25,13 +25,16 @@ void WriteSweep(const fs::path& dir, const std::string& model, const std::string
       << "cycles: 1\npass_model: " << model << "\n";
 }
 
-// Every file of a sweep's output that does not carry a wall time.
+// Every file of a sweep's output that does not carry a wall time (or, the folder's lock,
+// the pid of the run that held it: docs/outputs.md).
 void ExpectSameResults(const fs::path& a, const fs::path& b) {
   std::size_t compared = 0;
   for (const auto& e : fs::recursive_directory_iterator(a)) {
     if (!e.is_regular_file()) continue;
     const fs::path rel = fs::relative(e.path(), a);
-    if (rel.filename() == "timing.json" || rel.filename() == "results.json") continue;
+    if (rel.filename() == "timing.json" || rel.filename() == "results.json" ||
+        rel.filename() == ".sampleline.lock")
+      continue;
     ASSERT_TRUE(fs::exists(b / rel)) << rel;
     EXPECT_EQ(Slurp(e.path()), Slurp(b / rel)) << rel;
     ++compared;
