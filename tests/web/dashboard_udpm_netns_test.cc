@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "messaging/channels.h"
+#include "messaging/dashboard/server_limits.h"
 #include "messaging/replay.h"
 
 namespace {
@@ -83,9 +85,27 @@ TEST(DashboardUdpmNetns, ForgedChannelsAndNumbersLetEveryGenuineMessageThrough) 
     EXPECT_EQ(shown_latest[channel], seq) << channel << " is not the run's latest";
   }
   for (std::int64_t seq : events) EXPECT_TRUE(shown.contains(seq)) << "event " << seq << " missing";
+
+  // Under the attack the page stays served: `/` answered 200 within 1 s at every probe (one
+  // every 100 ms while the run was published), and the dashboard's resident memory grew by
+  // less than its documented worst case (server_limits.h, docs/dashboard.md).
+  std::istringstream probes(Slurp(work / "probes.txt"));
+  int probe_count = 0;
+  int probes_failed = -1;
+  double slowest_s = -1.0;
+  probes >> probe_count >> probes_failed >> slowest_s;
+  EXPECT_GT(probe_count, 0);
+  EXPECT_EQ(probes_failed, 0) << "of " << probe_count << " probes of /";
+  EXPECT_LT(slowest_s, 1.0);
+  const std::size_t rss_before = std::stoull(Slurp(work / "rss_before_kb.txt")) * 1024;
+  const std::size_t rss_peak = std::stoull(Slurp(work / "rss_peak_kb.txt")) * 1024;
+  EXPECT_LT(rss_peak - std::min(rss_peak, rss_before),
+            sampleline::messaging::dashboard::kWorstCaseMemoryBytes);
   std::cout << "[ figures  ] " << genuine.messages.size() << " genuine messages, " << forged
             << " forged; hub channels " << stats["channels"] << ", evicted "
-            << stats.value("evicted_channels", json(-1)) << "\n";
+            << stats.value("evicted_channels", json(-1)) << "; / probed " << probe_count
+            << " times, slowest " << slowest_s << " s; peak RSS " << rss_peak / 1024
+            << " KiB (before the attack " << rss_before / 1024 << " KiB)\n";
   fs::remove_all(work);
 }
 

@@ -22,6 +22,32 @@ until fetch /stats.json > /dev/null 2>&1; do
   i=$((i + 1)); [ $i -gt 100 ] && { echo "dashboard never served"; exit 1; }
   sleep 0.05
 done
+# The dashboard's resident memory before the attack, and `/` probed every 100 ms, each
+# within 1 s, until the run has ended (at most 600 probes): the slowest answer and how many
+# failed, in probes.txt.
+rss_kb() { awk -v k="$1:" '$1 == k { print $2 }' "/proc/$dash/status"; }
+rss_kb VmRSS > "$work/rss_before_kb.txt"
+python3 - "$port" "$work" <<'PROBE' &
+import os, sys, time, urllib.request
+port, work = sys.argv[1], sys.argv[2]
+count = failed = 0
+slowest = 0.0
+while count < 600 and not os.path.exists(os.path.join(work, 'stop')):
+    start = time.monotonic()
+    try:
+        with urllib.request.urlopen(f'http://127.0.0.1:{port}/', timeout=1) as answer:
+            answer.read()
+            ok = answer.status == 200
+    except Exception:
+        ok = False
+    slowest = max(slowest, time.monotonic() - start)
+    count += 1
+    failed += 0 if ok else 1
+    time.sleep(0.1)
+with open(os.path.join(work, 'probes.txt'), 'w') as out:
+    out.write(f'{count} {failed} {slowest:.3f}\n')
+PROBE
+prober=$!
 # First the lock-out: 200 invented channels, every one numbered 0.
 "$probe" forge 239.255.76.67 7667 200 0
 sleep 0.2
@@ -34,3 +60,6 @@ wait $forger
 sleep 0.5  # the last datagrams through the dashboard's hub
 fetch /stats.json > "$work/stats.json"
 fetch /snapshot.json > "$work/snapshot.json"
+touch "$work/stop"
+wait $prober
+rss_kb VmHWM > "$work/rss_peak_kb.txt"
