@@ -26,10 +26,10 @@ if [[ -n ${SAMPLELINE_STUDY_PASS_MODEL:-} ]]; then
   model_flag=(--pass-model "$SAMPLELINE_STUDY_PASS_MODEL")
 fi
 "$bin" sweep "$sweep" --out "$out/sweeps" --jobs "$(nproc)" "${sweep_flag[@]}"
+# --resume keeps a configuration's results only when they are of this very command (its
+# fingerprint: replicates, pass model, every key); a folder of another refuses (exit 2).
 for config in cds_original cds_improved; do
-  if [[ ! -f $out/configs/$config/results.json ]]; then
-    "$bin" run "scenarios/$config.yaml" --replicates "$replicates" "${model_flag[@]}" --out "$out/configs" > /dev/null
-  fi
+  "$bin" run "scenarios/$config.yaml" --replicates "$replicates" "${model_flag[@]}" --out "$out/configs" --resume > /dev/null
 done
 end=$(date +%s.%N)
 node scripts/study_report.mjs "$out" "$sweep" "$doc" "$(awk "BEGIN{print $end - $start}")"

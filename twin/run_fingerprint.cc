@@ -53,6 +53,7 @@ RecordedRun ReadRecordedRun(const std::filesystem::path& results_json) {
     const json j = json::parse(in, skip_replicates);
     r.fingerprint = j.value("fingerprint", "");
     r.parameters = ParametersFromJson(j.at("parameters"));
+    if (j.contains("verdict")) r.overall = j["verdict"].value("overall", "");
     r.present = true;
   } catch (const std::exception&) {
     r = RecordedRun{};  // not a results.json of this program

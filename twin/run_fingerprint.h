@@ -30,6 +30,7 @@ struct RecordedRun {
   bool present = false;     // a results.json that parses
   std::string fingerprint;  // "": written by a version without fingerprints
   std::vector<scenarios::ResolvedParameter> parameters;
+  std::string overall;  // the verdict: "pass" or "fail" ("" if absent)
 };
 
 /// Reads the header of `results_json` (its replicates are skipped unread into memory, so a

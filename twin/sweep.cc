@@ -91,7 +91,7 @@ PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios:
     if (r.fingerprint != request.fingerprint || r.sweep_parameter != spec.parameter ||
         r.sweep_value != value) {
       if (other)
-        *other = DescribeDifference({true, r.fingerprint, r.parameters}, request.parameters);
+        *other = DescribeDifference({true, r.fingerprint, r.parameters, ""}, request.parameters);
       return PointState::kOther;
     }
     *out = std::move(r);

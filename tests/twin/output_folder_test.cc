@@ -176,6 +176,16 @@ TEST(OutputFolder, RunWithAnotherConfigurationRefusesToReplaceTheBaseline) {
   };
   EXPECT_TRUE(stable(Slurp(results)) == stable(before));
 
+  // --resume keeps the identical configuration's results, runs nothing, exits with their
+  // verdict; of another configuration it refuses as a plain run does (scripts/study.sh).
+  const std::string kept = Slurp(results);
+  const Outcome resumed = RunProgram(run + " --resume", dir);
+  EXPECT_EQ(resumed.status, baseline.status) << resumed.err;
+  EXPECT_NE(resumed.out.find("resumed:"), std::string::npos) << resumed.out;
+  EXPECT_TRUE(Slurp(results) == kept) << "--resume rewrote results.json";
+  EXPECT_EQ(RunProgram(run + " --seed 2 --resume", dir).status, 2);
+  EXPECT_TRUE(Slurp(results) == kept);
+
   const Outcome forced = RunProgram(run + " --set vezin.delay_s=100 --force", dir);
   ASSERT_TRUE(Finished(forced)) << forced.err;
   const nlohmann::json j = nlohmann::json::parse(Slurp(results));

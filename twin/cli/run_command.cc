@@ -95,8 +95,19 @@ int RunScenarioCommand(const RunCommandOptions& o) {
   // by this configuration's (an identical rerun), or with --force.
   const OutputFolderLock lock(dir);
   TwinOptions options = MakeTwinOptions(o);
-  RequireSameConfiguration(dir, RunFingerprintOf(sc, options),
+  const std::string fingerprint = RunFingerprintOf(sc, options);
+  RequireSameConfiguration(dir, fingerprint,
                            scenarios::ResolveParameters(ScenarioAsRun(sc, options)), o.force);
+  if (o.resume) {
+    // A results.json is written last, into place, only when the run is complete (staged
+    // folder): with this fingerprint it is this run's result; its verdict is the exit code.
+    const RecordedRun recorded = ReadRecordedRun(dir / "results.json");
+    if (recorded.present && recorded.fingerprint == fingerprint && !recorded.overall.empty()) {
+      std::cout << "resumed: " << dir.string() << " holds this configuration's results ("
+                << recorded.overall << "); nothing run\n";
+      return recorded.overall == "pass" ? kExitOk : kExitFailed;
+    }
+  }
   try {
     CheckFreeDisk(dir, EstimateRun(planned, run_caps), run_caps);
   } catch (const std::runtime_error& e) {
@@ -160,6 +171,9 @@ Command AddRunCommand(CLI::App& app) {
                   "(ParaView; needs --pass-model dem)");
   run->add_flag("--force", o->force,
                 "Replace results of another configuration in the output folder (else refused)");
+  run->add_flag("--resume", o->resume,
+                "Keep the output folder's results when they are this configuration's (same "
+                "fingerprint) and exit with their verdict; else run");
   AddCapOptions(run, &o->caps);
   return {run, [o, seed_text, seed_opt] {
             if (*seed_opt) o->seed = *seed_text;

@@ -28,7 +28,8 @@ struct RunCommandOptions {
   double lcm_rate_hz = 1000.0;
   std::vector<std::string> sets;
   std::string vtk_dir;
-  bool force = false;  // replace results of another configuration in the output folder
+  bool force = false;   // replace results of another configuration in the output folder
+  bool resume = false;  // keep the folder's results when they are this configuration's
   RunCaps caps;
 };
 
