@@ -190,6 +190,7 @@ RunResults ReadResultsJson(const std::filesystem::path& path) {
     rep.index = jr.at("replicate").get<int>();
     rep.seed = std::stoull(jr.at("seed").get<std::string>());
     rep.wall_seconds = jr.value("wall_s", 0.0);
+    rep.error = jr.value("error", "");
     for (const auto& e : jr.at("composite_extraction_pct")) {
       rep.composite_pct.push_back(e.is_null() ? std::nullopt
                                               : std::optional<double>(e.get<double>()));

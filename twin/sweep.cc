@@ -80,8 +80,10 @@ PointRequest RequestOf(const scenarios::SweepSpec& spec, const SweepOptions& opt
 
 enum class PointState { kAbsent, kDone, kOther };
 
-// kDone when the point's results.json parses and its fingerprint is the request's (then
-// read into `out`); kOther when it holds another configuration (`other` says how).
+// kDone when the point's results.json parses, its fingerprint is the request's and every
+// replicate ran to its end (then read into `out`); kOther when it holds another
+// configuration (`other` says how). A replicate stopped midway (a run-time cap, an error)
+// is no result to keep: the point runs again, under the caps given now.
 PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios::SweepSpec& spec,
                              double value, const PointRequest& request, RunResults* out,
                              std::string* other = nullptr) {
@@ -93,6 +95,9 @@ PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios:
       if (other)
         *other = DescribeDifference({true, r.fingerprint, r.parameters, ""}, request.parameters);
       return PointState::kOther;
+    }
+    for (const ReplicateRecord& rep : r.replicates) {
+      if (!rep.error.empty()) return PointState::kAbsent;
     }
     *out = std::move(r);
     return PointState::kDone;

@@ -82,6 +82,30 @@ TEST(OutputFolder, SweepRerunWithASetRefusesInsteadOfResumingStaleResults) {
 
 // The two other stale resumes of finding 1: another pass model, another seed. Both refuse
 // before any point runs (the dem points would take minutes).
+// A point whose replicate stopped midway (a run-time cap that bit, an error) holds no
+// result to keep: the sweep runs it again rather than resume it.
+TEST(OutputFolder, APointWithAReplicateStoppedMidwayRunsAgain) {
+  const fs::path dir = SixPointSweep("stopped_point");
+  const Outcome first = RunProgram("sweep sweep.yaml --out S", dir);
+  ASSERT_EQ(first.status, 0) << first.err;
+  // The point as a stopped run leaves it: its replicate records the error that stopped it
+  // (results_json.cc writes "error" for such a replicate).
+  fs::path point;
+  for (const auto& entry : fs::directory_iterator(dir / "S/s")) {
+    if (entry.is_directory()) point = entry.path();
+  }
+  ASSERT_FALSE(point.empty());
+  nlohmann::json stopped = nlohmann::json::parse(Slurp(point / "results.json"));
+  stopped["replicates"][0]["error"] = "run stopped: the event cap (--max-events) was reached";
+  std::ofstream(point / "results.json") << stopped.dump();
+  const Outcome again = RunProgram("sweep sweep.yaml --out S", dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  // SixPointSweep has six points: the stopped one runs, the other five resume.
+  EXPECT_NE(again.out.find("(1 run, 5 resumed)"), std::string::npos) << again.out;
+  EXPECT_FALSE(
+      nlohmann::json::parse(Slurp(point / "results.json"))["replicates"][0].contains("error"));
+}
+
 TEST(OutputFolder, SweepRerunWithAnotherPassModelOrSeedRefuses) {
   const fs::path dir = SixPointSweep("stale_model");
   ASSERT_EQ(RunProgram("sweep sweep.yaml --out out", dir).status, 0);
