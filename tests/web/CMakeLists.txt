@@ -102,7 +102,7 @@ endif()
 # (about 400 s of CI's wall time); first, they run beside the unit tests.
 set(browser_cost_live 75)
 set(browser_cost_replay 30)
-set(browser_cost_reconnect 75)
+set(browser_cost_reconnect 45)
 set(browser_cost_piles 50)
 foreach(name live replay reconnect piles)
   add_test(NAME dashboard_browser_${name}

@@ -110,8 +110,10 @@ export async function startDashboard({ url = LCM_URL, port = 0, args = [] } = {}
 /// Starts a publisher for one run; `done` resolves to its exit code, `expectedFile` is
 /// where the expected values will be once it is done. `rate` paces the scripted publisher
 /// and `realtime` the twin (50: a 1200 s cycle in 24 s); 0 runs either unpaced.
+/// `twinArgs` are added to the twin's command (SAMPLELINE_DASHBOARD_PUBLISHER), `args` to the
+/// scripted publisher's.
 export function startPublisher({ url = LCM_URL, seed = 1, expected, log = '', rate = 20,
-  realtime = rate === 0 ? 0 : 50, stopAfterCycle = -1, args = [] }) {
+  realtime = rate === 0 ? 0 : 50, stopAfterCycle = -1, args = [], twinArgs = [] }) {
   const outDir = path.join(OUT_DIR, `run-${path.basename(expected, '.json')}`);
   fs.rmSync(outDir, { recursive: true, force: true });
   fs.mkdirSync(outDir, { recursive: true });
@@ -121,6 +123,7 @@ export function startPublisher({ url = LCM_URL, seed = 1, expected, log = '', ra
   let argv;
   if (env.SAMPLELINE_DASHBOARD_PUBLISHER) {
     argv = JSON.parse(env.SAMPLELINE_DASHBOARD_PUBLISHER).map(fill);
+    argv.push(...twinArgs);
   } else {
     argv = [required('SAMPLELINE_SCRIPTED_PUBLISHER'), '--lcm-url', url, '--seed', String(seed),
       '--expected', expected, '--rate', String(rate), '--stop-after-cycle', String(stopAfterCycle)];

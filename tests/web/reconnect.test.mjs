@@ -33,9 +33,12 @@ test('twin killed, the page says no data; twin restarts, the page follows the ne
 
     // Run 2: sequence numbers start again; the page drops run 1 and shows run 2 only.
     const secondFile = path.join(OUT_DIR, 'reconnect-2.json');
-    // Runs 2 and 3 are only watched to their end: paced at 200 x (18 s a run, not 72 s at
-    // the 50 x of run 1, which the page must catch mid-run).
-    const second = startPublisher({ seed: 12, expected: secondFile, rate: 20, realtime: 200 });
+    // Runs 2 and 3 are only watched to their end, for their cycles and increments: paced at
+    // 200 x and without the stations' state samples. With them, the twin's 1000 messages/s
+    // cap on udpm (run --lcm-rate) held each run to about 70 s whatever its pace; without,
+    // about 18 s. Run 1, which the page must catch mid-run, keeps the default publishing.
+    const quick = { rate: 20, realtime: 200, twinArgs: ['--set', 'state_samples=off'] };
+    const second = startPublisher({ seed: 12, expected: secondFile, ...quick });
     assert.equal(await second.done, 0);
     const expected2 = await loadExpected(second.expectedFile);
     const view2 = await waitForPage(page, (v) => v.run === '#2' && complete(expected2)(v),
@@ -49,7 +52,7 @@ test('twin killed, the page says no data; twin restarts, the page follows the ne
     dashboard = await startDashboard({ port });
     await waitForPage(page, (v) => v.conn === 'waiting', { what: 'the page back on the new server', timeout: 15000 });
     const thirdFile = path.join(OUT_DIR, 'reconnect-3.json');
-    const third = startPublisher({ seed: 13, expected: thirdFile, rate: 20, realtime: 200 });
+    const third = startPublisher({ seed: 13, expected: thirdFile, ...quick });
     assert.equal(await third.done, 0);
     const expected3 = await loadExpected(third.expectedFile);
     const view3 = await waitForPage(page, (v) => v.run === '#1' && complete(expected3)(v),

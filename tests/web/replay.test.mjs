@@ -14,8 +14,10 @@ let log = path.join(OUT_DIR, 'replay.lcmlog');
 let expectedFile = path.join(OUT_DIR, 'replay-expected.json');
 
 test('record a run into an LCM log', async () => {
-  // The twin's own log (simulated-time stamps), written while it publishes on udpm.
-  const publisher = startPublisher({ seed: 21, expected: expectedFile, log, rate: 0 });
+  // The twin's own log (simulated-time stamps), unpaced and on memq:// (in its own process:
+  // nobody listens). On udpm its 1000 messages/s cap (run --lcm-rate) held the recording to
+  // about 70 s; the log holds every message either way.
+  const publisher = startPublisher({ url: 'memq://', seed: 21, expected: expectedFile, log, rate: 0 });
   assert.equal(await publisher.done, 0);
   expectedFile = publisher.expectedFile;
   log = publisher.logFile;
