@@ -35,8 +35,12 @@ struct ServerLimits {
   /// Worker threads for /events (each open stream holds one) and for everything else.
   std::size_t stream_threads = 16;
   std::size_t file_threads = 4;
-  /// Requests for files or status that may wait for a file worker.
-  std::size_t file_queue = 64;
+  /// Requests for files or status that may wait for a file worker (each holds only its
+  /// connection, counted under max_connections). 128: a burst of 68 requests for the 200 kB
+  /// chart.umd.js (4 workers + the old 64) filled the queue at once and the page itself was
+  /// told 503 (web.DashboardAttack.SixtyEightBrotliRequestsForChartJs, on a clean clone);
+  /// behind 128 gzip answers of ~15 ms on 4 workers the page waits about 0.5 s.
+  std::size_t file_queue = 128;
   std::size_t max_header_bytes = 8192;
   std::chrono::milliseconds request_timeout{5000};
   /// One write on an event stream; a whole response of any other request.

@@ -343,7 +343,9 @@ TEST_F(DashboardAttack, SixtyEightBrotliRequestsForChartJs) {
   GenuineBrowser browser(port_);
   // Found with issue 33: httplib compressed with brotli when asked, 0.5 s of CPU and
   // ~10 MB per answer of chart.umd.js (gzip: 15 ms). 68 at once (4 file workers + 64
-  // queued) kept `/` waiting for seconds.
+  // queued, as the queue then was) kept `/` waiting for seconds; with gzip they still
+  // filled that queue at once and `/` was told 503 (a clean clone, 2026-12-25): the queue
+  // is 128 deep (server_limits.h).
   Attackers attack(port_, 68,
                    "GET /chart.umd.js HTTP/1.1\r\nHost: 127.0.0.1\r\nAccept-Encoding: br\r\n"
                    "Connection: close\r\n\r\n");
