@@ -1,5 +1,8 @@
 #include "scenarios/reader.h"
 
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -8,7 +11,9 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <regex>
+#include <sstream>
 
 #include "scenarios/input_caps.h"
 #include "scenarios/scenario_error.h"
@@ -45,6 +50,51 @@ std::string ReadFile(const std::filesystem::path& path) {
   return text;
 }
 
+namespace {
+
+// Where a second document's first node is, if the text has one. Two documents at most are
+// parsed: yaml-cpp's LoadAll can loop on some malformed input, adding empty documents
+// without end (the sweep_loader fuzz target ran out of memory in 33 executions).
+class SecondDocumentFinder : public YAML::EventHandler {
+ public:
+  std::optional<YAML::Mark> first_node;
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { Seen(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { Seen(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    Seen(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    Seen(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    Seen(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void Seen(const YAML::Mark& mark) {
+    if (!first_node) first_node = mark;
+  }
+};
+
+std::optional<YAML::Mark> SecondDocument(const std::string& text) {
+  std::istringstream in(text);
+  YAML::Parser parser(in);
+  SecondDocumentFinder first;
+  if (!parser.HandleNextDocument(first)) return std::nullopt;
+  SecondDocumentFinder next;
+  if (!parser.HandleNextDocument(next)) return std::nullopt;
+  return next.first_node ? next.first_node : std::optional<YAML::Mark>(YAML::Mark());
+}
+
+}  // namespace
+
 YAML::Node ParseYaml(const std::string& text, const Context& ctx) {
   if (const std::size_t bad = FirstBadByte(text, /*allow_line_breaks=*/true);
       bad != std::string::npos) {
@@ -65,19 +115,22 @@ YAML::Node ParseYaml(const std::string& text, const Context& ctx) {
                             : "the text is not valid UTF-8",
                         "UTF-8 text without control characters");
   }
-  std::vector<YAML::Node> documents;
+  YAML::Node root;
+  std::optional<YAML::Mark> second;
   try {
-    documents = YAML::LoadAll(text);
+    root = YAML::Load(text);
+    second = SecondDocument(text);
   } catch (const YAML::Exception& e) {
     throw ScenarioError(ctx.file, ctx.has_lines ? e.mark.line + 1 : 0,
                         ctx.has_lines ? e.mark.column + 1 : 0, "", "",
                         "YAML syntax error: " + e.msg, "valid YAML");
   }
   // yaml-cpp's Load reads the first document only: the rest was silently ignored.
-  if (documents.size() > 1)
-    ctx.Fail(documents[1], "", "", "a second YAML document (after a '---' line)",
-             "one YAML document per file");
-  YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  if (second) {
+    throw ScenarioError(
+        ctx.file, ctx.has_lines ? second->line + 1 : 0, ctx.has_lines ? second->column + 1 : 0, "",
+        "", "a second YAML document (after a '---' line)", "one YAML document per file");
+  }
   if (root && !root.IsNull()) CheckTree(ctx, root, "");
   return root;
 }
