@@ -146,7 +146,8 @@ TEST(CliOutput, RealtimeZeroRunsUnpacedAsTheDefaultDoes) {
   const fs::path dir = cli::TempDir("realtime0");
   Write(dir / "s.yaml", "name: s\n");
   ASSERT_EQ(cli::RunProgram("run s.yaml --cycles 1 --seed 5 --out a", dir).status, 0);
-  const cli::Outcome zero = cli::RunProgram("run s.yaml --cycles 1 --seed 5 --realtime 0 --out b", dir);
+  const cli::Outcome zero =
+      cli::RunProgram("run s.yaml --cycles 1 --seed 5 --realtime 0 --out b", dir);
   ASSERT_EQ(zero.status, 0) << zero.err;
   EXPECT_EQ(cli::Slurp(dir / "a/s/increments.csv"), cli::Slurp(dir / "b/s/increments.csv"));
 }
