@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -183,6 +184,24 @@ std::vector<std::string> Candidates(const ParameterInfo& p) {
   return out;
 }
 
+// The first of Candidates(p) that loads as a --set over the minimal scenario (a cross-field
+// check may refuse some), with the scenario it gives; none: every candidate was refused.
+struct Candidate {
+  std::string value;
+  Scenario scenario;
+};
+std::optional<Candidate> FirstLoadingCandidate(const ParameterInfo& p) {
+  for (const std::string& value : Candidates(p)) {
+    try {
+      return Candidate{
+          value, LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}))};
+    } catch (const ScenarioError&) {
+      continue;  // a cross-field check refused this value; try the next
+    }
+  }
+  return std::nullopt;
+}
+
 TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
   const Scenario base = LoadScenarioText("name: t\n", "t.yaml");
   const Fields before = Consumed(base);
@@ -193,23 +212,13 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
     ASSERT_NE(row, nullptr) << p.key;
     if (NotRead().count(row->member)) continue;
     ++keys;
-    bool tried = false;
-    for (const std::string& value : Candidates(p)) {
-      Scenario s;
-      try {
-        s = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}));
-      } catch (const ScenarioError&) {
-        continue;  // a cross-field check refused this value; try the next
-      }
-      tried = true;
-      const auto changed = Changed(before, Consumed(s));
-      // Exactly one consumed field moves: the one the key binds.
-      EXPECT_EQ(changed, std::vector<std::string>{row->member})
-          << p.key << "=" << value << " changed "
-          << (changed.empty() ? "nothing a model reads" : changed[0]);
-      break;
-    }
-    EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
+    const std::optional<Candidate> c = FirstLoadingCandidate(p);
+    ASSERT_TRUE(c) << p.key << ": no value other than the default loads";
+    const auto changed = Changed(before, Consumed(c->scenario));
+    // Exactly one consumed field moves: the one the key binds.
+    EXPECT_EQ(changed, std::vector<std::string>{row->member})
+        << p.key << "=" << c->value << " changed "
+        << (changed.empty() ? "nothing a model reads" : changed[0]);
   }
   EXPECT_GT(keys, 80);
 }
@@ -222,19 +231,9 @@ TEST(SchemaKeys, EveryKeyChangesTheRunFingerprint) {
   int keys = 0;
   for (const ParameterInfo& p : DescribeParameters()) {
     if (p.type == "list" || p.key == "description") continue;
-    bool tried = false;
-    for (const std::string& value : Candidates(p)) {
-      Scenario s;
-      try {
-        s = LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}));
-      } catch (const ScenarioError&) {
-        continue;  // a cross-field check refused this value; try the next
-      }
-      tried = true;
-      EXPECT_NE(twin::RunFingerprint(s, false), before) << p.key << "=" << value;
-      break;
-    }
-    EXPECT_TRUE(tried) << p.key << ": no value other than the default loads";
+    const std::optional<Candidate> c = FirstLoadingCandidate(p);
+    ASSERT_TRUE(c) << p.key << ": no value other than the default loads";
+    EXPECT_NE(twin::RunFingerprint(c->scenario, false), before) << p.key << "=" << c->value;
     ++keys;
   }
   EXPECT_GT(keys, 80);
