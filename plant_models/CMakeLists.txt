@@ -12,6 +12,8 @@ add_library(sampleline_plant_models
   extraction.cc
   statistics.cc
   vezin_geometry.cc
+  cutter_at_stream.cc
+  expected_counts.cc
   primary_kinematics.cc
   pile/pile.cc
   pile/pile_shape.cc

@@ -176,18 +176,33 @@ struct SampleBeltsConfig {
   SegregationConfig segregation;
 };
 
+/// Where on the stream's radial span a vezin figure is stated (docs/scenarios.md, "Where the
+/// aperture and the speed are stated"): its inner edge (the effective cutting radius), its
+/// centre, its outer edge (cutting radius + stream depth), or a radius given beside it.
+enum class StreamRadius { kInner, kCentre, kOuter, kRadius };
+
 struct VezinConfig {
   double aperture_m = 0.060;
+  /// Where `aperture_m` is the cutter's opening. The study gives only "cutter aperture (A)"
+  /// with no radius; default the stream's inner edge (the narrowest opening it meets), so
+  /// that the 60 mm and the 10 % split give the derived cutting radius below.
+  StreamRadius aperture_at = StreamRadius::kInner;
+  double aperture_radius_m = 0.0;  // with aperture_at kRadius (0: not used)
+  /// Where the cutter moves at `cutter_speed_m_per_s`. Default the inner edge: the rotor
+  /// then turns 0.74 times a second, which gives the plant's 8 increments a cycle (plant.md);
+  /// at the outer edge it would turn 1.41 x slower (about 5.6 increments).
+  StreamRadius cutter_speed_at = StreamRadius::kInner;
+  double cutter_speed_radius_m = 0.0;  // with cutter_speed_at kRadius (0: not used)
   double edge_angle_rad = DegToRad(70.0);
   /// Inclination alpha of the sample chute below the throat (the study's 70 deg).
   double inclination_rad = DegToRad(70.0);
   /// Width of each lip's bevelled top from the knife edge outward (assumed: no figure in
   /// the study; 8 mm, the particle stage's earlier lip_width_m).
   double lip_width_m = 0.008;
-  double cutter_speed_m_per_s = 0.45;  // Vmax, at the (effective) cutting radius
-  /// Effective cutting radius r_e: where the cutter's opening is the aperture A and its speed
-  /// is cutter_speed; the stream's inner edge lies there (the narrowest opening it meets,
-  /// cutter_pass.h), the stream spans r_e .. r_e + stream_depth. Derived from the plant's
+  double cutter_speed_m_per_s = 0.45;  // Vmax, at cutter_speed_at
+  /// Effective cutting radius r_e: the stream's inner edge (the narrowest opening it meets,
+  /// cutter_pass.h), where the aperture and the speed are stated by default; the stream
+  /// spans r_e .. r_e + stream_depth. Derived from the plant's
   /// 10 % split with radial edges (the study's vezin, station 5): a sector of 0.1 x 2 pi = 36 deg
   /// whose chord opening is A at r_e, r_e = A / (2 sin(pi x 0.1)) = 0.0971 m.
   double cutting_radius_m = 0.060 / (2.0 * std::sin(std::numbers::pi * 0.1));

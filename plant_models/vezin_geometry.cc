@@ -15,10 +15,45 @@ double WrapAngle(double rad) {
   return w;
 }
 
+double StreamRadiusM(const VezinConfig& config, StreamRadius at, double radius_m) {
+  switch (at) {
+    case StreamRadius::kInner:
+      return config.cutting_radius_m;
+    case StreamRadius::kCentre:
+      return config.cutting_radius_m + 0.5 * config.stream_depth_m;
+    case StreamRadius::kOuter:
+      return StreamOuterRadiusM(config);
+    case StreamRadius::kRadius:
+      return radius_m;
+  }
+  throw std::logic_error("StreamRadiusM: unknown StreamRadius");
+}
+
+double StreamOuterRadiusM(const VezinConfig& config) {
+  return config.cutting_radius_m + config.stream_depth_m;
+}
+
+double ApertureRadiusM(const VezinConfig& config) {
+  return StreamRadiusM(config, config.aperture_at, config.aperture_radius_m);
+}
+
+double CutterSpeedRadiusM(const VezinConfig& config) {
+  return StreamRadiusM(config, config.cutter_speed_at, config.cutter_speed_radius_m);
+}
+
+// r / r_ref first: exactly 1 at the reference, so the stated figure comes back unchanged.
+double VezinOpeningAtM(const VezinConfig& config, double radius_m) {
+  return config.aperture_m * (radius_m / ApertureRadiusM(config));
+}
+
+double VezinSpeedAtMPerS(const VezinConfig& config, double radius_m) {
+  return config.cutter_speed_m_per_s * (radius_m / CutterSpeedRadiusM(config));
+}
+
 VezinGeometry VezinGeometry::FromConfig(const VezinConfig& config) {
   VezinGeometry g;
   g.cutting_radius_m = config.cutting_radius_m;
-  g.aperture_m = config.aperture_m;
+  g.aperture_m = VezinOpeningAtM(config, config.cutting_radius_m);
   g.stream_angle_rad = config.stream_angle_rad;
   g.stream_width_m = config.stream_width_m;
   g.stream_depth_m = config.stream_depth_m;
@@ -31,7 +66,7 @@ CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
   const VezinGeometry v = VezinGeometry::FromConfig(config);
   CutterGeometry g;
   g.kind = CutterKind::kVezinRotary;
-  g.aperture_m = config.aperture_m;
+  g.aperture_m = v.aperture_m;
   g.edge_angle_rad = config.edge_angle_rad;
   g.inclination_rad = config.inclination_rad;
   g.blade_height_m = config.blade_height_m;
@@ -43,7 +78,8 @@ CutterGeometry VezinCutterGeometry(const VezinConfig& config) {
 }
 
 double VezinCutterCapacityM3(const VezinConfig& config) {
-  return config.aperture_m * config.blade_height_m * config.stream_depth_m;
+  const double centre_m = StreamRadiusM(config, StreamRadius::kCentre, 0.0);
+  return VezinOpeningAtM(config, centre_m) * config.blade_height_m * config.stream_depth_m;
 }
 
 double VezinGeometry::StreamCoverage(double theta_rad) const {
@@ -67,6 +103,7 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
   };
   require(config.cutting_radius_m > 0.0, "cutting_radius must be > 0");
   require(config.cutter_speed_m_per_s > 0.0, "cutter_speed must be > 0");
+  require(CutterSpeedRadiusM(config) > 0.0, "cutter_speed_radius must be > 0");
   require(config.rotor_inertia_kg_m2 > 0.0, "rotor_inertia must be > 0");
   require(config.rotor_drag_n_m_s > 0.0, "rotor_drag must be > 0");
   require(config.drive_torque_n_m >= 0.0, "drive_torque must be >= 0");
@@ -76,9 +113,9 @@ RotorDynamics RotorDynamics::FromConfig(const VezinConfig& config) {
   RotorDynamics d;
   d.inertia_kg_m2 = config.rotor_inertia_kg_m2;
   d.drag_n_m_s = config.rotor_drag_n_m_s;
-  // The cutter speed Vmax is quoted at the effective cutting radius (the study: 45 cm/s at
-  // 0.097 m is 0.74 turns/s).
-  d.target_rad_per_s = config.cutter_speed_m_per_s / config.cutting_radius_m;
+  // The cutter speed Vmax is quoted at cutter_speed_at, by default the effective cutting
+  // radius (the study: 45 cm/s at 0.097 m is 0.74 turns/s).
+  d.target_rad_per_s = config.cutter_speed_m_per_s / CutterSpeedRadiusM(config);
   d.full_drive_n_m =
       config.drive_torque_n_m > 0.0 ? config.drive_torque_n_m : d.drag_n_m_s * d.target_rad_per_s;
   d.creep_drive_n_m = config.creep_speed_fraction * d.drag_n_m_s * d.target_rad_per_s;

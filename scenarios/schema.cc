@@ -299,21 +299,54 @@ void AddLandingParams(std::vector<Param>& s) {
       SAMPLELINE_MEMBER(line.belts.segregation.landing_asymmetry)));
 }
 
+// Where the vezin's aperture and speed are stated (plant_models/config.h, StreamRadius):
+// the study gives no radius for either; the defaults (the stream's inner edge) give the
+// derived cutting radius and the plant's 8 increments a cycle (docs/scenarios.md).
+void AddStatedRadiusParams(std::vector<Param>& s) {
+  const std::vector<std::pair<std::string, plant::StreamRadius>> words = {
+      {"inner", plant::StreamRadius::kInner},
+      {"centre", plant::StreamRadius::kCentre},
+      {"outer", plant::StreamRadius::kOuter},
+      {"radius", plant::StreamRadius::kRadius}};
+  s.push_back(Choice<plant::StreamRadius>(
+      "vezin.aperture_at", words,
+      "Where the cutter's opening is vezin.aperture_mm: the stream's inner edge (the narrowest "
+      "opening it meets; default), its centre, its outer edge, or vezin.aperture_radius_mm",
+      SAMPLELINE_MEMBER(line.vezin.aperture_at)));
+  s.push_back(ZeroOr(Number("vezin.aperture_radius_mm", "mm", kMm, 10, 5000,
+                            "Radius of the stated aperture with vezin.aperture_at: radius (0: not "
+                            "used)",
+                            SAMPLELINE_MEMBER(line.vezin.aperture_radius_m))));
+  s.push_back(Choice<plant::StreamRadius>(
+      "vezin.cutter_speed_at", words,
+      "Where the cutter moves at vezin.cutter_speed_cm_per_s: the stream's inner edge (default: "
+      "0.74 turns/s, the plant's 8 increments), its centre, its outer edge, or "
+      "vezin.cutter_speed_radius_mm",
+      SAMPLELINE_MEMBER(line.vezin.cutter_speed_at)));
+  s.push_back(ZeroOr(Number("vezin.cutter_speed_radius_mm", "mm", kMm, 10, 5000,
+                            "Radius of the stated cutter speed with vezin.cutter_speed_at: radius "
+                            "(0: not used)",
+                            SAMPLELINE_MEMBER(line.vezin.cutter_speed_radius_m))));
+}
+
 void AddVezinAndCollectorParams(std::vector<Param>& s) {
   // Vezin.
-  s.push_back(Number("vezin.aperture_mm", "mm", kMm, 1, 1000,
-                     "Vezin cutter aperture at the stream (60 mm; study sweep 15-60)",
-                     SAMPLELINE_MEMBER(line.vezin.aperture_m)));
+  s.push_back(
+      Number("vezin.aperture_mm", "mm", kMm, 1, 1000,
+             "Vezin cutter aperture at the stream (60 mm, at vezin.aperture_at; study sweep 15-60)",
+             SAMPLELINE_MEMBER(line.vezin.aperture_m)));
   s.push_back(Number("vezin.edge_angle_deg", "deg", kDeg, 1, 89,
                      "Cutter edge angle gamma (70 deg; study sweep 1-70)",
                      SAMPLELINE_MEMBER(line.vezin.edge_angle_rad)));
   s.push_back(Number("vezin.cutter_speed_cm_per_s", "cm/s", kCm, 1, 1000,
-                     "Cutter speed at the cutting radius (45 cm/s; study sweep 45-105)",
+                     "Cutter speed at vezin.cutter_speed_at (45 cm/s, the study's Vmax; study "
+                     "sweep 45-105)",
                      SAMPLELINE_MEMBER(line.vezin.cutter_speed_m_per_s)));
+  AddStatedRadiusParams(s);
   s.push_back(
       Number("vezin.cutting_radius_mm", "mm", kMm, 10, 5000,
-             "Effective cutting radius: where the opening is the aperture and the speed the "
-             "cutter speed; the stream's inner edge (97.1 mm, from the 10 % split)",
+             "Effective cutting radius: the stream's inner edge, which spans this to this + "
+             "the stream depth (97.1 mm: the 60 mm aperture at the 10 % split's 36 deg sector)",
              SAMPLELINE_MEMBER(line.vezin.cutting_radius_m)));
   s.push_back(Number("vezin.blade_height_mm", "mm", kMm, 1, 2000, "Cutter blade height (assumed)",
                      SAMPLELINE_MEMBER(line.vezin.blade_height_m)));

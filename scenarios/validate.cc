@@ -102,24 +102,50 @@ void CheckMaterial(const Scenario& sc, const Checker& check) {
   }
 }
 
+// A vezin figure stated at `radius` needs the radius key, and the radius key means nothing
+// at another reference (a key that changes nothing would mislead).
+void CheckStatedRadius(const Checker& check, const std::string& at_key,
+                       const std::string& radius_key, plant::StreamRadius at, double radius_m) {
+  const bool at_radius = at == plant::StreamRadius::kRadius;
+  if (at_radius && !(radius_m > 0.0)) {
+    check.Fail({radius_key, at_key}, radius_m * 1e3, "is not set, but " + at_key + " is 'radius'",
+               "a radius > 0 mm with " + at_key + ": radius");
+  }
+  if (!at_radius && radius_m > 0.0) {
+    check.Fail({radius_key, at_key}, radius_m * 1e3,
+               "is given, but " + at_key + " is not 'radius', so nothing reads it",
+               "0 (not used) unless " + at_key + " is 'radius'");
+  }
+}
+
 void CheckGeometry(const Scenario& sc, const Checker& check) {
   const auto& l = sc.line;
+  CheckStatedRadius(check, "vezin.aperture_at", "vezin.aperture_radius_mm", l.vezin.aperture_at,
+                    l.vezin.aperture_radius_m);
+  CheckStatedRadius(check, "vezin.cutter_speed_at", "vezin.cutter_speed_radius_mm",
+                    l.vezin.cutter_speed_at, l.vezin.cutter_speed_radius_m);
   if (l.primary.aperture_m >= l.feed.stream_width_m + 2 * l.primary.park_clearance_m) {
     check.Fail({"primary.aperture_mm", "feed.stream_width_mm", "primary.park_clearance_mm"},
                l.primary.aperture_m * 1e3, "is wider than the cutter's whole travel",
                "< stream width + 2 park clearances");
   }
-  // The vezin cutter is a sector of the rotor whose narrowest opening, at the stream's inner
-  // edge (the effective cutting radius r_e), is the aperture (plant_models/cutter_pass.h):
-  // beta = 2 asin(A / (2 r_e)) exists only for A < 2 r_e. The geometry is the station's
+  // The vezin cutter is a sector of the rotor whose opening at the radius r_A the aperture
+  // is stated at (vezin.aperture_at; by default the stream's inner edge, the effective
+  // cutting radius) is the aperture (plant_models/cutter_pass.h, vezin_geometry.h):
+  // beta = 2 asin(A / (2 r_A)) exists only for A < 2 r_A. The geometry is the station's
   // (plant_models/stations/vezin.h): the stream's width is measured at its centre r_e + depth / 2.
   const plant::VezinGeometry vg = plant::VezinGeometry::FromConfig(l.vezin);
-  const double r_e = vg.inner_radius_m();
+  const double r_a = plant::ApertureRadiusM(l.vezin);
   if (!std::isfinite(vg.sector_rad())) {
-    check.Fail({"vezin.aperture_mm", "vezin.cutting_radius_mm"}, l.vezin.aperture_m * 1e3,
-               "is not narrower than the diameter of the stream's inner edge (2 x " +
-                   FormatNumber(r_e * 1e3) + " mm, the effective cutting radius)",
-               "< 2 x vezin.cutting_radius_mm");
+    check.Fail({"vezin.aperture_mm", "vezin.cutting_radius_mm", "vezin.aperture_at",
+                "vezin.aperture_radius_mm"},
+               l.vezin.aperture_m * 1e3,
+               l.vezin.aperture_at == plant::StreamRadius::kInner
+                   ? "is not narrower than the diameter of the stream's inner edge (2 x " +
+                         FormatNumber(r_a * 1e3) + " mm, the effective cutting radius)"
+                   : "is not narrower than twice the radius it is stated at (2 x " +
+                         FormatNumber(r_a * 1e3) + " mm, vezin.aperture_at)",
+               "< 2 x the radius of vezin.aperture_at");
   } else if (vg.leave_angle_rad() - vg.enter_angle_rad() >= 2 * std::numbers::pi) {
     // The cutter's sector, its lips' tops and the stream's footprint must fit in one turn
     // (vezin.h: the pass window).

@@ -21,11 +21,14 @@ void CycleDigest::Add(const plant::CycleRecord& c, const std::vector<plant::Chec
   if (lot_kg_.size() < c.lot_kg.size()) {
     lot_kg_.resize(c.lot_kg.size(), 0.0);
     sample_kg_.resize(c.lot_kg.size(), 0.0);
+    expected_count_.resize(c.lot_kg.size(), 0.0);
   }
   if (c.complete) {
     for (std::size_t j = 0; j < c.lot_kg.size(); ++j) lot_kg_[j] += c.lot_kg[j];
     for (std::size_t j = 0; j < c.sample_kg.size() && j < sample_kg_.size(); ++j)
       sample_kg_[j] += c.sample_kg[j];
+    for (std::size_t j = 0; j < c.expected_count.size() && j < expected_count_.size(); ++j)
+      expected_count_[j] += c.expected_count[j];
   }
   const double n = static_cast<double>(c.increments.size()), kg = plant::Sum(c.sample_kg);
   increments_ += c.increments.size();

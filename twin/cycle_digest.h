@@ -72,6 +72,9 @@ class CycleDigest {
   /// Over complete cycles, per class: the lot (primary increments) and the sample.
   const plant::PerClass& lot_kg() const { return lot_kg_; }
   const plant::PerClass& sample_kg() const { return sample_kg_; }
+  /// Over complete cycles, per class: the particles the composite is expected to hold
+  /// (plant_models/expected_counts.h).
+  const plant::PerClass& expected_count() const { return expected_count_; }
   /// Over every cycle.
   std::size_t increments() const { return increments_; }
   double total_sample_kg() const { return total_sample_kg_; }
@@ -93,7 +96,7 @@ class CycleDigest {
 
  private:
   int cycles_ = 0, finished_ = 0;
-  plant::PerClass lot_kg_, sample_kg_;
+  plant::PerClass lot_kg_, sample_kg_, expected_count_;
   std::size_t increments_ = 0;
   double total_sample_kg_ = 0.0, total_lot_kg_ = 0.0;
   double inc_min_ = 1e300, inc_max_ = 0, inc_sum_ = 0, kg_min_ = 1e300, kg_max_ = 0, kg_sum_ = 0;

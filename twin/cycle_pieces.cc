@@ -73,12 +73,14 @@ json ResultsCycleJson(const plant::CycleRecord& c) {
                     {"class_sample_kg", Json(inc.sample_kg)},
                     {"class_fed_kg", Json(inc.fed_kg)},
                     {"extraction_pct", Json(rec.extraction)},
+                    {"class_expected_count", Json(rec.expected_count)},
                     {"model", rec.model}});
   }
   jc["vezin_increments"] = incs;
   jc["composite"] = {{"sample_kg", plant::Sum(c.sample_kg)},
                      {"class_sample_kg", Json(c.sample_kg)},
                      {"extraction_pct", Json(c.extraction)},
+                     {"class_expected_count", Json(c.expected_count)},
                      {"increments", static_cast<int>(c.increments.size())},
                      {"passes", c.passes}};
   jc["timeline"] = {{"primary_cut_s", c.cut ? json(c.primary.start_s) : json(nullptr)},
@@ -119,6 +121,7 @@ void WriteIncrementRows(std::ostream& os, int replicate, const plant::CycleRecor
       os << ",";
       if (e) os << *e;  // empty cell: no extraction
     }
+    for (const double n : rec.expected_count) os << "," << n;
     os << "\n";
   }
 }
@@ -145,6 +148,7 @@ json ReportCycleJson(const plant::CycleRecord& c) {
   jc["pile_head"] = OptionalJson(c.pile_head_s);
   jc["pile_tail"] = OptionalJson(c.pile_tail_s);
   jc["composite"] = ExtractionJson(c.extraction);
+  jc["expected"] = c.expected_count;
   jc["lot_kg"] = c.lot_kg;
   jc["sample_kg"] = c.sample_kg;
   json incs = json::array();
@@ -154,7 +158,8 @@ json ReportCycleJson(const plant::CycleRecord& c) {
                     {"end", inc.event.leave_s},
                     {"speed", inc.event.speed_m_per_s},
                     {"sample_kg", plant::Sum(inc.event.sample_kg)},
-                    {"extraction", ExtractionJson(inc.extraction)}});
+                    {"extraction", ExtractionJson(inc.extraction)},
+                    {"expected", inc.expected_count}});
   }
   jc["increments"] = incs;
   return jc;

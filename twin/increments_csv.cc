@@ -15,6 +15,7 @@ void WriteIncrementsCsv(const RunResults& r, const std::filesystem::path& path) 
   // Columns per class carry the class label people read everywhere (docs/outputs.md).
   for (const double d : r.class_sizes_mm) os << ",sample_kg " << ClassLabel(d);
   for (const double d : r.class_sizes_mm) os << ",extraction_pct " << ClassLabel(d);
+  for (const double d : r.class_sizes_mm) os << ",expected_count " << ClassLabel(d);
   os << "\n";
   for (const auto& rep : r.replicates) {
     if (rep.spool) {

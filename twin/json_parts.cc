@@ -1,5 +1,7 @@
 #include "twin/json_parts.h"
 
+#include "plant_models/expected_counts.h"
+
 namespace sampleline::twin {
 
 using nlohmann::json;
@@ -45,6 +47,33 @@ json VerdictJson(const RunVerdict& verdict, bool human_numbers) {
           {"headline", verdict.Headline()},
           {"failures", findings(verdict.failures)},
           {"warnings", findings(verdict.warnings)}};
+}
+
+nlohmann::json ExpectedCountJson(const ClassStats& s) {
+  return {{"per_replicate", s.expected_count},
+          {"per_cycle", s.expected_count_per_cycle},
+          {"threshold", plant::kResolvedCount},
+          {"unresolved", s.unresolved},
+          {"cycles_to_resolve", s.cycles_to_resolve},
+          {"replicates_to_resolve", s.replicates_to_resolve}};
+}
+
+nlohmann::json CuttersJson(const std::vector<plant::CutterAtStream>& cutters) {
+  using nlohmann::json;
+  json a = json::array();
+  for (const auto& c : cutters) {
+    auto rotary = [&c](double v) { return c.rotary ? json(v) : json(nullptr); };
+    a.push_back({{"cutter", c.name},
+                 {"inner_radius_mm", rotary(c.inner_radius_m * 1e3)},
+                 {"outer_radius_mm", rotary(c.outer_radius_m * 1e3)},
+                 {"opening_inner_mm", c.opening_inner_m * 1e3},
+                 {"opening_outer_mm", c.opening_outer_m * 1e3},
+                 {"speed_inner_m_per_s", c.speed_inner_m_per_s},
+                 {"speed_outer_m_per_s", c.speed_outer_m_per_s},
+                 {"rotor_rad_per_s", rotary(c.rotor_rad_per_s)},
+                 {"sector_deg", rotary(c.sector_rad * 180.0 / 3.14159265358979323846)}});
+  }
+  return a;
 }
 
 }  // namespace sampleline::twin

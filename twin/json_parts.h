@@ -6,7 +6,9 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "plant_models/cutter_at_stream.h"
 #include "scenarios/scenario.h"
+#include "twin/run_results.h"
 #include "twin/verdict.h"
 
 namespace sampleline::twin {
@@ -20,5 +22,16 @@ std::vector<scenarios::ResolvedParameter> ParametersFromJson(const nlohmann::jso
 /// indices (results.json, like the LCM messages) or, with `human_numbers`, counted from 1
 /// (the report page). Absent ones are null.
 nlohmann::json VerdictJson(const RunVerdict& verdict, bool human_numbers);
+
+/// A class's expected particle count in a replicate's composite and whether it resolves the
+/// class (plant_models/expected_counts.h): {per_replicate, per_cycle, threshold, unresolved,
+/// cycles_to_resolve, replicates_to_resolve}.
+nlohmann::json ExpectedCountJson(const ClassStats& stats);
+
+/// The cutters where they meet the stream (plant_models/cutter_at_stream.h):
+/// [{cutter, inner_radius_mm, outer_radius_mm (null: linear), opening_inner_mm,
+/// opening_outer_mm, speed_inner_m_per_s, speed_outer_m_per_s, rotor_rad_per_s and
+/// sector_deg (null: linear)}, ...].
+nlohmann::json CuttersJson(const std::vector<plant::CutterAtStream>& cutters);
 
 }  // namespace sampleline::twin

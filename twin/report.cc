@@ -63,7 +63,12 @@ json RunJson(const RunResults& r) {
   j["labels"] = labels;
   j["feed_pct"] = r.class_feed_pct;
   j["stats"] = StatsJson(r);
+  json counts = json::array();
+  for (const auto& cs : r.class_stats) counts.push_back(ExpectedCountJson(cs));
+  j["expected_counts"] = counts;
   j["rules"] = ChecksJson(r.rules);
+  j["cutters"] = CuttersJson(r.cutters);
+  j["cutter_lines"] = r.cutter_lines;
   j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/true);
   j["parameters"] = ParametersJson(r.parameters);
   json reps = json::array();

@@ -78,9 +78,13 @@ json RunHeaderJson(const RunResults& r) {
     stats.push_back(s);
   }
   j["statistics"] = stats;
+  json counts = json::array();
+  for (const auto& cs : r.class_stats) counts.push_back(ExpectedCountJson(cs));
+  j["expected_counts"] = counts;
   json rules = json::array();
   for (const auto& ch : r.rules) rules.push_back(ResultsCheckJson(ch));
   j["rules"] = rules;
+  j["cutters"] = CuttersJson(r.cutters);
   return j;
 }
 
@@ -98,6 +102,7 @@ json ReplicateHeaderJson(const ReplicateRecord& rep) {
   if (!rep.log_file.empty()) jr["lcm_log"] = rep.log_file;
   if (!rep.error.empty()) jr["error"] = rep.error;
   jr["composite_extraction_pct"] = ExtractionJson(rep.composite_pct);
+  jr["composite_expected_count"] = rep.digest.expected_count();
   jr["cycles"] = nullptr;  // streamed, one cycle at a time
   const auto& b = line.balance;
   jr["mass_balance"] = {{"fed_kg", plant::Sum(b.fed_kg)},

@@ -151,7 +151,7 @@ double PileStepsPerCycle(const plant::LineConfig& c, const plant::CyclePredictio
 // (VezinRotorSystem::settings) and, explicit Adams, at most 1 / (drag / inertia).
 double RotorStepsPerCycle(const plant::LineConfig& c, double turn_s) {
   const auto& v = c.vezin;
-  const double target = v.cutter_speed_m_per_s / v.cutting_radius_m;
+  const double target = v.cutter_speed_m_per_s / plant::CutterSpeedRadiusM(v);
   const double drive = v.drive_torque_n_m > 0.0 ? v.drive_torque_n_m : v.rotor_drag_n_m_s * target;
   const double fastest = std::max(target, drive / v.rotor_drag_n_m_s);
   const double rate = std::max(fastest / 0.1, v.rotor_drag_n_m_s / v.rotor_inertia_kg_m2);
@@ -182,7 +182,8 @@ EstimateBasis Basis(const plant::LineConfig& c, double simulated_s, int replicat
   b.reps = replicates;
   b.t = simulated_s;
   b.cycles = c.cycles;
-  b.turn_s = 2.0 * std::numbers::pi * c.vezin.cutting_radius_m / c.vezin.cutter_speed_m_per_s;
+  b.turn_s =
+      2.0 * std::numbers::pi * plant::CutterSpeedRadiusM(c.vezin) / c.vezin.cutter_speed_m_per_s;
   try {
     b.p = plant::PredictCycle(c);
   } catch (const std::invalid_argument&) {

@@ -2,6 +2,7 @@
 
 #include <utility>
 
+#include "plant_models/expected_counts.h"
 #include "plant_models/extraction.h"
 
 namespace sampleline::twin {
@@ -19,6 +20,30 @@ ReplicateRecord MakeReplicate(int index, plant::LineResults line, CycleDigest di
   return rep;
 }
 
+namespace {
+
+// The class's expected count over the replicates' composites (their digests: a results.json
+// read back has none, and no class is then marked).
+void SetExpectedCount(const RunResults& r, std::size_t j, ClassStats& s) {
+  double sum = 0.0, cycles = 0.0;
+  std::size_t n = 0;
+  for (const auto& rep : r.replicates) {
+    if (j >= rep.digest.expected_count().size()) continue;
+    sum += rep.digest.expected_count()[j];
+    cycles += rep.digest.finished();
+    ++n;
+  }
+  if (n == 0) return;
+  s.expected_count = sum / static_cast<double>(n);
+  s.expected_count_per_cycle = cycles > 0.0 ? sum / cycles : 0.0;
+  s.unresolved = !plant::Resolved(s.expected_count);
+  if (!s.unresolved) return;
+  s.cycles_to_resolve = plant::UnitsToResolve(s.expected_count_per_cycle);
+  s.replicates_to_resolve = plant::UnitsToResolve(s.expected_count);
+}
+
+}  // namespace
+
 void ComputeStatistics(RunResults* r) {
   const std::size_t classes = r->class_sizes_mm.size();
   r->class_stats.assign(classes, {});
@@ -31,6 +56,7 @@ void ComputeStatistics(RunResults* r) {
     // An extraction cannot be negative: its interval is truncated at 0 (statistics.h).
     if (!values.empty())
       r->class_stats[j].stats = plant::ComputeReplicateStats(values, 0.95, /*floor=*/0.0);
+    SetExpectedCount(*r, j, r->class_stats[j]);
   }
 }
 

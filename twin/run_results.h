@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "plant_models/cutter_at_stream.h"
 #include "plant_models/stations/line.h"
 #include "plant_models/statistics.h"
 #include "scenarios/scenario.h"
@@ -36,6 +37,15 @@ struct ReplicateRecord {
 
 struct ClassStats {
   std::optional<plant::ReplicateStats> stats;  // absent when no replicate had an extraction
+  /// Particles of the class a replicate's composite is expected to hold (mean over the
+  /// replicates) and a cycle's; unresolved when the composite's is under kResolvedCount
+  /// (plant_models/expected_counts.h), with the cycles a replicate (or the replicates, each
+  /// as long as these) that would expect that many (0: none expected at all).
+  double expected_count = 0.0;
+  double expected_count_per_cycle = 0.0;
+  bool unresolved = false;
+  std::size_t cycles_to_resolve = 0;
+  std::size_t replicates_to_resolve = 0;
 };
 
 struct RunResults {
@@ -54,7 +64,11 @@ struct RunResults {
   std::vector<ReplicateRecord> replicates;
   std::vector<ClassStats> class_stats;    // composite extraction over replicates
   std::vector<plant::CheckResult> rules;  // sampling rules of the configuration
-  std::string sweep_parameter;            // set for a sweep point
+  /// The primary and the vezin where they meet the stream, and the same as text lines
+  /// (plant_models/cutter_at_stream.h).
+  std::vector<plant::CutterAtStream> cutters;
+  std::vector<std::string> cutter_lines;
+  std::string sweep_parameter;  // set for a sweep point
   double sweep_value = 0.0;
 };
 

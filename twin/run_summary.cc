@@ -127,6 +127,11 @@ void PrintTiming(const RunResults& r, std::ostream& out) {
 }
 
 void PrintRules(const RunResults& r, std::ostream& out) {
+  if (!r.cutter_lines.empty()) {
+    out << "The cutters where they meet the stream:\n";
+    for (const auto& line : r.cutter_lines) out << "  " << line << "\n";
+    out << "\n";
+  }
   int passed = 0;
   for (const auto& c : r.rules) passed += c.verdict == plant::Verdict::kPass ? 1 : 0;
   out << "Sampling rules of the configuration (" << passed << " of " << r.rules.size()

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "plant_models/expected_counts.h"
 #include "twin/labels.h"
 
 namespace sampleline::twin {
@@ -50,6 +51,26 @@ void PrintSummaryTable(const RunResults& r, std::ostream& out) {
   row("upper limit", stat([](const plant::ReplicateStats& s) { return s.high(); }));
   row("std deviation", stat([](const plant::ReplicateStats& s) { return s.stddev; }));
   row("variance", stat([](const plant::ReplicateStats& s) { return s.variance; }));
+  // Particles a replicate's composite expects (plant_models/expected_counts.h); "?" marks an
+  // unresolved class, whose extraction above is mostly counting noise.
+  row("expected count", [&](std::size_t j) {
+    const ClassStats& cs = r.class_stats[j];
+    return Fixed(cs.expected_count, 1) + (cs.unresolved ? "?" : "");
+  });
+  for (std::size_t j = 0; j < classes; ++j) {
+    const ClassStats& cs = r.class_stats[j];
+    if (!cs.unresolved) continue;
+    out << "? unresolved: " << ClassLabel(r.class_sizes_mm[j]) << " expects "
+        << Fixed(cs.expected_count, 2) << " particles in a replicate's composite, under "
+        << Fixed(plant::kResolvedCount, 0)
+        << " (a Poisson count of 5 varies by 45 %): its extraction is counting noise; ";
+    if (cs.cycles_to_resolve > 0) {
+      out << cs.cycles_to_resolve << " cycles a replicate (--cycles) or "
+          << cs.replicates_to_resolve << " replicates pooled would expect 5\n";
+    } else {
+      out << "none is expected at all\n";
+    }
+  }
   if (truncated) {
     out << "* cut at 0 %: the t-interval reached below 0, and an extraction cannot be "
            "negative\n";

@@ -88,6 +88,9 @@ RunResults ResultsHeader(const scenarios::Scenario& scenario, const TwinOptions&
     results.class_feed_pct.push_back(c.mass_fraction * 100.0);
   }
   results.rules = plant::CheckSamplingRules(scenario.line);
+  results.cutters = {plant::PrimaryAtStream(scenario.line.primary),
+                     plant::VezinAtStream(scenario.line.vezin)};
+  results.cutter_lines = plant::CutterAtStreamLines(scenario.line);
   // What ran, for results.json and the report: the scenario with the overrides applied.
   const scenarios::Scenario ran = ScenarioAsRun(scenario, options);
   results.version = ProgramVersion();

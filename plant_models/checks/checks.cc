@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant_models/cutter_at_stream.h"
 #include "plant_models/number_text.h"
 #include "plant_models/pile/belt_2_burden.h"
 #include "plant_models/pile/pile_shape.h"
@@ -36,7 +37,8 @@ std::string Fmt(double v, int digits = 3) { return Fixed(v, digits); }
 TimingGeometry TimingGeometry::FromConfig(const LineConfig& config) {
   TimingGeometry g;
   g.primary_speed_m_per_s = config.primary.speed_m_per_s;
-  g.vezin_speed_m_per_s = config.vezin.cutter_speed_m_per_s;
+  // The passes' speeds are quoted at the stream's inner edge (vezin_pass.cc).
+  g.vezin_speed_m_per_s = VezinSpeedAtMPerS(config.vezin, config.vezin.cutting_radius_m);
   g.vezin = VezinGeometry::FromConfig(config.vezin);
   g.start_delay_s = config.vezin.start_delay_s;
   g.run_duration_s = config.vezin.run_duration_s;
@@ -298,9 +300,10 @@ CyclePrediction PredictCycle(const LineConfig& config) {
   const auto& v = config.vezin;
   // The pass window (vezin.h): the sector's arc, the stream and both lips' tops.
   const VezinGeometry vg = VezinGeometry::FromConfig(v);
-  p.pass_duration_s =
-      v.cutting_radius_m * (vg.leave_angle_rad() - vg.enter_angle_rad()) / v.cutter_speed_m_per_s;
-  p.turn_s = 2.0 * std::numbers::pi * v.cutting_radius_m / v.cutter_speed_m_per_s;
+  // Angles over the rotor speed V / r_V, written r_V angle / V.
+  const double r_v = CutterSpeedRadiusM(v);
+  p.pass_duration_s = r_v * (vg.leave_angle_rad() - vg.enter_angle_rad()) / v.cutter_speed_m_per_s;
+  p.turn_s = 2.0 * std::numbers::pi * r_v / v.cutter_speed_m_per_s;
   p.expected_increments = (p.burden_discharge_s + p.pass_duration_s) / p.turn_s;
   const double lay_end_s = leave_s + pc.discharge_delay_s + pc.discharge_duration_s;
   const double rigid_head_s = lay_end_s + (b1.length_m - shape.front_offset_m) / b1.speed_m_per_s +
@@ -314,8 +317,8 @@ CyclePrediction PredictCycle(const LineConfig& config) {
       shape.length_m / b1.speed_m_per_s / static_cast<double>(shape.column_fraction.size());
   const double peak_fraction =
       *std::max_element(shape.column_fraction.begin(), shape.column_fraction.end());
-  p.peak_vezin_increment_kg = peak_fraction * p.increment_kg / column_s * v.cutting_radius_m *
-                              vg.sector_rad() / v.cutter_speed_m_per_s;
+  p.peak_vezin_increment_kg =
+      peak_fraction * p.increment_kg / column_s * r_v * vg.sector_rad() / v.cutter_speed_m_per_s;
   return p;
 }
 
@@ -328,51 +331,50 @@ CheckResult CheckIncrementCount(int increments, int min_increments, int cycle) {
 }
 
 CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bulk_density,
-                                double capacity_m3, int cycle) {
+                                double capacity_m3, int cycle, const std::string& where) {
   const double volume = increment_kg / bulk_density;
   const bool ok = volume <= capacity_m3;
-  return Make(
-      rule, ok ? Verdict::kPass : Verdict::kFail,
-      "increment volume " + Fmt(volume * 1e3) + " L, cutter holds " + Fmt(capacity_m3 * 1e3) + " L",
-      {{"increment_m3", volume}, {"capacity_m3", capacity_m3}}, cycle);
+  return Make(rule, ok ? Verdict::kPass : Verdict::kFail,
+              "increment volume " + Fmt(volume * 1e3) + " L, cutter holds " +
+                  Fmt(capacity_m3 * 1e3) + " L" + (where.empty() ? "" : " " + where),
+              {{"increment_m3", volume}, {"capacity_m3", capacity_m3}}, cycle);
 }
 
 namespace {
 
-// The aperture and speed rules, for each cutter.
+// The aperture rules at the narrowest opening the stream meets (the vezin's inner edge)
+// and the speed rule at the fastest point (its outer edge), for each cutter; each message
+// names where it was checked (cutter_at_stream.h).
 void AppendCutterRules(const LineConfig& config, std::vector<CheckResult>& out) {
   const auto& r = config.rules;
   const double top = config.material.top_size_m;
-  struct Cutter {
-    const char* name;
-    double aperture_m;
-    double speed_m_per_s;
-  };
-  const Cutter cutters[] = {{"primary", config.primary.aperture_m, config.primary.speed_m_per_s},
-                            {"vezin", config.vezin.aperture_m, config.vezin.cutter_speed_m_per_s}};
-  for (const auto& c : cutters) {
-    const std::string n = c.name;
-    out.push_back(
-        Make(n + "_aperture_at_least_3D",
-             c.aperture_m >= r.min_aperture_top_sizes * top ? Verdict::kPass : Verdict::kFail,
-             n + " aperture " + Fmt(c.aperture_m * kMmPerM, 1) +
-                 " mm = " + Fmt(c.aperture_m / top, 2) + " D (at least " +
-                 Fmt(r.min_aperture_top_sizes, 1) + " D, D = " + Fmt(top * kMmPerM, 1) + " mm)",
-             {{"aperture_m", c.aperture_m},
-              {"top_size_m", top},
-              {"ratio", c.aperture_m / top},
-              {"min_ratio", r.min_aperture_top_sizes}}));
-    out.push_back(Make(n + "_aperture_at_least_10mm",
-                       c.aperture_m >= r.min_aperture_m ? Verdict::kPass : Verdict::kFail,
-                       n + " aperture " + Fmt(c.aperture_m * kMmPerM, 1) + " mm (never under " +
-                           Fmt(r.min_aperture_m * kMmPerM, 1) + " mm)",
-                       {{"aperture_m", c.aperture_m}, {"min_aperture_m", r.min_aperture_m}}));
+  for (const CutterAtStream& c : {PrimaryAtStream(config.primary), VezinAtStream(config.vezin)}) {
+    const std::string& n = c.name;
+    const double a = c.narrowest_opening_m();
+    const std::string at_a = c.InnerText();
+    out.push_back(Make(n + "_aperture_at_least_3D",
+                       a >= r.min_aperture_top_sizes * top ? Verdict::kPass : Verdict::kFail,
+                       n + " aperture " + Fmt(a * kMmPerM, 1) + " mm " + at_a + " = " +
+                           Fmt(a / top, 2) + " D (at least " + Fmt(r.min_aperture_top_sizes, 1) +
+                           " D, D = " + Fmt(top * kMmPerM, 1) + " mm)",
+                       {{"aperture_m", a},
+                        {"radius_m", c.inner_radius_m},
+                        {"top_size_m", top},
+                        {"ratio", a / top},
+                        {"min_ratio", r.min_aperture_top_sizes}}));
     out.push_back(Make(
-        n + "_speed_at_most_0.6",
-        c.speed_m_per_s <= r.max_cutter_speed_m_per_s ? Verdict::kPass : Verdict::kFail,
-        n + " cutter speed " + Fmt(c.speed_m_per_s, 2) + " m/s (rule of thumb: " + "at most " +
+        n + "_aperture_at_least_10mm", a >= r.min_aperture_m ? Verdict::kPass : Verdict::kFail,
+        n + " aperture " + Fmt(a * kMmPerM, 1) + " mm " + at_a + " (never under " +
+            Fmt(r.min_aperture_m * kMmPerM, 1) + " mm)",
+        {{"aperture_m", a}, {"radius_m", c.inner_radius_m}, {"min_aperture_m", r.min_aperture_m}}));
+    const double v = c.fastest_speed_m_per_s();
+    out.push_back(Make(
+        n + "_speed_at_most_0.6", v <= r.max_cutter_speed_m_per_s ? Verdict::kPass : Verdict::kFail,
+        n + " cutter speed " + Fmt(v, 3) + " m/s " + c.OuterText() + " (rule of thumb: at most " +
             Fmt(r.max_cutter_speed_m_per_s, 2) + " m/s)",
-        {{"speed_m_per_s", c.speed_m_per_s}, {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
+        {{"speed_m_per_s", v},
+         {"radius_m", c.outer_radius_m},
+         {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
   }
 }
 
@@ -432,9 +434,9 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config) {
                       {"min_increments", r.min_increments}}));
   out.push_back(CheckCutterOverflow("primary_cutter_no_overflow", p.increment_kg,
                                     config.material.bulk_density_kg_per_m3, pc.capacity_m3, -1));
-  out.push_back(CheckCutterOverflow("vezin_cutter_no_overflow", p.peak_vezin_increment_kg,
-                                    config.material.bulk_density_kg_per_m3,
-                                    VezinCutterCapacityM3(config.vezin), -1));
+  out.push_back(CheckCutterOverflow(
+      "vezin_cutter_no_overflow", p.peak_vezin_increment_kg, config.material.bulk_density_kg_per_m3,
+      VezinCutterCapacityM3(config.vezin), -1, VezinCapacityText(config.vezin)));
   return out;
 }
 

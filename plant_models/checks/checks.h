@@ -8,6 +8,7 @@
 // the same on a live run and on cut sequences read back from an LCM log.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "plant_models/config.h"
@@ -136,7 +137,8 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config);
 
 /// Per-cycle rule checks from recorded figures.
 CheckResult CheckIncrementCount(int increments, int min_increments, int cycle);
+/// `where` says what volume the capacity is (VezinCapacityText), after the figures.
 CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bulk_density,
-                                double capacity_m3, int cycle);
+                                double capacity_m3, int cycle, const std::string& where = "");
 
 }  // namespace sampleline::plant

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant_models/cutter_at_stream.h"
 #include "plant_models/per_class.h"
 #include "plant_models/vezin_geometry.h"
 
@@ -56,7 +57,7 @@ CycleRecord& CycleBook::at(int cycle) {
     CycleRecord& r = live_.emplace_back();
     r.cycle = first_live_ + static_cast<int>(live_.size()) - 1;
     r.lot_kg = r.sample_kg = r.reject_kg = r.lost_kg = r.parked_sample_kg = r.overflow_kg =
-        r.carried_in_kg = r.carried_out_kg = Zeros(classes_);
+        r.carried_in_kg = r.carried_out_kg = r.expected_count = Zeros(classes_);
   }
   return live_[static_cast<std::size_t>(cycle - first_live_)];
 }
@@ -117,9 +118,9 @@ void CycleBook::TryComplete(int cycle, bool force) {
   rec.checks = CheckCycleTiming(rec.Timeline(), timing_, next_cut);
   double largest = 0.0;
   for (const auto& inc : rec.increments) largest = std::max(largest, Sum(inc.event.sample_kg));
-  rec.checks.push_back(CheckCutterOverflow("vezin_cutter_no_overflow", largest,
-                                           config_.material.bulk_density_kg_per_m3,
-                                           VezinCutterCapacityM3(config_.vezin), cycle));
+  rec.checks.push_back(CheckCutterOverflow(
+      "vezin_cutter_no_overflow", largest, config_.material.bulk_density_kg_per_m3,
+      VezinCutterCapacityM3(config_.vezin), cycle, VezinCapacityText(config_.vezin)));
   if (rec.cut) {
     rec.checks.push_back(CheckCutterOverflow("primary_cutter_no_overflow", Sum(rec.lot_kg),
                                              config_.material.bulk_density_kg_per_m3,

@@ -32,6 +32,8 @@ struct IncrementRecord {
   Extraction extraction;
   /// Extraction against what fell during the pass: the cutter's own bias.
   Extraction pass_extraction;
+  /// Particles of each class the pass's sample is expected to hold (expected_counts.h).
+  PerClass expected_count;
   std::string model;
 };
 
@@ -62,6 +64,8 @@ struct CycleRecord {
   /// lot + carried_in = sample + reject + carried_out once the cycle is complete.
   PerClass carried_in_kg;
   PerClass carried_out_kg;
+  /// Particles of each class the composite is expected to hold: the sum over its increments.
+  PerClass expected_count;
   Extraction extraction;
   std::vector<CheckResult> checks;
   bool complete = false;   // summarised (OnCycleSummary sent)

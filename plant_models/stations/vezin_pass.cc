@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "plant_models/expected_counts.h"
 #include "plant_models/extraction.h"
 #include "plant_models/number_text.h"
 #include "plant_models/per_class.h"
@@ -224,6 +225,9 @@ void VezinPasses::RecordIncrement(const CutterPassRequest& request, const VezinF
   e.reject_kg = reject_kg;
   inc.extraction = ComputeExtraction(sample_kg, rec.lot_kg);
   inc.pass_extraction = ComputeExtraction(sample_kg, taken.total_kg);
+  inc.expected_count = ExpectedPassCounts(taken.total_kg, ClassParticleMasses(config_.material),
+                                          vg.sector_share_of_window());
+  plant::AddTo(rec.expected_count, inc.expected_count);
   e.extraction_pct = ExtractionOrNaN(inc.extraction);
   e.has_extraction = HasExtraction(inc.extraction);
   rec.increments.push_back(inc);

@@ -1,6 +1,6 @@
 sampleline_test(plant_models_test
   SOURCES extraction_test.cc statistics_test.cc geometric_pass_test.cc pile_shape_test.cc
-          checks_test.cc line_test.cc
+          checks_test.cc line_test.cc cutter_at_stream_test.cc
   LIBS sampleline_plant_models FAST)
 # One test per station: each builds that station (with the kernel and the cycle book it
 # writes to), never the whole line.

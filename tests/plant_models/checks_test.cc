@@ -21,11 +21,17 @@ Verdict VerdictOf(const std::vector<CheckResult>& checks, const std::string& rul
   return c ? c->verdict : Verdict::kFail;
 }
 
-TEST(SamplingRules, OriginalSettingsPassEveryRule) {
+TEST(SamplingRules, OriginalSettingsPassEveryRuleButTheVezinSpeedAtTheOuterEdge) {
   // The study's original settings: 50 and 60 mm apertures (3.3 D and 4 D), 0.45 m/s,
-  // 70 deg edges, radial; 8 increments predicted; a 1.3 L increment in a 6 L bucket.
+  // 70 deg edges, radial; 8 increments predicted; a 1.3 L increment in a 6 L bucket. The
+  // vezin's 0.45 m/s is stated at the stream's inner edge (the shipped default), so its
+  // outer edge moves at 0.45 x 137.1 / 97.1 = 0.635 m/s, over 0.6 (issue 30;
+  // cutter_at_stream_test.cc).
   const auto checks = CheckSamplingRules(LineConfig{});
-  for (const auto& c : checks) EXPECT_EQ(c.verdict, Verdict::kPass) << c.rule << ": " << c.text;
+  for (const auto& c : checks) {
+    EXPECT_EQ(c.verdict, c.rule == "vezin_speed_at_most_0.6" ? Verdict::kFail : Verdict::kPass)
+        << c.rule << ": " << c.text;
+  }
   const CheckResult* n = Find(checks, "min_increments_per_primary_predicted");
   ASSERT_NE(n, nullptr);
   // config.h derivation, with the window of vezin.h in angle at w = Vmax / r_e (sector
@@ -53,9 +59,11 @@ TEST(SamplingRules, StudyApertureLevels) {
 }
 
 TEST(SamplingRules, SpeedEdgeAngleAndEdges) {
-  // Speed levels 45/60 cm/s pass the 0.6 m/s rule of thumb, 75 cm/s and up fail.
+  // Speed levels stated at the stream's outer edge, its fastest point: 45/60 cm/s pass the
+  // 0.6 m/s rule of thumb, 75 cm/s and up fail.
   for (double v : {0.45, 0.60, 0.75, 1.05}) {
     LineConfig c;
+    c.vezin.cutter_speed_at = StreamRadius::kOuter;
     c.vezin.cutter_speed_m_per_s = v;
     EXPECT_EQ(VerdictOf(CheckSamplingRules(c), "vezin_speed_at_most_0.6"),
               v <= 0.6 ? Verdict::kPass : Verdict::kFail);
@@ -96,9 +104,11 @@ double FigureOf(const CheckResult& check, const std::string& name) {
   return 0.0;
 }
 
-// The vezin cutter holds aperture x blade height x stream depth (config.h): a 90 mm cutter
-// is overflow-checked on its own 0.09 x 0.05 x 0.04 m = 0.18 L, not on the 60 mm default's
-// 0.12 L (issue 26: the capacity was a fixed figure that no aperture changed).
+// The vezin cutter holds its sector over the stream (vezin_geometry.h): the opening at the
+// stream's centre (the aperture x 117.1 / 97.1) x blade height x stream depth. A 90 mm cutter
+// is overflow-checked on its own 0.1085 x 0.05 x 0.04 m = 0.217 L, not on the 60 mm
+// default's (issue 26: the capacity was a fixed figure that no aperture changed; issue 30:
+// the sector widens across the stream).
 TEST(SamplingRules, VezinOverflowIsCheckedOnTheCuttersOwnVolume) {
   LineConfig c;
   c.vezin.aperture_m = 0.090;
@@ -106,13 +116,14 @@ TEST(SamplingRules, VezinOverflowIsCheckedOnTheCuttersOwnVolume) {
   const std::vector<CheckResult> wide = CheckSamplingRules(c);
   const CheckResult* overflow = Find(wide, "vezin_cutter_no_overflow");
   ASSERT_NE(overflow, nullptr);
-  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.05 * 0.04);
-  // A taller blade holds more as well: 90 mm x 80 mm x 40 mm = 0.288 L.
+  const double widening = (c.vezin.cutting_radius_m + 0.02) / c.vezin.cutting_radius_m;
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * widening * 0.05 * 0.04);
+  // A taller blade holds more as well: 108.5 mm x 80 mm x 40 mm = 0.347 L.
   c.vezin.blade_height_m = 0.080;
   const std::vector<CheckResult> tall = CheckSamplingRules(c);
   overflow = Find(tall, "vezin_cutter_no_overflow");
   ASSERT_NE(overflow, nullptr);
-  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * 0.080 * 0.04);
+  EXPECT_DOUBLE_EQ(FigureOf(*overflow, "capacity_m3"), 0.090 * widening * 0.080 * 0.04);
 }
 
 // A hand-made timeline of the original plant: cut at 0, vezin 120..240 s, the burden

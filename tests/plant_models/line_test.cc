@@ -55,8 +55,9 @@ TEST(SamplingLine, PrimaryStillAcceleratingInTheStreamIsFlaggedAndBiased) {
 }
 
 // Each cycle's overflow check measures the largest increment against the cutter's own
-// volume (aperture x blade height x stream depth, config.h): 0.09 x 0.05 x 0.04 m = 0.18 L
-// for a 90 mm cutter, the figure of the predicted check (checks_test.cc) too.
+// volume (the sector over the stream: the opening at its centre x blade height x stream
+// depth, vezin_geometry.h): 0.09 x 117.1 / 97.1 x 0.05 x 0.04 m = 0.217 L for a 90 mm cutter,
+// the figure of the predicted check (checks_test.cc) too.
 TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
   LineConfig config;
   config.vezin.aperture_m = 0.090;
@@ -70,7 +71,10 @@ TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
   for (const auto& [name, value] : it->figures) {
     if (name == "capacity_m3") capacity = value;
   }
-  EXPECT_DOUBLE_EQ(capacity, 0.090 * 0.05 * 0.04);
+  EXPECT_DOUBLE_EQ(capacity, VezinCutterCapacityM3(config.vezin));
+  EXPECT_NEAR(capacity, 0.090 * (config.vezin.cutting_radius_m + 0.02) /
+                            config.vezin.cutting_radius_m * 0.05 * 0.04,
+              1e-15);
 }
 
 LineConfig Improved() {
@@ -173,7 +177,12 @@ TEST(SamplingLine, OriginalSettingsTakeEightIncrementsAndKeepTheSectorsShare) {
     EXPECT_EQ(WorstVerdict(c.checks), Verdict::kPass);
   }
   EXPECT_EQ(WorstVerdict(r.timing_checks), Verdict::kPass);
-  EXPECT_EQ(WorstVerdict(r.rule_checks), Verdict::kPass);
+  // Every rule but the vezin's speed, 0.635 m/s at the stream's outer edge (issue 30).
+  for (const auto& rule : r.rule_checks) {
+    EXPECT_EQ(rule.verdict,
+              rule.rule == "vezin_speed_at_most_0.6" ? Verdict::kFail : Verdict::kPass)
+        << rule.rule;
+  }
   EXPECT_LT(r.balance.MaxRelativeResidual(), 1e-12);
 }
 

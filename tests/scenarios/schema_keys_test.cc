@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -171,6 +172,7 @@ std::vector<std::string> Candidates(const ParameterInfo& p) {
   if (p.key == "state_samples") return {"on", "off"};
   if (p.key == "dem.contact_law") return {"hertz_mindlin"};
   if (p.key == "dem.stream_model") return {"uniform_footprint"};
+  if (p.key == "vezin.aperture_at" || p.key == "vezin.cutter_speed_at") return {"outer"};
   if (p.type == "text") return {"another_text"};
   const double d = std::stod(p.default_text);
   const double step = 0.01 * (p.max - p.min);
@@ -184,17 +186,37 @@ std::vector<std::string> Candidates(const ParameterInfo& p) {
   return out;
 }
 
-// The first of Candidates(p) that loads as a --set over the minimal scenario (a cross-field
-// check may refuse some), with the scenario it gives; none: every candidate was refused.
+// A radius of a stated vezin figure means something only with its reference at `radius`
+// (validate.cc refuses it alone): it is set with its companion (the --set and the field that
+// also moves); none for every other key.
+struct Companion {
+  std::string set;
+  std::string member;
+};
+std::optional<Companion> CompanionOf(const std::string& key) {
+  static const std::map<std::string, Companion> kWith = {
+      {"vezin.aperture_radius_mm", {"vezin.aperture_at=radius", "line.vezin.aperture_at"}},
+      {"vezin.cutter_speed_radius_mm",
+       {"vezin.cutter_speed_at=radius", "line.vezin.cutter_speed_at"}}};
+  const auto with = kWith.find(key);
+  if (with == kWith.end()) return std::nullopt;
+  return with->second;
+}
+
+// The first of Candidates(p) that loads as a --set (with its companion's) over the minimal
+// scenario (a cross-field check may refuse some), with the scenario it gives; none: every
+// candidate was refused.
 struct Candidate {
   std::string value;
   Scenario scenario;
 };
 std::optional<Candidate> FirstLoadingCandidate(const ParameterInfo& p) {
+  const std::optional<Companion> companion = CompanionOf(p.key);
   for (const std::string& value : Candidates(p)) {
+    std::vector<std::string> sets = {p.key + "=" + value};
+    if (companion) sets.push_back(companion->set);
     try {
-      return Candidate{
-          value, LoadScenarioText("name: t\n", "t.yaml", ParseOverrides({p.key + "=" + value}))};
+      return Candidate{value, LoadScenarioText("name: t\n", "t.yaml", ParseOverrides(sets))};
     } catch (const ScenarioError&) {
       continue;  // a cross-field check refused this value; try the next
     }
@@ -212,13 +234,16 @@ TEST(SchemaKeys, EveryKeyChangesWhatAModelReads) {
     ASSERT_NE(row, nullptr) << p.key;
     if (NotRead().count(row->member)) continue;
     ++keys;
+    std::vector<std::string> expected = {row->member};
+    if (const auto companion = CompanionOf(p.key)) expected.push_back(companion->member);
+    std::sort(expected.begin(), expected.end());
     const std::optional<Candidate> c = FirstLoadingCandidate(p);
     ASSERT_TRUE(c) << p.key << ": no value other than the default loads";
-    const auto changed = Changed(before, Consumed(c->scenario));
-    // Exactly one consumed field moves: the one the key binds.
-    EXPECT_EQ(changed, std::vector<std::string>{row->member})
-        << p.key << "=" << c->value << " changed "
-        << (changed.empty() ? "nothing a model reads" : changed[0]);
+    auto changed = Changed(before, Consumed(c->scenario));
+    std::sort(changed.begin(), changed.end());
+    // Exactly one consumed field moves: the one the key binds (and its companion's).
+    EXPECT_EQ(changed, expected) << p.key << "=" << c->value << " changed "
+                                 << (changed.empty() ? "nothing a model reads" : changed[0]);
   }
   EXPECT_GT(keys, 80);
 }

@@ -42,6 +42,25 @@ TEST(Strict, IntegersAreDecimalDigitsOnly) {
   ExpectError(ErrorOf("name: t\ncycles: 1e1\n"), "test.yaml:2:9: cycles: expected a whole number");
 }
 
+// Issue 30: a vezin figure stated at `radius` needs its radius, and a radius means nothing
+// at another reference; each refusal names the key the file gave, with its line.
+TEST(Strict, AStatedRadiusGoesWithItsReference) {
+  ExpectError(ErrorOf("name: t\nvezin: {aperture_at: radius}\n"),
+              "test.yaml:2:22: vezin.aperture_at: vezin.aperture_radius_mm: is not set, but "
+              "vezin.aperture_at is 'radius'");
+  ExpectError(ErrorOf("name: t\nvezin: {cutter_speed_radius_mm: 120}\n"),
+              "test.yaml:2:33: vezin.cutter_speed_radius_mm: is given, but "
+              "vezin.cutter_speed_at is not 'radius', so nothing reads it");
+  ExpectError(ErrorOf("name: t\nvezin: {aperture_at: centre, aperture_mm: 250}\n"),
+              "test.yaml:2:43: vezin.aperture_mm: is not narrower than twice the radius it is "
+              "stated at (2 x 117.08");
+  // Given together they load: 60 mm at 120 mm.
+  const Scenario sc = LoadScenarioText(
+      "name: t\nvezin: {aperture_at: radius, aperture_radius_mm: 120}\n", "t.yaml");
+  EXPECT_EQ(sc.line.vezin.aperture_at, plant::StreamRadius::kRadius);
+  EXPECT_DOUBLE_EQ(sc.line.vezin.aperture_radius_m, 0.120);
+}
+
 TEST(Strict, NumbersAreDecimalAndRepresentable) {
   for (const std::string v : {"0x10", "inf", "nan", ".inf", "3 mm", "1e"}) {
     ExpectError(ErrorOf("name: t\nvezin: {aperture_mm: " + v + "}\n"),

@@ -34,26 +34,30 @@ TEST(StudyRules, EachSweepFlagsExactlyThePointsThatBreakARule) {
   //   warns (the study saw fines on the blade tops below 50 deg);
   //   cutter speed <= 0.6 m/s (60 cm/s passes, 75 and up fail);
   //   the feed rate breaks no rule at 60-120 t/h.
+  //   and the vezin's speed is checked at the stream's outer edge, its fastest point (issue
+  //   30): the study's speeds are stated at the inner edge (the shipped default), so every
+  //   level's outer edge moves 137.1 / 97.1 = 1.41 x faster, 45 cm/s there 63.5 cm/s: every
+  //   point of every sweep fails it (docs/study.md).
+  const Flags speed = {{"vezin_speed_at_most_0.6", "fail"}};
+  auto with_speed = [&speed](Flags f) {
+    f.insert(speed.begin(), speed.end());
+    return f;
+  };
   const std::map<std::string, std::map<double, Flags>> expected = {
       {"aperture",
-       {{15, {{"vezin_aperture_at_least_3D", "fail"}}},
-        {22.5, {{"vezin_aperture_at_least_3D", "fail"}}},
-        {30, {{"vezin_aperture_at_least_3D", "fail"}}},
-        {45, {}},
-        {60, {}}}},
-      {"cutter_speed",
-       {{45, {}},
-        {60, {}},
-        {75, {{"vezin_speed_at_most_0.6", "fail"}}},
-        {90, {{"vezin_speed_at_most_0.6", "fail"}}},
-        {105, {{"vezin_speed_at_most_0.6", "fail"}}}}},
+       {{15, with_speed({{"vezin_aperture_at_least_3D", "fail"}})},
+        {22.5, with_speed({{"vezin_aperture_at_least_3D", "fail"}})},
+        {30, with_speed({{"vezin_aperture_at_least_3D", "fail"}})},
+        {45, speed},
+        {60, speed}}},
+      {"cutter_speed", {{45, speed}, {60, speed}, {75, speed}, {90, speed}, {105, speed}}},
       {"edge_angle",
-       {{1, {{"vezin_edge_angle", "fail"}}},
-        {20, {{"vezin_edge_angle", "fail"}}},
-        {35, {{"vezin_edge_angle", "fail"}}},
-        {50, {{"vezin_edge_angle", "warn"}}},
-        {70, {}}}},
-      {"feed_rate", {{60, {}}, {73, {}}, {90, {}}, {105, {}}, {120, {}}}},
+       {{1, with_speed({{"vezin_edge_angle", "fail"}})},
+        {20, with_speed({{"vezin_edge_angle", "fail"}})},
+        {35, with_speed({{"vezin_edge_angle", "fail"}})},
+        {50, with_speed({{"vezin_edge_angle", "warn"}})},
+        {70, speed}}},
+      {"feed_rate", {{60, speed}, {73, speed}, {90, speed}, {105, speed}, {120, speed}}},
   };
   ASSERT_EQ(sweeps.size(), expected.size());
   for (const auto& spec : sweeps) {

@@ -10,6 +10,8 @@ sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin 
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
 sampleline_test(log_timelines_test SOURCES log_timelines_test.cc LIBS sampleline_twin FAST)
+# Issue 30: expected counts and the unresolved marking.
+sampleline_test(expected_counts_test SOURCES expected_counts_test.cc LIBS sampleline_twin FAST)
 add_dependencies(run_budget_test sampleline)
 sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli FAST)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})

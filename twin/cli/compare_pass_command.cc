@@ -122,7 +122,7 @@ double IdealShare(const plant::LineConfig& line, const PassVariant& v) {
   // A correct cutter keeps the stream for the time its sector is over it: the sector's
   // angle over the angle the leading edge turns through in the window.
   const plant::VezinGeometry g = plant::VezinGeometry::FromConfig(VariantVezin(line, v));
-  return g.sector_rad() / (g.leave_angle_rad() - g.enter_angle_rad());
+  return g.sector_share_of_window();
 }
 
 std::vector<PassVariant> ComparePassVariants(const plant::LineConfig& line, bool reference_only) {
