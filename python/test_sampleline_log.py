@@ -26,11 +26,16 @@ class PythonReaderTest(unittest.TestCase):
         cls.dir = tempfile.mkdtemp(prefix="python_reader_test_")
         source = os.environ["SAMPLELINE_SOURCE_DIR"]
         # The original plant, 2 cycles, geometric pass model: a real twin log (0.4 s).
-        subprocess.run([os.environ["SAMPLELINE_PROGRAM"], "run",
-                        os.path.join(source, "scenarios", "cds_original.yaml"), "--cycles", "2",
-                        "--replicates", "1", "--pass-model", "geometric", "--out", cls.dir],
-                       check=True, stdout=subprocess.DEVNULL,
-                       env=dict(os.environ, LCM_DEFAULT_URL="memq://"))
+        # Exit 1 is a verdict, not an error: the plant's vezin fails the 0.6 m/s rule at the
+        # stream's outer edge (0.635 m/s, issue 30); the log is what this test reads.
+        run = subprocess.run([os.environ["SAMPLELINE_PROGRAM"], "run",
+                              os.path.join(source, "scenarios", "cds_original.yaml"), "--cycles",
+                              "2", "--replicates", "1", "--pass-model", "geometric", "--out",
+                              cls.dir],
+                             stdout=subprocess.DEVNULL,
+                             env=dict(os.environ, LCM_DEFAULT_URL="memq://"))
+        if run.returncode not in (0, 1):
+            raise subprocess.CalledProcessError(run.returncode, run.args)
         cls.log_path = glob.glob(os.path.join(cls.dir, "*", "*.lcmlog"))[0]
         with open(glob.glob(os.path.join(cls.dir, "*", "results.json"))[0]) as f:
             cls.results = json.load(f)

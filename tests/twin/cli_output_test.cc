@@ -62,7 +62,8 @@ TEST(CliOutput, BeltStopAndMissedParkExit1WithTheirTimes) {
   const fs::path dir = cli::TempDir("fault");
   Write(dir / "fault.yaml",
         "name: fault\nfaults:\n  - {kind: sensor_miss, time_s: 250, count: 1}\n"
-        "  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n");
+        "  - {kind: belt_stop, time_s: 30, duration_s: 20, target: sample_belt_1}\n" +
+            std::string(cli::kSpeedRuleRelaxedYaml));
   const cli::Outcome o = cli::RunProgram("run fault.yaml --out out", dir);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("t =    30.000 s  alarm    belt_stop"), std::string::npos) << o.out;
@@ -79,7 +80,8 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   const cli::Outcome o =
       cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
                           "' --pass-model geometric --replicates 2 --cycles 2 --out out"
-                          " --set belts.segregation.pile_overdispersion=0",
+                          " --set belts.segregation.pile_overdispersion=0" +
+                          cli::kSpeedRuleRelaxed,
                       dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   EXPECT_EQ(LastLine(o.out).rfind("Overall: pass", 0), 0u) << o.out;
@@ -105,10 +107,10 @@ TEST(CliOutput, CleanRunPrintsIncrementsSampleMassAndPasses) {
   // Quiet on stderr when it is not a terminal (here a file).
   EXPECT_EQ(o.err, "");
   // By default each replicate draws its own pile: the replicates differ, no such warning.
-  const cli::Outcome drawn =
-      cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
-                          "' --pass-model geometric --replicates 2 --cycles 1 --out drawn",
-                      dir);
+  const cli::Outcome drawn = cli::RunProgram(
+      "run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+          "' --pass-model geometric --replicates 2 --cycles 1 --out drawn" + cli::kSpeedRuleRelaxed,
+      dir);
   ASSERT_EQ(drawn.status, 0) << drawn.out << drawn.err;
   EXPECT_EQ(drawn.out.find("replicates gave identical extractions"), std::string::npos)
       << drawn.out;
@@ -144,7 +146,7 @@ TEST(CliOutput, RealtimeZeroRunsUnpacedAsTheDefaultDoes) {
   // `--realtime 0` is the default spelled out (twin.h: 0 is as fast as possible); the
   // browser tests pass it for a run they only record. Same seed, same increments.
   const fs::path dir = cli::TempDir("realtime0");
-  Write(dir / "s.yaml", "name: s\n");
+  Write(dir / "s.yaml", "name: s\n" + std::string(cli::kSpeedRuleRelaxedYaml));
   ASSERT_EQ(cli::RunProgram("run s.yaml --cycles 1 --seed 5 --out a", dir).status, 0);
   const cli::Outcome zero =
       cli::RunProgram("run s.yaml --cycles 1 --seed 5 --realtime 0 --out b", dir);
@@ -160,7 +162,8 @@ TEST(CliOutput, VersionInProgramAndResults) {
   std::smatch m;
   const std::string line = LastLine(v.out);
   ASSERT_TRUE(std::regex_match(line, m, std::regex("sampleline (\\d+\\.\\d+\\.\\d+\\S*)"))) << line;
-  Write(dir / "s.yaml", "name: s\nvezin: {aperture_mm: 45}\n");
+  Write(dir / "s.yaml",
+        "name: s\nvezin: {aperture_mm: 45}\n" + std::string(cli::kSpeedRuleRelaxedYaml));
   ASSERT_EQ(cli::RunProgram("run s.yaml --out out --seed 7", dir).status, 0);
   const auto j = Json(dir / "out/s/results.json");
   EXPECT_EQ(j["version"], m[1].str());
@@ -188,7 +191,8 @@ TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
   // and file names; a class reads "2.5 mm", "10 mm" everywhere.
   const fs::path dir = cli::TempDir("numbering");
   ASSERT_EQ(cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
-                                "' --pass-model geometric --replicates 2 --cycles 2 --out out",
+                                "' --pass-model geometric --replicates 2 --cycles 2 --out out" +
+                                cli::kSpeedRuleRelaxed,
                             dir)
                 .status,
             0);
@@ -227,10 +231,10 @@ std::string RunOnTerminal(const std::string& args, const fs::path& dir) {
 
 TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   const fs::path dir = cli::TempDir("progress");
-  const std::string run =
-      RunOnTerminal("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
-                        "' --pass-model geometric --replicates 2 --cycles 2 --out out",
-                    dir);
+  const std::string run = RunOnTerminal(
+      "run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+          "' --pass-model geometric --replicates 2 --cycles 2 --out out" + cli::kSpeedRuleRelaxed,
+      dir);
   // One step per cycle of every replicate, with the time left.
   for (const char* step : {"1/4 replicate 1/2, cycle 1/2", "2/4 replicate 1/2, cycle 2/2",
                            "3/4 replicate 2/2, cycle 1/2", "4/4 replicate 2/2, cycle 2/2"})
@@ -240,7 +244,8 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   Write(dir / "sweep.yaml",
         "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\nvalues: [40, 50, 60]\n"
         "replicates: 1\nseed: 7\ncycles: 1\npass_model: geometric\n");
-  const std::string sweep = RunOnTerminal("sweep sweep.yaml --out sw", dir);
+  const std::string sweep =
+      RunOnTerminal(std::string("sweep sweep.yaml --out sw") + cli::kSpeedRuleRelaxed, dir);
   for (const char* step : {"0/3 sweep s: vezin.aperture_mm=40, replicate 1/1, cycle 1/1",
                            "1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
     EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
@@ -250,7 +255,8 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   EXPECT_NE(table.find(",mean_pct 2.5 mm,"), std::string::npos) << table;
   EXPECT_NE(table.find(",ci95_half_pct 15 mm,"), std::string::npos) << table;
   // Not a terminal: nothing on stderr.
-  const cli::Outcome quiet = cli::RunProgram("sweep sweep.yaml --out sw2", dir);
+  const cli::Outcome quiet =
+      cli::RunProgram(std::string("sweep sweep.yaml --out sw2") + cli::kSpeedRuleRelaxed, dir);
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.err, "");
 }
@@ -259,10 +265,10 @@ TEST(CliOutput, VtkFramesHaveTheCutterWallsAndOpenInVtk) {
   // Every frame had "POLYGONS 0 0": the walls were missing. The vezin cutter is two lips,
   // each a convex hull with at least 4 faces: a frame has at least 8 polygons.
   const fs::path dir = cli::TempDir("vtk");
-  const cli::Outcome o =
-      cli::RunProgram("run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
-                          "' --pass-model dem --replicates 1 --out out --vtk frames",
-                      dir);
+  const cli::Outcome o = cli::RunProgram(
+      "run '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+          "' --pass-model dem --replicates 1 --out out --vtk frames" + cli::kSpeedRuleRelaxed,
+      dir);
   ASSERT_EQ(o.status, 0) << o.out << o.err;
   std::vector<fs::path> frames;
   for (const auto& e : fs::directory_iterator(dir / "frames/replicate_1"))

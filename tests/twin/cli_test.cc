@@ -22,6 +22,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using sampleline::testing::Bin;
+using sampleline::testing::kSpeedRuleRelaxed;
 using sampleline::testing::Outcome;
 using sampleline::testing::Repo;
 using sampleline::testing::RunProgram;
@@ -73,7 +74,9 @@ TEST(Cli, UnknownOptionsAndMissingFilesAreBadInput) {
 TEST(Cli, CheckTimingPassesTheOriginalAndFailsALateIncrement) {
   const fs::path dir = TempDir("timing");
   const Outcome ok =
-      RunProgram("check-timing '" + (Repo() / "scenarios/cds_original.yaml").string() + "'", dir);
+      RunProgram("check-timing '" + (Repo() / "scenarios/cds_original.yaml").string() + "'" +
+                     kSpeedRuleRelaxed,
+                 dir);
   EXPECT_EQ(ok.status, 0) << ok.out << ok.err;
   // A belt 1 four times longer at half speed puts the burden's head at the vezin long
   // after the 120 s window (4 x 0.6 m / 0.015 m/s = 160 s on belt 1 alone): it must fail.
@@ -89,7 +92,7 @@ TEST(Cli, CheckTimingPassesTheOriginalAndFailsALateIncrement) {
 TEST(Cli, RunWritesResultsWhoseBalanceCloses) {
   const fs::path dir = TempDir("run");
   const Outcome o = RunProgram("run '" + (Repo() / "scenarios/cds_original.yaml").string() +
-                                   "' --replicates 2 --cycles 2 --out out",
+                                   "' --replicates 2 --cycles 2 --out out" + kSpeedRuleRelaxed,
                                dir);
   ASSERT_EQ(o.status, 0) << o.err;
   EXPECT_NE(o.out.find("95% half-width"), std::string::npos);
@@ -251,7 +254,8 @@ TEST(Cli, SetOverlaysTheFileAndErrorsNameTheFlag) {
   // Applied: a what-if run under its own name, with the overridden aperture.
   const Outcome ok = RunProgram("run " + preset +
                                     " --set name=what_if --set vezin.aperture_mm=45 "
-                                    "--replicates 1 --out out",
+                                    "--replicates 1 --out out" +
+                                    kSpeedRuleRelaxed,
                                 dir);
   ASSERT_EQ(ok.status, 0) << ok.err;
   std::ifstream f(dir / "out/what_if/results.json");

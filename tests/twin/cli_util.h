@@ -19,6 +19,14 @@ inline const std::string& Bin() {
   static const std::string bin = std::string(std::getenv("SAMPLELINE_BINARY_DIR")) + "/sampleline";
   return bin;
 }
+/// Appended to a command that runs the shipped plant to test something else than its rules:
+/// the rule of thumb relaxed to 0.65 m/s. The plant's vezin meets the stream's outer edge at
+/// 0.45 x 137.1 / 97.1 = 0.635 m/s and fails the 0.6 m/s rule there (issue 30,
+/// docs/scenarios.md), so a clean run of it needs this; kSpeedRuleRelaxedYaml is the same
+/// in a scenario file.
+inline constexpr const char* kSpeedRuleRelaxed = " --set rules.max_cutter_speed_cm_per_s=65";
+inline constexpr const char* kSpeedRuleRelaxedYaml = "rules: {max_cutter_speed_cm_per_s: 65}\n";
+
 inline std::filesystem::path Repo() { return std::getenv("SAMPLELINE_SOURCE_DIR"); }
 inline std::filesystem::path BuildDir() { return std::getenv("SAMPLELINE_BINARY_DIR"); }
 

@@ -102,15 +102,19 @@ test('report of a clean run: banner pass, every cycle, the scenario as run', asy
   const dir = mkdtempSync(join(tmpdir(), 'sampleline-report-'));
   // The plant as built with its default pass model (the particle stage), in triplicate.
   // A relative path, as a user types it (the page shows the source; no machine path in docs/img).
-  execFileSync(bin, ['run', 'scenarios/cds_original.yaml', '--replicates', '3', '--out', dir], { stdio: 'ignore', cwd: src });
+  // The rule of thumb relaxed to 0.65 m/s: the plant's vezin meets the stream's outer edge at
+  // 0.635 m/s and fails the 0.6 m/s rule there (issue 30); this page is the clean run's.
+  execFileSync(bin, ['run', 'scenarios/cds_original.yaml', '--replicates', '3', '--out', dir,
+    '--set', 'rules.max_cutter_speed_cm_per_s=65'], { stdio: 'ignore', cwd: src });
   const results = JSON.parse(readFileSync(join(dir, 'cds_original/results.json')));
   assert.equal(results.verdict.overall, 'pass');
   const shot = join(dir, 'report_clean.png');
   const { result, errors } = await withReport(join(dir, 'cds_original/report.html'), shot, async page => {
     await checkRunPage(page, results);
     const summary = await tableRows(page, 'summary-table');
-    // Header + 3 replicates + target, mean, half-width, low, high, std, variance.
-    assert.equal(summary.length, 1 + 3 + 7);
+    // Header + 3 replicates + target, mean, half-width, low, high, std, variance and the
+    // expected count (issue 30).
+    assert.equal(summary.length, 1 + 3 + 8);
     // Column headers are the class labels (docs/outputs.md) and the cells what results.json holds.
     assert.deepEqual(summary[0].slice(1), results.class_labels);
     results.replicates.forEach((rep, i) => rep.composite_extraction_pct.forEach((e, j) =>

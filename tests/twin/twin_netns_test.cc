@@ -52,7 +52,9 @@ TEST(TwinNetns, LcmLoggerRecordsEveryEventTheResultsReport) {
   // own log is the complete record at any rate.
   {
     std::ofstream f(work / "scenario.yaml");
-    f << "name: cds_original\nstate_sample_period_s: 1\n";
+    // The rule of thumb relaxed to 0.65 m/s: the plant's vezin meets the stream's outer edge
+    // at 0.635 m/s and fails the 0.6 m/s rule (issue 30); the publish command needs exit 0.
+    f << "name: cds_original\nstate_sample_period_s: 1\nrules: {max_cutter_speed_cm_per_s: 65}\n";
   }
   const std::string publish =
       "'" SAMPLELINE_TWIN_BIN "' run '" + (work / "scenario.yaml").string() +
