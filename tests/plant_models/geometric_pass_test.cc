@@ -5,6 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "plant_models/vezin_geometry.h"
+
 namespace sampleline::plant {
 namespace {
 
@@ -172,6 +174,45 @@ TEST(GeometricPass, NoSphereEntersWhereTheRotorsOpeningIsNarrowerThanIt) {
   // A linear cutter at A = D: parallel edges, D nowhere enters.
   const auto linear = ConstantSpeedPass(0.015, 0.04, 0.45, {1.0}, {0.015});
   EXPECT_EQ(model.Pass(linear).sample_kg[0], 0.0);
+}
+
+// The plant's vezin (config.h: the stream at r_i = 97.08 .. r_o = 137.08 mm, centre
+// 117.08 mm) as VezinCutterGeometry builds it from where the aperture is stated (issue 30),
+// crossing at 0.45 m/s at its centre a stream of 1 kg/s per class.
+CutterPassRequest PlantRotorPass(const VezinConfig& v, const std::vector<double>& diameters) {
+  const CutterGeometry g = VezinCutterGeometry(v);
+  CutterPassRequest r =
+      ConstantSpeedPass(g.centre_radius_m * g.sector_angle_rad(), v.stream_width_m, 0.45,
+                        PerClass(diameters.size(), 1.0), diameters);
+  r.geometry = g;
+  r.stream.depth_m = v.stream_depth_m;
+  return r;
+}
+
+TEST(GeometricPass, ApertureOfOneTopSizeAtTheOuterEdgeAdmitsNoTopSizeSphere) {
+  // Issue 30 item 4 (the geometric model's half): A = D = 15 mm stated at the stream's outer
+  // edge is the widest opening the stream meets, 15 x 97.08 / 137.08 = 10.6 mm at the inner
+  // edge: no 15 mm sphere enters anywhere, and a 13.3 mm one only beyond
+  // 13.3 x 137.08 / 15 = 121.6 mm.
+  VezinConfig v;
+  v.aperture_m = 0.015;
+  v.aperture_at = StreamRadius::kOuter;
+  GeometricPassModel model({.edge_rebound_fraction = 0.44});
+  const CutterPassResult outer = model.Pass(PlantRotorPass(v, {0.015, 0.0133}));
+  EXPECT_EQ(outer.sample_kg[0], 0.0);
+  EXPECT_EQ(outer.reject_kg[0], outer.fed_kg[0]);
+  EXPECT_GT(outer.sample_kg[1], 0.0);
+  // Stated at the inner edge (the default), D enters over the whole depth less the edge
+  // band f d of the local opening a(r) = D r / r_i (the band rule, f = 0.44 the measured
+  // default of docs/plant_model.md): the share 1 - f r_i ln(r_o / r_i) / depth = 0.6316 of
+  // the sector's q r_c beta / V (beta 36 deg), to the 4-point Gauss rule's ~1e-5.
+  v.aperture_at = StreamRadius::kInner;
+  const CutterPassResult inner = model.Pass(PlantRotorPass(v, {0.015}));
+  const double r_i = v.cutting_radius_m, r_o = r_i + 0.04;
+  const double sector = (r_i + 0.02) * 2.0 * std::asin(0.015 / (2.0 * r_i)) / 0.45;
+  const double share = 1.0 - 0.44 * r_i * std::log(r_o / r_i) / 0.04;
+  EXPECT_NEAR(share, 0.6316, 1e-4);
+  EXPECT_NEAR(inner.sample_kg[0] / sector, share, 2e-5);
 }
 
 TEST(GeometricPass, RotorEdgeReboundLosesTheBandOfTheLocalOpening) {
