@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -176,6 +177,39 @@ TEST(BulletPassModelTest, RadialEdgesAdmitASphereOnlyWhereTheyAreWideEnough) {
   BulletPassModel model;
   const plant::CutterPassResult r = model.Pass(MakePass(spec));
   EXPECT_GT(r.sample_count[0], 0);
+}
+
+TEST(BulletPassModelTest, ApertureOfOneTopSizeAtTheStreamsOuterEdge) {
+  // Issue 30 item 4 (the particle stage's half): A = D = 15 mm stated at the stream's outer
+  // edge (vezin.aperture_at: outer) is 15 x 97.08 / 137.08 = 10.62 mm at the inner edge. The
+  // cutter's lips reach 20 mm beyond the stream (pass_fixtures.h), where the edges open to
+  // 15 x 157.08 / 137.08 = 17.2 mm; a 15 mm sphere pushed outward there can still enter.
+  // Measured (seeds 1-4, 2 kg/s): 3 of 250 enter (1.2 %), where the geometric model, whose
+  // stream ends at its outer edge, admits none; stated at the inner edge (the default)
+  // A = D admits 31 of 271 (11 %; the edges open to 21.2 mm at the stream's outer edge).
+  const double r_e = 0.060 / (2.0 * std::sin(std::numbers::pi / 10.0));  // pass_fixtures.h
+  auto sampled_share = [](double aperture_m) {
+    PassSpec spec;
+    spec.material = OneClass(0.015);
+    spec.flow_kg_per_s = 2.0;
+    spec.aperture_m = aperture_m;
+    int sampled = 0, total = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      spec.seed = seed;
+      BulletPassModel model;
+      const plant::CutterPassResult r = model.Pass(MakePass(spec));
+      sampled += r.sample_count[0];
+      total += r.sample_count[0] + r.reject_count[0];
+    }
+    EXPECT_GT(total, 80);  // enough particles to mean something
+    std::printf("A = %.2f mm at the inner edge: %d of %d 15 mm spheres sampled\n", aperture_m * 1e3,
+                sampled, total);
+    return static_cast<double>(sampled) / std::max(total, 1);
+  };
+  const double outer = sampled_share(0.015 * r_e / (r_e + 0.040));
+  const double inner = sampled_share(0.015);
+  EXPECT_LT(outer, 0.03);
+  EXPECT_GT(inner, 4.0 * outer);
 }
 
 TEST(BulletPassModelTest, TheChuteInclinationChangesWhatTheChuteReturns) {
