@@ -368,13 +368,21 @@ void AppendCutterRules(const LineConfig& config, std::vector<CheckResult>& out) 
             Fmt(r.min_aperture_m * kMmPerM, 1) + " mm)",
         {{"aperture_m", a}, {"radius_m", c.inner_radius_m}, {"min_aperture_m", r.min_aperture_m}}));
     const double v = c.fastest_speed_m_per_s();
-    out.push_back(Make(
-        n + "_speed_at_most_0.6", v <= r.max_cutter_speed_m_per_s ? Verdict::kPass : Verdict::kFail,
-        n + " cutter speed " + Fmt(v, 3) + " m/s " + c.OuterText() + " (rule of thumb: at most " +
-            Fmt(r.max_cutter_speed_m_per_s, 2) + " m/s)",
-        {{"speed_m_per_s", v},
-         {"radius_m", c.outer_radius_m},
-         {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
+    const bool speed_ok = v <= r.max_cutter_speed_m_per_s;
+    // The stated speed scales every speed along the cutter: the largest that passes.
+    const double stated =
+        c.rotary ? config.vezin.cutter_speed_m_per_s : config.primary.speed_m_per_s;
+    const std::string clears = speed_ok
+                                   ? std::string()
+                                   : "; clears with " + n + ".cutter_speed_cm_per_s <= " +
+                                         Fmt(stated * r.max_cutter_speed_m_per_s / v * 100.0, 1);
+    out.push_back(Make(n + "_speed_at_most_0.6", speed_ok ? Verdict::kPass : Verdict::kFail,
+                       n + " cutter speed " + Fmt(v, 3) + " m/s " + c.OuterText() +
+                           " (rule of thumb: at most " + Fmt(r.max_cutter_speed_m_per_s, 2) +
+                           " m/s)" + clears,
+                       {{"speed_m_per_s", v},
+                        {"radius_m", c.outer_radius_m},
+                        {"max_speed_m_per_s", r.max_cutter_speed_m_per_s}}));
   }
 }
 

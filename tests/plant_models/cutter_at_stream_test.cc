@@ -90,6 +90,9 @@ TEST(CutterAtStream, SpeedRuleFailsWhereOnlyTheOuterEdgeExceeds06) {
   EXPECT_NEAR(Figure(speed, "speed_m_per_s"), 0.6354, 1e-4);
   EXPECT_NEAR(Figure(speed, "radius_m"), kRo, 1e-12);
   EXPECT_NE(speed.text.find("outer edge (r = 137.1 mm)"), std::string::npos) << speed.text;
+  // The failure names the largest stated speed that passes: 45 cm/s x 0.6 / 0.6354 = 42.5.
+  EXPECT_NE(speed.text.find("clears with vezin.cutter_speed_cm_per_s <= 42.5"), std::string::npos)
+      << speed.text;
   // 0.42 m/s at the inner edge is 0.593 m/s at the outer: passes.
   LineConfig slower;
   slower.vezin.cutter_speed_m_per_s = 0.42;
@@ -102,6 +105,16 @@ TEST(CutterAtStream, SpeedRuleFailsWhereOnlyTheOuterEdgeExceeds06) {
   const CheckResult& primary = Rule(checks, "primary_speed_at_most_0.6");
   EXPECT_EQ(primary.verdict, Verdict::kPass);
   EXPECT_NE(primary.text.find("across the whole stream"), std::string::npos) << primary.text;
+  EXPECT_EQ(primary.text.find("clears with"), std::string::npos) << "a pass needs no remedy";
+  // A primary at 70 cm/s fails and is cleared at 60 cm/s (linear: the stated speed is the
+  // speed across the stream).
+  LineConfig fast_primary;
+  fast_primary.primary.speed_m_per_s = 0.70;
+  const CheckResult& too_fast = Rule(CheckSamplingRules(fast_primary), "primary_speed_at_most_0.6");
+  EXPECT_EQ(too_fast.verdict, Verdict::kFail);
+  EXPECT_NE(too_fast.text.find("clears with primary.cutter_speed_cm_per_s <= 60.0"),
+            std::string::npos)
+      << too_fast.text;
 }
 
 TEST(CutterAtStream, ApertureRulesAtTheNarrowestOpening) {
@@ -158,8 +171,8 @@ TEST(CutterAtStream, LinesNameBothEdgesOfBothCutters) {
 }
 
 TEST(ExpectedCounts, FedMassOverParticleMassTimesTheShare) {
-  // 0.1 kg of 15 mm spheres at 2830 kg/m3 (4/3 pi 7.5^3 mm3 x 2.83 g/cm3 = 5.00 g each) is 20.0 particles; a share of 0.25
-  // of them: 5.0. A class with no particle mass expects none.
+  // 0.1 kg of 15 mm spheres at 2830 kg/m3 (4/3 pi 7.5^3 mm3 x 2.83 g/cm3 = 5.00 g each) is 20.0
+  // particles; a share of 0.25 of them: 5.0. A class with no particle mass expects none.
   const double m15 = SphereMassKg(0.015, 2830.0);
   EXPECT_NEAR(m15, 5.0010e-3, 1e-7);
   const PerClass n = ExpectedPassCounts({0.1, 0.2}, {m15, 0.0}, 0.25);

@@ -285,8 +285,10 @@ mkdir -p "$work/disk"
 # 80 MB: `run` checks for 64 MB free beyond its log's estimate before it starts.
 mount -t tmpfs -o size=80m tmpfs "$work/disk" || exit 77
 cd "$work/disk"
-# Paced at 1000 x real time, three 600 s cycles take about 2 s.
-run="$bin run $scenario --pass-model geometric --cycles 3 --replicates 1 --realtime 1000 --out R"
+# Paced at 1000 x real time, three 600 s cycles take about 2 s; the shipped plant's speed
+# rule relaxed (cli_util.h) so that the earlier run passes.
+run="$bin run $scenario --pass-model geometric --cycles 3 --replicates 1 --realtime 1000 --out R)"
+                                << sampleline::testing::kSpeedRuleRelaxed << R"("
 $run >"$work/earlier.out" 2>&1
 echo $? >"$work/earlier.status"
 cp -a R "$work/earlier"
