@@ -6,6 +6,13 @@
 #include <utility>
 
 namespace sampleline::kernel {
+namespace {
+
+bool StopRequested(const RunOptions& options) {
+  return options.stop != nullptr && options.stop->load(std::memory_order_relaxed);
+}
+
+}  // namespace
 
 struct Simulator::Subsystem {
   const ContinuousSystem* system = nullptr;
@@ -226,7 +233,12 @@ void Simulator::PaceTo(SimTime t, const RunOptions& options, RunStats* stats) {
                         std::chrono::duration<double>(sim_elapsed_s / options.realtime_factor));
   const auto wall_now = std::chrono::steady_clock::now();
   if (wall_now < wall_due) {
-    std::this_thread::sleep_until(wall_due);
+    // In slices, so that a stop request (a signal) is seen within one slice however far
+    // away the next event is.
+    while (!StopRequested(options) && std::chrono::steady_clock::now() < wall_due) {
+      std::this_thread::sleep_until(
+          std::min(wall_due, std::chrono::steady_clock::now() + RunOptions::kStopPollPeriod));
+    }
     return;
   }
   const double lag_s = std::chrono::duration<double>(wall_now - wall_due).count();
@@ -250,7 +262,7 @@ RunStats Simulator::RunUntil(SimTime end, const RunOptions& options) {
   DueEvent due;
   const EventType* current_type = nullptr;
   try {
-    while (!stop_requested_) {
+    while (!stop_requested_ && !StopRequested(options)) {
       const SimTime t_next = std::min(queue_.NextTime(), end);
       current_type = nullptr;
       AdvanceContinuous(t_next);

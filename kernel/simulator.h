@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <functional>
@@ -65,6 +66,12 @@ struct RunOptions {
   Pacing pacing = Pacing::kAsFastAsPossible;
   double realtime_factor = 1.0;   // with kRealTime: simulated seconds per wall second
   double lag_threshold_s = 0.05;  // behind the clock by more than this is reported
+  /// When it turns true (from any thread, or a signal handler: it is lock-free), RunUntil
+  /// returns before the next event as after RequestStop(), and a paced sleep ends within
+  /// kStopPollPeriod. Null: never. Must outlive the run.
+  const std::atomic<bool>* stop = nullptr;
+  /// How long a paced sleep goes without looking at `stop`.
+  static constexpr std::chrono::milliseconds kStopPollPeriod{50};
 };
 
 /// Thrown when an event handler or a subsystem fails; says where the run stopped.
@@ -82,7 +89,7 @@ class SimulationError : public std::runtime_error {
 ///
 /// Step order of RunUntil(end), as pseudocode:
 ///
-///     loop:
+///     loop while no stop is requested (RequestStop, RunOptions::stop):
 ///       t_next = min(queue.next_time, end)
 ///       # Continuous phase: bring every active subsystem to t_next, or to the earliest
 ///       # witness crossing before it, whichever comes first.
@@ -99,7 +106,8 @@ class SimulationError : public std::runtime_error {
 ///       # Discrete phase.
 ///       if no event is due at or before t_next: now = end; stop
 ///       pop the next event e (time, priority, insertion order)
-///       if paced: sleep until the wall clock reaches e.time / K (report lag if behind)
+///       if paced: sleep until the wall clock reaches e.time / K (report lag if behind;
+///                 a stop request ends the sleep early)
 ///       now = e.time; run e's handler; notify observers
 ///       for each subsystem whose state the handler changed: CVodeReInit from it
 ///
@@ -153,8 +161,8 @@ class Simulator {
   void AddObserver(SimulatorObserver* observer);
   void RemoveObserver(SimulatorObserver* observer);
 
-  /// Runs until simulated time `end` or until RequestStop(). Events at exactly `end` are
-  /// dispatched. @throws SimulationError (naming the event and time) if a handler or a
+  /// Runs until simulated time `end`, RequestStop() or RunOptions::stop. Events at exactly `end`
+  /// are dispatched. @throws SimulationError (naming the event and time) if a handler or a
   /// subsystem fails; the simulator then stays at the failing event's time.
   RunStats RunUntil(SimTime end, const RunOptions& options = {});
   /// Called from a handler or observer: RunUntil returns after the current event.
