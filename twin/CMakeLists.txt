@@ -22,6 +22,7 @@ add_library(sampleline_twin
   atomic_file.cc cycle_digest.cc cycle_spool.cc report.cc report_assets.cc sweep.cc
   sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc run_summary.cc progress.cc
   json_parts.cc run_budget.cc json_stream.cc run_fingerprint.cc output_lock.cc run_staging.cc
+  interrupt.cc run_partial.cc
   ${report_assets_cc}
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
 add_dependencies(sampleline_twin sampleline_version_source)

@@ -11,6 +11,7 @@
 #include "twin/json_stream.h"
 #include "twin/labels.h"
 #include "twin/report_assets.h"
+#include "twin/run_partial.h"
 #include "twin/verdict.h"
 
 namespace sampleline::twin {
@@ -65,6 +66,8 @@ json RunJson(const RunResults& r) {
   j["stats"] = StatsJson(r);
   j["rules"] = ChecksJson(r.rules);
   j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/true);
+  MarkVerdictPartial(r, &j["verdict"]);
+  j["partial"] = PartialJson(r, /*human_numbers=*/true);
   j["parameters"] = ParametersJson(r.parameters);
   json reps = json::array();
   for (const auto& rep : r.replicates) {

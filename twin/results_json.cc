@@ -14,6 +14,7 @@
 #include "twin/json_parts.h"
 #include "twin/json_stream.h"
 #include "twin/labels.h"
+#include "twin/run_partial.h"
 #include "twin/verdict.h"
 
 namespace sampleline::twin {
@@ -67,6 +68,8 @@ json RunHeaderJson(const RunResults& r) {
   j["parameters"] = ParametersJson(r.parameters);
   if (!r.fingerprint.empty()) j["fingerprint"] = r.fingerprint;
   j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/false);
+  MarkVerdictPartial(r, &j["verdict"]);
+  if (!r.interrupted.empty()) j["partial"] = PartialJson(r, /*human_numbers=*/false);
   if (!r.sweep_parameter.empty()) {
     j["sweep"] = {{"parameter", r.sweep_parameter}, {"value", r.sweep_value}};
   }
@@ -97,6 +100,7 @@ json ReplicateHeaderJson(const ReplicateRecord& rep) {
   jr["bus_messages"] = rep.bus_messages;
   if (!rep.log_file.empty()) jr["lcm_log"] = rep.log_file;
   if (!rep.error.empty()) jr["error"] = rep.error;
+  if (rep.interrupted) jr["interrupted"] = true;
   jr["composite_extraction_pct"] = ExtractionJson(rep.composite_pct);
   jr["cycles"] = nullptr;  // streamed, one cycle at a time
   const auto& b = line.balance;
@@ -181,6 +185,10 @@ RunResults ReadResultsJson(const std::filesystem::path& path) {
   r.fingerprint = j.value("fingerprint", "");
   if (j.contains("parameters")) r.parameters = ParametersFromJson(j["parameters"]);
   r.class_sizes_mm = j.at("class_sizes_mm").get<std::vector<double>>();
+  if (j.contains("partial") && !j["partial"].is_null()) {
+    r.interrupted = j["partial"].at("reason").get<std::string>();
+    r.replicates_planned = j["partial"].at("replicates_planned").get<int>();
+  }
   if (j.contains("sweep")) {
     r.sweep_parameter = j["sweep"].at("parameter").get<std::string>();
     r.sweep_value = j["sweep"].at("value").get<double>();
@@ -191,6 +199,7 @@ RunResults ReadResultsJson(const std::filesystem::path& path) {
     rep.seed = std::stoull(jr.at("seed").get<std::string>());
     rep.wall_seconds = jr.value("wall_s", 0.0);
     rep.error = jr.value("error", "");
+    rep.interrupted = jr.value("interrupted", false);
     for (const auto& e : jr.at("composite_extraction_pct")) {
       rep.composite_pct.push_back(e.is_null() ? std::nullopt
                                               : std::optional<double>(e.get<double>()));

@@ -54,6 +54,7 @@ RecordedRun ReadRecordedRun(const std::filesystem::path& results_json) {
     r.fingerprint = j.value("fingerprint", "");
     r.parameters = ParametersFromJson(j.at("parameters"));
     if (j.contains("verdict")) r.overall = j["verdict"].value("overall", "");
+    r.partial = j.contains("partial") && !j["partial"].is_null();
     r.present = true;
   } catch (const std::exception&) {
     r = RecordedRun{};  // not a results.json of this program

@@ -18,7 +18,9 @@ namespace sampleline::twin {
 
 /// The layout and meaning of results.json; raised when older results can no longer stand
 /// for a new run's (their points are then run again, their folders refused).
-inline constexpr int kResultsSchemaVersion = 1;
+/// 2: an interrupted run's results.json has `partial`, its replicates `interrupted`, and
+/// its verdict's overall is "partial" (run_partial.h).
+inline constexpr int kResultsSchemaVersion = 2;
 
 /// 16 hex digits. `ran`: the scenario as it runs (twin.h, ScenarioAsRun); `state_samples`:
 /// whether the run sends station-state samples (state_sampling.h: `auto` decides by whether
@@ -30,7 +32,8 @@ struct RecordedRun {
   bool present = false;     // a results.json that parses
   std::string fingerprint;  // "": written by a version without fingerprints
   std::vector<scenarios::ResolvedParameter> parameters;
-  std::string overall;  // the verdict: "pass" or "fail" ("" if absent)
+  std::string overall;   // the verdict: "pass", "fail" or "partial" ("" if absent)
+  bool partial = false;  // an interrupted run's (run_partial.h): never a result to keep
 };
 
 /// Reads the header of `results_json` (its replicates are skipped unread into memory, so a

@@ -12,6 +12,9 @@ ReplicateRecord MakeReplicate(int index, plant::LineResults line, CycleDigest di
   rep.index = index;
   rep.seed = line.seed;
   rep.digest = spool ? std::move(digest) : DigestOf(line.cycles, line.timing_checks);
+  if (!spool) {
+    for (const plant::CycleRecord& c : line.cycles) rep.completed_cycles.Add(c.cycle);
+  }
   rep.spool = std::move(spool);
   rep.composite_pct = plant::ComputeExtraction(rep.digest.sample_kg(), rep.digest.lot_kg());
   rep.wall_seconds = line.stats.wall_seconds;

@@ -15,6 +15,7 @@
 #include "plant_models/statistics.h"
 #include "scenarios/scenario.h"
 #include "twin/cycle_digest.h"
+#include "twin/cycle_ranges.h"
 #include "twin/cycle_spool.h"
 
 namespace sampleline::twin {
@@ -32,6 +33,10 @@ struct ReplicateRecord {
   std::uint64_t bus_messages = 0;
   std::string log_file;  // the LCM log of this replicate, if written
   std::string error;     // set when the run failed midway (partial results kept)
+  /// Stopped by a stop request (twin/interrupt.h): `error` says when; the cycles it had not
+  /// completed are left out of every file (run_partial.h). Not a failure of the plant.
+  bool interrupted = false;
+  CycleRanges completed_cycles;  // the cycles in its records (0-based)
 };
 
 struct ClassStats {
@@ -54,7 +59,11 @@ struct RunResults {
   std::vector<ReplicateRecord> replicates;
   std::vector<ClassStats> class_stats;    // composite extraction over replicates
   std::vector<plant::CheckResult> rules;  // sampling rules of the configuration
-  std::string sweep_parameter;            // set for a sweep point
+  /// Why the run stopped before every replicate and cycle completed ("interrupted by
+  /// SIGINT"); "": it is complete (run_partial.h).
+  std::string interrupted;
+  int replicates_planned = 0;   // asked for (0: as many as ran)
+  std::string sweep_parameter;  // set for a sweep point
   double sweep_value = 0.0;
 };
 

@@ -210,7 +210,7 @@ void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostrea
   }
 }
 
-void PrintOverall(const RunVerdict& verdict, std::ostream& out) {
+void PrintOverall(const RunVerdict& verdict, std::ostream& out, const std::string& partial) {
   constexpr std::size_t kMax = 12;
   for (std::size_t k = 0; k < verdict.failures.size() && k < kMax; ++k) {
     const Finding& f = verdict.failures[k];
@@ -220,7 +220,9 @@ void PrintOverall(const RunVerdict& verdict, std::ostream& out) {
   }
   if (verdict.failures.size() > kMax)
     out << "  ... and " << verdict.failures.size() - kMax << " more failure(s) (results.json)\n";
-  out << "Overall: " << verdict.Headline() << "\n";
+  out << "Overall: ";
+  if (!partial.empty()) out << "PARTIAL: " << partial << "; of what completed, ";
+  out << verdict.Headline() << "\n";
 }
 
 }  // namespace sampleline::twin

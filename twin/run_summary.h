@@ -6,6 +6,7 @@
 // last the overall verdict with the reasons for a failure.
 
 #include <ostream>
+#include <string>
 
 #include "twin/run_results.h"
 #include "twin/verdict.h"
@@ -20,7 +21,9 @@ inline constexpr int kMaxCycleRows = 12;
 void PrintRunSummary(const RunResults& results, const RunVerdict& verdict, std::ostream& out);
 
 /// The reasons for a failure (one line each, at most 12 and a count of the rest) and
-/// then one line "Overall: ...", the last line `run` prints.
-void PrintOverall(const RunVerdict& verdict, std::ostream& out);
+/// then one line "Overall: ...", the last line `run` prints; for an interrupted run
+/// (`partial`: run_partial.h, PartialSummary) "Overall: PARTIAL: <partial>; of what
+/// completed, <verdict>".
+void PrintOverall(const RunVerdict& verdict, std::ostream& out, const std::string& partial = "");
 
 }  // namespace sampleline::twin

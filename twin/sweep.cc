@@ -96,6 +96,9 @@ PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios:
         *other = DescribeDifference({true, r.fingerprint, r.parameters, ""}, request.parameters);
       return PointState::kOther;
     }
+    // An interrupted point (run_partial.h) is no result either, even when it stopped
+    // between replicates and none of those it ran has an error.
+    if (!r.interrupted.empty()) return PointState::kAbsent;
     for (const ReplicateRecord& rep : r.replicates) {
       if (!rep.error.empty()) return PointState::kAbsent;
     }

@@ -37,6 +37,39 @@ class CycleProgress final : public plant::LineObserver {
   int replicate_, cycles_;
 };
 
+// Between the line and the streamer: notes the cycles kept and, once a stop is requested,
+// drops the cycles the stop cut short (they are missed, not results: run_partial.h).
+class KeptCycles final : public plant::CycleSink {
+ public:
+  KeptCycles(plant::CycleSink& next, const StopRequest* stop) : next_(next), stop_(stop) {}
+  void OnCycleRetired(plant::CycleRecord record,
+                      std::vector<plant::CheckResult> timing_checks) override {
+    if (record.cut_short && stop_ != nullptr && stop_->stop()) return;
+    kept_.Add(record.cycle);
+    next_.OnCycleRetired(std::move(record), std::move(timing_checks));
+  }
+  const CycleRanges& kept() const { return kept_; }
+
+ private:
+  plant::CycleSink& next_;
+  const StopRequest* stop_;
+  CycleRanges kept_;
+};
+
+// A replicate the stop cut short keeps only what completed: its kept cycles (and their
+// checks), and none of the "cycle_incomplete" warnings the line gives every cycle it had
+// not finished (the results' `partial` lists them).
+void DropWhatTheStopCutShort(plant::LineResults* line) {
+  CycleRanges cut;
+  for (const plant::CycleRecord& c : line->cycles)
+    if (c.cut_short) cut.Add(c.cycle);
+  std::erase_if(line->cycles, [](const plant::CycleRecord& c) { return c.cut_short; });
+  std::erase_if(line->timing_checks,
+                [&cut](const plant::CheckResult& c) { return cut.Contains(c.cycle); });
+  std::erase_if(line->alarms,
+                [](const plant::AlarmEvent& a) { return a.rule == "cycle_incomplete"; });
+}
+
 }  // namespace
 
 std::unique_ptr<plant::CutterPassModel> MakePassModel(const scenarios::Scenario& scenario,
@@ -195,7 +228,9 @@ ReplicateRecord RunOneReplicate(const scenarios::Scenario& scenario, const TwinO
   std::shared_ptr<CycleSpool> spool;
   if (!options.spool_dir.empty()) spool = std::make_shared<CycleSpool>(options.spool_dir, i);
   CycleStreamer streamer(digest, spool.get());
-  if (spool) hooks.cycle_sink = &streamer;
+  KeptCycles kept(streamer, options.stop);
+  if (spool) hooks.cycle_sink = &kept;
+  if (options.stop != nullptr) hooks.options.stop = &options.stop->requested;
   CycleProgress progress(options.on_cycle, i, config.cycles);
   if (options.on_cycle) hooks.observers.push_back(&progress);
   for (plant::LineObserver* o : options.observers) hooks.observers.push_back(o);
@@ -216,10 +251,19 @@ ReplicateRecord RunOneReplicate(const scenarios::Scenario& scenario, const TwinO
   const auto wall_start = std::chrono::steady_clock::now();
   plant::ReplicateRun run = plant::RunReplicate(config, *pass_model, hooks);
   if (spool) spool->Finish();
+  const bool stopped = options.stop != nullptr && options.stop->stop() && run.error.empty();
+  if (stopped) DropWhatTheStopCutShort(&run.results);
   ReplicateRecord rep = MakeReplicate(i, std::move(run.results), std::move(digest), spool);
+  if (spool) rep.completed_cycles = kept.kept();
   rep.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   rep.error = run.error;
+  rep.interrupted = stopped && rep.completed_cycles.count() < config.cycles;
+  if (rep.interrupted) {
+    rep.error = options.stop->Reason() + " at " + kernel::ToString(rep.line.stats.end_time) +
+                " simulated, after " + std::to_string(rep.completed_cycles.count()) + " of " +
+                std::to_string(config.cycles) + " cycle(s)";
+  }
   if (log && log->events_dropped() > 0) {
     rep.error +=
         " (" + std::to_string(log->events_dropped()) + " message(s) not logged past the log's cap)";
@@ -249,11 +293,19 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
   const bool live = LiveRun(options);
   const plant::LineConfig line_config = WithStateSampling(scenario, live).line;
   CapsUsed used;
+  results.replicates_planned = replicates;
+  bool interrupted = false;
   for (int i = 0; i < replicates; ++i) {
+    if (options.stop != nullptr && options.stop->stop()) {
+      interrupted = true;  // this replicate and the rest never start
+      break;
+    }
     ReplicateRecord rep = RunOneReplicate(scenario, options, line_config, results, bus.bus, live, i,
                                           replicates, on_replicate, &used);
+    interrupted = interrupted || rep.interrupted;
     results.replicates.push_back(std::move(rep));
   }
+  if (interrupted) results.interrupted = options.stop->Reason();
   ComputeStatistics(&results);
   return results;
 }

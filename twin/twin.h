@@ -14,6 +14,7 @@
 #include "plant_models/cutter_pass.h"
 #include "plant_models/stations/line.h"
 #include "scenarios/scenario.h"
+#include "twin/interrupt.h"
 #include "twin/run_results.h"
 
 namespace sampleline::twin {
@@ -49,6 +50,10 @@ struct TwinOptions {
   /// the writers copy it into results.json, increments.csv and report.html): memory then
   /// does not grow with the cycles. "" : the cycles are kept in memory.
   std::filesystem::path spool_dir;
+  /// When it is requested, the replicate running stops before its next event (or paced
+  /// sleep) and keeps the cycles it completed, no further replicate starts, and the
+  /// results say what was missed (run_partial.h). Null: runs to the end. Must outlive the run.
+  const StopRequest* stop = nullptr;
 };
 
 /// Called after each replicate (index, replicates, its record).
@@ -72,7 +77,8 @@ bool LiveRun(const TwinOptions& options);
 std::string RunFingerprintOf(const scenarios::Scenario& scenario, const TwinOptions& options);
 
 /// Runs every replicate of `scenario`. A replicate that fails midway keeps what it had
-/// recorded, with `error` set; the others still run. Replicate i runs with seed
+/// recorded, with `error` set; the others still run. On `options.stop` the run ends early
+/// with `interrupted` set (TwinOptions::stop). Replicate i runs with seed
 /// RandomStreams::ReplicateSeed(base seed, i).
 RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& options,
                        const ReplicateCallback& on_replicate = {});

@@ -56,7 +56,9 @@ RunVerdict JudgeRun(const RunResults& r) {
     add(c.verdict == plant::Verdict::kFail, {"rule", c.rule, -1, -1, -1, c.text});
   }
   for (const auto& rep : r.replicates) {
-    if (!rep.error.empty()) {
+    // An interrupted replicate is no failure of the plant: the results say what it missed
+    // (run_partial.h).
+    if (!rep.error.empty() && !rep.interrupted) {
       add(true, {"error", "run_error", rep.index, -1, rep.line.stats.end_time.seconds(),
                  "stopped at " + std::to_string(rep.line.stats.end_time.seconds()) +
                      " s simulated: " + rep.error});

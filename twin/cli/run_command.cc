@@ -9,11 +9,13 @@
 
 #include "scenarios/scenario.h"
 #include "twin/increments_csv.h"
+#include "twin/interrupt.h"
 #include "twin/output_lock.h"
 #include "twin/progress.h"
 #include "twin/report.h"
 #include "twin/results_json.h"
 #include "twin/run_fingerprint.h"
+#include "twin/run_partial.h"
 #include "twin/run_staging.h"
 #include "twin/run_summary.h"
 #include "twin/twin.h"
@@ -75,8 +77,22 @@ int Report(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& 
             << "\nLCM logs: " << dir.string() << "/replicate_*.lcmlog\n";
   if (!vtk_dir.empty()) std::cout << "VTK frames: " << vtk_dir << "/replicate_*/\n";
   std::cout << "\n";
-  PrintOverall(verdict, std::cout);
+  PrintOverall(verdict, std::cout, PartialSummary(r));
   return verdict.failed() ? kExitFailed : kExitOk;
+}
+
+// An interrupted run's word on stderr (its files are written and marked partial), and its
+// exit status: 128 + the signal, whatever the verdict of what completed.
+int InterruptedExit(const RunResults& r, const std::filesystem::path& dir) {
+  const StopRequest& stop = ProcessStopRequest();
+  if (r.interrupted.empty()) {
+    std::fprintf(stderr, "%s after the last replicate completed: the results are complete\n",
+                 stop.Reason().c_str());
+  } else {
+    std::fprintf(stderr, "%s; what completed is in %s, marked partial\n", PartialSummary(r).c_str(),
+                 (dir / "results.json").c_str());
+  }
+  return stop.ExitStatus();
 }
 
 // Runs a scenario as `run` does; returns the exit status.
@@ -99,10 +115,12 @@ int RunScenarioCommand(const RunCommandOptions& o) {
   RequireSameConfiguration(dir, fingerprint,
                            scenarios::ResolveParameters(ScenarioAsRun(sc, options)), o.force);
   if (o.resume) {
-    // A results.json is written last, into place, only when the run is complete (staged
-    // folder): with this fingerprint it is this run's result; its verdict is the exit code.
+    // A results.json is written last, into place, when the run ended (staged folder): with
+    // this fingerprint and not partial (an interrupted run's, run_partial.h) it is this
+    // run's result; its verdict is the exit code. A partial one is run again, whole.
     const RecordedRun recorded = ReadRecordedRun(dir / "results.json");
-    if (recorded.present && recorded.fingerprint == fingerprint && !recorded.overall.empty()) {
+    if (recorded.present && recorded.fingerprint == fingerprint && !recorded.partial &&
+        !recorded.overall.empty()) {
       std::cout << "resumed: " << dir.string() << " holds this configuration's results ("
                 << recorded.overall << "); nothing run\n";
       return recorded.overall == "pass" ? kExitOk : kExitFailed;
@@ -126,14 +144,18 @@ int RunScenarioCommand(const RunCommandOptions& o) {
                   std::to_string(n_replicates) + ", cycle " + std::to_string(cycle + 1) + "/" +
                   std::to_string(of));
   };
+  // SIGINT and SIGTERM stop the run where it is; what completed is written (interrupt.h).
+  const InterruptHandlers interrupt_handlers;
+  options.stop = &ProcessStopRequest();
   RunResults r = RunScenario(sc, options, [&](int i, int n, const ReplicateRecord& rep) {
-    if (rep.error.empty()) return;
+    if (rep.error.empty() || rep.interrupted) return;
     progress.Finish();
     std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
                  static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
   });
   progress.Finish();
-  return Report(r, staged, dir, o.vtk_dir);
+  const int status = Report(r, staged, dir, o.vtk_dir);
+  return ProcessStopRequest().stop() ? InterruptedExit(r, dir) : status;
 }
 
 }  // namespace
