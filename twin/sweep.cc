@@ -62,6 +62,7 @@ TwinOptions PointOptions(const scenarios::SweepSpec& spec, const SweepOptions& o
   to.replicates = spec.replicates;
   to.seed = spec.seed;
   to.pass_model = options.pass_model;
+  to.stop = options.stop;
   return to;
 }
 
@@ -205,6 +206,30 @@ std::unique_ptr<OutputFolderLock> LockSweepFolder(const Shard& shard,
   throw std::runtime_error(message);
 }
 
+bool Stopped(const SweepOptions& options) {
+  return options.stop != nullptr && options.stop->stop();
+}
+
+// Whether a stopped sweep left points to a rerun (stopped midway, their results.json
+// marked partial, or not run: those without a finished results.json); if it did, says so
+// in `outcome`. A stop after the last point finished leaves none.
+bool LeftUnfinished(const scenarios::SweepSpec& spec, const SweepOptions& options,
+                    SweepOutcome* outcome) {
+  if (!Stopped(options)) return false;
+  for (std::size_t k = 0; k < spec.values.size(); ++k) {
+    const std::string point = PointDirName(spec.parameter, spec.values[k]);
+    RunResults finished;
+    if (LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.values[k],
+                          RequestOf(spec, options, k), &finished) != PointState::kDone)
+      outcome->unfinished.push_back(point);
+  }
+  if (outcome->unfinished.empty()) return false;
+  outcome->interrupted = options.stop->Reason();
+  outcome->ran =
+      static_cast<int>(spec.values.size() - outcome->unfinished.size()) - outcome->resumed;
+  return true;
+}
+
 }  // namespace
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
@@ -237,7 +262,8 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
       std::fprintf(stderr, "sweep %s: %d points in %d processes\n", spec.name.c_str(),
                    static_cast<int>(n) - outcome.resumed, options.jobs);
     }
-    RunSweepChildren(spec.name, options.jobs, outcome.dir / ".jobs");
+    RunSweepChildren(spec.name, options.jobs, outcome.dir / ".jobs", options.stop);
+    if (LeftUnfinished(spec, options, &outcome)) return outcome;
     GatherPoints(spec, options, &outcome);
     return finish();
   }
@@ -253,7 +279,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   auto worker = [&] {
     for (;;) {
       const std::size_t k = next++;
-      if (k >= n) return;
+      if (k >= n || Stopped(options)) return;  // a stopped sweep starts no point
       if (done[k] || !shard.Mine(k)) continue;
       try {
         outcome.points[k] = RunPoint(spec, options, k, outcome.dir, progress, resumed_note);
@@ -277,6 +303,12 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   progress.Finish();
   const std::string error =
       first_error.empty() ? std::string() : "sweep " + spec.name + " failed at " + first_error;
+  if (LeftUnfinished(spec, options, &outcome)) {
+    // Each rank (or child) keeps its own points; none waits for another.
+    if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
+    if (shard.mpi) MarkRankDone(outcome.dir, shard, outcome.interrupted);
+    return outcome;
+  }
   if (shard.mpi) {
     MarkRankDone(outcome.dir, shard, error);
     if (!error.empty()) ThrowSweepFailure(error, first_cause);

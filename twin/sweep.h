@@ -27,6 +27,10 @@ struct SweepOptions {
   bool progress = true;    // per point with an ETA on stderr, on a terminal only
   /// Run again the points whose results hold another configuration (else refused).
   bool force = false;
+  /// When it is requested, the points running stop and keep what completed (their files
+  /// marked partial: run_partial.h), no further point starts, and the sweep's tables are
+  /// not written (a rerun resumes). Null: runs to the end.
+  const StopRequest* stop = nullptr;
 };
 
 struct SweepOutcome {
@@ -36,6 +40,10 @@ struct SweepOutcome {
   int resumed = 0;  // points taken from an earlier, interrupted run
   int ran = 0;
   double wall_seconds = 0.0;
+  /// Why the sweep stopped before every point was done ("" : it is complete), and the
+  /// points it left to a rerun (stopped midway, or not run).
+  std::string interrupted;
+  std::vector<std::string> unfinished;
 };
 
 /// @throws scenarios::ScenarioError on bad input, std::runtime_error on run failures.

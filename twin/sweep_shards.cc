@@ -93,7 +93,8 @@ Shard ShardFromEnvironment() {
   return s;
 }
 
-void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::path& log_dir) {
+void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::path& log_dir,
+                      const StopRequest* stop) {
   std::filesystem::create_directories(log_dir);
   const std::vector<std::string> args = OwnArguments();
   const std::string token = std::to_string(getpid());
@@ -108,6 +109,7 @@ void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::
     o.set_env = {std::string(kShardVariable) + "=" + std::to_string(r) + "/" +
                  std::to_string(jobs) + "/" + token + "/" + name};
     o.max_wall_s = 1e9;  // a sweep point has its own caps
+    if (stop != nullptr) o.forward_signal = &stop->signal;
     children.push_back(std::make_unique<dem::liggghts::ChildProcess>(o));
   }
   std::string failed;
@@ -119,7 +121,9 @@ void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::
                 Tail(logs[static_cast<std::size_t>(r)], 600);
     }
   }
-  if (!failed.empty()) throw std::runtime_error("sweep " + name + ": jobs failed:" + failed);
+  // Stopped, the children ended as asked (128 + the signal); their points say what they kept.
+  if (!failed.empty() && !(stop != nullptr && stop->stop()))
+    throw std::runtime_error("sweep " + name + ": jobs failed:" + failed);
   std::error_code ec;
   std::filesystem::remove_all(log_dir, ec);  // nothing to read when all went well
 }

@@ -15,6 +15,8 @@
 #include <filesystem>
 #include <string>
 
+#include "twin/interrupt.h"
+
 namespace sampleline::twin {
 
 struct Shard {
@@ -32,9 +34,11 @@ struct Shard {
 Shard ShardFromEnvironment();
 
 /// Runs `jobs` children of this program with its own arguments for sweep `name`, their
-/// output in `log_dir`/job_<r>.log, and waits for all. @throws std::runtime_error naming the
-/// children that failed and the end of their logs.
-void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::path& log_dir);
+/// output in `log_dir`/job_<r>.log, and waits for all. A signal that stops this process
+/// (`stop`) is sent on to them: they keep what completed and end (not a failure).
+/// @throws std::runtime_error naming the children that failed and the end of their logs.
+void RunSweepChildren(const std::string& name, int jobs, const std::filesystem::path& log_dir,
+                      const StopRequest* stop = nullptr);
 
 /// MPI: this rank is done with its points of the sweep in `dir` (error: how it failed).
 void MarkRankDone(const std::filesystem::path& dir, const Shard& shard, const std::string& error);

@@ -60,7 +60,9 @@ std::string ChildOutcome::Describe() const {
 }
 
 ChildProcess::ChildProcess(const ChildOptions& o)
-    : max_wall_s_(o.max_wall_s), start_(std::chrono::steady_clock::now()) {
+    : max_wall_s_(o.max_wall_s),
+      forward_signal_(o.forward_signal),
+      start_(std::chrono::steady_clock::now()) {
   if (o.argv.empty()) throw std::invalid_argument("ChildProcess: no program");
   SpawnHandles h;
   posix_spawn_file_actions_addopen(&h.actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
@@ -98,6 +100,7 @@ ChildOutcome ChildProcess::Wait() {
   if (pid_ <= 0) throw std::logic_error("ChildProcess::Wait: already waited for");
   ChildOutcome out;
   int status = 0;
+  bool forwarded = false;
   for (;;) {
     const pid_t w = waitpid(pid_, &status, WNOHANG);
     if (w == pid_) break;
@@ -108,6 +111,11 @@ ChildOutcome ChildProcess::Wait() {
     if (elapsed > max_wall_s_ && !out.timed_out) {
       out.timed_out = true;
       kill(-pid_, SIGKILL);  // the group we made for it
+    }
+    const int forward = forward_signal_ != nullptr ? forward_signal_->load() : 0;
+    if (forward != 0 && !forwarded) {
+      forwarded = true;
+      kill(-pid_, forward);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   }

@@ -5,6 +5,7 @@
 
 #include <sys/types.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <string>
@@ -22,6 +23,10 @@ struct ChildOptions {
   std::vector<std::string> set_env;
   std::vector<std::string> drop_prefixes;
   double max_wall_s = 3600.0;  // then the child's process group is killed
+  /// While Wait()s, a signal number stored here (nonzero) is sent once to the child's
+  /// process group: a sweep's SIGINT reaches its --jobs children, which have a group of
+  /// their own (twin/sweep_shards.h). Null: none. Must outlive Wait().
+  const std::atomic<int>* forward_signal = nullptr;
 };
 
 struct ChildOutcome {
@@ -46,6 +51,7 @@ class ChildProcess {
  private:
   pid_t pid_ = 0;
   double max_wall_s_;
+  const std::atomic<int>* forward_signal_;
   std::chrono::steady_clock::time_point start_;
 };
 

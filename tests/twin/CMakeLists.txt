@@ -9,6 +9,8 @@ add_dependencies(cli_output_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
+# An interrupted run keeps what completed (issue 27 item 7), the stop requested by code.
+sampleline_test(run_partial_test SOURCES run_partial_test.cc LIBS sampleline_twin FAST)
 sampleline_test(log_timelines_test SOURCES log_timelines_test.cc LIBS sampleline_twin FAST)
 add_dependencies(run_budget_test sampleline)
 sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli FAST)
@@ -89,3 +91,7 @@ sampleline_test(compare_pass_request_test SOURCES compare_pass_request_test.cc L
 sampleline_test(output_folder_test SOURCES output_folder_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(output_folder_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(output_folder_test sampleline)
+# Interrupted runs keep what finished (issue 27 item 7): SIGINT and SIGTERM to the program.
+sampleline_test(interrupted_run_test SOURCES interrupted_run_test.cc LIBS nlohmann_json::nlohmann_json FAST)
+target_include_directories(interrupted_run_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(interrupted_run_test sampleline)

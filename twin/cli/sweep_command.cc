@@ -8,6 +8,7 @@
 
 #include "scenarios/scenario.h"
 #include "twin/cli/command_support.h"
+#include "twin/interrupt.h"
 #include "twin/run_budget.h"
 #include "twin/sweep.h"
 
@@ -24,6 +25,19 @@ struct SweepCommandOptions {
   RunCaps caps;
 };
 
+// A stopped sweep's word on stderr, and its exit status: 128 + the signal.
+int ReportInterruptedSweep(const SweepOutcome& out) {
+  std::string left;
+  for (const std::string& point : out.unfinished) left += (left.empty() ? "" : ", ") + point;
+  std::cerr << "sweep " << out.name << " " << out.interrupted << ": "
+            << out.points.size() - out.unfinished.size() << " of " << out.points.size()
+            << " points done (" << out.resumed << " resumed), kept in " << out.dir.string()
+            << "; not done: " << left
+            << " (a point stopped midway has its files marked partial); run the same command "
+               "again to resume\n";
+  return ProcessStopRequest().ExitStatus();
+}
+
 int RunSweepCommand(const SweepCommandOptions& o) {
   const auto specs = scenarios::LoadSweeps(o.file, Overrides(o.sets, 0, o.pass_model));
   for (const auto& spec : specs) CheckSweepBudget(spec, o.caps);
@@ -33,8 +47,12 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   options.jobs = o.jobs;
   options.pass_model = o.pass_model;
   options.force = o.force;
+  // SIGINT and SIGTERM stop the points running; what completed is kept (interrupt.h).
+  const InterruptHandlers interrupt_handlers;
+  options.stop = &ProcessStopRequest();
   for (const auto& spec : specs) {
     const SweepOutcome out = RunSweep(spec, options);
+    if (!out.interrupted.empty()) return ReportInterruptedSweep(out);
     std::cout << "sweep " << out.name << ": " << out.points.size() << " points (" << out.ran
               << " run, " << out.resumed << " resumed) in " << out.wall_seconds << " s\n  "
               << (out.dir / "sweep.json").string() << "\n  " << (out.dir / "sweep.csv").string()
