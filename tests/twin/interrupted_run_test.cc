@@ -224,4 +224,33 @@ TEST(InterruptedSweep, RerunResumesTheFinishedPointsAndRunsTheRest) {
   fs::remove_all(dir);
 }
 
+// A point stopped between its replicates has no replicate with an error, only its
+// `partial` (run_partial.h): it is no result either, and the sweep runs it again.
+TEST(InterruptedSweep, APointStoppedBetweenItsReplicatesRunsAgain) {
+  const fs::path dir = TempDir("sweep_between");
+  fs::copy_file(Repo() / "scenarios/cds_original.yaml", dir / "base.yaml");
+  std::ofstream(dir / "sweep.yaml") << "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\n"
+                                       "values: [30, 60]\nreplicates: 2\nseed: 5\n"
+                                       "cycles: 1\npass_model: geometric\n";
+  ASSERT_EQ(RunProgram("sweep sweep.yaml --out S", dir).status, 0);
+  // The point as a stop after its first replicate leaves it (results_json.cc, run_partial.cc).
+  const fs::path file = dir / "S/s/vezin.aperture_mm=60/results.json";
+  nlohmann::json j = nlohmann::json::parse(Slurp(file));
+  j["replicates"].erase(1);
+  j["verdict"]["overall"] = "partial";
+  j["partial"] = nlohmann::json::parse(
+      R"({"reason": "interrupted by SIGINT", "replicates_planned": 2, "replicates_completed": 1,
+          "cycles_planned": 1, "missed": [{"replicate": 1, "started": false,
+          "cycles_completed": 0, "missed_cycles": [[0, 0]]}]})");
+  std::ofstream(file) << j.dump();
+  const Outcome again = RunProgram("sweep sweep.yaml --out S", dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  // Two points: the partial one runs, the other resumes.
+  EXPECT_NE(again.out.find("(1 run, 1 resumed)"), std::string::npos) << again.out;
+  const nlohmann::json rerun = nlohmann::json::parse(Slurp(file));
+  EXPECT_FALSE(rerun.contains("partial"));
+  EXPECT_EQ(rerun["replicates"].size(), 2u);
+  fs::remove_all(dir);
+}
+
 }  // namespace
