@@ -304,9 +304,10 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   const std::string error =
       first_error.empty() ? std::string() : "sweep " + spec.name + " failed at " + first_error;
   if (LeftUnfinished(spec, options, &outcome)) {
-    // Each rank (or child) keeps its own points; none waits for another.
+    // Each rank (or child) keeps its own points and waits for no other. A rank marks
+    // nothing: mpirun sends the signal to every rank, and ends the job when one exits
+    // with a status other than 0 (docs/sweeps.md).
     if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
-    if (shard.mpi) MarkRankDone(outcome.dir, shard, outcome.interrupted);
     return outcome;
   }
   if (shard.mpi) {
