@@ -230,6 +230,53 @@ bool LeftUnfinished(const scenarios::SweepSpec& spec, const SweepOptions& option
   return true;
 }
 
+// The first failure of the points a process ran: its message and its exception (to keep
+// a write error's type); an empty message: none failed.
+struct PointsFailure {
+  std::string message;
+  std::exception_ptr cause;
+};
+
+// Runs this process's points (its shard's, not done) `jobs` at a time, with progress per
+// point and an ETA from the points run so far (resumed points took no time, so they are
+// not counted in the rate; on a terminal only).
+PointsFailure RunPointsHere(const scenarios::SweepSpec& spec, const SweepOptions& options,
+                            const Shard& shard, const std::vector<bool>& done, int jobs,
+                            bool progress_on, SweepOutcome* outcome) {
+  const std::size_t n = spec.values.size();
+  Progress progress(static_cast<int>(n) - outcome->resumed, progress_on);
+  const std::string resumed_note =
+      outcome->resumed > 0 ? " (" + std::to_string(outcome->resumed) + " resumed)" : "";
+  std::atomic<std::size_t> next{0};
+  std::mutex error_mutex;
+  PointsFailure failure;
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t k = next++;
+      if (k >= n || Stopped(options)) return;  // a stopped sweep starts no point
+      if (done[k] || !shard.Mine(k)) continue;
+      try {
+        outcome->points[k] = RunPoint(spec, options, k, outcome->dir, progress, resumed_note);
+        progress.Step("sweep " + spec.name + resumed_note + ": " +
+                      PointDirName(spec.parameter, spec.values[k]));
+      } catch (const std::exception& e) {
+        std::lock_guard<std::mutex> lock(error_mutex);
+        if (!failure.cause) failure.cause = std::current_exception();
+        if (failure.message.empty()) {
+          failure.message = "sweep " + spec.name + " failed at " +
+                            PointDirName(spec.parameter, spec.values[k]) + ": " + e.what();
+        }
+      }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
+  worker();
+  for (auto& t : threads) t.join();
+  progress.Finish();
+  return failure;
+}
+
 }  // namespace
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
@@ -267,56 +314,25 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
     GatherPoints(spec, options, &outcome);
     return finish();
   }
-  // Per point run, with an ETA from the points run so far (resumed points took no time,
-  // so they are not counted in the rate); on a terminal only.
-  Progress progress(static_cast<int>(n) - outcome.resumed, progress_on);
-  const std::string resumed_note =
-      outcome.resumed > 0 ? " (" + std::to_string(outcome.resumed) + " resumed)" : "";
-  std::atomic<std::size_t> next{0};
-  std::mutex error_mutex;
-  std::string first_error;
-  std::exception_ptr first_cause;  // its exception, to keep a write error's type
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t k = next++;
-      if (k >= n || Stopped(options)) return;  // a stopped sweep starts no point
-      if (done[k] || !shard.Mine(k)) continue;
-      try {
-        outcome.points[k] = RunPoint(spec, options, k, outcome.dir, progress, resumed_note);
-        progress.Step("sweep " + spec.name + resumed_note + ": " +
-                      PointDirName(spec.parameter, spec.values[k]));
-      } catch (const std::exception& e) {
-        std::lock_guard<std::mutex> lock(error_mutex);
-        if (!first_cause) first_cause = std::current_exception();
-        if (first_error.empty())
-          first_error = PointDirName(spec.parameter, spec.values[k]) + ": " + e.what();
-      }
-    }
-  };
   // Threads only for the geometric model: two particle-engine runs cannot share a process
   // (above); a rank or a child runs its points one after another.
   const int jobs = particles || shard.count > 1 ? 1 : std::max(1, options.jobs);
-  std::vector<std::thread> threads;
-  for (int j = 1; j < jobs; ++j) threads.emplace_back(worker);
-  worker();
-  for (auto& t : threads) t.join();
-  progress.Finish();
-  const std::string error =
-      first_error.empty() ? std::string() : "sweep " + spec.name + " failed at " + first_error;
+  const PointsFailure failure =
+      RunPointsHere(spec, options, shard, done, jobs, progress_on, &outcome);
   if (LeftUnfinished(spec, options, &outcome)) {
     // Each rank (or child) keeps its own points and waits for no other. A rank marks
     // nothing: mpirun sends the signal to every rank, and ends the job when one exits
     // with a status other than 0 (docs/sweeps.md).
-    if (!error.empty()) std::fprintf(stderr, "%s\n", error.c_str());
+    if (!failure.message.empty()) std::fprintf(stderr, "%s\n", failure.message.c_str());
     return outcome;
   }
   if (shard.mpi) {
-    MarkRankDone(outcome.dir, shard, error);
-    if (!error.empty()) ThrowSweepFailure(error, first_cause);
+    MarkRankDone(outcome.dir, shard, failure.message);
+    if (!failure.message.empty()) ThrowSweepFailure(failure.message, failure.cause);
     if (shard.index != 0) return outcome;  // rank 0 gathers
     WaitForRanks(outcome.dir, shard);
   }
-  if (!error.empty()) ThrowSweepFailure(error, first_cause);
+  if (!failure.message.empty()) ThrowSweepFailure(failure.message, failure.cause);
   if (shard.child()) return outcome;  // the parent gathers
   if (shard.count > 1) GatherPoints(spec, options, &outcome);
   return finish();
