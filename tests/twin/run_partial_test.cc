@@ -9,12 +9,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
 
 #include "scenarios/scenario.h"
+#include "tests/twin/cli_util.h"
 #include "twin/increments_csv.h"
 #include "twin/report.h"
 #include "twin/results_json.h"
@@ -27,13 +26,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
+using sampleline::testing::Slurp;
 scenarios::Scenario Original(int cycles, int replicates) {
   scenarios::Scenario sc = scenarios::LoadScenario("scenarios/cds_original.yaml");
   sc.pass_model = "geometric";
@@ -117,8 +110,8 @@ TEST(RunPartial, AStopMidReplicateKeepsTheCompletedCyclesAndStartsNoOtherReplica
             streamed.replicates[0].completed_cycles.ranges());
   // Both ways of recording the cycles write the same rows (cycle_stream_test.cc holds this
   // for complete runs; here for the cycles an interrupted one kept).
-  EXPECT_EQ(Read(root / "kept/increments.csv"), Read(root / "streamed/increments.csv"));
-  const nlohmann::json j = nlohmann::json::parse(Read(root / "streamed/results.json"));
+  EXPECT_EQ(Slurp(root / "kept/increments.csv"), Slurp(root / "streamed/increments.csv"));
+  const nlohmann::json j = nlohmann::json::parse(Slurp(root / "streamed/results.json"));
   EXPECT_EQ(j["verdict"]["overall"], "partial");
   EXPECT_EQ(j["partial"]["replicates_planned"], 3);
   EXPECT_EQ(j["partial"]["replicates_completed"], 0);
@@ -128,7 +121,8 @@ TEST(RunPartial, AStopMidReplicateKeepsTheCompletedCyclesAndStartsNoOtherReplica
   // Neither a resumed run nor a sweep takes it as a result (run_command.cc, sweep.cc).
   EXPECT_TRUE(ReadRecordedRun(root / "streamed/results.json").partial);
   EXPECT_EQ(ReadResultsJson(root / "streamed/results.json").interrupted, "interrupted");
-  EXPECT_NE(Read(root / "streamed/report.html").find("\"overall\":\"partial\""), std::string::npos);
+  EXPECT_NE(Slurp(root / "streamed/report.html").find("\"overall\":\"partial\""),
+            std::string::npos);
   fs::remove_all(root);
 }
 
@@ -146,7 +140,7 @@ TEST(RunPartial, AStopBeforeTheRunWritesFilesThatListEveryReplicateAsNotRun) {
   WriteResultsJson(r, dir / "results.json");
   WriteIncrementsCsv(r, dir / "increments.csv");
   WriteReport(r, dir / "report.html");
-  const nlohmann::json j = nlohmann::json::parse(Read(dir / "results.json"));
+  const nlohmann::json j = nlohmann::json::parse(Slurp(dir / "results.json"));
   EXPECT_EQ(j["partial"]["missed"].size(), 2u);  // both replicates of Original(2, 2)
   EXPECT_EQ(PartialSummary(r), "interrupted: 0 of 2 replicates completed; replicates 1-2 not run");
   EXPECT_EQ(ReadResultsJson(dir / "results.json").replicates_planned, 2);
