@@ -11,6 +11,7 @@ add_library(sampleline_plant_models
   mass_balance.cc
   extraction.cc
   statistics.cc
+  paired_difference.cc
   vezin_geometry.cc
   primary_kinematics.cc
   pile/pile.cc

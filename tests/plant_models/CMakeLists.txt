@@ -2,6 +2,9 @@ sampleline_test(plant_models_test
   SOURCES extraction_test.cc statistics_test.cc geometric_pass_test.cc pile_shape_test.cc
           checks_test.cc line_test.cc
   LIBS sampleline_plant_models FAST)
+# The paired statistics of a what-if against its baseline (issue 27 item 1).
+sampleline_test(plant_paired_difference_test SOURCES paired_difference_test.cc
+  LIBS sampleline_plant_models FAST)
 # One test per station: each builds that station (with the kernel and the cycle book it
 # writes to), never the whole line.
 sampleline_test(plant_feeders_test SOURCES feeders_test.cc LIBS sampleline_plant_models FAST)
