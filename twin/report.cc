@@ -171,6 +171,12 @@ void WriteReport(const RunResults& results, const std::filesystem::path& path) {
   file.Commit();
 }
 
+nlohmann::json ReportRunJson(const RunResults& results) { return RunJson(results); }
+
+std::string ReportPage(const std::string& title, const nlohmann::json& data) {
+  return Fill(title, data);
+}
+
 void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,
                       const std::filesystem::path& path) {
   json data;

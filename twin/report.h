@@ -22,6 +22,14 @@ namespace sampleline::twin {
 
 void WriteReport(const RunResults& results, const std::filesystem::path& path);
 
+/// A run's data as the page reads it, without its cycles (`replicates[].cycles` null):
+/// identity, statistics, rules, verdict, parameters, per replicate its composite, timing
+/// checks and alarms (a comparison's page shows two runs with it, comparison_report.h).
+nlohmann::json ReportRunJson(const RunResults& results);
+
+/// The report page titled `title` around `data` (its `kind` chooses what the page shows).
+std::string ReportPage(const std::string& title, const nlohmann::json& data);
+
 /// A sweep: one RunResults per point, in the order of the sweep's values.
 void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,
                       const std::filesystem::path& path);

@@ -6,6 +6,10 @@ add_dependencies(cli_test sampleline)
 sampleline_test(cli_output_test SOURCES cli_output_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(cli_output_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(cli_output_test sampleline)
+# `compare BASE WHATIF` (issue 27 item 1): paired differences, common random numbers.
+sampleline_test(compare_test SOURCES compare_test.cc LIBS nlohmann_json::nlohmann_json FAST)
+target_include_directories(compare_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(compare_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)

@@ -20,6 +20,7 @@
 #include "twin/cli/check_timing_command.h"
 #include "twin/cli/command.h"
 #include "twin/cli/command_support.h"
+#include "twin/cli/compare_command.h"
 #include "twin/cli/compare_pass_command.h"
 #include "twin/cli/dashboard_command.h"
 #include "twin/cli/describe_command.h"
@@ -70,12 +71,16 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("sampleline ") + twin::ProgramVersion());
   app.footer("Exit status: 0 success, 1 run or checks failed, 2 bad input, 3 internal error.");
   // In the order `--help` lists them.
-  const std::vector<twin::Command> commands = {
-      twin::AddRunCommand(app),         twin::AddSweepCommand(app),
-      twin::AddCheckTimingCommand(app), twin::AddValidateCommand(app),
-      twin::AddDescribeCommand(app),    twin::AddReplayCommand(app),
-      twin::AddComparePassCommand(app), twin::AddDashboardCommand(app),
-      twin::AddCalibrateCommand(app)};
+  const std::vector<twin::Command> commands = {twin::AddRunCommand(app, twin::CompareWithBaseline),
+                                               twin::AddCompareCommand(app),
+                                               twin::AddSweepCommand(app),
+                                               twin::AddCheckTimingCommand(app),
+                                               twin::AddValidateCommand(app),
+                                               twin::AddDescribeCommand(app),
+                                               twin::AddReplayCommand(app),
+                                               twin::AddComparePassCommand(app),
+                                               twin::AddDashboardCommand(app),
+                                               twin::AddCalibrateCommand(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

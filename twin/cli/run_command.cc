@@ -55,10 +55,8 @@ TwinOptions MakeTwinOptions(const RunCommandOptions& o) {
   return options;
 }
 
-// Writes the run's files into the staging folder, moves them into `dir` and prints the
-// run's summary; returns the exit status.
-int Report(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& dir,
-           const std::string& vtk_dir) {
+// Writes the run's files into the staging folder and moves them into `dir`.
+void WriteRunFiles(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& dir) {
   // The logs were written into the staging folder; results.json names them where they land.
   for (ReplicateRecord& rep : r.replicates) {
     if (!rep.log_file.empty())
@@ -68,6 +66,10 @@ int Report(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& 
   WriteIncrementsCsv(r, staged.staging() / "increments.csv");
   WriteReport(r, staged.staging() / "report.html");
   staged.Commit();
+}
+
+// Prints the run's summary and where its files are; returns the exit status.
+int Report(const RunResults& r, const std::filesystem::path& dir, const std::string& vtk_dir) {
   const RunVerdict verdict = JudgeRun(r);
   PrintRunSummary(r, verdict, std::cout);
   std::cout << "\nResults: " << (dir / "results.json").string() << "\n         "
@@ -81,20 +83,31 @@ int Report(RunResults& r, StagedRunFolder& staged, const std::filesystem::path& 
 
 // Runs a scenario as `run` does; returns the exit status.
 // @throws std::invalid_argument, scenarios::ScenarioError on bad input.
-int RunScenarioCommand(const RunCommandOptions& o) {
+int RunScenarioCommand(const RunCommandOptions& o, const BaselineComparison& compare) {
+  if (!o.baseline.empty()) return compare(o);
   const scenarios::Scenario sc =
       scenarios::LoadScenario(o.file, Overrides(o.sets, o.cycles, o.pass_model, o.seed));
+  const std::filesystem::path dir = std::filesystem::path(o.out_dir) / sc.line.name;
+  FolderRun run = RunIntoFolder(o, sc, dir);
+  if (!run.results) return run.status;
+  return Report(*run.results, dir, o.vtk_dir);
+}
+
+}  // namespace
+
+FolderRun RunIntoFolder(const RunCommandOptions& o, const scenarios::Scenario& sc,
+                        const std::filesystem::path& dir, const RunAdditions& additions) {
   // The budget of the run as it will run (command-line overrides applied), before any work.
   scenarios::Scenario planned = sc;
   if (o.replicates > 0) planned.replicates = o.replicates;
   RunCaps run_caps = o.caps;
   run_caps.live = !o.lcm_url.empty() || o.realtime > 0.0;  // as RunScenario decides it
-  const std::filesystem::path dir = std::filesystem::path(o.out_dir) / sc.line.name;
   CheckRunInputs(o, sc, planned, run_caps, dir);
   // One writer per folder, and one configuration: the folder's results are replaced only
   // by this configuration's (an identical rerun), or with --force.
   const OutputFolderLock lock(dir);
   TwinOptions options = MakeTwinOptions(o);
+  options.observers = additions.observers;
   const std::string fingerprint = RunFingerprintOf(sc, options);
   RequireSameConfiguration(dir, fingerprint,
                            scenarios::ResolveParameters(ScenarioAsRun(sc, options)), o.force);
@@ -105,14 +118,14 @@ int RunScenarioCommand(const RunCommandOptions& o) {
     if (recorded.present && recorded.fingerprint == fingerprint && !recorded.overall.empty()) {
       std::cout << "resumed: " << dir.string() << " holds this configuration's results ("
                 << recorded.overall << "); nothing run\n";
-      return recorded.overall == "pass" ? kExitOk : kExitFailed;
+      return {std::nullopt, recorded.overall == "pass" ? kExitOk : kExitFailed};
     }
   }
   try {
     CheckFreeDisk(dir, EstimateRun(planned, run_caps), run_caps);
   } catch (const std::runtime_error& e) {
     std::cerr << "error: " << e.what() << "\n";
-    return kExitFailed;
+    return {std::nullopt, kExitFailed};
   }
   StagedRunFolder staged(dir);
   options.log_dir = staged.staging();
@@ -127,18 +140,18 @@ int RunScenarioCommand(const RunCommandOptions& o) {
                   std::to_string(of));
   };
   RunResults r = RunScenario(sc, options, [&](int i, int n, const ReplicateRecord& rep) {
+    if (additions.on_replicate) additions.on_replicate(i, n, rep);
     if (rep.error.empty()) return;
     progress.Finish();
     std::fprintf(stderr, "replicate %d/%d FAILED after %zu cycle(s): %s\n", i + 1, n,
                  static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
   });
   progress.Finish();
-  return Report(r, staged, dir, o.vtk_dir);
+  WriteRunFiles(r, staged, dir);
+  return {std::move(r), kExitOk};
 }
 
-}  // namespace
-
-Command AddRunCommand(CLI::App& app) {
+Command AddRunCommand(CLI::App& app, BaselineComparison compare) {
   auto o = std::make_shared<RunCommandOptions>();
   auto seed_text = std::make_shared<std::string>();
   auto* run = app.add_subcommand("run", "Run a configuration and print the per-class summary");
@@ -174,10 +187,19 @@ Command AddRunCommand(CLI::App& app) {
   run->add_flag("--resume", o->resume,
                 "Keep the output folder's results when they are this configuration's (same "
                 "fingerprint) and exit with their verdict; else run");
+  run->add_option("--baseline", o->baseline,
+                  "Compare with this baseline scenario, replicate by replicate (as `compare "
+                  "BASELINE FILE`; the folder is --out/<baseline>_vs_<file>)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--resolve", o->resolve_points,
+                  "With --baseline: the difference (percentage points) whose replicates "
+                  "needed are reported")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   AddCapOptions(run, &o->caps);
-  return {run, [o, seed_text, seed_opt] {
+  return {run, [o, seed_text, seed_opt, compare] {
             if (*seed_opt) o->seed = *seed_text;
-            return RunScenarioCommand(*o);
+            return RunScenarioCommand(*o, compare);
           }};
 }
 
