@@ -221,3 +221,47 @@ test('a sweep report puts the swept parameter on a numeric axis with its name an
   assert.deepEqual(errors, []);
   assert.equal(result, 1 + 2);  // header + two points
 });
+
+// `compare` (issue 27 item 1): a what-if that fails where its baseline passes says so at
+// the top of the page; the table of paired differences and its plot hold compare.json's
+// figures; both runs' timing checks and rules side by side.
+test('a comparison page says first what the what-if newly fails, then the paired differences', async () => {
+  const dir = mkdtempSync(join(tmpdir(), 'sampleline-compare-report-'));
+  // Tiny geometric runs with a fluctuating feed (replicates differ); the what-if's vezin
+  // starts 127 s after the cut, 1.8 s after the burden's head (rigid stream: head 125.2 s
+  // after the cut, tests/twin/cli_output_test.cc): it fails the head check but still cuts.
+  const tiny = 'replicates: 3\ncycles: 1\npass_model: geometric\nfeed: {rate_fluctuation_pct: 20, rate_fluctuation_period_s: 700}\n';
+  writeFileSync(join(dir, 'base.yaml'), 'name: base\n' + tiny);
+  writeFileSync(join(dir, 'late.yaml'), 'name: late\n' + tiny + 'vezin: {delay_s: 127}\n');
+  const run = spawnSync(bin, ['compare', 'base.yaml', 'late.yaml', '--out', 'out'], { encoding: 'utf8', cwd: dir });
+  assert.equal(run.status, 1, run.stdout + run.stderr);
+  const cmp = JSON.parse(readFileSync(join(dir, 'out/compare.json')));
+  assert.ok(cmp.headline.startsWith('WHAT-IF FAILS WHERE THE BASELINE PASSES'), cmp.headline);
+  const shot = join(dir, 'compare.png');
+  const { errors } = await withReport(join(dir, 'out/compare.html'), shot, async page => {
+    const first = await page.evaluate(() => {
+      const f = document.getElementById('content').firstElementChild;
+      return { id: f.id, cls: f.className, headline: f.querySelector('.headline').textContent };
+    });
+    assert.deepEqual(first, { id: 'verdict', cls: 'fail', headline: cmp.headline });
+    const rows = await tableRows(page, 'compare-table');
+    assert.deepEqual(rows[0].slice(1), cmp.classes.map(c => c.label));
+    const row = name => rows.find(r => r[0] === name).slice(1);
+    assert.deepEqual(row('mean difference'), cmp.classes.map(c => c.difference.mean === null ? '\u2013' : c.difference.mean.toFixed(2)));
+    assert.deepEqual(row('replicates needed'), cmp.classes.map(c => c.replicates_needed.text));
+    // The plot: per class the interval, the mean, each replicate's difference and the zero line.
+    const diff = (await charts(page)).find(c => c.id === 'chart-differences');
+    const known = x => x !== null;
+    const points = cmp.classes.reduce((n, c) => n + known(c.difference.low) + known(c.difference.mean) +
+                                                 c.differences.filter(known).length + 1, 0);
+    assert.equal(cmp.classes[0].differences.filter(known).length, 3);
+    assert.ok(diff && diff.drawn);
+    assert.equal(diff.points, points);
+    const timing = await tableRows(page, 'compare-timing-table');
+    assert.equal(timing.length, 1 + cmp.base.timing.length);
+    return true;
+  });
+  assert.deepEqual(errors, []);
+  mkdirSync(imgDir, { recursive: true });
+  copyFileSync(shot, join(imgDir, 'compare.png'));
+});
