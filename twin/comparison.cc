@@ -1,6 +1,7 @@
 #include "twin/comparison.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <stdexcept>
 #include <utility>
@@ -145,10 +146,20 @@ UpstreamMatch Upstream(const CycleFigureRecorder& base, const CycleFigureRecorde
 
 }  // namespace
 
+bool SameClassSizes(const std::vector<double>& a_mm, const std::vector<double>& b_mm) {
+  if (a_mm.size() != b_mm.size()) return false;
+  for (std::size_t j = 0; j < a_mm.size(); ++j) {
+    // 6.3 mm read from a file (6.3 x 1e-3 m) and the default 0.0063 m differ in the last
+    // bit: a size is the same to a nanometre.
+    if (std::abs(a_mm[j] - b_mm[j]) > 1e-6) return false;
+  }
+  return true;
+}
+
 Comparison CompareRuns(const RunResults& base, const CycleFigureRecorder& base_cycles,
                        const RunResults& whatif, const CycleFigureRecorder& whatif_cycles,
                        double resolve_points) {
-  if (base.class_sizes_mm != whatif.class_sizes_mm) {
+  if (!SameClassSizes(base.class_sizes_mm, whatif.class_sizes_mm)) {
     throw std::invalid_argument(
         "compare: " + whatif.source + " has other size classes than " + base.source +
         " (material.classes): a paired difference needs the same classes in both");

@@ -85,6 +85,9 @@ struct Comparison {
   bool failed() const { return base.verdict.failed() || whatif.verdict.failed(); }
 };
 
+/// Whether two runs' size classes (mm) are the same, to a nanometre.
+bool SameClassSizes(const std::vector<double>& a_mm, const std::vector<double>& b_mm);
+
 /// The comparison of `whatif` with `base` (the same size classes and replicate count;
 /// `*_cycles`: what CycleFigureRecorder recorded of each run).
 /// @throws std::invalid_argument when the runs' size classes differ.

@@ -40,11 +40,10 @@ Pair LoadPair(const CompareCommandOptions& o) {
   const int cycles = r.cycles > 0 ? r.cycles : p.base.line.cycles;
   p.whatif = scenarios::LoadScenario(o.whatif_file, Overrides(r.sets, cycles, r.pass_model, seed));
   p.replicates = r.replicates > 0 ? r.replicates : p.base.replicates;
-  const auto& a = p.base.line.material.classes;
-  const auto& b = p.whatif.line.material.classes;
-  bool same = a.size() == b.size();
-  for (std::size_t j = 0; same && j < a.size(); ++j) same = a[j].diameter_m == b[j].diameter_m;
-  if (!same) {
+  std::vector<double> a, b;
+  for (const auto& k : p.base.line.material.classes) a.push_back(k.diameter_m * 1e3);
+  for (const auto& k : p.whatif.line.material.classes) b.push_back(k.diameter_m * 1e3);
+  if (!SameClassSizes(a, b)) {
     throw std::invalid_argument(o.whatif_file + ": material.classes: other size classes than " +
                                 o.base_file +
                                 "; a paired difference per class needs the same "
