@@ -4,7 +4,9 @@
 # 1. the study's four sweeps (scenarios/study/all.yaml: 5 levels x 4 parameters x 3
 #    replicates, particle stage), resumable: rerunning skips finished points;
 # 2. the plant's two configurations with the particle stage (REPLICATES each, default 5);
-# 3. docs/study.md and its plots (docs/img/study/) from those results.
+# 3. the same before/after as one paired comparison (`sampleline compare`, common random
+#    numbers: REPLICATES pairs);
+# 4. docs/study.md and its plots (docs/img/study/) from those results.
 # SAMPLELINE_STUDY_SWEEP=FILE runs another sweep file and SAMPLELINE_STUDY_DOC=FILE writes
 # the page elsewhere (CI runs a small study into the build tree).
 set -euo pipefail
@@ -31,6 +33,12 @@ fi
 for config in cds_original cds_improved; do
   "$bin" run "scenarios/$config.yaml" --replicates "$replicates" "${model_flag[@]}" --out "$out/configs" --resume > /dev/null
 done
+# A comparison whose runs fail a check exits 1: that is a result the page reports, not a
+# failure of the study (exit 2 or 3 is).
+status=0
+"$bin" compare scenarios/cds_original.yaml scenarios/cds_improved.yaml --replicates "$replicates" \
+  "${model_flag[@]}" --out "$out/compare" > "$out/compare.txt" || status=$?
+(( status <= 1 )) || { echo "study: compare exited $status ($out/compare.txt)" >&2; exit "$status"; }
 end=$(date +%s.%N)
 node scripts/study_report.mjs "$out" "$sweep" "$doc" "$(awk "BEGIN{print $end - $start}")"
 echo "study: $doc written from $out"

@@ -52,8 +52,8 @@ let runsWall = 0, runs = 0;
 for (const name of sweepNames(sweepFile)) {
   for (const p of json(join(out, 'sweeps', name, 'timing.json')).points) { runsWall += p.replicate_wall_s.reduce((a, b) => a + b, 0); runs += p.replicate_wall_s.length; }
 }
-for (const name of ['cds_original', 'cds_improved']) {
-  for (const r of json(join(out, 'configs', name, 'results.json')).replicates) { runsWall += r.wall_s; runs += 1; }
+for (const name of ['configs/cds_original', 'configs/cds_improved', 'compare/base', 'compare/whatif']) {
+  for (const r of json(join(out, name, 'results.json')).replicates) { runsWall += r.wall_s; runs += 1; }
 }
 md.push('Wall time of the study on this 2-core machine: **' + (runsWall / 60).toFixed(1) + ' min** for ' + runs +
   ' runs (the sum of the runs\' recorded wall times; this invocation of the command took ' + Number(totalWall).toFixed(0) + ' s).', '');
@@ -121,6 +121,29 @@ for (const [name, r] of Object.entries(configs)) {
   });
 }
 md.push('', 'Composite extraction, mean ± 95 % half-width (%).', '');
+// The same before/after as one paired comparison (sampleline compare, issue 27 item 1).
+const cmp = json(join(out, 'compare', 'compare.json'));
+const diff = k => k.difference;
+md.push('### Paired, replicate by replicate (`sampleline compare`)', '');
+if (cmp.headline) md.push('**' + cmp.headline + '**', '');
+md.push('`sampleline compare scenarios/cds_original.yaml scenarios/cds_improved.yaml --replicates ' + cmp.base.replicates +
+  '` runs both with common random numbers (replicate i of both has the same seed and named streams), so the ' +
+  'difference improved minus original is paired by replicate. Per class: its mean, the 95 % Student t interval ' +
+  '(n - 1 degrees of freedom), the two-sided p, and the replicates needed to resolve ' + cmp.resolve_points +
+  ' points with ' + 100 * cmp.power + ' % power at ' + 100 * cmp.alpha + ' % (' + cmp.replicates_needed_method + ').', '');
+md.push('| improved - original | ' + cmp.classes.map(k => k.label).join(' | ') + ' |', '|---|' + cmp.classes.map(() => '---').join('|') + '|');
+md.push('| mean difference (points) | ' + cmp.classes.map(k => f2(diff(k).mean)).join(' | ') + ' |');
+md.push('| 95 % interval | ' + cmp.classes.map(k => diff(k).low === null ? '–' : f2(diff(k).low) + ' to ' + f2(diff(k).high)).join(' | ') + ' |');
+md.push('| p (two-sided) | ' + cmp.classes.map(k => diff(k).p_value === null ? '–' : diff(k).p_value.toFixed(3)).join(' | ') + ' |');
+md.push('| significant at 5 % | ' + cmp.classes.map(k => diff(k).significant === null ? 'not estimable' : diff(k).significant ? 'yes' : 'no').join(' | ') + ' |');
+md.push('| replicates needed | ' + cmp.classes.map(k => k.replicates_needed.text).join(' | ') + ' |');
+const significant = cmp.classes.filter(k => diff(k).significant).map(k => k.label);
+md.push('', (significant.length ? 'Significant at 5 %: ' + significant.join(', ') + '.' : 'No class differs significantly at 5 % with ' +
+  cmp.base.replicates + ' pairs.') + ' Verdicts: original ' + cmp.base.verdict.overall + ', improved ' + cmp.whatif.verdict.overall +
+  '; increments per cycle ' + f1(cmp.base.increments_per_cycle.mean) + ' and ' + f1(cmp.whatif.increments_per_cycle.mean) + '.', '');
+const cmpImg = join(imgDir, 'compare_differences.png');
+await shoot(browser, join(out, 'compare', 'compare.html'), '#differences', cmpImg);
+md.push('![paired differences](' + relative(dirname(resolve(doc)), cmpImg) + ')', '');
 md.push('Spread between the increments of a cycle (standard deviation of the per-increment extraction, %, mean over cycles and replicates):', '');
 md.push('| configuration | ' + sizes.map(classLabel).join(' | ') + ' |', '|---|' + sizes.map(() => '---').join('|') + '|');
 for (const name of Object.keys(spread)) md.push('| ' + name + ' | ' + spread[name].map(f1).join(' | ') + ' |');
