@@ -82,6 +82,9 @@ struct Comparison {
   RunSide base, whatif;
   std::vector<NewFailure> new_failures;
   UpstreamMatch upstream;
+  /// What the command set to pair the runs ("the what-if's seed 7 replaced by the
+  /// baseline's 1"), for the reader.
+  std::vector<std::string> notes;
   bool failed() const { return base.verdict.failed() || whatif.verdict.failed(); }
 };
 

@@ -90,6 +90,7 @@ json ComparisonJson(const Comparison& c) {
         {{"kind", f.kind}, {"rule", f.rule}, {"count", f.count}, {"first_text", f.first_text}});
   }
   j["new_failures"] = failures;
+  j["notes"] = c.notes;
   j["base_seed"] = std::to_string(c.base_seed);
   j["resolve_points"] = c.resolve_points;
   j["power"] = kComparePower;

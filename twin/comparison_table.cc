@@ -136,6 +136,7 @@ void PrintComparison(const Comparison& c, std::ostream& out) {
       << " replicate(s) each, base seed " << c.base_seed
       << " for both (common random numbers: replicate i of both runs has the same seed and "
          "streams)\n";
+  for (const std::string& note : c.notes) out << "Note: " << note << "\n";
   const UpstreamMatch& u = c.upstream;
   out << "Upstream of the change, cycle by cycle: primary increment identical in "
       << u.primary_identical << " of " << u.cycles << ", pile into the vezin feed identical in "

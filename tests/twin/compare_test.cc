@@ -104,10 +104,14 @@ std::vector<double> Composites(const json& results, std::size_t j) {
 }
 
 TEST(Compare, VezinDelayWhatIfSeesTheSameFeedAndPileAndItsIntervalIsTheTInterval) {
-  // The vezin starts 10 s earlier: nothing upstream of it changes.
-  const fs::path dir = Pair("compare_delay", "vezin: {delay_s: 110}\n");
+  // The vezin starts 10 s earlier: nothing upstream of it changes. The what-if file's own
+  // seed (7) is replaced by the baseline's (1), and the output says so.
+  const fs::path dir = Pair("compare_delay", "vezin: {delay_s: 110}\nseed: 7\n");
   const cli::Outcome o = cli::RunProgram("compare base.yaml whatif.yaml --out out", dir);
   ASSERT_LE(o.status, 1) << o.out << o.err;
+  EXPECT_NE(o.out.find("Note: whatif.yaml: its seed 7 replaced by the baseline's 1"),
+            std::string::npos)
+      << o.out;
   const json base = Json(dir / "out/base/results.json");
   const json whatif = Json(dir / "out/whatif/results.json");
   ASSERT_EQ(base["replicates"].size(), 3u);
@@ -200,6 +204,9 @@ TEST(Compare, BadInputExits2AndAnotherConfigurationIsNotReplaced) {
   EXPECT_NE(o.err.find("material.classes"), std::string::npos) << o.err;
   o = cli::RunProgram("compare base.yaml whatif.yaml --resolve 0 --out out", dir);
   EXPECT_EQ(o.status, 2) << o.err;
+  o = cli::RunProgram("run whatif.yaml --resolve 3 --out out", dir);  // needs --baseline
+  EXPECT_EQ(o.status, 2) << o.err;
+  EXPECT_NE(o.err.find("--baseline"), std::string::npos) << o.err;
   // A comparison into a folder that holds another configuration's runs is refused before
   // anything runs, naming the key that differs.
   ASSERT_LE(cli::RunProgram("compare base.yaml whatif.yaml --out out", dir).status, 1);

@@ -5,6 +5,9 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "scenarios/scenario.h"
 #include "twin/atomic_file.h"
@@ -31,7 +34,28 @@ fs::path DefaultFolder(const fs::path& parent, const std::string& base, const st
 struct Pair {
   scenarios::Scenario base, whatif;
   int replicates = 0;
+  std::vector<std::string> notes;  // where the what-if's own seed, cycles, replicates differ
 };
+
+// The what-if file's own seed, cycles and replicates, where the pairing replaced them.
+std::vector<std::string> PairingNotes(const CompareCommandOptions& o, const Pair& p) {
+  const RunCommandOptions& r = o.run;
+  const scenarios::Scenario own =
+      scenarios::LoadScenario(o.whatif_file, Overrides(r.sets, r.cycles, r.pass_model, r.seed));
+  std::vector<std::string> notes;
+  const auto note = [&](const std::string& what, const std::string& mine,
+                        const std::string& theirs) {
+    if (mine != theirs) {
+      notes.push_back(o.whatif_file + ": its " + what + " " + mine +
+                      " replaced by the baseline's " + theirs + " (common random numbers)");
+    }
+  };
+  note("seed", std::to_string(own.line.seed), std::to_string(p.whatif.line.seed));
+  note("cycles", std::to_string(own.line.cycles), std::to_string(p.whatif.line.cycles));
+  if (r.replicates == 0)
+    note("replicates", std::to_string(own.replicates), std::to_string(p.replicates));
+  return notes;
+}
 Pair LoadPair(const CompareCommandOptions& o) {
   const RunCommandOptions& r = o.run;
   Pair p;
@@ -49,6 +73,7 @@ Pair LoadPair(const CompareCommandOptions& o) {
                                 "; a paired difference per class needs the same "
                                 "classes in both (allowed: the baseline's sizes)");
   }
+  p.notes = PairingNotes(o, p);
   return p;
 }
 
@@ -101,7 +126,8 @@ int RunComparison(const CompareCommandOptions& o) {
     if (!run.results) return run.status;
     *results = std::move(run.results);
   }
-  const Comparison c = CompareRuns(*base, base_cycles, *whatif, whatif_cycles, o.resolve_points);
+  Comparison c = CompareRuns(*base, base_cycles, *whatif, whatif_cycles, o.resolve_points);
+  c.notes = p.notes;
   nlohmann::json j = ComparisonJson(c);
   j["folder"] = dir.string();
   j["base"]["folder"] = (dir / "base").string();

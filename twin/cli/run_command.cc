@@ -187,15 +187,17 @@ Command AddRunCommand(CLI::App& app, BaselineComparison compare) {
   run->add_flag("--resume", o->resume,
                 "Keep the output folder's results when they are this configuration's (same "
                 "fingerprint) and exit with their verdict; else run");
-  run->add_option("--baseline", o->baseline,
-                  "Compare with this baseline scenario, replicate by replicate (as `compare "
-                  "BASELINE FILE`; the folder is --out/<baseline>_vs_<file>)")
-      ->check(CLI::ExistingFile);
+  auto* baseline_opt =
+      run->add_option("--baseline", o->baseline,
+                      "Compare with this baseline scenario, replicate by replicate (as `compare "
+                      "BASELINE FILE`; the folder is --out/<baseline>_vs_<file>)")
+          ->check(CLI::ExistingFile);
   run->add_option("--resolve", o->resolve_points,
                   "With --baseline: the difference (percentage points) whose replicates "
                   "needed are reported")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->needs(baseline_opt);
   AddCapOptions(run, &o->caps);
   return {run, [o, seed_text, seed_opt, compare] {
             if (*seed_opt) o->seed = *seed_text;
