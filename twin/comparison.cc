@@ -41,14 +41,14 @@ std::vector<RuleCount> TimingCounts(const RunResults& r, int* failed) {
         counts.push_back({t.rule});
       }
       RuleCount& c = counts[at[t.rule]];
+      // The tally's `passed` are the cycles that did not fail (warned ones too), its `bad`
+      // those that did not pass (cycle_digest.h).
+      const int rule_failed = t.total - t.passed;
+      const int rule_warned = t.bad - rule_failed;
       c.checked += t.total;
-      c.passed += t.passed;
-      // The tally's "bad" are its warned and failed cycles; the failed ones are findings.
-      int rule_failed = 0;
-      for (const CycleFinding& f : rep.digest.timing_findings())
-        if (f.fail && f.finding.rule == t.rule) ++rule_failed;
+      c.passed += t.passed - rule_warned;
+      c.warned += rule_warned;
       c.failed += rule_failed;
-      c.warned += t.total - t.passed - rule_failed;
       *failed += rule_failed;
     }
   }

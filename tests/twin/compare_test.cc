@@ -174,6 +174,34 @@ TEST(Compare, AWhatIfThatFailsWhereTheBaselinePassesSaysSoFirst) {
   EXPECT_EQ(j["headline"], FirstLine(o.out));
   EXPECT_EQ(j["whatif"]["verdict"]["overall"], "fail");
   EXPECT_EQ(j["base"]["verdict"]["overall"], "pass");
+  // The timing counts are each run's results.json's, rule by rule: its timing checks of
+  // every replicate and cycle, by verdict.
+  for (const char* side : {"base", "whatif"}) {
+    const json results = Json(dir / "out" / side / "results.json");
+    int failed = 0;
+    for (const json& rule : j[side]["timing"]) {
+      int pass = 0, warn = 0, fail = 0;
+      for (const json& rep : results["replicates"]) {
+        for (const json& check : rep["timing_checks"]) {
+          if (check["rule"] != rule["rule"]) continue;
+          const std::string v = check["verdict"];
+          (v == "pass" ? pass : v == "warn" ? warn : fail) += 1;
+        }
+      }
+      EXPECT_EQ(rule["passed"], pass) << side << " " << rule;
+      EXPECT_EQ(rule["warned"], warn) << side << " " << rule;
+      EXPECT_EQ(rule["failed"], fail) << side << " " << rule;
+      EXPECT_EQ(rule["checked"], pass + warn + fail) << side << " " << rule;
+      failed += fail;
+    }
+    EXPECT_EQ(j[side]["timing_failed"], failed) << side;
+  }
+  // Each of the 3 cycles took no increment: the increment-count check failed in each.
+  for (const json& rule : j["whatif"]["timing"]) {
+    if (rule["rule"] == "min_increments_per_primary") {
+      EXPECT_EQ(rule["failed"], 3) << rule;
+    }
+  }
 }
 
 TEST(Compare, OneReplicateIsNotEstimableAndRunBaselineIsTheSameComparison) {
