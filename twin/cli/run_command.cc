@@ -66,6 +66,8 @@ void WriteRunFiles(RunResults& r, StagedRunFolder& staged, const std::filesystem
   WriteIncrementsCsv(r, staged.staging() / "increments.csv");
   WriteReport(r, staged.staging() / "report.html");
   staged.Commit();
+  // The spooled cycles are in the files now; their spool files go with the staging folder.
+  for (ReplicateRecord& rep : r.replicates) rep.spool.reset();
 }
 
 // Prints the run's summary and where its files are; returns the exit status.

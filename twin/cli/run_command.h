@@ -48,8 +48,10 @@ struct RunAdditions {
 
 /// A run written into its folder, or why nothing ran.
 struct FolderRun {
-  std::optional<RunResults> results;  // absent: nothing ran (resumed, or no disk space)
-  int status = kExitOk;               // the exit status when nothing ran
+  /// Absent: nothing ran (resumed, or no disk space). Its cycles are in the folder's files
+  /// only (the spools are released): the digests, composites and statistics remain.
+  std::optional<RunResults> results;
+  int status = kExitOk;  // the exit status when nothing ran
 };
 
 /// Runs `sc` (loaded with `o`'s overrides) as `run` does into `dir`: the budget and folder
