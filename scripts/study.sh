@@ -27,18 +27,23 @@ if [[ -n ${SAMPLELINE_STUDY_PASS_MODEL:-} ]]; then
   sweep_flag=(--pass-model "$SAMPLELINE_STUDY_PASS_MODEL")
   model_flag=(--pass-model "$SAMPLELINE_STUDY_PASS_MODEL")
 fi
-"$bin" sweep "$sweep" --out "$out/sweeps" --jobs "$(nproc)" "${sweep_flag[@]}"
+# A sweep, run or comparison whose checks fail exits 1: that is a result the page reports,
+# not a failure of the study (2 is bad input, 3 a run that could not finish, 130 and 143 an
+# interruption: those stop it).
+verdict() {
+  local status=0
+  "$@" || status=$?
+  ((status <= 1)) || { echo "study: $2 exited $status" >&2; exit "$status"; }
+}
+verdict "$bin" sweep "$sweep" --out "$out/sweeps" --jobs "$(nproc)" "${sweep_flag[@]}"
 # --resume keeps a configuration's results only when they are of this very command (its
 # fingerprint: replicates, pass model, every key); a folder of another refuses (exit 2).
 for config in cds_original cds_improved; do
-  "$bin" run "scenarios/$config.yaml" --replicates "$replicates" "${model_flag[@]}" --out "$out/configs" --resume > /dev/null
+  verdict "$bin" run "scenarios/$config.yaml" --replicates "$replicates" "${model_flag[@]}" \
+    --out "$out/configs" --resume > /dev/null
 done
-# A comparison whose runs fail a check exits 1: that is a result the page reports, not a
-# failure of the study (exit 2 or 3 is).
-status=0
-"$bin" compare scenarios/cds_original.yaml scenarios/cds_improved.yaml --replicates "$replicates" \
-  "${model_flag[@]}" --out "$out/compare" > "$out/compare.txt" || status=$?
-(( status <= 1 )) || { echo "study: compare exited $status ($out/compare.txt)" >&2; exit "$status"; }
+verdict "$bin" compare scenarios/cds_original.yaml scenarios/cds_improved.yaml \
+  --replicates "$replicates" "${model_flag[@]}" --out "$out/compare" > "$out/compare.txt"
 end=$(date +%s.%N)
 node scripts/study_report.mjs "$out" "$sweep" "$doc" "$(awk "BEGIN{print $end - $start}")"
 echo "study: $doc written from $out"
