@@ -44,7 +44,12 @@ endif()
 sampleline_benchmark(twin_bench SOURCES twin_bench.cc LIBS sampleline_twin)
 
 # Issue #8: a small version of the study in CI (two aperture levels, two replicates, the
-# particle stage), through the same command and page generator as the whole study.
+# particle stage), through the same command and page generator as the whole study. It
+# starts from an empty folder (the fixture): a folder from an earlier build's run holds
+# results of another configuration when a key was added since, and the sweep refuses those.
+add_test(NAME study_small_clean
+         COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/study_small)
+set_tests_properties(study_small_clean PROPERTIES LABELS study FIXTURES_SETUP study_small_dir)
 add_test(NAME study_small
          COMMAND ${CMAKE_COMMAND} -E env
                  SAMPLELINE_BIN=$<TARGET_FILE:sampleline>
@@ -53,7 +58,7 @@ add_test(NAME study_small
                  ${PROJECT_SOURCE_DIR}/scripts/study.sh ${CMAKE_CURRENT_BINARY_DIR}/study_small/out 2
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(study_small PROPERTIES LABELS "browser;study" TIMEOUT 600 RESOURCE_LOCK chromium
-                     COST 10
+                     COST 10 FIXTURES_REQUIRED study_small_dir
                      PASS_REGULAR_EXPRESSION "study: .*study.md written")
 
 # The twin on udpm in a private network namespace, recorded by lcm-logger (issue #6).
