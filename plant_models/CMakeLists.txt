@@ -12,6 +12,7 @@ add_library(sampleline_plant_models
   extraction.cc
   statistics.cc
   paired_difference.cc
+  failure_rate.cc
   vezin_geometry.cc
   cutter_at_stream.cc
   expected_counts.cc

@@ -5,6 +5,9 @@ sampleline_test(plant_models_test
 # The paired statistics of a what-if against its baseline (issue 27 item 1).
 sampleline_test(plant_paired_difference_test SOURCES paired_difference_test.cc
   LIBS sampleline_plant_models FAST)
+# How often a check fails over many cycles, with its exact interval (issue 27 item 2).
+sampleline_test(plant_failure_rate_test SOURCES failure_rate_test.cc
+  LIBS sampleline_plant_models FAST)
 # One test per station: each builds that station (with the kernel and the cycle book it
 # writes to), never the whole line.
 sampleline_test(plant_feeders_test SOURCES feeders_test.cc LIBS sampleline_plant_models FAST)
