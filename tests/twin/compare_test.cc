@@ -23,10 +23,13 @@ using nlohmann::json;
 // The feed fluctuates (its phase per feeder drawn from the seed) and each replicate draws
 // its own pile (overdispersion 1, the default): replicates differ, so the paired
 // statistics have a spread to work on.
+// The shipped plant's 0.6 m/s rule relaxed (cli_util.h: its vezin meets the stream's outer
+// edge at 0.635 m/s), so that the baseline passes and a what-if's failure is its own.
 const std::string kTiny =
     "replicates: 3\ncycles: 1\npass_model: geometric\n"
     "feed: {rate_fluctuation_pct: 20, rate_fluctuation_period_s: 700, "
-    "composition_drift_pct: 5}\n";
+    "composition_drift_pct: 5}\n" +
+    std::string(cli::kSpeedRuleRelaxedYaml);
 
 void Write(const fs::path& file, const std::string& text) {
   std::ofstream f(file);
