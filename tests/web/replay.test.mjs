@@ -16,8 +16,14 @@ let expectedFile = path.join(OUT_DIR, 'replay-expected.json');
 test('record a run into an LCM log', async () => {
   // The twin's own log (simulated-time stamps), unpaced and on memq:// (in its own process:
   // nobody listens). On udpm its 1000 messages/s cap (run --lcm-rate) held the recording to
-  // about 70 s; the log holds every message either way.
-  const publisher = startPublisher({ url: 'memq://', seed: 21, expected: expectedFile, log, rate: 0 });
+  // about 70 s; the log holds every message either way. The geometric pass model: the page
+  // knows a replay by the recorded wall clock running at another pace than its own, and an
+  // unpaced particle-stage recording runs at about 100 x real time, the very speed the twin's
+  // replay plays at (SAMPLELINE_DASHBOARD_REPLAY_SPEED), so the page took it for a live run
+  // whenever the machine was idle; unpaced, the geometric model runs thousands of times
+  // faster than real time.
+  const publisher = startPublisher({ url: 'memq://', seed: 21, expected: expectedFile, log, rate: 0,
+    twinArgs: ['--pass-model', 'geometric'] });
   assert.equal(await publisher.done, 0);
   expectedFile = publisher.expectedFile;
   log = publisher.logFile;
