@@ -55,6 +55,26 @@ void Remap(std::span<const double> from_edges, std::span<const double> to_edges,
   }
 }
 
+namespace {
+
+// The flux terms of one face, shared by both evaluations of the right-hand side below so
+// that they are the same expressions (and so the same bits) in both.
+
+// Percolation exchange across a vertical face: class a of the upper cell swaps places
+// with class b of the lower cell; `q` is the face's rate (mass scale x area x S0 x shear).
+inline double PercolationRate(double q, double log_ratio, double upper_a, double lower_b) {
+  return q * log_ratio * upper_a * lower_b;
+}
+
+// Diffusive conductance of a face of `scale` (mass scale x area) between cell centres
+// `gap_m` apart, at the local mean diameter `dmean_m`.
+inline double DiffusionConductance(double scale, double diffusion_scale, double shear,
+                                   double dmean_m, double gap_m) {
+  return scale * diffusion_scale * shear * dmean_m * dmean_m / gap_m;
+}
+
+}  // namespace
+
 void PileOdeSystem::SetDiameters(std::vector<double> diameters_m) {
   diameter_m = std::move(diameters_m);
   pairs.clear();
@@ -66,6 +86,10 @@ void PileOdeSystem::SetDiameters(std::vector<double> diameters_m) {
       if (lr > 0.0) pairs.push_back({a, b, lr});
     }
   }
+  // Every a < b, in the order a then b, exactly when the diameters strictly increase.
+  bool complete = pairs.size() == static_cast<std::size_t>(n * (n - 1) / 2);
+  for (std::size_t p = 0; complete && p < pairs.size(); ++p) complete = pairs[p].a < pairs[p].b;
+  ascending_pairs_ = complete;
 }
 
 kernel::IntegratorSettings PileOdeSystem::settings() const {
@@ -88,28 +112,95 @@ kernel::IntegratorSettings PileOdeSystem::settings() const {
   return s;
 }
 
-// The right-hand side of the method-of-lines system, cell by cell: one numerical kernel
-// whose flux terms read together (a listed exception to the size rule,
-// docs/architecture.md).
-// NOLINTNEXTLINE(readability-function-size)
 void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
                                 std::span<double> dy) const {
+  // The plant's five classes (and a few other counts) have a kernel with the class count
+  // fixed at compile time: each cell's sums then stay in registers. Any other count, or
+  // diameters not in strictly increasing order, take the reference evaluation.
+  if (ascending_pairs_) {
+    switch (nc) {
+      case 2:
+        return FixedClassDerivatives<2>(y, dy);
+      case 3:
+        return FixedClassDerivatives<3>(y, dy);
+      case 4:
+        return FixedClassDerivatives<4>(y, dy);
+      case 5:
+        return FixedClassDerivatives<5>(y, dy);
+      case 6:
+        return FixedClassDerivatives<6>(y, dy);
+      default:
+        break;
+    }
+  }
+  ReferenceDerivatives(y, dy);
+}
+
+template <int kClasses>
+void PileOdeSystem::Concentrations(std::span<const double> y) const {
+  const int n = kClasses > 0 ? kClasses : nc;
   const int cells = nx * nz;
-  std::fill(dy.begin(), dy.end(), 0.0);
   // Concentrations from the cell's current total, so that they sum to 1 for any state:
   // then no mechanism changes a cell's total (a linear invariant, kept to round-off).
   for (int cell = 0; cell < cells; ++cell) {
     double total = 0.0;
-    for (int c = 0; c < nc; ++c) total += y[cell * nc + c];
+    for (int c = 0; c < n; ++c) total += y[cell * n + c];
     const double inv = (occupied[cell] && total > 0.0) ? 1.0 / total : 0.0;
     double dm = 0.0;
-    for (int c = 0; c < nc; ++c) {
-      const double f = y[cell * nc + c] * inv;
-      phi[cell * nc + c] = f;
+    for (int c = 0; c < n; ++c) {
+      const double f = y[cell * n + c] * inv;
+      phi[cell * n + c] = f;
       dm += f * diameter_m[c];
     }
     d_mean[cell] = dm;
   }
+}
+
+template <int kClasses>
+void PileOdeSystem::HorizontalFaces(std::span<double> dy) const {
+  const int n = kClasses > 0 ? kClasses : nc;
+  const double shear = bulk_shear_rate_1_per_s;
+  // x faces: diffusion and circulation (percolation is vertical only).
+  for (int ix = 1; ix < nx; ++ix) {
+    for (int k = 0; k < nz; ++k) {
+      const int f = (ix - 1) * nz + k;
+      const double area = x_face_area_m2[f];
+      if (area <= 0.0) continue;
+      const auto front = static_cast<std::size_t>(f);  // cell in front: same index
+      const std::size_t back = front + static_cast<std::size_t>(nz);
+      const double* pf = &phi[front * n];
+      const double* pb = &phi[back * n];
+      double* df = &dy[front * n];
+      double* db = &dy[back * n];
+      if (diffusion && shear > 0.0) {
+        const double dmean = 0.5 * (d_mean[front] + d_mean[back]);
+        const double g =
+            DiffusionConductance(mass_scale_per_m3 * area, diffusion_scale, shear, dmean, dx_m);
+        for (int c = 0; c < n; ++c) {
+          const double r = g * (pf[c] - pb[c]);  // towards the back
+          df[c] -= r;
+          db[c] += r;
+        }
+      }
+      const double qx = x_face_volume_flux[f];
+      if (qx != 0.0) {
+        const double* src = qx > 0.0 ? pf : pb;
+        const double flow = mass_scale_per_m3 * qx;
+        for (int c = 0; c < n; ++c) {
+          const double r = flow * src[c];
+          df[c] -= r;
+          db[c] += r;
+        }
+      }
+    }
+  }
+}
+
+// The reference evaluation: any class count and pair list. Each face adds its terms into
+// dy in place, vertical faces first (column by column, bottom up), then the x faces.
+void PileOdeSystem::ReferenceDerivatives(std::span<const double> y, std::span<double> dy) const {
+  std::fill(dy.begin(), dy.end(), 0.0);
+  Concentrations<0>(y);
   // Vertical faces: percolation, diffusion, circulation.
   for (int i = 0; i < nx; ++i) {
     for (int kf = 1; kf < nz; ++kf) {
@@ -129,7 +220,7 @@ void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
         // larger class b of the lower cell (equal volumes, so each cell's total stays).
         const double q = scale * percolation_scale_m * shear;
         for (const PercolationPair& p : pairs) {
-          const double r = q * p.log_ratio * pu[p.a] * pl[p.b];
+          const double r = PercolationRate(q, p.log_ratio, pu[p.a], pl[p.b]);
           du[p.a] -= r;
           dl[p.a] += r;
           dl[p.b] -= r;
@@ -138,7 +229,8 @@ void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
       }
       if (diffusion && shear > 0.0) {
         const double dmean = 0.5 * (d_mean[lo] + d_mean[up]);
-        const double g = scale * diffusion_scale * shear * dmean * dmean / z_face_gap_m[f];
+        const double g =
+            DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
         for (int c = 0; c < nc; ++c) {
           const double r = g * (pl[c] - pu[c]);  // upward
           dl[c] -= r;
@@ -157,40 +249,76 @@ void PileOdeSystem::Derivatives(double /*t_s*/, std::span<const double> y,
       }
     }
   }
-  // x faces: diffusion and circulation (percolation is vertical only).
-  for (int ix = 1; ix < nx; ++ix) {
-    for (int k = 0; k < nz; ++k) {
-      const int f = (ix - 1) * nz + k;
-      const double area = x_face_area_m2[f];
-      if (area <= 0.0) continue;
-      const auto front = static_cast<std::size_t>(f);  // cell in front: same index
-      const std::size_t back = front + static_cast<std::size_t>(nz);
-      const double* pf = &phi[front * nc];
-      const double* pb = &phi[back * nc];
-      double* df = &dy[front * nc];
-      double* db = &dy[back * nc];
-      const double shear = bulk_shear_rate_1_per_s;
-      if (diffusion && shear > 0.0) {
-        const double dmean = 0.5 * (d_mean[front] + d_mean[back]);
-        const double g = mass_scale_per_m3 * area * diffusion_scale * shear * dmean * dmean / dx_m;
-        for (int c = 0; c < nc; ++c) {
-          const double r = g * (pf[c] - pb[c]);  // towards the back
-          df[c] -= r;
-          db[c] += r;
+  HorizontalFaces<0>(dy);
+}
+
+// The same terms added in the same order to every entry of dy as ReferenceDerivatives, so
+// the same bits: a cell of a column is touched only by the face below it and then the face
+// above it before the x faces, so its sums are carried up the column in locals (no store
+// and reload between the two faces, no zero fill). The pairs are every a < b in the order
+// a then b (ascending_pairs_), so the loops over a and b are that list.
+template <int kClasses>
+void PileOdeSystem::FixedClassDerivatives(std::span<const double> y, std::span<double> dy) const {
+  constexpr int n = kClasses;
+  Concentrations<n>(y);
+  double log_ratio[n][n] = {};
+  for (const PercolationPair& p : pairs) log_ratio[p.a][p.b] = p.log_ratio;
+  const double shear = bulk_shear_rate_1_per_s;
+  const bool percolates = percolation && shear > 0.0;
+  const bool diffuses = diffusion && shear > 0.0;
+  for (int i = 0; i < nx; ++i) {
+    double lower[n] = {};  // the column's bottom cell: nothing below it
+    for (int kf = 1; kf < nz; ++kf) {
+      double upper[n] = {};  // the face below is the first to touch the upper cell
+      const int f = i * (nz - 1) + kf - 1;
+      const double area = z_face_area_m2[f];
+      const auto lo = static_cast<std::size_t>(i * nz + kf - 1);
+      if (area > 0.0) {
+        const double* pl = &phi[lo * n];
+        const double* pu = &phi[(lo + 1) * n];
+        const double scale = mass_scale_per_m3 * area;
+        if (percolates) {
+          const double q = scale * percolation_scale_m * shear;
+          for (int a = 0; a < n; ++a) {
+            for (int b = a + 1; b < n; ++b) {
+              const double r = PercolationRate(q, log_ratio[a][b], pu[a], pl[b]);
+              upper[a] -= r;
+              lower[a] += r;
+              lower[b] -= r;
+              upper[b] += r;
+            }
+          }
+        }
+        if (diffuses) {
+          const double dmean = 0.5 * (d_mean[lo] + d_mean[lo + 1]);
+          const double g =
+              DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
+          for (int c = 0; c < n; ++c) {
+            const double r = g * (pl[c] - pu[c]);
+            lower[c] -= r;
+            upper[c] += r;
+          }
+        }
+        const double qz = z_face_volume_flux[f];
+        if (qz != 0.0) {
+          const double* src = qz > 0.0 ? pl : pu;
+          const double flow = mass_scale_per_m3 * qz;
+          for (int c = 0; c < n; ++c) {
+            const double r = flow * src[c];
+            lower[c] -= r;
+            upper[c] += r;
+          }
         }
       }
-      const double qx = x_face_volume_flux[f];
-      if (qx != 0.0) {
-        const double* src = qx > 0.0 ? pf : pb;
-        const double flow = mass_scale_per_m3 * qx;
-        for (int c = 0; c < nc; ++c) {
-          const double r = flow * src[c];
-          df[c] -= r;
-          db[c] += r;
-        }
+      for (int c = 0; c < n; ++c) {
+        dy[lo * n + c] = lower[c];
+        lower[c] = upper[c];
       }
     }
+    const auto top = static_cast<std::size_t>(i * nz + nz - 1);
+    for (int c = 0; c < n; ++c) dy[top * n + c] = lower[c];
   }
+  HorizontalFaces<n>(dy);
 }
 
 }  // namespace sampleline::plant::segregation_detail

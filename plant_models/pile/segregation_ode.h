@@ -101,6 +101,21 @@ class PileOdeSystem final : public kernel::ContinuousSystem {
   int state_size() const override { return nx * nz * nc; }
   kernel::IntegratorSettings settings() const override;
   void Derivatives(double t_s, std::span<const double> y, std::span<double> dy) const override;
+  /// The evaluation for any class count and pair list, term by term into dy; Derivatives
+  /// gives the same bits (tests compare them).
+  void ReferenceDerivatives(std::span<const double> y, std::span<double> dy) const;
+
+ private:
+  // Fills phi and d_mean from y; kClasses is nc, or 0 when only known at run time.
+  template <int kClasses>
+  void Concentrations(std::span<const double> y) const;
+  template <int kClasses>
+  void HorizontalFaces(std::span<double> dy) const;
+  // Derivatives for nc == kClasses when the pairs are every a < b (ascending_pairs_).
+  template <int kClasses>
+  void FixedClassDerivatives(std::span<const double> y, std::span<double> dy) const;
+
+  bool ascending_pairs_ = false;  // pairs is every a < b in the order a, then b
 };
 
 }  // namespace sampleline::plant::segregation_detail

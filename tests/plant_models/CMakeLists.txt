@@ -16,6 +16,7 @@ sampleline_test(plant_line_runs_test
   LIBS sampleline_plant_models FAST)
 
 sampleline_test(segregation_test SOURCES segregation_test.cc LIBS sampleline_plant_models FAST)
+sampleline_test(segregation_ode_test SOURCES segregation_ode_test.cc LIBS sampleline_plant_models FAST)
 sampleline_test(segregation_fit_test SOURCES segregation_fit_test.cc LIBS sampleline_plant_fits FAST)
 sampleline_benchmark(segregation_fit_bench SOURCES segregation_fit_bench.cc LIBS sampleline_plant_fits)
 sampleline_benchmark(segregation_bench SOURCES segregation_bench.cc LIBS sampleline_plant_models)
