@@ -11,10 +11,13 @@
 namespace sampleline::plant {
 
 VezinRotorSystem::VezinRotorSystem(const VezinGeometry& geometry, const RotorDynamics& dynamics)
-    : geometry_(geometry), dynamics_(dynamics) {
+    : geometry_(geometry),
+      dynamics_(dynamics),
+      enter_angle_rad_(geometry.enter_angle_rad()),
+      leave_angle_rad_(geometry.leave_angle_rad()) {
   if (!(geometry_.aperture_m > 0.0 && geometry_.stream_width_m > 0.0 &&
         geometry_.lip_width_m >= 0.0 &&
-        geometry_.leave_angle_rad() - geometry_.enter_angle_rad() < 2.0 * std::numbers::pi)) {
+        leave_angle_rad_ - enter_angle_rad_ < 2.0 * std::numbers::pi)) {
     throw std::invalid_argument(
         "vezin: aperture and stream width must be > 0, the aperture narrower than the "
         "diameter of the stream's inner edge, and the sector, its lips and the stream must "
@@ -61,8 +64,8 @@ void VezinRotorSystem::Witnesses(double /*t_s*/, std::span<const double> x,
   constexpr double kInactive = -1.0;
   const double theta = RotorState::Of(x).theta_rad;
   // sin(theta - a) rises through zero exactly when theta passes a (mod 2 pi) forwards.
-  g[kEnters] = std::sin(theta - geometry_.enter_angle_rad());
-  g[kLeaves] = std::sin(theta - geometry_.leave_angle_rad());
+  g[kEnters] = std::sin(theta - enter_angle_rad_);
+  g[kLeaves] = std::sin(theta - leave_angle_rad_);
   g[kSensorSeesFlag] = drive_.sensor_armed ? std::sin(theta - geometry_.park_angle_rad) : kInactive;
   g[kStopped] = drive_.brake_on ? -RotorState::Of(x).omega_rad_per_s : kInactive;
 }

@@ -66,6 +66,10 @@ class VezinRotorSystem final : public kernel::ContinuousSystem {
   VezinGeometry geometry_;
   RotorDynamics dynamics_;
   RotorDrive drive_;
+  // The geometry's pass-window angles, computed once (atan2 and asin): the witnesses read
+  // them at every CVODE step.
+  double enter_angle_rad_ = 0.0;
+  double leave_angle_rad_ = 0.0;
 };
 
 class CycleBook;
