@@ -73,6 +73,32 @@ inline double DiffusionConductance(double scale, double diffusion_scale, double 
   return scale * diffusion_scale * shear * dmean_m * dmean_m / gap_m;
 }
 
+// Diffusion (conductance g, when `diffuses`), then the circulation's upwind transport
+// (volume flux `flux_m3_per_s`, positive from cell a to cell b), across the face between
+// cells a and b (lower and upper, or front and back), into their rates.
+template <int n>
+inline void AddDiffusionAndFlow(const double* phi_a, const double* phi_b, bool diffuses, double g,
+                                double flux_m3_per_s, double mass_scale_per_m3, double* rate_a,
+                                double* rate_b, int count = n) {
+  const int classes = n > 0 ? n : count;
+  if (diffuses) {
+    for (int c = 0; c < classes; ++c) {
+      const double r = g * (phi_a[c] - phi_b[c]);  // from a to b
+      rate_a[c] -= r;
+      rate_b[c] += r;
+    }
+  }
+  if (flux_m3_per_s != 0.0) {
+    const double* src = flux_m3_per_s > 0.0 ? phi_a : phi_b;  // upwind
+    const double flow = mass_scale_per_m3 * flux_m3_per_s;
+    for (int c = 0; c < classes; ++c) {
+      const double r = flow * src[c];
+      rate_a[c] -= r;
+      rate_b[c] += r;
+    }
+  }
+}
+
 }  // namespace
 
 void PileOdeSystem::SetDiameters(std::vector<double> diameters_m) {
@@ -168,30 +194,16 @@ void PileOdeSystem::HorizontalFaces(std::span<double> dy) const {
       if (area <= 0.0) continue;
       const auto front = static_cast<std::size_t>(f);  // cell in front: same index
       const std::size_t back = front + static_cast<std::size_t>(nz);
-      const double* pf = &phi[front * n];
-      const double* pb = &phi[back * n];
-      double* df = &dy[front * n];
-      double* db = &dy[back * n];
-      if (diffusion && shear > 0.0) {
+      const bool diffuses = diffusion && shear > 0.0;
+      double g = 0.0;
+      if (diffuses) {
         const double dmean = 0.5 * (d_mean[front] + d_mean[back]);
-        const double g =
-            DiffusionConductance(mass_scale_per_m3 * area, diffusion_scale, shear, dmean, dx_m);
-        for (int c = 0; c < n; ++c) {
-          const double r = g * (pf[c] - pb[c]);  // towards the back
-          df[c] -= r;
-          db[c] += r;
-        }
+        g = DiffusionConductance(mass_scale_per_m3 * area, diffusion_scale, shear, dmean, dx_m);
       }
-      const double qx = x_face_volume_flux[f];
-      if (qx != 0.0) {
-        const double* src = qx > 0.0 ? pf : pb;
-        const double flow = mass_scale_per_m3 * qx;
-        for (int c = 0; c < n; ++c) {
-          const double r = flow * src[c];
-          df[c] -= r;
-          db[c] += r;
-        }
-      }
+      // Towards the back.
+      AddDiffusionAndFlow<kClasses>(&phi[front * n], &phi[back * n], diffuses, g,
+                                    x_face_volume_flux[f], mass_scale_per_m3, &dy[front * n],
+                                    &dy[back * n], n);
     }
   }
 }
@@ -227,26 +239,15 @@ void PileOdeSystem::ReferenceDerivatives(std::span<const double> y, std::span<do
           du[p.b] += r;
         }
       }
-      if (diffusion && shear > 0.0) {
+      const bool diffuses = diffusion && shear > 0.0;
+      double g = 0.0;
+      if (diffuses) {
         const double dmean = 0.5 * (d_mean[lo] + d_mean[up]);
-        const double g =
-            DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
-        for (int c = 0; c < nc; ++c) {
-          const double r = g * (pl[c] - pu[c]);  // upward
-          dl[c] -= r;
-          du[c] += r;
-        }
+        g = DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
       }
-      const double qz = z_face_volume_flux[f];
-      if (qz != 0.0) {
-        const double* src = qz > 0.0 ? pl : pu;  // upwind
-        const double flow = mass_scale_per_m3 * qz;
-        for (int c = 0; c < nc; ++c) {
-          const double r = flow * src[c];
-          dl[c] -= r;
-          du[c] += r;
-        }
-      }
+      // Upward.
+      AddDiffusionAndFlow<0>(pl, pu, diffuses, g, z_face_volume_flux[f], mass_scale_per_m3, dl, du,
+                             nc);
     }
   }
   HorizontalFaces<0>(dy);
@@ -289,26 +290,13 @@ void PileOdeSystem::FixedClassDerivatives(std::span<const double> y, std::span<d
             }
           }
         }
+        double g = 0.0;
         if (diffuses) {
           const double dmean = 0.5 * (d_mean[lo] + d_mean[lo + 1]);
-          const double g =
-              DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
-          for (int c = 0; c < n; ++c) {
-            const double r = g * (pl[c] - pu[c]);
-            lower[c] -= r;
-            upper[c] += r;
-          }
+          g = DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
         }
-        const double qz = z_face_volume_flux[f];
-        if (qz != 0.0) {
-          const double* src = qz > 0.0 ? pl : pu;
-          const double flow = mass_scale_per_m3 * qz;
-          for (int c = 0; c < n; ++c) {
-            const double r = flow * src[c];
-            lower[c] -= r;
-            upper[c] += r;
-          }
-        }
+        AddDiffusionAndFlow<n>(pl, pu, diffuses, g, z_face_volume_flux[f], mass_scale_per_m3, lower,
+                               upper);
       }
       for (int c = 0; c < n; ++c) {
         dy[lo * n + c] = lower[c];
