@@ -97,7 +97,17 @@ void Abs(N_Vector x, N_Vector z) {
   for (sunindextype i = 0; i < n; ++i) zd[i] = std::fabs(xd[i]);
 }
 
-void Inv(N_Vector x, N_Vector z) {
+// Division is correctly rounded at every vector width, so an AVX-512 clone (8 divisions an
+// instruction where x86-64's SSE2 has 2) gives the default clone's bits; the loader picks it
+// on a CPU that has it. Inv is the one operation here bound by arithmetic, not by the cache
+// (the error weights' reciprocals, every step: 3 % of a pile trip before, 0.9 % after).
+#if defined(__x86_64__)
+#define SAMPLELINE_DIVISION_CLONES __attribute__((target_clones("avx512f", "default")))
+#else
+#define SAMPLELINE_DIVISION_CLONES
+#endif
+
+SAMPLELINE_DIVISION_CLONES void Inv(N_Vector x, N_Vector z) {
   const sunindextype n = Length(x);
   const realtype* xd = Data(x);
   realtype* zd = Data(z);

@@ -133,6 +133,34 @@ TEST_F(SerialVectorOpsTest, ReductionsSameBits) {
   EXPECT_FALSE(SameBits(forward, backward));
 }
 
+// Inv runs in the widest vectors the CPU has (8 lanes with AVX-512): a length that is not a
+// multiple of 8 exercises its remainder too, on zeros, infinities and subnormals as well.
+TEST_F(SerialVectorOpsTest, InvOfAnOddLengthSameBits) {
+  constexpr sunindextype kOdd = 2003;
+  N_Vector x[2], z[2];
+  for (int k = 0; k < 2; ++k) {
+    x[k] = N_VNew_Serial(kOdd, ctx_);
+    z[k] = N_VNew_Serial(kOdd, ctx_);
+    owned_.push_back(x[k]);
+    owned_.push_back(z[k]);
+    if (k == 1) {
+      UseCompiledSerialOps(x[k]);
+      UseCompiledSerialOps(z[k]);
+    }
+    double* xd = N_VGetArrayPointer(x[k]);
+    for (sunindextype i = 0; i < kOdd; ++i) xd[i] = data_[0][static_cast<std::size_t>(i % kN)];
+    xd[0] = 0.0;
+    xd[1] = -0.0;
+    xd[2] = INFINITY;
+    xd[3] = 4.9e-324;  // the smallest subnormal: its reciprocal overflows
+    xd[kOdd - 1] = 3.0;
+  }
+  for (int k = 0; k < 2; ++k) N_VInv(x[k], z[k]);
+  EXPECT_EQ(std::memcmp(N_VGetArrayPointer(z[0]), N_VGetArrayPointer(z[1]),
+                        sizeof(double) * static_cast<std::size_t>(kOdd)),
+            0);
+}
+
 TEST_F(SerialVectorOpsTest, ClonesInheritTheCompiledOps) {
   N_Vector x = Make(0, true);
   N_Vector clone = N_VClone(x);
