@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -151,7 +152,7 @@ TEST_F(SerialVectorOpsTest, InvOfAnOddLengthSameBits) {
     for (sunindextype i = 0; i < kOdd; ++i) xd[i] = data_[0][static_cast<std::size_t>(i % kN)];
     xd[0] = 0.0;
     xd[1] = -0.0;
-    xd[2] = INFINITY;
+    xd[2] = std::numeric_limits<double>::infinity();
     xd[3] = 4.9e-324;  // the smallest subnormal: its reciprocal overflows
     xd[kOdd - 1] = 3.0;
   }
