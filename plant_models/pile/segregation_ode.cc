@@ -182,6 +182,34 @@ void PileOdeSystem::Concentrations(std::span<const double> y) const {
   }
 }
 
+// Every face's diffusive conductance, in loops of their own: the expressions of a face at
+// a time (the same bits), but the divisions of neighbouring faces go into one vector
+// instruction. The lower and upper cells of vertical face j of column i are i nz + j and the
+// next one; the cells of x face f are f and f + nz. A face of area 0 gets a value nobody reads.
+void PileOdeSystem::Conductances() const {
+  const double shear = bulk_shear_rate_1_per_s;
+  const int nzf = std::max(nz - 1, 0);
+  z_conductance_.resize(static_cast<std::size_t>(nx) * nzf);
+  x_conductance_.resize(static_cast<std::size_t>(std::max(nx - 1, 0)) * nz);
+  if (!(diffusion && shear > 0.0)) return;
+  for (int i = 0; i < nx; ++i) {
+    const double* area = &z_face_area_m2[static_cast<std::size_t>(i) * nzf];
+    const double* gap = &z_face_gap_m[static_cast<std::size_t>(i) * nzf];
+    const double* dm = &d_mean[static_cast<std::size_t>(i) * nz];
+    double* g = &z_conductance_[static_cast<std::size_t>(i) * nzf];
+    for (int j = 0; j < nzf; ++j) {
+      const double dmean = 0.5 * (dm[j] + dm[j + 1]);
+      g[j] =
+          DiffusionConductance(mass_scale_per_m3 * area[j], diffusion_scale, shear, dmean, gap[j]);
+    }
+  }
+  for (std::size_t f = 0; f < x_conductance_.size(); ++f) {
+    const double dmean = 0.5 * (d_mean[f] + d_mean[f + static_cast<std::size_t>(nz)]);
+    x_conductance_[f] = DiffusionConductance(mass_scale_per_m3 * x_face_area_m2[f], diffusion_scale,
+                                             shear, dmean, dx_m);
+  }
+}
+
 template <int kClasses>
 void PileOdeSystem::HorizontalFaces(std::span<double> dy) const {
   const int n = kClasses > 0 ? kClasses : nc;
@@ -197,8 +225,7 @@ void PileOdeSystem::HorizontalFaces(std::span<double> dy) const {
       const bool diffuses = diffusion && shear > 0.0;
       double g = 0.0;
       if (diffuses) {
-        const double dmean = 0.5 * (d_mean[front] + d_mean[back]);
-        g = DiffusionConductance(mass_scale_per_m3 * area, diffusion_scale, shear, dmean, dx_m);
+        g = x_conductance_[f];
       }
       // Towards the back.
       AddDiffusionAndFlow<kClasses>(&phi[front * n], &phi[back * n], diffuses, g,
@@ -213,6 +240,7 @@ void PileOdeSystem::HorizontalFaces(std::span<double> dy) const {
 void PileOdeSystem::ReferenceDerivatives(std::span<const double> y, std::span<double> dy) const {
   std::fill(dy.begin(), dy.end(), 0.0);
   Concentrations<0>(y);
+  Conductances();
   // Vertical faces: percolation, diffusion, circulation.
   for (int i = 0; i < nx; ++i) {
     for (int kf = 1; kf < nz; ++kf) {
@@ -242,8 +270,7 @@ void PileOdeSystem::ReferenceDerivatives(std::span<const double> y, std::span<do
       const bool diffuses = diffusion && shear > 0.0;
       double g = 0.0;
       if (diffuses) {
-        const double dmean = 0.5 * (d_mean[lo] + d_mean[up]);
-        g = DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
+        g = z_conductance_[f];
       }
       // Upward.
       AddDiffusionAndFlow<0>(pl, pu, diffuses, g, z_face_volume_flux[f], mass_scale_per_m3, dl, du,
@@ -262,6 +289,7 @@ template <int kClasses>
 void PileOdeSystem::FixedClassDerivatives(std::span<const double> y, std::span<double> dy) const {
   constexpr int n = kClasses;
   Concentrations<n>(y);
+  Conductances();
   double log_ratio[n][n] = {};
   for (const PercolationPair& p : pairs) log_ratio[p.a][p.b] = p.log_ratio;
   const double shear = bulk_shear_rate_1_per_s;
@@ -292,8 +320,7 @@ void PileOdeSystem::FixedClassDerivatives(std::span<const double> y, std::span<d
         }
         double g = 0.0;
         if (diffuses) {
-          const double dmean = 0.5 * (d_mean[lo] + d_mean[lo + 1]);
-          g = DiffusionConductance(scale, diffusion_scale, shear, dmean, z_face_gap_m[f]);
+          g = z_conductance_[f];
         }
         AddDiffusionAndFlow<n>(pl, pu, diffuses, g, z_face_volume_flux[f], mass_scale_per_m3, lower,
                                upper);

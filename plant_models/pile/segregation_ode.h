@@ -109,13 +109,17 @@ class PileOdeSystem final : public kernel::ContinuousSystem {
   // Fills phi and d_mean from y; kClasses is nc, or 0 when only known at run time.
   template <int kClasses>
   void Concentrations(std::span<const double> y) const;
+  // Fills z_conductance_ and x_conductance_ (when diffusing) from d_mean.
+  void Conductances() const;
   template <int kClasses>
   void HorizontalFaces(std::span<double> dy) const;
   // Derivatives for nc == kClasses when the pairs are every a < b (ascending_pairs_).
   template <int kClasses>
   void FixedClassDerivatives(std::span<const double> y, std::span<double> dy) const;
 
-  bool ascending_pairs_ = false;  // pairs is every a < b in the order a, then b
+  bool ascending_pairs_ = false;               // pairs is every a < b in the order a, then b
+  mutable std::vector<double> z_conductance_;  // scratch: per vertical face (its index)
+  mutable std::vector<double> x_conductance_;  // scratch: per x face
 };
 
 }  // namespace sampleline::plant::segregation_detail
