@@ -46,6 +46,21 @@ md.push('This page is written by `./scripts/study.sh` from the shipped scenarios
   '(runs are deterministic for their seeds). Extraction E_j = (m_gs/m_s)/(m_gl/m_l) x 100 % per size class ' +
   '(docs/physics.md); 100 % is no bias. Intervals are 95 % Student t intervals over replicates (t(0.975, 2) = 4.303 for ' +
   'triplicates). A bias is called significant when 100 % lies outside the interval.', '');
+// Where the vezin's aperture and speed are stated (issue 30): the sweeps' A and V are the
+// opening and the speed at that radius, and the rules are checked at the stream's edges.
+{
+  const orig = json(join(out, 'configs', 'cds_original', 'results.json'));
+  const param = k => orig.parameters.find(p => p.key === k).value;
+  const vezin = orig.cutters.find(c => c.cutter === 'vezin');
+  md.push('The vezin\'s aperture is stated at the stream\'s **' + param('vezin.aperture_at') + '** edge and its cutter speed at its **' +
+    param('vezin.cutter_speed_at') + '** edge (`vezin.aperture_at`, `vezin.cutter_speed_at`, docs/scenarios.md; the study gives no radius for ' +
+    'either): in the aperture sweep A is the opening there, in the speed sweep V the speed there. The stream spans r = ' +
+    f1(vezin.inner_radius_mm) + ' to ' + f1(vezin.outer_radius_mm) + ' mm, so the plant\'s cutter opens ' + f1(vezin.opening_inner_mm) + ' to ' +
+    f1(vezin.opening_outer_mm) + ' mm and moves at ' + f1(vezin.speed_inner_m_per_s * 100) + ' to ' + f1(vezin.speed_outer_m_per_s * 100) +
+    ' cm/s across it. The aperture rules are checked at the narrowest opening and the speed rule at the fastest point, so a ' +
+    'point whose speed exceeds 60 cm/s at the outer edge fails `vezin_speed_at_most_0.6` (README, "Quick start", says why the ' +
+    'shipped speed is read at the inner edge).', '');
+}
 // The study's wall time is the sum of its runs' recorded wall times, so that a resumed
 // study reports what the runs cost, not how long the resume took.
 let runsWall = 0, runs = 0;
