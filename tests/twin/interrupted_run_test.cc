@@ -166,6 +166,36 @@ TEST(InterruptedRun, SigintKeepsTheFinishedReplicateAndMarksTheRunPartial) {
 
 TEST(InterruptedRun, SigtermDoesTheSameAndExits143) { InterruptRun(SIGTERM, "sigterm", 143); }
 
+// The same run again, cut short, into a folder that holds its complete results: those stay
+// (the partial files would only replace them with less of themselves), and it still exits
+// 128 + the signal.
+TEST(InterruptedRun, AnInterruptedRerunKeepsTheEarlierCompleteResults) {
+  const fs::path dir = TempDir("rerun_kept");
+  const std::string scenario = (Repo() / "scenarios/cds_original.yaml").string();
+  const std::vector<std::string> args = {"run",          scenario, "--pass-model", "geometric",
+                                         "--replicates", "3",      "--cycles",     "3",
+                                         "--realtime",   "1200",   "--out",        "R"};
+  const pid_t first = Start(dir, args);
+  ASSERT_GT(first, 0);
+  // 0 or 1: a finished run (the shipped plant fails the vezin's speed rule, issue 30).
+  ASSERT_LE(WaitFor(first), 1) << Slurp(dir / "child.err");
+  const fs::path out = dir / "R/cds_original";
+  const std::string complete = Slurp(out / "results.json");
+  ASSERT_EQ(
+      nlohmann::json::parse(complete)["verdict"]["overall"].get<std::string>().rfind("partial", 0),
+      std::string::npos);
+  const pid_t again = Start(dir, args);
+  ASSERT_GT(again, 0);
+  ASSERT_TRUE(PollUntil([&] { return Started(out, 2); })) << Slurp(dir / "child.err");
+  ASSERT_EQ(kill(again, SIGINT), 0);
+  EXPECT_EQ(WaitFor(again), 130);  // 128 + SIGINT
+  const std::string err = Slurp(dir / "child.err");
+  EXPECT_NE(err.find("keeps its earlier complete results"), std::string::npos) << err;
+  EXPECT_TRUE(Slurp(out / "results.json") == complete) << "the complete results were replaced";
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().filename().string().rfind(".partial.", 0), 0u) << e.path();
+}
+
 // A sweep whose points run ~1 s each (geometric, 2 replicates x 3 cycles), interrupted
 // once its first point is written: it exits 130, keeps that point, marks the point that
 // was running partial; run again, it resumes the finished points, runs the others, and

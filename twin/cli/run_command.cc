@@ -72,6 +72,13 @@ void WriteRunFiles(RunResults& r, StagedRunFolder& staged, const std::filesystem
   for (ReplicateRecord& rep : r.replicates) rep.spool.reset();
 }
 
+// True when dir/results.json is a complete (not partial) run of this fingerprint.
+bool HoldsCompleteResults(const std::filesystem::path& dir, const std::string& fingerprint) {
+  const RecordedRun recorded = ReadRecordedRun(dir / "results.json");
+  return recorded.present && recorded.fingerprint == fingerprint && !recorded.partial &&
+         !recorded.overall.empty();
+}
+
 // Prints the run's summary and where its files are; returns the exit status.
 int Report(const RunResults& r, const std::filesystem::path& dir, const std::string& vtk_dir) {
   const RunVerdict verdict = JudgeRun(r);
@@ -134,9 +141,8 @@ FolderRun RunIntoFolder(const RunCommandOptions& o, const scenarios::Scenario& s
     // A results.json is written last, into place, when the run ended (staged folder): with
     // this fingerprint and not partial (an interrupted run's, run_partial.h) it is this
     // run's result; its verdict is the exit code. A partial one is run again, whole.
-    const RecordedRun recorded = ReadRecordedRun(dir / "results.json");
-    if (recorded.present && recorded.fingerprint == fingerprint && !recorded.partial &&
-        !recorded.overall.empty()) {
+    if (HoldsCompleteResults(dir, fingerprint)) {
+      const RecordedRun recorded = ReadRecordedRun(dir / "results.json");
       std::cout << "resumed: " << dir.string() << " holds this configuration's results ("
                 << recorded.overall << "); nothing run\n";
       return {std::nullopt, recorded.overall == "pass" ? kExitOk : kExitFailed};
@@ -171,6 +177,13 @@ FolderRun RunIntoFolder(const RunCommandOptions& o, const scenarios::Scenario& s
                  static_cast<std::size_t>(rep.digest.cycles()), rep.error.c_str());
   });
   progress.Finish();
+  if (!r.interrupted.empty() && HoldsCompleteResults(dir, fingerprint)) {
+    // The folder's results are this configuration's, complete: the same run again, cut
+    // short, would only replace them with less of themselves.
+    std::fprintf(stderr, "%s; %s keeps its earlier complete results of this configuration\n",
+                 PartialSummary(r).c_str(), dir.c_str());
+    return {std::nullopt, ProcessStopRequest().ExitStatus()};
+  }
   WriteRunFiles(r, staged, dir);
   return {std::move(r), kExitOk};
 }
