@@ -28,6 +28,7 @@ add_library(sampleline_plant_models
   pile/segregation_parameters.cc
   pile/segregation_landing.cc
   checks/checks.cc
+  checks/check_margin.cc
   stations/cycle_book.cc
   stations/feeders.cc
   stations/primary_cutter.cc

@@ -20,7 +20,7 @@ add_custom_target(sampleline_version_source
 add_library(sampleline_twin
   twin.cc run_results.cc cycle_pieces.cc results_json.cc increments_csv.cc summary_table.cc
   atomic_file.cc cycle_digest.cc cycle_spool.cc report.cc report_assets.cc sweep.cc
-  sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc run_summary.cc progress.cc
+  sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc check_rates.cc run_summary.cc progress.cc
   json_parts.cc run_budget.cc json_stream.cc run_fingerprint.cc output_lock.cc run_staging.cc
   interrupt.cc run_partial.cc
   cycle_figures.cc comparison.cc comparison_table.cc comparison_json.cc comparison_report.cc

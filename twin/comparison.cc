@@ -31,27 +31,14 @@ Spread SpreadOf(const CycleFigureRecorder& recorded, Get get) {
   return s;
 }
 
-std::vector<RuleCount> TimingCounts(const RunResults& r, int* failed) {
+// The runs' checks of every cycle as check_rates.h counts them (the terminal, the report and
+// results.json count the same).
+std::vector<RuleCount> TimingCounts(const CheckRates& rates, int* failed) {
   std::vector<RuleCount> counts;
-  std::map<std::string, std::size_t> at;
-  for (const auto& rep : r.replicates) {
-    for (const RuleTally& t : rep.digest.timing_by_rule()) {
-      if (!at.contains(t.rule)) {
-        at[t.rule] = counts.size();
-        counts.push_back({t.rule});
-      }
-      RuleCount& c = counts[at[t.rule]];
-      // The tally's `passed` are the cycles that did not fail (warned ones too), its `bad`
-      // those that did not pass (cycle_digest.h).
-      const int rule_failed = t.total - t.passed;
-      const int rule_warned = t.bad - rule_failed;
-      c.checked += t.total;
-      c.passed += t.passed - rule_warned;
-      c.warned += rule_warned;
-      c.failed += rule_failed;
-      *failed += rule_failed;
-    }
+  for (const CheckRate& c : rates.by_rule) {
+    counts.push_back({c.rule, c.counts.passed, c.counts.warned, c.counts.failed, c.counts.checked});
   }
+  *failed = rates.total.failed;
   return counts;
 }
 
@@ -70,11 +57,10 @@ RunSide SideOf(const RunResults& r, const CycleFigureRecorder& cycles) {
       SpreadOf(cycles, [](const CycleFigures& c) { return std::optional<double>(c.sample_kg); });
   s.head_margin_s = SpreadOf(cycles, [](const CycleFigures& c) { return c.head_margin_s(); });
   s.tail_margin_s = SpreadOf(cycles, [](const CycleFigures& c) { return c.tail_margin_s(); });
-  s.timing = TimingCounts(r, &s.timing_failed);
-  s.rules = r.rules;
-  for (const auto& c : r.rules)
-    if (c.verdict == plant::Verdict::kFail) ++s.rules_failed;
   s.verdict = JudgeRun(r);
+  s.timing = TimingCounts(s.verdict.cycle_checks, &s.timing_failed);
+  s.rules = r.rules;
+  s.rules_failed = CountVerdicts(r.rules).failed;
   return s;
 }
 

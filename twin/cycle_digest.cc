@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <set>
 
+#include "plant_models/checks/check_margin.h"
 #include "plant_models/extraction.h"
 
 namespace sampleline::twin {
@@ -12,7 +13,43 @@ constexpr const char* kCountRule = "min_increments_per_primary";
 
 bool Worse(plant::Verdict a, plant::Verdict b) { return static_cast<int>(a) > static_cast<int>(b); }
 
+// Whether failure a is worse than b: more material lost, then the lower margin.
+bool WorseFailure(const RuleTally::Failure& a, const RuleTally::Failure& b) {
+  if (a.lost_kg != b.lost_kg) return a.lost_kg > b.lost_kg;
+  return a.margin.value_or(0.0) < b.margin.value_or(0.0);
+}
+
 }  // namespace
+
+RuleTally& CycleDigest::TallyOf(const std::string& rule) {
+  auto it = std::find_if(tallies_.begin(), tallies_.end(),
+                         [&rule](const RuleTally& r) { return r.rule == rule; });
+  if (it != tallies_.end()) return *it;
+  tallies_.push_back({});
+  tallies_.back().rule = rule;
+  return tallies_.back();
+}
+
+void CycleDigest::Count(const plant::CheckResult& t, const plant::CycleRecord& c) {
+  RuleTally& tally = TallyOf(t.rule);
+  ++tally.total;
+  const std::optional<double> margin = plant::CheckMargin(t);
+  if (margin) tally.margins.push_back(*margin);
+  if (Worse(t.verdict, tally.worst)) tally.worst = t.verdict;
+  if (t.verdict == plant::Verdict::kPass) {
+    ++tally.passed;
+    return;
+  }
+  if (t.verdict == plant::Verdict::kWarn) {
+    ++tally.warned;
+  } else {
+    ++tally.failed;
+    const RuleTally::Failure f{t.cycle, margin, plant::Sum(c.lost_kg), plant::Sum(c.lot_kg)};
+    if (!tally.worst_failure || WorseFailure(f, *tally.worst_failure)) tally.worst_failure = f;
+  }
+  if (tally.first_bad.size() < RuleTally::kKeptBad)
+    tally.first_bad.push_back({t.cycle, t.verdict, t.text});
+}
 
 void CycleDigest::Add(const plant::CycleRecord& c, const std::vector<plant::CheckResult>& timing) {
   ++cycles_;
@@ -34,6 +71,7 @@ void CycleDigest::Add(const plant::CycleRecord& c, const std::vector<plant::Chec
   increments_ += c.increments.size();
   total_sample_kg_ += kg;
   total_lot_kg_ += plant::Sum(c.lot_kg);
+  if (n < inc_min_) fewest_cycle_ = c.cycle;
   inc_min_ = std::min(inc_min_, n);
   inc_max_ = std::max(inc_max_, n);
   inc_sum_ += n;
@@ -47,31 +85,22 @@ void CycleDigest::Add(const plant::CycleRecord& c, const std::vector<plant::Chec
   for (const auto& t : timing) {
     seen.insert(t.rule);
     if (Worse(t.verdict, worst)) worst = t.verdict;
-    auto it = std::find_if(tallies_.begin(), tallies_.end(),
-                           [&t](const RuleTally& r) { return r.rule == t.rule; });
-    if (it == tallies_.end()) {
-      tallies_.push_back({});
-      it = std::prev(tallies_.end());
-      it->rule = t.rule;
-    }
-    ++it->total;
-    if (t.verdict != plant::Verdict::kFail) ++it->passed;
-    if (Worse(t.verdict, it->worst)) it->worst = t.verdict;
+    Count(t, c);
     if (t.verdict == plant::Verdict::kPass) continue;
-    ++it->bad;
-    if (it->first_bad.size() < RuleTally::kKeptBad)
-      it->first_bad.push_back({t.cycle, t.verdict, t.text});
     if (t.rule == kCountRule && empty) continue;
     timing_findings_.push_back(
         {t.verdict == plant::Verdict::kFail, {"timing", t.rule, -1, t.cycle, -1, t.text}});
   }
-  if (worst == plant::Verdict::kFail) ++timing_failed_;
   // The per-cycle list adds the overflow checks to the timing checks.
   for (const auto& ch : c.checks) {
-    if (seen.count(ch.rule) || ch.verdict == plant::Verdict::kPass) continue;
+    if (seen.count(ch.rule)) continue;
+    Count(ch, c);
+    if (Worse(ch.verdict, worst)) worst = ch.verdict;
+    if (ch.verdict == plant::Verdict::kPass) continue;
     cycle_findings_.push_back(
         {ch.verdict == plant::Verdict::kFail, {"rule", ch.rule, -1, ch.cycle, -1, ch.text}});
   }
+  if (worst == plant::Verdict::kFail) ++timing_failed_;
   if (empty) {
     // Say why, from the timing checks of that cycle when one of them explains it.
     std::string why;

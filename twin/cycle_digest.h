@@ -7,6 +7,7 @@
 // per-cycle record to the end; the per-cycle detail goes to disk (twin/cycle_spool.h).
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,19 +43,31 @@ struct CycleRow {
   bool finished = false;  // complete and not cut short
 };
 
-/// One timing rule over the cycles: how many passed (or warned) of how many, the worst
-/// verdict, and the first few that did not pass.
+/// One check of every cycle (a timing check, or a per-cycle rule check: cutter overflow)
+/// over the cycles: how many passed, warned and failed of how many were checked, the
+/// margin of each (plant_models/checks/check_margin.h), the worst failure, and the first
+/// few that did not pass. The margins are one number a cycle: a month's run (4320 cycles)
+/// keeps ~35 kB of them per rule.
 struct RuleTally {
   struct Bad {
     int cycle = -1;
     plant::Verdict verdict = plant::Verdict::kPass;
     std::string text;
   };
+  /// A failed cycle: its margin (if the rule has one) and the material the cycle lost (it
+  /// reached the vezin while it stood) against its primary increment.
+  struct Failure {
+    int cycle = -1;
+    std::optional<double> margin;
+    double lost_kg = 0.0, lot_kg = 0.0;
+  };
   std::string rule;
-  int passed = 0, total = 0;
+  int passed = 0, warned = 0, failed = 0, total = 0;  // passed + warned + failed = total
   plant::Verdict worst = plant::Verdict::kPass;
   std::vector<Bad> first_bad;  // at most kKeptBad
-  int bad = 0;                 // all that did not pass
+  int bad() const { return warned + failed; }
+  std::vector<double> margins;           // of every checked cycle that had one, in order
+  std::optional<Failure> worst_failure;  // the most material lost, then the lowest margin
   static constexpr std::size_t kKeptBad = 3;
 };
 
@@ -87,7 +100,11 @@ class CycleDigest {
   double sample_kg_sum() const { return kg_sum_; }
   int cycles_failing_timing() const { return timing_failed_; }
   const std::vector<CycleRow>& rows() const { return rows_; }
+  /// The checks of every cycle by rule, in the order they first came: the timing checks,
+  /// then the per-cycle rule checks (cutter overflow).
   const std::vector<RuleTally>& timing_by_rule() const { return tallies_; }
+  /// The first cycle (0-based) that took increments_min() increments.
+  int fewest_increments_cycle() const { return fewest_cycle_; }
   /// The timing checks that did not pass, in order (a cycle without an increment's
   /// increment-count check left out: its "no_increment" finding says it).
   const std::vector<CycleFinding>& timing_findings() const { return timing_findings_; }
@@ -100,10 +117,13 @@ class CycleDigest {
   std::size_t increments_ = 0;
   double total_sample_kg_ = 0.0, total_lot_kg_ = 0.0;
   double inc_min_ = 1e300, inc_max_ = 0, inc_sum_ = 0, kg_min_ = 1e300, kg_max_ = 0, kg_sum_ = 0;
-  int timing_failed_ = 0;
+  int timing_failed_ = 0, fewest_cycle_ = -1;
   std::vector<CycleRow> rows_;
   std::vector<RuleTally> tallies_;
   std::vector<CycleFinding> timing_findings_, cycle_findings_;
+
+  RuleTally& TallyOf(const std::string& rule);
+  void Count(const plant::CheckResult& check, const plant::CycleRecord& cycle);
 };
 
 /// The digest of cycles kept whole, with their timing checks (in cycle order, as

@@ -1,6 +1,7 @@
 #include "twin/json_parts.h"
 
 #include "plant_models/expected_counts.h"
+#include "twin/cycle_pieces.h"
 
 namespace sampleline::twin {
 
@@ -74,6 +75,47 @@ nlohmann::json CuttersJson(const std::vector<plant::CutterAtStream>& cutters) {
                  {"sector_deg", rotary(c.sector_rad * 180.0 / 3.14159265358979323846)}});
   }
   return a;
+}
+
+namespace {
+
+nlohmann::json RateJson(const plant::FailureRate& r) {
+  return {{"rate", r.rate()}, {"lower", r.lower}, {"upper", r.upper}, {"confidence", r.confidence}};
+}
+
+}  // namespace
+
+nlohmann::json CountsJson(const CheckCounts& c) {
+  return {{"checked", c.checked}, {"passed", c.passed}, {"warned", c.warned}, {"failed", c.failed}};
+}
+
+nlohmann::json CheckRatesJson(const CheckRates& rates, bool human_numbers) {
+  const int plus = human_numbers ? 1 : 0;
+  nlohmann::json by_check = nlohmann::json::array();
+  for (const CheckRate& c : rates.by_rule) {
+    nlohmann::json j = CountsJson(c.counts);
+    j["rule"] = c.rule;
+    j["margin_unit"] = c.unit.empty() ? nlohmann::json(nullptr) : nlohmann::json(c.unit);
+    j["failure_rate"] = RateJson(c.rate);
+    j["margin_min"] = OptionalJson(c.margin_min);
+    j["margin_p5"] = OptionalJson(c.margin_p5);
+    j["margin_median"] = OptionalJson(c.margin_median);
+    j["worst_failure"] = nullptr;
+    if (c.worst_failure) {
+      const WorstFailure& w = *c.worst_failure;
+      j["worst_failure"] = {
+          {"replicate", w.replicate + plus},  {"cycle", w.cycle + plus},
+          {"margin", OptionalJson(w.margin)}, {"lost_kg", w.lost_kg},
+          {"increment_kg", w.lot_kg},         {"lost_pct_of_increment", w.lost_pct()}};
+    }
+    by_check.push_back(j);
+  }
+  nlohmann::json j = CountsJson(rates.total);
+  j["cycles"] = rates.cycles;
+  j["cycles_failed"] = rates.cycles_failed;
+  j["cycle_failure_rate"] = RateJson(rates.cycle_rate);
+  j["by_check"] = by_check;
+  return j;
 }
 
 }  // namespace sampleline::twin

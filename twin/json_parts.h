@@ -23,6 +23,16 @@ std::vector<scenarios::ResolvedParameter> ParametersFromJson(const nlohmann::jso
 /// (the report page). Absent ones are null.
 nlohmann::json VerdictJson(const RunVerdict& verdict, bool human_numbers);
 
+/// The checks of every cycle counted once (check_rates.h), results.json's
+/// `cycle_check_rates` (docs/outputs.md): {checked, passed, warned, failed, cycles,
+/// cycles_failed, cycle_failure_rate: {rate, lower, upper, confidence}, by_check: [{rule,
+/// margin_unit, checked, passed, warned, failed, failure_rate: {...}, margin_min, margin_p5,
+/// margin_median, worst_failure: {replicate, cycle, margin, lost_kg, increment_kg,
+/// lost_pct_of_increment} or null}]}; replicate and cycle as VerdictJson numbers them.
+nlohmann::json CheckRatesJson(const CheckRates& rates, bool human_numbers);
+/// {checked, passed, warned, failed}.
+nlohmann::json CountsJson(const CheckCounts& counts);
+
 /// A class's expected particle count in a replicate's composite and whether it resolves the
 /// class (plant_models/expected_counts.h): {per_replicate, per_cycle, threshold, unresolved,
 /// cycles_to_resolve, replicates_to_resolve}.

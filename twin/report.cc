@@ -70,7 +70,10 @@ json RunJson(const RunResults& r) {
   j["rules"] = ChecksJson(r.rules);
   j["cutters"] = CuttersJson(r.cutters);
   j["cutter_lines"] = r.cutter_lines;
-  j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/true);
+  const RunVerdict verdict = JudgeRun(r);
+  j["verdict"] = VerdictJson(verdict, /*human_numbers=*/true);
+  j["rule_counts"] = CountsJson(CountVerdicts(r.rules));
+  j["cycle_check_rates"] = CheckRatesJson(verdict.cycle_checks, /*human_numbers=*/true);
   MarkVerdictPartial(r, &j["verdict"]);
   j["partial"] = PartialJson(r, /*human_numbers=*/true);
   j["parameters"] = ParametersJson(r.parameters);

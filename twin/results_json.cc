@@ -67,7 +67,8 @@ json RunHeaderJson(const RunResults& r) {
   j["class_labels"] = labels;
   j["parameters"] = ParametersJson(r.parameters);
   if (!r.fingerprint.empty()) j["fingerprint"] = r.fingerprint;
-  j["verdict"] = VerdictJson(JudgeRun(r), /*human_numbers=*/false);
+  const RunVerdict verdict = JudgeRun(r);
+  j["verdict"] = VerdictJson(verdict, /*human_numbers=*/false);
   MarkVerdictPartial(r, &j["verdict"]);
   if (!r.interrupted.empty()) j["partial"] = PartialJson(r, /*human_numbers=*/false);
   if (!r.sweep_parameter.empty()) {
@@ -87,6 +88,8 @@ json RunHeaderJson(const RunResults& r) {
   json rules = json::array();
   for (const auto& ch : r.rules) rules.push_back(ResultsCheckJson(ch));
   j["rules"] = rules;
+  j["rule_counts"] = CountsJson(CountVerdicts(r.rules));
+  j["cycle_check_rates"] = CheckRatesJson(verdict.cycle_checks, /*human_numbers=*/false);
   j["cutters"] = CuttersJson(r.cutters);
   return j;
 }

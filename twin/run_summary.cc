@@ -6,11 +6,14 @@
 #include <sstream>
 
 #include "plant_models/extraction.h"
+#include "twin/check_rates.h"
 #include "twin/labels.h"
 #include "twin/summary_table.h"
 
 namespace sampleline::twin {
 namespace {
+
+constexpr std::size_t kWarningsPerRule = 3;
 
 // "replicate 2, cycle 3: " (parts left out where they do not apply).
 std::string Where(int replicate, int cycle) {
@@ -89,40 +92,41 @@ void PrintCycles(const RunResults& r, std::ostream& out) {
       << Fixed(inc_sum / rows, 2) << ", max " << Fixed(inc_max, 0) << "\n"
       << "  sample kg per cycle:  min " << Fixed(kg_min, 3) << ", mean " << Fixed(kg_sum / rows, 3)
       << ", max " << Fixed(kg_max, 3) << "\n"
-      << "  cycles with a failed timing check: " << failed << " of " << rows << "\n";
+      << "  cycles with a failed check: " << failed << " of " << rows << "\n";
   PrintTotals(r, out);
 }
 
+// "margin -1.506 / 0.203 / 1.497 s" (min / 5 % / median), or "" for a rule without one.
+std::string MarginText(const CheckRate& c) {
+  if (!c.margin_min) return "";
+  const int digits = c.unit == "increments" ? 0 : 3;
+  return "margin " + Fixed(*c.margin_min, digits) + " / " + Fixed(*c.margin_p5, digits) + " / " +
+         Fixed(*c.margin_median, digits) + " " + c.unit;
+}
+
 void PrintTiming(const RunResults& r, std::ostream& out) {
-  // By rule, in the order the checks come: how many cycles pass, and the failures.
-  std::vector<std::string> order;
-  std::map<std::string, std::pair<int, int>> tally;  // rule -> (passed or warned, total)
-  std::map<std::string, plant::Verdict> worst;
-  std::map<std::string, std::vector<std::string>> bad;
-  std::map<std::string, int> bad_count;
-  for (const auto& rep : r.replicates) {
-    for (const RuleTally& t : rep.digest.timing_by_rule()) {
-      if (!tally.count(t.rule)) order.push_back(t.rule);
-      auto& n = tally[t.rule];
-      n.first += t.passed;
-      n.second += t.total;
-      auto& w = worst.try_emplace(t.rule, plant::Verdict::kPass).first->second;
-      if (static_cast<int>(t.worst) > static_cast<int>(w)) w = t.worst;
-      bad_count[t.rule] += t.bad;
-      for (const auto& b : t.first_bad)
-        bad[t.rule].push_back(Where(rep.index, b.cycle) + plant::ToString(b.verdict) + ", " +
-                              b.text);
+  // By rule, in the order the checks come: the counts, the failure rate with its interval,
+  // the margin's spread and the worst failure; then the first cycles that did not pass.
+  const CheckRates rates = CycleCheckRates(r);
+  out << "Checks of every cycle (" << CountsText(rates.total) << ", all replicates; per check: "
+      << "pass/warn/fail of cycles checked, failure rate with its 95 % interval, margin "
+         "min / 5 % / median):\n";
+  for (const CheckRate& c : rates.by_rule) {
+    const CheckCounts& n = c.counts;
+    out << "  " << std::left << std::setw(5) << plant::ToString(n.worst()) << " " << std::setw(37)
+        << c.rule << std::right << " " << n.passed << "/" << n.warned << "/" << n.failed << " of "
+        << n.checked << ", fails " << RateText(c.rate);
+    const std::string margin = MarginText(c);
+    if (!margin.empty()) out << ", " << margin;
+    out << "\n";
+    if (c.worst_failure) out << "          worst: " << WorstFailureText(c) << "\n";
+    for (std::size_t k = 0; k < c.first_bad.size() && k < RuleTally::kKeptBad; ++k) {
+      const CheckExample& b = c.first_bad[k];
+      out << "          " << Where(b.replicate, b.cycle) << plant::ToString(b.verdict) << ", "
+          << b.text << "\n";
     }
-  }
-  out << "Timing checks (cycles passed of cycles checked, all replicates):\n";
-  for (const auto& rule : order) {
-    const auto& t = tally[rule];
-    out << "  " << std::left << std::setw(5) << plant::ToString(worst[rule]) << " " << std::setw(37)
-        << rule << std::right << " " << t.first << "/" << t.second << "\n";
-    const auto& lines = bad[rule];
-    for (std::size_t k = 0; k < lines.size() && k < 3; ++k) out << "          " << lines[k] << "\n";
-    const int more = bad_count[rule] - 3;
-    if (more > 0) out << "          ... and " << more << " more (results.json)\n";
+    const int more = n.warned + n.failed - static_cast<int>(RuleTally::kKeptBad);
+    if (more > 0) out << "          ... and " << more << " more (results.json, report.html)\n";
   }
 }
 
@@ -132,10 +136,7 @@ void PrintRules(const RunResults& r, std::ostream& out) {
     for (const auto& line : r.cutter_lines) out << "  " << line << "\n";
     out << "\n";
   }
-  int passed = 0;
-  for (const auto& c : r.rules) passed += c.verdict == plant::Verdict::kPass ? 1 : 0;
-  out << "Sampling rules of the configuration (" << passed << " of " << r.rules.size()
-      << " pass):\n";
+  out << "Sampling rules of the configuration (" << CountsText(CountVerdicts(r.rules)) << "):\n";
   for (const auto& c : r.rules) {
     out << "  " << std::left << std::setw(5) << plant::ToString(c.verdict) << " " << std::setw(37)
         << c.rule << std::right << " " << c.text << "\n";
@@ -191,6 +192,28 @@ void PrintComposites(const RunResults& r, std::ostream& out) {
   }
 }
 
+// Per rule how many, then the first few of each: a long run warns in every cycle, and every
+// warning is in results.json and the report.
+void PrintWarnings(const RunVerdict& verdict, std::ostream& out) {
+  if (verdict.warnings.empty()) return;
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<const Finding*>> by_rule;
+  for (const Finding& w : verdict.warnings) {
+    if (!by_rule.contains(w.rule)) order.push_back(w.rule);
+    by_rule[w.rule].push_back(&w);
+  }
+  out << "\nWarnings (" << verdict.warnings.size() << "; the first " << kWarningsPerRule
+      << " of each rule, all in results.json and report.html):\n";
+  for (const std::string& rule : order) {
+    const auto& list = by_rule[rule];
+    out << "  " << rule << ": " << list.size() << "\n";
+    for (std::size_t k = 0; k < list.size() && k < kWarningsPerRule; ++k)
+      out << "    " << Where(list[k]->replicate, list[k]->cycle) << list[k]->text << "\n";
+    if (list.size() > kWarningsPerRule)
+      out << "    ... and " << list.size() - kWarningsPerRule << " more\n";
+  }
+}
+
 }  // namespace
 
 void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostream& out) {
@@ -207,12 +230,7 @@ void PrintRunSummary(const RunResults& r, const RunVerdict& verdict, std::ostrea
   out << "\n";
   PrintAlarms(r, out);
   PrintComposites(r, out);
-  if (!verdict.warnings.empty()) {
-    out << "\nWarnings:\n";
-    for (const auto& w : verdict.warnings) {
-      out << "  " << Where(w.replicate, w.cycle) << w.rule << ": " << w.text << "\n";
-    }
-  }
+  PrintWarnings(verdict, out);
 }
 
 void PrintOverall(const RunVerdict& verdict, std::ostream& out, const std::string& partial) {

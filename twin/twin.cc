@@ -283,6 +283,28 @@ ReplicateRecord RunOneReplicate(const scenarios::Scenario& scenario, const TwinO
   return rep;
 }
 
+// The increments the cycles took, beside the predicted count among the sampling rules: a
+// prediction of 15.78 says nothing about a cycle that took none.
+void AddIncrementsTaken(RunResults* r, int min_increments) {
+  int cycles = 0, fewest = 0, fewest_cycle = -1;
+  for (const auto& rep : r->replicates) {
+    const CycleDigest& d = rep.digest;
+    if (d.cycles() == 0) continue;
+    const int n = static_cast<int>(d.increments_min());
+    if (cycles == 0 || n < fewest) {
+      fewest = n;
+      fewest_cycle = d.fewest_increments_cycle();
+    }
+    cycles += d.cycles();
+  }
+  const plant::CheckResult taken =
+      plant::CheckIncrementsTaken(fewest, fewest_cycle, cycles, min_increments);
+  auto at = std::find_if(r->rules.begin(), r->rules.end(), [](const plant::CheckResult& c) {
+    return c.rule == "min_increments_per_primary_predicted";
+  });
+  r->rules.insert(at == r->rules.end() ? at : std::next(at), taken);
+}
+
 }  // namespace
 
 RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& options,
@@ -309,6 +331,7 @@ RunResults RunScenario(const scenarios::Scenario& scenario, const TwinOptions& o
     results.replicates.push_back(std::move(rep));
   }
   if (interrupted) results.interrupted = options.stop->Reason();
+  AddIncrementsTaken(&results, scenario.line.rules.min_increments);
   ComputeStatistics(&results);
   return results;
 }

@@ -83,14 +83,44 @@ RunVerdict JudgeRun(const RunResults& r) {
                   std::string(plant::ToString(a.severity)) + ": " + a.text});
     }
   }
+  v.cycle_checks = CycleCheckRates(r);
   const std::string same = IdenticalReplicatesReason(r);
   if (!same.empty()) add(false, {"replicates", "identical_replicates", -1, -1, -1, same});
   return v;
 }
 
+namespace {
+
+// "7 of 5400 cycle checks failed, in 7 of 600 cycles: 1.17 % (95 % CI ...); worst RULE, ..."
+// (the rule whose worst failure lost the most material, then had the lowest margin).
+std::string CycleChecksText(const CheckRates& rates) {
+  if (rates.total.failed == 0) return "";
+  const CheckRate* worst = nullptr;
+  for (const CheckRate& c : rates.by_rule) {
+    if (!c.worst_failure) continue;
+    const WorstFailure& w = *c.worst_failure;
+    if (worst == nullptr || w.lost_kg > worst->worst_failure->lost_kg ||
+        (w.lost_kg == worst->worst_failure->lost_kg &&
+         w.margin.value_or(0.0) < worst->worst_failure->margin.value_or(0.0)))
+      worst = &c;
+  }
+  std::string s = std::to_string(rates.total.failed) + " of " +
+                  Plural(rates.total.checked, "cycle check", "cycle checks") + " failed, in " +
+                  std::to_string(rates.cycles_failed) + " of " +
+                  Plural(rates.cycles, "cycle", "cycles") + ": " + RateText(rates.cycle_rate);
+  if (worst != nullptr) s += "; worst " + worst->rule + ", " + WorstFailureText(*worst);
+  return s;
+}
+
+}  // namespace
+
 std::string RunVerdict::Headline() const {
   std::map<std::string, std::size_t> count;
-  for (const auto& f : failures) ++count[f.kind];
+  for (const auto& f : failures) {
+    // A per-cycle rule check (cutter overflow) is a cycle check, counted below.
+    if (f.kind == "rule" && f.cycle >= 0) continue;
+    ++count[f.kind];
+  }
   auto part = [&count](const std::string& kind, const std::string& one, const std::string& many) {
     const auto it = count.find(kind);
     return it == count.end() ? std::string() : Plural(it->second, one, many);
@@ -98,7 +128,7 @@ std::string RunVerdict::Headline() const {
   std::string s;
   for (const std::string& p :
        {part("rule", "sampling rule failed", "sampling rules failed"),
-        part("timing", "timing check failed", "timing checks failed"),
+        CycleChecksText(cycle_checks),
         part("increments", "cycle took no increment", "cycles took no increment"),
         part("alarm", "alarm", "alarms"),
         part("error", "replicate stopped on an error", "replicates stopped on an error")}) {

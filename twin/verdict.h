@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "twin/check_rates.h"
 #include "twin/run_results.h"
 
 namespace sampleline::twin {
@@ -22,11 +23,16 @@ namespace sampleline::twin {
 struct RunVerdict {
   std::vector<Finding> failures;
   std::vector<Finding> warnings;
+  /// The checks of every cycle, counted once (check_rates.h): the headline's figures.
+  CheckRates cycle_checks;
   bool failed() const { return !failures.empty(); }
   /// "fail" or "pass" (warnings do not change it).
   const char* overall() const { return failed() ? "fail" : "pass"; }
-  /// One line: "FAIL: 2 timing checks failed, 1 cycle took no increment, 2 alarms" or
-  /// "pass: every rule and timing check passed, no alarm (1 warning)".
+  /// One line: "FAIL: 1 sampling rule failed, 7 of 5400 cycle checks failed, in 7 of 600
+  /// cycles: 1.17 % (95 % CI 0.47-2.39 %); worst increment_head_after_vezin_start, replicate 2,
+  /// cycle 103: margin -1.506 s, 0.31 g lost (0.0137 % of the increment), 2 alarms" or "pass:
+  /// every sampling rule and timing check passed, no alarm (1 warning)". The cycle checks are
+  /// counted from cycle_checks, so a cycle without an increment's count check is in them.
   std::string Headline() const;
 };
 

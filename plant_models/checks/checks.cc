@@ -32,6 +32,14 @@ CheckResult Make(std::string rule, Verdict verdict, std::string text,
 // Figures in a check's text: three decimals unless said.
 std::string Fmt(double v, int digits = 3) { return Fixed(v, digits); }
 
+// "; clears with vezin.delay_s <= 119.8 s for this pile": the nearest setting of `key` that
+// clears the check in this cycle, rounded (to 0.1) towards the side that clears it.
+std::string Clears(const std::string& key, bool at_most, double value, const std::string& unit) {
+  const double rounded = at_most ? std::floor(value * 10.0) / 10.0 : std::ceil(value * 10.0) / 10.0;
+  return "; clears with " + key + (at_most ? " <= " : " >= ") + Fmt(rounded, 1) + " " + unit +
+         " for this pile";
+}
+
 }  // namespace
 
 TimingGeometry TimingGeometry::FromConfig(const LineConfig& config) {
@@ -72,9 +80,27 @@ void CheckPrimarySpeed(const CycleTimeline& tl, const TimingGeometry& g,
                         {"speed_enter_m_per_s", p.speed_enter_m_per_s},
                         {"speed_leave_m_per_s", p.speed_leave_m_per_s},
                         {"nominal_speed_m_per_s", g.primary_speed_m_per_s},
+                        {"full_speed_min_m_per_s", v_min},
                         {"stalled", p.stalled ? 1.0 : 0.0}},
                        c));
   }
+}
+
+// The tail of the increment into the vezin feed while the vezin runs: after its start (a
+// tail before it means the whole increment went by a stopped vezin) and before its stop.
+CheckResult TailCheck(double head, double tail, double start, double stop, const TimingGeometry& g,
+                      const std::vector<std::pair<std::string, double>>& figures, int c) {
+  const bool after_start = tail >= start, before_stop = tail <= stop;
+  std::string text = "tail of the increment at " + Fmt(tail) + " s, vezin stop command at " +
+                     Fmt(stop) + " s (margin " + Fmt(stop - tail) + " s)";
+  if (!after_start) {
+    text += "; the tail went by before the vezin started at " + Fmt(start) + " s" +
+            Clears("vezin.delay_s", true, g.start_delay_s + head - start, "s");
+  } else if (!before_stop) {
+    text += Clears("vezin.run_s", false, g.run_duration_s + tail - stop, "s");
+  }
+  return Make("increment_tail_before_vezin_stop",
+              after_start && before_stop ? Verdict::kPass : Verdict::kFail, text, figures, c);
 }
 
 // The increment reaches the vezin inside its run window.
@@ -99,25 +125,24 @@ void CheckIncrementWindow(const CycleTimeline& tl, const TimingGeometry& g,
                                                                  {"head_margin_s", head - start},
                                                                  {"tail_margin_s", stop - tail}};
     const bool head_ok = head >= start;
-    out.push_back(Make("increment_head_after_vezin_start",
-                       head_ok ? Verdict::kPass : Verdict::kFail,
-                       "head of the increment at " + Fmt(head) + " s, vezin start at " +
-                           Fmt(start) + " s (margin " + Fmt(head - start) + " s)",
-                       figures, c));
+    // The vezin starts start_delay_s after the cut: a shorter delay moves the start, and
+    // with it the rotor's settling, earlier by as much (run_duration_s after it, the stop).
+    out.push_back(Make(
+        "increment_head_after_vezin_start", head_ok ? Verdict::kPass : Verdict::kFail,
+        "head of the increment at " + Fmt(head) + " s, vezin start at " + Fmt(start) +
+            " s (margin " + Fmt(head - start) + " s)" +
+            (head_ok ? "" : Clears("vezin.delay_s", true, g.start_delay_s + head - start, "s")),
+        figures, c));
     if (head_ok) {
-      const bool settled = head >= start + g.rotor_settle_s;
+      const double late = head - start - g.rotor_settle_s;
       out.push_back(
-          Make("vezin_at_speed_at_head", settled ? Verdict::kPass : Verdict::kWarn,
-               "head arrives " + Fmt(head - start) + " s after the start; the rotor " + "needs " +
-                   Fmt(g.rotor_settle_s) + " s to reach full speed",
+          Make("vezin_at_speed_at_head", late >= 0.0 ? Verdict::kPass : Verdict::kWarn,
+               "head arrives " + Fmt(head - start) + " s after the start; the rotor needs " +
+                   Fmt(g.rotor_settle_s) + " s to reach full speed" +
+                   (late >= 0.0 ? "" : Clears("vezin.delay_s", true, g.start_delay_s + late, "s")),
                {{"head_after_start_s", head - start}, {"rotor_settle_s", g.rotor_settle_s}}, c));
     }
-    const bool tail_ok = tail <= stop;
-    out.push_back(Make("increment_tail_before_vezin_stop",
-                       tail_ok ? Verdict::kPass : Verdict::kFail,
-                       "tail of the increment at " + Fmt(tail) + " s, vezin stop command at " +
-                           Fmt(stop) + " s (margin " + Fmt(stop - tail) + " s)",
-                       figures, c));
+    out.push_back(TailCheck(head, tail, start, stop, g, figures, c));
   }
 }
 
@@ -152,13 +177,22 @@ void CheckVezinSpeed(const CycleTimeline& tl, const TimingGeometry& g,
         worst_t = inc.enter_s;
       }
     }
-    const bool ok = worst >= (1.0 - g.speed_tolerance) * g.vezin_speed_m_per_s;
+    const double v_min = (1.0 - g.speed_tolerance) * g.vezin_speed_m_per_s;
+    const bool ok = worst >= v_min;
+    // A slow increment is one the rotor took before it had settled: a vezin started earlier
+    // by (start + settle - enter) has settled by then.
+    std::string clears;
+    if (!ok && tl.vezin_start_s) {
+      clears = Clears("vezin.delay_s", true,
+                      g.start_delay_s - (*tl.vezin_start_s + g.rotor_settle_s - worst_t), "s");
+    }
     out.push_back(Make("vezin_constant_speed", ok ? Verdict::kPass : Verdict::kWarn,
                        "slowest increment at " + Fmt(worst) + " m/s (enters at " + Fmt(worst_t) +
-                           " s); nominal " + Fmt(g.vezin_speed_m_per_s) + " m/s",
+                           " s); nominal " + Fmt(g.vezin_speed_m_per_s) + " m/s" + clears,
                        {{"slowest_m_per_s", worst},
                         {"slowest_enter_s", worst_t},
-                        {"nominal_m_per_s", g.vezin_speed_m_per_s}},
+                        {"nominal_m_per_s", g.vezin_speed_m_per_s},
+                        {"full_speed_min_m_per_s", v_min}},
                        c));
   }
 }
@@ -173,10 +207,15 @@ void CheckNoOverlap(const CycleTimeline& tl, std::optional<double> next_cut_s,
     if (tl.vezin_park_s) end = std::max(end, *tl.vezin_park_s);
     if (tl.pile_tail_s) end = std::max(end, *tl.pile_tail_s);
     const bool ok = end <= *next_cut_s && (tl.vezin_park_s.has_value() || !tl.vezin_start_s);
-    out.push_back(
-        Make("cycles_do_not_overlap", ok ? Verdict::kPass : Verdict::kFail,
-             "cycle ends at " + Fmt(end) + " s, next primary cut at " + Fmt(*next_cut_s) + " s",
-             {{"cycle_end_s", end}, {"next_cut_s", *next_cut_s}}, c));
+    // The next cut comes cut_interval_s after this one's command.
+    std::string clears;
+    if (!ok && tl.primary && end > *next_cut_s) {
+      clears = Clears("primary.cut_interval_s", false, end - tl.primary->command_s, "s");
+    }
+    out.push_back(Make(
+        "cycles_do_not_overlap", ok ? Verdict::kPass : Verdict::kFail,
+        "cycle ends at " + Fmt(end) + " s, next primary cut at " + Fmt(*next_cut_s) + " s" + clears,
+        {{"cycle_end_s", end}, {"next_cut_s", *next_cut_s}}, c));
   }
 }
 
@@ -328,6 +367,18 @@ CheckResult CheckIncrementCount(int increments, int min_increments, int cycle) {
               std::to_string(increments) + " vezin increments per primary increment (at least " +
                   std::to_string(min_increments) + ")",
               {{"increments", increments}, {"min_increments", min_increments}}, cycle);
+}
+
+CheckResult CheckIncrementsTaken(int fewest, int fewest_cycle, int cycles, int min_increments) {
+  const bool ok = cycles > 0 && fewest >= min_increments;
+  const std::string text =
+      cycles == 0 ? std::string("no cycle ran")
+                  : "the fewest increments a cycle took: " + std::to_string(fewest) + " (cycle " +
+                        std::to_string(fewest_cycle + 1) + ") over " + std::to_string(cycles) +
+                        " cycle(s) (at least " + std::to_string(min_increments) + ")";
+  return Make(
+      "min_increments_per_primary_taken", ok ? Verdict::kPass : Verdict::kFail, text,
+      {{"fewest_increments", fewest}, {"cycles", cycles}, {"min_increments", min_increments}});
 }
 
 CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bulk_density,

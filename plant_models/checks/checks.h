@@ -137,6 +137,10 @@ std::vector<CheckResult> CheckSamplingRules(const LineConfig& config);
 
 /// Per-cycle rule checks from recorded figures.
 CheckResult CheckIncrementCount(int increments, int min_increments, int cycle);
+/// The run's rule beside the predicted count: the fewest increments a cycle took over
+/// `cycles` cycles (of every replicate) against the minimum; `fewest_cycle` (0-based) names
+/// the first cycle that took that few.
+CheckResult CheckIncrementsTaken(int fewest, int fewest_cycle, int cycles, int min_increments);
 /// `where` says what volume the capacity is (VezinCapacityText), after the figures.
 CheckResult CheckCutterOverflow(const char* rule, double increment_kg, double bulk_density,
                                 double capacity_m3, int cycle, const std::string& where = "");
