@@ -14,6 +14,7 @@ sampleline_embed_assets(
   HEADER messaging/dashboard/assets.h
   ASSETS index.html=${web_dir}/dashboard/index.html
          dashboard.js=${web_dir}/dashboard/dashboard.js
+         check_counts.js=${web_dir}/dashboard/check_counts.js
          dashboard.css=${web_dir}/dashboard/dashboard.css
          chart.umd.js=${web_dir}/node_modules/chart.js/dist/chart.umd.js)
 

@@ -106,7 +106,8 @@ set(browser_cost_live 75)
 set(browser_cost_replay 30)
 set(browser_cost_reconnect 45)
 set(browser_cost_piles 50)
-foreach(name live replay reconnect piles)
+set(browser_cost_counts 20)
+foreach(name live replay reconnect piles counts)
   add_test(NAME dashboard_browser_${name}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/in_netns.sh ${NODE_EXECUTABLE} --test
                    --test-reporter=spec ${CMAKE_CURRENT_SOURCE_DIR}/${name}.test.mjs
@@ -116,3 +117,7 @@ foreach(name live replay reconnect piles)
                        # One Chromium at a time: the machine has two cores.
                        RESOURCE_LOCK chromium COST ${browser_cost_${name}})
 endforeach()
+# The dashboard's check counting (web/dashboard/check_counts.js) under node, no browser.
+add_test(NAME web.check_counts COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/check_counts.test.mjs)
+set_tests_properties(web.check_counts PROPERTIES LABELS fast
+                     ENVIRONMENT "SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web")

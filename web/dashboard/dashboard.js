@@ -37,6 +37,7 @@
       vezinCuts: new Map(),  // "cycle:index" -> vezin_cut
       increments: new Map(), // "cycle:index" -> increment
       cycles: new Map(),     // cycle -> cycle summary
+      cycleChecks: new Map(), // "replicate:cycle" -> that cycle summary's checks (counted once)
       alarms: [],
       alarmsTotal: 0,
       currentCycle: -1,
@@ -126,6 +127,7 @@
         break;
       case 'cycle':
         S.cycles.set(ev.cycle, ev);
+        S.cycleChecks.set((S.status ? S.status.replicate : 0) + ':' + ev.cycle, { checks: ev.checks || [] });
         S.nClasses = Math.max(S.nClasses, (ev.extraction_pct || []).length);
         dirty.cycles = true;
         break;
@@ -626,6 +628,25 @@
     body.append(frag);
   }
 
+  // ---------- check counts ----------
+  // Counted as the twin counts them (check_counts.js, twin/check_rates.h).
+  function renderCheckCounts() {
+    const counter = window.samplelineCheckCounts;
+    if (!counter) return;
+    const { byRule, total } = counter.countChecks(S.cycleChecks.values());
+    const body = $('check-counts').tBodies[0];
+    body.textContent = '';
+    for (const c of byRule) {
+      const tr = el('tr', { 'data-rule': c.rule, 'data-counts': JSON.stringify(c) });
+      tr.append(el('td', null, c.rule), el('td', { class: 'verdict ' + counter.worst(c) }, counter.worst(c)),
+        el('td', null, String(c.passed)), el('td', null, String(c.warned)), el('td', null, String(c.failed)),
+        el('td', null, String(c.checked)));
+      body.append(tr);
+    }
+    $('check-total').textContent = total.checked ? counter.countsText(total) + ' (cycles received)' : '';
+    $('check-total').dataset.counts = JSON.stringify(total);
+  }
+
   // ---------- alarms ----------
   function renderAlarms() {
     const list = $('alarms');
@@ -675,7 +696,7 @@
     if (all || dirty.stations) { renderStations(); renderRotor(); }
     if (all || dirty.piles) renderPiles();
     if (all || dirty.increments) renderIncrements();
-    if (all || dirty.cycles) renderCycles();
+    if (all || dirty.cycles) { renderCycles(); renderCheckCounts(); }
     if (all || dirty.alarms) renderAlarms();
     dirty = {};
   }
