@@ -4,7 +4,10 @@
 
 #include <algorithm>
 #include <numbers>
+#include <regex>
 #include <string>
+
+#include "plant_models/checks/check_margin.h"
 
 namespace sampleline::plant {
 namespace {
@@ -204,6 +207,115 @@ TEST(TimingChecks, RunOnASequenceOfCycles) {
   EXPECT_EQ(VerdictOf(CheckTiming({a, b}, g), "cycles_do_not_overlap"), Verdict::kPass);
   b.primary->command_s = 200.0;
   EXPECT_EQ(VerdictOf(CheckTiming({a, b}, g), "cycles_do_not_overlap"), Verdict::kFail);
+}
+
+// Issue 27 item 5: a tail that went by before the vezin started is a whole increment the
+// vezin never saw. It passed (tail 119 s <= stop 240 s) before the check compared it with
+// the start as well.
+TEST(TimingChecks, TailBeforeTheVezinStartFails) {
+  const TimingGeometry g = TimingGeometry::FromConfig(LineConfig{});
+  auto t = GoodTimeline();
+  t.pile_head_s = 108.5;
+  t.pile_tail_s = 119.0;
+  const auto checks = CheckCycleTiming(t, g);
+  EXPECT_EQ(VerdictOf(checks, "increment_tail_before_vezin_stop"), Verdict::kFail);
+  const CheckResult* tail = Find(checks, "increment_tail_before_vezin_stop");
+  ASSERT_NE(tail, nullptr);
+  EXPECT_NE(tail->text.find("before the vezin started"), std::string::npos) << tail->text;
+  // Its margin: the nearer limit, tail - start = 119 - 120 = -1 s.
+  EXPECT_DOUBLE_EQ(*CheckMargin(*tail), -1.0);
+}
+
+// Issue 27 item 2: each check's margin, from the hand-made timeline's figures.
+TEST(CheckMargins, EachTimingCheckHasItsMarginInItsUnit) {
+  const TimingGeometry g = TimingGeometry::FromConfig(LineConfig{});
+  const auto checks = CheckCycleTiming(GoodTimeline(), g, 600.0);
+  auto margin = [&](const std::string& rule) {
+    const CheckResult* c = Find(checks, rule);
+    EXPECT_NE(c, nullptr) << rule;
+    return c ? CheckMargin(*c) : std::nullopt;
+  };
+  // Head 125.4 s after the start at 120 s.
+  EXPECT_NEAR(*margin("increment_head_after_vezin_start"), 5.4, 1e-12);
+  // 5.4 s less the rotor's settling, ln(100) J / c = 4.60517 s (GoodCyclePasses).
+  EXPECT_NEAR(*margin("vezin_at_speed_at_head"), 5.4 - g.rotor_settle_s, 1e-12);
+  // The nearer of stop - tail = 240 - 135.9 and tail - start = 15.9: 15.9 s.
+  EXPECT_NEAR(*margin("increment_tail_before_vezin_stop"), 15.9, 1e-12);
+  // Next cut at 600 s, the cycle over at the vezin's park, 241.6 s.
+  EXPECT_NEAR(*margin("cycles_do_not_overlap"), 600.0 - 241.6, 1e-12);
+  // 0.45 m/s against full speed's lower bound 0.99 x 0.45 (speed_tolerance 1 %).
+  EXPECT_NEAR(*margin("primary_constant_speed"), 0.45 * 0.01, 1e-12);
+  EXPECT_NEAR(*margin("vezin_constant_speed"), 0.45 * 0.01, 1e-12);
+  // 8 increments against at least 7.
+  EXPECT_DOUBLE_EQ(*margin("min_increments_per_primary"), 1.0);
+  EXPECT_FALSE(margin("vezin_parks_outside_stream").has_value());
+  EXPECT_EQ(CheckMarginUnit("increment_head_after_vezin_start"), "s");
+  EXPECT_EQ(CheckMarginUnit("vezin_constant_speed"), "m/s");
+  EXPECT_EQ(CheckMarginUnit("vezin_parks_outside_stream"), "");
+}
+
+// The value a check names in "clears with KEY <= V s" (or >=).
+double ClearingValue(const CheckResult& c, const std::string& key) {
+  const std::regex re("clears with " + std::regex_replace(key, std::regex("\\."), "\\.") +
+                      " [<>]= ([0-9.]+) s");
+  std::smatch m;
+  EXPECT_TRUE(std::regex_search(c.text, m, re)) << c.text;
+  return m.size() > 1 ? std::stod(m[1]) : 0.0;
+}
+
+// Issue 27 item 6: a failure or warning names the setting that clears it, and that setting
+// does: the vezin started at the named delay (the start moves with it, the stop too) passes.
+TEST(TimingChecks, TheNamedSettingClearsTheCheck) {
+  const TimingGeometry g = TimingGeometry::FromConfig(LineConfig{});
+  auto shifted = [](CycleTimeline t, double by_s) {
+    *t.vezin_start_s += by_s;
+    *t.vezin_stop_s += by_s;
+    return t;
+  };
+  {  // Head 0.177 s before the start (the issue's cycle 5): clears at a delay <= 119.8 s.
+    auto t = GoodTimeline();
+    t.pile_head_s = 119.823;
+    const CheckResult* head = Find(CheckCycleTiming(t, g), "increment_head_after_vezin_start");
+    ASSERT_NE(head, nullptr);
+    const double delay = ClearingValue(*head, "vezin.delay_s");
+    EXPECT_DOUBLE_EQ(delay, 119.8);  // 120 - 0.177, rounded down to 0.1 s
+    EXPECT_EQ(VerdictOf(CheckCycleTiming(shifted(t, delay - g.start_delay_s), g),
+                        "increment_head_after_vezin_start"),
+              Verdict::kPass);
+  }
+  {  // Head 2 s after the start, the rotor settled after 4.605 s: clears at <= 117.3 s.
+    auto t = GoodTimeline();
+    t.pile_head_s = 122.0;
+    const CheckResult* at_speed = Find(CheckCycleTiming(t, g), "vezin_at_speed_at_head");
+    ASSERT_NE(at_speed, nullptr);
+    const double delay = ClearingValue(*at_speed, "vezin.delay_s");
+    EXPECT_DOUBLE_EQ(delay, 117.3);  // 120 + 2 - 4.605 = 117.39, rounded down
+    EXPECT_EQ(VerdictOf(CheckCycleTiming(shifted(t, delay - g.start_delay_s), g),
+                        "vezin_at_speed_at_head"),
+              Verdict::kPass);
+  }
+  {  // Tail 1 s after the stop: a run of >= 121 s clears it.
+    auto t = GoodTimeline();
+    t.pile_tail_s = 241.0;
+    const CheckResult* tail = Find(CheckCycleTiming(t, g), "increment_tail_before_vezin_stop");
+    ASSERT_NE(tail, nullptr);
+    const double run = ClearingValue(*tail, "vezin.run_s");
+    EXPECT_DOUBLE_EQ(run, 121.0);  // 120 + 1
+    t.vezin_stop_s = *t.vezin_start_s + run;
+    EXPECT_EQ(VerdictOf(CheckCycleTiming(t, g), "increment_tail_before_vezin_stop"),
+              Verdict::kPass);
+  }
+}
+
+// Issue 27 item 5: the increments taken beside the predicted count.
+TEST(SamplingRules, IncrementsTakenBesideThePredictedCount) {
+  // A cycle that took none fails, whatever the prediction said.
+  const CheckResult none = CheckIncrementsTaken(0, 4, 600, 7);
+  EXPECT_EQ(none.rule, "min_increments_per_primary_taken");
+  EXPECT_EQ(none.verdict, Verdict::kFail);
+  EXPECT_NE(none.text.find("0 (cycle 5)"), std::string::npos) << none.text;
+  EXPECT_EQ(CheckIncrementsTaken(7, 0, 600, 7).verdict, Verdict::kPass);
+  EXPECT_EQ(CheckIncrementsTaken(0, -1, 0, 7).verdict, Verdict::kFail);  // no cycle ran
 }
 
 }  // namespace

@@ -18,6 +18,8 @@ sampleline_test(run_partial_test SOURCES run_partial_test.cc LIBS sampleline_twi
 sampleline_test(log_timelines_test SOURCES log_timelines_test.cc LIBS sampleline_twin FAST)
 # Issue 30: expected counts and the unresolved marking.
 sampleline_test(expected_counts_test SOURCES expected_counts_test.cc LIBS sampleline_twin FAST)
+# Issue 27 items 2 and 5: the checks of every cycle counted once, with rates and margins.
+sampleline_test(check_rates_test SOURCES check_rates_test.cc LIBS sampleline_twin FAST)
 add_dependencies(run_budget_test sampleline)
 sampleline_test(calibrate_segregation_test SOURCES calibrate_segregation_test.cc LIBS sampleline_cli FAST)
 target_include_directories(calibrate_segregation_test PRIVATE ${PROJECT_SOURCE_DIR})
