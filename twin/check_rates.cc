@@ -30,10 +30,8 @@ void AddTally(const RuleTally& t, int replicate, CheckRate* rate, std::vector<do
   const RuleTally::Failure& f = *t.worst_failure;
   const WorstFailure w{replicate, f.cycle, f.margin, f.lost_kg, f.lot_kg};
   const auto& old = rate->worst_failure;
-  const bool worse =
-      !old || w.lost_kg > old->lost_kg ||
-      (w.lost_kg == old->lost_kg && w.margin.value_or(0.0) < old->margin.value_or(0.0));
-  if (worse) rate->worst_failure = w;
+  if (!old || IsWorseFailure(w.lost_kg, w.margin, old->lost_kg, old->margin))
+    rate->worst_failure = w;
 }
 
 }  // namespace

@@ -13,13 +13,13 @@ constexpr const char* kCountRule = "min_increments_per_primary";
 
 bool Worse(plant::Verdict a, plant::Verdict b) { return static_cast<int>(a) > static_cast<int>(b); }
 
-// Whether failure a is worse than b: more material lost, then the lower margin.
-bool WorseFailure(const RuleTally::Failure& a, const RuleTally::Failure& b) {
-  if (a.lost_kg != b.lost_kg) return a.lost_kg > b.lost_kg;
-  return a.margin.value_or(0.0) < b.margin.value_or(0.0);
-}
-
 }  // namespace
+
+bool IsWorseFailure(double lost_a, std::optional<double> margin_a, double lost_b,
+                    std::optional<double> margin_b) {
+  if (lost_a != lost_b) return lost_a > lost_b;
+  return margin_a.value_or(0.0) < margin_b.value_or(0.0);
+}
 
 RuleTally& CycleDigest::TallyOf(const std::string& rule) {
   auto it = std::find_if(tallies_.begin(), tallies_.end(),
@@ -45,7 +45,9 @@ void CycleDigest::Count(const plant::CheckResult& t, const plant::CycleRecord& c
   } else {
     ++tally.failed;
     const RuleTally::Failure f{t.cycle, margin, plant::Sum(c.lost_kg), plant::Sum(c.lot_kg)};
-    if (!tally.worst_failure || WorseFailure(f, *tally.worst_failure)) tally.worst_failure = f;
+    if (!tally.worst_failure || IsWorseFailure(f.lost_kg, f.margin, tally.worst_failure->lost_kg,
+                                               tally.worst_failure->margin))
+      tally.worst_failure = f;
   }
   if (tally.first_bad.size() < RuleTally::kKeptBad)
     tally.first_bad.push_back({t.cycle, t.verdict, t.text});

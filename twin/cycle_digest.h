@@ -71,6 +71,11 @@ struct RuleTally {
   static constexpr std::size_t kKeptBad = 3;
 };
 
+/// Whether a failure that lost `lost_a` kg with margin `margin_a` is worse than one that lost
+/// `lost_b` with `margin_b`: more material lost, then the lower margin (none counts as 0).
+bool IsWorseFailure(double lost_a, std::optional<double> margin_a, double lost_b,
+                    std::optional<double> margin_b);
+
 class CycleDigest {
  public:
   /// Rows are kept for the first `max_rows` cycles only (a short run's table).

@@ -30,9 +30,11 @@ constexpr int kStations = 4;
 constexpr double kEventsPerCycle = 20.0;
 // Log bytes of a cycle's own messages (primary cut, two pile profiles, three vezin phases,
 // the cycle summary) and of one vezin increment (vezin cut + increment result), measured
-// in the log of scenarios/cds_original.yaml (5 classes: 3780 B and 354 B); their per-class
+// in the log of scenarios/cds_original.yaml (5 classes: 3780 B and 354 B; the cycle's 70 B
+// more since issue 27 gave the two speed checks a full_speed_min_m_per_s figure, 4 + 22 + 8 B
+// each, and a failing check's text names the setting that clears it); their per-class
 // arrays dominate, so they are scaled by classes / 5.
-constexpr double kCycleBytes5 = 3780.0, kIncrementBytes5 = 354.0;
+constexpr double kCycleBytes5 = 3850.0, kIncrementBytes5 = 354.0;
 // Event-log header of each event: magic, event number, timestamp, channel and data length.
 constexpr double kLogHeaderBytes = 28.0;
 // Free space kept beyond the log, for results.json, increments.csv and report.html

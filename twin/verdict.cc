@@ -99,9 +99,8 @@ std::string CycleChecksText(const CheckRates& rates) {
   for (const CheckRate& c : rates.by_rule) {
     if (!c.worst_failure) continue;
     const WorstFailure& w = *c.worst_failure;
-    if (worst == nullptr || w.lost_kg > worst->worst_failure->lost_kg ||
-        (w.lost_kg == worst->worst_failure->lost_kg &&
-         w.margin.value_or(0.0) < worst->worst_failure->margin.value_or(0.0)))
+    if (worst == nullptr || IsWorseFailure(w.lost_kg, w.margin, worst->worst_failure->lost_kg,
+                                           worst->worst_failure->margin))
       worst = &c;
   }
   std::string s = std::to_string(rates.total.failed) + " of " +

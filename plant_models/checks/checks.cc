@@ -179,16 +179,12 @@ void CheckVezinSpeed(const CycleTimeline& tl, const TimingGeometry& g,
     }
     const double v_min = (1.0 - g.speed_tolerance) * g.vezin_speed_m_per_s;
     const bool ok = worst >= v_min;
-    // A slow increment is one the rotor took before it had settled: a vezin started earlier
-    // by (start + settle - enter) has settled by then.
-    std::string clears;
-    if (!ok && tl.vezin_start_s) {
-      clears = Clears("vezin.delay_s", true,
-                      g.start_delay_s - (*tl.vezin_start_s + g.rotor_settle_s - worst_t), "s");
-    }
+    // No setting is named: the slow passes are the rotor's spin-up through material that came
+    // before the body's head (the landing kernel's thin tails), and the timeline does not
+    // record when the first mass came (a shorter delay meets it with slow passes again).
     out.push_back(Make("vezin_constant_speed", ok ? Verdict::kPass : Verdict::kWarn,
                        "slowest increment at " + Fmt(worst) + " m/s (enters at " + Fmt(worst_t) +
-                           " s); nominal " + Fmt(g.vezin_speed_m_per_s) + " m/s" + clears,
+                           " s); nominal " + Fmt(g.vezin_speed_m_per_s) + " m/s",
                        {{"slowest_m_per_s", worst},
                         {"slowest_enter_s", worst_t},
                         {"nominal_m_per_s", g.vezin_speed_m_per_s},

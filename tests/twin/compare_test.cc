@@ -177,18 +177,28 @@ TEST(Compare, AWhatIfThatFailsWhereTheBaselinePassesSaysSoFirst) {
   EXPECT_EQ(j["headline"], FirstLine(o.out));
   EXPECT_EQ(j["whatif"]["verdict"]["overall"], "fail");
   EXPECT_EQ(j["base"]["verdict"]["overall"], "pass");
-  // The timing counts are each run's results.json's, rule by rule: its timing checks of
-  // every replicate and cycle, by verdict.
+  // The timing counts are each run's results.json's, rule by rule: the checks of every
+  // cycle of every replicate (each cycle's `checks`: the timing and the overflow checks), by
+  // verdict, as results.json's cycle_check_rates counts them (twin/check_rates.h).
   for (const char* side : {"base", "whatif"}) {
     const json results = Json(dir / "out" / side / "results.json");
     int failed = 0;
+    ASSERT_EQ(j[side]["timing"].size(), results["cycle_check_rates"]["by_check"].size()) << side;
+    for (std::size_t k = 0; k < j[side]["timing"].size(); ++k) {
+      const json& mine = j[side]["timing"][k];
+      const json& theirs = results["cycle_check_rates"]["by_check"][k];
+      for (const char* key : {"rule", "passed", "warned", "failed", "checked"})
+        EXPECT_EQ(mine[key], theirs[key]) << side << " " << key;
+    }
     for (const json& rule : j[side]["timing"]) {
       int pass = 0, warn = 0, fail = 0;
       for (const json& rep : results["replicates"]) {
-        for (const json& check : rep["timing_checks"]) {
-          if (check["rule"] != rule["rule"]) continue;
-          const std::string v = check["verdict"];
-          (v == "pass" ? pass : v == "warn" ? warn : fail) += 1;
+        for (const json& cycle : rep["cycles"]) {
+          for (const json& check : cycle["checks"]) {
+            if (check["rule"] != rule["rule"]) continue;
+            const std::string v = check["verdict"];
+            (v == "pass" ? pass : v == "warn" ? warn : fail) += 1;
+          }
         }
       }
       EXPECT_EQ(rule["passed"], pass) << side << " " << rule;
