@@ -20,7 +20,10 @@ namespace sampleline::twin {
 /// for a new run's (their points are then run again, their folders refused).
 /// 2: an interrupted run's results.json has `partial`, its replicates `interrupted`, and
 /// its verdict's overall is "partial" (run_partial.h).
-inline constexpr int kResultsSchemaVersion = 2;
+/// 3: `cycle_check_rates` and `rule_counts` (twin/check_rates.h), the sampling rule
+/// `min_increments_per_primary_taken`, and a tail that went by before the vezin started fails
+/// increment_tail_before_vezin_stop (issue 27 items 2 and 5): older verdicts may differ.
+inline constexpr int kResultsSchemaVersion = 3;
 
 /// 16 hex digits. `ran`: the scenario as it runs (twin.h, ScenarioAsRun); `state_samples`:
 /// whether the run sends station-state samples (state_sampling.h: `auto` decides by whether
