@@ -59,15 +59,26 @@ bool IsSweepFile(const std::filesystem::path& path);
 
 // ---- Sweeps ----------------------------------------------------------------------------
 
-/// One sweep: a base scenario, one parameter, its values, replicates (seeds derived).
+/// One sweep: a base scenario, one parameter and its values (or a grid: two), replicates
+/// (seeds derived).
 struct SweepSpec {
   std::string name;
   std::string source;  // the sweep file
   Scenario base;
   std::string parameter;  // schema key, plant units
   std::vector<double> values;
+  /// A grid's second parameter (the sweep file's `by:`) and its values; "": one parameter.
+  /// The points are every pair, the first parameter's values outer.
+  std::string parameter_2;
+  std::vector<double> values_2;
   int replicates = 3;
   std::uint64_t seed = 1;
+
+  bool grid() const { return !parameter_2.empty(); }
+  std::size_t PointCount() const { return values.size() * (grid() ? values_2.size() : 1); }
+  /// Point k's values: the first parameter's and (a grid) the second's.
+  double Value(std::size_t k) const { return values[grid() ? k / values_2.size() : k]; }
+  double Value2(std::size_t k) const { return values_2[k % values_2.size()]; }
 };
 
 /// A sweep file, or a study file that includes several sweep files (`include:`).

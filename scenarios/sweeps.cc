@@ -21,11 +21,56 @@ struct Budget {
   int files = 0;  // files read through include:
 };
 
+// The swept key at `node`: a numeric schema parameter, else an error with a suggestion.
+const detail::Param& SweptParameter(const Context& ctx, const YAML::Node& node,
+                                    const std::string& key) {
+  const std::string name = node.IsScalar() ? node.Scalar() : "";
+  const detail::Param* p = detail::FindParam(name);
+  if (!p || p->type == detail::Type::kText || p->type == detail::Type::kBoolean) {
+    std::vector<std::string> numeric;
+    for (const detail::Param& q : detail::Schema()) {
+      if (q.type == detail::Type::kNumber || q.type == detail::Type::kInteger)
+        numeric.push_back(q.key);
+    }
+    const std::string hint = detail::Suggest(name, numeric);
+    ctx.Fail(node, key, Scalar(node),
+             hint.empty() ? "not a numeric scenario parameter"
+                          : "not a numeric scenario parameter (did you mean '" + hint + "'?)",
+             "a numeric key listed by 'sampleline describe'");
+  }
+  return *p;
+}
+
+// The values at `node` of parameter `p`: every value against the schema and the
+// cross-field checks, before any run; a value listed twice would be one point under two
+// names (and one folder).
+std::vector<double> SweptValues(const Context& ctx, const YAML::Node& values,
+                                const detail::Param& p, const Scenario& base,
+                                const std::string& key) {
+  if (!values.IsSequence() || values.size() == 0)
+    ctx.Fail(values, key, Scalar(values), "expected a non-empty list of numbers",
+             "numbers in the parameter's unit");
+  if (values.size() > kMaxSweepValues)
+    ctx.Fail(values, key, std::to_string(values.size()) + " values", "too many values",
+             "at most " + std::to_string(kMaxSweepValues));
+  std::vector<double> out;
+  for (const auto& v : values) {
+    Scenario probe = base;
+    detail::ApplyParam(ctx, v, p, probe);
+    ValidateScenario(probe);
+    const double value = detail::ReadNumber(ctx, v, p.key, "");
+    if (std::find(out.begin(), out.end(), value) != out.end())
+      ctx.Fail(v, key, Scalar(v), "the value is listed twice", "each value once");
+    out.push_back(value);
+  }
+  return out;
+}
+
 SweepSpec LoadOneSweep(const Context& ctx, const YAML::Node& root,
                        const std::filesystem::path& path, const std::vector<Override>& overrides) {
   detail::CheckKeys(ctx, root, "",
                     {"name", "description", "base", "parameter", "values", "replicates", "seed",
-                     "pass_model", "cycles"});
+                     "pass_model", "cycles", "by"});
   for (const char* req : {"name", "base", "parameter", "values"}) {
     if (!root[req])
       throw ScenarioError(ctx.file, 1, 1, req, "<missing>", "required key is missing",
@@ -64,38 +109,42 @@ SweepSpec LoadOneSweep(const Context& ctx, const YAML::Node& root,
                                      UINT64_MAX);
   }
 
-  const YAML::Node parameter = root["parameter"];
-  spec.parameter = parameter.IsScalar() ? parameter.Scalar() : "";
-  const detail::Param* p = detail::FindParam(spec.parameter);
-  if (!p || p->type == detail::Type::kText || p->type == detail::Type::kBoolean) {
-    std::vector<std::string> numeric;
-    for (const detail::Param& q : detail::Schema()) {
-      if (q.type == detail::Type::kNumber || q.type == detail::Type::kInteger)
-        numeric.push_back(q.key);
+  const detail::Param& p = SweptParameter(ctx, root["parameter"], "parameter");
+  spec.parameter = p.key;
+  spec.values = SweptValues(ctx, root["values"], p, spec.base, "values");
+  if (root["by"]) {
+    // A grid: the second parameter and its values, in a mapping of their own.
+    const YAML::Node by = root["by"];
+    if (!by.IsMap())
+      ctx.Fail(by, "by", Scalar(by), "expected a mapping with parameter and values",
+               "by: {parameter: KEY, values: [...]}");
+    detail::CheckKeys(ctx, by, "by.", {"parameter", "values"});
+    for (const char* req : {"parameter", "values"}) {
+      if (!by[req])
+        ctx.Fail(by, std::string("by.") + req, "<missing>", "required key is missing",
+                 "by: {parameter: KEY, values: [...]}");
     }
-    const std::string hint = detail::Suggest(spec.parameter, numeric);
-    ctx.Fail(parameter, "parameter", Scalar(parameter),
-             hint.empty() ? "not a numeric scenario parameter"
-                          : "not a numeric scenario parameter (did you mean '" + hint + "'?)",
-             "a numeric key listed by 'sampleline describe'");
-  }
-  const YAML::Node values = root["values"];
-  if (!values.IsSequence() || values.size() == 0)
-    ctx.Fail(values, "values", Scalar(values), "expected a non-empty list of numbers",
-             "numbers in the parameter's unit");
-  if (values.size() > kMaxSweepValues)
-    ctx.Fail(values, "values", std::to_string(values.size()) + " values", "too many values",
-             "at most " + std::to_string(kMaxSweepValues));
-  // Every value against the schema and the cross-field checks, before any run; a value
-  // listed twice would be one point under two names (and one folder).
-  for (const auto& v : values) {
-    Scenario probe = spec.base;
-    detail::ApplyParam(ctx, v, *p, probe);
-    ValidateScenario(probe);
-    const double value = detail::ReadNumber(ctx, v, spec.parameter, "");
-    if (std::find(spec.values.begin(), spec.values.end(), value) != spec.values.end())
-      ctx.Fail(v, "values", Scalar(v), "the value is listed twice", "each value once");
-    spec.values.push_back(value);
+    const detail::Param& p2 = SweptParameter(ctx, by["parameter"], "by.parameter");
+    if (p2.key == spec.parameter)
+      ctx.Fail(by["parameter"], "by.parameter", p2.key, "the sweep's parameter itself",
+               "a second numeric key, other than " + spec.parameter);
+    spec.parameter_2 = p2.key;
+    spec.values_2 = SweptValues(ctx, by["values"], p2, spec.base, "by.values");
+    if (spec.PointCount() > kMaxSweepValues)
+      ctx.Fail(by["values"], "by.values",
+               std::to_string(spec.values.size()) + " x " + std::to_string(spec.values_2.size()) +
+                   " points",
+               "too many points", "at most " + std::to_string(kMaxSweepValues) + " in a grid");
+    // Every pair against the cross-field checks: a value fine alone can clash with the
+    // other parameter's (a delay and a run time past the cut interval).
+    for (const auto& a : root["values"]) {
+      for (const auto& b : by["values"]) {
+        Scenario probe = spec.base;
+        detail::ApplyParam(ctx, a, p, probe);
+        detail::ApplyParam(ctx, b, p2, probe);
+        ValidateScenario(probe);
+      }
+    }
   }
   return spec;
 }

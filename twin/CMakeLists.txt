@@ -7,6 +7,7 @@ sampleline_embed_assets(
   OUTPUT ${report_assets_cc} NAMESPACE sampleline::twin FUNCTION ReportAssets
   HEADER twin/report_assets.h
   ASSETS report_page.html=${CMAKE_CURRENT_SOURCE_DIR}/report_page.html
+         sweep_page.html=${CMAKE_CURRENT_SOURCE_DIR}/sweep_page.html
          chart.umd.js=${PROJECT_SOURCE_DIR}/web/node_modules/chart.js/dist/chart.umd.js)
 
 # The version, from git at build time (twin/version.h): a target that always runs and
@@ -22,7 +23,8 @@ add_library(sampleline_twin
   atomic_file.cc cycle_digest.cc cycle_spool.cc report.cc report_assets.cc sweep.cc
   sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc run_summary.cc progress.cc
   json_parts.cc run_budget.cc json_stream.cc run_fingerprint.cc output_lock.cc run_staging.cc
-  interrupt.cc run_partial.cc
+  interrupt.cc run_partial.cc sweep_point.cc sweep_tables.cc sweep_verdict.cc sweep_summary.cc
+  sweep_report.cc
   cycle_figures.cc comparison.cc comparison_table.cc comparison_json.cc comparison_report.cc
   ${report_assets_cc}
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)

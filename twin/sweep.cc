@@ -23,39 +23,14 @@
 #include "twin/report.h"
 #include "twin/results_json.h"
 #include "twin/run_fingerprint.h"
+#include "twin/sweep_point.h"
+#include "twin/sweep_report.h"
 #include "twin/sweep_shards.h"
 
 namespace sampleline::twin {
 namespace {
 
 using nlohmann::json;
-
-// A swept value to 10 digits as before, or to as many as it takes to read back as itself:
-// distinct values never share a folder or look alike in sweep.csv (30 and 30.00000000001 did).
-std::string ValueText(double value) {
-  std::string text;
-  for (int digits = 10; digits <= 17; ++digits) {
-    std::ostringstream os;
-    os << std::setprecision(digits) << value;
-    text = os.str();
-    if (std::strtod(text.c_str(), nullptr) == value) break;
-  }
-  return text;
-}
-
-// A point's folder: "<parameter>=<value>".
-std::string PointDirName(const std::string& parameter, double value) {
-  return parameter + "=" + ValueText(value);
-}
-
-// Point k's scenario and options: the base with the swept value, one seed per sweep (every
-// point sees the same replicate seeds, so the points differ only in the swept parameter:
-// common random numbers).
-scenarios::Scenario PointScenario(const scenarios::SweepSpec& spec, std::size_t k) {
-  scenarios::Scenario sc = spec.base;
-  scenarios::SetParameter(sc, spec.parameter, spec.values[k], spec.source);
-  return sc;
-}
 
 TwinOptions PointOptions(const scenarios::SweepSpec& spec, const SweepOptions& options) {
   TwinOptions to;
@@ -115,11 +90,11 @@ PointState LoadFinishedPoint(const std::filesystem::path& file, const scenarios:
 void GatherPoints(const scenarios::SweepSpec& spec, const SweepOptions& options,
                   SweepOutcome* outcome) {
   std::string missing;
-  for (std::size_t k = 0; k < spec.values.size(); ++k) {
-    const auto file = outcome->dir / PointDirName(spec.parameter, spec.values[k]) / "results.json";
-    if (LoadFinishedPoint(file, spec, spec.values[k], RequestOf(spec, options, k),
+  for (std::size_t k = 0; k < spec.PointCount(); ++k) {
+    const auto file = outcome->dir / PointDirName(spec, k) / "results.json";
+    if (LoadFinishedPoint(file, spec, spec.Value(k), RequestOf(spec, options, k),
                           &outcome->points[k]) != PointState::kDone) {
-      missing += (missing.empty() ? "" : ", ") + PointDirName(spec.parameter, spec.values[k]);
+      missing += (missing.empty() ? "" : ", ") + PointDirName(spec, k);
     }
   }
   if (!missing.empty()) {
@@ -136,7 +111,7 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
   const scenarios::Scenario sc = PointScenario(spec, k);
   TwinOptions to = PointOptions(spec, options);
   // Inside a point, the cycle being run (a particle-stage point takes minutes).
-  const std::string point = PointDirName(spec.parameter, spec.values[k]);
+  const std::string point = PointDirName(spec, k);
   to.on_cycle = [&progress, &spec, &resumed_note, point](int rep, int cycle, int cycles) {
     progress.Note("sweep " + spec.name + resumed_note + ": " + point + ", replicate " +
                   std::to_string(rep + 1) + "/" + std::to_string(spec.replicates) + ", cycle " +
@@ -147,7 +122,7 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
   std::filesystem::remove(dir / "results.json");
   RunResults r = RunScenario(sc, to);
   r.sweep_parameter = spec.parameter;
-  r.sweep_value = spec.values[k];
+  r.sweep_value = spec.Value(k);
   WriteIncrementsCsv(r, dir / "increments.csv");
   WriteReport(r, dir / "report.html");
   WriteResultsJson(r, dir / "results.json");  // last: its presence marks the point done
@@ -160,16 +135,16 @@ RunResults RunPoint(const scenarios::SweepSpec& spec, const SweepOptions& option
 // unless --force (then they run again).
 std::vector<bool> ResumeFinishedPoints(const scenarios::SweepSpec& spec,
                                        const SweepOptions& options, SweepOutcome* outcome) {
-  const std::size_t n = spec.values.size();
+  const std::size_t n = spec.PointCount();
   outcome->points.resize(n);
   std::vector<bool> done(n, false);
   std::string others;
   int other_count = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const std::string point = PointDirName(spec.parameter, spec.values[k]);
+    const std::string point = PointDirName(spec, k);
     std::string how;
     const PointState state =
-        LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.values[k],
+        LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.Value(k),
                           RequestOf(spec, options, k), &outcome->points[k], &how);
     done[k] = state == PointState::kDone;
     if (done[k]) ++outcome->resumed;
@@ -216,17 +191,17 @@ bool Stopped(const SweepOptions& options) {
 bool LeftUnfinished(const scenarios::SweepSpec& spec, const SweepOptions& options,
                     SweepOutcome* outcome) {
   if (!Stopped(options)) return false;
-  for (std::size_t k = 0; k < spec.values.size(); ++k) {
-    const std::string point = PointDirName(spec.parameter, spec.values[k]);
+  for (std::size_t k = 0; k < spec.PointCount(); ++k) {
+    const std::string point = PointDirName(spec, k);
     RunResults finished;
-    if (LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.values[k],
+    if (LoadFinishedPoint(outcome->dir / point / "results.json", spec, spec.Value(k),
                           RequestOf(spec, options, k), &finished) != PointState::kDone)
       outcome->unfinished.push_back(point);
   }
   if (outcome->unfinished.empty()) return false;
   outcome->interrupted = options.stop->Reason();
   outcome->ran =
-      static_cast<int>(spec.values.size() - outcome->unfinished.size()) - outcome->resumed;
+      static_cast<int>(spec.PointCount() - outcome->unfinished.size()) - outcome->resumed;
   return true;
 }
 
@@ -243,7 +218,7 @@ struct PointsFailure {
 PointsFailure RunPointsHere(const scenarios::SweepSpec& spec, const SweepOptions& options,
                             const Shard& shard, const std::vector<bool>& done, int jobs,
                             bool progress_on, SweepOutcome* outcome) {
-  const std::size_t n = spec.values.size();
+  const std::size_t n = spec.PointCount();
   Progress progress(static_cast<int>(n) - outcome->resumed, progress_on);
   const std::string resumed_note =
       outcome->resumed > 0 ? " (" + std::to_string(outcome->resumed) + " resumed)" : "";
@@ -257,14 +232,13 @@ PointsFailure RunPointsHere(const scenarios::SweepSpec& spec, const SweepOptions
       if (done[k] || !shard.Mine(k)) continue;
       try {
         outcome->points[k] = RunPoint(spec, options, k, outcome->dir, progress, resumed_note);
-        progress.Step("sweep " + spec.name + resumed_note + ": " +
-                      PointDirName(spec.parameter, spec.values[k]));
+        progress.Step("sweep " + spec.name + resumed_note + ": " + PointDirName(spec, k));
       } catch (const std::exception& e) {
         std::lock_guard<std::mutex> lock(error_mutex);
         if (!failure.cause) failure.cause = std::current_exception();
         if (failure.message.empty()) {
-          failure.message = "sweep " + spec.name + " failed at " +
-                            PointDirName(spec.parameter, spec.values[k]) + ": " + e.what();
+          failure.message =
+              "sweep " + spec.name + " failed at " + PointDirName(spec, k) + ": " + e.what();
         }
       }
     }
@@ -277,7 +251,27 @@ PointsFailure RunPointsHere(const scenarios::SweepSpec& spec, const SweepOptions
   return failure;
 }
 
+// Each point's name, values and verdict, the verdict from its results.json (as every way of
+// running the sweep leaves it).
+void DescribePoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
+  outcome->parameter = spec.parameter;
+  outcome->parameter_2 = spec.parameter_2;
+  for (std::size_t k = 0; k < spec.PointCount(); ++k) {
+    outcome->point_names.push_back(PointDirName(spec, k));
+    outcome->values.push_back(spec.Value(k));
+    if (spec.grid()) outcome->values_2.push_back(spec.Value2(k));
+    outcome->verdicts.push_back(
+        ReadPointVerdict(outcome->dir / outcome->point_names.back() / "results.json"));
+  }
+}
+
 }  // namespace
+
+int SweepOutcome::FailedPoints() const {
+  int failed = 0;
+  for (const SweepPointVerdict& v : verdicts) failed += v.failed ? 1 : 0;
+  return failed;
+}
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -288,7 +282,7 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   if (shard.child() && shard.sweep != spec.name) return outcome;  // another child's sweep
   std::filesystem::create_directories(outcome.dir);
   const std::unique_ptr<OutputFolderLock> folder_lock = LockSweepFolder(shard, outcome.dir);
-  const std::size_t n = spec.values.size();
+  const std::size_t n = spec.PointCount();
   const std::vector<bool> done = ResumeFinishedPoints(spec, options, &outcome);
   const std::string model = options.pass_model.empty() ? spec.base.pass_model : options.pass_model;
   const bool particles = model == "dem" || model == "liggghts";
@@ -296,10 +290,11 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   // The end of every way of running: the tables from all points.
   auto finish = [&] {
     outcome.ran = static_cast<int>(n) - outcome.resumed;
+    DescribePoints(spec, &outcome);
     outcome.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     WriteSweepTables(outcome, outcome.dir);
-    WriteSweepReport(spec.name, outcome.points, outcome.dir / "report.html");
+    WriteSweepReport(outcome, outcome.dir / "report.html");
     return outcome;
   };
   if (particles && options.jobs > 1 && shard.count == 1) {
@@ -336,69 +331,6 @@ SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& opti
   if (shard.child()) return outcome;  // the parent gathers
   if (shard.count > 1) GatherPoints(spec, options, &outcome);
   return finish();
-}
-
-void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& dir) {
-  json rows = json::array();
-  std::ostringstream csv;
-  csv << std::setprecision(10);
-  const auto& first = outcome.points.front();
-  csv << "parameter,value";
-  for (const double d : first.class_sizes_mm) {
-    for (const char* k : {"mean_pct", "std_pct", "variance", "ci95_half_pct"})
-      csv << "," << k << " " << ClassLabel(d);
-  }
-  csv << ",rules_failed,rules_warned\n";
-  json timing = json::array();
-  for (const auto& p : outcome.points) {
-    json row;
-    row["parameter"] = p.sweep_parameter;
-    row["value"] = p.sweep_value;
-    json stats = json::array();
-    csv << p.sweep_parameter << "," << ValueText(p.sweep_value);
-    for (std::size_t j = 0; j < p.class_stats.size(); ++j) {
-      const auto& s = p.class_stats[j].stats;
-      auto opt = [](const std::optional<double>& x) { return x ? json(*x) : json(nullptr); };
-      if (!s) {
-        stats.push_back(nullptr);
-        csv << ",,,,";
-        continue;
-      }
-      stats.push_back({{"size_mm", p.class_sizes_mm[j]},
-                       {"mean_pct", s->mean},
-                       {"std_pct", opt(s->stddev)},
-                       {"variance", opt(s->variance)},
-                       {"ci95_half_pct", opt(s->half_width)}});
-      csv << "," << s->mean << "," << (s->stddev ? std::to_string(*s->stddev) : "") << ","
-          << (s->variance ? std::to_string(*s->variance) : "") << ","
-          << (s->half_width ? std::to_string(*s->half_width) : "");
-    }
-    row["statistics"] = stats;
-    json rules = json::array();
-    std::string failed, warned;
-    for (const auto& c : p.rules) {
-      rules.push_back(
-          {{"rule", c.rule}, {"verdict", plant::ToString(c.verdict)}, {"text", c.text}});
-      if (c.verdict == plant::Verdict::kFail) failed += (failed.empty() ? "" : ";") + c.rule;
-      if (c.verdict == plant::Verdict::kWarn) warned += (warned.empty() ? "" : ";") + c.rule;
-    }
-    row["rules"] = rules;
-    csv << "," << failed << "," << warned << "\n";
-    rows.push_back(row);
-    json t = json::array();
-    for (const auto& rep : p.replicates) t.push_back(rep.wall_seconds);
-    timing.push_back({{"value", p.sweep_value}, {"replicate_wall_s", t}});
-  }
-  WriteFileAtomically(dir / "sweep.json",
-                      json({{"sweep", outcome.name}, {"points", rows}}).dump(1) + "\n");
-  WriteFileAtomically(dir / "sweep.csv", csv.str());
-  WriteFileAtomically(dir / "timing.json", json({{"sweep", outcome.name},
-                                                 {"wall_s", outcome.wall_seconds},
-                                                 {"points_run", outcome.ran},
-                                                 {"points_resumed", outcome.resumed},
-                                                 {"points", timing}})
-                                                   .dump(1) +
-                                               "\n");
 }
 
 }  // namespace sampleline::twin

@@ -11,6 +11,7 @@
 #include "twin/interrupt.h"
 #include "twin/run_budget.h"
 #include "twin/sweep.h"
+#include "twin/sweep_summary.h"
 
 namespace sampleline::twin {
 namespace {
@@ -50,6 +51,9 @@ int RunSweepCommand(const SweepCommandOptions& o) {
   // SIGINT and SIGTERM stop the points running; what completed is kept (interrupt.h).
   const InterruptHandlers interrupt_handlers;
   options.stop = &ProcessStopRequest();
+  // Exit 1 when any point of any sweep failed (its timing checks, sampling rules, alarms or
+  // increments: the point's own verdict), after every sweep has run.
+  int status = kExitOk;
   for (const auto& spec : specs) {
     const SweepOutcome out = RunSweep(spec, options);
     if (!out.interrupted.empty()) return ReportInterruptedSweep(out);
@@ -57,8 +61,12 @@ int RunSweepCommand(const SweepCommandOptions& o) {
               << " run, " << out.resumed << " resumed) in " << out.wall_seconds << " s\n  "
               << (out.dir / "sweep.json").string() << "\n  " << (out.dir / "sweep.csv").string()
               << "\n  " << (out.dir / "report.html").string() << "\n";
+    const std::vector<std::string> verdict = SweepVerdictLines(out);
+    std::cout << "sweep " << out.name << ": " << verdict.front() << "\n";
+    for (std::size_t i = 1; i < verdict.size(); ++i) std::cout << verdict[i] << "\n";
+    if (out.FailedPoints() > 0) status = kExitFailed;
   }
-  return kExitOk;
+  return status;
 }
 
 }  // namespace
