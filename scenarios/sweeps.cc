@@ -118,7 +118,7 @@ SweepSpec LoadOneSweep(const Context& ctx, const YAML::Node& root,
     if (!by.IsMap())
       ctx.Fail(by, "by", Scalar(by), "expected a mapping with parameter and values",
                "by: {parameter: KEY, values: [...]}");
-    detail::CheckKeys(ctx, by, "by.", {"parameter", "values"});
+    detail::CheckKeys(ctx, by, "by", {"parameter", "values"});
     for (const char* req : {"parameter", "values"}) {
       if (!by[req])
         ctx.Fail(by, std::string("by.") + req, "<missing>", "required key is missing",

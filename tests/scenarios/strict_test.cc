@@ -396,5 +396,50 @@ TEST_F(SweepFiles, ANonScenarioFileIsNamedNotEchoed) {
                   "keys (value <list>;");
 }
 
+// A grid (issue 27 item 4): `by:` names a second parameter and its values; every pair is
+// a point, the first parameter's values outer; bad input is located at its key.
+TEST_F(SweepFiles, AGridsSecondParameterIsCheckedLikeTheFirst) {
+  const std::string head =
+      "name: s\nbase: base.yaml\nparameter: vezin.delay_s\nvalues: [100, 130]\n";
+  Write("g.yaml", head + "by: {parameter: belts.belt_2.speed_cm_per_s, values: [8, 10, 12]}\n");
+  const std::vector<SweepSpec> grid = LoadSweeps(dir_ / "g.yaml");
+  ASSERT_EQ(grid.size(), 1u);
+  const SweepSpec& g = grid.front();
+  ASSERT_TRUE(g.grid());
+  ASSERT_EQ(g.PointCount(), 6u);  // 2 delays x 3 speeds
+  // Row-major, the first parameter outer: point 4 is the second delay with the second speed.
+  EXPECT_EQ(g.Value(4), 130.0);
+  EXPECT_EQ(g.Value2(4), 10.0);
+  EXPECT_EQ(g.Value(2), 100.0);
+  EXPECT_EQ(g.Value2(2), 12.0);
+
+  Write("g.yaml", head + "by: vezin.run_s\n");
+  ExpectError(ErrorOfSweep("g.yaml"),
+              F("g.yaml") + ":5:5: by: expected a mapping with parameter and values");
+  Write("g.yaml", head + "by: {parameter: vezin.run_s}\n");
+  ExpectError(ErrorOfSweep("g.yaml"), F("g.yaml") + ":5:5: by.values: required key is missing");
+  Write("g.yaml", head + "by: {parameter: vezin.run_s, values: [100], step: 2}\n");
+  ExpectError(ErrorOfSweep("g.yaml"), F("g.yaml") + ":5:45: by.step: unknown key");
+  Write("g.yaml", head + "by: {parameter: vezin.delay, values: [100]}\n");
+  ExpectError(ErrorOfSweep("g.yaml"),
+              F("g.yaml") +
+                  ":5:17: by.parameter: not a numeric scenario parameter (did you "
+                  "mean 'vezin.delay_s'?)");
+  Write("g.yaml", head + "by: {parameter: vezin.delay_s, values: [100]}\n");
+  ExpectError(ErrorOfSweep("g.yaml"),
+              F("g.yaml") + ":5:17: by.parameter: the sweep's parameter itself");
+  Write("g.yaml", head + "by: {parameter: vezin.run_s, values: [100, 100]}\n");
+  ExpectError(ErrorOfSweep("g.yaml"), F("g.yaml") + ":5:44: by.values: the value is listed twice");
+  // Each value alone is fine against the base (delay 120 s, cut interval 600 s); the pair
+  // delay 300 s with a 200 s interval is not, and the error says where.
+  Write("g.yaml",
+        "name: s\nbase: base.yaml\nparameter: vezin.delay_s\nvalues: [100, 300]\n"
+        "by: {parameter: primary.cut_interval_s, values: [600, 200]}\n");
+  ExpectError(ErrorOfSweep("g.yaml"), F("g.yaml") + ":4:");
+  EXPECT_NE(ErrorOfSweep("g.yaml").find("the vezin delay is not shorter than the cut interval"),
+            std::string::npos)
+      << ErrorOfSweep("g.yaml");
+}
+
 }  // namespace
 }  // namespace sampleline::scenarios

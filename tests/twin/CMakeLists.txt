@@ -10,6 +10,10 @@ add_dependencies(cli_output_test sampleline)
 sampleline_test(compare_test SOURCES compare_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(compare_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(compare_test sampleline)
+# Sweeps tell the truth (issue 27 item 4): every point's verdict in every output, exit 1.
+sampleline_test(sweep_verdict_test SOURCES sweep_verdict_test.cc LIBS nlohmann_json::nlohmann_json FAST)
+target_include_directories(sweep_verdict_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(sweep_verdict_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)

@@ -220,12 +220,12 @@ TEST(CliOutput, OneNumberingAndOneLabelPerClass) {
 }
 
 // Runs `args` under script(1), which gives the program a terminal, and returns what it
-// wrote there.
-std::string RunOnTerminal(const std::string& args, const fs::path& dir) {
+// wrote there; its status must be `status`.
+std::string RunOnTerminal(const std::string& args, const fs::path& dir, int status = 0) {
   const std::string inner = "'" + cli::Bin() + "' " + args;
   const cli::Outcome o =
       cli::RunProgram("-q -e -c \"" + inner + "\" /dev/null", dir, "/usr/bin/script");
-  EXPECT_EQ(o.status, 0) << o.out << o.err;
+  EXPECT_EQ(o.status, status) << o.out << o.err;
   return o.out;
 }
 
@@ -244,8 +244,10 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   Write(dir / "sweep.yaml",
         "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\nvalues: [40, 50, 60]\n"
         "replicates: 1\nseed: 7\ncycles: 1\npass_model: geometric\n");
+  // Exit 1: the 40 mm point breaks the 3 D aperture rule (45 mm), and a sweep's status is
+  // its points' verdict (issue 27 item 4).
   const std::string sweep =
-      RunOnTerminal(std::string("sweep sweep.yaml --out sw") + cli::kSpeedRuleRelaxed, dir);
+      RunOnTerminal(std::string("sweep sweep.yaml --out sw") + cli::kSpeedRuleRelaxed, dir, 1);
   for (const char* step : {"0/3 sweep s: vezin.aperture_mm=40, replicate 1/1, cycle 1/1",
                            "1/3 sweep s: vezin.aperture_mm=", "3/3 sweep s: "})
     EXPECT_NE(sweep.find(step), std::string::npos) << step << "\n" << sweep;
@@ -257,7 +259,7 @@ TEST(CliOutput, ProgressPerCycleAndPerSweepPointOnATerminal) {
   // Not a terminal: nothing on stderr.
   const cli::Outcome quiet =
       cli::RunProgram(std::string("sweep sweep.yaml --out sw2") + cli::kSpeedRuleRelaxed, dir);
-  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.status, 1);
   EXPECT_EQ(quiet.err, "");
 }
 

@@ -125,6 +125,12 @@ TEST(Cli, RunWritesResultsWhoseBalanceCloses) {
   EXPECT_TRUE(fs::exists(dir / "out/cds_original/replicate_1.lcmlog"));
 }
 
+// A sweep of the shipped plant exits 1 (issue 27 item 4: a sweep's status is its points'
+// verdict): every point fails the 0.6 m/s speed rule (the vezin meets the stream's outer
+// edge at 0.635 m/s, issue 30), apertures under 45 mm the 3 D rule too. These tests are
+// about resuming and refusing, not about the verdict.
+constexpr int kSweepFails = 1;
+
 // Reads a sweep's sweep.json without anything that legitimately differs between runs.
 nlohmann::json SweepTable(const fs::path& file) {
   std::ifstream f(file);
@@ -143,7 +149,7 @@ TEST(Cli, SweepKilledMidwayAndResumedMatchesAnUninterruptedRun) {
          "replicates: 2\nseed: 7\ncycles: 2\npass_model: geometric\n";
   }
   const Outcome whole = RunProgram("sweep sweep.yaml --out whole", dir);
-  ASSERT_EQ(whole.status, 0) << whole.err;
+  ASSERT_EQ(whole.status, kSweepFails) << whole.err;
 
   // Start the same sweep and kill it as soon as its first point is on disk.
   const pid_t pid = fork();
@@ -167,7 +173,7 @@ TEST(Cli, SweepKilledMidwayAndResumedMatchesAnUninterruptedRun) {
   ASSERT_FALSE(fs::exists(dir / "cut/s/sweep.json")) << "the sweep finished before it was killed";
 
   const Outcome resumed = RunProgram("sweep sweep.yaml --out cut", dir);
-  ASSERT_EQ(resumed.status, 0) << resumed.err;
+  ASSERT_EQ(resumed.status, kSweepFails) << resumed.err;
   EXPECT_NE(resumed.out.find("resumed"), std::string::npos);
   EXPECT_EQ(resumed.out.find(" 0 resumed"), std::string::npos)
       << resumed.out;  // something was resumed

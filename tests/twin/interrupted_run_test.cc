@@ -26,6 +26,11 @@
 namespace {
 
 namespace fs = std::filesystem;
+// A sweep of the shipped plant exits 1 (issue 27 item 4: a sweep's status is its points'
+// verdict): every point fails the 0.6 m/s speed rule (the vezin meets the stream's outer
+// edge at 0.635 m/s, issue 30), apertures under 45 mm the 3 D rule too. These tests are
+// about resuming and refusing, not about the verdict.
+constexpr int kSweepFails = 1;
 using sampleline::testing::Bin;
 using sampleline::testing::Outcome;
 using sampleline::testing::Repo;
@@ -213,12 +218,12 @@ TEST(InterruptedSweep, RerunResumesTheFinishedPointsAndRunsTheRest) {
   EXPECT_EQ(partial, finished < 4 ? 1 : 0);
 
   const Outcome again = RunProgram("sweep sweep.yaml --out S", dir);
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, kSweepFails) << again.err;
   const std::string counts =
       "(" + std::to_string(4 - finished) + " run, " + std::to_string(finished) + " resumed)";
   EXPECT_NE(again.out.find(counts), std::string::npos) << again.out;
   const Outcome fresh = RunProgram("sweep sweep.yaml --out F", dir);
-  ASSERT_EQ(fresh.status, 0) << fresh.err;
+  ASSERT_EQ(fresh.status, kSweepFails) << fresh.err;
   // Runs are deterministic: the resumed sweep's tables are a fresh sweep's.
   EXPECT_EQ(Slurp(sweep / "sweep.csv"), Slurp(dir / "F/s/sweep.csv"));
   fs::remove_all(dir);
@@ -232,7 +237,7 @@ TEST(InterruptedSweep, APointStoppedBetweenItsReplicatesRunsAgain) {
   std::ofstream(dir / "sweep.yaml") << "name: s\nbase: base.yaml\nparameter: vezin.aperture_mm\n"
                                        "values: [30, 60]\nreplicates: 2\nseed: 5\n"
                                        "cycles: 1\npass_model: geometric\n";
-  ASSERT_EQ(RunProgram("sweep sweep.yaml --out S", dir).status, 0);
+  ASSERT_EQ(RunProgram("sweep sweep.yaml --out S", dir).status, kSweepFails);
   // The point as a stop after its first replicate leaves it (results_json.cc, run_partial.cc).
   const fs::path file = dir / "S/s/vezin.aperture_mm=60/results.json";
   nlohmann::json j = nlohmann::json::parse(Slurp(file));
@@ -244,7 +249,7 @@ TEST(InterruptedSweep, APointStoppedBetweenItsReplicatesRunsAgain) {
           "cycles_completed": 0, "missed_cycles": [[0, 0]]}]})");
   std::ofstream(file) << j.dump();
   const Outcome again = RunProgram("sweep sweep.yaml --out S", dir);
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, kSweepFails) << again.err;
   // Two points: the partial one runs, the other resumes.
   EXPECT_NE(again.out.find("(1 run, 1 resumed)"), std::string::npos) << again.out;
   const nlohmann::json rerun = nlohmann::json::parse(Slurp(file));

@@ -32,6 +32,11 @@ using sampleline::testing::TempDir;
 
 // A verdict (0 pass, 1 a failed check) is a finished run; 2 and 3 are not.
 bool Finished(const Outcome& o) { return o.status == 0 || o.status == 1; }
+// A sweep of the shipped plant exits 1 (issue 27 item 4: a sweep's status is its points'
+// verdict): every point fails the 0.6 m/s speed rule (the vezin meets the stream's outer
+// edge at 0.635 m/s, issue 30), apertures under 45 mm the 3 D rule too. These tests are
+// about resuming and refusing, not about the verdict.
+constexpr int kSweepFails = 1;
 
 // The six-point sweep of cli_test.cc's resume test: two replicates of two cycles a point,
 // a few tenths of a second each on the geometric model.
@@ -49,7 +54,7 @@ fs::path SixPointSweep(const std::string& name, int seed = 7) {
 TEST(OutputFolder, SweepRerunWithASetRefusesInsteadOfResumingStaleResults) {
   const fs::path dir = SixPointSweep("stale_set");
   const Outcome first = RunProgram("sweep sweep.yaml --out out", dir);
-  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_EQ(first.status, kSweepFails) << first.err;
   EXPECT_NE(first.out.find("(6 run, 0 resumed)"), std::string::npos) << first.out;
   const std::string csv = Slurp(dir / "out/s/sweep.csv");
 
@@ -66,17 +71,17 @@ TEST(OutputFolder, SweepRerunWithASetRefusesInsteadOfResumingStaleResults) {
   // --force runs every point again; its tables are those of a fresh sweep with the --set.
   const Outcome forced =
       RunProgram("sweep sweep.yaml --out out --set feed.feed_rate_t_per_h=120 --force", dir);
-  ASSERT_EQ(forced.status, 0) << forced.err;
+  ASSERT_EQ(forced.status, kSweepFails) << forced.err;
   EXPECT_NE(forced.out.find("(6 run, 0 resumed)"), std::string::npos) << forced.out;
   const Outcome fresh =
       RunProgram("sweep sweep.yaml --out fresh --set feed.feed_rate_t_per_h=120", dir);
-  ASSERT_EQ(fresh.status, 0) << fresh.err;
+  ASSERT_EQ(fresh.status, kSweepFails) << fresh.err;
   EXPECT_EQ(Slurp(dir / "out/s/sweep.csv"), Slurp(dir / "fresh/s/sweep.csv"));
   EXPECT_NE(Slurp(dir / "out/s/sweep.csv"), csv);
   // The identical request resumes every point.
   const Outcome again =
       RunProgram("sweep sweep.yaml --out out --set feed.feed_rate_t_per_h=120", dir);
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, kSweepFails) << again.err;
   EXPECT_NE(again.out.find("(0 run, 6 resumed)"), std::string::npos) << again.out;
 }
 
@@ -87,7 +92,7 @@ TEST(OutputFolder, SweepRerunWithASetRefusesInsteadOfResumingStaleResults) {
 TEST(OutputFolder, APointWithAReplicateStoppedMidwayRunsAgain) {
   const fs::path dir = SixPointSweep("stopped_point");
   const Outcome first = RunProgram("sweep sweep.yaml --out S", dir);
-  ASSERT_EQ(first.status, 0) << first.err;
+  ASSERT_EQ(first.status, kSweepFails) << first.err;
   // The point as a stopped run leaves it: its replicate records the error that stopped it
   // (results_json.cc writes "error" for such a replicate).
   fs::path point;
@@ -99,7 +104,7 @@ TEST(OutputFolder, APointWithAReplicateStoppedMidwayRunsAgain) {
   stopped["replicates"][0]["error"] = "run stopped: the event cap (--max-events) was reached";
   std::ofstream(point / "results.json") << stopped.dump();
   const Outcome again = RunProgram("sweep sweep.yaml --out S", dir);
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, kSweepFails) << again.err;
   // SixPointSweep has six points: the stopped one runs, the other five resume.
   EXPECT_NE(again.out.find("(1 run, 5 resumed)"), std::string::npos) << again.out;
   EXPECT_FALSE(
@@ -108,7 +113,7 @@ TEST(OutputFolder, APointWithAReplicateStoppedMidwayRunsAgain) {
 
 TEST(OutputFolder, SweepRerunWithAnotherPassModelOrSeedRefuses) {
   const fs::path dir = SixPointSweep("stale_model");
-  ASSERT_EQ(RunProgram("sweep sweep.yaml --out out", dir).status, 0);
+  ASSERT_EQ(RunProgram("sweep sweep.yaml --out out", dir).status, kSweepFails);
   const std::string csv = Slurp(dir / "out/s/sweep.csv");
   const Outcome model = RunProgram("sweep sweep.yaml --out out --pass-model dem", dir);
   EXPECT_EQ(model.status, 2) << model.out << model.err;
@@ -132,7 +137,7 @@ TEST(OutputFolder, DistinctValuesGetDistinctFoldersAndDuplicatesAreRefused) {
                                     << "values: [30, 30.00000000001]\nreplicates: 1\ncycles: 1\n"
                                        "pass_model: geometric\n";
   const Outcome close = RunProgram("sweep close.yaml --out out", dir);
-  ASSERT_EQ(close.status, 0) << close.err;
+  ASSERT_EQ(close.status, kSweepFails) << close.err;
   EXPECT_NE(close.out.find("(2 run, 0 resumed)"), std::string::npos) << close.out;
   EXPECT_TRUE(fs::exists(dir / "out/s/vezin.aperture_mm=30/results.json"));
   EXPECT_TRUE(fs::exists(dir / "out/s/vezin.aperture_mm=30.00000000001/results.json"));
