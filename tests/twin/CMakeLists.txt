@@ -41,6 +41,12 @@ if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}
   set_tests_properties(report_browser PROPERTIES LABELS browser TIMEOUT 300
     RESOURCE_LOCK chromium COST 30
     ENVIRONMENT "SAMPLELINE_BIN=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAMPLELINE_BINARY_DIR=${PROJECT_BINARY_DIR};SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web;LCM_DEFAULT_URL=memq://")
+  # The sweep's page (issue 27 item 4): badges, verdict, a grid's heat map.
+  add_test(NAME sweep_report_browser
+           COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.test.mjs)
+  set_tests_properties(sweep_report_browser PROPERTIES LABELS browser TIMEOUT 300
+    RESOURCE_LOCK chromium COST 10
+    ENVIRONMENT "SAMPLELINE_BIN=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web;LCM_DEFAULT_URL=memq://")
 else()
   message(FATAL_ERROR "tests/twin: the report's browser test needs node, /usr/bin/chromium and web/node_modules/playwright-core: run ./scripts/setup.sh")
 endif()

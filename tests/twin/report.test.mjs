@@ -208,23 +208,7 @@ test('report of a long run: the cycles as a distribution, the odd ones listed', 
   assert.ok(result);
 });
 
-test('a sweep report puts the swept parameter on a numeric axis with its name and unit', async () => {
-  const dir = mkdtempSync(join(tmpdir(), 'sampleline-sweep-report-'));
-  execFileSync(bin, ['sweep', join(src, 'scenarios/study/ci_small.yaml'), '--out', dir, '--pass-model', 'geometric'], { stdio: 'ignore' });
-  const { result, errors } = await withReport(join(dir, 'ci_small/report.html'), join(dir, 'sweep.png'), async page => {
-    const cs = await charts(page);
-    assert.equal(cs.length, 5);
-    for (const c of cs) {
-      assert.ok(c.drawn && c.points > 0, c.id);
-      assert.equal(c.xType, 'linear', c.id);
-      // The schema's meaning and unit of vezin.aperture_mm, not the raw key.
-      assert.equal(c.xTitle, 'Vezin cutter aperture at the stream (mm)');
-    }
-    return (await tableRows(page, 'summary-table')).length;
-  });
-  assert.deepEqual(errors, []);
-  assert.equal(result, 1 + 2);  // header + two points
-});
+// The sweep's page: tests/twin/sweep_report.test.mjs (issue 27 item 4).
 
 // `compare` (issue 27 item 1): a what-if that fails where its baseline passes says so at
 // the top of the page; the table of paired differences and its plot hold compare.json's
