@@ -24,7 +24,7 @@ add_library(sampleline_twin
   sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc run_summary.cc progress.cc
   json_parts.cc run_budget.cc json_stream.cc run_fingerprint.cc output_lock.cc run_staging.cc
   interrupt.cc run_partial.cc sweep_point.cc sweep_tables.cc sweep_verdict.cc sweep_summary.cc
-  sweep_report.cc
+  sweep_report.cc window_prediction.cc window.cc window_report.cc
   cycle_figures.cc comparison.cc comparison_table.cc comparison_json.cc comparison_report.cc
   ${report_assets_cc}
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)
@@ -50,7 +50,7 @@ add_library(sampleline_cli
   cli/validate_command.cc cli/describe_command.cc cli/replay_command.cc
   cli/calibrate_command.cc cli/calibrate_edge_rebound.cc cli/calibrate_segregation.cc
   cli/calibrate_segregation_experiment.cc cli/compare_pass_command.cc cli/compare_pass_report.cc
-  cli/dashboard_command.cc cli/compare_command.cc)
+  cli/dashboard_command.cc cli/compare_command.cc cli/window_command.cc)
 target_link_libraries(sampleline_cli PUBLIC sampleline_analysis PRIVATE CLI11::CLI11)
 sampleline_warnings(sampleline_cli)
 

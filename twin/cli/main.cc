@@ -28,6 +28,7 @@
 #include "twin/cli/run_command.h"
 #include "twin/cli/sweep_command.h"
 #include "twin/cli/validate_command.h"
+#include "twin/cli/window_command.h"
 #include "twin/version.h"
 
 namespace {
@@ -74,6 +75,7 @@ int main(int argc, char** argv) {
   const std::vector<twin::Command> commands = {twin::AddRunCommand(app, twin::CompareWithBaseline),
                                                twin::AddCompareCommand(app),
                                                twin::AddSweepCommand(app),
+                                               twin::AddWindowCommand(app),
                                                twin::AddCheckTimingCommand(app),
                                                twin::AddValidateCommand(app),
                                                twin::AddDescribeCommand(app),

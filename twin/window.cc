@@ -1,0 +1,298 @@
+#include "twin/window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+
+#include "scenarios/scenario_error.h"
+#include "twin/results_json.h"
+#include "twin/sweep_point.h"
+#include "twin/sweep_summary.h"
+#include "twin/twin.h"
+#include "twin/window_prediction.h"
+
+namespace sampleline::twin {
+namespace {
+
+// The key's value in the scenario, as a number. @throws ScenarioError when the key is no
+// numeric parameter.
+double CurrentValue(const scenarios::Scenario& scenario, const std::string& key) {
+  scenarios::Scenario probe = scenario;
+  for (const auto& p : scenarios::ResolveParameters(scenario)) {
+    if (p.key != key) continue;
+    char* end = nullptr;
+    const double v = std::strtod(p.value.c_str(), &end);
+    if (end != p.value.c_str()) {
+      scenarios::SetParameter(probe, key, v, "--key");  // numeric, else it throws
+      return v;
+    }
+  }
+  scenarios::SetParameter(probe, key, 0.0, "--key");  // throws with a suggestion
+  throw scenarios::ScenarioError("--key", 0, 0, "--key", key, "not a numeric scenario parameter",
+                                 "a numeric key listed by 'sampleline describe'");
+}
+
+// The checks `s` fails that the window asks about (all but the independent ones).
+std::vector<std::string> Dependent(const std::vector<std::string>& failing,
+                                   const std::vector<IndependentCheck>& independent) {
+  std::vector<std::string> out;
+  for (const std::string& f : failing) {
+    const bool skip = std::any_of(independent.begin(), independent.end(),
+                                  [&f](const IndependentCheck& i) { return i.check == f; });
+    if (!skip) out.push_back(f);
+  }
+  return out;
+}
+
+// The sampling rules that fail at every valid sample of the range.
+std::vector<IndependentCheck> IndependentRules(const std::vector<PredictedSetting>& grid) {
+  std::vector<IndependentCheck> out;
+  const PredictedSetting* first = nullptr;
+  for (const PredictedSetting& s : grid)
+    if (s.invalid.empty() && !first) first = &s;
+  if (!first) return out;
+  for (const plant::CheckResult& r : first->rules) {
+    if (r.verdict != plant::Verdict::kFail) continue;
+    bool everywhere = true, constant = true;
+    for (const PredictedSetting& s : grid) {
+      if (!s.invalid.empty()) continue;
+      const auto it = std::find_if(s.rules.begin(), s.rules.end(),
+                                   [&r](const plant::CheckResult& x) { return x.rule == r.rule; });
+      everywhere = everywhere && it != s.rules.end() && it->verdict == plant::Verdict::kFail;
+      constant = constant && it != s.rules.end() && it->figures == r.figures;
+    }
+    if (everywhere) out.push_back({RuleCheckName(r.rule), r.text, constant});
+  }
+  return out;
+}
+
+bool PredictedHolds(const PredictedSetting& s, const std::vector<IndependentCheck>& independent) {
+  return s.invalid.empty() && Dependent(s.failing, independent).empty();
+}
+
+// The closed forms' edge between `holds` and `fails` (values of the key), to the bit, and
+// the check that fails just past it.
+std::pair<double, std::string> PredictedEdge(const scenarios::Scenario& base,
+                                             const std::string& key, double holds, double fails,
+                                             const std::vector<IndependentCheck>& independent) {
+  for (int i = 0; i < 60; ++i) {
+    const double mid = 0.5 * (holds + fails);
+    if (mid == holds || mid == fails) break;
+    (PredictedHolds(PredictSetting(base, key, mid), independent) ? holds : fails) = mid;
+  }
+  const PredictedSetting past = PredictSetting(base, key, fails);
+  const std::vector<std::string> failing = Dependent(past.failing, independent);
+  return {holds, !past.invalid.empty() ? "invalid setting: " + past.invalid
+                 : failing.empty()     ? ""
+                                       : failing.front()};
+}
+
+// Step 1: the bracket from the closed forms. False when no sample holds.
+bool Bracket(const scenarios::Scenario& base, const WindowOptions& o, WindowResult* w) {
+  std::vector<PredictedSetting> grid;
+  for (int i = 0; i < o.grid; ++i) {
+    const double x = w->range_low + (w->range_high - w->range_low) * i / (o.grid - 1);
+    grid.push_back(PredictSetting(base, o.key, x));
+  }
+  w->independent = IndependentRules(grid);
+  int best_first = -1, best_last = -2;
+  for (int i = 0; i < o.grid;) {
+    if (!PredictedHolds(grid[i], w->independent)) {
+      ++i;
+      continue;
+    }
+    int j = i;
+    while (j + 1 < o.grid && PredictedHolds(grid[j + 1], w->independent)) ++j;
+    if (j - i > best_last - best_first) best_first = i, best_last = j;
+    i = j + 1;
+  }
+  if (best_first < 0) return false;
+  w->low.predicted = grid[best_first].value;
+  w->high.predicted = grid[best_last].value;
+  if (best_first > 0) {
+    std::tie(w->low.predicted, w->low.predicted_check) = PredictedEdge(
+        base, o.key, grid[best_first].value, grid[best_first - 1].value, w->independent);
+  }
+  if (best_last + 1 < o.grid) {
+    std::tie(w->high.predicted, w->high.predicted_check) = PredictedEdge(
+        base, o.key, grid[best_last].value, grid[best_last + 1].value, w->independent);
+  }
+  return true;
+}
+
+// Every setting simulated, once each (the two edges may run side by side).
+class SettingRunner {
+ public:
+  SettingRunner(const scenarios::Scenario& base, const WindowOptions& options,
+                const std::vector<IndependentCheck>& independent)
+      : base_(base), options_(options), independent_(independent) {}
+
+  SimulatedSetting At(double value) {
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = done_.find(value);
+      if (it != done_.end()) return it->second;
+    }
+    SimulatedSetting s = Run(value);
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return done_.emplace(value, std::move(s)).first->second;
+  }
+
+  std::vector<SimulatedSetting> All() const {
+    std::vector<SimulatedSetting> out;
+    for (const auto& [value, s] : done_) out.push_back(s);
+    return out;
+  }
+
+ private:
+  // One replicate of the window's cycles at `value`, its results.json written below the
+  // window's folder and its verdict read back from it (as a sweep point's, sweep_verdict.h).
+  SimulatedSetting Run(double value) const {
+    SimulatedSetting s;
+    s.value = value;
+    scenarios::Scenario sc = base_;
+    try {
+      scenarios::SetParameter(sc, options_.key, value, "window");
+    } catch (const scenarios::ScenarioError& e) {
+      s.failures.push_back(std::string("invalid setting: ") + e.what());
+      s.worst_check = "invalid setting";
+      return s;
+    }
+    TwinOptions to;
+    to.replicates = 1;
+    to.cycles = options_.cycles;
+    to.seed = options_.seed;
+    to.pass_model = options_.pass_model;
+    RunResults r = RunScenario(sc, to);
+    const std::filesystem::path dir = options_.dir / (options_.key + "=" + SweepValueText(value));
+    std::filesystem::create_directories(dir);
+    WriteResultsJson(r, dir / "results.json");
+    s.verdict = ReadPointVerdict(dir / "results.json");
+    Judge(&s);
+    return s;
+  }
+
+  // Holds when no timing check fails in more than the limit's share of the cycles, no
+  // dependent rule fails and nothing else failed; the worst check is the one failing most.
+  void Judge(SimulatedSetting* s) const {
+    for (const SweepCheckTally& t : s->verdict.timing) {
+      if (t.rate.rate() > s->worst_rate || s->worst_check.empty()) {
+        s->worst_rate = t.rate.rate();
+        s->worst_high = t.rate.upper;
+        s->worst_check = TimingCheckName(t.rule);
+      }
+      if (t.rate.rate() > options_.max_failure_rate) s->failures.push_back(DescribeFailedCheck(t));
+    }
+    for (const SweepCheckTally& t : s->verdict.rules) {
+      const std::string name = RuleCheckName(t.rule);
+      if (t.failed == 0 || !Dependent({name}, independent_).size()) continue;
+      s->failures.push_back(DescribeFailedCheck(t));
+      s->worst_check = name;  // a rule fails the setting outright
+      s->worst_rate = s->worst_high = 1.0;
+    }
+    s->failures.insert(s->failures.end(), s->verdict.other_failures.begin(),
+                       s->verdict.other_failures.end());
+    s->holds = s->failures.empty();
+  }
+
+  const scenarios::Scenario& base_;
+  const WindowOptions& options_;
+  const std::vector<IndependentCheck>& independent_;
+  std::mutex mutex_;
+  std::map<double, SimulatedSetting> done_;
+};
+
+// Step 2 at one edge: from the predicted edge outwards (doubling steps) until a setting
+// fails or the range ends, then bisection between the last holding and the first failing.
+void FindEdge(SettingRunner& run, const WindowResult& w, double centre, bool upper,
+              double tolerance, WindowEdge* e) {
+  const double end = upper ? w.range_high : w.range_low;
+  double holds = centre, probe = e->predicted, fails = centre;
+  double step = std::max(tolerance, std::abs(end - centre) / 400.0);
+  for (;;) {
+    if (!run.At(probe).holds) {
+      fails = probe;
+      break;
+    }
+    holds = probe;
+    if (probe == end) {
+      e->at_range_end = true;
+      e->inside = e->outside = end;
+      return;
+    }
+    probe = upper ? std::min(end, probe + step) : std::max(end, probe - step);
+    step *= 2.0;
+  }
+  while (std::abs(fails - holds) > tolerance) {
+    const double mid = 0.5 * (holds + fails);
+    (run.At(mid).holds ? holds : fails) = mid;
+  }
+  e->inside = holds;
+  e->outside = fails;
+  const SimulatedSetting f = run.At(fails);
+  e->limiting_check = f.worst_check;
+  e->limiting_rate = f.worst_rate;
+  e->limiting_high = f.worst_high;
+}
+
+void Range(const scenarios::Scenario& base, const WindowOptions& o, WindowResult* w) {
+  const double v = CurrentValue(base, o.key);
+  w->range_low = o.range_low.value_or(0.5 * v);
+  w->range_high = o.range_high.value_or(2.0 * v);
+  if (!(w->range_low < w->range_high))
+    throw scenarios::ScenarioError(
+        "--range", 0, 0, "--range",
+        SweepValueText(w->range_low) + ":" + SweepValueText(w->range_high),
+        v == 0.0 && !o.range_high ? "the scenario's value is 0: no default range"
+                                  : "the range is empty",
+        "A:B with A < B, in the key's unit");
+}
+
+}  // namespace
+
+WindowResult FindWindow(const scenarios::Scenario& base, const WindowOptions& o) {
+  WindowResult w;
+  w.key = o.key;
+  w.scenario = base.line.name;
+  Range(base, o, &w);
+  w.turn_s = plant::PredictCycle(base.line).turn_s;
+  w.predicted = Bracket(base, o, &w);
+  if (!w.predicted) {
+    w.not_found = "the closed forms hold nowhere in the range";
+    return w;
+  }
+  SettingRunner run(base, o, w.independent);
+  const double centre = 0.5 * (w.low.predicted + w.high.predicted);
+  if (!run.At(centre).holds) {
+    w.not_found = "the simulation fails at the centre of the closed forms' window (" +
+                  SweepValueText(centre) + ")";
+    w.settings = run.All();
+    return w;
+  }
+  w.found = true;
+  const double tolerance = o.tolerance_of_range * (w.range_high - w.range_low);
+  std::exception_ptr low_error;
+  std::thread low;
+  auto find_low = [&] {
+    try {
+      FindEdge(run, w, centre, false, tolerance, &w.low);
+    } catch (...) {
+      low_error = std::current_exception();
+    }
+  };
+  if (o.jobs > 1) low = std::thread(find_low);
+  FindEdge(run, w, centre, true, tolerance, &w.high);
+  if (low.joinable())
+    low.join();
+  else
+    find_low();
+  if (low_error) std::rethrow_exception(low_error);
+  w.settings = run.All();
+  return w;
+}
+
+}  // namespace sampleline::twin
