@@ -14,6 +14,10 @@ add_dependencies(compare_test sampleline)
 sampleline_test(sweep_verdict_test SOURCES sweep_verdict_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(sweep_verdict_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(sweep_verdict_test sampleline)
+# `window` (issue 27 item 3): edges against the closed forms, the limiting checks.
+sampleline_test(window_test SOURCES window_test.cc LIBS sampleline_scenarios nlohmann_json::nlohmann_json FAST)
+target_include_directories(window_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(window_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
