@@ -180,7 +180,7 @@ class SettingRunner {
   // dependent rule fails and nothing else failed; the worst check is the one failing most.
   void Judge(SimulatedSetting* s) const {
     for (const SweepCheckTally& t : s->verdict.timing) {
-      if (t.rate.rate() > s->worst_rate || s->worst_check.empty()) {
+      if (t.rate.rate() > s->worst_rate) {
         s->worst_rate = t.rate.rate();
         s->worst_high = t.rate.upper;
         s->worst_check = TimingCheckName(t.rule);
@@ -197,6 +197,7 @@ class SettingRunner {
     s->failures.insert(s->failures.end(), s->verdict.other_failures.begin(),
                        s->verdict.other_failures.end());
     s->holds = s->failures.empty();
+    if (!s->holds && s->worst_check.empty()) s->worst_check = s->failures.front();
   }
 
   const scenarios::Scenario& base_;
