@@ -26,6 +26,7 @@
 #include "twin/sweep_point.h"
 #include "twin/sweep_report.h"
 #include "twin/sweep_shards.h"
+#include "twin/sweep_tables.h"
 
 namespace sampleline::twin {
 namespace {
@@ -266,12 +267,6 @@ void DescribePoints(const scenarios::SweepSpec& spec, SweepOutcome* outcome) {
 }
 
 }  // namespace
-
-int SweepOutcome::FailedPoints() const {
-  int failed = 0;
-  for (const SweepPointVerdict& v : verdicts) failed += v.failed ? 1 : 0;
-  return failed;
-}
 
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options) {
   const auto start = std::chrono::steady_clock::now();

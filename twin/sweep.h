@@ -14,7 +14,7 @@
 
 #include "scenarios/scenario.h"
 #include "twin/run_results.h"
-#include "twin/sweep_verdict.h"
+#include "twin/sweep_outcome.h"
 #include "twin/twin.h"
 
 namespace sampleline::twin {
@@ -34,33 +34,7 @@ struct SweepOptions {
   const StopRequest* stop = nullptr;
 };
 
-struct SweepOutcome {
-  std::string name;
-  std::filesystem::path dir;
-  std::vector<RunResults> points;
-  /// Per point: its folder's name, its values (value_2: a grid's second parameter) and its
-  /// verdict (from its results.json). Set for a complete sweep.
-  std::string parameter, parameter_2;  // parameter_2 "": one parameter
-  std::vector<std::string> point_names;
-  std::vector<double> values, values_2;
-  std::vector<SweepPointVerdict> verdicts;
-  int resumed = 0;  // points taken from an earlier, interrupted run
-  int ran = 0;
-  double wall_seconds = 0.0;
-  /// Why the sweep stopped before every point was done ("" : it is complete), and the
-  /// points it left to a rerun (stopped midway, or not run).
-  std::string interrupted;
-  std::vector<std::string> unfinished;
-
-  int FailedPoints() const;
-};
-
 /// @throws scenarios::ScenarioError on bad input, std::runtime_error on run failures.
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options);
-
-/// sweep.json and sweep.csv: one row per point with its values, its verdict, the per-class
-/// statistics, the rule verdicts and each timing check's failures and failure rate (no wall
-/// times: they differ between runs; those go to timing.json). twin/sweep_tables.cc.
-void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& dir);
 
 }  // namespace sampleline::twin

@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "twin/sweep.h"
+#include "twin/sweep_outcome.h"
 
 namespace sampleline::twin {
 

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "twin/sweep.h"
+#include "twin/sweep_outcome.h"
 
 namespace sampleline::twin {
 

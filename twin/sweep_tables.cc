@@ -1,4 +1,4 @@
-// sweep.json, sweep.csv and timing.json of a complete sweep (twin/sweep.h).
+#include "twin/sweep_tables.h"
 
 #include <algorithm>
 #include <iomanip>
@@ -10,7 +10,6 @@
 
 #include "twin/atomic_file.h"
 #include "twin/labels.h"
-#include "twin/sweep.h"
 #include "twin/sweep_point.h"
 
 namespace sampleline::twin {
