@@ -17,6 +17,12 @@ std::string SweepValueText(double value) {
   return text;
 }
 
+std::string ParameterUnit(const std::string& key) {
+  for (const auto& p : scenarios::DescribeParameters())
+    if (p.key == key) return p.unit;
+  return "";
+}
+
 std::string PointDirName(const scenarios::SweepSpec& spec, std::size_t k) {
   std::string name = spec.parameter + "=" + SweepValueText(spec.Value(k));
   if (spec.grid()) name += "," + spec.parameter_2 + "=" + SweepValueText(spec.Value2(k));

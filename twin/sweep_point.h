@@ -15,6 +15,9 @@ namespace sampleline::twin {
 /// values never share a folder or look alike in sweep.csv (30 and 30.00000000001 did).
 std::string SweepValueText(double value);
 
+/// The schema's unit of `key` ("s", "cm/s"; "" : dimensionless or unknown).
+std::string ParameterUnit(const std::string& key);
+
 /// Point k's folder below the sweep's.
 std::string PointDirName(const scenarios::SweepSpec& spec, std::size_t k);
 

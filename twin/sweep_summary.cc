@@ -9,14 +9,8 @@
 namespace sampleline::twin {
 namespace {
 
-std::string UnitOf(const std::string& key) {
-  for (const auto& p : scenarios::DescribeParameters())
-    if (p.key == key) return p.unit;
-  return "";
-}
-
 std::string ValueLabel(const std::string& key, double value) {
-  const std::string unit = UnitOf(key);
+  const std::string unit = ParameterUnit(key);
   return SweepValueText(value) + (unit.empty() ? "" : " " + unit);
 }
 

@@ -5,18 +5,13 @@
 
 #include "scenarios/scenario.h"
 #include "twin/atomic_file.h"
+#include "twin/sweep_point.h"
 #include "twin/sweep_report.h"
 
 namespace sampleline::twin {
 namespace {
 
 using nlohmann::json;
-
-std::string UnitOf(const std::string& key) {
-  for (const auto& p : scenarios::DescribeParameters())
-    if (p.key == key) return p.unit;
-  return "";
-}
 
 std::string Percent(double share) {
   char text[32];
@@ -43,8 +38,8 @@ std::string PredictedEdgeText(const WindowEdge& e, const std::string& unit) {
 
 std::string SimulatedEdgeText(const WindowEdge& e, const std::string& unit) {
   if (e.at_range_end) return Shown(e.inside) + " " + unit + " (holds to the range's end)";
-  return Shown(e.inside) + " " + unit + " (holds; " + Shown(e.outside) + " " +
-         unit + " fails: " + e.limiting_check + " in " + Percent(e.limiting_rate) +
+  return Shown(e.inside) + " " + unit + " (holds; " + Shown(e.outside) + " " + unit +
+         " fails: " + e.limiting_check + " in " + Percent(e.limiting_rate) +
          " of the cycles, 95 % upper bound " + Percent(e.limiting_high) + ")";
 }
 
@@ -75,9 +70,8 @@ json EdgeJson(const WindowEdge& e) {
 }  // namespace
 
 std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions& o) {
-  const std::string unit = UnitOf(w.key);
-  const std::string range =
-      Shown(w.range_low) + "-" + Shown(w.range_high) + " " + unit;
+  const std::string unit = ParameterUnit(w.key);
+  const std::string range = Shown(w.range_low) + "-" + Shown(w.range_high) + " " + unit;
   std::vector<std::string> lines;
   lines.push_back("window of " + w.key + " for " + w.scenario + " over " + range + ": " +
                   std::to_string(o.cycles) + " cycles a setting, " + o.pass_model +
