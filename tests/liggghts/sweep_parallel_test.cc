@@ -14,6 +14,10 @@ namespace sampleline::testing {
 namespace {
 
 namespace fs = std::filesystem;
+// The shipped plant fails the 0.6 m/s speed rule at every point (issue 30), and a sweep's
+// status is its points' verdict (issue 27 item 4): these sweeps exit 1, under mpirun too
+// (rank 0 gathers and exits 1; mpirun exits with it).
+constexpr int kSweepFails = 1;
 
 void WriteSweep(const fs::path& dir, const std::string& model, const std::string& values,
                 int replicates) {
@@ -53,7 +57,7 @@ void RunOneAndTwoJobs(const fs::path& dir) {
   for (const char* jobs : {"1", "2"}) {
     const std::string out = std::string(jobs) == "1" ? "one" : "two";
     const Outcome o = RunProgram("sweep sweep.yaml --out " + out + " --jobs " + jobs, dir);
-    ASSERT_EQ(o.status, 0) << o.err;
+    ASSERT_EQ(o.status, kSweepFails) << o.err;
   }
 }
 
@@ -67,7 +71,7 @@ TEST(SweepParallel, JobsAndMpiRanksGiveTheSameResultsAsOneProcess) {
       "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -np 2 --oversubscribe '" +
           Bin() + "' sweep sweep.yaml --out mpi",
       dir, "env");
-  ASSERT_EQ(mpi.status, 0) << mpi.err << mpi.out;
+  ASSERT_EQ(mpi.status, kSweepFails) << mpi.err << mpi.out;
   ExpectSameResults(dir / "one/s", dir / "two/s");
   ExpectSameResults(dir / "one/s", dir / "mpi/s");
 }
@@ -80,7 +84,7 @@ TEST(SweepParallel, ParticleStagePointsRunAsProcesses) {
   ExpectSameResults(dir / "one/s", dir / "two/s");
   // Resumable the same way: a second run takes every point from disk.
   const Outcome again = RunProgram("sweep sweep.yaml --out two --jobs 2", dir);
-  ASSERT_EQ(again.status, 0) << again.err;
+  ASSERT_EQ(again.status, kSweepFails) << again.err;
   EXPECT_NE(again.out.find("2 resumed"), std::string::npos) << again.out;
   ExpectSameResults(dir / "one/s", dir / "two/s");
 }

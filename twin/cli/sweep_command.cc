@@ -61,6 +61,9 @@ int RunSweepCommand(const SweepCommandOptions& o) {
               << " run, " << out.resumed << " resumed) in " << out.wall_seconds << " s\n  "
               << (out.dir / "sweep.json").string() << "\n  " << (out.dir / "sweep.csv").string()
               << "\n  " << (out.dir / "report.html").string() << "\n";
+    // A --jobs child or an mpirun rank other than 0 gathers nothing: its parent (rank 0)
+    // reports the points' verdicts and exits with them.
+    if (out.verdicts.empty()) continue;
     const std::vector<std::string> verdict = SweepVerdictLines(out);
     std::cout << "sweep " << out.name << ": " << verdict.front() << "\n";
     for (std::size_t i = 1; i < verdict.size(); ++i) std::cout << verdict[i] << "\n";
