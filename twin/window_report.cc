@@ -99,7 +99,7 @@ std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions&
 }
 
 void WriteWindowFiles(const WindowResult& w, const WindowOptions& o, const std::string& version,
-                      const std::filesystem::path& dir) {
+                      const std::string& request, const std::filesystem::path& dir) {
   json points = json::array();
   for (const SimulatedSetting& s : w.settings) points.push_back(SettingJson(s));
   json independent = json::array();
@@ -116,6 +116,7 @@ void WriteWindowFiles(const WindowResult& w, const WindowOptions& o, const std::
                {"max_failure_rate", o.max_failure_rate},
                {"criterion", "point estimate"},
                {"version", version},
+               {"request", request},
                {"predicted", w.predicted},
                {"found", w.found && w.independent.empty()},
                {"window_found", w.found},

@@ -18,7 +18,9 @@ namespace sampleline::twin {
 std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions& o);
 
 /// window.json and report.html in `dir`.
+/// `request` identifies what was asked (window_command.cc): a rerun of another request
+/// refuses the folder.
 void WriteWindowFiles(const WindowResult& w, const WindowOptions& o, const std::string& version,
-                      const std::filesystem::path& dir);
+                      const std::string& request, const std::filesystem::path& dir);
 
 }  // namespace sampleline::twin

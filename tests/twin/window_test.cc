@@ -91,6 +91,24 @@ TEST(Window, WithTheSpeedRuleRelaxedAWindowExits0) {
       << o.out;
 }
 
+// No silent overwrite (issue 27 item 8): a window of another request refuses the folder
+// (exit 2) and names the way out; the same request runs again; --force replaces it.
+TEST(Window, AnotherRequestRefusesTheFolderUnlessForced) {
+  const fs::path dir = cli::TempDir("window_folder");
+  const std::string run = "window '" + (cli::Repo() / "scenarios/cds_original.yaml").string() +
+                          "' --key vezin.delay_s --range 100:130 --out out --cycles ";
+  ASSERT_EQ(cli::RunProgram(run + "2", dir).status, 1);
+  EXPECT_EQ(cli::RunProgram(run + "2", dir).status, 1);  // the same request
+  const cli::Outcome other = cli::RunProgram(run + "3", dir);
+  EXPECT_EQ(other.status, 2) << other.out << other.err;
+  EXPECT_NE(other.err.find("holds the window of another configuration or search"),
+            std::string::npos)
+      << other.err;
+  EXPECT_NE(other.err.find("add --force to replace it"), std::string::npos) << other.err;
+  EXPECT_EQ(cli::RunProgram(run + "3 --force", dir).status, 1);
+  EXPECT_EQ(WindowJson(dir)["cycles"], 3);
+}
+
 TEST(Window, BadInputExits2AndSaysWhatIsAllowed) {
   const fs::path dir = cli::TempDir("window_bad");
   const std::string scenario = "'" + (cli::Repo() / "scenarios/cds_original.yaml").string() + "'";

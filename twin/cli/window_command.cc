@@ -1,8 +1,14 @@
 #include "twin/cli/window_command.h"
 
 #include <CLI/CLI.hpp>
+#include <cmath>
+#include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -10,6 +16,7 @@
 #include "scenarios/scenario_error.h"
 #include "twin/cli/command_support.h"
 #include "twin/output_lock.h"
+#include "twin/twin.h"
 #include "twin/version.h"
 #include "twin/window_report.h"
 
@@ -22,6 +29,7 @@ struct WindowCommandOptions {
   std::string out_dir = "results";
   std::vector<std::string> sets;
   std::string seed;
+  bool force = false;
   WindowOptions window;
 };
 
@@ -46,6 +54,39 @@ void ParseRange(const std::string& text, WindowOptions* o) {
   o->range_high = number(text.substr(colon + 1));
 }
 
+// What the folder's window answers: the scenario as run (its fingerprint, run_fingerprint.h)
+// and the search's own options. A window of another request is never replaced silently.
+std::string WindowRequest(const scenarios::Scenario& sc, const WindowOptions& o) {
+  TwinOptions to;
+  to.replicates = 1;
+  to.cycles = o.cycles;
+  to.seed = o.seed;
+  to.pass_model = o.pass_model;
+  std::ostringstream request;
+  request << std::setprecision(17) << RunFingerprintOf(sc, to) << " " << o.key << " "
+          << o.range_low.value_or(NAN) << ":" << o.range_high.value_or(NAN) << " "
+          << o.max_failure_rate;
+  return request.str();
+}
+
+// Refuses a folder that holds another request's window unless --force, which clears it.
+// @throws std::invalid_argument (exit 2) saying what to do.
+void ClaimWindowFolder(const std::filesystem::path& dir, const std::string& request, bool force) {
+  const std::filesystem::path file = dir / "window.json";
+  if (!std::filesystem::exists(file)) return;
+  std::ifstream in(file);
+  const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
+  const bool same = !held.is_discarded() && held.value("request", "") == request;
+  if (!same && !force)
+    throw std::invalid_argument(dir.string() +
+                                " holds the window of another configuration or search; a window "
+                                "never replaces it silently: choose another folder with --out "
+                                "DIR, or add --force to replace it");
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    if (entry.path().filename() != ".sampleline.lock") std::filesystem::remove_all(entry.path());
+  }
+}
+
 int RunWindowCommand(WindowCommandOptions& c) {
   WindowOptions& o = c.window;
   if (!c.range.empty()) ParseRange(c.range, &o);
@@ -56,8 +97,10 @@ int RunWindowCommand(WindowCommandOptions& c) {
   o.dir = std::filesystem::path(c.out_dir) / (sc.line.name + "_window_" + o.key);
   std::filesystem::create_directories(o.dir);
   const OutputFolderLock lock(o.dir);
+  const std::string request = WindowRequest(sc, o);
+  ClaimWindowFolder(o.dir, request, c.force);
   const WindowResult w = FindWindow(sc, o);
-  WriteWindowFiles(w, o, ProgramVersion(), o.dir);
+  WriteWindowFiles(w, o, ProgramVersion(), request, o.dir);
   for (const std::string& line : WindowLines(w, o)) std::cout << line << "\n";
   std::cout << "  " << (o.dir / "window.json").string() << "\n  "
             << (o.dir / "report.html").string() << "\n";
@@ -96,6 +139,7 @@ Command AddWindowCommand(CLI::App& app) {
       ->check(CLI::Range(1, 2));
   window->add_option("--set", o->sets, kSetHelp)->type_name("KEY=VALUE");
   window->add_option("--out", o->out_dir, "Output folder")->capture_default_str();
+  window->add_flag("--force", o->force, "Replace a window of another configuration in --out");
   return {window, [o] { return RunWindowCommand(*o); }};
 }
 
