@@ -14,6 +14,7 @@
 
 #include "scenarios/scenario.h"
 #include "twin/run_results.h"
+#include "twin/sweep_outcome.h"
 #include "twin/twin.h"
 
 namespace sampleline::twin {
@@ -33,24 +34,7 @@ struct SweepOptions {
   const StopRequest* stop = nullptr;
 };
 
-struct SweepOutcome {
-  std::string name;
-  std::filesystem::path dir;
-  std::vector<RunResults> points;
-  int resumed = 0;  // points taken from an earlier, interrupted run
-  int ran = 0;
-  double wall_seconds = 0.0;
-  /// Why the sweep stopped before every point was done ("" : it is complete), and the
-  /// points it left to a rerun (stopped midway, or not run).
-  std::string interrupted;
-  std::vector<std::string> unfinished;
-};
-
 /// @throws scenarios::ScenarioError on bad input, std::runtime_error on run failures.
 SweepOutcome RunSweep(const scenarios::SweepSpec& spec, const SweepOptions& options);
-
-/// sweep.json and sweep.csv: one row per point with the per-class statistics and the rule
-/// verdicts (no wall times: they differ between runs; those go to timing.json).
-void WriteSweepTables(const SweepOutcome& outcome, const std::filesystem::path& dir);
 
 }  // namespace sampleline::twin

@@ -10,6 +10,14 @@ add_dependencies(cli_output_test sampleline)
 sampleline_test(compare_test SOURCES compare_test.cc LIBS nlohmann_json::nlohmann_json FAST)
 target_include_directories(compare_test PRIVATE ${PROJECT_SOURCE_DIR})
 add_dependencies(compare_test sampleline)
+# Sweeps tell the truth (issue 27 item 4): every point's verdict in every output, exit 1.
+sampleline_test(sweep_verdict_test SOURCES sweep_verdict_test.cc LIBS nlohmann_json::nlohmann_json FAST)
+target_include_directories(sweep_verdict_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(sweep_verdict_test sampleline)
+# `window` (issue 27 item 3): edges against the closed forms, the limiting checks.
+sampleline_test(window_test SOURCES window_test.cc LIBS sampleline_scenarios nlohmann_json::nlohmann_json FAST)
+target_include_directories(window_test PRIVATE ${PROJECT_SOURCE_DIR})
+add_dependencies(window_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
@@ -39,6 +47,12 @@ if(NODE_EXECUTABLE AND EXISTS /usr/bin/chromium AND EXISTS ${PROJECT_SOURCE_DIR}
   set_tests_properties(report_browser PROPERTIES LABELS browser TIMEOUT 300
     RESOURCE_LOCK chromium COST 30
     ENVIRONMENT "SAMPLELINE_BIN=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAMPLELINE_BINARY_DIR=${PROJECT_BINARY_DIR};SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web;LCM_DEFAULT_URL=memq://")
+  # The sweep's page (issue 27 item 4): badges, verdict, a grid's heat map.
+  add_test(NAME sweep_report_browser
+           COMMAND ${NODE_EXECUTABLE} --test ${CMAKE_CURRENT_SOURCE_DIR}/sweep_report.test.mjs)
+  set_tests_properties(sweep_report_browser PROPERTIES LABELS browser TIMEOUT 300
+    RESOURCE_LOCK chromium COST 10
+    ENVIRONMENT "SAMPLELINE_BIN=$<TARGET_FILE:sampleline>;SAMPLELINE_SOURCE_DIR=${PROJECT_SOURCE_DIR};SAMPLELINE_WEB_DIR=${PROJECT_SOURCE_DIR}/web;LCM_DEFAULT_URL=memq://")
 else()
   message(FATAL_ERROR "tests/twin: the report's browser test needs node, /usr/bin/chromium and web/node_modules/playwright-core: run ./scripts/setup.sh")
 endif()
