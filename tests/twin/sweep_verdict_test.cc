@@ -71,8 +71,10 @@ TEST(SweepVerdict, TheDelaySweepExits1AndMarksItsFailingPointsInEveryOutput) {
   const cli::Outcome o =
       cli::RunProgram(std::string("sweep sweep.yaml --out out") + cli::kSpeedRuleRelaxed, dir);
   EXPECT_EQ(o.status, 1) << o.out << o.err;
-  // Terminal: which point fails and how many checks (head and increments).
-  EXPECT_NE(o.out.find("sweep delay: 1 of 4 points fail: vezin.delay_s 130 s (2 checks)\n"),
+  // Terminal: which point fails and how many checks (the head and the increments of every
+  // cycle, and the sampling rule on the fewest increments a cycle took,
+  // min_increments_per_primary_taken).
+  EXPECT_NE(o.out.find("sweep delay: 1 of 4 points fail: vezin.delay_s 130 s (3 checks)\n"),
             std::string::npos)
       << o.out;
   // 2 of 2 cycles: Clopper-Pearson [ (0.025)^(1/2), 1 ] = [15.81 %, 100 %].
@@ -86,7 +88,7 @@ TEST(SweepVerdict, TheDelaySweepExits1AndMarksItsFailingPointsInEveryOutput) {
   for (const auto& row : rows) {
     const bool late = row.at("value") == "130";
     EXPECT_EQ(row.at("verdict"), late ? "fail" : "pass") << row.at("value");
-    EXPECT_EQ(row.at("failed_checks"), late ? "2" : "0") << row.at("value");
+    EXPECT_EQ(row.at("failed_checks"), late ? "3" : "0") << row.at("value");
     EXPECT_EQ(row.at("timing_failed"),
               late ? "increment_head_after_vezin_start 2/2;min_increments_per_primary 2/2" : "");
     EXPECT_EQ(row.at("failed increment_head_after_vezin_start"), late ? "2" : "0");
@@ -118,7 +120,7 @@ TEST(SweepVerdict, TheDelaySweepExits1AndMarksItsFailingPointsInEveryOutput) {
   EXPECT_EQ(page["failed_points"], 1);
   EXPECT_EQ(page["points"][3]["overall"], "fail");
   EXPECT_EQ(page["points"][2]["overall"], "pass");
-  EXPECT_EQ(page["verdict_lines"][0], "1 of 4 points fail: vezin.delay_s 130 s (2 checks)");
+  EXPECT_EQ(page["verdict_lines"][0], "1 of 4 points fail: vezin.delay_s 130 s (3 checks)");
 }
 
 // The shipped plant fails the 0.6 m/s rule at every point (issue 30): the summary says so
@@ -129,13 +131,16 @@ TEST(SweepVerdict, ARuleFailingAtEveryPointIsSaidOnceUpFront) {
   EXPECT_EQ(o.status, 1) << o.out << o.err;
   EXPECT_NE(o.out.find("sweep delay: 4 of 4 points fail\n  at every point: sampling rule "
                        "vezin_speed_at_most_0.6 (no value of vezin.delay_s in the sweep clears "
-                       "it)\n  besides it, 1 of 4 points fail: vezin.delay_s 130 s (2 checks)\n"),
+                       "it)\n  besides it, 1 of 4 points fail: vezin.delay_s 130 s (3 checks)\n"),
             std::string::npos)
       << o.out;
   const auto rows = ReadCsv(dir / "out/delay/sweep.csv");
   for (const auto& row : rows) {
     EXPECT_EQ(row.at("verdict"), "fail");
-    EXPECT_EQ(row.at("rules_failed"), "vezin_speed_at_most_0.6");
+    // 130 s also takes too few increments (the taken-increments rule).
+    EXPECT_EQ(row.at("rules_failed"),
+              row.at("value") == "130" ? "vezin_speed_at_most_0.6;min_increments_per_primary_taken"
+                                       : "vezin_speed_at_most_0.6");
   }
 }
 
