@@ -1,6 +1,5 @@
 #include "twin/report.h"
 
-#include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -19,10 +18,6 @@ namespace sampleline::twin {
 namespace {
 
 using nlohmann::json;
-
-// The page numbers cycles, replicates and increments from 1 (labels.h): every index is
-// turned into a number here, so the script never adds 1 itself.
-json Finite(double v) { return std::isfinite(v) ? json(v) : json(nullptr); }
 
 json StatsJson(const RunResults& r) {
   json a = json::array();
@@ -131,18 +126,6 @@ std::string Fill(const std::string& title, const json& data) {
   return page.before + ScriptSafe(data.dump()) + page.after;
 }
 
-// "Vezin cutter aperture at the stream (mm)" for "vezin.aperture_mm": the schema's
-// meaning (without its parenthesised notes) and unit, so a sweep axis says what was
-// varied and in what unit.
-std::string AxisTitle(const std::string& key) {
-  for (const auto& p : scenarios::DescribeParameters()) {
-    if (p.key != key) continue;
-    std::string name = p.meaning.substr(0, p.meaning.find(" ("));
-    return (name.empty() ? key : name) + (p.unit.empty() ? "" : " (" + p.unit + ")");
-  }
-  return key;
-}
-
 }  // namespace
 
 void WriteReport(const RunResults& results, const std::filesystem::path& path) {
@@ -186,29 +169,6 @@ nlohmann::json ReportRunJson(const RunResults& results) { return RunJson(results
 
 std::string ReportPage(const std::string& title, const nlohmann::json& data) {
   return Fill(title, data);
-}
-
-void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,
-                      const std::filesystem::path& path) {
-  json data;
-  data["kind"] = "sweep";
-  data["name"] = sweep_name;
-  data["parameter"] = points.empty() ? "" : points.front().sweep_parameter;
-  data["axis_title"] = AxisTitle(data["parameter"].get<std::string>());
-  json labels = json::array();
-  if (!points.empty())
-    for (const double d : points.front().class_sizes_mm) labels.push_back(ClassLabel(d));
-  data["labels"] = labels;
-  data["version"] = points.empty() ? "" : points.front().version;
-  json a = json::array();
-  for (const auto& p : points) {
-    a.push_back({{"value", Finite(p.sweep_value)},
-                 {"classes", p.class_sizes_mm},
-                 {"stats", StatsJson(p)},
-                 {"rules", ChecksJson(p.rules)}});
-  }
-  data["points"] = a;
-  WriteFileAtomically(path, Fill(sweep_name, data));
 }
 
 }  // namespace sampleline::twin

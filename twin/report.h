@@ -30,8 +30,4 @@ nlohmann::json ReportRunJson(const RunResults& results);
 /// The report page titled `title` around `data` (its `kind` chooses what the page shows).
 std::string ReportPage(const std::string& title, const nlohmann::json& data);
 
-/// A sweep: one RunResults per point, in the order of the sweep's values.
-void WriteSweepReport(const std::string& sweep_name, const std::vector<RunResults>& points,
-                      const std::filesystem::path& path);
-
 }  // namespace sampleline::twin

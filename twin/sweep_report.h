@@ -6,10 +6,6 @@
 // checks it failed; a one-parameter sweep plots each class's extraction and each timing
 // check's failure rate (with its 95 % upper bound) against the parameter, a grid shows a
 // heat map of the worst failure rate or a class's extraction over both parameters.
-//
-// Replaces report.h's WriteSweepReport, which the lead removes with its renderSweep in
-// report_page.html after merging the per-check aggregates (h27rates): those files were not
-// to be edited here.
 
 #include <filesystem>
 #include <nlohmann/json.hpp>

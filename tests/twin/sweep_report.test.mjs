@@ -65,7 +65,8 @@ test('a sweep report puts a red FAIL badge on each failing point and its verdict
   // The shipped plant's speed rule fails everywhere (issue 30): said once, up front.
   assert.match(result.banner.text, /^4 of 4 points fail/);
   assert.match(result.banner.text, /at every point: sampling rule vezin_speed_at_most_0\.6/);
-  assert.match(result.banner.text, /besides it, 1 of 4 points fail: vezin\.delay_s 130 s \(2 checks\)/);
+  // 130 s: the head and the increments of every cycle, and the taken-increments rule.
+  assert.match(result.banner.text, /besides it, 1 of 4 points fail: vezin\.delay_s 130 s \(3 checks\)/);
   const body = result.table.slice(1);
   assert.equal(body.length, 4);
   for (const r of body) assert.equal(r[1].badge, 'badge fail', r[0].text);  // the speed rule
