@@ -192,11 +192,13 @@ void PileOdeSystem::Conductances() const {
   z_conductance_.resize(static_cast<std::size_t>(nx) * nzf);
   x_conductance_.resize(static_cast<std::size_t>(std::max(nx - 1, 0)) * nz);
   if (!(diffusion && shear > 0.0)) return;
-  for (int i = 0; i < nx; ++i) {
-    const double* area = &z_face_area_m2[static_cast<std::size_t>(i) * nzf];
-    const double* gap = &z_face_gap_m[static_cast<std::size_t>(i) * nzf];
-    const double* dm = &d_mean[static_cast<std::size_t>(i) * nz];
-    double* g = &z_conductance_[static_cast<std::size_t>(i) * nzf];
+  // Offsets from data(), not &v[k]: with one cell a column (nzf 0) the vertical faces'
+  // vectors are empty and indexing them is undefined (UBSan).
+  for (int i = 0; i < nx && nzf > 0; ++i) {
+    const double* area = z_face_area_m2.data() + static_cast<std::size_t>(i) * nzf;
+    const double* gap = z_face_gap_m.data() + static_cast<std::size_t>(i) * nzf;
+    const double* dm = d_mean.data() + static_cast<std::size_t>(i) * nz;
+    double* g = z_conductance_.data() + static_cast<std::size_t>(i) * nzf;
     for (int j = 0; j < nzf; ++j) {
       const double dmean = 0.5 * (dm[j] + dm[j + 1]);
       g[j] =

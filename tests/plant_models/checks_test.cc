@@ -275,7 +275,8 @@ TEST(TimingChecks, TheNamedSettingClearsTheCheck) {
   {  // Head 0.177 s before the start (the cycle 5): clears at a delay <= 119.8 s.
     auto t = GoodTimeline();
     t.pile_head_s = 119.823;
-    const CheckResult* head = Find(CheckCycleTiming(t, g), "increment_head_after_vezin_start");
+    const std::vector<CheckResult> checks = CheckCycleTiming(t, g);  // Find points into it
+    const CheckResult* head = Find(checks, "increment_head_after_vezin_start");
     ASSERT_NE(head, nullptr);
     const double delay = ClearingValue(*head, "vezin.delay_s");
     EXPECT_DOUBLE_EQ(delay, 119.8);  // 120 - 0.177, rounded down to 0.1 s
@@ -286,7 +287,8 @@ TEST(TimingChecks, TheNamedSettingClearsTheCheck) {
   {  // Head 2 s after the start, the rotor settled after 4.605 s: clears at <= 117.3 s.
     auto t = GoodTimeline();
     t.pile_head_s = 122.0;
-    const CheckResult* at_speed = Find(CheckCycleTiming(t, g), "vezin_at_speed_at_head");
+    const std::vector<CheckResult> checks = CheckCycleTiming(t, g);  // Find points into it
+    const CheckResult* at_speed = Find(checks, "vezin_at_speed_at_head");
     ASSERT_NE(at_speed, nullptr);
     const double delay = ClearingValue(*at_speed, "vezin.delay_s");
     EXPECT_DOUBLE_EQ(delay, 117.3);  // 120 + 2 - 4.605 = 117.39, rounded down
@@ -297,7 +299,8 @@ TEST(TimingChecks, TheNamedSettingClearsTheCheck) {
   {  // Tail 1 s after the stop: a run of >= 121 s clears it.
     auto t = GoodTimeline();
     t.pile_tail_s = 241.0;
-    const CheckResult* tail = Find(CheckCycleTiming(t, g), "increment_tail_before_vezin_stop");
+    const std::vector<CheckResult> checks = CheckCycleTiming(t, g);  // Find points into it
+    const CheckResult* tail = Find(checks, "increment_tail_before_vezin_stop");
     ASSERT_NE(tail, nullptr);
     const double run = ClearingValue(*tail, "vezin.run_s");
     EXPECT_DOUBLE_EQ(run, 121.0);  // 120 + 1

@@ -110,7 +110,8 @@ TEST(CutterAtStream, SpeedRuleFailsWhereOnlyTheOuterEdgeExceeds06) {
   // speed across the stream).
   LineConfig fast_primary;
   fast_primary.primary.speed_m_per_s = 0.70;
-  const CheckResult& too_fast = Rule(CheckSamplingRules(fast_primary), "primary_speed_at_most_0.6");
+  const std::vector<CheckResult> fast_checks = CheckSamplingRules(fast_primary);
+  const CheckResult& too_fast = Rule(fast_checks, "primary_speed_at_most_0.6");
   EXPECT_EQ(too_fast.verdict, Verdict::kFail);
   EXPECT_NE(too_fast.text.find("clears with primary.cutter_speed_cm_per_s <= 60.0"),
             std::string::npos)
