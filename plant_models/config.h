@@ -191,9 +191,10 @@ struct VezinConfig {
   /// Where the cutter moves at `cutter_speed_m_per_s`. Default the inner edge: the rotor
   /// then turns 0.74 times a second, and the burden, which passes the vezin in 10.5 s when
   /// belt 1 hands it to belt 2 rigidly, takes 7.9 increments: the plant's observed 8
-  /// (plant.md). At the outer edge (how plant.md reads "Vmax") it would turn 1.41 x slower,
-  /// 6 increments (5.7 predicted), which the observation contradicts. The price of the default: the cutter
-  /// meets the stream's outer edge at 0.635 m/s, over the 0.6 m/s rule of thumb.
+  /// (docs/plant.md). At the outer edge (how docs/plant.md reads "Vmax") it would turn 1.41 x
+  /// slower, 6 increments (5.7 predicted), which the observation contradicts. The price of the
+  /// default: the cutter meets the stream's outer edge at 0.635 m/s, over the 0.6 m/s rule of
+  /// thumb.
   StreamRadius cutter_speed_at = StreamRadius::kInner;
   double cutter_speed_radius_m = 0.0;  // with cutter_speed_at kRadius (0: not used)
   double edge_angle_rad = DegToRad(70.0);

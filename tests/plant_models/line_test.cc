@@ -72,9 +72,10 @@ TEST(SamplingLine, CycleOverflowCheckUsesTheCuttersOwnVolume) {
     if (name == "capacity_m3") capacity = value;
   }
   EXPECT_DOUBLE_EQ(capacity, VezinCutterCapacityM3(config.vezin));
-  EXPECT_NEAR(capacity, 0.090 * (config.vezin.cutting_radius_m + 0.02) /
-                            config.vezin.cutting_radius_m * 0.05 * 0.04,
-              1e-15);
+  EXPECT_NEAR(
+      capacity,
+      0.090 * (config.vezin.cutting_radius_m + 0.02) / config.vezin.cutting_radius_m * 0.05 * 0.04,
+      1e-15);
 }
 
 LineConfig Improved() {

@@ -293,7 +293,7 @@ cd "$work/disk"
 # Paced at 1000 x real time, three 600 s cycles take about 2 s; the shipped plant's speed
 # rule relaxed (cli_util.h) so that the earlier run passes.
 run="$bin run $scenario --pass-model geometric --cycles 3 --replicates 1 --realtime 1000 --out R)"
-                                << sampleline::testing::kSpeedRuleRelaxed << R"("
+                                 << sampleline::testing::kSpeedRuleRelaxed << R"("
 $run >"$work/earlier.out" 2>&1
 echo $? >"$work/earlier.status"
 cp -a R "$work/earlier"

@@ -17,7 +17,6 @@
 #include "twin/comparison_table.h"
 #include "twin/cycle_figures.h"
 #include "twin/interrupt.h"
-#include "twin/interrupt.h"
 #include "twin/output_lock.h"
 #include "twin/run_fingerprint.h"
 
