@@ -100,8 +100,8 @@ json RunJson(const RunResults& r) {
 struct PageParts {
   std::string before, after;
 };
-PageParts Page(const std::string& title) {
-  std::string page(ReportAsset("report_page.html"));
+PageParts Page(const std::string& asset, const std::string& title) {
+  std::string page(ReportAsset(asset));
   auto replace = [&page](const std::string& key, const std::string& value) {
     const auto at = page.find(key);
     if (at != std::string::npos) page.replace(at, key.size(), value);
@@ -121,8 +121,8 @@ PageParts Page(const std::string& title) {
   return parts;
 }
 
-std::string Fill(const std::string& title, const json& data) {
-  const PageParts page = Page(title);
+std::string Fill(const std::string& asset, const std::string& title, const json& data) {
+  const PageParts page = Page(asset, title);
   return page.before + ScriptSafe(data.dump()) + page.after;
 }
 
@@ -135,7 +135,7 @@ void WriteReport(const RunResults& results, const std::filesystem::path& path) {
   // the largest part of a long run's memory (docs/performance.md).
   json reps = std::move(data["replicates"]);
   data["replicates"] = nullptr;
-  const PageParts page = Page(results.scenario);
+  const PageParts page = Page("report_page.html", results.scenario);
   AtomicFile file(path);
   file.stream() << page.before;
   WriteCompactObjectStreaming(
@@ -168,7 +168,12 @@ void WriteReport(const RunResults& results, const std::filesystem::path& path) {
 nlohmann::json ReportRunJson(const RunResults& results) { return RunJson(results); }
 
 std::string ReportPage(const std::string& title, const nlohmann::json& data) {
-  return Fill(title, data);
+  return Fill("report_page.html", title, data);
+}
+
+std::string PageFromTemplate(const std::string& asset, const std::string& title,
+                             const nlohmann::json& data) {
+  return Fill(asset, title, data);
 }
 
 }  // namespace sampleline::twin

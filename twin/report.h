@@ -30,4 +30,9 @@ nlohmann::json ReportRunJson(const RunResults& results);
 /// The report page titled `title` around `data` (its `kind` chooses what the page shows).
 std::string ReportPage(const std::string& title, const nlohmann::json& data);
 
+/// The page template `asset` (report_assets.h: "report_page.html", "sweep_page.html")
+/// titled `title` (HTML-escaped) around `data`, with Chart.js filled in after the data.
+std::string PageFromTemplate(const std::string& asset, const std::string& title,
+                             const nlohmann::json& data);
+
 }  // namespace sampleline::twin

@@ -4,9 +4,8 @@
 
 #include "scenarios/scenario.h"
 #include "twin/atomic_file.h"
-#include "twin/json_stream.h"
 #include "twin/labels.h"
-#include "twin/report_assets.h"
+#include "twin/report.h"
 #include "twin/sweep_summary.h"
 
 namespace sampleline::twin {
@@ -77,22 +76,7 @@ std::string ParameterAxisTitle(const std::string& key) {
 }
 
 std::string SweepPage(const std::string& title, const json& data) {
-  std::string page(ReportAsset("sweep_page.html"));
-  auto replace = [&page](const std::string& key, const std::string& value) {
-    const auto at = page.find(key);
-    if (at != std::string::npos) page.replace(at, key.size(), value);
-  };
-  std::string safe_title;
-  for (const char c : title)
-    safe_title += c == '<'   ? std::string("&lt;")
-                  : c == '&' ? std::string("&amp;")
-                             : std::string(1, c);
-  replace("%TITLE%", safe_title);
-  // The data before Chart.js: a value in the data that reads "%CHARTJS%" stays as it is.
-  replace("%DATA%", ScriptSafe(data.dump()));
-  const std::size_t js = page.rfind("%CHARTJS%");
-  if (js != std::string::npos) page.replace(js, 9, ReportAsset("chart.umd.js"));
-  return page;
+  return PageFromTemplate("sweep_page.html", title, data);
 }
 
 void WriteSweepReport(const SweepOutcome& outcome, const std::filesystem::path& path) {
