@@ -242,6 +242,9 @@ int CalibrateCommand::RunBoxFlowOnly(const dem::DemConfig& base,
             << ") beside the internal friction angle " << material.internal_friction_angle_rad * deg
             << " deg, " << r.overlapping_fills << " particles entered overlapping another, "
             << r.simulated_s << " s simulated, " << r.wall_s << " s\n";
+  if (r.slope.bounded_by_wall)
+    std::cout << "the slope is too long for the box: its angle is no reading\n";
+  if (!r.at_rest) std::cout << "the bed was NOT at rest when the drain ended\n";
   return 0;
 }
 
