@@ -17,8 +17,9 @@ option(SAMPLELINE_BUILD_BENCHMARKS "With the tests, build the Google Benchmark b
 # Reliability builds (docs/reliability.md), each in a build tree of its own:
 #   -DSAMPLELINE_SANITIZE=ON  everything with AddressSanitizer + UndefinedBehaviorSanitizer
 #                             (gcc or clang), any report fatal;
-#   -DSAMPLELINE_FUZZ=ON      clang only: everything instrumented for libFuzzer with ASan +
-#                             UBSan, and the <target>_fuzz binaries of tests/fuzz/. With the
+#   -DSAMPLELINE_FUZZ=ON      clang only: everything with ASan + UBSan, libFuzzer's coverage
+#                             where a fuzz target reaches (tests/fuzz/coverage_ignorelist.txt
+#                             lists the rest), and the <target>_fuzz binaries. With the
 #                             tests on (the default), the same tree is the sanitizer build of
 #                             the unit tests: CI builds it once for both (scripts/test.sh).
 option(SAMPLELINE_SANITIZE "Build with ASan + UBSan" OFF)
@@ -30,8 +31,13 @@ endif()
 if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
   # Every target of the tree, so that a report points at the line in any library of ours. UBSan does not recover: a finding ends the run.
   set(sanitizers address,undefined)
+  set(coverage_ignorelist "")
   if(SAMPLELINE_FUZZ)
     set(sanitizers fuzzer-no-link,address,undefined)
+    # Coverage only where a fuzz target reaches: not the numeric kernels, the particle
+    # engines or the tests' own code (the list says why and what it cost).
+    set(coverage_ignorelist
+        -fsanitize-coverage-ignorelist=${PROJECT_SOURCE_DIR}/tests/fuzz/coverage_ignorelist.txt)
   endif()
   # Line tables only: the reports name file and line, at a fraction of full debug info's
   # compile and link cost (the sanitizer build is the longest step of CI, docs/reliability.md).
@@ -40,7 +46,7 @@ if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
   else()
     set(sanitizer_debug_info -g1)
   endif()
-  add_compile_options(-fsanitize=${sanitizers} -fno-sanitize-recover=undefined
+  add_compile_options(-fsanitize=${sanitizers} ${coverage_ignorelist} -fno-sanitize-recover=undefined
                       -fno-omit-frame-pointer ${sanitizer_debug_info})
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()

@@ -6,8 +6,8 @@
 # <target>_regressions: the same sources with a plain main (regression_main.cc) that feeds
 # every file of the corpus and the regressions to the target once, as the ctest test
 # fuzz.<target>. With -DSAMPLELINE_FUZZ=ON and clang it also builds <target>_fuzz, the
-# libFuzzer binary (the whole project is then compiled with coverage and ASan + UBSan by
-# the top-level CMakeLists.txt); scripts/test.sh runs each for a bounded number of
+# libFuzzer binary (the whole project is then compiled with ASan + UBSan, and with coverage
+# where a fuzz target reaches, by the top-level CMakeLists.txt); scripts/test.sh runs each for a bounded number of
 # executions (the CI smoke run).
 set(SAMPLELINE_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
