@@ -18,6 +18,7 @@ add_library(sampleline_plant_models
   expected_counts.cc
   primary_kinematics.cc
   pile/pile.cc
+  pile/pile_trip_cache.cc
   pile/pile_shape.cc
   pile/pile_realisation.cc
   pile/pile_body_front.cc

@@ -227,6 +227,7 @@ ReplicateRecord RunOneReplicate(const scenarios::Scenario& scenario, const TwinO
   }
   plant::ReplicateHooks hooks;
   hooks.probe = options.probe;
+  hooks.pile_trips = options.pile_trips;
   CycleDigest digest;
   std::shared_ptr<CycleSpool> spool;
   if (!options.spool_dir.empty()) spool = std::make_shared<CycleSpool>(options.spool_dir, i);

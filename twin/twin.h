@@ -54,6 +54,10 @@ struct TwinOptions {
   /// sleep) and keeps the cycles it completed, no further replicate starts, and the
   /// results say what was missed (run_partial.h). Null: runs to the end. Must outlive the run.
   const StopRequest* stop = nullptr;
+  /// The burdens' trips reuse the outcomes of this cache and add theirs (window.h: the
+  /// settings of a window share one; pile_trip_cache.h). Results are the same bits with or
+  /// without it. Null: every trip is computed. Must outlive the run.
+  plant::PileTripCache* pile_trips = nullptr;
 };
 
 /// Called after each replicate (index, replicates, its record).

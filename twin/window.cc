@@ -142,10 +142,13 @@ class SettingRunner {
     return done_.emplace(value, std::move(s)).first->second;
   }
 
-  std::vector<SimulatedSetting> All() const {
-    std::vector<SimulatedSetting> out;
-    for (const auto& [value, s] : done_) out.push_back(s);
-    return out;
+  // Every setting simulated, by value, and what the trip cache did.
+  void Fill(WindowResult* w) const {
+    w->settings.clear();
+    for (const auto& [value, s] : done_) w->settings.push_back(s);
+    const plant::PileTripCache::Stats trips = trips_.stats();
+    w->trips_reused = trips.hits;
+    w->trips_computed = trips.misses;
   }
 
  private:
@@ -167,6 +170,7 @@ class SettingRunner {
     to.cycles = options_.cycles;
     to.seed = options_.seed;
     to.pass_model = options_.pass_model;
+    to.pile_trips = &trips_;
     RunResults r = RunScenario(sc, to);
     const std::filesystem::path dir = options_.dir / (options_.key + "=" + SweepValueText(value));
     std::filesystem::create_directories(dir);
@@ -205,6 +209,7 @@ class SettingRunner {
   const std::vector<IndependentCheck>& independent_;
   std::mutex mutex_;
   std::map<double, SimulatedSetting> done_;
+  mutable plant::PileTripCache trips_;  // shared by the settings (thread-safe)
 };
 
 // Step 2 at one edge: from the predicted edge outwards (doubling steps) until a setting
@@ -271,7 +276,7 @@ WindowResult FindWindow(const scenarios::Scenario& base, const WindowOptions& o)
   if (!run.At(centre).holds) {
     w.not_found = "the simulation fails at the centre of the closed forms' window (" +
                   SweepValueText(centre) + ")";
-    w.settings = run.All();
+    run.Fill(&w);
     return w;
   }
   w.found = true;
@@ -292,7 +297,7 @@ WindowResult FindWindow(const scenarios::Scenario& base, const WindowOptions& o)
   else
     find_low();
   if (low_error) std::rethrow_exception(low_error);
-  w.settings = run.All();
+  run.Fill(&w);
   return w;
 }
 

@@ -18,6 +18,9 @@
 //    an upper-bound criterion would need 3 689 failure-free cycles before any setting could
 //    hold), no dependent sampling rule fails and nothing else failed (an alarm, a cycle
 //    without increment). docs/window.md.
+// The settings share one cache of the burdens' trips (plant::PileTripCache, keyed by their
+// exact inputs): a key that leaves the belts as they are (the vezin's) computes each
+// cycle's trip once for the whole window; results are the same bits as without it.
 
 #include <cstdint>
 #include <filesystem>
@@ -79,6 +82,9 @@ struct WindowResult {
   WindowEdge low, high;
   double turn_s = 0.0;  // one vezin turn at the scenario's setting: an increment's worth of time
   std::vector<SimulatedSetting> settings;  // by value
+  /// The settings' pile trips (pile_trip_cache.h): questions the cache answered, and those
+  /// it could not (computed). A key downstream of belt 2 leaves the trips as they are.
+  std::uint64_t trips_reused = 0, trips_computed = 0;
 };
 
 /// @throws scenarios::ScenarioError for a key that is not numeric or a bad range,

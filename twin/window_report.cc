@@ -94,7 +94,8 @@ std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions&
   lines.push_back("simulated: from " + SimulatedEdgeText(w.low, unit));
   lines.push_back("         to " + SimulatedEdgeText(w.high, unit));
   lines.push_back(std::to_string(w.settings.size()) + " settings simulated; one vezin turn is " +
-                  Shown(w.turn_s) + " s");
+                  Shown(w.turn_s) + " s; the pile's trips: " + std::to_string(w.trips_reused) +
+                  " reused, " + std::to_string(w.trips_computed) + " computed");
   return lines;
 }
 
@@ -125,6 +126,7 @@ void WriteWindowFiles(const WindowResult& w, const WindowOptions& o, const std::
                {"low", EdgeJson(w.low)},
                {"high", EdgeJson(w.high)},
                {"independent", independent},
+               {"pile_trips", {{"reused", w.trips_reused}, {"computed", w.trips_computed}}},
                {"lines", WindowLines(w, o)},
                {"points", points}};
   WriteFileAtomically(dir / "window.json", data.dump(1) + "\n");

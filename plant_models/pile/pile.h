@@ -4,21 +4,31 @@
 // is. The belts station (belts.h) moves it; the field holds its mass per column.
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "kernel/event_queue.h"
 #include "kernel/sim_time.h"
 #include "plant_models/config.h"
 #include "plant_models/pile/pile_realisation.h"
+#include "plant_models/pile/pile_trip_cache.h"
 #include "plant_models/pile/segregation.h"
 
 namespace sampleline::plant {
 
 /// The burden's size field: PileSegregation when segregation is enabled, otherwise the
 /// columns as laid (only stretched at the transfer).
+///
+/// With a trip cache (pile_trip_cache.h) the segregating field is lazy: its operations are
+/// noted in the trip's key and run only when a reader asks what they left (Transfer's
+/// landing advance, the field at the discharge) and the cache has no answer for that key;
+/// then every operation not yet run is run, in order, on the field, and the answer kept.
+/// The field is a function of its operations alone, so a reader sees the same bits either
+/// way.
 class PileField {
  public:
-  PileField(const LineConfig& config, bool segregate);
+  /// `trips`: null, or a cache that outlives the field.
+  PileField(const LineConfig& config, bool segregate, PileTripCache* trips = nullptr);
   void Lay(double length_m, double width_m, const std::vector<PerClass>& columns, double heap_s);
   void Evolve(double duration_s, double shear_rate_per_s);
   /// Returns how far the pile's front landed ahead of the stretched pile's (m).
@@ -30,9 +40,28 @@ class PileField {
   PileCells Cells() const;
 
  private:
+  // An operation noted but not run yet (with a cache).
+  struct Operation {
+    enum class Kind { kLay, kEvolve, kTransfer } kind;
+    double a = 0.0, b = 0.0;  // Lay: length, width; Evolve: duration, rate; Transfer: stretch, time
+    double heap_s = 0.0;
+    std::vector<PerClass> columns;
+  };
+  // Runs the operations not run yet; the landing advance of the last Transfer run.
+  void RunNoted() const;
+  // The whole field after the operations so far, from the cache or computed.
+  const PileTripCache::Outcome& Field() const;
+
   std::unique_ptr<PileSegregation> segregation_;
   double length_m_ = 0.0;
   std::vector<PerClass> columns_;
+  // With a cache only.
+  PileTripCache* trips_ = nullptr;
+  std::optional<PileTripKey> key_;
+  mutable std::vector<Operation> noted_;  // run up to `run_`
+  mutable std::size_t run_ = 0;
+  mutable double advance_m_ = 0.0;
+  mutable std::shared_ptr<const PileTripCache::Outcome> field_;  // for the operations so far
 };
 
 enum class PileStage { kBelt1, kTransfer, kBelt2, kDischarging };

@@ -80,7 +80,7 @@ void Belts::Lay(int cycle, const PerClass& kg) {
   pile->id = next_pile_id_++;
   pile->cycle = cycle;
   pile->stage = PileStage::kBelt1;
-  pile->field = std::make_unique<PileField>(config_, segregate_);
+  pile->field = std::make_unique<PileField>(config_, segregate_, trips_);
   pile->field->Lay(shape.length_m, b1.width_m, DistributeColumns(shape, kg),
                    config_.primary.discharge_duration_s);
   pile->total_kg = kg;

@@ -36,6 +36,8 @@ class Belts {
   Belts& operator=(const Belts&) = delete;
 
   void ConnectTail(TailPort port) { tail_ = std::move(port); }
+  /// The burdens laid from now on reuse trips of `trips` (pile_trip_cache.h; null: none).
+  void set_trip_cache(PileTripCache* trips) { trips_ = trips; }
   /// Belt 1 or 2 by its configured name. @throws std::invalid_argument if neither.
   int Index(const std::string& name) const;
 
@@ -82,6 +84,7 @@ class Belts {
   CycleBook& book_;
   VezinFeed& feed_;
   TailPort tail_;
+  PileTripCache* trips_ = nullptr;
   std::size_t classes_ = 0;
   bool segregate_ = false;
   double belt_shear_rate_per_s_ = 0.0;    // shear rate in a burden riding a belt (1/s)

@@ -227,6 +227,7 @@ kernel::SimTime SamplingLine::Horizon() const { return impl_->Horizon(); }
 MassBalance SamplingLine::Balance() const { return impl_->Balance(); }
 const LineConfig& SamplingLine::config() const { return impl_->config; }
 void SamplingLine::set_cycle_sink(CycleSink* sink) { impl_->book.set_sink(sink); }
+void SamplingLine::set_pile_trip_cache(PileTripCache* trips) { impl_->belts.set_trip_cache(trips); }
 const std::vector<AlarmEvent>& SamplingLine::alarms() const { return impl_->book.alarms(); }
 
 void SamplingLine::Finish() {
@@ -292,6 +293,7 @@ ReplicateRun RunReplicate(const LineConfig& config, CutterPassModel& pass_model,
   if (hooks.on_start) hooks.on_start(sim.now());
   line.set_stop_when_done(true);
   if (hooks.cycle_sink != nullptr) line.set_cycle_sink(hooks.cycle_sink);
+  if (hooks.pile_trips != nullptr) line.set_pile_trip_cache(hooks.pile_trips);
   ReplicateRun run;
   kernel::RunStats stats;
   try {

@@ -35,6 +35,7 @@
 #include "plant_models/extraction.h"
 #include "plant_models/line_events.h"
 #include "plant_models/mass_balance.h"
+#include "plant_models/pile/pile_trip_cache.h"
 #include "plant_models/stations/collector.h"
 #include "plant_models/stations/cycle_book.h"
 
@@ -91,6 +92,9 @@ class SamplingLine {
   /// line (cycle_book.h): a long run's memory then does not grow with its cycles. Set
   /// before Start.
   void set_cycle_sink(CycleSink* sink);
+  /// The burdens' trips reuse and add to `trips` (pile_trip_cache.h; must outlive the run).
+  /// Set before Start.
+  void set_pile_trip_cache(PileTripCache* trips);
 
   const LineConfig& config() const;
   const std::vector<AlarmEvent>& alarms() const;
@@ -120,6 +124,9 @@ struct ReplicateHooks {
   /// Takes the cycles as they retire (null: LineResults keeps them).
   CycleSink* cycle_sink = nullptr;
   kernel::RunOptions options;
+  /// The burdens' trips reuse the outcomes of this cache and add theirs (pile_trip_cache.h;
+  /// null: every trip is computed). Must outlive the run.
+  PileTripCache* pile_trips = nullptr;
   /// Called once the line is built, before it starts, with the simulator's start time.
   std::function<void(kernel::SimTime start)> on_start;
 };

@@ -36,3 +36,5 @@ sampleline_test(edge_rebound_fit_test SOURCES edge_rebound_fit_test.cc LIBS samp
 sampleline_test(segregation_landing_test SOURCES segregation_landing_test.cc
   LIBS sampleline_plant_fits FAST)
 sampleline_test(belt_2_burden_test SOURCES belt_2_burden_test.cc LIBS sampleline_plant_models FAST)
+# The burdens' trips reused by their exact inputs (issue 27 item 9, pile_trip_cache.h).
+sampleline_test(pile_trip_cache_test SOURCES pile_trip_cache_test.cc LIBS sampleline_plant_models FAST)
