@@ -24,7 +24,7 @@ add_library(sampleline_twin
   sweep_shards.cc timeline.cc dem_factory.cc labels.cc verdict.cc check_rates.cc run_summary.cc progress.cc
   json_parts.cc run_budget.cc json_stream.cc run_fingerprint.cc output_lock.cc run_staging.cc
   interrupt.cc run_partial.cc sweep_point.cc sweep_tables.cc sweep_verdict.cc sweep_summary.cc
-  sweep_report.cc window_prediction.cc window.cc window_report.cc
+  sweep_report.cc window_prediction.cc window.cc window_folder.cc window_report.cc
   cycle_figures.cc comparison.cc comparison_table.cc comparison_json.cc comparison_report.cc
   ${report_assets_cc}
   ${CMAKE_CURRENT_BINARY_DIR}/version.cc)

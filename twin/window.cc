@@ -1,18 +1,22 @@
 #include "twin/window.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <map>
 #include <mutex>
+#include <set>
 #include <stdexcept>
 #include <thread>
 
 #include "scenarios/scenario_error.h"
 #include "twin/results_json.h"
+#include "twin/run_fingerprint.h"
 #include "twin/sweep_point.h"
 #include "twin/sweep_summary.h"
 #include "twin/twin.h"
+#include "twin/window_folder.h"
 #include "twin/window_prediction.h"
 
 namespace sampleline::twin {
@@ -124,57 +128,91 @@ bool Bracket(const scenarios::Scenario& base, const WindowOptions& o, WindowResu
   return true;
 }
 
-// Every setting simulated, once each (the two edges may run side by side).
+// Thrown by a setting when the window's stop is requested: the search ends where it is.
+struct WindowStopped {};
+
+// Every setting simulated, once each (the two edges may run side by side), or taken from
+// the folder where an earlier run of the request finished it.
 class SettingRunner {
  public:
   SettingRunner(const scenarios::Scenario& base, const WindowOptions& options,
                 const std::vector<IndependentCheck>& independent)
-      : base_(base), options_(options), independent_(independent) {}
+      : base_(base), options_(options), independent_(independent) {
+    finished_ = FinishedWindowSettings(options.dir, options.key,
+                                       [this](double value) { return RequestAt(value); });
+  }
 
+  /// @throws WindowStopped when the stop is requested before or while it runs.
   SimulatedSetting At(double value) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       const auto it = done_.find(value);
       if (it != done_.end()) return it->second;
     }
+    if (options_.stop != nullptr && options_.stop->stop()) throw WindowStopped{};
     SimulatedSetting s = Run(value);
+    if (options_.on_setting) options_.on_setting(value);
     const std::lock_guard<std::mutex> lock(mutex_);
     return done_.emplace(value, std::move(s)).first->second;
   }
 
-  // Every setting simulated, by value, and what the trip cache did.
+  // Every setting simulated, by value, and what the trip cache and the folder gave.
   void Fill(WindowResult* w) const {
     w->settings.clear();
     for (const auto& [value, s] : done_) w->settings.push_back(s);
     const plant::PileTripCache::Stats trips = trips_.stats();
     w->trips_reused = trips.hits;
     w->trips_computed = trips.misses;
+    w->resumed = resumed_;
   }
 
  private:
+  // The setting's scenario; false (with why) when the value is no valid setting.
+  bool SettingScenario(double value, scenarios::Scenario* sc, std::string* why) const {
+    *sc = base_;
+    try {
+      scenarios::SetParameter(*sc, options_.key, value, "window");
+    } catch (const scenarios::ScenarioError& e) {
+      *why = e.what();
+      return false;
+    }
+    return true;
+  }
+
+  WindowSettingRequest RequestAt(double value) const {
+    scenarios::Scenario sc;
+    std::string why;
+    if (!SettingScenario(value, &sc, &why)) return {};
+    const TwinOptions to = WindowRunOptions(options_);
+    return {RunFingerprintOf(sc, to), scenarios::ResolveParameters(ScenarioAsRun(sc, to))};
+  }
+
   // One replicate of the window's cycles at `value`, its results.json written below the
-  // window's folder and its verdict read back from it (as a sweep point's, sweep_verdict.h).
-  SimulatedSetting Run(double value) const {
+  // window's folder (last, as its presence marks the setting done) and its verdict read
+  // back from it (as a sweep point's, sweep_verdict.h); or the finished one taken.
+  SimulatedSetting Run(double value) {
     SimulatedSetting s;
     s.value = value;
-    scenarios::Scenario sc = base_;
-    try {
-      scenarios::SetParameter(sc, options_.key, value, "window");
-    } catch (const scenarios::ScenarioError& e) {
-      s.failures.push_back(std::string("invalid setting: ") + e.what());
+    scenarios::Scenario sc;
+    std::string why;
+    if (!SettingScenario(value, &sc, &why)) {
+      s.failures.push_back("invalid setting: " + why);
       s.worst_check = "invalid setting";
       return s;
     }
-    TwinOptions to;
-    to.replicates = 1;
-    to.cycles = options_.cycles;
-    to.seed = options_.seed;
-    to.pass_model = options_.pass_model;
-    to.pile_trips = &trips_;
-    RunResults r = RunScenario(sc, to);
-    const std::filesystem::path dir = options_.dir / (options_.key + "=" + SweepValueText(value));
-    std::filesystem::create_directories(dir);
-    WriteResultsJson(r, dir / "results.json");
+    const std::filesystem::path dir = options_.dir / WindowSettingDirName(options_.key, value);
+    if (finished_.count(value) > 0) {
+      ++resumed_;
+    } else {
+      TwinOptions to = WindowRunOptions(options_);
+      to.pile_trips = &trips_;
+      to.stop = options_.stop;
+      std::filesystem::create_directories(dir);
+      std::filesystem::remove(dir / "results.json");
+      const RunResults r = RunScenario(sc, to);
+      WriteResultsJson(r, dir / "results.json");  // a stopped one marked partial
+      if (!r.interrupted.empty()) throw WindowStopped{};
+    }
     s.verdict = ReadPointVerdict(dir / "results.json");
     Judge(&s);
     return s;
@@ -207,9 +245,11 @@ class SettingRunner {
   const scenarios::Scenario& base_;
   const WindowOptions& options_;
   const std::vector<IndependentCheck>& independent_;
+  std::set<double> finished_;  // by an earlier run, in the folder
   std::mutex mutex_;
   std::map<double, SimulatedSetting> done_;
-  mutable plant::PileTripCache trips_;  // shared by the settings (thread-safe)
+  std::atomic<int> resumed_{0};
+  plant::PileTripCache trips_;  // shared by the settings (thread-safe)
 };
 
 // Step 2 at one edge: from the predicted edge outwards (doubling steps) until a setting
@@ -228,6 +268,7 @@ void FindEdge(SettingRunner& run, const WindowResult& w, double centre, bool upp
     if (probe == end) {
       e->at_range_end = true;
       e->inside = e->outside = end;
+      e->complete = true;
       return;
     }
     probe = upper ? std::min(end, probe + step) : std::max(end, probe - step);
@@ -243,6 +284,39 @@ void FindEdge(SettingRunner& run, const WindowResult& w, double centre, bool upp
   e->limiting_check = f.worst_check;
   e->limiting_rate = f.worst_rate;
   e->limiting_high = f.worst_high;
+  e->complete = true;
+}
+
+// Both edges, side by side with --jobs 2. Each edge's failure is caught so that the other
+// is always joined; a failure is rethrown before a stop (an error is not an interruption).
+// @throws WindowStopped when the stop came and nothing failed.
+void FindEdges(SettingRunner& run, const WindowOptions& o, double centre, WindowResult* w) {
+  const double tolerance = o.tolerance_of_range * (w->range_high - w->range_low);
+  std::exception_ptr errors[2];
+  auto find = [&](bool upper) {
+    try {
+      FindEdge(run, *w, centre, upper, tolerance, upper ? &w->high : &w->low);
+    } catch (...) {
+      errors[upper ? 1 : 0] = std::current_exception();
+    }
+  };
+  std::thread low;
+  if (o.jobs > 1) low = std::thread(find, false);
+  find(true);
+  if (low.joinable())
+    low.join();
+  else
+    find(false);
+  bool stopped = false;
+  for (const std::exception_ptr& e : errors) {
+    if (!e) continue;
+    try {
+      std::rethrow_exception(e);
+    } catch (const WindowStopped&) {
+      stopped = true;
+    }
+  }
+  if (stopped) throw WindowStopped{};
 }
 
 void Range(const scenarios::Scenario& base, const WindowOptions& o, WindowResult* w) {
@@ -260,6 +334,15 @@ void Range(const scenarios::Scenario& base, const WindowOptions& o, WindowResult
 
 }  // namespace
 
+TwinOptions WindowRunOptions(const WindowOptions& o) {
+  TwinOptions to;
+  to.replicates = 1;
+  to.cycles = o.cycles;
+  to.seed = o.seed;
+  to.pass_model = o.pass_model;
+  return to;
+}
+
 WindowResult FindWindow(const scenarios::Scenario& base, const WindowOptions& o) {
   WindowResult w;
   w.key = o.key;
@@ -273,30 +356,17 @@ WindowResult FindWindow(const scenarios::Scenario& base, const WindowOptions& o)
   }
   SettingRunner run(base, o, w.independent);
   const double centre = 0.5 * (w.low.predicted + w.high.predicted);
-  if (!run.At(centre).holds) {
-    w.not_found = "the simulation fails at the centre of the closed forms' window (" +
-                  SweepValueText(centre) + ")";
-    run.Fill(&w);
-    return w;
-  }
-  w.found = true;
-  const double tolerance = o.tolerance_of_range * (w.range_high - w.range_low);
-  std::exception_ptr low_error;
-  std::thread low;
-  auto find_low = [&] {
-    try {
-      FindEdge(run, w, centre, false, tolerance, &w.low);
-    } catch (...) {
-      low_error = std::current_exception();
+  try {
+    if (!run.At(centre).holds) {
+      w.not_found = "the simulation fails at the centre of the closed forms' window (" +
+                    SweepValueText(centre) + ")";
+    } else {
+      w.found = true;
+      FindEdges(run, o, centre, &w);
     }
-  };
-  if (o.jobs > 1) low = std::thread(find_low);
-  FindEdge(run, w, centre, true, tolerance, &w.high);
-  if (low.joinable())
-    low.join();
-  else
-    find_low();
-  if (low_error) std::rethrow_exception(low_error);
+  } catch (const WindowStopped&) {
+    w.interrupted = o.stop->Reason();
+  }
   run.Fill(&w);
   return w;
 }

@@ -24,12 +24,15 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "scenarios/scenario.h"
+#include "twin/interrupt.h"
 #include "twin/sweep_verdict.h"
+#include "twin/twin.h"
 
 namespace sampleline::twin {
 
@@ -44,7 +47,17 @@ struct WindowOptions {
   std::filesystem::path dir;         // each setting's results.json goes below it
   int grid = 401;                    // closed-form samples of the range
   double tolerance_of_range = 1e-4;  // bisection stops at this share of the range
+  /// When it is requested, the settings running stop (their results.json marked partial),
+  /// none starts, and the window returns what it has (WindowResult::interrupted). Null:
+  /// runs to the end.
+  const StopRequest* stop = nullptr;
+  /// Called as each setting is simulated or taken from the folder, from the thread that ran
+  /// it (progress; tests). Null: none.
+  std::function<void(double value)> on_setting;
 };
+
+/// How each setting runs (one replicate of the window's cycles, its seed and pass model).
+TwinOptions WindowRunOptions(const WindowOptions& options);
 
 /// One setting simulated.
 struct SimulatedSetting {
@@ -70,6 +83,7 @@ struct WindowEdge {
   double inside = 0.0, outside = 0.0;  // the last setting that held, the first that failed
   std::string limiting_check;          // the worst at `outside`
   double limiting_rate = 0.0, limiting_high = 0.0;
+  bool complete = false;  // its search ended (false: interrupted, or never started)
 };
 
 struct WindowResult {
@@ -85,10 +99,17 @@ struct WindowResult {
   /// The settings' pile trips (pile_trip_cache.h): questions the cache answered, and those
   /// it could not (computed). A key downstream of belt 2 leaves the trips as they are.
   std::uint64_t trips_reused = 0, trips_computed = 0;
+  /// Stopped early (WindowOptions::stop): why ("interrupted by SIGINT"); the edges not
+  /// complete were not found. "" : it ran to the end.
+  std::string interrupted;
+  int resumed = 0;  // settings taken from the folder (an earlier run of the request)
 };
 
+/// Each setting whose results.json in `options.dir` an earlier run of the same request
+/// finished is taken from it (window_folder.h).
 /// @throws scenarios::ScenarioError for a key that is not numeric or a bad range,
-/// std::runtime_error when a simulation fails.
+/// std::runtime_error when a simulation fails, std::invalid_argument when the folder holds a
+/// setting of another configuration.
 WindowResult FindWindow(const scenarios::Scenario& scenario, const WindowOptions& options);
 
 }  // namespace sampleline::twin

@@ -67,12 +67,39 @@ json EdgeJson(const WindowEdge& e) {
           {"limiting_high", e.limiting_high}};
 }
 
+// What an interrupted window did not finish: the bracket's centre, or the edges whose
+// search had not ended.
+std::vector<std::string> Missed(const WindowResult& w) {
+  if (!w.found) return {"the bracket's centre"};
+  std::vector<std::string> missed;
+  if (!w.low.complete) missed.push_back("the low edge");
+  if (!w.high.complete) missed.push_back("the high edge");
+  return missed;
+}
+
+// An interrupted window's first line: what finished and what did not.
+std::string PartialLine(const WindowResult& w) {
+  std::string text = "PARTIAL: " + w.interrupted + ": " + std::to_string(w.settings.size()) +
+                     " settings finished (" + std::to_string(w.resumed) + " resumed)";
+  for (const std::string& m : Missed(w)) text += "; " + m + " not found";
+  return text + "; run the same command again to resume";
+}
+
+json PartialJson(const WindowResult& w) {
+  if (w.interrupted.empty()) return nullptr;
+  return {{"reason", w.interrupted},
+          {"settings_finished", w.settings.size()},
+          {"settings_resumed", w.resumed},
+          {"missed", Missed(w)}};
+}
+
 }  // namespace
 
 std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions& o) {
   const std::string unit = ParameterUnit(w.key);
   const std::string range = Shown(w.range_low) + "-" + Shown(w.range_high) + " " + unit;
   std::vector<std::string> lines;
+  if (!w.interrupted.empty()) lines.push_back(PartialLine(w));
   lines.push_back("window of " + w.key + " for " + w.scenario + " over " + range + ": " +
                   std::to_string(o.cycles) + " cycles a setting, " + o.pass_model +
                   " pass model; " + Criterion(o));
@@ -87,15 +114,23 @@ std::vector<std::string> WindowLines(const WindowResult& w, const WindowOptions&
   }
   lines.push_back("closed forms: " + PredictedEdgeText(w.low, unit) + " to " +
                   PredictedEdgeText(w.high, unit));
-  if (!w.found) {
+  if (!w.found && w.interrupted.empty()) {
     lines.push_back("no window: " + w.not_found);
     return lines;
   }
-  lines.push_back("simulated: from " + SimulatedEdgeText(w.low, unit));
-  lines.push_back("         to " + SimulatedEdgeText(w.high, unit));
-  lines.push_back(std::to_string(w.settings.size()) + " settings simulated; one vezin turn is " +
-                  Shown(w.turn_s) + " s; the pile's trips: " + std::to_string(w.trips_reused) +
-                  " reused, " + std::to_string(w.trips_computed) + " computed");
+  auto edge = [&](const WindowEdge& e) {
+    return e.complete ? SimulatedEdgeText(e, unit) : std::string("not found (interrupted)");
+  };
+  if (w.found) {
+    lines.push_back("simulated: from " + edge(w.low));
+    lines.push_back("         to " + edge(w.high));
+  }
+  const std::string resumed =
+      w.resumed > 0 ? " (" + std::to_string(w.resumed) + " resumed from the folder)" : "";
+  lines.push_back(std::to_string(w.settings.size()) + " settings simulated" + resumed +
+                  "; one vezin turn is " + Shown(w.turn_s) +
+                  " s; the pile's trips: " + std::to_string(w.trips_reused) + " reused, " +
+                  std::to_string(w.trips_computed) + " computed");
   return lines;
 }
 
@@ -119,7 +154,8 @@ void WriteWindowFiles(const WindowResult& w, const WindowOptions& o, const std::
                {"version", version},
                {"request", request},
                {"predicted", w.predicted},
-               {"found", w.found && w.independent.empty()},
+               {"found", w.found && w.independent.empty() && w.interrupted.empty()},
+               {"partial", PartialJson(w)},
                {"window_found", w.found},
                {"not_found", w.not_found},
                {"turn_s", w.turn_s},

@@ -21,6 +21,8 @@ add_dependencies(window_test sampleline)
 sampleline_test(run_budget_test SOURCES run_budget_test.cc LIBS sampleline_twin FAST)
 # A window's settings share the burdens' trips (issue 27 item 9): same results, reuse counted.
 sampleline_test(pile_trip_reuse_test SOURCES pile_trip_reuse_test.cc LIBS sampleline_twin FAST)
+# A window stopped early keeps what finished and resumes (issue 27 item 7).
+sampleline_test(window_resume_test SOURCES window_resume_test.cc LIBS sampleline_twin FAST)
 # Flat memory (issue 16): streamed cycles write what kept cycles write.
 sampleline_test(cycle_stream_test SOURCES cycle_stream_test.cc LIBS sampleline_twin FAST)
 # An interrupted run keeps what completed (issue 27 item 7), the stop requested by code.

@@ -288,4 +288,45 @@ TEST(InterruptedSweep, APointStoppedBetweenItsReplicatesRunsAgain) {
   fs::remove_all(dir);
 }
 
+// A window (10 cycles a setting, 21 settings) interrupted once its first setting (the
+// bracket's centre) is written: it exits 128 + the signal, its window.json is marked partial
+// and names what it did not find, every setting it kept finished is a complete results.json
+// and one it stopped midway is marked partial. (The rerun that resumes is
+// window_resume_test.cc's, in process and cheaper.)
+TEST(InterruptedWindow, SigintAndSigtermKeepTheFinishedSettingsAndMarkTheWindowPartial) {
+  for (const auto& [signal_number, status_expected] : {std::pair{SIGINT, 130}, {SIGTERM, 143}}) {
+    const fs::path dir = TempDir("window_signal_" + std::to_string(signal_number));
+    const pid_t pid =
+        Start(dir, {"window", (Repo() / "scenarios/cds_original.yaml").string(), "--key",
+                    "vezin.delay_s", "--range", "0:200", "--cycles", "10", "--out", "W"});
+    ASSERT_GT(pid, 0);
+    const fs::path window = dir / "W/cds_original_window_vezin.delay_s";
+    // The centre of the closed forms' bracket, 15.8846 to 125.36 s (docs/window.md).
+    const fs::path centre = window / "vezin.delay_s=70.6222222222222/results.json";
+    ASSERT_TRUE(PollUntil([&] { return fs::exists(centre); })) << Slurp(dir / "child.err");
+    ASSERT_EQ(kill(pid, signal_number), 0);
+    EXPECT_EQ(WaitFor(pid), status_expected);
+    const std::string err = Slurp(dir / "child.err");
+    EXPECT_NE(err.find("run the same command again to resume"), std::string::npos) << err;
+    const nlohmann::json w = nlohmann::json::parse(Slurp(window / "window.json"));
+    ASSERT_TRUE(w["partial"].is_object()) << w.dump(1);
+    EXPECT_FALSE(w["found"].get<bool>());
+    EXPECT_GE(w["partial"]["settings_finished"].get<int>(), 1);
+    EXPECT_FALSE(w["partial"]["missed"].empty());
+    EXPECT_EQ(w["lines"][0].get<std::string>().rfind("PARTIAL: interrupted by SIG", 0), 0u);
+    int complete = 0;
+    for (const auto& e : fs::directory_iterator(window)) {
+      if (!fs::exists(e.path() / "results.json")) continue;
+      const nlohmann::json r = nlohmann::json::parse(Slurp(e.path() / "results.json"));
+      if (r.contains("partial") && !r["partial"].is_null()) {
+        EXPECT_EQ(r["verdict"]["overall"], "partial") << e.path();
+      } else {
+        ++complete;
+      }
+    }
+    EXPECT_EQ(complete, w["partial"]["settings_finished"].get<int>());
+    fs::remove_all(dir);
+  }
+}
+
 }  // namespace

@@ -15,9 +15,11 @@
 #include "scenarios/scenario.h"
 #include "scenarios/scenario_error.h"
 #include "twin/cli/command_support.h"
+#include "twin/interrupt.h"
 #include "twin/output_lock.h"
 #include "twin/twin.h"
 #include "twin/version.h"
+#include "twin/window.h"
 #include "twin/window_report.h"
 
 namespace sampleline::twin {
@@ -57,31 +59,28 @@ void ParseRange(const std::string& text, WindowOptions* o) {
 // What the folder's window answers: the scenario as run (its fingerprint, run_fingerprint.h)
 // and the search's own options. A window of another request is never replaced silently.
 std::string WindowRequest(const scenarios::Scenario& sc, const WindowOptions& o) {
-  TwinOptions to;
-  to.replicates = 1;
-  to.cycles = o.cycles;
-  to.seed = o.seed;
-  to.pass_model = o.pass_model;
   std::ostringstream request;
-  request << std::setprecision(17) << RunFingerprintOf(sc, to) << " " << o.key << " "
-          << o.range_low.value_or(NAN) << ":" << o.range_high.value_or(NAN) << " "
+  request << std::setprecision(17) << RunFingerprintOf(sc, WindowRunOptions(o)) << " " << o.key
+          << " " << o.range_low.value_or(NAN) << ":" << o.range_high.value_or(NAN) << " "
           << o.max_failure_rate;
   return request.str();
 }
 
-// Refuses a folder that holds another request's window unless --force, which clears it.
-// @throws std::invalid_argument (exit 2) saying what to do.
+// Refuses a folder that holds another request's window unless --force, which clears it;
+// the same request's folder is kept, and the window resumes from its finished settings
+// (window_folder.h). @throws std::invalid_argument (exit 2) saying what to do.
 void ClaimWindowFolder(const std::filesystem::path& dir, const std::string& request, bool force) {
   const std::filesystem::path file = dir / "window.json";
-  if (!std::filesystem::exists(file)) return;
-  std::ifstream in(file);
-  const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
-  const bool same = !held.is_discarded() && held.value("request", "") == request;
-  if (!same && !force)
+  if (!force) {
+    if (!std::filesystem::exists(file)) return;
+    std::ifstream in(file);
+    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
+    if (!held.is_discarded() && held.value("request", "") == request) return;
     throw std::invalid_argument(dir.string() +
                                 " holds the window of another configuration or search; a window "
                                 "never replaces it silently: choose another folder with --out "
                                 "DIR, or add --force to replace it");
+  }
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().filename() != ".sampleline.lock") std::filesystem::remove_all(entry.path());
   }
@@ -99,11 +98,21 @@ int RunWindowCommand(WindowCommandOptions& c) {
   const OutputFolderLock lock(o.dir);
   const std::string request = WindowRequest(sc, o);
   ClaimWindowFolder(o.dir, request, c.force);
+  // SIGINT and SIGTERM stop the settings running; what finished is kept (interrupt.h).
+  const InterruptHandlers interrupt_handlers;
+  o.stop = &ProcessStopRequest();
   const WindowResult w = FindWindow(sc, o);
   WriteWindowFiles(w, o, ProgramVersion(), request, o.dir);
   for (const std::string& line : WindowLines(w, o)) std::cout << line << "\n";
   std::cout << "  " << (o.dir / "window.json").string() << "\n  "
             << (o.dir / "report.html").string() << "\n";
+  if (!w.interrupted.empty()) {
+    std::cerr << "window " << o.key << ": " << w.interrupted
+              << "; the finished settings are kept in " << o.dir.string()
+              << " (a setting stopped midway has its results.json marked partial); run the same "
+                 "command again to resume\n";
+    return ProcessStopRequest().ExitStatus();
+  }
   // Exit 0 only when some setting holds every check; a check that fails whatever the key,
   // or no window for the others, is a failure of the plant's configuration.
   return w.found && w.independent.empty() ? kExitOk : kExitFailed;
