@@ -48,9 +48,11 @@ PileTripKey::PileTripKey(const SegregationConfig& s, const MaterialConfig& m,
     Add(c.diameter_m);
     Add(c.mass_fraction);
   }
-  for (double v :
-       {m.particle_density_kg_per_m3, m.bulk_density_kg_per_m3, m.moisture_fraction,
-        m.internal_friction_angle_rad, m.repose_angle_rad, m.drawdown_angle_rad, m.top_size_m})
+  // The moisture and the draw-down angle are read by no model (config.h; no scenario key
+  // sets them, and tests/scenarios/schema_keys_test.cc holds the moisture to that): the
+  // first model that reads one adds it here.
+  for (double v : {m.particle_density_kg_per_m3, m.bulk_density_kg_per_m3,
+                   m.internal_friction_angle_rad, m.repose_angle_rad, m.top_size_m})
     Add(v);
   bytes_ += 'O';
   Add(static_cast<std::int64_t>(o.cross_section));

@@ -33,7 +33,8 @@ namespace sampleline::plant {
 class PileTripKey {
  public:
   /// The model every trip of a line shares: every field of the configuration the field is
-  /// built from, each number to its last bit.
+  /// built from (but the material's moisture and draw-down angle, which no model reads),
+  /// each number to its last bit.
   PileTripKey(const SegregationConfig& segregation, const MaterialConfig& material,
               const SegregationOptions& options);
   void AddLay(double length_m, double width_m, const std::vector<PerClass>& columns_kg,
