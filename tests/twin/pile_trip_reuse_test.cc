@@ -2,9 +2,10 @@
 // pile_trip_cache.h, twin/window.h): a setting of the vezin finds every trip an earlier
 // setting computed and writes the results.json a run without the cache writes (but for wall
 // times and the version, as scripts/compare_results.py compares), while a setting of belt 1's
-// speed, upstream of the trips, finds none. Two cycles a run; the feed fluctuates over a
-// period that is no divisor of the 600 s cut interval, so no two cycles' increments are the
-// same and a run finds nothing of its own earlier cycles.
+// speed, upstream of the trips, finds none, nor does a vezin started while the primary cuts.
+// Two cycles a run; the feed fluctuates over a period that is no divisor of the 600 s cut
+// interval, so no two cycles' increments are the same and a run finds nothing of its own
+// earlier cycles.
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,23 @@ TEST(PileTripReuse, ABeltSpeedSettingFindsNoTrip) {
   EXPECT_EQ(trips.stats().hits, 0u);
   EXPECT_EQ(trips.stats().misses, 4u * kCycles);  // both runs' trips computed
   EXPECT_TRUE(reused == Results(slower, nullptr, dir / "computed.json"));
+}
+
+// The one coupling of the vezin to the belts (docs/window.md): the kernel stops every active
+// subsystem at every event, so a vezin started while the primary cutter is still in the
+// stream (from the cut command to 1.372 s, config.h's derivation) stops the primary's CVODE
+// at the rotor's events and moves the increment's mass in its last bits. Its trips then
+// have other keys: none is found, and the results are still those of a run without the
+// cache.
+TEST(PileTripReuse, AVezinStartedWhileThePrimaryCutsFindsNoTrip) {
+  const fs::path dir = testing::TempDir("pile_trip_early");
+  plant::PileTripCache trips;
+  Results(Fluctuating(), &trips, dir / "first.json");
+  scenarios::Scenario early = Fluctuating();
+  scenarios::SetParameter(early, "vezin.delay_s", 0.5, "test");
+  const nlohmann::json reused = Results(early, &trips, dir / "early.json");
+  EXPECT_EQ(trips.stats().hits, 0u);
+  EXPECT_TRUE(reused == Results(early, nullptr, dir / "computed.json"));
 }
 
 }  // namespace
