@@ -47,7 +47,7 @@ class PileField {
     double heap_s = 0.0;
     std::vector<PerClass> columns;
   };
-  // Runs the operations not run yet; the landing advance of the last Transfer run.
+  // Runs the operations not run yet (advance_m_: the landing advance of the last Transfer).
   void RunNoted() const;
   // The whole field after the operations so far, from the cache or computed.
   const PileTripCache::Outcome& Field() const;
@@ -58,7 +58,7 @@ class PileField {
   // With a cache only.
   PileTripCache* trips_ = nullptr;
   std::optional<PileTripKey> key_;
-  mutable std::vector<Operation> noted_;  // run up to `run_`
+  std::vector<Operation> noted_;  // run up to `run_`
   mutable std::size_t run_ = 0;
   mutable double advance_m_ = 0.0;
   mutable std::shared_ptr<const PileTripCache::Outcome> field_;  // for the operations so far
