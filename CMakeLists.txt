@@ -51,6 +51,23 @@ if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
 endif()
 
+# sampleline_cold_code(TARGET): code whose speed no run waits on, the tests' own code
+# (set-up, assertions, a scripted peer; tests/CMakeLists.txt) and the command line's parsing
+# and dispatch (twin/cli/), compiles at -O1 in Release and at -O0 in a sanitizer tree; the
+# libraries they call keep the build's level (-O3 released, -O1 under the sanitizers). What
+# it saves is compile time, mostly in headers that every such file instantiates (CLI11 is
+# header-only, GoogleTest's macros): clang with the sanitizer tree's flags, CPU,
+# tests/twin/cli_output_test.cc 13.4 s at -O1 and 6.1 s at -O0,
+# tests/plant_models/checks_test.cc 7.3 and 3.4, twin/cli/window_command.cc 13.6 and 7.5;
+# gcc, window_command.cc 10.6 s at -O3 and 7.7 s at -O1 (2026-12-25).
+function(sampleline_cold_code target)
+  if(SAMPLELINE_SANITIZE OR SAMPLELINE_FUZZ)
+    target_compile_options(${target} PRIVATE -O0)
+  else()
+    target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
+  endif()
+endfunction()
+
 # Warnings apply to our targets only, never to generated or third-party code.
 function(sampleline_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow

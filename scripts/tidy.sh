@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # clang-tidy on the C++ files a session's work changed (issue 26): the checks of
 # scripts/tidy-checks.yaml (a small set the whole tree passes), over the .cc files changed
-# since BASE and the .cc files that include a changed header. BASE defaults to the newest
-# commit at least 4 hours older than HEAD: a session is stopped at 3 hours and CI runs once
-# per session on what it landed, so every commit of that landing is newer, with an hour to
-# spare (a window of a day re-checked the sessions before it: 243 files, 4 minutes, after
-# the renovation).
+# since BASE and the .cc files that include a changed header. BASE defaults to the commit
+# named in .ci/tidy-base: the previous landing (main's head when the session began; its own
+# CI checked everything up to it), which each session writes there when it starts. A
+# session that forgets leaves an older commit there, and more files are checked, never
+# fewer. When that commit is missing or is no ancestor of HEAD, BASE is the newest commit
+# at least 4 hours older than HEAD (a session is stopped at 3 hours; but a session that
+# follows another within the hour re-checks its files: 137 files where the landing had 33,
+# 2026-12-25).
 # `all` checks every file.
 #
 #   scripts/tidy.sh BUILD_DIR [BASE|all]
@@ -18,6 +21,14 @@ cd "$top"
 build=$(realpath "${1:?usage: tidy.sh BUILD_DIR [BASE|all]}")
 base=${2:-}
 [[ -f $build/compile_commands.json ]] || { echo "tidy: no $build/compile_commands.json" >&2; exit 2; }
+if [[ -z $base && -f .ci/tidy-base ]]; then
+  marked=$(sed -n 's/^\([0-9a-f]\{7,40\}\)\b.*/\1/p' .ci/tidy-base | head -n 1)
+  if [[ -n $marked ]] && git merge-base --is-ancestor "$marked" HEAD 2>/dev/null; then
+    base=$marked
+  else
+    echo "tidy: .ci/tidy-base names no ancestor of HEAD; the 4-hour window instead"
+  fi
+fi
 if [[ -z $base ]]; then
   head_time=$(git log -1 --format=%ct HEAD)
   base=$(git rev-list -1 --before="@$((head_time - 4 * 3600))" HEAD || true)

@@ -19,14 +19,16 @@ target_compile_definitions(sampleline_test_main PRIVATE
 # limits, a stalled client). They are discovered apart with the label `timing` and never
 # `fast`: a loaded machine may break them, so they are not the developer's loop (CI runs
 # every label).
-# sampleline_test_code(TARGET): a test's own code (set-up, assertions, a scripted peer)
-# compiles at -O1 in Release. The code under test is the libraries', compiled as released
-# (-O3); -O1 compiles a test about a third faster (CPU: codec_test.cc 6.7 s at -O3, 4.4 s at
-# -O1; dashboard_hub_test.cc 8.3 and 6.3), and tests are 60 % of the build. gcc 12's
-# -Wmaybe-uninitialized misfires at -O1 on initializer lists of aggregates (a SizeClass list
-# in bed_layers_test.cc); it stays on for the libraries.
+# sampleline_test_code(TARGET): a test's own code (set-up, assertions, a scripted peer) is
+# cold code (CMakeLists.txt, sampleline_cold_code): -O1 in Release, -O0 in the sanitizer
+# tree. The code under test is the libraries', compiled as released (-O3) or as the
+# sanitizer tree builds it (-O1); -O1 compiles a test about a third faster than -O3 (CPU:
+# codec_test.cc 6.7 s at -O3, 4.4 s at -O1; dashboard_hub_test.cc 8.3 and 6.3), and tests
+# are 60 % of the build. gcc 12's -Wmaybe-uninitialized misfires at -O1 on initializer
+# lists of aggregates (a SizeClass list in bed_layers_test.cc); it stays on for the libraries.
 function(sampleline_test_code target)
-  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>
+  sampleline_cold_code(${target})
+  target_compile_options(${target} PRIVATE
                          $<$<AND:$<CONFIG:Release>,$<CXX_COMPILER_ID:GNU>>:-Wno-maybe-uninitialized>)
 endfunction()
 

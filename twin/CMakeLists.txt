@@ -53,10 +53,13 @@ add_library(sampleline_cli
   cli/dashboard_command.cc cli/compare_command.cc cli/window_command.cc)
 target_link_libraries(sampleline_cli PUBLIC sampleline_analysis PRIVATE CLI11::CLI11)
 sampleline_warnings(sampleline_cli)
+# Parsing and dispatch only (the work is the libraries'): cold code (CMakeLists.txt).
+sampleline_cold_code(sampleline_cli)
 
 add_executable(sampleline cli/main.cc)
 target_link_libraries(sampleline PRIVATE sampleline_cli CLI11::CLI11 yaml-cpp)
 sampleline_warnings(sampleline)
+sampleline_cold_code(sampleline)
 # The program sits at the top of the build tree: ./build/sampleline.
 set_target_properties(sampleline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
@@ -64,3 +67,4 @@ set_target_properties(sampleline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_B
 add_executable(sampleline-dashboard cli/dashboard_main.cc)
 target_link_libraries(sampleline-dashboard PRIVATE sampleline_dashboard CLI11::CLI11)
 sampleline_warnings(sampleline-dashboard)
+sampleline_cold_code(sampleline-dashboard)
