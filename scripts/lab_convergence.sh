@@ -21,7 +21,8 @@ mkdir -p "$dir/logs"
 commit=$(git -C "$top" rev-parse --short HEAD)
 version=$("$bin" --version 2>/dev/null | head -n 1 || echo unknown)
 scenario=$(mktemp --suffix=.yaml)
-trap 'rm -f "$scenario"' EXIT
+scratch=$(mktemp -d)  # --out: the single-test commands write nothing there
+trap 'rm -rf "$scenario" "$scratch"' EXIT
 
 grep -v '^\s*#' "$plan" | while read -r id test seed iterations step drain; do
   [[ -n ${id:-} ]] || continue
@@ -47,7 +48,7 @@ EOF
   echo "$id: running ($test, seed $seed, $iterations iterations, step $step s, drain up to $drain s)"
   rc=0
   /usr/bin/time -f "cpu %U %S wall %e" -o "$log.time" "$bin" calibrate "$scenario" "${flags[@]}" \
-    --seed "$seed" --lab-time-step "$step" --drain-max "$drain" --out "$dir/out" >"$log.part" 2>&1 || rc=$?
+    --seed "$seed" --lab-time-step "$step" --drain-max "$drain" --out "$scratch" >"$log.part" 2>&1 || rc=$?
   if ((rc != 0 && rc != 1)); then
     echo "$id: calibrate exited $rc (log: $log.part)" >&2
     exit 1
