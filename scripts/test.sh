@@ -61,8 +61,15 @@ if [[ " $stages " == *" release "* ]]; then
   cmake --build build -j"$jobs"
   if [[ " $stages " == *" sanitize "* ]]; then
     configure_clang_tree ON >/dev/null
-    # Its own process group (setsid), so that an early exit stops its compilers too.
-    setsid -w nice -n 19 cmake --build build-clang -j"$jobs" >build-clang/background-build.log 2>&1 &
+    # Its own process group (setsid), so that an early exit stops its compilers too. setsid
+    # also starts a session, and with the kernel's autogroups (sched_autogroup_enabled, on
+    # in Debian) CPU is shared between sessions first: a nice inside the session lowers it
+    # only against its own processes, so a nice-19 build took a whole core from the tests
+    # (two CPU-bound loops beside one in such a session: about half a core each, the
+    # session's a whole one; 2026-12-25). The session's own autogroup nice (proc(5),
+    # /proc/self/autogroup) is what yields the CPU to the tests (then 4 % for it).
+    setsid -w bash -c 'echo 19 >/proc/self/autogroup 2>/dev/null || true
+      exec nice -n 19 cmake --build build-clang -j"$1"' _ "$jobs" >build-clang/background-build.log 2>&1 &
     background_build=$!
   fi
   ctest --test-dir build -j"$jobs" --output-on-failure --timeout 900
