@@ -59,8 +59,9 @@ void AddCapOptions(CLI::App* command, RunCaps* caps) {
           "Refuse or stop a run whose LCM logs pass this many MB (default 1024)")
       ->check(CLI::PositiveNumber);
   command
-      ->add_option("--max-ode-work", caps->max_ode_work,
-                   "Refuse a run past this much ODE work (default-pile steps, ~1.5 ms each)")
+      ->add_option(
+          "--max-ode-work", caps->max_ode_work,
+          "Refuse a run past this much ODE work (default-pile steps, ~0.04 ms of CPU each)")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
 }
